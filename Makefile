@@ -1,0 +1,31 @@
+# SPDX-License-Identifier: MIT
+# The README's commands. Each target bootstraps first, so a fresh Debian 12 machine needs nothing else.
+BUILD_DIR ?= build
+OUT_DIR   ?= out
+JOBS      ?= $(shell nproc)
+
+.PHONY: all bootstrap configure build run test bench clean
+
+all: build
+
+bootstrap:
+	@scripts/bootstrap
+
+configure: bootstrap
+	@cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release >/dev/null
+
+build: configure
+	@cmake --build $(BUILD_DIR) -j $(JOBS)
+
+# The main job. Until the survey exists (a later issue) this runs the calibration demo.
+run: build
+	@$(BUILD_DIR)/omnihouse calibrate --demo --out $(OUT_DIR)
+
+test: build
+	@cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
+
+bench: build
+	@$(BUILD_DIR)/bench/omnihouse_bench
+
+clean:
+	@rm -rf $(BUILD_DIR) $(OUT_DIR)

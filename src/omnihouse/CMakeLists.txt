@@ -1,0 +1,7 @@
+# SPDX-License-Identifier: MIT
+# Lowest layer first; see ARCHITECTURE.md for which module may include which.
+add_subdirectory(geometry)
+add_subdirectory(camera)
+add_subdirectory(odometry)
+add_subdirectory(io)
+add_subdirectory(cli)

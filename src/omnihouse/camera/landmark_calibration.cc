@@ -1,0 +1,122 @@
+// SPDX-License-Identifier: MIT
+#include "omnihouse/camera/landmark_calibration.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include <Eigen/Dense>
+
+namespace omnihouse::camera {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+
+std::string Describe(const Landmark& l, size_t index) {
+  return "landmark " + (l.id.empty() ? "#" + std::to_string(index) : "\"" + l.id + "\"");
+}
+
+}  // namespace
+
+std::string LandmarkCalibrationOptions::Check() const {
+  if (min_landmarks < 6) return "min_landmarks must be >= 6 (f_r has 6 coefficients)";
+  if (width_px <= 0 || height_px <= 0) return "image width and height must be positive";
+  if (!estimate_center && !known_center_px.allFinite()) return "known_center_px must be finite";
+  return {};
+}
+
+std::string LandmarkCalibrationSummary::BriefReport() const {
+  std::ostringstream out;
+  out.precision(3);
+  out << std::fixed << landmarks_used << " landmarks, RMS " << rms_px << " px, max " << max_px << " px";
+  if (!worst_landmark.empty()) out << " (" << worst_landmark << ")";
+  out.precision(1);
+  out << ", elevations " << min_elevation_rad * kRadToDeg << " to " << max_elevation_rad * kRadToDeg << " deg";
+  return out.str();
+}
+
+Result<LandmarkCalibration> CalibrateFromLandmarks(const std::vector<Landmark>& landmarks,
+                                                   const LandmarkCalibrationOptions& options) {
+  using R = Result<LandmarkCalibration>;
+  if (const std::string error = options.Check(); !error.empty()) return R::Error("calibration options: " + error);
+  if (static_cast<int>(landmarks.size()) < options.min_landmarks)
+    return R::Error("too few landmarks: " + std::to_string(landmarks.size()) + " given, at least " +
+                    std::to_string(options.min_landmarks) + " needed");
+
+  const int n = static_cast<int>(landmarks.size());
+  std::vector<double> theta(n), rho(n);
+  for (int k = 0; k < n; ++k) {
+    const Landmark& l = landmarks[k];
+    if (!l.p_in_ccs_cm.allFinite() || !l.pixel.allFinite())
+      return R::Error(Describe(l, k) + ": position and pixel must be finite numbers");
+    if (l.pixel.x() < -0.5 || l.pixel.y() < -0.5 || l.pixel.x() > options.width_px - 0.5 ||
+        l.pixel.y() > options.height_px - 0.5)
+      return R::Error(Describe(l, k) + ": pixel (" + std::to_string(l.pixel.x()) + ", " +
+                      std::to_string(l.pixel.y()) + ") is outside the " + std::to_string(options.width_px) + "x" +
+                      std::to_string(options.height_px) + " image");
+    const double d = std::hypot(l.p_in_ccs_cm.x(), l.p_in_ccs_cm.y());  // D_k
+    if (d < 1e-9) return R::Error(Describe(l, k) + ": lies on the mirror axis, its azimuth is undefined");
+    theta[k] = std::atan2(l.p_in_ccs_cm.y(), l.p_in_ccs_cm.x());
+    rho[k] = std::atan(l.p_in_ccs_cm.z() / d);  // (3.15)
+  }
+  const auto [lo, hi] = std::minmax_element(rho.begin(), rho.end());
+  if (*hi - *lo < 1e-6) return R::Error("landmarks: all lie at one elevation; f_r cannot be fitted");
+
+  LandmarkCalibration out;
+  RadialPolynomial& f = out.camera.radial;
+  f.rho_center_rad = 0.5 * (*lo + *hi);
+  f.rho_scale_rad = 0.5 * (*hi - *lo);
+  constexpr int kCoeffs = RadialPolynomial::kDegree + 1;
+  const int unknowns = kCoeffs + (options.estimate_center ? 2 : 0);
+
+  // (3.17) in both image coordinates: rows u_k and v_k, columns c_0..c_5 [, u_0, v_0].
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(2 * n, unknowns);
+  Eigen::VectorXd y(2 * n);
+  const Eigen::Vector2d fixed_center = options.estimate_center ? Eigen::Vector2d::Zero() : options.known_center_px;
+  for (int k = 0; k < n; ++k) {
+    const double s = (rho[k] - f.rho_center_rad) / f.rho_scale_rad;
+    double power = 1.0;
+    for (int j = 0; j < kCoeffs; ++j, power *= s) {
+      a(2 * k, j) = power * std::cos(theta[k]);
+      a(2 * k + 1, j) = power * std::sin(theta[k]);
+    }
+    if (options.estimate_center) {
+      a(2 * k, kCoeffs) = 1.0;
+      a(2 * k + 1, kCoeffs + 1) = 1.0;
+    }
+    y.segment<2>(2 * k) = landmarks[k].pixel - fixed_center;
+  }
+  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(a);
+  qr.setThreshold(1e-10);
+  if (qr.rank() < unknowns)
+    return R::Error("landmarks: too few distinct elevations and azimuths to fix f_r" +
+                    std::string(options.estimate_center ? " and the image centre" : "") + " (rank " +
+                    std::to_string(qr.rank()) + " of " + std::to_string(unknowns) + ")");
+  const Eigen::VectorXd x = qr.solve(y);
+  for (int j = 0; j < kCoeffs; ++j) f.coeffs[j] = x[j];
+  out.camera.center_px = options.estimate_center ? Eigen::Vector2d(x[kCoeffs], x[kCoeffs + 1]) : fixed_center;
+  out.camera.min_elevation_rad = *lo;
+  out.camera.max_elevation_rad = *hi;
+  out.camera.width_px = options.width_px;
+  out.camera.height_px = options.height_px;
+
+  LandmarkCalibrationSummary& summary = out.summary;
+  summary.landmarks_used = n;
+  summary.min_elevation_rad = *lo;
+  summary.max_elevation_rad = *hi;
+  double sum_sq = 0.0;
+  for (int k = 0; k < n; ++k) {
+    const double e = (out.camera.Project({theta[k], rho[k]}) - landmarks[k].pixel).norm();
+    summary.residuals_px.push_back(e);
+    sum_sq += e * e;
+    if (e > summary.max_px) {
+      summary.max_px = e;
+      summary.worst_landmark = Describe(landmarks[k], k);
+    }
+  }
+  summary.rms_px = std::sqrt(sum_sq / n);
+  return out;
+}
+
+}  // namespace omnihouse::camera

@@ -1,0 +1,59 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "omnihouse/camera/radial.h"
+#include "omnihouse/geometry/result.h"
+
+namespace omnihouse::camera {
+
+// A landmark pair of §3.2.2: a space point with known position and the pixel it is seen at.
+struct Landmark {
+  std::string id;                 // for messages, e.g. "L7"
+  Eigen::Vector3d p_in_ccs_cm;    // relative to the mirror's focal point O_m (CCS), cm
+  Eigen::Vector2d pixel;          // x right, y down, (0, 0) the centre of the top-left pixel
+};
+
+struct LandmarkCalibrationOptions {
+  // Fewer landmarks than this are refused. The unknowns are 6 coefficients (+2 for the centre).
+  int min_landmarks = 6;
+  // Estimate the image centre (u_0, v_0) jointly with f_r (the thesis assumes it is known).
+  bool estimate_center = true;
+  // The image centre when it is not estimated, px.
+  Eigen::Vector2d known_center_px{319.5, 239.5};
+  int width_px = 640;   // image size: landmarks outside it are refused
+  int height_px = 480;
+
+  std::string Check() const;
+};
+
+struct LandmarkCalibrationSummary {
+  int landmarks_used = 0;
+  double rms_px = 0.0;   // RMS of the 2-D pixel residuals
+  double max_px = 0.0;
+  std::vector<double> residuals_px;  // per landmark, in input order
+  std::string worst_landmark;
+  double min_elevation_rad = 0.0;    // the elevation range the landmarks covered
+  double max_elevation_rad = 0.0;
+  std::string BriefReport() const;
+};
+
+struct LandmarkCalibration {
+  RadialCamera camera;
+  LandmarkCalibrationSummary summary;
+};
+
+// Landmark learning (§3.2.2): each landmark gives (theta_k, rho_k) by (3.15) and its pixel; the
+// radial stretching function (3.14) and, optionally, the image centre are the linear least-squares
+// solution of (3.17) written in both image coordinates, u_k = u_0 + f_r(rho_k) cos theta_k and
+// v_k = v_0 + f_r(rho_k) sin theta_k, solved by column-pivoting Householder QR over scaled rho.
+// Errors (named landmark): outside the image, on the mirror axis, non-finite; too few landmarks;
+// too few distinct elevations or azimuths to fix the unknowns.
+Result<LandmarkCalibration> CalibrateFromLandmarks(const std::vector<Landmark>& landmarks,
+                                                   const LandmarkCalibrationOptions& options);
+
+}  // namespace omnihouse::camera
