@@ -46,17 +46,26 @@ std::string PanoTableOptions::Check() const {
 }
 
 PanoTable PanoTable::Build(const RadialCamera& camera, const PanoTableOptions& options) {
+  // (3.20)-(3.21)
+  return *BuildFromProjection([&](const Ray& ray) -> std::optional<Eigen::Vector2d> { return camera.Project(ray); },
+                              options, camera.width_px, camera.height_px);
+}
+
+std::optional<PanoTable> PanoTable::BuildFromProjection(
+    const std::function<std::optional<Eigen::Vector2d>(const Ray&)>& project, const PanoTableOptions& options,
+    int width_px, int height_px) {
   const int m = options.azimuth_samples, n = options.elevation_samples;
   std::vector<Eigen::Vector2d> entries(static_cast<size_t>(m) * n);
   PanoTable shape;
   shape.options_ = options;
   for (int j = 0; j < n; ++j) {
     for (int i = 0; i < m; ++i) {
-      // (3.20)-(3.21)
-      entries[j * m + i] = camera.Project({shape.Azimuth(i), shape.Elevation(j)});
+      const auto pixel = project({shape.Azimuth(i), shape.Elevation(j)});
+      if (!pixel) return std::nullopt;
+      entries[j * m + i] = *pixel;
     }
   }
-  return FromEntries(options, std::move(entries), camera.width_px, camera.height_px);
+  return FromEntries(options, std::move(entries), width_px, height_px);
 }
 
 PanoTable PanoTable::FromEntries(const PanoTableOptions& options, std::vector<Eigen::Vector2d> entries,

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -41,6 +42,11 @@ class PanoTable {
   PanoTable() = default;
   // Fills every entry from a radial camera by (3.20)-(3.21).
   static PanoTable Build(const RadialCamera& camera, const PanoTableOptions& options);
+  // Fills every entry E_ij with project(theta_i, rho_j) of any camera model; nullopt if the model
+  // does not see one of the table's rays.
+  static std::optional<PanoTable> BuildFromProjection(
+      const std::function<std::optional<Eigen::Vector2d>(const Ray&)>& project, const PanoTableOptions& options,
+      int width_px, int height_px);
   // Takes the entries as given: entries[j * M + i] is E_ij. Precondition: options.Check() is
   // empty and entries.size() == M * N.
   static PanoTable FromEntries(const PanoTableOptions& options, std::vector<Eigen::Vector2d> entries,

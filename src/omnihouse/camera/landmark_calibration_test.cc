@@ -1,0 +1,142 @@
+// SPDX-License-Identifier: MIT
+#include "omnihouse/camera/landmark_calibration.h"
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "omnihouse/camera/mirror.h"
+
+namespace omnihouse::camera {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+// A calibration object like the thesis' Fig. 3.5: landmarks spread over azimuth and over the
+// camera's elevation range, at 1-3 m, seen by the exact mirror, with Gaussian pixel noise.
+std::vector<Landmark> Landmarks(const HyperboloidalMirror& mirror, int count, double sigma_px, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> az(-std::numbers::pi, std::numbers::pi), d(100, 300);
+  std::uniform_real_distribution<double> el(mirror.min_elevation_rad(), mirror.max_elevation_rad());
+  std::normal_distribution<double> noise(0.0, sigma_px);
+  std::vector<Landmark> out;
+  for (int k = 0; k < count; ++k) {
+    // The ends of the range are always present, as a designed calibration object has them.
+    const double rho = k == 0 ? mirror.min_elevation_rad() : k == 1 ? mirror.max_elevation_rad() : el(rng);
+    const double theta = az(rng), dist = d(rng);
+    const Eigen::Vector3d p(dist * std::cos(rho) * std::cos(theta), dist * std::cos(rho) * std::sin(theta),
+                            dist * std::sin(rho));
+    out.push_back({"L" + std::to_string(k), p, *mirror.Project(p) + Eigen::Vector2d(noise(rng), noise(rng))});
+  }
+  return out;
+}
+
+// Largest difference between the recovered f_r and the exact mirror's radius over the range, px.
+double WorstRadiusError(const RadialCamera& camera, const HyperboloidalMirror& mirror) {
+  double worst = 0;
+  for (int k = 0; k <= 1000; ++k) {
+    const double rho = mirror.min_elevation_rad() + k * (mirror.max_elevation_rad() - mirror.min_elevation_rad()) / 1000;
+    worst = std::max(worst, std::abs(camera.radial.Evaluate(rho) - *mirror.RadiusOfElevation(rho)));
+  }
+  return worst;
+}
+
+TEST(LandmarkCalibration, RecoversRadialFunctionAndCentreUnderPixelNoise) {
+  MirrorOptions options;
+  options.center_px = {322.4, 236.9};  // off the nominal image centre, as real cameras are
+  const HyperboloidalMirror mirror(options);
+  double worst_radius = 0, worst_center = 0;
+  for (unsigned seed = 1; seed <= 20; ++seed) {
+    const auto result = CalibrateFromLandmarks(Landmarks(mirror, 120, 0.3, seed), LandmarkCalibrationOptions{});
+    ASSERT_TRUE(result) << result.error();
+    worst_radius = std::max(worst_radius, WorstRadiusError(result->camera, mirror));
+    worst_center = std::max(worst_center, (result->camera.center_px - options.center_px).norm());
+    // With sigma = 0.3 px per axis the 2-D residual RMS is about 0.3 * sqrt(2).
+    EXPECT_NEAR(result->summary.rms_px, 0.3 * std::sqrt(2.0), 0.08) << "seed " << seed;
+    EXPECT_EQ(result->summary.landmarks_used, 120);
+  }
+  std::printf("sigma 0.3 px, 120 landmarks, 20 seeds: f_r within %.3f px, centre within %.3f px\n", worst_radius,
+              worst_center);
+  // Measured 0.36 px at worst (at the ends of the range, where a polynomial is least constrained).
+  EXPECT_LT(worst_radius, 0.4);
+  EXPECT_LT(worst_center, 0.1);
+}
+
+TEST(LandmarkCalibration, NoiseFreeLandmarksShowTheDegreeFiveModelError) {
+  const HyperboloidalMirror mirror{MirrorOptions{}};
+  const auto result = CalibrateFromLandmarks(Landmarks(mirror, 200, 0.0, 9), LandmarkCalibrationOptions{});
+  ASSERT_TRUE(result) << result.error();
+  const double worst = WorstRadiusError(result->camera, mirror);
+  std::printf("noise-free: f_r within %.4f px of the mirror, residual RMS %.4f px\n", worst, result->summary.rms_px);
+  // What a 5th-degree polynomial (3.14) can do for this mirror: measured 0.052 px.
+  EXPECT_LT(worst, 0.06);
+  EXPECT_LT(result->summary.rms_px, 0.03);
+}
+
+// With the centre known, the fit is the thesis' one-dimensional (3.17) over r_k of (3.16).
+TEST(LandmarkCalibration, KnownCentreMatchesThesisFit) {
+  const HyperboloidalMirror mirror{MirrorOptions{}};
+  LandmarkCalibrationOptions options;
+  options.estimate_center = false;
+  options.known_center_px = mirror.options().center_px;
+  const auto known = CalibrateFromLandmarks(Landmarks(mirror, 100, 0.0, 4), options);
+  const auto free = CalibrateFromLandmarks(Landmarks(mirror, 100, 0.0, 4), LandmarkCalibrationOptions{});
+  ASSERT_TRUE(known && free);
+  EXPECT_LT((free->camera.center_px - mirror.options().center_px).norm(), 0.01);
+  EXPECT_LT(WorstRadiusError(known->camera, mirror), 0.06);
+  // The raw-rho coefficients a_0..a_5 of (3.14) give the same function.
+  const auto a = known->camera.radial.ThesisCoefficients();
+  for (double rho : {-1.1, -0.5, 0.0, 0.15}) {
+    double r = 0;
+    for (int k = 5; k >= 0; --k) r = r * rho + a[k];
+    EXPECT_NEAR(r, known->camera.radial.Evaluate(rho), 1e-6);
+  }
+}
+
+TEST(LandmarkCalibration, RefusesBadInputNamingTheLandmark) {
+  const HyperboloidalMirror mirror{MirrorOptions{}};
+  auto landmarks = Landmarks(mirror, 20, 0.0, 2);
+
+  auto few = landmarks;
+  few.resize(5);
+  auto r = CalibrateFromLandmarks(few, LandmarkCalibrationOptions{});
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().find("too few landmarks: 5"), std::string::npos) << r.error();
+
+  auto outside = landmarks;
+  outside[7].pixel = {700, 100};
+  r = CalibrateFromLandmarks(outside, LandmarkCalibrationOptions{});
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().find("\"L7\""), std::string::npos) << r.error();
+  EXPECT_NE(r.error().find("outside the 640x480 image"), std::string::npos) << r.error();
+
+  auto on_axis = landmarks;
+  on_axis[3].p_in_ccs_cm = {0, 0, -50};
+  r = CalibrateFromLandmarks(on_axis, LandmarkCalibrationOptions{});
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().find("\"L3\""), std::string::npos) << r.error();
+  EXPECT_NE(r.error().find("mirror axis"), std::string::npos) << r.error();
+
+  auto nan = landmarks;
+  nan[11].pixel.x() = std::nan("");
+  r = CalibrateFromLandmarks(nan, LandmarkCalibrationOptions{});
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().find("\"L11\""), std::string::npos) << r.error();
+
+  // Six landmarks at only three elevations cannot fix six coefficients.
+  std::vector<Landmark> flat;
+  for (int k = 0; k < 8; ++k) {
+    const double rho = (-40 + 10 * (k % 3)) * kDeg, theta = k * 0.8;
+    const Eigen::Vector3d p(200 * std::cos(rho) * std::cos(theta), 200 * std::cos(rho) * std::sin(theta), 200 * std::sin(rho));
+    flat.push_back({"F" + std::to_string(k), p, *mirror.Project(p)});
+  }
+  r = CalibrateFromLandmarks(flat, LandmarkCalibrationOptions{});
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().find("too few distinct elevations"), std::string::npos) << r.error();
+}
+
+}  // namespace
+}  // namespace omnihouse::camera

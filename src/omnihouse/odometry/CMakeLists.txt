@@ -1,0 +1,8 @@
+# SPDX-License-Identifier: MIT
+omnihouse_add_library(odometry
+  SOURCES
+    drift.cc
+  PUBLIC_DEPS omnihouse_geometry Eigen3::Eigen
+)
+
+omnihouse_add_test(odometry drift_test)
