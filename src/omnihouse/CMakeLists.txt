@@ -3,5 +3,6 @@
 add_subdirectory(geometry)
 add_subdirectory(camera)
 add_subdirectory(odometry)
+add_subdirectory(sim)
 add_subdirectory(io)
 add_subdirectory(cli)

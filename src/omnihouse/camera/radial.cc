@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include <Eigen/LU>
+
 namespace omnihouse::camera {
 
 double RadialPolynomial::Evaluate(double rho_rad) const { return EvaluateT(rho_rad, coeffs.data()); }
@@ -50,9 +52,47 @@ std::array<double, RadialPolynomial::kDegree + 1> RadialPolynomial::ThesisCoeffi
   return a;
 }
 
+std::optional<Eigen::Vector2d> UndoDecentering(const Eigen::Vector2d& p, const Eigen::Vector2d& q_distorted) {
+  if (p.isZero()) return q_distorted;  // exact: no iteration error for the radial model
+  Eigen::Vector2d q = q_distorted;
+  for (int it = 0; it < 50; ++it) {
+    double f[2];
+    DecenterPoint(p.data(), q.x(), q.y(), f);
+    const Eigen::Vector2d residual = Eigen::Vector2d(f[0], f[1]) - q_distorted;
+    // d DecenterPoint / d q.
+    Eigen::Matrix2d jacobian;
+    jacobian << 1.0 + 2.0 * p.x() * q.y() + 6.0 * p.y() * q.x(), 2.0 * p.x() * q.x() + 2.0 * p.y() * q.y(),
+        2.0 * p.x() * q.x() + 2.0 * p.y() * q.y(), 1.0 + 6.0 * p.x() * q.y() + 2.0 * p.y() * q.x();
+    const Eigen::Vector2d step = jacobian.partialPivLu().solve(residual);
+    if (!step.allFinite()) return std::nullopt;
+    q -= step;
+    if (step.norm() <= 1e-15 * (1.0 + q.norm())) break;
+  }
+  double f[2];
+  DecenterPoint(p.data(), q.x(), q.y(), f);
+  if (!((Eigen::Vector2d(f[0], f[1]) - q_distorted).norm() <= 1e-12 * (1.0 + q_distorted.norm()))) {
+    return std::nullopt;
+  }
+  return q;
+}
+
 Eigen::Vector2d RadialCamera::Project(const Ray& ray) const {
   const double r = radial.Evaluate(ray.elevation_rad);
-  return center_px + stretch * (r * Eigen::Vector2d(std::cos(ray.azimuth_rad), std::sin(ray.azimuth_rad)));
+  const Eigen::Vector2d d = r * Eigen::Vector2d(std::cos(ray.azimuth_rad), std::sin(ray.azimuth_rad));
+  if (tangential.isZero()) return center_px + stretch * d;  // the radial model, bit for bit
+  const double s = tangential_scale_px;
+  double q[2];
+  DecenterPoint(tangential.data(), d.x() / s, d.y() / s, q);
+  return center_px + stretch * (s * Eigen::Vector2d(q[0], q[1]));
+}
+
+std::optional<Eigen::Vector2d> RadialCamera::RadialOffset(const Eigen::Vector2d& pixel_px) const {
+  const Eigen::Vector2d w = stretch.inverse() * (pixel_px - center_px);
+  if (tangential.isZero()) return w;
+  const double s = tangential_scale_px;
+  const auto q = UndoDecentering(tangential, w / s);
+  if (!q) return std::nullopt;
+  return s * *q;
 }
 
 }  // namespace omnihouse::camera

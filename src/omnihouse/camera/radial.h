@@ -45,6 +45,20 @@ struct RadialPolynomial {
   }
 };
 
+// Brown's decentering (tangential) distortion (D. C. Brown, "Decentering distortion of lenses",
+// Photogrammetric Engineering 1966; OpenCV's p1, p2) of a dimensionless image point q:
+// q' = q + [2 p1 qx qy + p2 (|q|^2 + 2 qx^2), p1 (|q|^2 + 2 qy^2) + 2 p2 qx qy]. p = {p1, p2}.
+template <typename T>
+void DecenterPoint(const T* p, const T& qx, const T& qy, T* out) {
+  const T r2 = qx * qx + qy * qy;
+  out[0] = qx + T(2.0) * p[0] * qx * qy + p[1] * (r2 + T(2.0) * qx * qx);
+  out[1] = qy + p[0] * (r2 + T(2.0) * qy * qy) + T(2.0) * p[1] * qx * qy;
+}
+
+// The q with DecenterPoint(p, q) = q_distorted, by Newton's method from q_distorted; nullopt if it
+// does not converge (|p| |q| far beyond the small decentering the model is meant for).
+std::optional<Eigen::Vector2d> UndoDecentering(const Eigen::Vector2d& p, const Eigen::Vector2d& q_distorted);
+
 // A camera's image geometry as the pano-mapping table encodes it: the image centre (u_0, v_0)
 // (px, pixel (0,0) is the centre of the top-left pixel, x right, y down) and f_r, so that a ray
 // (theta, rho) is seen at centre + f_r(rho) * (cos theta, sin theta)   (3.20).
@@ -59,8 +73,20 @@ struct RadialCamera {
   // non-square pixels or a slightly tilted sensor: pixel = center + S * f_r(rho) (cos, sin).
   // Identity (the default) is the thesis' model (3.20).
   Eigen::Matrix2d stretch = Eigen::Matrix2d::Identity();
+  // Optional decentering distortion (p1, p2), dimensionless, for a slightly decentred or tilted
+  // mirror: with the radial offset d = f_r(rho) (cos, sin) and q = d / tangential_scale_px,
+  // pixel = center + S * tangential_scale_px * DecenterPoint(tangential, q). Zero (the default)
+  // keeps the radially symmetric model above. tangential_scale_px (> 0) is the radius at which
+  // |q| = 1; it only fixes the units of p1, p2 (CalibrateFromCheckerboards sets it).
+  Eigen::Vector2d tangential = Eigen::Vector2d::Zero();
+  double tangential_scale_px = 1.0;
 
+  // The pixel (px) of a ray, by the model above.
   Eigen::Vector2d Project(const Ray& ray) const;
+  // The radial offset d = f_r(rho) (cos theta, sin theta) (px) that Project maps to pixel_px:
+  // undoes S (precondition: invertible) and the decentering; nullopt if the latter does not
+  // converge (see UndoDecentering).
+  std::optional<Eigen::Vector2d> RadialOffset(const Eigen::Vector2d& pixel_px) const;
 };
 
 }  // namespace omnihouse::camera

@@ -1,0 +1,229 @@
+// SPDX-License-Identifier: MIT
+#include "omnihouse/cli/calibrate_command.h"
+
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include <spdlog/fmt/fmt.h>
+
+#include "omnihouse/camera/checkerboard_calibration.h"
+#include "omnihouse/camera/landmark_calibration.h"
+#include "omnihouse/camera/pano_table.h"
+#include "omnihouse/camera/rig.h"
+#include "omnihouse/cli/exit_codes.h"
+#include "omnihouse/io/corners_file.h"
+#include "omnihouse/io/image_file.h"
+#include "omnihouse/io/landmarks_file.h"
+#include "omnihouse/io/rig_file.h"
+#include "omnihouse/io/table_file.h"
+#include "omnihouse/sim/calibration_object.h"
+
+namespace omnihouse::cli {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+
+struct CalibrateArgs {
+  std::string landmarks;
+  std::string corners;
+  std::string images;
+  int holdout = 2;
+  bool demo = false;
+  std::string out;
+  std::string camera = "lower";
+  bool decentering = false;
+  int azimuth_samples = 360;
+  int elevation_samples = 161;
+};
+
+int Fail(int code, const std::string& message) {
+  std::cerr << "omnihouse calibrate: " << message << "\n";
+  return code;
+}
+
+camera::PanoTableOptions TableOptionsFor(const camera::RadialCamera& cam, const CalibrateArgs& args) {
+  camera::PanoTableOptions options;
+  options.azimuth_samples = args.azimuth_samples;
+  options.elevation_samples = args.elevation_samples;
+  options.min_elevation_rad = cam.min_elevation_rad;
+  options.max_elevation_rad = cam.max_elevation_rad;
+  return options;
+}
+
+// Landmark learning of one camera's landmarks file into its table. Prints the summary.
+Result<io::TableFile> CalibrateLandmarksFile(const std::string& path, const CalibrateArgs& args) {
+  using R = Result<io::TableFile>;
+  const auto file = io::ReadLandmarksFile(path);
+  if (!file) return R::Error(file.error());
+  camera::LandmarkCalibrationOptions options;
+  options.width_px = file->width_px;
+  options.height_px = file->height_px;
+  const auto calibration = camera::CalibrateFromLandmarks(file->landmarks, options);
+  if (!calibration) return R::Error(path + ": " + calibration.error());
+  const camera::RadialCamera& cam = calibration->camera;
+  const camera::PanoTableOptions table_options = TableOptionsFor(cam, args);
+  if (const std::string e = table_options.Check(); !e.empty()) return R::Error("table: " + e);
+
+  const auto& s = calibration->summary;
+  std::cout << fmt::format("{} camera ({}):\n", camera::CameraName(file->camera), path);
+  if (file->focal_height_above_reference_cm)
+    std::cout << fmt::format("  focal point (3.13): {:.2f} cm from the reference point along the mirror axis\n",
+                             std::abs(*file->focal_height_above_reference_cm));
+  std::cout << fmt::format("  landmarks used:     {}\n", s.landmarks_used)
+            << fmt::format("  residual:           RMS {:.3f} px, max {:.3f} px ({})\n", s.rms_px, s.max_px,
+                           s.worst_landmark)
+            << fmt::format("  elevation range:    {:.1f} to {:.1f} deg (in the camera's CCS)\n", s.min_elevation_rad * kRadToDeg,
+                           s.max_elevation_rad * kRadToDeg)
+            << fmt::format("  image centre:       ({:.2f}, {:.2f}) px\n", cam.center_px.x(), cam.center_px.y());
+
+  io::TableFile table;
+  table.camera = file->camera;
+  table.table = camera::PanoTable::Build(cam, table_options);
+  table.model = cam;
+  return table;
+}
+
+int RunLandmarks(const CalibrateArgs& args) {
+  auto table = CalibrateLandmarksFile(args.landmarks, args);
+  if (!table) return Fail(kExitBadInput, table.error());
+  if (const auto written = io::WriteTableFile(args.out, *table); !written) return Fail(kExitJobFailed, written.error());
+  std::cout << "Pano-mapping table written to " << args.out << "\n";
+  return kExitOk;
+}
+
+int RunCorners(const CalibrateArgs& args) {
+  const io::CornersFileContents file = io::ReadCornersFile(args.corners);
+  if (!file.ok()) return Fail(kExitBadInput, file.error);
+  const auto& views = file.views;
+  std::vector<std::string> names;
+  for (const auto& v : views) names.push_back(v.name);
+  const auto size = io::ReadCommonImageSize(args.images, names);
+  if (!size) return Fail(kExitBadInput, size.error());
+  if (args.holdout < 0 || args.holdout > static_cast<int>(views.size()) - 3)
+    return Fail(kExitBadInput, fmt::format("--holdout {}: must leave at least 3 of the {} images for training",
+                                           args.holdout, views.size()));
+  const std::vector<camera::CheckerboardView> train(views.begin(), views.end() - args.holdout);
+  const std::vector<camera::CheckerboardView> held(views.end() - args.holdout, views.end());
+  camera::CheckerboardCalibrationOptions options;
+  options.fit_tangential = args.decentering;
+  const auto calibration = camera::CalibrateFromCheckerboards(train, size->width_px, size->height_px, options);
+  if (!calibration.summary.success)
+    return Fail(kExitJobFailed, args.corners + ": calibration failed: " + calibration.summary.message);
+  const auto& s = calibration.summary;
+  std::cout << fmt::format("Checkerboard calibration ({}, {} x {} px):\n", args.corners, size->width_px, size->height_px)
+            << fmt::format("  training images:    {} ({})\n", train.size(), s.BriefReport());
+  for (const auto& v : s.per_view)
+    std::cout << fmt::format("    {:<20} {:>3} corners  RMS {:.3f} px  max {:.3f} px\n", v.name, v.num_points, v.rms_px, v.max_px);
+  if (!held.empty()) {
+    const auto check = camera::EstimateBoardPoses(calibration.camera, held, options);
+    if (!check.summary.success) return Fail(kExitJobFailed, "held-out check failed: " + check.summary.message);
+    std::cout << fmt::format("  held-out images:    {} (RMS {:.3f} px, max {:.3f} px)\n", held.size(),
+                             check.summary.rms_px, check.summary.max_px);
+    for (const auto& v : check.summary.per_view)
+      std::cout << fmt::format("    {:<20} {:>3} corners  RMS {:.3f} px  max {:.3f} px\n", v.name, v.num_points, v.rms_px, v.max_px);
+  }
+  const camera::RadialCamera& cam = calibration.camera;
+  std::cout << fmt::format("  image centre:       ({:.2f}, {:.2f}) px\n", cam.center_px.x(), cam.center_px.y())
+            << fmt::format("  elevation range:    {:.1f} to {:.1f} deg\n", cam.min_elevation_rad * kRadToDeg,
+                           cam.max_elevation_rad * kRadToDeg);
+  if (args.decentering)
+    std::cout << fmt::format("  decentering:        p1 {:.6f}, p2 {:.6f} (over {:.0f} px)\n", cam.tangential.x(),
+                             cam.tangential.y(), cam.tangential_scale_px);
+  const camera::PanoTableOptions table_options = TableOptionsFor(cam, args);
+  if (const std::string e = table_options.Check(); !e.empty()) return Fail(kExitJobFailed, "table: " + e);
+  io::TableFile table;
+  table.camera = args.camera == "upper" ? camera::CameraId::kUpper : camera::CameraId::kLower;
+  table.table = camera::PanoTable::Build(cam, table_options);
+  table.model = cam;
+  if (const auto written = io::WriteTableFile(args.out, table); !written) return Fail(kExitJobFailed, written.error());
+  std::cout << "Pano-mapping table written to " << args.out << "\n";
+  return kExitOk;
+}
+
+// The built-in demo: the default rig, a simulated calibration object for each camera, landmark
+// files written and read back through the same path a user's files take, tables, and the rig.
+int RunDemo(const CalibrateArgs& args) {
+  std::error_code ec;
+  fs::create_directories(args.out, ec);
+  if (ec) return Fail(kExitJobFailed, "cannot create " + args.out + ": " + ec.message());
+  io::RigFile rig_file;
+  const camera::Rig rig(rig_file.rig);
+  std::cout << "Calibration demo on the default rig (landmarks: the exact mirror model plus 0.3 px noise;\n"
+               "rendered calibration images replace them when the simulator lands).\n";
+  for (const camera::CameraId id : {camera::CameraId::kLower, camera::CameraId::kUpper}) {
+    sim::CalibrationObjectOptions object;
+    object.seed = id == camera::CameraId::kLower ? 1 : 2;
+    const sim::CalibrationObservation seen = sim::ObserveCalibrationObject(rig, id, object);
+    io::LandmarksFile landmarks;
+    landmarks.camera = id;
+    landmarks.width_px = rig.mirror_options(id).width_px;
+    landmarks.height_px = rig.mirror_options(id).height_px;
+    landmarks.landmarks = seen.landmarks;
+    // Written as a user would measure them: from the mast's foot, the focal point unknown.
+    landmarks.focal_pair = seen.focal_pair;
+    landmarks.focal_height_above_reference_cm = seen.focal_height_above_reference_cm;
+    const std::string landmarks_path =
+        (fs::path(args.out) / (std::string(camera::CameraName(id)) + ".landmarks.json")).string();
+    if (const auto w = io::WriteLandmarksFile(landmarks_path, landmarks); !w)
+      return Fail(kExitJobFailed, w.error());
+    auto table = CalibrateLandmarksFile(landmarks_path, args);
+    if (!table) return Fail(kExitJobFailed, table.error());
+    (id == camera::CameraId::kLower ? rig_file.lower_table : rig_file.upper_table) = table->table;
+  }
+  const std::string rig_path = (fs::path(args.out) / "rig-calibrated.json").string();
+  if (const auto w = io::WriteRigFile(rig_path, rig_file, io::TableStorage::kSiblingFiles); !w)
+    return Fail(kExitJobFailed, w.error());
+  std::cout << "Output written to " << fs::absolute(args.out).lexically_normal().string()
+            << "/: rig-calibrated.json (the rig, with rig-calibrated.lower/upper.table.json beside it) and\n"
+               "lower/upper.landmarks.json (the landmarks it was calibrated from)\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+void AddCalibrateCommand(CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<CalibrateArgs>();
+  CLI::App* cmd = app.add_subcommand("calibrate", "Calibrate an omni-camera into a pano-mapping table (§3.2)");
+  auto* landmarks = cmd->add_option("--landmarks", args->landmarks,
+                                    "Landmarks file (omnihouse.landmarks/1): known 3-D points and their pixels")
+                        ->check(CLI::ExistingFile);
+  auto* corners = cmd->add_option("--corners", args->corners,
+                                  "Checkerboard corners file (JSON) of real images with unknown board poses")
+                      ->check(CLI::ExistingFile);
+  auto* images = cmd->add_option("--images", args->images, "Folder of the checkerboard images (with --corners)")
+                     ->check(CLI::ExistingDirectory);
+  cmd->add_option("--holdout", args->holdout, "With --corners: the last K images are held out to check the fit")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--camera", args->camera, "With --corners: which camera of the rig the table is for")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"lower", "upper"}));
+  cmd->add_flag("--decentering", args->decentering,
+                "With --corners: also fit decentering terms (p1, p2) for a slightly tilted mirror");
+  auto* demo = cmd->add_flag("--demo", args->demo, "Calibrate both cameras of the default rig from a simulated calibration object");
+  cmd->add_option("--out", args->out, "Output: the table file (with --landmarks/--corners), or a folder (with --demo)")
+      ->required();
+  cmd->add_option("--azimuth-samples", args->azimuth_samples, "Table columns M (3.18)")->capture_default_str()->check(CLI::Range(36, 36000));
+  cmd->add_option("--elevation-samples", args->elevation_samples, "Table rows N (3.19)")->capture_default_str()->check(CLI::Range(8, 100000));
+  landmarks->excludes(corners)->excludes(demo);
+  corners->excludes(demo)->needs(images);
+  images->needs(corners);
+  cmd->footer(
+      "Examples:\n"
+      "  omnihouse calibrate --landmarks lower.landmarks.json --out lower.table.json\n"
+      "  omnihouse calibrate --corners corners_VMRImage.json --images vmr/ --holdout 2 --out vmr.table.json\n"
+      "  omnihouse calibrate --demo --out out/");
+  cmd->callback([args, cmd, &exit_code] {
+    if (!args->landmarks.empty()) exit_code = RunLandmarks(*args);
+    else if (!args->corners.empty()) exit_code = RunCorners(*args);
+    else if (args->demo) exit_code = RunDemo(*args);
+    else throw CLI::RequiredError("one of --landmarks, --corners or --demo");
+    (void)cmd;
+  });
+}
+
+}  // namespace omnihouse::cli

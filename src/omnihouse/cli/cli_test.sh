@@ -1,0 +1,61 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# End-to-end checks of the omnihouse command: help, usage errors and exit codes, the calibration
+# demo and the landmarks path. Usage: cli_test.sh <path/to/omnihouse>
+set -uo pipefail
+bin="$1"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+failures=0
+passes=0
+check() {  # check <description> <condition...>
+  local what="$1"; shift
+  if "$@"; then echo "ok   $what"; passes=$((passes + 1)); else echo "FAIL $what"; failures=$((failures + 1)); fi
+}
+contains() { grep -q -- "$2" "$1"; }
+
+"$bin" --help >"$tmp/help" 2>&1; code=$?
+check "--help exits 0" [ "$code" -eq 0 ]
+check "--help lists calibrate with its one-line description" contains "$tmp/help" "calibrate.*pano-mapping table"
+
+"$bin" calibrate --help >"$tmp/chelp" 2>&1; code=$?
+check "calibrate --help exits 0" [ "$code" -eq 0 ]
+check "calibrate --help shows an example" contains "$tmp/chelp" "omnihouse calibrate --landmarks"
+
+"$bin" --no-such-flag >"$tmp/unk" 2>&1; code=$?
+check "unknown argument exits 2" [ "$code" -eq 2 ]
+check "unknown argument is named" contains "$tmp/unk" "no-such-flag"
+
+"$bin" frobnicate >"$tmp/unk2" 2>&1; code=$?
+check "unknown subcommand exits 2" [ "$code" -eq 2 ]
+
+"$bin" calibrate --out "$tmp/x.json" >"$tmp/none" 2>&1; code=$?
+check "calibrate without an input exits 2" [ "$code" -eq 2 ]
+
+"$bin" calibrate --landmarks "$tmp/missing.json" --out "$tmp/x.json" >"$tmp/miss" 2>&1; code=$?
+check "missing landmarks file exits 2" [ "$code" -eq 2 ]
+check "missing landmarks file is named" contains "$tmp/miss" "missing.json"
+
+"$bin" calibrate --demo --out "$tmp/demo" >"$tmp/demo.log" 2>&1; code=$?
+check "calibrate --demo exits 0" [ "$code" -eq 0 ]
+check "demo says where its output went" contains "$tmp/demo.log" "Output written to"
+check "demo wrote the calibrated rig" [ -s "$tmp/demo/rig-calibrated.json" ]
+check "demo wrote the lower landmarks" [ -s "$tmp/demo/lower.landmarks.json" ]
+check "demo wrote the upper table" [ -s "$tmp/demo/rig-calibrated.upper.table.json" ]
+check "demo reports the focal point found by (3.13)" contains "$tmp/demo.log" "focal point (3.13): 35.00 cm"
+check "demo reports the upper focal point" contains "$tmp/demo.log" "focal point (3.13): 55.00 cm"
+
+"$bin" calibrate --landmarks "$tmp/demo/lower.landmarks.json" --out "$tmp/lower.table.json" >"$tmp/lm.log" 2>&1; code=$?
+check "calibrate --landmarks exits 0" [ "$code" -eq 0 ]
+check "landmark summary prints RMS and max residual" contains "$tmp/lm.log" "RMS .* px, max .* px"
+check "landmark summary prints the elevation range" contains "$tmp/lm.log" "elevation range: *-65"
+check "table file written" contains "$tmp/lower.table.json" '"format": *"omnihouse.pano_table/1"'
+
+# A landmark outside the image is refused, naming it.
+sed 's/"pixel": *\[[^]]*\]/"pixel": [900.0, 10.0]/' "$tmp/demo/lower.landmarks.json" >"$tmp/bad.json"
+"$bin" calibrate --landmarks "$tmp/bad.json" --out "$tmp/y.json" >"$tmp/bad.log" 2>&1; code=$?
+check "landmark outside the image exits 2" [ "$code" -eq 2 ]
+check "landmark outside the image is named" contains "$tmp/bad.log" "L0"
+
+echo "$passes passed, $failures failed"
+[ "$failures" -eq 0 ]

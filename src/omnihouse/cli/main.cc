@@ -1,0 +1,37 @@
+// SPDX-License-Identifier: MIT
+// The omnihouse command: parses arguments and hands each subcommand to its runner. No algorithms.
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "omnihouse/cli/calibrate_command.h"
+#include "omnihouse/cli/exit_codes.h"
+
+int main(int argc, char** argv) {
+  using namespace omnihouse::cli;
+  CLI::App app{"omnihouse: the 3-D layout of an empty room from a robot with two omni-cameras"};
+  app.set_version_flag("--version", "omnihouse 0.1.0");
+  app.require_subcommand(0, 1);  // checked below, so that an unknown flag is named first
+  app.footer("Run 'omnihouse <command> --help' for a command's options and an example.");
+
+  int exit_code = kExitOk;
+  AddCalibrateCommand(app, exit_code);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "omnihouse: " << e.what() << "\nRun 'omnihouse --help' for usage.\n";
+    return kExitBadInput;
+  }
+  if (app.get_subcommands().empty()) {
+    std::cerr << "omnihouse: a command is required\n" << app.help();
+    return kExitBadInput;
+  }
+  return exit_code;
+}

@@ -1,0 +1,17 @@
+# SPDX-License-Identifier: MIT
+omnihouse_add_library(io
+  SOURCES
+    corners_file.cc
+    image_file.cc
+    json_fields.cc
+    table_file.cc
+    rig_file.cc
+    landmarks_file.cc
+  PUBLIC_DEPS omnihouse_camera omnihouse_odometry
+  PRIVATE_DEPS nlohmann_json::nlohmann_json opencv_imgcodecs
+)
+omnihouse_add_test(io corners_file_test)
+omnihouse_add_test(io json_fields_test DEPS nlohmann_json::nlohmann_json)
+omnihouse_add_test(io table_file_test DEPS nlohmann_json::nlohmann_json)
+omnihouse_add_test(io rig_file_test DEPS nlohmann_json::nlohmann_json)
+omnihouse_add_test(io landmarks_file_test DEPS nlohmann_json::nlohmann_json)

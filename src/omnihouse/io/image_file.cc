@@ -1,0 +1,29 @@
+// SPDX-License-Identifier: MIT
+#include "omnihouse/io/image_file.h"
+
+#include <opencv2/imgcodecs.hpp>
+
+namespace omnihouse::io {
+
+Result<ImageSize> ReadCommonImageSize(const std::filesystem::path& folder, const std::vector<std::string>& names) {
+  using R = Result<ImageSize>;
+  if (names.empty()) return R::Error(folder.string() + ": no images named");
+  ImageSize size;
+  for (const std::string& name : names) {
+    const std::filesystem::path path = folder / name;
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) return R::Error(path.string() + ": image not found");
+    const cv::Mat image = cv::imread(path.string(), cv::IMREAD_UNCHANGED);
+    if (image.empty()) return R::Error(path.string() + ": not an image OpenCV can read");
+    if (size.width_px == 0) {
+      size = {image.cols, image.rows};
+    } else if (image.cols != size.width_px || image.rows != size.height_px) {
+      return R::Error(path.string() + ": is " + std::to_string(image.cols) + "x" + std::to_string(image.rows) +
+                      " px, expected " + std::to_string(size.width_px) + "x" + std::to_string(size.height_px) +
+                      " like " + names.front());
+    }
+  }
+  return size;
+}
+
+}  // namespace omnihouse::io

@@ -1,0 +1,21 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "omnihouse/geometry/result.h"
+
+namespace omnihouse::io {
+
+struct ImageSize {
+  int width_px = 0;
+  int height_px = 0;
+};
+
+// The common size of the named images in `folder` (PNG, JPEG, PGM, ... as OpenCV reads them).
+// Errors name the image that is missing, unreadable, or of a different size than the first.
+Result<ImageSize> ReadCommonImageSize(const std::filesystem::path& folder, const std::vector<std::string>& names);
+
+}  // namespace omnihouse::io

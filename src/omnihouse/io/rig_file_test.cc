@@ -1,0 +1,296 @@
+// SPDX-License-Identifier: MIT
+#include "omnihouse/io/rig_file.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <numbers>
+#include <sstream>
+
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include "omnihouse/io/json_fields.h"
+#include "omnihouse/io/table_file.h"
+
+namespace omnihouse::io {
+namespace {
+
+#define EXPECT_CONTAINS(text, part) EXPECT_NE(std::string(text).find(part), std::string::npos) << (text)
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+// A fresh folder per test, removed afterwards.
+class TempDir {
+ public:
+  TempDir() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    path_ = std::filesystem::temp_directory_path() /
+            ("omnihouse_rig_file_test_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
+    std::filesystem::remove_all(path_);
+    std::filesystem::create_directories(path_);
+  }
+  ~TempDir() { std::filesystem::remove_all(path_); }
+  std::string File(const std::string& name) const { return (path_ / name).string(); }
+
+ private:
+  std::filesystem::path path_;
+};
+
+std::string Slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void Spit(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
+
+// A small table (36 x 8) for a camera with image radius 90..210 px over its range.
+camera::PanoTable SmallTable(double min_deg, double max_deg) {
+  camera::RadialCamera cam;
+  cam.center_px = {319.5, 239.5};
+  cam.radial.rho_center_rad = 0.5 * (min_deg + max_deg) * kDeg;
+  cam.radial.rho_scale_rad = 0.5 * (max_deg - min_deg) * kDeg;
+  cam.radial.coeffs = {150.0, 60.0, -2.0, 0.5, 0.0, 0.0};
+  cam.width_px = 640;
+  cam.height_px = 480;
+  camera::PanoTableOptions options;
+  options.azimuth_samples = 36;
+  options.elevation_samples = 8;
+  options.min_elevation_rad = min_deg * kDeg;
+  options.max_elevation_rad = max_deg * kDeg;
+  return camera::PanoTable::Build(cam, options);
+}
+
+void ExpectSameMirror(const camera::MirrorOptions& a, const camera::MirrorOptions& b) {
+  EXPECT_EQ(a.a_cm, b.a_cm);
+  EXPECT_EQ(a.b_cm, b.b_cm);
+  EXPECT_EQ(a.c_cm, b.c_cm);
+  EXPECT_EQ(a.focal_px, b.focal_px);
+  EXPECT_EQ(a.rim_radius_cm, b.rim_radius_cm);
+  EXPECT_EQ(a.min_elevation_deg, b.min_elevation_deg);
+  EXPECT_EQ(a.center_px, b.center_px);
+  EXPECT_EQ(a.width_px, b.width_px);
+  EXPECT_EQ(a.height_px, b.height_px);
+}
+
+void ExpectSameRig(const RigFile& a, const RigFile& b) {
+  ExpectSameMirror(a.rig.lower_mirror, b.rig.lower_mirror);
+  ExpectSameMirror(a.rig.upper_mirror, b.rig.upper_mirror);
+  EXPECT_EQ(a.rig.lower_focal_height_cm, b.rig.lower_focal_height_cm);
+  EXPECT_EQ(a.rig.upper_focal_height_cm, b.rig.upper_focal_height_cm);
+  EXPECT_EQ(a.rig.lower_mount, b.rig.lower_mount);
+  EXPECT_EQ(a.rig.upper_mount, b.rig.upper_mount);
+  EXPECT_EQ(a.rig.l_bias_cm, b.rig.l_bias_cm);
+  EXPECT_EQ(a.vehicle.length_cm, b.vehicle.length_cm);
+  EXPECT_EQ(a.vehicle.width_cm, b.vehicle.width_cm);
+  EXPECT_EQ(a.vehicle.height_cm, b.vehicle.height_cm);
+  EXPECT_EQ(a.vehicle.wheel_diameter_cm, b.vehicle.wheel_diameter_cm);
+  EXPECT_EQ(a.drift.coeffs, b.drift.coeffs);
+  EXPECT_EQ(a.lower_table.has_value(), b.lower_table.has_value());
+  EXPECT_EQ(a.upper_table.has_value(), b.upper_table.has_value());
+}
+
+void ExpectTablesClose(const camera::PanoTable& a, const camera::PanoTable& b) {
+  EXPECT_EQ(a.options().azimuth_samples, b.options().azimuth_samples);
+  EXPECT_EQ(a.options().elevation_samples, b.options().elevation_samples);
+  EXPECT_EQ(a.options().min_elevation_rad, b.options().min_elevation_rad);
+  EXPECT_EQ(a.options().max_elevation_rad, b.options().max_elevation_rad);
+  ASSERT_EQ(a.entries().size(), b.entries().size());
+  for (size_t k = 0; k < a.entries().size(); ++k) {
+    EXPECT_LE((a.entries()[k] - b.entries()[k]).cwiseAbs().maxCoeff(), 0.5e-4 + 1e-12);
+  }
+}
+
+RigFile SampleRig() {
+  RigFile file;
+  file.rig.lower_mirror.focal_px = 395.5;
+  file.rig.upper_mirror.center_px = {321.25, 238.0};
+  file.rig.upper_focal_height_cm = 57.3;
+  file.rig.l_bias_cm = -2.5;
+  file.vehicle.wheel_diameter_cm = 18.5;
+  file.drift.coeffs = {0.0, -0.002, 0.0004, -1.4e-6};
+  file.lower_table = SmallTable(-65, 10);
+  file.upper_table = SmallTable(-10, 65);
+  return file;
+}
+
+TEST(RigFile, DefaultRigJsonReadsAsTheDefaults) {
+  const std::string text = DefaultRigJson();
+  Result<RigFile> r = ParseRigFile(text, "rig.json", "");
+  ASSERT_TRUE(r.ok()) << r.error() << "\n" << text;
+  ExpectSameRig(*r, RigFile{});
+  EXPECT_CONTAINS(text, "\"format\": \"omnihouse.rig/1\"");
+  EXPECT_CONTAINS(text, "\"mount\": \"inverted\"");
+  EXPECT_CONTAINS(text, "\"length\": 44");
+}
+
+TEST(RigFile, RoundTripWithSiblingTables) {
+  TempDir dir;
+  const RigFile file = SampleRig();
+  const std::string path = dir.File("myrig.json");
+  Result<bool> w = WriteRigFile(path, file, TableStorage::kSiblingFiles);
+  ASSERT_TRUE(w.ok()) << w.error();
+  EXPECT_TRUE(std::filesystem::exists(dir.File("myrig.lower.table.json")));
+  EXPECT_TRUE(std::filesystem::exists(dir.File("myrig.upper.table.json")));
+  EXPECT_CONTAINS(Slurp(path), "\"table\": \"myrig.lower.table.json\"");
+  // The tables are plain table files.
+  Result<TableFile> lower = ReadTableFile(dir.File("myrig.lower.table.json"));
+  ASSERT_TRUE(lower.ok()) << lower.error();
+  EXPECT_EQ(lower->camera, camera::CameraId::kLower);
+
+  Result<RigFile> r = ReadRigFile(path);
+  ASSERT_TRUE(r.ok()) << r.error();
+  ExpectSameRig(*r, file);
+  ExpectTablesClose(*r->lower_table, *file.lower_table);
+  ExpectTablesClose(*r->upper_table, *file.upper_table);
+
+  // What was read writes the same files again.
+  const std::string again = dir.File("again.json");
+  ASSERT_TRUE(WriteRigFile(again, *r, TableStorage::kSiblingFiles).ok());
+  EXPECT_EQ(Slurp(dir.File("again.lower.table.json")), Slurp(dir.File("myrig.lower.table.json")));
+}
+
+TEST(RigFile, RoundTripWithInlineTables) {
+  TempDir dir;
+  const RigFile file = SampleRig();
+  const std::string path = dir.File("rig.json");
+  ASSERT_TRUE(WriteRigFile(path, file, TableStorage::kInline).ok());
+  EXPECT_FALSE(std::filesystem::exists(dir.File("rig.lower.table.json")));
+  Result<RigFile> r = ReadRigFile(path);
+  ASSERT_TRUE(r.ok()) << r.error();
+  ExpectSameRig(*r, file);
+  ExpectTablesClose(*r->upper_table, *file.upper_table);
+}
+
+TEST(RigFile, TablePathIsRelativeToTheRigFile) {
+  TempDir dir;
+  std::filesystem::create_directories(dir.File("sub/tables"));
+  TableFile table{camera::CameraId::kLower, SmallTable(-65, 10), std::nullopt, ""};
+  ASSERT_TRUE(WriteTableFile(dir.File("sub/tables/low.json"), table).ok());
+  std::string text = DefaultRigJson();
+  const std::string anchor = "\"focal_height\": 35,";
+  text.replace(text.find(anchor), anchor.size(), anchor + " \"table\": \"tables/low.json\",");
+  Spit(dir.File("sub/rig.json"), text);
+  Result<RigFile> r = ReadRigFile(dir.File("sub/rig.json"));
+  ASSERT_TRUE(r.ok()) << r.error();
+  ASSERT_TRUE(r->lower_table.has_value());
+  EXPECT_FALSE(r->upper_table.has_value());
+}
+
+TEST(RigFile, FocalHalfDistanceMayBeOmitted) {
+  Result<Json> doc = ParseStrictJson(DefaultRigJson(), "rig.json");
+  ASSERT_TRUE(doc.ok());
+  (*doc)["cameras"]["lower"]["mirror"].erase("c");
+  Result<RigFile> r = ParseRigFile(FormatJson(*doc), "rig.json", "");
+  ASSERT_TRUE(r.ok()) << r.error();
+  EXPECT_DOUBLE_EQ(r->rig.lower_mirror.c_cm, std::hypot(2.8, 2.3));
+}
+
+TEST(RigFile, WriterRefusesAnInvalidRigAndWritesNothing) {
+  TempDir dir;
+  RigFile file;
+  file.rig.upper_focal_height_cm = 30;
+  const std::string path = dir.File("rig.json");
+  Result<bool> w = WriteRigFile(path, file);
+  ASSERT_FALSE(w.ok());
+  EXPECT_CONTAINS(w.error(), "cannot write " + path + ": cameras.upper.focal_height");
+  EXPECT_FALSE(std::filesystem::exists(path));
+}
+
+struct BrokenCase {
+  std::string name;
+  std::function<void(Json&)> edit_json;         // applied to the valid document
+  std::function<void(std::string&)> edit_text;  // then to its text
+  std::vector<std::string> expected;            // ":..." follows the file name directly
+};
+
+void Replace(std::string& text, const std::string& from, const std::string& to) {
+  const size_t at = text.find(from);
+  ASSERT_NE(at, std::string::npos) << from;
+  text.replace(at, from.size(), to);
+}
+
+TEST(RigFile, BrokenFilesNameTheFileAndTheField) {
+  TempDir dir;
+  // Tables referenced by some cases.
+  ASSERT_TRUE(WriteTableFile(dir.File("upper_table.json"),
+                             TableFile{camera::CameraId::kUpper, SmallTable(-10, 65), std::nullopt, ""}).ok());
+  std::string broken_table = Slurp(dir.File("upper_table.json"));
+  Replace(broken_table, "\"azimuth_samples\": 36", "\"azimuth_samples\": 37");
+  Spit(dir.File("broken_table.json"), broken_table);
+
+  const Json valid = *ParseStrictJson(DefaultRigJson(), "rig.json");
+  const std::vector<BrokenCase> cases = {
+      {"format", [](Json& j) { j["format"] = "omnihouse.rig/2"; }, nullptr,
+       {": format: expected \"omnihouse.rig/1\", got a string \"omnihouse.rig/2\""}},
+      {"units", [](Json& j) { j["units"] = "mm"; }, nullptr, {": units: expected \"cm\""}},
+      {"unknown_key", [](Json& j) { j["cameras"]["lower"]["mirror"]["d"] = 1; }, nullptr,
+       {": cameras.lower.mirror.d: unknown key; expected only a, b, c, focal_px"}},
+      {"unknown_camera", [](Json& j) { j["cameras"]["middle"] = Json::object(); }, nullptr, {": cameras.middle: unknown key"}},
+      {"missing", [](Json& j) { j["vehicle"].erase("length"); }, nullptr,
+       {": vehicle.length: expected a finite number, the key is missing"}},
+      {"missing_camera", [](Json& j) { j["cameras"].erase("upper"); }, nullptr,
+       {": cameras.upper: expected an object, the key is missing"}},
+      {"wrong_type", [](Json& j) { j["cameras"]["upper"]["mirror"]["focal_px"] = "401"; }, nullptr,
+       {": cameras.upper.mirror.focal_px: expected a finite number, got a string \"401\""}},
+      {"overflow", nullptr,
+       [](std::string& t) { Replace(t, "\"focal_px\": 401", "\"focal_px\": 1e999"); },
+       {": cameras.lower.mirror.focal_px: expected a finite number, got 1e999"}},
+      {"mount", [](Json& j) { j["cameras"]["lower"]["mount"] = "sideways"; }, nullptr,
+       {": cameras.lower.mount: expected one of \"upright\", \"inverted\", got a string \"sideways\""}},
+      {"mh2_below_mh1", [](Json& j) { j["cameras"]["upper"]["focal_height"] = 30; }, nullptr,
+       {": cameras.upper.focal_height: expected the upper camera's focal point above the lower one's (MH2 > MH1 = 35 cm), got 30"}},
+      {"mh1_negative", [](Json& j) { j["cameras"]["lower"]["focal_height"] = -1; }, nullptr,
+       {": cameras.lower.focal_height: expected a positive height"}},
+      {"c_inconsistent", [](Json& j) { j["cameras"]["upper"]["mirror"]["c"] = 3.5; }, nullptr,
+       {": cameras.upper.mirror.c: expected sqrt(a^2 + b^2) = 3.6235341863986", "got 3.5"}},
+      {"negative_a", [](Json& j) { j["cameras"]["upper"]["mirror"]["a"] = -2.8; j["cameras"]["upper"]["mirror"].erase("c"); },
+       nullptr, {": cameras.upper.mirror.a: a must be a positive number of cm"}},
+      {"min_elevation_above_rim", [](Json& j) { j["cameras"]["lower"]["mirror"]["min_elevation_deg"] = 60; }, nullptr,
+       {": cameras.lower.mirror.min_elevation_deg: min_elevation must be below the elevation of the mirror's rim"}},
+      {"rim_outside_image", [](Json& j) { j["cameras"]["lower"]["mirror"]["image_size"] = {320, 240}; }, nullptr,
+       {": cameras.lower.mirror: the mirror's rim circle must lie inside the image"}},
+      {"image_size_type", [](Json& j) { j["cameras"]["lower"]["mirror"]["image_size"] = {640.5, 480}; }, nullptr,
+       {": cameras.lower.mirror.image_size[0]: expected a positive integer (px), got the number 640.5"}},
+      {"center_length", [](Json& j) { j["cameras"]["lower"]["mirror"]["center_px"] = {1, 2, 3}; }, nullptr,
+       {": cameras.lower.mirror.center_px: expected the image centre [u0, v0] in px"}},
+      {"vehicle", [](Json& j) { j["vehicle"]["width"] = 0; }, nullptr, {": vehicle.width: width must be a positive"}},
+      {"drift", [](Json& j) { j["odometer"]["drift_coefficients"] = {1, 2, 3}; }, nullptr,
+       {": odometer.drift_coefficients: expected the drift curve's [a0, a1, a2, a3]"}},
+      {"missing_table", [](Json& j) { j["cameras"]["lower"]["table"] = "nope.json"; }, nullptr,
+       {": cameras.lower.table: cannot read the table \"nope.json\"", "nope.json: cannot read the file"}},
+      {"table_wrong_camera", [](Json& j) { j["cameras"]["lower"]["table"] = "upper_table.json"; }, nullptr,
+       {": cameras.lower.table: expected the table of the lower camera, got one for the upper camera"}},
+      {"table_broken", [](Json& j) { j["cameras"]["upper"]["table"] = "broken_table.json"; }, nullptr,
+       {": cameras.upper.table: cannot read the table", "broken_table.json: entries: expected 2 * M * N = 592"}},
+      {"table_type", [](Json& j) { j["cameras"]["upper"]["table"] = 5; }, nullptr,
+       {": cameras.upper.table: expected a table file's path (a string) or a table object"}},
+      {"inline_table_broken", [](Json& j) { j["cameras"]["upper"]["table"] = {{"format", "omnihouse.pano_table/1"}}; },
+       nullptr, {": cameras.upper.table.camera: expected one of"}},
+      {"truncated", nullptr, [](std::string& t) { t.resize(t.find("\"upper\"")); }, {"invalid JSON", "in cameras"}},
+  };
+  for (const BrokenCase& c : cases) {
+    SCOPED_TRACE(c.name);
+    Json doc = valid;
+    if (c.edit_json) c.edit_json(doc);
+    std::string text = FormatJson(doc);
+    if (c.edit_text) c.edit_text(text);
+    const std::string path = dir.File(c.name + ".json");
+    Spit(path, text);
+    Result<RigFile> r = ReadRigFile(path);
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error().rfind(path, 0), 0u) << r.error();
+    for (const std::string& e : c.expected) EXPECT_CONTAINS(r.error(), e[0] == ':' ? path + e : e);
+    if (c.name == "truncated") {
+      EXPECT_CONTAINS(r.error(), ": line " + std::to_string(std::count(text.begin(), text.end(), '\n') + 1) + ", column");
+    }
+  }
+  EXPECT_CONTAINS(ReadRigFile(dir.File("none.json")).error(), "none.json: cannot read the file");
+}
+
+}  // namespace
+}  // namespace omnihouse::io

@@ -1,0 +1,6 @@
+# SPDX-License-Identifier: MIT
+omnihouse_add_library(sim
+  SOURCES
+    calibration_object.cc
+  PUBLIC_DEPS omnihouse_camera
+)

@@ -1,0 +1,39 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "omnihouse/camera/landmark_calibration.h"
+#include "omnihouse/camera/rig.h"
+
+namespace omnihouse::sim {
+
+// A calibration object like the thesis' (§3.2.2, Fig. 3.5): vertical poles around the rig with
+// marks whose heights spread the camera's elevation range, plus two marks on one ray for the
+// focal-point step (3.12)-(3.13).
+struct CalibrationObjectOptions {
+  int poles = 16;                 // poles evenly spread in azimuth, >= 4
+  int marks_per_pole = 12;        // >= 2
+  double pole_distance_cm = 150;  // horizontal distance of the poles from the mast, > 0
+  double pixel_noise_px = 0.3;    // sigma of the simulated mark detection, px, >= 0
+  unsigned seed = 1;
+};
+
+// What one camera sees of the calibration object.
+struct CalibrationObservation {
+  std::vector<camera::Landmark> landmarks;  // positions in the camera's CCS, cm
+  // The first two landmarks lie on one ray (horizontal distances 60 and 150 cm): the focal pair.
+  std::array<std::string, 2> focal_pair;
+  // Where the focal point O_m sits along the camera's Z axis above the mast's foot O_w, cm: what a
+  // user measuring from the floor would have to find by (3.13) (negative for the inverted camera).
+  double focal_height_above_reference_cm = 0.0;
+};
+
+// Until the simulator renders images (a later issue), a mark's pixel is the exact mirror model's
+// projection plus Gaussian noise standing in for detection error.
+CalibrationObservation ObserveCalibrationObject(const camera::Rig& rig, camera::CameraId id,
+                                                const CalibrationObjectOptions& options);
+
+}  // namespace omnihouse::sim
