@@ -17,20 +17,12 @@ struct Fixture {
   PanoTable table;
   std::vector<Eigen::Vector2d> pixels;
   Fixture() {
-    RadialCamera camera;
-    camera.center_px = mirror.options().center_px;
-    // A table straight from the exact model, sampled densely: the look-up cost does not depend on how
-    // the entries were obtained.
+    // A table sampled from the exact model: the look-up cost does not depend on how the entries
+    // were obtained.
     PanoTableOptions options;
     options.min_elevation_rad = mirror.min_elevation_rad();
     options.max_elevation_rad = mirror.max_elevation_rad();
-    std::vector<Eigen::Vector2d> entries;
-    PanoTable shape = PanoTable::FromEntries(options, std::vector<Eigen::Vector2d>(
-        static_cast<size_t>(options.azimuth_samples) * options.elevation_samples), 640, 480);
-    for (int j = 0; j < options.elevation_samples; ++j)
-      for (int i = 0; i < options.azimuth_samples; ++i)
-        entries.push_back(*mirror.Project(Ray{shape.Azimuth(i), shape.Elevation(j)}));
-    table = PanoTable::FromEntries(options, std::move(entries), 640, 480);
+    table = *PanoTable::BuildFromProjection([&](const Ray& r) { return mirror.Project(r); }, options, 640, 480);
     std::mt19937 rng(1);
     std::uniform_real_distribution<double> r(mirror.inner_radius_px() + 1, mirror.rim_radius_px() - 1);
     std::uniform_real_distribution<double> az(-3.14159, 3.14159);

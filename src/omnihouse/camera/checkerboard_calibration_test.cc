@@ -488,11 +488,12 @@ OursResult RunOurs(const std::string& label, const std::vector<CheckerboardView>
 // against cv's with p1 = p2 = 0. The same options on both sets.
 void RunRealSet(const std::string& name, const std::filesystem::path& corners, int width, int height) {
   if (!std::filesystem::exists(corners)) GTEST_SKIP() << "skipped: real calibration data not present";
-  const io::CornersFileContents file = io::ReadCornersFile(corners);
-  ASSERT_TRUE(file.ok()) << file.error;
-  ASSERT_EQ(file.views.size(), 10u);
-  const std::vector<CheckerboardView> train(file.views.begin(), file.views.begin() + 8);
-  const std::vector<CheckerboardView> test(file.views.end() - 2, file.views.end());
+  const Result<std::vector<CheckerboardView>> file = io::ReadCornersFile(corners);
+  ASSERT_TRUE(file.ok()) << file.error();
+  const std::vector<CheckerboardView>& views = *file;
+  ASSERT_EQ(views.size(), 10u);
+  const std::vector<CheckerboardView> train(views.begin(), views.begin() + 8);
+  const std::vector<CheckerboardView> test(views.end() - 2, views.end());
 
   CheckerboardCalibrationOptions decentred_options;
   decentred_options.fit_tangential = true;

@@ -7,5 +7,6 @@ set_target_properties(omnihouse PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BI
 
 if(OMNIHOUSE_BUILD_TESTS)
   add_test(NAME cli/cli_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:omnihouse>)
-  set_tests_properties(cli/cli_test PROPERTIES LABELS cli TIMEOUT 120)
+  set_tests_properties(cli/cli_test PROPERTIES LABELS cli TIMEOUT 120
+    ENVIRONMENT "OMNIHOUSE_SHARED_DIR=${OMNIHOUSE_SHARED_DIR}")
 endif()

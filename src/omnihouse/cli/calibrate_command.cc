@@ -96,9 +96,9 @@ int RunLandmarks(const CalibrateArgs& args) {
 }
 
 int RunCorners(const CalibrateArgs& args) {
-  const io::CornersFileContents file = io::ReadCornersFile(args.corners);
-  if (!file.ok()) return Fail(kExitBadInput, file.error);
-  const auto& views = file.views;
+  const auto file = io::ReadCornersFile(args.corners);
+  if (!file) return Fail(kExitBadInput, file.error());
+  const std::vector<camera::CheckerboardView>& views = *file;
   std::vector<std::string> names;
   for (const auto& v : views) names.push_back(v.name);
   const auto size = io::ReadCommonImageSize(args.images, names);
@@ -215,7 +215,7 @@ void AddCalibrateCommand(CLI::App& app, int& exit_code) {
   cmd->footer(
       "Examples:\n"
       "  omnihouse calibrate --landmarks lower.landmarks.json --out lower.table.json\n"
-      "  omnihouse calibrate --corners corners_VMRImage.json --images vmr/ --holdout 2 --out vmr.table.json\n"
+      "  omnihouse calibrate --corners corners_VMRImage.json --images vmr/ --holdout 2 --decentering --out vmr.table.json\n"
       "  omnihouse calibrate --demo --out out/");
   cmd->callback([args, cmd, &exit_code] {
     if (!args->landmarks.empty()) exit_code = RunLandmarks(*args);

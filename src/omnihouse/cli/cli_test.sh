@@ -57,5 +57,20 @@ sed 's/"pixel": *\[[^]]*\]/"pixel": [900.0, 10.0]/' "$tmp/demo/lower.landmarks.j
 check "landmark outside the image exits 2" [ "$code" -eq 2 ]
 check "landmark outside the image is named" contains "$tmp/bad.log" "L0"
 
+# Real checkerboard images, when the shared data is there: the held-out RMS the command reports.
+vmr="${OMNIHOUSE_SHARED_DIR:-}/data/ocamcalib_omni_samples/vmr"
+if [ -f "$vmr/corners_VMRImage.json" ]; then
+  "$bin" calibrate --corners "$vmr/corners_VMRImage.json" --images "$vmr" --holdout 2 --decentering \
+    --out "$tmp/vmr.table.json" >"$tmp/vmr.log" 2>&1; code=$?
+  check "calibrate --corners on VMR exits 0" [ "$code" -eq 0 ]
+  heldout=$(sed -n 's/.*held-out images: *2 (RMS \([0-9.]*\) px.*/\1/p' "$tmp/vmr.log")
+  check "VMR held-out RMS ($heldout px) is at most 0.5 px" awk -v x="${heldout:-9}" 'BEGIN { exit !(x <= 0.5) }'
+  "$bin" calibrate --corners "$vmr/corners_VMRImage.json" --images "$tmp" --out "$tmp/z.json" >"$tmp/noimg.log" 2>&1; code=$?
+  check "corners with a folder lacking the images exits 2" [ "$code" -eq 2 ]
+  check "the missing image is named" contains "$tmp/noimg.log" "VMRImage0.jpg: image not found"
+else
+  echo "skipped: real calibration data not present"
+fi
+
 echo "$passes passed, $failures failed"
 [ "$failures" -eq 0 ]

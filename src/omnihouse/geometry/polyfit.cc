@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <set>
 
 #include <Eigen/Dense>
@@ -10,13 +11,21 @@
 namespace omnihouse::geometry {
 namespace {
 
-// Shared input validation; the number of unknowns of the fit, or 0 when the data is unusable.
-int UsableUnknowns(const std::vector<double>& x, const std::vector<double>& y,
-                   const PolynomialFitOptions& options) {
-  if (options.Check().has_value()) return 0;
-  if (x.size() != y.size()) return 0;
+// The data of a fit that passed validation, viewed as Eigen vectors.
+struct FitInput {
+  int unknowns;  // coefficients to solve for: degree + 1, or degree through the origin
+  Eigen::Map<const Eigen::VectorXd> x;
+  Eigen::Map<const Eigen::VectorXd> y;
+};
+
+// Shared input validation of FitPolynomial and NormalEquationsFit; std::nullopt when the options
+// are invalid or the data is unusable (see FitPolynomial).
+std::optional<FitInput> ValidatedInput(const std::vector<double>& x, const std::vector<double>& y,
+                                       const PolynomialFitOptions& options) {
+  if (!options.Check().empty()) return std::nullopt;
+  if (x.size() != y.size()) return std::nullopt;
   for (size_t i = 0; i < x.size(); ++i) {
-    if (!std::isfinite(x[i]) || !std::isfinite(y[i])) return 0;
+    if (!std::isfinite(x[i]) || !std::isfinite(y[i])) return std::nullopt;
   }
   const int unknowns = options.through_origin ? options.degree : options.degree + 1;
   // Without a_0 a point at x = 0 constrains nothing, so only distinct non-zero x count.
@@ -24,8 +33,9 @@ int UsableUnknowns(const std::vector<double>& x, const std::vector<double>& y,
   for (double xi : x) {
     if (!(options.through_origin && xi == 0.0)) distinct.insert(xi);
   }
-  if (static_cast<int>(distinct.size()) < unknowns) return 0;
-  return unknowns;
+  if (static_cast<int>(distinct.size()) < unknowns) return std::nullopt;
+  const Eigen::Index n = static_cast<Eigen::Index>(x.size());
+  return FitInput{unknowns, Eigen::Map<const Eigen::VectorXd>(x.data(), n), Eigen::Map<const Eigen::VectorXd>(y.data(), n)};
 }
 
 void FillResiduals(const std::vector<double>& x, const std::vector<double>& y, PolynomialFit* fit) {
@@ -56,7 +66,7 @@ Eigen::MatrixXd Vandermonde(const Eigen::VectorXd& t, const PolynomialFitOptions
 
 }  // namespace
 
-std::optional<std::string> PolynomialFitOptions::Check() const {
+std::string PolynomialFitOptions::Check() const {
   if (degree < 0 || degree > kMaxDegree) {
     return "PolynomialFitOptions.degree must be in [0, " + std::to_string(kMaxDegree) + "], got " +
            std::to_string(degree);
@@ -64,7 +74,7 @@ std::optional<std::string> PolynomialFitOptions::Check() const {
   if (through_origin && degree < 1) {
     return "PolynomialFitOptions.through_origin needs degree >= 1 (a_0 = 0 leaves no unknown)";
   }
-  return std::nullopt;
+  return "";
 }
 
 double PolynomialFit::Evaluate(double x) const {
@@ -76,11 +86,9 @@ double PolynomialFit::Evaluate(double x) const {
 std::optional<PolynomialFit> FitPolynomial(const std::vector<double>& x,
                                            const std::vector<double>& y,
                                            const PolynomialFitOptions& options) {
-  const int unknowns = UsableUnknowns(x, y, options);
-  if (unknowns == 0) return std::nullopt;
-  const Eigen::Index n = static_cast<Eigen::Index>(x.size());
-  const Eigen::Map<const Eigen::VectorXd> xv(x.data(), n);
-  const Eigen::Map<const Eigen::VectorXd> yv(y.data(), n);
+  const std::optional<FitInput> input = ValidatedInput(x, y, options);
+  if (!input) return std::nullopt;
+  const Eigen::Map<const Eigen::VectorXd>& xv = input->x;
 
   // t = (x - center) / scale lies in [-1, 1]; through_origin keeps center = 0 so t = 0 at x = 0.
   double center = 0.0;
@@ -98,8 +106,8 @@ std::optional<PolynomialFit> FitPolynomial(const std::vector<double>& x,
 
   const Eigen::MatrixXd design = Vandermonde(t, options);
   const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(design);
-  if (qr.rank() < unknowns) return std::nullopt;
-  const Eigen::VectorXd c_scaled = qr.solve(yv);  // coefficients of t^j
+  if (qr.rank() < input->unknowns) return std::nullopt;
+  const Eigen::VectorXd c_scaled = qr.solve(input->y);  // coefficients of t^j
 
   // Back to raw x: sum_j c_j ((x - m) / s)^j = sum_j c_j s^-j sum_i C(j,i) x^i (-m)^(j-i).
   const int first_power = options.through_origin ? 1 : 0;
@@ -121,17 +129,14 @@ std::optional<PolynomialFit> FitPolynomial(const std::vector<double>& x,
 std::optional<PolynomialFit> NormalEquationsFit(const std::vector<double>& x,
                                                 const std::vector<double>& y,
                                                 const PolynomialFitOptions& options) {
-  const int unknowns = UsableUnknowns(x, y, options);
-  if (unknowns == 0) return std::nullopt;
-  const Eigen::Index n = static_cast<Eigen::Index>(x.size());
-  const Eigen::Map<const Eigen::VectorXd> xv(x.data(), n);
-  const Eigen::Map<const Eigen::VectorXd> yv(y.data(), n);
+  const std::optional<FitInput> input = ValidatedInput(x, y, options);
+  if (!input) return std::nullopt;
 
-  const Eigen::MatrixXd big_x = Vandermonde(xv, options);
+  const Eigen::MatrixXd big_x = Vandermonde(input->x, options);
   const Eigen::MatrixXd xtx = big_x.transpose() * big_x;  // the matrix of (3.25)
   const Eigen::FullPivLU<Eigen::MatrixXd> lu(xtx);
   if (!lu.isInvertible()) return std::nullopt;
-  const Eigen::VectorXd a = xtx.inverse() * big_x.transpose() * yv;  // (3.31)
+  const Eigen::VectorXd a = xtx.inverse() * big_x.transpose() * input->y;  // (3.31)
   if (!a.allFinite()) return std::nullopt;
 
   const int first_power = options.through_origin ? 1 : 0;

@@ -17,8 +17,8 @@ struct PolynomialFitOptions {
 
   static constexpr int kMaxDegree = 12;
 
-  // The first violated constraint as a message, or std::nullopt when the options are valid.
-  std::optional<std::string> Check() const;
+  // The first violated constraint as a message; empty when the options are valid.
+  std::string Check() const;
 };
 
 // A fitted polynomial y = a_0 + a_1 x + ... + a_k x^k (3.22) and how well it fits its data.

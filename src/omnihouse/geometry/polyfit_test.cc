@@ -12,13 +12,13 @@ namespace {
 double Cubic(double x) { return 1.5 - 0.25 * x + 0.03 * x * x - 0.0004 * x * x * x; }
 
 TEST(PolynomialFitOptions, Check) {
-  EXPECT_FALSE(PolynomialFitOptions{}.Check().has_value());
-  EXPECT_TRUE(PolynomialFitOptions{.degree = -1}.Check().has_value());
+  EXPECT_EQ(PolynomialFitOptions{}.Check(), "");
+  EXPECT_NE(PolynomialFitOptions{.degree = -1}.Check(), "");
   const PolynomialFitOptions too_high{.degree = PolynomialFitOptions::kMaxDegree + 1};
-  EXPECT_TRUE(too_high.Check().has_value());
+  EXPECT_NE(too_high.Check(), "");
   const PolynomialFitOptions constant_through_origin{.degree = 0, .through_origin = true};
-  EXPECT_TRUE(constant_through_origin.Check().has_value());
-  EXPECT_FALSE(PolynomialFitOptions{.degree = 0}.Check().has_value());
+  EXPECT_NE(constant_through_origin.Check(), "");
+  EXPECT_EQ(PolynomialFitOptions{.degree = 0}.Check(), "");
 }
 
 TEST(FitPolynomial, RecoversAKnownCubicExactly) {

@@ -10,7 +10,7 @@ omnihouse_add_library(io
   PUBLIC_DEPS omnihouse_camera omnihouse_odometry
   PRIVATE_DEPS nlohmann_json::nlohmann_json opencv_imgcodecs
 )
-omnihouse_add_test(io corners_file_test)
+omnihouse_add_test(io corners_file_test DEPS nlohmann_json::nlohmann_json)
 omnihouse_add_test(io json_fields_test DEPS nlohmann_json::nlohmann_json)
 omnihouse_add_test(io table_file_test DEPS nlohmann_json::nlohmann_json)
 omnihouse_add_test(io rig_file_test DEPS nlohmann_json::nlohmann_json)

@@ -8,11 +8,10 @@
 
 #include <gtest/gtest.h>
 
+#include "omnihouse/io/io_test_support.h"
+
 namespace omnihouse::io {
 namespace {
-
-// EXPECT_CONTAINS(text, part): the message names what it should.
-#define EXPECT_CONTAINS(text, part) EXPECT_NE(std::string(text).find(part), std::string::npos) << (text)
 
 std::string ParseError(std::string_view text) {
   Result<Json> r = ParseStrictJson(text, "doc.json");
@@ -201,19 +200,17 @@ TEST(ObjectFields, FailCheckNamesTheFieldTheMessageIsAbout) {
 }
 
 TEST(TextFiles, WriteThenReadAndMissingFile) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "omnihouse_json_fields_test";
-  std::filesystem::create_directories(dir);
-  const std::string path = (dir / "a.json").string();
+  const testing::TempDir dir;
+  const std::string path = dir.File("a.json");
   ASSERT_EQ(WriteTextFile(path, "{\"a\": 1}\n"), "");
   Result<Json> r = ReadStrictJsonFile(path);
   ASSERT_TRUE(r.ok()) << r.error();
   EXPECT_EQ((*r)["a"], 1);
   EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));
-  Result<Json> missing = ReadStrictJsonFile((dir / "nope.json").string());
+  Result<Json> missing = ReadStrictJsonFile(dir.File("nope.json"));
   EXPECT_CONTAINS(missing.error(), "nope.json: cannot read the file");
-  EXPECT_CONTAINS(ReadStrictJsonFile(dir.string()).error(), "is a directory");
-  EXPECT_NE(WriteTextFile((dir / "no_such_dir" / "b.json").string(), "x"), "");
-  std::filesystem::remove_all(dir);
+  EXPECT_CONTAINS(ReadStrictJsonFile(dir.path().string()).error(), "is a directory");
+  EXPECT_NE(WriteTextFile(dir.File("no_such_dir/b.json"), "x"), "");
 }
 
 }  // namespace

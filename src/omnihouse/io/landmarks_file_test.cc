@@ -1,42 +1,18 @@
 // SPDX-License-Identifier: MIT
 #include "omnihouse/io/landmarks_file.h"
 
-#include <algorithm>
 #include <filesystem>
-#include <fstream>
-#include <functional>
-#include <sstream>
-
-#include <unistd.h>
 
 #include <gtest/gtest.h>
 
 #include "omnihouse/camera/mirror.h"
+#include "omnihouse/io/io_test_support.h"
 #include "omnihouse/io/json_fields.h"
 
 namespace omnihouse::io {
 namespace {
 
-#define EXPECT_CONTAINS(text, part) EXPECT_NE(std::string(text).find(part), std::string::npos) << (text)
-
-// A fresh folder per test, removed afterwards.
-class TempDir {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = std::filesystem::temp_directory_path() /
-            ("omnihouse_landmarks_file_test_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
-  }
-  ~TempDir() { std::filesystem::remove_all(path_); }
-  std::string File(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  std::filesystem::path path_;
-};
-
-void Spit(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
+using namespace testing;  // io_test_support.h
 
 // Eight landmarks in the CCS seen through the default mirror; L0 and L1 lie on one ray.
 LandmarksFile CcsLandmarks() {
@@ -129,19 +105,6 @@ TEST(LandmarksFile, WriterRefusesWhatTheReaderRefuses) {
   EXPECT_CONTAINS(WriteLandmarksFile(path, off_ray).error(), "focal_pair: the landmarks \"L0\" and \"L1\" give a focal height");
 }
 
-struct BrokenCase {
-  std::string name;
-  std::function<void(Json&)> edit_json;
-  std::function<void(std::string&)> edit_text;
-  std::vector<std::string> expected;  // ":..." follows the file name directly
-};
-
-void Replace(std::string& text, const std::string& from, const std::string& to) {
-  const size_t at = text.find(from);
-  ASSERT_NE(at, std::string::npos) << from;
-  text.replace(at, from.size(), to);
-}
-
 TEST(LandmarksFile, BrokenFilesNameTheFileAndTheField) {
   TempDir dir;
   LandmarksFile axis = CcsLandmarks();
@@ -183,22 +146,7 @@ TEST(LandmarksFile, BrokenFilesNameTheFileAndTheField) {
       {"units", [](Json& j) { j["units"] = "m"; }, nullptr, {": units: expected \"cm\""}},
       {"truncated", nullptr, [](std::string& t) { t.resize(t.find("\"L3\"")); }, {"invalid JSON", "in landmarks[3]"}},
   };
-  for (const BrokenCase& c : cases) {
-    SCOPED_TRACE(c.name);
-    Json doc = valid;
-    if (c.edit_json) c.edit_json(doc);
-    std::string text = FormatJson(doc);
-    if (c.edit_text) c.edit_text(text);
-    const std::string path = dir.File(c.name + ".json");
-    Spit(path, text);
-    Result<LandmarksFile> r = ReadLandmarksFile(path);
-    ASSERT_FALSE(r.ok());
-    EXPECT_EQ(r.error().rfind(path, 0), 0u) << r.error();
-    for (const std::string& e : c.expected) EXPECT_CONTAINS(r.error(), e[0] == ':' ? path + e : e);
-    if (c.name == "truncated") {
-      EXPECT_CONTAINS(r.error(), ": line " + std::to_string(std::count(text.begin(), text.end(), '\n') + 1) + ", column");
-    }
-  }
+  ASSERT_NO_FATAL_FAILURE(ExpectBrokenFilesFail(dir, valid, cases, [](const std::string& path) { return ReadLandmarksFile(path); }));
 }
 
 }  // namespace

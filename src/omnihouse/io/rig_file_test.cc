@@ -1,52 +1,21 @@
 // SPDX-License-Identifier: MIT
 #include "omnihouse/io/rig_file.h"
 
-#include <algorithm>
 #include <filesystem>
-#include <fstream>
-#include <functional>
 #include <numbers>
-#include <sstream>
-
-#include <unistd.h>
 
 #include <gtest/gtest.h>
 
+#include "omnihouse/io/io_test_support.h"
 #include "omnihouse/io/json_fields.h"
 #include "omnihouse/io/table_file.h"
 
 namespace omnihouse::io {
 namespace {
 
-#define EXPECT_CONTAINS(text, part) EXPECT_NE(std::string(text).find(part), std::string::npos) << (text)
+using namespace testing;  // io_test_support.h
 
 constexpr double kDeg = std::numbers::pi / 180.0;
-
-// A fresh folder per test, removed afterwards.
-class TempDir {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = std::filesystem::temp_directory_path() /
-            ("omnihouse_rig_file_test_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
-  }
-  ~TempDir() { std::filesystem::remove_all(path_); }
-  std::string File(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  std::filesystem::path path_;
-};
-
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void Spit(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
 
 // A small table (36 x 8) for a camera with image radius 90..210 px over its range.
 camera::PanoTable SmallTable(double min_deg, double max_deg) {
@@ -201,19 +170,6 @@ TEST(RigFile, WriterRefusesAnInvalidRigAndWritesNothing) {
   EXPECT_FALSE(std::filesystem::exists(path));
 }
 
-struct BrokenCase {
-  std::string name;
-  std::function<void(Json&)> edit_json;         // applied to the valid document
-  std::function<void(std::string&)> edit_text;  // then to its text
-  std::vector<std::string> expected;            // ":..." follows the file name directly
-};
-
-void Replace(std::string& text, const std::string& from, const std::string& to) {
-  const size_t at = text.find(from);
-  ASSERT_NE(at, std::string::npos) << from;
-  text.replace(at, from.size(), to);
-}
-
 TEST(RigFile, BrokenFilesNameTheFileAndTheField) {
   TempDir dir;
   // Tables referenced by some cases.
@@ -273,22 +229,7 @@ TEST(RigFile, BrokenFilesNameTheFileAndTheField) {
        nullptr, {": cameras.upper.table.camera: expected one of"}},
       {"truncated", nullptr, [](std::string& t) { t.resize(t.find("\"upper\"")); }, {"invalid JSON", "in cameras"}},
   };
-  for (const BrokenCase& c : cases) {
-    SCOPED_TRACE(c.name);
-    Json doc = valid;
-    if (c.edit_json) c.edit_json(doc);
-    std::string text = FormatJson(doc);
-    if (c.edit_text) c.edit_text(text);
-    const std::string path = dir.File(c.name + ".json");
-    Spit(path, text);
-    Result<RigFile> r = ReadRigFile(path);
-    ASSERT_FALSE(r.ok());
-    EXPECT_EQ(r.error().rfind(path, 0), 0u) << r.error();
-    for (const std::string& e : c.expected) EXPECT_CONTAINS(r.error(), e[0] == ':' ? path + e : e);
-    if (c.name == "truncated") {
-      EXPECT_CONTAINS(r.error(), ": line " + std::to_string(std::count(text.begin(), text.end(), '\n') + 1) + ", column");
-    }
-  }
+  ASSERT_NO_FATAL_FAILURE(ExpectBrokenFilesFail(dir, valid, cases, [](const std::string& path) { return ReadRigFile(path); }));
   EXPECT_CONTAINS(ReadRigFile(dir.File("none.json")).error(), "none.json: cannot read the file");
 }
 

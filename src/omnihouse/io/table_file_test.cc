@@ -1,51 +1,20 @@
 // SPDX-License-Identifier: MIT
 #include "omnihouse/io/table_file.h"
 
-#include <algorithm>
 #include <filesystem>
-#include <fstream>
-#include <functional>
 #include <numbers>
-#include <sstream>
-
-#include <unistd.h>
 
 #include <gtest/gtest.h>
 
+#include "omnihouse/io/io_test_support.h"
 #include "omnihouse/io/json_fields.h"
 
 namespace omnihouse::io {
 namespace {
 
-#define EXPECT_CONTAINS(text, part) EXPECT_NE(std::string(text).find(part), std::string::npos) << (text)
+using namespace testing;  // io_test_support.h
 
 constexpr double kDeg = std::numbers::pi / 180.0;
-
-// A fresh folder per test, removed afterwards.
-class TempDir {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = std::filesystem::temp_directory_path() /
-            ("omnihouse_table_file_test_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
-  }
-  ~TempDir() { std::filesystem::remove_all(path_); }
-  std::string File(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  std::filesystem::path path_;
-};
-
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void Spit(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
 
 camera::RadialCamera SmallCamera() {
   camera::RadialCamera cam;
@@ -151,20 +120,6 @@ TEST(TableFile, WriterRefusesAnInvalidTableAndWritesNothing) {
   EXPECT_CONTAINS(WriteTableFile(path, bad_calibration).error(), "calibration_json: expected a JSON object");
 }
 
-// One broken variant of a valid file and what its message must name.
-struct BrokenCase {
-  std::string name;
-  std::function<void(Json&)> edit_json;             // applied to the valid document
-  std::function<void(std::string&)> edit_text;      // then to its text (for what JSON cannot hold)
-  std::vector<std::string> expected;                // substrings of the message (after the file name)
-};
-
-void Replace(std::string& text, const std::string& from, const std::string& to) {
-  const size_t at = text.find(from);
-  ASSERT_NE(at, std::string::npos) << from;
-  text.replace(at, from.size(), to);
-}
-
 TEST(TableFile, BrokenFilesNameTheFileAndTheField) {
   TempDir dir;
   JsonNode valid;
@@ -202,22 +157,7 @@ TEST(TableFile, BrokenFilesNameTheFileAndTheField) {
       {"truncated", nullptr, [](std::string& t) { t.resize(t.find("\"entries\"") + 20); }, {"invalid JSON"}},
       {"not_an_object", [](Json& j) { j = Json::array(); }, nullptr, {": expected an object, got an array"}},
   };
-  for (const BrokenCase& c : cases) {
-    SCOPED_TRACE(c.name);
-    Json doc = valid.value;
-    if (c.edit_json) c.edit_json(doc);
-    std::string text = FormatJson(doc);
-    if (c.edit_text) c.edit_text(text);
-    const std::string path = dir.File(c.name + ".json");
-    Spit(path, text);
-    Result<TableFile> r = ReadTableFile(path);
-    ASSERT_FALSE(r.ok());
-    EXPECT_EQ(r.error().rfind(path, 0), 0u) << r.error();
-    for (const std::string& e : c.expected) EXPECT_CONTAINS(r.error(), e[0] == ':' ? path + e : e);
-    if (c.name == "truncated") {
-      EXPECT_CONTAINS(r.error(), ": line " + std::to_string(std::count(text.begin(), text.end(), '\n') + 1) + ", column");
-    }
-  }
+  ASSERT_NO_FATAL_FAILURE(ExpectBrokenFilesFail(dir, valid.value, cases, [](const std::string& path) { return ReadTableFile(path); }));
   EXPECT_CONTAINS(ReadTableFile(dir.File("absent.json")).error(), "absent.json: cannot read the file");
 }
 

@@ -22,17 +22,17 @@ std::vector<DriftSample> ThesisTable32() {
           {130, 2.90}, {140, 3.2},  {150, 3.32}};
 }
 
-std::optional<std::string> DriftFitOptions::Check() const {
+std::string DriftFitOptions::Check() const {
   if (degree < 1 || degree > 3) {
     return "DriftFitOptions.degree must be in [1, 3], got " + std::to_string(degree);
   }
-  return std::nullopt;
+  return "";
 }
 
 std::optional<DriftCurveFit> FitDriftCurve(const std::vector<double>& distances_cm,
                                            const std::vector<double>& deviations_cm,
                                            const DriftFitOptions& options) {
-  if (options.Check().has_value()) return std::nullopt;
+  if (!options.Check().empty()) return std::nullopt;
   const std::optional<geometry::PolynomialFit> poly = geometry::FitPolynomial(
       distances_cm, deviations_cm,
       {.degree = options.degree, .through_origin = options.through_origin});

@@ -49,8 +49,8 @@ struct DriftFitOptions {
   // Force d_y(0) = 0 (a_0 = 0): no move, no deviation. Needed to reproduce (3.32).
   bool through_origin = true;
 
-  // The first violated constraint as a message, or std::nullopt when the options are valid.
-  std::optional<std::string> Check() const;
+  // The first violated constraint as a message; empty when the options are valid.
+  std::string Check() const;
 };
 
 // A fitted drift curve and its residuals over the calibration samples (cm).

@@ -71,6 +71,13 @@ TEST(FitDriftCurve, PlainFitDoesNotReproduceEq332) {
   EXPECT_GT(MaxDifference(fit->curve, ThesisDriftCurve(), nullptr, 30.0), 0.03);
 }
 
+TEST(DriftFitOptions, Check) {
+  EXPECT_EQ(DriftFitOptions{}.Check(), "");
+  EXPECT_EQ(DriftFitOptions{.degree = 1}.Check(), "");
+  EXPECT_NE(DriftFitOptions{.degree = 0}.Check().find("degree"), std::string::npos);
+  EXPECT_NE(DriftFitOptions{.degree = 4}.Check().find("degree"), std::string::npos);
+}
+
 TEST(FitDriftCurve, RejectsBadInput) {
   EXPECT_FALSE(FitDriftCurve(ThesisTable32(), {.degree = 4}).has_value());
   EXPECT_FALSE(FitDriftCurve(ThesisTable32(), {.degree = 0}).has_value());
