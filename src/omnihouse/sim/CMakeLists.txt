@@ -4,3 +4,4 @@ omnihouse_add_library(sim
     calibration_object.cc
   PUBLIC_DEPS omnihouse_camera
 )
+omnihouse_add_test(sim calibration_object_test)

@@ -17,22 +17,30 @@ CalibrationObservation ObserveCalibrationObject(const camera::Rig& rig, camera::
   // The mast's foot in the CCS is straight along the axis; the focal point is as far from it.
   observation.focal_height_above_reference_cm = -rig.CcsFromLocal(id, Eigen::Vector3d::Zero()).z();
   std::vector<camera::Landmark>& out = observation.landmarks;
-  auto add = [&](const camera::Ray& ray_in_ccs, double distance_cm) {
-    const double d = distance_cm;
-    const Eigen::Vector3d p_in_ccs(d * std::cos(ray_in_ccs.elevation_rad) * std::cos(ray_in_ccs.azimuth_rad),
-                                   d * std::cos(ray_in_ccs.elevation_rad) * std::sin(ray_in_ccs.azimuth_rad),
-                                   d * std::sin(ray_in_ccs.elevation_rad));
+  // A mark at horizontal distance d from the mast along a ray of the camera's CCS.
+  auto add = [&](const camera::Ray& ray_in_ccs, double d) {
+    const Eigen::Vector3d p_in_ccs(d * std::cos(ray_in_ccs.azimuth_rad), d * std::sin(ray_in_ccs.azimuth_rad),
+                                   d * std::tan(ray_in_ccs.elevation_rad));
     const auto pixel = mirror.Project(p_in_ccs);
     if (!pixel) return;
     out.push_back({"L" + std::to_string(out.size()), p_in_ccs,
                    *pixel + Eigen::Vector2d(noise(rng), noise(rng))});
   };
+  // The farthest a mark on this ray can be: the pole, or where the ray meets the floor or ceiling.
+  const double focal_height = rig.focal_height_cm(id);
+  auto reach = [&](const camera::Ray& ray_in_ccs) {
+    const double rho = rig.LocalRayFromCcs(id, ray_in_ccs).elevation_rad;
+    double d = options.pole_distance_cm;
+    if (rho < 0) d = std::min(d, focal_height / std::tan(-rho));
+    if (rho > 0) d = std::min(d, (options.ceiling_height_cm - focal_height) / std::tan(rho));
+    return d;
+  };
 
-  // The focal pair: one ray, two marks at horizontal distances 60 and 150 cm (noise-free pixels
-  // would coincide; each mark gets its own detection noise).
-  const double pair_rho = 0.5 * (mirror.min_elevation_rad() + mirror.max_elevation_rad());
-  add({0.3, pair_rho}, 60.0 / std::cos(pair_rho));
-  add({0.3, pair_rho}, 150.0 / std::cos(pair_rho));
+  // The focal pair: one ray, two marks, the far one at the ray's reach and the near one at 40 %
+  // of it (noise-free pixels would coincide; each mark gets its own detection noise).
+  const camera::Ray pair_ray{0.3, 0.5 * (mirror.min_elevation_rad() + mirror.max_elevation_rad())};
+  add(pair_ray, 0.4 * reach(pair_ray));
+  add(pair_ray, reach(pair_ray));
   observation.focal_pair = {out[0].id, out[1].id};
 
   // Marks at elevations spread evenly over the field of view, staggered from pole to pole.
@@ -42,7 +50,8 @@ CalibrationObservation ObserveCalibrationObject(const camera::Rig& rig, camera::
     for (int m = 0; m < options.marks_per_pole; ++m) {
       const double t = (m + (p % 2 == 0 ? 0.0 : 0.5)) / (options.marks_per_pole - 0.5);
       const double rho = lo + std::min(t, 1.0) * (hi - lo);
-      add({theta, rho}, options.pole_distance_cm / std::cos(rho));
+      const camera::Ray ray{theta, rho};
+      add(ray, reach(ray));
     }
   }
   return observation;

@@ -11,12 +11,14 @@
 namespace omnihouse::sim {
 
 // A calibration object like the thesis' (§3.2.2, Fig. 3.5): vertical poles around the rig with
-// marks whose heights spread the camera's elevation range, plus two marks on one ray for the
-// focal-point step (3.12)-(3.13).
+// marks whose elevations spread the camera's range, continued on the floor (or the ceiling) where
+// a pole mark would lie below the floor (above the ceiling), plus two marks on one ray for the
+// focal-point step (3.12)-(3.13). The rig stands on the floor as it does on the vehicle.
 struct CalibrationObjectOptions {
-  int poles = 16;                 // poles evenly spread in azimuth, >= 4
-  int marks_per_pole = 12;        // >= 2
-  double pole_distance_cm = 150;  // horizontal distance of the poles from the mast, > 0
+  int poles = 16;                   // poles evenly spread in azimuth, >= 4
+  int marks_per_pole = 12;          // >= 2
+  double pole_distance_cm = 150;    // horizontal distance of the poles from the mast, > 0
+  double ceiling_height_cm = 250;   // the room's ceiling, above the upper focal point
   double pixel_noise_px = 0.3;    // sigma of the simulated mark detection, px, >= 0
   unsigned seed = 1;
 };
