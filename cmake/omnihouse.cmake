@@ -13,7 +13,9 @@ endfunction()
 # omnihouse_add_test(<module> <name> [LABELS ...] [DEPS ...])
 # Builds <name>.cc into a GoogleTest binary registered with CTest as <module>/<name>, so that
 # `ctest -R camera/` runs one module. Tests run in their own build folder and learn where the
-# shared data is through OMNIHOUSE_SHARED_DIR.
+# shared data is through the environment variable OMNIHOUSE_SHARED_DIR (set here for CTest, and
+# overridable by hand), falling back to the compile definition OMNIHOUSE_SHARED_DIR_DEFAULT (the
+# configured path), so a test binary run by hand from any folder still finds the data.
 function(omnihouse_add_test module name)
   if(NOT OMNIHOUSE_BUILD_TESTS)
     return()
@@ -22,6 +24,7 @@ function(omnihouse_add_test module name)
   set(target ${module}_${name})
   add_executable(${target} ${name}.cc)
   target_link_libraries(${target} PRIVATE omnihouse_${module} ${ARG_DEPS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${target} PRIVATE "OMNIHOUSE_SHARED_DIR_DEFAULT=\"${OMNIHOUSE_SHARED_DIR}\"")
   add_test(NAME ${module}/${name} COMMAND ${target})
   set(labels ${module} ${ARG_LABELS})
   if(NOT ARG_TIMEOUT)

@@ -264,9 +264,14 @@ TEST(CheckerboardCalibration, RecoversSyntheticDecentering) {
 // ---------------------------------------------------------------------------------------------
 // Real data: ours vs cv::omnidir (Mei's unified model) on the same corners and split.
 
+// The environment variable first (CTest sets it; a user may override it), then the path CMake was
+// configured with, so running the binary by hand from any folder still finds the real data.
 std::filesystem::path SharedDir() {
-  const char* env = std::getenv("OMNIHOUSE_SHARED_DIR");
-  return env ? std::filesystem::path(env) : std::filesystem::path("../shared");
+  if (const char* env = std::getenv("OMNIHOUSE_SHARED_DIR"); env && *env) return std::filesystem::path(env);
+#ifndef OMNIHOUSE_SHARED_DIR_DEFAULT
+#error "OMNIHOUSE_SHARED_DIR_DEFAULT is set by omnihouse_add_test (cmake/omnihouse.cmake)"
+#endif
+  return std::filesystem::path(OMNIHOUSE_SHARED_DIR_DEFAULT);
 }
 
 // Mei's unified projection as cv::omnidir implements it (Mei & Rives, ICRA 2007): unit sphere,

@@ -23,6 +23,7 @@ std::string LandmarkCalibrationOptions::Check() const {
   if (min_landmarks < 6) return "min_landmarks must be >= 6 (f_r has 6 coefficients)";
   if (width_px <= 0 || height_px <= 0) return "image width and height must be positive";
   if (!estimate_center && !known_center_px.allFinite()) return "known_center_px must be finite";
+  if (!(max_rms_px > 0.0)) return "max_rms_px must be positive";
   return {};
 }
 
@@ -70,22 +71,29 @@ Result<LandmarkCalibration> CalibrateFromLandmarks(const std::vector<Landmark>& 
   constexpr int kCoeffs = RadialPolynomial::kDegree + 1;
   const int unknowns = kCoeffs + (options.estimate_center ? 2 : 0);
 
-  // (3.17) in both image coordinates: rows u_k and v_k, columns c_0..c_5 [, u_0, v_0].
-  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(2 * n, unknowns);
-  Eigen::VectorXd y(2 * n);
-  const Eigen::Vector2d fixed_center = options.estimate_center ? Eigen::Vector2d::Zero() : options.known_center_px;
+  // With the centre estimated: (3.17) in both image coordinates, rows u_k and v_k, columns
+  // c_0..c_5, u_0, v_0. With the centre known: the thesis' one-dimensional (3.17) over r_k (3.16).
+  const int rows = options.estimate_center ? 2 * n : n;
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(rows, unknowns);
+  Eigen::VectorXd y(rows);
   for (int k = 0; k < n; ++k) {
     const double s = (rho[k] - f.rho_center_rad) / f.rho_scale_rad;
     double power = 1.0;
     for (int j = 0; j < kCoeffs; ++j, power *= s) {
-      a(2 * k, j) = power * std::cos(theta[k]);
-      a(2 * k + 1, j) = power * std::sin(theta[k]);
+      if (options.estimate_center) {
+        a(2 * k, j) = power * std::cos(theta[k]);
+        a(2 * k + 1, j) = power * std::sin(theta[k]);
+      } else {
+        a(k, j) = power;
+      }
     }
     if (options.estimate_center) {
       a(2 * k, kCoeffs) = 1.0;
       a(2 * k + 1, kCoeffs + 1) = 1.0;
+      y.segment<2>(2 * k) = landmarks[k].pixel;
+    } else {
+      y(k) = (landmarks[k].pixel - options.known_center_px).norm();  // (3.16)
     }
-    y.segment<2>(2 * k) = landmarks[k].pixel - fixed_center;
   }
   Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(a);
   qr.setThreshold(1e-10);
@@ -95,11 +103,23 @@ Result<LandmarkCalibration> CalibrateFromLandmarks(const std::vector<Landmark>& 
                     std::to_string(qr.rank()) + " of " + std::to_string(unknowns) + ")");
   const Eigen::VectorXd x = qr.solve(y);
   for (int j = 0; j < kCoeffs; ++j) f.coeffs[j] = x[j];
-  out.camera.center_px = options.estimate_center ? Eigen::Vector2d(x[kCoeffs], x[kCoeffs + 1]) : fixed_center;
+  out.camera.center_px =
+      options.estimate_center ? Eigen::Vector2d(x[kCoeffs], x[kCoeffs + 1]) : options.known_center_px;
   out.camera.min_elevation_rad = *lo;
   out.camera.max_elevation_rad = *hi;
   out.camera.width_px = options.width_px;
   out.camera.height_px = options.height_px;
+
+  // A radial stretching function must grow with elevation over the whole range, or the table could
+  // not be inverted: landmarks whose positions and pixels do not belong together end here.
+  constexpr int kMonotonicitySamples = 200;
+  for (int k = 0; k <= kMonotonicitySamples; ++k) {
+    const double r = *lo + k * (*hi - *lo) / kMonotonicitySamples;
+    if (!(f.Derivative(r) > 0.0))
+      return R::Error("landmarks: the fitted f_r does not grow with elevation at " +
+                      std::to_string(r * kRadToDeg) +
+                      " deg; do the positions (in the camera's CCS) and the pixels belong together?");
+  }
 
   LandmarkCalibrationSummary& summary = out.summary;
   summary.landmarks_used = n;
@@ -116,6 +136,12 @@ Result<LandmarkCalibration> CalibrateFromLandmarks(const std::vector<Landmark>& 
     }
   }
   summary.rms_px = std::sqrt(sum_sq / n);
+  if (summary.rms_px > options.max_rms_px) {
+    return R::Error("landmarks: the fit leaves an RMS residual of " + std::to_string(summary.rms_px) + " px (max " +
+                    std::to_string(summary.max_px) + " px at " + summary.worst_landmark + "), more than " +
+                    std::to_string(options.max_rms_px) +
+                    " px: the positions (in the camera's CCS) and pixels do not fit one camera");
+  }
   return out;
 }
 

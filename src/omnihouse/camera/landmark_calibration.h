@@ -25,6 +25,9 @@ struct LandmarkCalibrationOptions {
   bool estimate_center = true;
   // The image centre when it is not estimated, px.
   Eigen::Vector2d known_center_px{319.5, 239.5};
+  // A fit whose RMS residual exceeds this is refused (px, > 0): landmark positions and pixels that
+  // do not belong to one camera (a wrong frame, shuffled pixels) must not yield a table.
+  double max_rms_px = 3.0;
   int width_px = 640;   // image size: landmarks outside it are refused
   int height_px = 480;
 
@@ -47,12 +50,14 @@ struct LandmarkCalibration {
   LandmarkCalibrationSummary summary;
 };
 
-// Landmark learning (§3.2.2): each landmark gives (theta_k, rho_k) by (3.15) and its pixel; the
-// radial stretching function (3.14) and, optionally, the image centre are the linear least-squares
-// solution of (3.17) written in both image coordinates, u_k = u_0 + f_r(rho_k) cos theta_k and
-// v_k = v_0 + f_r(rho_k) sin theta_k, solved by column-pivoting Householder QR over scaled rho.
+// Landmark learning (§3.2.2): each landmark gives (theta_k, rho_k) by (3.15) and its pixel. With
+// the centre estimated, f_r (3.14) and the centre are the linear least-squares solution of (3.17)
+// written in both image coordinates, u_k = u_0 + f_r(rho_k) cos theta_k and
+// v_k = v_0 + f_r(rho_k) sin theta_k; with the centre known, it is the thesis' (3.17) over the
+// radii r_k of (3.16). Both are solved by column-pivoting Householder QR over scaled rho.
 // Errors (named landmark): outside the image, on the mirror axis, non-finite; too few landmarks;
-// too few distinct elevations or azimuths to fix the unknowns.
+// too few distinct elevations or azimuths to fix the unknowns; an f_r that does not grow with
+// elevation; an RMS residual above max_rms_px.
 Result<LandmarkCalibration> CalibrateFromLandmarks(const std::vector<Landmark>& landmarks,
                                                    const LandmarkCalibrationOptions& options);
 

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "omnihouse/camera/mirror.h"
+#include "omnihouse/geometry/polyfit.h"
 
 namespace omnihouse::camera {
 namespace {
@@ -76,24 +77,60 @@ TEST(LandmarkCalibration, NoiseFreeLandmarksShowTheDegreeFiveModelError) {
   EXPECT_LT(result->summary.rms_px, 0.03);
 }
 
-// With the centre known, the fit is the thesis' one-dimensional (3.17) over r_k of (3.16).
-TEST(LandmarkCalibration, KnownCentreMatchesThesisFit) {
+// With the centre known, the fit is the thesis' one-dimensional (3.17) over r_k of (3.16): the same
+// coefficients as an independent polynomial fit of r_k against the scaled rho_k.
+TEST(LandmarkCalibration, KnownCentreIsTheThesisFit) {
   const HyperboloidalMirror mirror{MirrorOptions{}};
   LandmarkCalibrationOptions options;
   options.estimate_center = false;
   options.known_center_px = mirror.options().center_px;
-  const auto known = CalibrateFromLandmarks(Landmarks(mirror, 100, 0.0, 4), options);
-  const auto free = CalibrateFromLandmarks(Landmarks(mirror, 100, 0.0, 4), LandmarkCalibrationOptions{});
-  ASSERT_TRUE(known && free);
-  EXPECT_LT((free->camera.center_px - mirror.options().center_px).norm(), 0.01);
-  EXPECT_LT(WorstRadiusError(known->camera, mirror), 0.06);
-  // The raw-rho coefficients a_0..a_5 of (3.14) give the same function.
-  const auto a = known->camera.radial.ThesisCoefficients();
-  for (double rho : {-1.1, -0.5, 0.0, 0.15}) {
-    double r = 0;
-    for (int k = 5; k >= 0; --k) r = r * rho + a[k];
-    EXPECT_NEAR(r, known->camera.radial.Evaluate(rho), 1e-6);
+  const auto landmarks = Landmarks(mirror, 100, 0.3, 4);
+  const auto known = CalibrateFromLandmarks(landmarks, options);
+  ASSERT_TRUE(known) << known.error();
+  const RadialPolynomial& f = known->camera.radial;
+  std::vector<double> s, r;
+  for (const Landmark& l : landmarks) {
+    const double rho = std::atan(l.p_in_ccs_cm.z() / l.p_in_ccs_cm.head<2>().norm());  // (3.15)
+    s.push_back((rho - f.rho_center_rad) / f.rho_scale_rad);
+    r.push_back((l.pixel - options.known_center_px).norm());  // (3.16)
   }
+  geometry::PolynomialFitOptions fit_options;
+  fit_options.degree = 5;
+  const auto fit = geometry::FitPolynomial(s, r, fit_options);
+  ASSERT_TRUE(fit);
+  for (int k = 0; k <= 5; ++k) EXPECT_NEAR(f.coeffs[k], fit->coeffs[k], 1e-8 * (1 + std::abs(fit->coeffs[k]))) << k;
+  EXPECT_LT(WorstRadiusError(known->camera, mirror), 0.4);
+  // The raw-rho coefficients a_0..a_5 of (3.14) give the same function.
+  const auto a = f.ThesisCoefficients();
+  for (double rho : {-1.1, -0.5, 0.0, 0.15}) {
+    double v = 0;
+    for (int k = 5; k >= 0; --k) v = v * rho + a[k];
+    EXPECT_NEAR(v, f.Evaluate(rho), 1e-6);
+  }
+}
+
+TEST(LandmarkCalibration, EstimatedCentreOnNoiseFreeLandmarks) {
+  const HyperboloidalMirror mirror{MirrorOptions{}};
+  const auto free = CalibrateFromLandmarks(Landmarks(mirror, 100, 0.0, 4), LandmarkCalibrationOptions{});
+  ASSERT_TRUE(free) << free.error();
+  EXPECT_LT((free->camera.center_px - mirror.options().center_px).norm(), 0.01);
+}
+
+// Positions and pixels that do not belong to one camera must not give a table.
+TEST(LandmarkCalibration, RefusesLandmarksThatDoNotFitOneCamera) {
+  const HyperboloidalMirror mirror{MirrorOptions{}};
+  auto shuffled = Landmarks(mirror, 60, 0.3, 8);
+  std::mt19937 rng(3);
+  for (size_t k = shuffled.size() - 1; k > 0; --k) std::swap(shuffled[k].pixel, shuffled[rng() % (k + 1)].pixel);
+  auto r = CalibrateFromLandmarks(shuffled, LandmarkCalibrationOptions{});
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().find("landmarks: "), std::string::npos) << r.error();
+
+  auto wrong_frame = Landmarks(mirror, 60, 0.3, 8);
+  for (Landmark& l : wrong_frame) l.p_in_ccs_cm.z() += 35.0;  // measured from the floor, not from O_m
+  r = CalibrateFromLandmarks(wrong_frame, LandmarkCalibrationOptions{});
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().find("do not fit one camera"), std::string::npos) << r.error();
 }
 
 TEST(LandmarkCalibration, RefusesBadInputNamingTheLandmark) {

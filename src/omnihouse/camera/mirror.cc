@@ -70,6 +70,8 @@ std::optional<double> HyperboloidalMirror::RadiusOfElevation(double elevation_ra
 }
 
 std::optional<Eigen::Vector2d> HyperboloidalMirror::Project(const Ray& ray) const {
+  // A NaN or infinite angle is no ray: std::cos/std::sin of it would put NaN in the pixel.
+  if (!std::isfinite(ray.azimuth_rad) || !std::isfinite(ray.elevation_rad)) return std::nullopt;
   // Tiny tolerances keep rays built from the range's own ends inside it.
   if (ray.elevation_rad < min_elevation_rad_ - 1e-12 || ray.elevation_rad > max_elevation_rad_ + 1e-12)
     return std::nullopt;

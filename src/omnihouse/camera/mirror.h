@@ -52,7 +52,9 @@ class HyperboloidalMirror {
   // Image radius (px) of a ray of elevation rho, through the mirror point (3.10)-(3.11).
   std::optional<double> RadiusOfElevation(double elevation_rad) const;
 
-  // (3.10)-(3.11): a point in the CCS to its pixel; nullopt outside the field of view.
+  // (3.10)-(3.11): a point in the CCS (cm) or a ray to its pixel; nullopt outside the field of
+  // view and for any NaN or infinite coordinate or angle. A finite azimuth of any size is taken
+  // modulo 2 pi (as std::cos/std::sin reduce it), so Ray{1e300, rho} is an ordinary ray.
   std::optional<Eigen::Vector2d> Project(const Eigen::Vector3d& p_in_ccs) const;
   std::optional<Eigen::Vector2d> Project(const Ray& ray) const;
   // (3.3)-(3.9): a pixel to its incoming ray, by intersecting the pinhole ray with the mirror
@@ -74,9 +76,11 @@ class HyperboloidalMirror {
   double inner_radius_px_ = 0.0;
 };
 
-// (3.12)-(3.13): the height of the focal point O_m above a reference point O_w on the mirror axis,
-// from two landmarks L1 (D1, H1) and L2 (D2, H2) seen at one pixel (on one ray through O_m):
-// D = horizontal distance from the axis, H = height above O_w, cm. nullopt if D1 == D2.
+// (3.12)-(3.13): the position of the focal point O_m along the mirror axis relative to a reference
+// point O_w on it, from two landmarks L1 (D1, H1) and L2 (D2, H2) seen at one pixel (on one ray
+// through O_m): D = distance from the axis, H = coordinate along the CCS's Z measured from O_w, cm
+// (height above O_w for an upright camera; for an inverted one Z points down). The result is O_m's
+// coordinate on that same axis, signed. nullopt if D1 == D2 or any input is not finite.
 std::optional<double> FocalPointHeight(double d1_cm, double h1_cm, double d2_cm, double h2_cm);
 
 }  // namespace omnihouse::camera

@@ -2,6 +2,7 @@
 #include "omnihouse/camera/mirror.h"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 
@@ -66,6 +67,47 @@ TEST(HyperboloidalMirror, OutsideTheFieldOfViewIsNullopt) {
   EXPECT_FALSE(mirror.Unproject(c + Eigen::Vector2d(mirror.rim_radius_px() + 0.01, 0)));  // beyond the rim
   EXPECT_FALSE(mirror.Unproject(Eigen::Vector2d(0, 0)));                       // image corner
   EXPECT_FALSE(mirror.Unproject(Eigen::Vector2d(std::nan(""), 1.0)));
+}
+
+TEST(HyperboloidalMirror, NonFiniteInputIsNullopt) {
+  const HyperboloidalMirror mirror{MirrorOptions{}};
+  constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const double rho = 0.5 * (mirror.min_elevation_rad() + mirror.max_elevation_rad());
+  for (double bad : {kNan, kInf, -kInf}) {
+    EXPECT_FALSE(mirror.Project(Ray{bad, rho})) << bad;  // was a NaN pixel inside the optional
+    EXPECT_FALSE(mirror.Project(Ray{0.3, bad})) << bad;
+    EXPECT_FALSE(mirror.Project(Ray{bad, bad})) << bad;
+    EXPECT_FALSE(mirror.Project(Eigen::Vector3d(bad, 1.0, 0.0))) << bad;
+    EXPECT_FALSE(mirror.Project(Eigen::Vector3d(100.0, 0.0, bad))) << bad;
+    EXPECT_FALSE(mirror.Unproject(Eigen::Vector2d(bad, 240.0))) << bad;
+    EXPECT_FALSE(mirror.Unproject(Eigen::Vector2d(320.0, bad))) << bad;
+    EXPECT_FALSE(mirror.IntersectPixelRay(Eigen::Vector2d(bad, 240.0))) << bad;
+    EXPECT_FALSE(mirror.MirrorDistance(bad)) << bad;
+    EXPECT_FALSE(mirror.RadiusOfElevation(bad)) << bad;
+  }
+  // Huge finite pixels are outside the image circle, even where |q|^2 overflows.
+  EXPECT_FALSE(mirror.Unproject(Eigen::Vector2d(1e300, -1e300)));
+  EXPECT_FALSE(mirror.Unproject(Eigen::Vector2d(1e154, 0.0)));
+}
+
+// Documented choice: a finite azimuth of any size is an ordinary ray, taken modulo the true 2 pi
+// as std::cos and std::sin reduce it; the pixel lies on the ring of its elevation.
+TEST(HyperboloidalMirror, HugeAzimuthsWrapModuloTwoPi) {
+  const HyperboloidalMirror mirror{MirrorOptions{}};
+  const double rho = 0.5 * (mirror.min_elevation_rad() + mirror.max_elevation_rad());
+  const double ring_px = *mirror.RadiusOfElevation(rho);
+  for (double az : {1e300, -1e300, std::numeric_limits<double>::max(), 1e17, 2 * std::numbers::pi * 1e6 + 0.3}) {
+    const auto pixel = mirror.Project(Ray{az, rho});
+    ASSERT_TRUE(pixel) << az;
+    ASSERT_TRUE(pixel->allFinite()) << az;
+    const Eigen::Vector2d d = *pixel - mirror.options().center_px;
+    EXPECT_NEAR(d.norm(), ring_px, 1e-9) << az;
+    EXPECT_NEAR(std::atan2(d.y(), d.x()), std::atan2(std::sin(az), std::cos(az)), 1e-12) << az;
+    const auto back = mirror.Unproject(*pixel);
+    ASSERT_TRUE(back) << az;
+    EXPECT_NEAR(back->elevation_rad, rho, 1e-9) << az;
+  }
 }
 
 TEST(HyperboloidalMirror, EdgeOfTheFieldOfView) {

@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: MIT
 #include "omnihouse/camera/pano_table.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
-#include <numbers>
-#include <algorithm>
+#include <cstdint>
 #include <limits>
+#include <numbers>
+#include <string>
 #include <utility>
 
 #include <Eigen/Dense>
@@ -27,8 +29,13 @@ std::array<double, 4> CatmullRomDerivative(double t) {
           0.5 * (3.0 * t2 - 2.0 * t)};
 }
 
+// A finite angle into [0, 2 pi]. Within one turn either side of zero, plain arithmetic is exact
+// to an ulp. Beyond it std::fmod would reduce modulo the double kTwoPi, which misses the true
+// 2 pi by 2.4e-16 and so drifts by that much per turn (radians off at 1e16); atan2(sin, cos)
+// reduces modulo the true 2 pi, exactly as the camera models' own std::sin/std::cos do.
+// Precondition: a is finite.
 double WrapTwoPi(double a) {
-  a = std::fmod(a, kTwoPi);
+  if (std::abs(a) >= kTwoPi) a = std::atan2(std::sin(a), std::cos(a));
   return a < 0.0 ? a + kTwoPi : a;
 }
 
@@ -37,6 +44,8 @@ double WrapTwoPi(double a) {
 std::string PanoTableOptions::Check() const {
   if (azimuth_samples < 36) return "azimuth_samples (M) must be >= 36";
   if (elevation_samples < 8) return "elevation_samples (N) must be >= 8";
+  if (static_cast<std::int64_t>(azimuth_samples) * elevation_samples > kMaxEntries)
+    return "azimuth_samples * elevation_samples must be at most " + std::to_string(kMaxEntries);
   if (!std::isfinite(min_elevation_rad) || !std::isfinite(max_elevation_rad))
     return "min_elevation and max_elevation must be finite";
   if (!(min_elevation_rad < max_elevation_rad)) return "min_elevation must be below max_elevation";
@@ -130,11 +139,13 @@ Sample Interpolate(const PanoTable& table, double col, double row) {
 
 std::optional<Eigen::Vector2d> PanoTable::Forward(const Ray& ray) const {
   const int m = options_.azimuth_samples, n = options_.elevation_samples;
-  if (entries_.empty()) return std::nullopt;
+  // NaN or infinite angles have no column or row (casting them to int would be undefined).
+  if (entries_.empty() || !std::isfinite(ray.azimuth_rad) || !std::isfinite(ray.elevation_rad))
+    return std::nullopt;
   const double col = WrapTwoPi(ray.azimuth_rad) / (kTwoPi / m);
   const double row = (ray.elevation_rad - options_.min_elevation_rad) /
                      ((options_.max_elevation_rad - options_.min_elevation_rad) / (n - 1));
-  if (!(row >= -1e-9 && row <= n - 1 + 1e-9)) return std::nullopt;
+  if (!(row >= -0.5 && row <= n - 0.5)) return std::nullopt;  // the area Inverse answers for, too
   return Interpolate(*this, col, row).pixel;
 }
 
@@ -176,6 +187,8 @@ std::optional<Ray> PanoTable::Inverse(const Eigen::Vector2d& pixel, LookupMethod
     jacobian << s.d_dcol, s.d_drow;
     const Eigen::Vector2d delta = jacobian.partialPivLu().solve(residual);
     if (!delta.allFinite()) return std::nullopt;
+    // A finite step can still overflow the sum; never hand Interpolate a non-finite column.
+    if (!std::isfinite(col + delta.x()) || !std::isfinite(row + delta.y())) return std::nullopt;
     col = std::fmod(col + delta.x(), static_cast<double>(m));
     if (col < 0.0) col += m;
     row = std::clamp(row + delta.y(), -1.0, static_cast<double>(n));  // stay near the table

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
@@ -14,6 +15,10 @@ namespace omnihouse::camera {
 
 // Size and coverage of a pano-mapping table (3.18)-(3.19).
 struct PanoTableOptions {
+  // The most entries M * N a table may hold (64 MB of entries): larger tables are refused before
+  // anything is allocated, so a bad file or argument cannot exhaust memory.
+  static constexpr std::int64_t kMaxEntries = 4'000'000;
+
   // M: azimuth samples over [0, 2 pi), theta_i = i * 2 pi / M (3.18). >= 36.
   int azimuth_samples = 360;
   // N: elevation samples over [rho_s, rho_e], both ends included (the thesis' (3.19) divides by N
@@ -23,7 +28,8 @@ struct PanoTableOptions {
   double min_elevation_rad = 0.0;
   double max_elevation_rad = 0.0;
 
-  // An empty string when valid, otherwise the first violated constraint.
+  // An empty string when valid, otherwise the first violated constraint (cross-field too:
+  // M * N <= kMaxEntries).
   std::string Check() const;
 };
 
@@ -60,10 +66,15 @@ class PanoTable {
   const Eigen::Vector2d& Entry(int i, int j) const { return entries_[j * options_.azimuth_samples + i]; }
   const std::vector<Eigen::Vector2d>& entries() const { return entries_; }
 
+  // Both look-ups cover the table's elevation range widened by half a row at each end (where the
+  // nearest entry is still the first or last row), continuing the table linearly there.
   // Forward look-up (theta, rho) -> pixel, bicubic (Catmull-Rom) between entries; nullopt when
-  // rho is outside the table's elevation range.
+  // rho is outside that range or either angle is NaN or infinite. Any finite
+  // azimuth is wrapped into [0, 2 pi) the way std::sin and std::cos reduce it (exactly, modulo
+  // the true 2 pi), so even a huge one such as 1e300 gives the pixel the tabulated camera gives.
   std::optional<Eigen::Vector2d> Forward(const Ray& ray) const;
-  // Inverse look-up pixel -> (theta, rho); nullopt outside the area the table covers.
+  // Inverse look-up pixel -> (theta, rho), theta in [0, 2 pi]; nullopt outside the area the
+  // table covers, for a NaN or infinite pixel, and when the interpolating search does not converge.
   std::optional<Ray> Inverse(const Eigen::Vector2d& pixel,
                              LookupMethod method = LookupMethod::kInterpolating) const;
 

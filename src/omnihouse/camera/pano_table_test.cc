@@ -2,6 +2,7 @@
 #include "omnihouse/camera/pano_table.h"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 
@@ -161,6 +162,82 @@ TEST_F(TableFromLandmarks, ForwardMatchesTheRadialModelBetweenEntries) {
   EXPECT_FALSE(table_.Forward(Ray{0, camera_.max_elevation_rad + 0.01}));
   EXPECT_FALSE(table_.Inverse(camera_.center_px));  // the blind centre
   EXPECT_FALSE(table_.Inverse(Eigen::Vector2d(0, 0)));
+}
+
+// NaN and infinities must never reach the column/row casts (undefined behaviour) nor come back
+// as a NaN pixel inside the optional.
+TEST_F(TableFromLandmarks, NonFiniteRaysAndPixelsAreNullopt) {
+  constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const double rho = 0.5 * (camera_.min_elevation_rad + camera_.max_elevation_rad);
+  for (double bad : {kNan, kInf, -kInf}) {
+    EXPECT_FALSE(table_.Forward(Ray{bad, rho})) << bad;
+    EXPECT_FALSE(table_.Forward(Ray{0.3, bad})) << bad;
+    EXPECT_FALSE(table_.Forward(Ray{bad, bad})) << bad;
+    for (auto method : {LookupMethod::kInterpolating, LookupMethod::kNearestEntry}) {
+      EXPECT_FALSE(table_.Inverse(Eigen::Vector2d(bad, 240.0), method)) << bad;
+      EXPECT_FALSE(table_.Inverse(Eigen::Vector2d(320.0, bad), method)) << bad;
+    }
+  }
+  // Huge but finite pixels (their distance from the centre overflows to infinity) and huge
+  // elevations are simply outside the table.
+  const double kMax = std::numeric_limits<double>::max();
+  for (const Eigen::Vector2d& pixel : {Eigen::Vector2d(1e300, 1e300), Eigen::Vector2d(-kMax, kMax),
+                                      Eigen::Vector2d(1e154, 0.0), Eigen::Vector2d(320.0, -1e300)}) {
+    EXPECT_FALSE(table_.Inverse(pixel, LookupMethod::kInterpolating)) << pixel.transpose();
+    EXPECT_FALSE(table_.Inverse(pixel, LookupMethod::kNearestEntry)) << pixel.transpose();
+  }
+  EXPECT_FALSE(table_.Forward(Ray{0.3, 1e300}));
+  EXPECT_FALSE(table_.Forward(Ray{0.3, -kMax}));
+  // An empty table answers nothing, finite or not.
+  EXPECT_FALSE(PanoTable().Forward(Ray{kNan, 0.0}));
+  EXPECT_FALSE(PanoTable().Inverse(Eigen::Vector2d(kNan, 0.0)));
+}
+
+// The documented choice for huge finite azimuths: wrap them modulo the true 2 pi, as std::cos and
+// std::sin do, so the table answers what the model it tabulates answers (a reduction modulo the
+// double 2 pi would be radians off at 1e16 and meaningless at 1e300).
+TEST_F(TableFromLandmarks, HugeAzimuthsWrapLikeTheModel) {
+  const double kMax = std::numeric_limits<double>::max();
+  const double rho = camera_.min_elevation_rad + 0.3 * (camera_.max_elevation_rad - camera_.min_elevation_rad);
+  for (double az : {1e300, -1e300, kMax, -kMax, 1e17, -1e16, 123456789.0, 2 * std::numbers::pi * 1e6 + 0.3,
+                    4 * std::numbers::pi, -2 * std::numbers::pi, 2 * std::numbers::pi, -1e-300,
+                    std::numeric_limits<double>::denorm_min()}) {
+    const Ray ray{az, rho};
+    const auto p = table_.Forward(ray);
+    ASSERT_TRUE(p) << az;
+    ASSERT_TRUE(p->allFinite()) << az;
+    EXPECT_LT((*p - camera_.Project(ray)).norm(), 0.005) << az;  // the between-entries bound
+    // And the exact mirror the table was calibrated on agrees to the end-to-end bound.
+    const auto exact = mirror_.Project(ray);
+    ASSERT_TRUE(exact) << az;
+    EXPECT_LT((*p - *exact).norm(), 0.05) << az;
+  }
+  // Whole turns away from a moderate azimuth land on the same pixel.
+  for (int turns : {1, -1, 7, 1000, -100000}) {
+    const auto base = table_.Forward(Ray{0.7, rho});
+    const auto turned = table_.Forward(Ray{0.7 + turns * 2 * std::numbers::pi, rho});
+    ASSERT_TRUE(base && turned);
+    EXPECT_LT((*turned - *base).norm(), 1e-6) << turns;
+  }
+}
+
+TEST(PanoTableOptions, CheckRefusesTablesTooLargeForMemory) {
+  PanoTableOptions o;
+  o.min_elevation_rad = -1.0;
+  o.max_elevation_rad = 0.2;
+  o.azimuth_samples = 4000;
+  o.elevation_samples = 1000;  // exactly the cap
+  EXPECT_EQ(o.Check(), "");
+  o.elevation_samples = 1001;
+  EXPECT_EQ(o.Check(), "azimuth_samples * elevation_samples must be at most 4000000");
+  // Products that overflow int are refused too, not wrapped into something small.
+  o.azimuth_samples = std::numeric_limits<int>::max();
+  o.elevation_samples = std::numeric_limits<int>::max();
+  EXPECT_EQ(o.Check(), "azimuth_samples * elevation_samples must be at most 4000000");
+  o.azimuth_samples = 65536;
+  o.elevation_samples = 65536;  // 2^32: wraps to 0 in 32-bit arithmetic
+  EXPECT_EQ(o.Check(), "azimuth_samples * elevation_samples must be at most 4000000");
 }
 
 TEST(PanoTableOptions, CheckNamesTheViolatedConstraint) {

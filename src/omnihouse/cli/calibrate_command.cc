@@ -5,12 +5,14 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <spdlog/fmt/fmt.h>
 
 #include "omnihouse/camera/checkerboard_calibration.h"
 #include "omnihouse/camera/landmark_calibration.h"
+#include "omnihouse/camera/mirror.h"
 #include "omnihouse/camera/pano_table.h"
 #include "omnihouse/camera/rig.h"
 #include "omnihouse/cli/exit_codes.h"
@@ -32,6 +34,7 @@ struct CalibrateArgs {
   std::string corners;
   std::string images;
   int holdout = 2;
+  int pixel_origin = 0;
   bool demo = false;
   std::string out;
   std::string camera = "lower";
@@ -54,9 +57,21 @@ camera::PanoTableOptions TableOptionsFor(const camera::RadialCamera& cam, const 
   return options;
 }
 
+// A table file's free-form "calibration" record.
+std::string CalibrationRecord(const std::string& method, const std::string& source, int used, const char* used_name,
+                              double rms_px, double max_px, const std::string& extra = "") {
+  return fmt::format(R"({{"method": "{}", "source": "{}", "{}": {}, "rms_px": {:.4f}, "max_px": {:.4f}{}}})", method,
+                     source, used_name, used, rms_px, max_px, extra);
+}
+
+struct LandmarkTable {
+  io::TableFile file;
+  std::optional<double> focal_height_cm;  // |O_m O_w| by (3.13), when the file gave a focal pair
+};
+
 // Landmark learning of one camera's landmarks file into its table. Prints the summary.
-Result<io::TableFile> CalibrateLandmarksFile(const std::string& path, const CalibrateArgs& args) {
-  using R = Result<io::TableFile>;
+Result<LandmarkTable> CalibrateLandmarksFile(const std::string& path, const CalibrateArgs& args) {
+  using R = Result<LandmarkTable>;
   const auto file = io::ReadLandmarksFile(path);
   if (!file) return R::Error(file.error());
   camera::LandmarkCalibrationOptions options;
@@ -80,29 +95,61 @@ Result<io::TableFile> CalibrateLandmarksFile(const std::string& path, const Cali
                            s.max_elevation_rad * kRadToDeg)
             << fmt::format("  image centre:       ({:.2f}, {:.2f}) px\n", cam.center_px.x(), cam.center_px.y());
 
-  io::TableFile table;
-  table.camera = file->camera;
-  table.table = camera::PanoTable::Build(cam, table_options);
-  table.model = cam;
+  LandmarkTable table;
+  table.file.camera = file->camera;
+  table.file.table = camera::PanoTable::Build(cam, table_options);
+  table.file.model = cam;
+  table.file.calibration_json =
+      CalibrationRecord("landmarks", fs::path(path).filename().string(), s.landmarks_used, "landmarks", s.rms_px, s.max_px);
+  if (file->focal_height_above_reference_cm) table.focal_height_cm = std::abs(*file->focal_height_above_reference_cm);
   return table;
 }
 
+// Refuses an output path that cannot be written before any work is done.
+std::optional<std::string> OutputFileProblem(const std::string& out) {
+  std::error_code ec;
+  const fs::path path(out);
+  if (fs::is_directory(path, ec)) return "--out " + out + ": is a folder, expected a file name";
+  const fs::path parent = path.has_parent_path() ? path.parent_path() : fs::path(".");
+  if (!fs::is_directory(parent, ec)) return "--out " + out + ": the folder " + parent.string() + " does not exist";
+  return std::nullopt;
+}
+
 int RunLandmarks(const CalibrateArgs& args) {
+  if (const auto problem = OutputFileProblem(args.out)) return Fail(kExitBadInput, *problem);
   auto table = CalibrateLandmarksFile(args.landmarks, args);
   if (!table) return Fail(kExitBadInput, table.error());
-  if (const auto written = io::WriteTableFile(args.out, *table); !written) return Fail(kExitJobFailed, written.error());
+  if (const auto written = io::WriteTableFile(args.out, table->file); !written)
+    return Fail(kExitJobFailed, written.error());
   std::cout << "Pano-mapping table written to " << args.out << "\n";
   return kExitOk;
 }
 
 int RunCorners(const CalibrateArgs& args) {
-  const auto file = io::ReadCornersFile(args.corners);
+  if (const auto problem = OutputFileProblem(args.out)) return Fail(kExitBadInput, *problem);
+  auto file = io::ReadCornersFile(args.corners);
   if (!file) return Fail(kExitBadInput, file.error());
-  const std::vector<camera::CheckerboardView>& views = *file;
+  std::vector<camera::CheckerboardView>& views = *file;
   std::vector<std::string> names;
   for (const auto& v : views) names.push_back(v.name);
   const auto size = io::ReadCommonImageSize(args.images, names);
   if (!size) return Fail(kExitBadInput, size.error());
+  const camera::CheckerboardCalibrationOptions defaults;
+  for (size_t k = 0; k < views.size(); ++k) {
+    camera::CheckerboardView& view = views[k];
+    const std::string where = fmt::format("{}: images[{}] ({})", args.corners, k, view.name);
+    if (static_cast<int>(view.image_points_px.size()) < defaults.min_points_per_view)
+      return Fail(kExitBadInput, fmt::format("{}: {} corners, at least {} needed", where, view.image_points_px.size(),
+                                             defaults.min_points_per_view));
+    for (size_t i = 0; i < view.image_points_px.size(); ++i) {
+      Eigen::Vector2d& p = view.image_points_px[i];
+      p -= Eigen::Vector2d::Constant(args.pixel_origin);  // to (0, 0) at the top-left pixel's centre
+      if (p.x() < -0.5 || p.y() < -0.5 || p.x() > size->width_px - 0.5 || p.y() > size->height_px - 0.5)
+        return Fail(kExitBadInput, fmt::format("{}.image_points_uv[{}]: ({:.2f}, {:.2f}) is outside the {}x{} image",
+                                               where, i, p.x() + args.pixel_origin, p.y() + args.pixel_origin,
+                                               size->width_px, size->height_px));
+    }
+  }
   if (args.holdout < 0 || args.holdout > static_cast<int>(views.size()) - 3)
     return Fail(kExitBadInput, fmt::format("--holdout {}: must leave at least 3 of the {} images for training",
                                            args.holdout, views.size()));
@@ -118,9 +165,12 @@ int RunCorners(const CalibrateArgs& args) {
             << fmt::format("  training images:    {} ({})\n", train.size(), s.BriefReport());
   for (const auto& v : s.per_view)
     std::cout << fmt::format("    {:<20} {:>3} corners  RMS {:.3f} px  max {:.3f} px\n", v.name, v.num_points, v.rms_px, v.max_px);
+  std::string heldout_record;
   if (!held.empty()) {
     const auto check = camera::EstimateBoardPoses(calibration.camera, held, options);
     if (!check.summary.success) return Fail(kExitJobFailed, "held-out check failed: " + check.summary.message);
+    heldout_record = fmt::format(R"(, "heldout_images": {}, "heldout_rms_px": {:.4f}, "heldout_max_px": {:.4f})",
+                                 held.size(), check.summary.rms_px, check.summary.max_px);
     std::cout << fmt::format("  held-out images:    {} (RMS {:.3f} px, max {:.3f} px)\n", held.size(),
                              check.summary.rms_px, check.summary.max_px);
     for (const auto& v : check.summary.per_view)
@@ -139,6 +189,9 @@ int RunCorners(const CalibrateArgs& args) {
   table.camera = args.camera == "upper" ? camera::CameraId::kUpper : camera::CameraId::kLower;
   table.table = camera::PanoTable::Build(cam, table_options);
   table.model = cam;
+  table.calibration_json = CalibrationRecord("checkerboard", fs::path(args.corners).filename().string(),
+                                             static_cast<int>(train.size()), "images", s.rms_px, s.max_px,
+                                             heldout_record);
   if (const auto written = io::WriteTableFile(args.out, table); !written) return Fail(kExitJobFailed, written.error());
   std::cout << "Pano-mapping table written to " << args.out << "\n";
   return kExitOk;
@@ -148,6 +201,8 @@ int RunCorners(const CalibrateArgs& args) {
 // files written and read back through the same path a user's files take, tables, and the rig.
 int RunDemo(const CalibrateArgs& args) {
   std::error_code ec;
+  if (fs::exists(args.out, ec) && !fs::is_directory(args.out, ec))
+    return Fail(kExitBadInput, "--out " + args.out + ": is a file, expected a folder for the demo's output");
   fs::create_directories(args.out, ec);
   if (ec) return Fail(kExitJobFailed, "cannot create " + args.out + ": " + ec.message());
   io::RigFile rig_file;
@@ -162,17 +217,27 @@ int RunDemo(const CalibrateArgs& args) {
     landmarks.camera = id;
     landmarks.width_px = rig.mirror_options(id).width_px;
     landmarks.height_px = rig.mirror_options(id).height_px;
+    // Written as a user measures them: from the mast's foot O_w. The file keeps CCS positions
+    // relative to the focal point its own pair gives by (3.13), so shift them to that estimate.
+    const Eigen::Vector3d axis_shift(0, 0, seen.focal_height_above_reference_cm);
+    const Eigen::Vector3d near = seen.landmarks[0].p_in_ccs_cm + axis_shift;
+    const Eigen::Vector3d far = seen.landmarks[1].p_in_ccs_cm + axis_shift;
+    const auto focal = camera::FocalPointHeight(near.head<2>().norm(), near.z(), far.head<2>().norm(), far.z());
+    if (!focal) return Fail(kExitJobFailed, "the calibration object's focal pair is degenerate");
     landmarks.landmarks = seen.landmarks;
-    // Written as a user would measure them: from the mast's foot, the focal point unknown.
+    for (camera::Landmark& l : landmarks.landmarks) l.p_in_ccs_cm += axis_shift - Eigen::Vector3d(0, 0, *focal);
     landmarks.focal_pair = seen.focal_pair;
-    landmarks.focal_height_above_reference_cm = seen.focal_height_above_reference_cm;
+    landmarks.focal_height_above_reference_cm = *focal;
     const std::string landmarks_path =
         (fs::path(args.out) / (std::string(camera::CameraName(id)) + ".landmarks.json")).string();
     if (const auto w = io::WriteLandmarksFile(landmarks_path, landmarks); !w)
       return Fail(kExitJobFailed, w.error());
     auto table = CalibrateLandmarksFile(landmarks_path, args);
     if (!table) return Fail(kExitJobFailed, table.error());
-    (id == camera::CameraId::kLower ? rig_file.lower_table : rig_file.upper_table) = table->table;
+    (id == camera::CameraId::kLower ? rig_file.lower_table : rig_file.upper_table) = table->file.table;
+    // The calibrated rig carries the focal heights as measured by (3.13), not the simulator's.
+    (id == camera::CameraId::kLower ? rig_file.rig.lower_focal_height_cm : rig_file.rig.upper_focal_height_cm) =
+        *table->focal_height_cm;
   }
   const std::string rig_path = (fs::path(args.out) / "rig-calibrated.json").string();
   if (const auto w = io::WriteRigFile(rig_path, rig_file, io::TableStorage::kSiblingFiles); !w)
@@ -198,26 +263,33 @@ void AddCalibrateCommand(CLI::App& app, int& exit_code) {
                      ->check(CLI::ExistingDirectory);
   cmd->add_option("--holdout", args->holdout, "With --corners: the last K images are held out to check the fit")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, 1000));
   cmd->add_option("--camera", args->camera, "With --corners: which camera of the rig the table is for")
       ->capture_default_str()
       ->check(CLI::IsMember({"lower", "upper"}));
+  cmd->add_option("--pixel-origin", args->pixel_origin,
+                  "With --corners: the pixel coordinates of the top-left pixel's centre in the corners file "
+                  "(1 for MATLAB-made files such as the OCamCalib and Mei samples)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({0, 1}));
   cmd->add_flag("--decentering", args->decentering,
                 "With --corners: also fit decentering terms (p1, p2) for a slightly tilted mirror");
   auto* demo = cmd->add_flag("--demo", args->demo, "Calibrate both cameras of the default rig from a simulated calibration object");
-  cmd->add_option("--out", args->out, "Output: the table file (with --landmarks/--corners), or a folder (with --demo)")
-      ->required();
-  cmd->add_option("--azimuth-samples", args->azimuth_samples, "Table columns M (3.18)")->capture_default_str()->check(CLI::Range(36, 36000));
-  cmd->add_option("--elevation-samples", args->elevation_samples, "Table rows N (3.19)")->capture_default_str()->check(CLI::Range(8, 100000));
+  // Checked in the callback rather than with ->required(), so that an unknown argument is named first.
+  cmd->add_option("--out", args->out, "Output: the table file (with --landmarks/--corners), or a folder (with --demo)");
+  cmd->add_option("--azimuth-samples", args->azimuth_samples, "Table columns M (3.18)")->capture_default_str()->check(CLI::Range(36, 3600));
+  cmd->add_option("--elevation-samples", args->elevation_samples, "Table rows N (3.19)")->capture_default_str()->check(CLI::Range(8, 3600));
   landmarks->excludes(corners)->excludes(demo);
   corners->excludes(demo)->needs(images);
   images->needs(corners);
   cmd->footer(
       "Examples:\n"
       "  omnihouse calibrate --landmarks lower.landmarks.json --out lower.table.json\n"
-      "  omnihouse calibrate --corners corners_VMRImage.json --images vmr/ --holdout 2 --decentering --out vmr.table.json\n"
+      "  omnihouse calibrate --corners corners_VMRImage.json --images vmr/ --pixel-origin 1 --holdout 2 \\\n"
+      "      --decentering --out vmr.table.json\n"
       "  omnihouse calibrate --demo --out out/");
   cmd->callback([args, cmd, &exit_code] {
+    if (args->out.empty()) throw CLI::RequiredError("--out");
     if (!args->landmarks.empty()) exit_code = RunLandmarks(*args);
     else if (!args->corners.empty()) exit_code = RunCorners(*args);
     else if (args->demo) exit_code = RunDemo(*args);

@@ -26,6 +26,13 @@ check "calibrate --help shows an example" contains "$tmp/chelp" "omnihouse calib
 check "unknown argument exits 2" [ "$code" -eq 2 ]
 check "unknown argument is named" contains "$tmp/unk" "no-such-flag"
 
+"$bin" calibrate --frob >"$tmp/unk3" 2>&1; code=$?
+check "unknown calibrate argument exits 2" [ "$code" -eq 2 ]
+check "unknown calibrate argument is named" contains "$tmp/unk3" "frob"
+
+"$bin" calibrate --demo --out "$tmp/demo" --azimuth-samples 100000 >"$tmp/big" 2>&1; code=$?
+check "an absurd table size exits 2" [ "$code" -eq 2 ]
+
 "$bin" frobnicate >"$tmp/unk2" 2>&1; code=$?
 check "unknown subcommand exits 2" [ "$code" -eq 2 ]
 
@@ -42,14 +49,22 @@ check "demo says where its output went" contains "$tmp/demo.log" "Output written
 check "demo wrote the calibrated rig" [ -s "$tmp/demo/rig-calibrated.json" ]
 check "demo wrote the lower landmarks" [ -s "$tmp/demo/lower.landmarks.json" ]
 check "demo wrote the upper table" [ -s "$tmp/demo/rig-calibrated.upper.table.json" ]
-check "demo reports the focal point found by (3.13)" contains "$tmp/demo.log" "focal point (3.13): 35.00 cm"
-check "demo reports the upper focal point" contains "$tmp/demo.log" "focal point (3.13): 55.00 cm"
+# (3.13) from a focal pair whose far mark was aligned with the near one's noisy pixel: near, not equal.
+focal=$(sed -n 's/.*focal point (3.13): \([0-9.]*\) cm.*/\1/p' "$tmp/demo.log" | tr '\n' ' ')
+check "demo finds the focal points by (3.13) within 1 cm ($focal)" awk -v f="$focal" \
+  'BEGIN { split(f, v, " "); exit !(v[1] > 34 && v[1] < 36 && v[2] > 54 && v[2] < 56) }'
+check "the calibrated rig carries the measured focal height" grep -q '"focal_height": 35.[0-9]' "$tmp/demo/rig-calibrated.json"
 
 "$bin" calibrate --landmarks "$tmp/demo/lower.landmarks.json" --out "$tmp/lower.table.json" >"$tmp/lm.log" 2>&1; code=$?
 check "calibrate --landmarks exits 0" [ "$code" -eq 0 ]
 check "landmark summary prints RMS and max residual" contains "$tmp/lm.log" "RMS .* px, max .* px"
 check "landmark summary prints the elevation range" contains "$tmp/lm.log" "elevation range: *-65"
 check "table file written" contains "$tmp/lower.table.json" '"format": *"omnihouse.pano_table/1"'
+check "table file records its calibration" contains "$tmp/lower.table.json" '"method": *"landmarks"'
+
+"$bin" calibrate --landmarks "$tmp/demo/lower.landmarks.json" --out "$tmp" >"$tmp/dir.log" 2>&1; code=$?
+check "--out naming a folder exits 2 and says so" [ "$code" -eq 2 ]
+check "--out naming a folder is named" contains "$tmp/dir.log" "is a folder"
 
 # A landmark outside the image is refused, naming it.
 sed 's/"pixel": *\[[^]]*\]/"pixel": [900.0, 10.0]/' "$tmp/demo/lower.landmarks.json" >"$tmp/bad.json"
@@ -60,7 +75,7 @@ check "landmark outside the image is named" contains "$tmp/bad.log" "L0"
 # Real checkerboard images, when the shared data is there: the held-out RMS the command reports.
 vmr="${OMNIHOUSE_SHARED_DIR:-}/data/ocamcalib_omni_samples/vmr"
 if [ -f "$vmr/corners_VMRImage.json" ]; then
-  "$bin" calibrate --corners "$vmr/corners_VMRImage.json" --images "$vmr" --holdout 2 --decentering \
+  "$bin" calibrate --corners "$vmr/corners_VMRImage.json" --images "$vmr" --pixel-origin 1 --holdout 2 --decentering \
     --out "$tmp/vmr.table.json" >"$tmp/vmr.log" 2>&1; code=$?
   check "calibrate --corners on VMR exits 0" [ "$code" -eq 0 ]
   heldout=$(sed -n 's/.*held-out images: *2 (RMS \([0-9.]*\) px.*/\1/p' "$tmp/vmr.log")

@@ -13,8 +13,10 @@ namespace omnihouse::io {
 // Reads a checkerboard corners JSON file:
 //   {"note": "free text", "images": [{"image": "name.jpg", "image_points_uv": [[u, v], ...],
 //                                     "board_points_xyz_mm": [[X, Y, Z], ...]}, ...]}
-// The views in file order, view.name = the "image" field. u, v in px ((0, 0) the centre of the
-// top-left pixel, as the file stores them); X, Y, Z in mm on the board plane (Z must be 0); point
+// The views in file order, view.name = the "image" field. u, v in px exactly as the file stores
+// them: no origin shift is applied, although the repo's convention is (0, 0) the centre of the
+// top-left pixel and the shipped VMR and Mei files appear 1-based (MATLAB); the CLI's
+// --pixel-origin 1 subtracts the 1 px (docs/formats.md). X, Y, Z in mm on the board plane (Z must be 0); point
 // i of both lists match. "note" (a string) is optional; any other key, at the top level or in an
 // image, is an error. Never throws. Errors name the file, the field as a JSON path and what was
 // expected (JSON syntax errors their line and column): an unreadable file, strict-JSON errors

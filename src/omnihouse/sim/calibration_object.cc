@@ -36,11 +36,13 @@ CalibrationObservation ObserveCalibrationObject(const camera::Rig& rig, camera::
     return d;
   };
 
-  // The focal pair: one ray, two marks, the far one at the ray's reach and the near one at 40 %
-  // of it (noise-free pixels would coincide; each mark gets its own detection noise).
+  // The focal pair: a near mark at 40 % of its ray's reach, and a far mark placed, as a person
+  // would, where it covers the near one in the image: on the ray of the near mark's detected pixel.
+  // So the detection noise enters (3.13) as it would for real.
   const camera::Ray pair_ray{0.3, 0.5 * (mirror.min_elevation_rad() + mirror.max_elevation_rad())};
   add(pair_ray, 0.4 * reach(pair_ray));
-  add(pair_ray, reach(pair_ray));
+  const camera::Ray covering = mirror.Unproject(out[0].pixel).value_or(pair_ray);
+  add(covering, reach(covering));
   observation.focal_pair = {out[0].id, out[1].id};
 
   // Marks at elevations spread evenly over the field of view, staggered from pole to pole.

@@ -26,7 +26,8 @@ struct CalibrationObjectOptions {
 // What one camera sees of the calibration object.
 struct CalibrationObservation {
   std::vector<camera::Landmark> landmarks;  // positions in the camera's CCS, cm
-  // The first two landmarks lie on one ray (horizontal distances 60 and 150 cm): the focal pair.
+  // The first two landmarks are the focal pair: a near mark at 40 % of its ray's reach and a far
+  // one placed where it covers the near mark in the image (on the ray of its detected pixel).
   std::array<std::string, 2> focal_pair;
   // Where the focal point O_m sits along the camera's Z axis above the mast's foot O_w, cm: what a
   // user measuring from the floor would have to find by (3.13) (negative for the inverted camera).
