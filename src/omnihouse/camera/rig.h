@@ -34,6 +34,11 @@ struct RigOptions {
   double upper_focal_height_cm = 55.0;  // MH_2: height of the upper mirror's focal point, > MH_1
   Mount lower_mount = Mount::kUpright;
   Mount upper_mount = Mount::kInverted;
+  // Each camera's turn about the mast axis after its mount: the angle from X_local to the
+  // direction its CCS X axis ends up in, counter-clockwise seen from above, radians. 0 puts the
+  // image's x along the vehicle's right (upright) or left (inverted).
+  double lower_yaw_rad = 0.0;
+  double upper_yaw_rad = 0.0;
   double l_bias_cm = 5.0;               // |V O_local| of (4.2), along V_y (forward), may be 0 or negative
 
   // Empty when valid; otherwise the first violated constraint, naming the camera.
@@ -50,8 +55,11 @@ class Rig {
 
   const MirrorOptions& mirror_options(CameraId id) const;
   double focal_height_cm(CameraId id) const;
+  Mount mount(CameraId id) const;
+  double yaw_rad(CameraId id) const;
 
-  // The camera's CCS to CCS_local and back (a turn by its mount and a lift by its focal height).
+  // The camera's CCS to CCS_local and back (a turn by its mount, its yaw about the mast, and a
+  // lift by its focal height).
   Eigen::Vector3d LocalFromCcs(CameraId id, const Eigen::Vector3d& p_in_ccs) const;
   Eigen::Vector3d CcsFromLocal(CameraId id, const Eigen::Vector3d& p_in_local) const;
   // A ray's direction in the CCS to the same direction expressed in CCS_local axes, and back.

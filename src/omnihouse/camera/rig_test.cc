@@ -141,6 +141,39 @@ TEST_F(RigTest, GlobalFloorPointsThroughVehiclePose) {
   EXPECT_LT(worst, 0.01);
 }
 
+// A camera turned about the mast: CCS <-> CCS_local stays a rigid round trip, rays and points agree,
+// and floor points still come back through the table.
+TEST(Rig, YawAboutTheMast) {
+  RigOptions options;
+  options.lower_yaw_rad = 0.3;
+  options.upper_yaw_rad = -1.2;
+  const Rig rig(options);
+  const HyperboloidalMirror lower(options.lower_mirror);
+  const PanoTable table = ExactTable(lower);
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> coord(-300, 300), height(0, 250);
+  for (int k = 0; k < 500; ++k) {
+    const Eigen::Vector3d p(coord(rng), coord(rng), height(rng));
+    for (const CameraId id : {CameraId::kLower, CameraId::kUpper}) {
+      const Eigen::Vector3d q = rig.CcsFromLocal(id, p);
+      EXPECT_LT((rig.LocalFromCcs(id, q) - p).norm(), 1e-10);
+      // The ray towards q in the CCS points, in CCS_local axes, from the focal point towards p.
+      const Ray local = rig.LocalRayFromCcs(id, Ray{std::atan2(q.y(), q.x()), std::atan2(q.z(), q.head<2>().norm())});
+      const Eigen::Vector3d d = p - Eigen::Vector3d(0, 0, rig.focal_height_cm(id));
+      EXPECT_NEAR(std::remainder(local.azimuth_rad - std::atan2(d.y(), d.x()), 2 * kPi), 0, 1e-10);
+      EXPECT_NEAR(local.elevation_rad, std::atan2(d.z(), d.head<2>().norm()), 1e-10);
+      const Ray back = rig.CcsRayFromLocal(id, local);
+      EXPECT_NEAR(std::remainder(back.azimuth_rad - std::atan2(q.y(), q.x()), 2 * kPi), 0, 1e-10);
+    }
+  }
+  for (int k = 0; k < 36; ++k) {
+    const Eigen::Vector3d p(150 * std::cos(k * 0.17), 150 * std::sin(k * 0.17), 0);
+    const auto ray = table.Inverse(*lower.Project(rig.CcsFromLocal(CameraId::kLower, p)));
+    ASSERT_TRUE(ray);
+    EXPECT_LT((*rig.FloorPoint(*ray) - p).norm(), 1e-3);
+  }
+}
+
 TEST(RigOptions, CheckNamesTheCamera) {
   RigOptions o;
   o.upper_mirror.focal_px = -3;

@@ -73,12 +73,15 @@ bool ReadCameraTable(ObjectFields& camera_fields, camera::CameraId id, const cam
 }
 
 void ReadCamera(ObjectFields& f, camera::CameraId id, const std::string& base_dir, camera::MirrorOptions* mirror,
-                camera::Mount* mount, double* focal_height_cm, std::optional<camera::PanoTable>* table) {
+                camera::Mount* mount, double* focal_height_cm, double* yaw_rad,
+                std::optional<camera::PanoTable>* table) {
   int mount_index = 0;
   if (f.Choice("mount", {kMountNames[0], kMountNames[1]}, &mount_index)) {
     *mount = mount_index == 0 ? camera::Mount::kUpright : camera::Mount::kInverted;
   }
   f.Number("focal_height", focal_height_cm);
+  double yaw_deg = 0.0;
+  if (f.OptionalNumber("yaw_deg", &yaw_deg)) *yaw_rad = RadiansFromFileDegrees(yaw_deg);
   ObjectFields mirror_fields = f.Object("mirror");
   if (!f.reader().ok() || !ReadMirror(mirror_fields, mirror)) return;
   if (!ReadCameraTable(f, id, *mirror, base_dir, table)) return;
@@ -106,10 +109,10 @@ Result<RigFile> ParseRigDocument(const Json& doc, const std::string& source, con
   ObjectFields cameras = root.Object("cameras");
   ObjectFields lower = cameras.Object("lower");
   ReadCamera(lower, camera::CameraId::kLower, base_dir, &rig.lower_mirror, &rig.lower_mount,
-             &rig.lower_focal_height_cm, &file.lower_table);
+             &rig.lower_focal_height_cm, &rig.lower_yaw_rad, &file.lower_table);
   ObjectFields upper = cameras.Object("upper");
   ReadCamera(upper, camera::CameraId::kUpper, base_dir, &rig.upper_mirror, &rig.upper_mount,
-             &rig.upper_focal_height_cm, &file.upper_table);
+             &rig.upper_focal_height_cm, &rig.upper_yaw_rad, &file.upper_table);
   cameras.Finish();
   if (reader.ok() && !(rig.lower_focal_height_cm > 0)) {
     lower.Fail("focal_height", "expected a positive height (MH1) in cm, got " + FormatNumber(rig.lower_focal_height_cm));
@@ -146,10 +149,11 @@ Json MirrorToJson(const camera::MirrorOptions& m) {
   return j;
 }
 
-Json CameraToJson(const camera::MirrorOptions& mirror, camera::Mount mount, double focal_height_cm) {
+Json CameraToJson(const camera::MirrorOptions& mirror, camera::Mount mount, double focal_height_cm, double yaw_rad) {
   Json j = Json::object();
   j["mount"] = kMountNames[mount == camera::Mount::kUpright ? 0 : 1];
   j["focal_height"] = focal_height_cm;
+  if (yaw_rad != 0.0) j["yaw_deg"] = FileDegreesFromRadians(yaw_rad);
   j["mirror"] = MirrorToJson(mirror);
   return j;
 }
@@ -165,8 +169,8 @@ Json RigToJson(const RigFile& file) {
                   {"height", file.vehicle.height_cm},
                   {"wheel_diameter", file.vehicle.wheel_diameter_cm},
                   {"l_bias", rig.l_bias_cm}};
-  j["cameras"] = {{"lower", CameraToJson(rig.lower_mirror, rig.lower_mount, rig.lower_focal_height_cm)},
-                  {"upper", CameraToJson(rig.upper_mirror, rig.upper_mount, rig.upper_focal_height_cm)}};
+  j["cameras"] = {{"lower", CameraToJson(rig.lower_mirror, rig.lower_mount, rig.lower_focal_height_cm, rig.lower_yaw_rad)},
+                  {"upper", CameraToJson(rig.upper_mirror, rig.upper_mount, rig.upper_focal_height_cm, rig.upper_yaw_rad)}};
   j["odometer"] = {{"drift_coefficients", file.drift.coeffs}};
   return j;
 }

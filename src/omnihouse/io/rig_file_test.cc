@@ -59,6 +59,8 @@ void ExpectSameRig(const RigFile& a, const RigFile& b) {
   EXPECT_EQ(a.vehicle.height_cm, b.vehicle.height_cm);
   EXPECT_EQ(a.vehicle.wheel_diameter_cm, b.vehicle.wheel_diameter_cm);
   EXPECT_EQ(a.drift.coeffs, b.drift.coeffs);
+  EXPECT_NEAR(a.rig.lower_yaw_rad, b.rig.lower_yaw_rad, 1e-15);
+  EXPECT_NEAR(a.rig.upper_yaw_rad, b.rig.upper_yaw_rad, 1e-15);
   EXPECT_EQ(a.lower_table.has_value(), b.lower_table.has_value());
   EXPECT_EQ(a.upper_table.has_value(), b.upper_table.has_value());
 }
@@ -80,6 +82,7 @@ RigFile SampleRig() {
   file.rig.upper_mirror.center_px = {321.25, 238.0};
   file.rig.upper_focal_height_cm = 57.3;
   file.rig.l_bias_cm = -2.5;
+  file.rig.upper_yaw_rad = 0.25;
   file.vehicle.wheel_diameter_cm = 18.5;
   file.drift.coeffs = {0.0, -0.002, 0.0004, -1.4e-6};
   file.lower_table = SmallTable(-65, 10);
@@ -106,6 +109,7 @@ TEST(RigFile, RoundTripWithSiblingTables) {
   EXPECT_TRUE(std::filesystem::exists(dir.File("myrig.lower.table.json")));
   EXPECT_TRUE(std::filesystem::exists(dir.File("myrig.upper.table.json")));
   EXPECT_CONTAINS(Slurp(path), "\"table\": \"myrig.lower.table.json\"");
+  EXPECT_CONTAINS(Slurp(path), "\"yaw_deg\": 14.32394");
   // The tables are plain table files.
   Result<TableFile> lower = ReadTableFile(dir.File("myrig.lower.table.json"));
   ASSERT_TRUE(lower.ok()) << lower.error();
