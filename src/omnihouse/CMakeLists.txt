@@ -3,6 +3,7 @@
 add_subdirectory(geometry)
 add_subdirectory(camera)
 add_subdirectory(odometry)
+add_subdirectory(robot)
 add_subdirectory(sim)
 add_subdirectory(io)
 add_subdirectory(cli)
