@@ -12,6 +12,8 @@
 #include <ceres/ceres.h>
 #include <ceres/rotation.h>
 #include <gtest/gtest.h>
+
+#include "omnihouse/testing/shared_dir.h"
 #include <opencv2/ccalib/omnidir.hpp>
 #include <opencv2/core.hpp>
 
@@ -264,15 +266,7 @@ TEST(CheckerboardCalibration, RecoversSyntheticDecentering) {
 // ---------------------------------------------------------------------------------------------
 // Real data: ours vs cv::omnidir (Mei's unified model) on the same corners and split.
 
-// The environment variable first (CTest sets it; a user may override it), then the path CMake was
-// configured with, so running the binary by hand from any folder still finds the real data.
-std::filesystem::path SharedDir() {
-  if (const char* env = std::getenv("OMNIHOUSE_SHARED_DIR"); env && *env) return std::filesystem::path(env);
-#ifndef OMNIHOUSE_SHARED_DIR_DEFAULT
-#error "OMNIHOUSE_SHARED_DIR_DEFAULT is set by omnihouse_add_test (cmake/omnihouse.cmake)"
-#endif
-  return std::filesystem::path(OMNIHOUSE_SHARED_DIR_DEFAULT);
-}
+using omnihouse::testing::SharedDir;
 
 // Mei's unified projection as cv::omnidir implements it (Mei & Rives, ICRA 2007): unit sphere,
 // shift by xi, pinhole, radial-tangential distortion (k1, k2, p1, p2), K with skew.

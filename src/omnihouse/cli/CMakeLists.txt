@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: MIT
-add_executable(omnihouse main.cc calibrate_command.cc)
+add_executable(omnihouse main.cc calibrate_command.cc gen_room_command.cc)
 target_include_directories(omnihouse PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(omnihouse PRIVATE omnihouse_io omnihouse_sim omnihouse_camera CLI11::CLI11 spdlog::spdlog)
 # The command lives at build/omnihouse, as the README says.

@@ -16,6 +16,7 @@
 #include "omnihouse/camera/pano_table.h"
 #include "omnihouse/camera/rig.h"
 #include "omnihouse/cli/exit_codes.h"
+#include "omnihouse/cli/output_paths.h"
 #include "omnihouse/io/corners_file.h"
 #include "omnihouse/io/image_file.h"
 #include "omnihouse/io/landmarks_file.h"
@@ -105,15 +106,6 @@ Result<LandmarkTable> CalibrateLandmarksFile(const std::string& path, const Cali
   return table;
 }
 
-// Refuses an output path that cannot be written before any work is done.
-std::optional<std::string> OutputFileProblem(const std::string& out) {
-  std::error_code ec;
-  const fs::path path(out);
-  if (fs::is_directory(path, ec)) return "--out " + out + ": is a folder, expected a file name";
-  const fs::path parent = path.has_parent_path() ? path.parent_path() : fs::path(".");
-  if (!fs::is_directory(parent, ec)) return "--out " + out + ": the folder " + parent.string() + " does not exist";
-  return std::nullopt;
-}
 
 int RunLandmarks(const CalibrateArgs& args) {
   if (const auto problem = OutputFileProblem(args.out)) return Fail(kExitBadInput, *problem);

@@ -87,5 +87,29 @@ else
   echo "skipped: real calibration data not present"
 fi
 
+# gen-room: a valid room, the same bytes for the same seed, other bytes for another seed.
+"$bin" gen-room --help >"$tmp/ghelp" 2>&1; code=$?
+check "gen-room --help exits 0 and shows an example" [ "$code" -eq 0 ]
+check "gen-room --help example" contains "$tmp/ghelp" "omnihouse gen-room --seed"
+"$bin" gen-room --seed 7 --walls 12 --out "$tmp/room7.json" >"$tmp/gen.log" 2>&1; code=$?
+check "gen-room exits 0" [ "$code" -eq 0 ]
+check "gen-room writes a room file" contains "$tmp/room7.json" '"format": *"omnihouse.room/1"'
+check "gen-room names the room by seed and walls" contains "$tmp/room7.json" '"name": *"generated-7-12"'
+check "gen-room reports walls, perimeter, area, openings and path" \
+  bash -c "grep -q 'walls: *12' '$tmp/gen.log' && grep -q 'perimeter:' '$tmp/gen.log' && grep -q 'area:' '$tmp/gen.log' \
+    && grep -q 'openings:' '$tmp/gen.log' && grep -q 'room7.json' '$tmp/gen.log'"
+"$bin" gen-room --seed 7 --walls 12 --out "$tmp/room7b.json" >/dev/null 2>&1
+check "gen-room: same seed, same bytes" cmp -s "$tmp/room7.json" "$tmp/room7b.json"
+"$bin" gen-room --seed 8 --walls 12 --out "$tmp/room8.json" >/dev/null 2>&1
+check "gen-room: another seed, another room" bash -c "! cmp -s '$tmp/room7.json' '$tmp/room8.json'"
+"$bin" gen-room --seed 7 --walls 7 --out "$tmp/odd.json" >"$tmp/odd.log" 2>&1; code=$?
+check "gen-room with an odd wall count exits 2" [ "$code" -eq 2 ]
+check "gen-room names the odd --walls" contains "$tmp/odd.log" "\-\-walls: 7 is odd"
+check "gen-room with an odd wall count writes nothing" [ ! -e "$tmp/odd.json" ]
+"$bin" gen-room --walls 8 --out "$tmp/noseed.json" >"$tmp/noseed.log" 2>&1; code=$?
+check "gen-room without --seed exits 2" [ "$code" -eq 2 ]
+"$bin" gen-room --seed 1 --out "$tmp/no/such/folder/r.json" >"$tmp/nodir.log" 2>&1; code=$?
+check "gen-room into a missing folder exits 2" [ "$code" -eq 2 ]
+
 echo "$passes passed, $failures failed"
 [ "$failures" -eq 0 ]

@@ -6,6 +6,7 @@
 
 #include "omnihouse/cli/calibrate_command.h"
 #include "omnihouse/cli/exit_codes.h"
+#include "omnihouse/cli/gen_room_command.h"
 
 int main(int argc, char** argv) {
   using namespace omnihouse::cli;
@@ -16,6 +17,7 @@ int main(int argc, char** argv) {
 
   int exit_code = kExitOk;
   AddCalibrateCommand(app, exit_code);
+  AddGenRoomCommand(app, exit_code);
 
   try {
     app.parse(argc, argv);

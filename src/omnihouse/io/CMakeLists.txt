@@ -7,7 +7,8 @@ omnihouse_add_library(io
     table_file.cc
     rig_file.cc
     landmarks_file.cc
-  PUBLIC_DEPS omnihouse_camera omnihouse_odometry
+    room_file.cc
+  PUBLIC_DEPS omnihouse_camera omnihouse_odometry omnihouse_sim
   PRIVATE_DEPS nlohmann_json::nlohmann_json opencv_imgcodecs
 )
 omnihouse_add_test(io corners_file_test DEPS nlohmann_json::nlohmann_json)
@@ -15,3 +16,4 @@ omnihouse_add_test(io json_fields_test DEPS nlohmann_json::nlohmann_json)
 omnihouse_add_test(io table_file_test DEPS nlohmann_json::nlohmann_json)
 omnihouse_add_test(io rig_file_test DEPS nlohmann_json::nlohmann_json)
 omnihouse_add_test(io landmarks_file_test DEPS nlohmann_json::nlohmann_json)
+omnihouse_add_test(io room_file_test DEPS nlohmann_json::nlohmann_json)

@@ -2,6 +2,13 @@
 omnihouse_add_library(sim
   SOURCES
     calibration_object.cc
-  PUBLIC_DEPS omnihouse_camera
+    room.cc
+    room_generator.cc
+    simulated_vehicle.cc
+  PUBLIC_DEPS omnihouse_camera omnihouse_odometry omnihouse_robot omnihouse_geometry
+  PRIVATE_DEPS ${OpenCV_LIBS}
 )
 omnihouse_add_test(sim calibration_object_test)
+omnihouse_add_test(sim simulated_vehicle_test)
+omnihouse_add_test(sim room_test)
+omnihouse_add_test(sim room_generator_test)

@@ -1,0 +1,102 @@
+// SPDX-License-Identifier: MIT
+#include "omnihouse/cli/gen_room_command.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+
+#include <spdlog/fmt/fmt.h>
+
+#include "omnihouse/cli/exit_codes.h"
+#include "omnihouse/geometry/polygon.h"
+#include "omnihouse/cli/output_paths.h"
+#include "omnihouse/io/room_file.h"
+#include "omnihouse/sim/room_generator.h"
+
+namespace omnihouse::cli {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+
+struct GenRoomArgs {
+  unsigned seed = 0;
+  sim::RoomGeneratorOptions options;
+  std::string out;
+};
+
+int Fail(int code, const std::string& message) {
+  std::cerr << "omnihouse gen-room: " << message << "\n";
+  return code;
+}
+
+
+
+std::string Plural(int n, const char* one, const char* many) { return fmt::format("{} {}", n, n == 1 ? one : many); }
+
+int Run(const GenRoomArgs& args) {
+  // Option values CLI11 cannot check alone (even wall counts, cross-field ranges) are usage errors.
+  if (std::string problem = args.options.Check(); !problem.empty()) {
+    // Name the flag the user typed for the options this command exposes.
+    for (const auto& [field, flag] : {std::pair{"walls:", "--walls"}, std::pair{"min_wall_cm:", "--min-wall"},
+                                      std::pair{"max_wall_cm:", "--max-wall"}})
+      if (problem.rfind(field, 0) == 0) problem = std::string(flag) + problem.substr(std::string(field).size() - 1);
+    return Fail(kExitBadInput, problem);
+  }
+  if (const auto problem = OutputFileProblem(args.out)) return Fail(kExitBadInput, *problem);
+  const Result<sim::Room> room = sim::GenerateRoom(args.seed, args.options);
+  if (!room) return Fail(kExitJobFailed, room.error());
+  if (const auto written = io::WriteRoomFile(args.out, *room, args.options.footprint); !written)
+    return Fail(kExitJobFailed, written.error());
+
+  double perimeter = 0.0, shortest = 1e300, longest = 0.0;
+  for (int k = 0; k < room->wall_count(); ++k) {
+    const double length = room->WallLength(k);
+    perimeter += length;
+    shortest = std::min(shortest, length);
+    longest = std::max(longest, length);
+  }
+  int doors = 0, windows = 0;
+  for (const sim::Opening& o : room->openings) (o.type == sim::Opening::Type::kDoor ? doors : windows)++;
+  std::cout << fmt::format("Room {} written to {}\n", room->name, fs::absolute(args.out).lexically_normal().string())
+            << fmt::format("  walls:      {} ({:.0f} to {:.0f} cm)\n", room->wall_count(), shortest, longest)
+            << fmt::format("  perimeter:  {:.0f} cm\n", perimeter)
+            << fmt::format("  area:       {:.2f} m^2\n", geometry::SignedArea(room->corners) / 1e4)
+            << fmt::format("  ceiling:    {:.0f} cm\n", room->ceiling_height_cm)
+            << fmt::format("  openings:   {}, {}\n", Plural(doors, "door", "doors"), Plural(windows, "window", "windows"))
+            << fmt::format("  start:      ({:.0f}, {:.0f}) cm, heading {:.0f} deg, wall 0 on the left\n",
+                           room->start.x_cm, room->start.y_cm, room->start.heading_rad * kRadToDeg);
+  return kExitOk;
+}
+
+}  // namespace
+
+void AddGenRoomCommand(CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<GenRoomArgs>();
+  sim::RoomGeneratorOptions& o = args->options;
+  CLI::App* cmd = app.add_subcommand("gen-room", "Generate a random valid rectilinear room file (omnihouse.room/1)");
+  // --seed and --out are checked in the callback rather than with ->required(), so that an unknown
+  // argument is named first.
+  auto* seed = cmd->add_option("--seed", args->seed, "Random seed: the same seed and options give the same room");
+  cmd->add_option("--walls", o.walls, "Number of walls, even, 4..24")->capture_default_str();
+  cmd->add_option("--min-wall", o.min_wall_cm, "Shortest wall, cm")->capture_default_str();
+  cmd->add_option("--max-wall", o.max_wall_cm, "Longest wall, cm (and the largest extent of the room)")
+      ->capture_default_str();
+  cmd->add_option("--out", args->out, "Output room file (JSON)");
+  cmd->footer(
+      "Doors (80-95 cm wide, 200-210 cm high) and windows are put on random walls; the start pose is\n"
+      "beside wall 0 with the wall on the robot's left, 45 cm from it.\n"
+      "Example:\n"
+      "  omnihouse gen-room --seed 7 --walls 12 --out room.json");
+  cmd->callback([args, seed, &exit_code] {
+    if (seed->count() == 0) throw CLI::RequiredError("--seed");
+    if (args->out.empty()) throw CLI::RequiredError("--out");
+    exit_code = Run(*args);
+  });
+}
+
+}  // namespace omnihouse::cli

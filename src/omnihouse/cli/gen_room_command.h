@@ -1,0 +1,12 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace omnihouse::cli {
+
+// `omnihouse gen-room`: a random valid rectilinear room (sim::GenerateRoom) written as an
+// omnihouse.room/1 file. Sets exit_code when the command runs.
+void AddGenRoomCommand(CLI::App& app, int& exit_code);
+
+}  // namespace omnihouse::cli

@@ -1,0 +1,84 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace omnihouse::sim {
+
+// A door or a window: a flat object on one wall (DESIGN.md, room.json).
+struct Opening {
+  enum class Type { kDoor, kWindow };
+  Type type = Type::kDoor;
+  int wall = 0;            // wall k runs from corner k to corner k + 1
+  double offset_cm = 0.0;  // from corner k along the wall to the opening's near edge
+  double width_cm = 0.0;
+  double bottom_cm = 0.0;  // heights above the floor; a door has bottom 0
+  double top_cm = 0.0;
+};
+
+// Linear RGB albedo in [0, 1] of each surface; the defaults are DESIGN.md's.
+struct Materials {
+  Eigen::Vector3d floor{0.8, 0.8, 0.8};
+  Eigen::Vector3d wall{0.85, 0.85, 0.85};
+  Eigen::Vector3d ceiling{0.9, 0.9, 0.9};
+  Eigen::Vector3d mopboard{0.12, 0.12, 0.12};
+  Eigen::Vector3d door{0.2, 0.2, 0.2};
+  Eigen::Vector3d window{0.08, 0.08, 0.08};
+};
+
+// The robot's start pose in the room's frame: position of the vehicle origin V and the forward
+// heading, counter-clockwise from +x.
+struct StartPose {
+  double x_cm = 0.0;
+  double y_cm = 0.0;
+  double heading_rad = 0.0;
+};
+
+// The ground truth of an empty room (omnihouse.room/1): the floor polygon, counter-clockwise seen
+// from above, walls at right angles, the ceiling, the mopboard, doors and windows, the start pose.
+// Only the simulator and eval/ may see it (DESIGN.md, "Honesty rules").
+struct Room {
+  std::string name;
+  std::string description;
+  std::vector<Eigen::Vector2d> corners;  // cm
+  double ceiling_height_cm = 250.0;
+  double mopboard_height_cm = 8.0;
+  Materials materials;
+  std::vector<Opening> openings;
+  StartPose start;
+
+  int wall_count() const { return static_cast<int>(corners.size()); }
+  // Wall k's end points and length.
+  Eigen::Vector2d WallStart(int k) const { return corners[k]; }
+  Eigen::Vector2d WallEnd(int k) const { return corners[(k + 1) % corners.size()]; }
+  double WallLength(int k) const { return (WallEnd(k) - WallStart(k)).norm(); }
+};
+
+// The vehicle's footprint for collision checks, in the VCS (V_x right, V_y forward), cm: the
+// Pioneer 3-DX body (44 long, 38 wide) centred on the wheel axle's midpoint V.
+struct Footprint {
+  double length_cm = 44.0;  // along V_y
+  double width_cm = 38.0;   // along V_x
+};
+
+// Where a room breaks a rule of omnihouse.room/1: `field` is the JSON path of the offending value
+// (e.g. "corners[3]", "openings[1].offset", "start") and `message` says what was expected.
+struct RoomProblem {
+  std::string field;
+  std::string message;
+};
+
+// Checks every rule of omnihouse.room/1 in this version: at least 4 corners, a simple
+// counter-clockwise polygon, no zero-length walls, adjacent walls perpendicular, openings inside
+// their wall and not overlapping (a door reaches the floor; bottom < top <= ceiling), a start
+// pose inside the room whose footprint touches no wall, positive heights, finite numbers, albedos
+// in [0, 1]. Returns the first problem found, or nullopt for a valid room. Pure geometry, no
+// tolerance beyond the stated ones (walls >= 1 cm, |cos| <= 1e-6 between adjacent walls); a
+// footprint that is not positive and finite is reported at the field "footprint".
+std::optional<RoomProblem> ValidateRoom(const Room& room, const Footprint& footprint = {});
+
+}  // namespace omnihouse::sim

@@ -1,0 +1,82 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <string>
+
+#include "omnihouse/geometry/result.h"
+#include "omnihouse/sim/room.h"
+
+namespace omnihouse::sim {
+
+// How GenerateRoom draws a random rectilinear room. Lengths in cm. All drawn lengths and heights
+// are whole centimetres, so that generated rooms are exact in binary and in their JSON.
+struct RoomGeneratorOptions {
+  // Number of walls (= corners). Even, 4..24: a rectilinear polygon has an even number of sides.
+  int walls = 8;
+  // Every wall's length lies in [min_wall_cm, max_wall_cm]; 1 <= min, and with more than 4 walls
+  // max >= 2 min (cutting a notch splits a wall into two parts of at least min). The room's
+  // bounding box is at most max_wall_cm on each side.
+  double min_wall_cm = 60;
+  double max_wall_cm = 1200;
+  // Walls that do not share a corner are at least this far apart (segment distance), so that no
+  // wall pinches another part of the room shut; 0..min_wall_cm.
+  double min_clearance_cm = 60;
+  // Ceiling height, uniform in [min, max]; min >= door_top_max_cm + 20 and leaves room for the
+  // smallest window (window_bottom_max_cm + window_height_min_cm + 20).
+  double min_ceiling_cm = 240;
+  double max_ceiling_cm = 300;
+  double mopboard_height_cm = 8;  // > 0, below window_bottom_min_cm
+
+  // Doors: the count is uniform in [min_doors, max_doors] (0..8). bottom 0, width and top uniform
+  // in their ranges. No door is put on the stretch of wall 0 beside the start pose, where the
+  // robot first aligns itself with the mopboard.
+  int min_doors = 1;
+  int max_doors = 2;
+  double door_width_min_cm = 80;
+  double door_width_max_cm = 95;
+  double door_top_min_cm = 200;
+  double door_top_max_cm = 210;
+  // Windows: the count is uniform in [min_windows, max_windows] (0..8); bottom above the
+  // mopboard, top at most ceiling - 20 (the height is cut to fit under the ceiling).
+  int min_windows = 0;
+  int max_windows = 3;
+  double window_width_min_cm = 60;
+  double window_width_max_cm = 150;
+  double window_bottom_min_cm = 80;
+  double window_bottom_max_cm = 120;
+  double window_height_min_cm = 60;
+  double window_height_max_cm = 120;
+  // Openings keep this far from their wall's ends and from each other on one wall, >= 0.
+  double opening_margin_cm = 10;
+
+  // The start pose: beside wall 0, the wall on the robot's left, heading opposite to wall 0's
+  // direction (so the robot travels clockwise), V start_distance_cm from wall 0 and
+  // start_from_corner_cm from corner 1 measured along wall 0. The footprint must keep at least
+  // start_clearance_cm from every wall (so start_distance_cm - width / 2 and
+  // start_from_corner_cm - length / 2 must both be >= start_clearance_cm).
+  double start_distance_cm = 45;
+  double start_from_corner_cm = 75;
+  double start_clearance_cm = 10;
+  Footprint footprint;
+
+  // Whole rooms drawn before giving up, >= 1; each notch gets notch_attempts draws, >= 1.
+  int max_attempts = 200;
+  int notch_attempts = 40;
+
+  // The first violated constraint, cross-field ones included, as a message; empty when valid.
+  std::string Check() const;
+};
+
+// A random valid rectilinear room, the same for the same seed and options on any platform and
+// standard library (std::mt19937's raw output with our own mapping to ranges). Method: a random
+// rectangle (corner 0 at the origin), then (walls - 4) / 2 rectangular notches cut at random
+// convex corners, each kept only when every wall stays in [min_wall_cm, max_wall_cm] and
+// min_clearance_cm from the walls it does not touch; the corners are then renumbered so that a
+// random wall long enough for the start pose is wall 0; then the ceiling, doors and windows
+// (placed on random walls long enough, best effort: an opening that does not fit after a few
+// draws is left out) and the start pose. The room is named "generated-<seed>-<walls>" and
+// passes ValidateRoom(room, options.footprint). Fails (with the reason) when options.Check()
+// does, or when no room was found in max_attempts draws (e.g. too many walls for the lengths).
+Result<Room> GenerateRoom(unsigned seed, const RoomGeneratorOptions& options = {});
+
+}  // namespace omnihouse::sim
