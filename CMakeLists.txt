@@ -30,6 +30,10 @@ if(OMNIHOUSE_BUILD_BENCH)
 endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# GCC 12 warns falsely about std::string concatenation inlined from libstdc++ (GCC bug 105329).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
 
 include(cmake/omnihouse.cmake)
 
