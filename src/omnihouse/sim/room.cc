@@ -2,7 +2,6 @@
 #include "omnihouse/sim/room.h"
 
 #include <algorithm>
-#include <array>
 #include <charconv>
 #include <cmath>
 #include <initializer_list>
@@ -10,6 +9,7 @@
 #include <numbers>
 #include <utility>
 
+#include "omnihouse/geometry/polygon.h"
 #include "omnihouse/geometry/pose2.h"
 
 namespace omnihouse::sim {
@@ -49,111 +49,6 @@ std::string Rgb(const Eigen::Vector3d& c) {
 std::string Index(std::string_view array, int k) { return std::string(array) + "[" + std::to_string(k) + "]"; }
 
 RoomProblem Problem(std::string field, std::string message) { return {std::move(field), std::move(message)}; }
-
-// ---- 2-D helpers ----------------------------------------------------------------------------
-
-double Cross(const Eigen::Vector2d& u, const Eigen::Vector2d& v) { return u.x() * v.y() - u.y() * v.x(); }
-
-// Twice the signed area of the polygon (shoelace), positive when counter-clockwise.
-double TwiceSignedArea(const std::vector<Eigen::Vector2d>& polygon) {
-  double sum = 0.0;
-  for (size_t k = 0; k < polygon.size(); ++k) sum += Cross(polygon[k], polygon[(k + 1) % polygon.size()]);
-  return sum;
-}
-
-// Distance from p to the segment [a, b] (a point when a == b).
-double PointSegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  const Eigen::Vector2d ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (a + t * ab - p).norm();
-}
-
-// Where the segments [a0, a1] and [b0, b1] meet, if they share any point: the crossing point, or
-// for touching or overlapping segments a shared end point. Exact for crossings decided by the
-// signs of the orientation tests; touching is decided with the (exact) zero of those tests.
-std::optional<Eigen::Vector2d> SegmentsMeet(const Eigen::Vector2d& a0, const Eigen::Vector2d& a1,
-                                            const Eigen::Vector2d& b0, const Eigen::Vector2d& b1) {
-  const double d1 = Cross(a1 - a0, b0 - a0);
-  const double d2 = Cross(a1 - a0, b1 - a0);
-  const double d3 = Cross(b1 - b0, a0 - b0);
-  const double d4 = Cross(b1 - b0, a1 - b0);
-  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) {
-    return b0 + (d1 / (d1 - d2)) * (b1 - b0);  // proper crossing: b0, b1 lie |d1| : |d2| from line a
-  }
-  // A point lying exactly on the other segment (collinear with it and within its bounding box).
-  const auto on = [](const Eigen::Vector2d& p, const Eigen::Vector2d& s0, const Eigen::Vector2d& s1, double d) {
-    return d == 0.0 && p.x() >= std::min(s0.x(), s1.x()) && p.x() <= std::max(s0.x(), s1.x()) &&
-           p.y() >= std::min(s0.y(), s1.y()) && p.y() <= std::max(s0.y(), s1.y());
-  };
-  if (on(b0, a0, a1, d1)) return b0;
-  if (on(b1, a0, a1, d2)) return b1;
-  if (on(a0, b0, b1, d3)) return a0;
-  if (on(a1, b0, b1, d4)) return a1;
-  return std::nullopt;
-}
-
-// Whether p lies inside the polygon (crossing number; points on the boundary may go either way,
-// which the footprint check settles).
-bool PointInPolygon(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& polygon) {
-  bool inside = false;
-  for (size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
-    const Eigen::Vector2d& a = polygon[i];
-    const Eigen::Vector2d& b = polygon[j];
-    if ((a.y() > p.y()) != (b.y() > p.y()) && p.x() < a.x() + (p.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y())) {
-      inside = !inside;
-    }
-  }
-  return inside;
-}
-
-// An axis-aligned rectangle [-half_x, half_x] x [-half_y, half_y] in its own frame.
-struct Rectangle {
-  double half_x = 0.0;
-  double half_y = 0.0;
-};
-
-// Distance from p (in the rectangle's frame) to the solid rectangle; 0 inside.
-double PointRectangleDistance(const Eigen::Vector2d& p, const Rectangle& r) {
-  return std::hypot(std::max(std::abs(p.x()) - r.half_x, 0.0), std::max(std::abs(p.y()) - r.half_y, 0.0));
-}
-
-// The signed clearance between the solid rectangle and the segment [a, b] (in the rectangle's
-// frame): their distance when they are apart, 0 when they touch, and minus the depth the
-// segment reaches into the rectangle (the largest distance of one of its points from the
-// rectangle's boundary) when it enters the interior.
-double RectangleSegmentClearance(const Rectangle& r, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  // Depth inside, min(hx - x, hx + x, hy - y, hy + y), is concave and piecewise linear along the
-  // segment, so its maximum lies at an end or where two of the four linear pieces are equal.
-  const Eigen::Vector2d d = b - a;
-  const std::array<std::pair<double, double>, 4> pieces = {{{r.half_x - a.x(), -d.x()},
-                                                            {r.half_x + a.x(), d.x()},
-                                                            {r.half_y - a.y(), -d.y()},
-                                                            {r.half_y + a.y(), d.y()}}};  // value + slope * t
-  const auto depth = [&](double t) {
-    double m = std::numeric_limits<double>::infinity();
-    for (const auto& [v, s] : pieces) m = std::min(m, v + s * t);
-    return m;
-  };
-  double max_depth = std::max(depth(0.0), depth(1.0));
-  for (size_t i = 0; i < pieces.size(); ++i) {
-    for (size_t j = i + 1; j < pieces.size(); ++j) {
-      const double ds = pieces[i].second - pieces[j].second;
-      if (ds == 0.0) continue;
-      const double t = (pieces[j].first - pieces[i].first) / ds;
-      if (t > 0.0 && t < 1.0) max_depth = std::max(max_depth, depth(t));
-    }
-  }
-  if (max_depth > 0.0) return -max_depth;
-  // Apart or touching: for two convex sets the distance is reached at a vertex of one of them.
-  double distance = std::min(PointRectangleDistance(a, r), PointRectangleDistance(b, r));
-  for (const double sx : {-1.0, 1.0}) {
-    for (const double sy : {-1.0, 1.0}) {
-      distance = std::min(distance, PointSegmentDistance(Eigen::Vector2d(sx * r.half_x, sy * r.half_y), a, b));
-    }
-  }
-  return distance;
-}
 
 // ---- The rules ------------------------------------------------------------------------------
 
@@ -223,14 +118,15 @@ std::optional<RoomProblem> CheckPolygon(const Room& room) {
   for (int i = 0; i < n; ++i) {
     for (int j = i + 2; j < n; ++j) {
       if (i == 0 && j == n - 1) continue;  // adjacent through corner 0
-      if (const auto at = SegmentsMeet(room.WallStart(i), room.WallEnd(i), room.WallStart(j), room.WallEnd(j))) {
+      if (const auto at = geometry::SegmentMeetingPoint(room.WallStart(i), room.WallEnd(i), room.WallStart(j),
+                                                        room.WallEnd(j))) {
         return Problem("corners", "walls " + std::to_string(i) + " and " + std::to_string(j) +
                                       " (not adjacent) cross or touch at " + Point(*at) +
                                       "; expected a simple polygon");
       }
     }
   }
-  const double area = 0.5 * TwiceSignedArea(room.corners);
+  const double area = geometry::SignedArea(room.corners);
   if (!(area > 0.0)) {
     return Problem("corners", "expected the corners counter-clockwise seen from above (a positive signed area), got a "
                               "signed area of " + Num(area) + " cm^2 (clockwise)");
@@ -313,17 +209,18 @@ std::optional<RoomProblem> CheckOpenings(const Room& room) {
 std::optional<RoomProblem> CheckStart(const Room& room, const Footprint& footprint) {
   const Eigen::Vector2d v(room.start.x_cm, room.start.y_cm);
   const std::string pose = Point(v) + " heading " + Num(room.start.heading_rad * 180.0 / std::numbers::pi) + " degrees";
-  if (!PointInPolygon(v, room.corners)) {
+  // A start on an edge may pass here either way; the footprint clearance below then reports it.
+  if (!geometry::EvenOddInside(v, room.corners)) {
     return Problem("start", "expected the start position inside the room, got " + Point(v) + ", outside the polygon");
   }
   // The footprint in the VCS: V_x (width) right, V_y (length) forward, centred on V.
   const geometry::Pose2 vcs_from_gcs = geometry::GcsFromVehicle(v.x(), v.y(), room.start.heading_rad).Inverse();
-  const Rectangle body{0.5 * footprint.width_cm, 0.5 * footprint.length_cm};
+  const Eigen::Vector2d half_body(0.5 * footprint.width_cm, 0.5 * footprint.length_cm);
   int worst_wall = -1;
   double worst = std::numeric_limits<double>::infinity();
   for (int k = 0; k < room.wall_count(); ++k) {
     const double clearance =
-        RectangleSegmentClearance(body, vcs_from_gcs(room.WallStart(k)), vcs_from_gcs(room.WallEnd(k)));
+        geometry::RectangleSegmentClearance(half_body, vcs_from_gcs(room.WallStart(k)), vcs_from_gcs(room.WallEnd(k)));
     if (clearance < worst) {
       worst = clearance;
       worst_wall = k;
