@@ -72,6 +72,20 @@ sed 's/"pixel": *\[[^]]*\]/"pixel": [900.0, 10.0]/' "$tmp/demo/lower.landmarks.j
 check "landmark outside the image exits 2" [ "$code" -eq 2 ]
 check "landmark outside the image is named" contains "$tmp/bad.log" "L0"
 
+# Rendering a shared room (when the shared data is there): two PNGs of the mirrors' size.
+box="${OMNIHOUSE_SHARED_DIR:-}/rooms/box.json"
+if [ -f "$box" ]; then
+  "$bin" render --room "$box" --x 300 --y 50 --heading 178 --samples 1 --out "$tmp/render" >"$tmp/render.log" 2>&1; code=$?
+  check "render exits 0" [ "$code" -eq 0 ]
+  check "render says where its output went" contains "$tmp/render.log" "Output written to"
+  # A PNG's width and height are bytes 16-23, big-endian: 640 = 2*256+128, 480 = 1*256+224.
+  check "render wrote a 640 x 480 lower image" sh -c "od -An -tu1 -j16 -N8 '$tmp/render/lower.png' | tr -s ' ' | grep -q '^ 0 0 2 128 0 0 1 224'"
+  check "render wrote the upper image" [ -s "$tmp/render/upper.png" ]
+  "$bin" render --room "$box" --x 900 --y 50 --heading 0 --out "$tmp/render2" >"$tmp/render2.log" 2>&1; code=$?
+  check "render outside the room exits 2" [ "$code" -eq 2 ]
+  check "render outside the room says so" contains "$tmp/render2.log" "inside the room"
+fi
+
 # Real checkerboard images, when the shared data is there: the held-out RMS the command reports.
 vmr="${OMNIHOUSE_SHARED_DIR:-}/data/ocamcalib_omni_samples/vmr"
 if [ -f "$vmr/corners_VMRImage.json" ]; then

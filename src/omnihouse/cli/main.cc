@@ -7,6 +7,7 @@
 #include "omnihouse/cli/calibrate_command.h"
 #include "omnihouse/cli/exit_codes.h"
 #include "omnihouse/cli/gen_room_command.h"
+#include "omnihouse/cli/render_command.h"
 
 int main(int argc, char** argv) {
   using namespace omnihouse::cli;
@@ -18,6 +19,7 @@ int main(int argc, char** argv) {
   int exit_code = kExitOk;
   AddCalibrateCommand(app, exit_code);
   AddGenRoomCommand(app, exit_code);
+  AddRenderCommand(app, exit_code);
 
   try {
     app.parse(argc, argv);

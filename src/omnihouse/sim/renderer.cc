@@ -1,0 +1,1035 @@
+// SPDX-License-Identifier: MIT
+#include "omnihouse/sim/renderer.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <thread>
+#include <utility>
+
+#include <opencv2/imgproc.hpp>
+#if defined(__SSE2__)
+#include <immintrin.h>
+#endif
+
+#include "omnihouse/camera/mirror.h"
+#include "omnihouse/geometry/frames.h"
+
+namespace omnihouse::sim {
+namespace {
+
+using camera::CameraId;
+using Eigen::Vector2d;
+using Eigen::Vector2f;
+using Eigen::Vector3d;
+using Eigen::Vector3f;
+
+constexpr float kInf = std::numeric_limits<float>::infinity();
+constexpr float kEps = 1e-4f;
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+
+// Rec. 709 luminance of a linear RGB albedo.
+float Luminance(const Eigen::Vector3d& rgb) {
+  return static_cast<float>(0.2126 * rgb.x() + 0.7152 * rgb.y() + 0.0722 * rgb.z());
+}
+
+double Cross(const Vector2d& a, const Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+// SplitMix64 (Steele, Lea, Flood, OOPSLA 2014): a seedable, fast, well-mixed stream.
+struct SplitMix64 {
+  std::uint64_t state;
+  explicit SplitMix64(std::uint64_t seed) : state(seed) {}
+  std::uint64_t Next() {
+    std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+  }
+  // Uniform in [0, 1) with 24 bits; float.
+  float Uniform() { return static_cast<float>(Next() >> 40) * (1.0f / 16777216.0f); }
+};
+
+// A stream per (purpose, camera, row): results do not depend on which thread draws them.
+std::uint64_t StreamSeed(std::uint64_t seed, std::uint64_t purpose, std::uint64_t camera, std::uint64_t row) {
+  SplitMix64 mix(seed ^ (purpose * 0xD1B54A32D192ED03ull));
+  mix.state ^= camera * 0x8CB92BA72F3D8DD7ull + row * 0x9E3779B97F4A7C15ull;
+  mix.Next();
+  return mix.Next();
+}
+
+// Runs f(0..n-1) on `threads` threads, items handed out in order from a shared counter.
+template <typename F>
+void ParallelFor(int n, int threads, F&& f) {
+  threads = std::max(1, std::min(threads, n));
+  if (threads == 1) {
+    for (int i = 0; i < n; ++i) f(i);
+    return;
+  }
+  std::atomic<int> next{0};
+  auto worker = [&] {
+    for (int i = next.fetch_add(1); i < n; i = next.fetch_add(1)) f(i);
+  };
+  std::vector<std::thread> pool;
+  pool.reserve(threads - 1);
+  for (int k = 1; k < threads; ++k) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+}
+
+int ThreadCount(int requested) {
+  if (requested > 0) return requested;
+  return std::max(1u, std::thread::hardware_concurrency());
+}
+
+// The "diamond angle" of a 2-D direction, in [0, 4): monotonic in the true angle and free of
+// trigonometry, for the shadow look-ups. Precondition: (x, y) != 0.
+template <typename T>
+T DiamondAngle(T x, T y) {
+  if (y >= 0) return x >= 0 ? y / (x + y) : 1 - x / (-x + y);
+  return x < 0 ? 2 - y / (-x - y) : 3 + x / (x - y);
+}
+Vector2d DiamondDirection(double p) {
+  const int quadrant = std::clamp(static_cast<int>(std::floor(p)), 0, 3);
+  const double q = p - quadrant;
+  switch (quadrant) {
+    case 0: return {1 - q, q};
+    case 1: return {-q, 1 - q};
+    case 2: return {-(1 - q), -q};
+    default: return {q, -(1 - q)};
+  }
+}
+
+// ---- The room's shell, per render --------------------------------------------------------------
+
+struct Patch {  // a door or window on a wall: along-wall range and height range, cm
+  float s0, s1, z0, z1, albedo;
+};
+
+struct Wall {
+  Vector2d a, b;             // corners, room frame (double, for the index builds)
+  float ax, ay, ex, ey;      // start and B - A
+  float dir_x, dir_y;        // unit along the wall
+  float nx, ny;              // inward unit normal (left of a counter-clockwise edge)
+  float length;              // cm
+  float c_origin = 0.0f;     // cross(A - O, B - A) for the cameras' mast O: > 0 when facing O
+  std::vector<Patch> patches;
+};
+
+// For a point O inside the room: angular buckets, each with the walls that are the nearest along
+// some direction in it (widened by a hair for rounding). Exact: between consecutive corner
+// directions the nearest wall of a simple polygon does not change, so probing every such interval
+// finds every wall that can be first hit.
+class PolarIndex {
+ public:
+  static constexpr int kMaxCandidates = 6;
+  static constexpr std::uint8_t kAll = 0xFF;
+  struct Bucket {
+    std::uint8_t count = 0;
+    std::array<std::uint16_t, kMaxCandidates> wall{};
+  };
+
+  // diamond: buckets over DiamondAngle (period 4), else over the true angle in [0, 2 pi).
+  void Build(const std::vector<Wall>& walls, const Vector2d& origin, bool diamond, int buckets) {
+    period_ = diamond ? 4.0 : kTwoPi;
+    buckets_.assign(buckets, Bucket{});
+    scale_ = static_cast<float>(buckets / period_);
+    auto angle_of = [&](const Vector2d& v) {
+      if (diamond) return DiamondAngle(v.x(), v.y());
+      const double a = std::atan2(v.y(), v.x());
+      return a < 0 ? a + kTwoPi : a;
+    };
+    auto direction_of = [&](double angle) {
+      angle = angle - period_ * std::floor(angle / period_);
+      return diamond ? DiamondDirection(angle) : Vector2d(std::cos(angle), std::sin(angle));
+    };
+    std::vector<double> events;
+    for (const Wall& w : walls) {
+      const Vector2d v = w.a - origin;
+      if (v.squaredNorm() < 1e-18) continue;
+      const double a = angle_of(v);
+      events.insert(events.end(), {a - period_, a, a + period_});
+    }
+    std::sort(events.begin(), events.end());
+    const double width = period_ / buckets;
+    const double widen = 1e-5;  // covers the float rounding of the look-up angles
+    std::vector<double> cuts;
+    for (int b = 0; b < buckets; ++b) {
+      const double lo = b * width - widen, hi = (b + 1) * width + widen;
+      cuts.assign({lo});
+      for (auto it = std::upper_bound(events.begin(), events.end(), lo); it != events.end() && *it < hi; ++it)
+        cuts.push_back(*it);
+      cuts.push_back(hi);
+      Bucket& bucket = buckets_[b];
+      for (size_t k = 0; k + 1 < cuts.size(); ++k) {
+        if (cuts[k + 1] - cuts[k] <= 0.0) continue;
+        const int nearest = Nearest(walls, origin, direction_of(0.5 * (cuts[k] + cuts[k + 1])));
+        if (nearest < 0 || bucket.count == kAll) continue;
+        if (std::find(bucket.wall.begin(), bucket.wall.begin() + bucket.count, nearest) !=
+            bucket.wall.begin() + bucket.count)
+          continue;
+        if (bucket.count == kMaxCandidates) {
+          bucket.count = kAll;
+        } else {
+          bucket.wall[bucket.count++] = static_cast<std::uint16_t>(nearest);
+        }
+      }
+    }
+  }
+
+  const Bucket& ForTrueAngle(float angle_rad) const {
+    return buckets_[std::min(static_cast<int>(angle_rad * scale_), static_cast<int>(buckets_.size()) - 1)];
+  }
+  const Bucket& bucket(int index) const { return buckets_[index]; }
+  const Bucket& ForDiamond(float diamond) const {
+    return buckets_[std::min(static_cast<int>(diamond * scale_), static_cast<int>(buckets_.size()) - 1)];
+  }
+
+  // The wall first hit from `origin` along `u`, or -1.
+  static int Nearest(const std::vector<Wall>& walls, const Vector2d& origin, const Vector2d& u) {
+    int best = -1;
+    double best_t = std::numeric_limits<double>::infinity();
+    for (size_t k = 0; k < walls.size(); ++k) {
+      const Vector2d e = walls[k].b - walls[k].a, rel = walls[k].a - origin;
+      const double den = Cross(u, e);
+      if (!(den > 0.0)) continue;  // parallel, or seen from behind: never the first hit
+      const double t = Cross(rel, e) / den, s = Cross(rel, u) / den;
+      if (t > 0.0 && s >= -1e-9 && s <= 1.0 + 1e-9 && t < best_t) {
+        best_t = t;
+        best = static_cast<int>(k);
+      }
+    }
+    return best;
+  }
+
+ private:
+  double period_ = kTwoPi;
+  float scale_ = 1.0f;
+  std::vector<Bucket> buckets_;
+};
+
+struct Light {
+  float x, y, z;
+  bool sees_everything;   // in the polygon's kernel: no wall can shadow it
+  PolarIndex index;       // otherwise: the walls nearest to it, by direction
+};
+
+constexpr int kMaxLights = 64;  // RenderOptions::Check() enforces it
+
+constexpr int kPrimaryBuckets = 2048;
+constexpr int kLightBuckets = 2048;
+
+// Everything one Render needs of the room and the pose.
+struct Scene {
+  std::vector<Wall> walls;
+  std::vector<Light> lights;
+  // The lights again, as arrays padded with powerless lights to a multiple of 4, for Irradiance.
+  int packed_lights = 0;
+  std::vector<float> light_x, light_y, light_z, light_power;  // power: intensity * 1e4 (cm^2)
+  std::vector<int> shadowing_lights;  // those outside the kernel, whose light walls can block
+  PolarIndex primary;  // around the mast
+  float height;        // ceiling, cm
+  float mopboard;      // cm
+  float floor_albedo, ceiling_albedo, wall_albedo, mopboard_albedo;
+  float ambient;
+  std::span<const Primitive* const> objects;
+  // Pose: CCS_local -> room.
+  float cos_t, sin_t, theta;  // theta in [0, 2 pi)
+  float mast_x, mast_y;
+};
+
+// Whether the straight segment p -> q properly crosses the wall (touching does not count).
+inline bool SegmentCrossesWall(float px, float py, float qx, float qy, const Wall& w) {
+  const float d1 = w.ex * (py - w.ay) - w.ey * (px - w.ax);
+  const float d2 = w.ex * (qy - w.ay) - w.ey * (qx - w.ax);
+  if (!(d1 * d2 < 0.0f)) return false;
+  const float sx = qx - px, sy = qy - py;
+  const float e1 = sx * (w.ay - py) - sy * (w.ax - px);
+  const float e2 = sx * (w.ay + w.ey - py) - sy * (w.ax + w.ex - px);
+  return e1 * e2 < 0.0f;
+}
+
+// A light's share below this (in irradiance; ambient is ~0.3) is added without a shadow test: it
+// changes no pixel by a grey level. It spares the ceiling, lit at grazing incidence.
+constexpr float kNegligibleIrradiance = 1e-4f;
+
+// Irradiance at a surface point p with unit normal n (room frame): ambient plus each light's
+// inverse-square cosine term where no wall (except skip_wall, the one p lies on) and no object
+// stands between. The unshadowed terms are computed for all lights at once (vectorized).
+inline float Irradiance(const Scene& sc, const Vector3f& p, const Vector3f& n, int skip_wall) {
+  alignas(16) float c[kMaxLights];
+  alignas(16) float near[kMaxLights];          // |dx| + |dy| from the light to p
+  alignas(16) std::int32_t bucket_index[kMaxLights];  // of the light's PolarIndex
+  const int m = sc.packed_lights;
+  const float* lx = sc.light_x.data();
+  const float* ly = sc.light_y.data();
+  const float* lz = sc.light_z.data();
+  const float* lp = sc.light_power.data();
+#if defined(__SSE2__)
+  // Four lights at a time; 1/d by the reciprocal square root estimate and one Newton step
+  // (relative error ~1e-7, below float rounding of the rest).
+  const __m128 px = _mm_set1_ps(p.x()), py = _mm_set1_ps(p.y()), pz = _mm_set1_ps(p.z());
+  const __m128 nx = _mm_set1_ps(n.x()), ny = _mm_set1_ps(n.y()), nz = _mm_set1_ps(n.z());
+  const __m128 half = _mm_set1_ps(0.5f), three_halves = _mm_set1_ps(1.5f), zero = _mm_setzero_ps();
+  for (int j = 0; j < m; j += 4) {
+    const __m128 vx = _mm_sub_ps(_mm_loadu_ps(lx + j), px);
+    const __m128 vy = _mm_sub_ps(_mm_loadu_ps(ly + j), py);
+    const __m128 vz = _mm_sub_ps(_mm_loadu_ps(lz + j), pz);
+    const __m128 n_dot_v = _mm_add_ps(_mm_add_ps(_mm_mul_ps(nx, vx), _mm_mul_ps(ny, vy)), _mm_mul_ps(nz, vz));
+    const __m128 d2 = _mm_add_ps(_mm_add_ps(_mm_mul_ps(vx, vx), _mm_mul_ps(vy, vy)), _mm_mul_ps(vz, vz));
+    __m128 r = _mm_rsqrt_ps(d2);
+    r = _mm_mul_ps(r, _mm_sub_ps(three_halves, _mm_mul_ps(_mm_mul_ps(half, d2), _mm_mul_ps(r, r))));
+    const __m128 v = _mm_mul_ps(_mm_mul_ps(_mm_loadu_ps(lp + j), n_dot_v), _mm_mul_ps(r, _mm_mul_ps(r, r)));
+    _mm_store_ps(c + j, _mm_max_ps(v, zero));  // facing away (or NaN at d = 0): no light
+    // The shadow look-up's bucket: the diamond angle of light -> point, t = y / (|x| + |y|) and
+    // then t (x >= 0) or 2 - t, plus 4 where negative.
+    const __m128 sign = _mm_set1_ps(-0.0f);
+    const __m128 wx = _mm_xor_ps(vx, sign), wy = _mm_xor_ps(vy, sign);
+    const __m128 l1 = _mm_add_ps(_mm_andnot_ps(sign, wx), _mm_andnot_ps(sign, wy));
+    const __m128 t = _mm_div_ps(wy, _mm_max_ps(l1, _mm_set1_ps(1e-30f)));
+    const __m128 right = _mm_cmpge_ps(wx, zero);
+    __m128 diamond = _mm_or_ps(_mm_and_ps(right, t), _mm_andnot_ps(right, _mm_sub_ps(_mm_set1_ps(2.0f), t)));
+    diamond = _mm_add_ps(diamond, _mm_and_ps(_mm_cmplt_ps(diamond, zero), _mm_set1_ps(4.0f)));
+    const __m128i index = _mm_cvttps_epi32(_mm_mul_ps(diamond, _mm_set1_ps(kLightBuckets / 4.0f)));
+    _mm_store_si128(reinterpret_cast<__m128i*>(bucket_index + j), index);  // in [0, buckets]
+    _mm_store_ps(near + j, l1);
+  }
+#else
+  for (int j = 0; j < m; ++j) {
+    const float vx = lx[j] - p.x(), vy = ly[j] - p.y(), vz = lz[j] - p.z();
+    const float n_dot_v = n.x() * vx + n.y() * vy + n.z() * vz;
+    const float d2 = vx * vx + vy * vy + vz * vz;
+    const float inv_d = 1.0f / std::sqrt(d2);
+    const float v = lp[j] * n_dot_v * inv_d * inv_d * inv_d;
+    c[j] = n_dot_v > 0.0f ? v : 0.0f;
+  }
+#endif
+  for (const int j : sc.shadowing_lights) {
+    if (!(c[j] > kNegligibleIrradiance)) continue;
+    const Light& l = sc.lights[j];
+#if defined(__SSE2__)
+    if (!(near[j] > 1e-3f)) continue;  // right below the light
+    const PolarIndex::Bucket& bucket = l.index.bucket(std::min(bucket_index[j], kLightBuckets - 1));
+#else
+    const float wx = p.x() - l.x, wy = p.y() - l.y;  // light -> point
+    if (!(std::abs(wx) + std::abs(wy) > 1e-3f)) continue;
+    const PolarIndex::Bucket& bucket = l.index.ForDiamond(DiamondAngle(wx, wy));
+#endif
+    bool shadowed = false;
+    if (bucket.count == 1) {
+      // One wall is first hit along every direction of the bucket, so p is lit exactly when it
+      // lies on the light's side of that wall's line (on it counts as lit).
+      const Wall& w = sc.walls[bucket.wall[0]];
+      shadowed = w.ex * (p.y() - w.ay) - w.ey * (p.x() - w.ax) < -1e-3f * w.length;
+    } else if (bucket.count == PolarIndex::kAll) {
+      for (size_t k = 0; k < sc.walls.size() && !shadowed; ++k)
+        shadowed = static_cast<int>(k) != skip_wall && SegmentCrossesWall(l.x, l.y, p.x(), p.y(), sc.walls[k]);
+    } else {
+      for (int k = 0; k < bucket.count && !shadowed; ++k)
+        shadowed = bucket.wall[k] != skip_wall && SegmentCrossesWall(l.x, l.y, p.x(), p.y(), sc.walls[bucket.wall[k]]);
+    }
+    if (shadowed) c[j] = 0.0f;
+  }
+  if (!sc.objects.empty()) {
+    const Vector3f origin = p + 1e-3f * n;
+    for (int j = 0; j < m; ++j) {
+      if (!(c[j] > 0.0f)) continue;
+      const Vector3f v(lx[j] - origin.x(), ly[j] - origin.y(), lz[j] - origin.z());
+      const float d = v.norm();
+      PrimitiveHit unused;
+      for (const Primitive* o : sc.objects) {
+        if (o->Intersect(origin, v / d, d, &unused)) {
+          c[j] = 0.0f;
+          break;
+        }
+      }
+    }
+  }
+  float e = sc.ambient;
+  for (int j = 0; j < m; ++j) e += c[j];
+  return e;
+}
+
+// ---- The per-camera ray bundle ------------------------------------------------------------------
+
+struct Sample {
+  float dx, dy, dz;   // unit direction in CCS_local axes
+  float azimuth;      // atan2(dy, dx) in [0, 2 pi)
+};
+
+struct RobotSurface {  // what of the robot a sample sees, CCS_local
+  Vector3f p, n;
+  float albedo, emission;
+};
+
+constexpr std::int32_t kMissesMirror = -2;
+constexpr std::int32_t kSeesRoom = -1;
+
+struct Bundle {
+  int width = 0, height = 0, spp = 1;
+  Vector3f origin_local = Vector3f::Zero();  // the focal point, CCS_local
+  std::vector<int> row_x0, row_x1;
+  std::vector<std::int64_t> row_offset;      // first sample of each row
+  std::vector<Sample> samples;
+  std::vector<std::int32_t> ref;             // kMissesMirror, kSeesRoom, or an index into robot
+  std::vector<RobotSurface> robot;
+  cv::Mat mask;
+};
+
+// Strata rows x cols with rows the largest divisor of n not above sqrt(n).
+std::pair<int, int> Strata(int n) {
+  int rows = 1;
+  for (int r = 1; r * r <= n; ++r)
+    if (n % r == 0) rows = r;
+  return {rows, n / rows};
+}
+
+// The z range, CCS_local, of a camera part spanning [z0, z1] along its CCS Z axis.
+std::pair<float, float> LocalZRange(const camera::Rig& rig, CameraId id, double z0, double z1) {
+  const double h = rig.focal_height_cm(id);
+  const bool upright = rig.mount(id) == camera::Mount::kUpright;
+  const double a = upright ? h + z0 : h - z0, b = upright ? h + z1 : h - z1;
+  return {static_cast<float>(std::min(a, b)), static_cast<float>(std::max(a, b))};
+}
+
+struct CameraParts {
+  std::pair<float, float> housing, mirror;
+};
+
+CameraParts PartsOf(const camera::Rig& rig, CameraId id, const RobotAppearance& robot) {
+  const camera::MirrorOptions& m = rig.mirror_options(id);
+  const double apex = m.b_cm - m.c_cm;
+  const double rim = -m.c_cm + m.b_cm * std::sqrt(1.0 + m.rim_radius_cm * m.rim_radius_cm / (m.a_cm * m.a_cm));
+  // The housing's mirror-facing end lies where the steepest ray the mirror passes grazes it.
+  const double near_end = robot.housing_radius_cm * std::tan(m.min_elevation_deg * std::numbers::pi / 180.0);
+  const double far_end = -2.0 * m.c_cm - robot.housing_depth_cm;
+  return {LocalZRange(rig, id, far_end, near_end), LocalZRange(rig, id, apex, rim)};
+}
+
+// The robot's parts as camera `id` sees them (its own mirror left out: its rays start there).
+std::vector<std::unique_ptr<Primitive>> RobotParts(const camera::Rig& rig, CameraId id, const RobotAppearance& r) {
+  std::vector<std::unique_ptr<Primitive>> parts;
+  if (!r.visible) return parts;
+  const float l_bias = static_cast<float>(rig.options().l_bias_cm);
+  const float hw = static_cast<float>(r.body_width_cm / 2), hl = static_cast<float>(r.body_length_cm / 2);
+  const float top = static_cast<float>(r.body_height_cm);
+  parts.push_back(std::make_unique<AxisAlignedBox>(Vector3f(-hw, -hl - l_bias, 0.0f), Vector3f(hw, hl - l_bias, top),
+                                                   static_cast<float>(r.body_albedo)));
+  const CameraParts lower = PartsOf(rig, CameraId::kLower, r), upper = PartsOf(rig, CameraId::kUpper, r);
+  const Vector2f axis(0.0f, 0.0f);
+  const float housing_r = static_cast<float>(r.housing_radius_cm), mast_r = static_cast<float>(r.mast_radius_cm);
+  for (const CameraParts* c : {&lower, &upper})
+    parts.push_back(std::make_unique<VerticalCylinder>(axis, housing_r, c->housing.first, c->housing.second,
+                                                       static_cast<float>(r.housing_albedo)));
+  const CameraParts& other = id == CameraId::kLower ? upper : lower;
+  parts.push_back(std::make_unique<VerticalCylinder>(
+      axis, static_cast<float>(rig.mirror_options(id == CameraId::kLower ? CameraId::kUpper : CameraId::kLower).rim_radius_cm),
+      other.mirror.first, other.mirror.second, static_cast<float>(r.mirror_albedo)));
+  // The mast: from the body's top to the lower camera, and on between the two cameras.
+  const float lower_bottom = std::min(lower.housing.first, lower.mirror.first);
+  const float lower_top = std::max(lower.housing.second, lower.mirror.second);
+  const float upper_bottom = std::min(upper.housing.first, upper.mirror.first);
+  if (lower_bottom > top)
+    parts.push_back(std::make_unique<VerticalCylinder>(axis, mast_r, top, lower_bottom, static_cast<float>(r.mast_albedo)));
+  if (upper_bottom > lower_top)
+    parts.push_back(
+        std::make_unique<VerticalCylinder>(axis, mast_r, lower_top, upper_bottom, static_cast<float>(r.mast_albedo)));
+  return parts;
+}
+
+Bundle BuildBundle(const camera::Rig& rig, CameraId id, const RenderOptions& options, int threads) {
+  const camera::HyperboloidalMirror mirror(rig.mirror_options(id));
+  const camera::MirrorOptions& m = mirror.options();
+  Bundle b;
+  b.width = m.width_px;
+  b.height = m.height_px;
+  b.spp = options.samples_per_pixel;
+  b.origin_local = rig.LocalFromCcs(id, Vector3d::Zero()).cast<float>();
+  b.mask = cv::Mat::zeros(b.height, b.width, CV_8UC1);
+  // Rows cover the rim circle, padded by the pixel footprint.
+  const double reach = mirror.rim_radius_px() + 1.5;
+  b.row_x0.assign(b.height, 0);
+  b.row_x1.assign(b.height, 0);
+  b.row_offset.assign(b.height + 1, 0);
+  for (int y = 0; y < b.height; ++y) {
+    const double dy = y - m.center_px.y();
+    if (std::abs(dy) < reach) {
+      const double half = std::sqrt(reach * reach - dy * dy);
+      b.row_x0[y] = std::clamp(static_cast<int>(std::floor(m.center_px.x() - half)), 0, b.width);
+      b.row_x1[y] = std::clamp(static_cast<int>(std::ceil(m.center_px.x() + half)) + 1, b.row_x0[y], b.width);
+    }
+    b.row_offset[y + 1] = b.row_offset[y] + static_cast<std::int64_t>(b.row_x1[y] - b.row_x0[y]) * b.spp;
+  }
+  b.samples.resize(b.row_offset[b.height]);
+  b.ref.assign(b.row_offset[b.height], kMissesMirror);
+
+  const auto parts = RobotParts(rig, id, options.robot);
+  const Vector3d turn_x = rig.LocalFromCcs(id, Vector3d::UnitX()) - b.origin_local.cast<double>();
+  const Vector3d turn_y = rig.LocalFromCcs(id, Vector3d::UnitY()) - b.origin_local.cast<double>();
+  const Vector3d turn_z = rig.LocalFromCcs(id, Vector3d::UnitZ()) - b.origin_local.cast<double>();
+  const Vector3d pinhole(0.0, 0.0, -2.0 * m.c_cm);
+  const auto [strata_rows, strata_cols] = Strata(b.spp);
+  std::vector<std::vector<RobotSurface>> robot_rows(b.height);
+  ParallelFor(b.height, threads, [&](int y) {
+    SplitMix64 rng(StreamSeed(options.seed, 1, static_cast<int>(id), y));
+    std::int64_t index = b.row_offset[y];
+    for (int x = b.row_x0[y]; x < b.row_x1[y]; ++x) {
+      bool any = false;
+      for (int j = 0; j < strata_rows; ++j) {
+        for (int i = 0; i < strata_cols; ++i, ++index) {
+          const double u = options.jitter ? rng.Uniform() : 0.5, v = options.jitter ? rng.Uniform() : 0.5;
+          const Vector2d pixel(x + (i + u) / strata_cols - 0.5, y + (j + v) / strata_rows - 0.5);
+          const auto hit = mirror.IntersectPixelRay(pixel);
+          if (!hit) continue;
+          any = true;
+          // The law of reflection at the exact surface; for this single-viewpoint mirror the
+          // reflected ray passes through the focus, so it is traced from there.
+          const Vector3d in = (hit->point - pinhole).normalized();
+          const Vector3d out = (in - 2.0 * in.dot(hit->normal) * hit->normal).normalized();
+          const Vector3d d = out.x() * turn_x + out.y() * turn_y + out.z() * turn_z;
+          double az = std::atan2(d.y(), d.x());
+          if (az < 0) az += kTwoPi;
+          b.samples[index] = Sample{static_cast<float>(d.x()), static_cast<float>(d.y()), static_cast<float>(d.z()),
+                                    static_cast<float>(std::min(az, std::nextafter(kTwoPi, 0.0)))};
+          b.ref[index] = kSeesRoom;
+          PrimitiveHit best;
+          best.t = kInf;
+          const Vector3f df = d.cast<float>();
+          for (const auto& part : parts) part->Intersect(b.origin_local, df, best.t, &best);
+          if (best.t < kInf) {
+            b.ref[index] = static_cast<std::int32_t>(robot_rows[y].size());  // row-local for now
+            robot_rows[y].push_back(
+                RobotSurface{b.origin_local + best.t * df, best.normal, best.albedo, best.emission});
+          }
+        }
+      }
+      if (any) b.mask.at<std::uint8_t>(y, x) = 255;
+    }
+  });
+  // Row-local robot indices to global ones, in row order (deterministic).
+  for (int y = 0; y < b.height; ++y) {
+    const auto base = static_cast<std::int32_t>(b.robot.size());
+    for (std::int64_t k = b.row_offset[y]; k < b.row_offset[y + 1]; ++k)
+      if (b.ref[k] >= 0) b.ref[k] += base;
+    b.robot.insert(b.robot.end(), robot_rows[y].begin(), robot_rows[y].end());
+  }
+  return b;
+}
+
+// ---- Scene set-up --------------------------------------------------------------------------------
+
+bool InsidePolygon(const std::vector<Vector2d>& corners, const Vector2d& p) {
+  bool inside = false;
+  for (size_t i = 0, j = corners.size() - 1; i < corners.size(); j = i++) {
+    const Vector2d& a = corners[i];
+    const Vector2d& b = corners[j];
+    if ((a.y() > p.y()) != (b.y() > p.y()) && p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x())
+      inside = !inside;
+  }
+  return inside;
+}
+
+double Clearance(const std::vector<Vector2d>& corners, const Vector2d& p) {
+  double best = std::numeric_limits<double>::infinity();
+  for (size_t k = 0; k < corners.size(); ++k) {
+    const Vector2d a = corners[k], e = corners[(k + 1) % corners.size()] - a;
+    const double s = std::clamp(e.squaredNorm() > 0 ? (p - a).dot(e) / e.squaredNorm() : 0.0, 0.0, 1.0);
+    best = std::min(best, (a + s * e - p).norm());
+  }
+  return best;
+}
+
+Scene BuildScene(const Room& room, const geometry::Pose2& room_from_vcs, const RenderOptions& options,
+                 double l_bias_cm, std::span<const Primitive* const> objects) {
+  Scene sc;
+  const int n = room.wall_count();
+  sc.walls.resize(n);
+  const geometry::Pose2 room_from_local = geometry::GcsFromCcsLocalTransform(room_from_vcs, l_bias_cm);
+  const Vector2d mast = room_from_local.translation;
+  for (int k = 0; k < n; ++k) {
+    Wall& w = sc.walls[k];
+    w.a = room.WallStart(k);
+    w.b = room.WallEnd(k);
+    const Vector2d e = w.b - w.a;
+    const double len = e.norm();
+    w.ax = static_cast<float>(w.a.x());
+    w.ay = static_cast<float>(w.a.y());
+    w.ex = static_cast<float>(e.x());
+    w.ey = static_cast<float>(e.y());
+    w.length = static_cast<float>(len);
+    w.dir_x = static_cast<float>(e.x() / len);
+    w.dir_y = static_cast<float>(e.y() / len);
+    w.nx = -w.dir_y;
+    w.ny = w.dir_x;
+    w.c_origin = static_cast<float>(Cross(w.a - mast, e));
+  }
+  for (const Opening& o : room.openings) {
+    if (o.wall < 0 || o.wall >= n) continue;
+    const float albedo = Luminance(o.type == Opening::Type::kDoor ? room.materials.door : room.materials.window);
+    sc.walls[o.wall].patches.push_back(Patch{static_cast<float>(o.offset_cm), static_cast<float>(o.offset_cm + o.width_cm),
+                                             static_cast<float>(o.bottom_cm), static_cast<float>(o.top_cm), albedo});
+  }
+  sc.primary.Build(sc.walls, mast, /*diamond=*/false, kPrimaryBuckets);
+  const std::vector<PointLight> lights = options.lights.empty() ? DefaultLights(room, options) : options.lights;
+  sc.lights.resize(lights.size());
+  for (size_t j = 0; j < lights.size(); ++j) {
+    Light& l = sc.lights[j];
+    const Vector3d& p = lights[j].position_cm;
+    l.x = static_cast<float>(p.x());
+    l.y = static_cast<float>(p.y());
+    l.z = static_cast<float>(p.z());
+    // In the kernel of the polygon (inside every wall's half-plane) a light sees the whole room.
+    l.sees_everything = true;
+    for (const Wall& w : sc.walls) l.sees_everything &= Cross(w.b - w.a, p.head<2>() - w.a) > 1e-6;
+    if (!l.sees_everything) {
+      l.index.Build(sc.walls, p.head<2>(), /*diamond=*/true, kLightBuckets);
+      sc.shadowing_lights.push_back(static_cast<int>(j));
+    }
+  }
+  sc.packed_lights = static_cast<int>((lights.size() + 3) / 4 * 4);
+  sc.light_x.assign(sc.packed_lights, 0.0f);
+  sc.light_y.assign(sc.packed_lights, 0.0f);
+  sc.light_z.assign(sc.packed_lights, 1e6f);  // far above: no light from the padding
+  sc.light_power.assign(sc.packed_lights, 0.0f);
+  for (size_t j = 0; j < lights.size(); ++j) {
+    sc.light_x[j] = sc.lights[j].x;
+    sc.light_y[j] = sc.lights[j].y;
+    sc.light_z[j] = sc.lights[j].z;
+    sc.light_power[j] = static_cast<float>(lights[j].intensity * 1e4);
+  }
+  sc.height = static_cast<float>(room.ceiling_height_cm);
+  sc.mopboard = static_cast<float>(room.mopboard_height_cm);
+  sc.floor_albedo = Luminance(room.materials.floor);
+  sc.ceiling_albedo = Luminance(room.materials.ceiling);
+  sc.wall_albedo = Luminance(room.materials.wall);
+  sc.mopboard_albedo = Luminance(room.materials.mopboard);
+  sc.ambient = static_cast<float>(options.ambient);
+  sc.objects = objects;
+  double theta = room_from_local.rotation_rad;
+  theta -= kTwoPi * std::floor(theta / kTwoPi);
+  sc.theta = static_cast<float>(theta);
+  if (!(sc.theta < static_cast<float>(kTwoPi))) sc.theta = 0.0f;
+  sc.cos_t = static_cast<float>(std::cos(theta));
+  sc.sin_t = static_cast<float>(std::sin(theta));
+  sc.mast_x = static_cast<float>(mast.x());
+  sc.mast_y = static_cast<float>(mast.y());
+  return sc;
+}
+
+// Radiance along one bundle ray that reaches the room.
+inline float TraceRoom(const Scene& sc, const Vector3f& o, const Sample& s) {
+  const float ux = sc.cos_t * s.dx - sc.sin_t * s.dy, uy = sc.sin_t * s.dx + sc.cos_t * s.dy, uz = s.dz;
+  float az = s.azimuth + sc.theta;
+  if (az >= static_cast<float>(kTwoPi)) az -= static_cast<float>(kTwoPi);
+  const PolarIndex::Bucket& bucket = sc.primary.ForTrueAngle(az);
+  int wall = -1;
+  float t = kInf;
+  if (bucket.count == 1) {
+    const Wall& w = sc.walls[bucket.wall[0]];
+    const float den = ux * w.ey - uy * w.ex;
+    if (den > 0.0f) {
+      t = w.c_origin / den;
+      wall = bucket.wall[0];
+    }
+  } else {
+    const int count = bucket.count == PolarIndex::kAll ? static_cast<int>(sc.walls.size()) : bucket.count;
+    for (int k = 0; k < count; ++k) {
+      const int index = bucket.count == PolarIndex::kAll ? k : bucket.wall[k];
+      const Wall& w = sc.walls[index];
+      const float den = ux * w.ey - uy * w.ex;
+      if (!(den > 0.0f)) continue;
+      const float rx = w.ax - o.x(), ry = w.ay - o.y();
+      const float tk = w.c_origin / den, sk = (rx * uy - ry * ux) / den;
+      if (sk >= -1e-4f && sk <= 1.0f + 1e-4f && tk < t) {
+        t = tk;
+        wall = index;
+      }
+    }
+  }
+  Vector3f p, n;
+  float albedo;
+  int on_wall = -1;
+  const float z = o.z() + t * uz;
+  if (!(z >= 0.0f)) {  // below the wall's foot: the floor
+    t = -o.z() / uz;
+    n = Vector3f::UnitZ();
+    albedo = sc.floor_albedo;
+  } else if (z > sc.height) {
+    t = (sc.height - o.z()) / uz;
+    n = -Vector3f::UnitZ();
+    albedo = sc.ceiling_albedo;
+  } else {
+    const Wall& w = sc.walls[wall];
+    n = Vector3f(w.nx, w.ny, 0.0f);
+    on_wall = wall;
+    const float along = (o.x() + t * ux - w.ax) * w.dir_x + (o.y() + t * uy - w.ay) * w.dir_y;
+    albedo = z < sc.mopboard ? sc.mopboard_albedo : sc.wall_albedo;
+    for (const Patch& patch : w.patches)
+      if (along >= patch.s0 && along <= patch.s1 && z >= patch.z0 && z <= patch.z1) albedo = patch.albedo;
+  }
+  const Vector3f u(ux, uy, uz);
+  float emission = 0.0f;
+  if (!sc.objects.empty()) {
+    PrimitiveHit hit;
+    hit.t = t;
+    bool any = false;
+    for (const Primitive* obj : sc.objects) any |= obj->Intersect(o, u, hit.t, &hit);
+    if (any) {
+      t = hit.t;
+      n = hit.normal;
+      albedo = hit.albedo;
+      emission = hit.emission;
+      on_wall = -1;
+    }
+  }
+  if (!std::isfinite(t)) return sc.ambient * albedo;  // a horizontal ray with no wall: cannot happen inside
+  if (albedo == 0.0f) return emission;
+  p = o + t * u;
+  return albedo * Irradiance(sc, p, n, on_wall) + emission;
+}
+
+// Traces one row of one camera into linear pixel values (exposure applied).
+void TraceRow(const Bundle& b, const Scene& sc, int y, float exposure, float* out) {
+  const Vector3f o(sc.cos_t * b.origin_local.x() - sc.sin_t * b.origin_local.y() + sc.mast_x,
+                   sc.sin_t * b.origin_local.x() + sc.cos_t * b.origin_local.y() + sc.mast_y, b.origin_local.z());
+  const float scale = exposure / static_cast<float>(b.spp);
+  std::int64_t index = b.row_offset[y];
+  for (int x = b.row_x0[y]; x < b.row_x1[y]; ++x) {
+    float sum = 0.0f;
+    for (int k = 0; k < b.spp; ++k, ++index) {
+      const std::int32_t ref = b.ref[index];
+      if (ref == kMissesMirror) continue;
+      if (ref == kSeesRoom) {
+        sum += TraceRoom(sc, o, b.samples[index]);
+      } else {
+        const RobotSurface& r = b.robot[ref];
+        const Vector3f p(sc.cos_t * r.p.x() - sc.sin_t * r.p.y() + sc.mast_x,
+                         sc.sin_t * r.p.x() + sc.cos_t * r.p.y() + sc.mast_y, r.p.z());
+        const Vector3f n(sc.cos_t * r.n.x() - sc.sin_t * r.n.y(), sc.sin_t * r.n.x() + sc.cos_t * r.n.y(), r.n.z());
+        sum += r.albedo * Irradiance(sc, p, n, -1) + r.emission;
+      }
+    }
+    out[x] = sum * scale;
+  }
+}
+
+cv::Mat MotionKernel(double sigma_px, double angle_rad) {
+  const int half = static_cast<int>(std::ceil(3.0 * sigma_px));
+  cv::Mat kernel = cv::Mat::zeros(2 * half + 1, 2 * half + 1, CV_32F);
+  const double c = std::cos(angle_rad), s = std::sin(angle_rad);
+  for (double t = -3.0 * sigma_px; t <= 3.0 * sigma_px + 1e-9; t += 0.125) {
+    const double w = std::exp(-0.5 * t * t / (sigma_px * sigma_px));
+    const double x = half + t * c, y = half + t * s;
+    const int x0 = std::clamp(static_cast<int>(std::floor(x)), 0, 2 * half - 1);
+    const int y0 = std::clamp(static_cast<int>(std::floor(y)), 0, 2 * half - 1);
+    const double fx = std::clamp(x - x0, 0.0, 1.0), fy = std::clamp(y - y0, 0.0, 1.0);
+    kernel.at<float>(y0, x0) += static_cast<float>(w * (1 - fx) * (1 - fy));
+    kernel.at<float>(y0, x0 + 1) += static_cast<float>(w * fx * (1 - fy));
+    kernel.at<float>(y0 + 1, x0) += static_cast<float>(w * (1 - fx) * fy);
+    kernel.at<float>(y0 + 1, x0 + 1) += static_cast<float>(w * fx * fy);
+  }
+  return kernel / cv::sum(kernel)[0];
+}
+
+constexpr int kGammaLutSize = 65536;
+
+}  // namespace
+
+// ---- Primitives ----------------------------------------------------------------------------------
+
+AxisAlignedBox::AxisAlignedBox(const Vector3f& min, const Vector3f& max, float albedo, float emission)
+    : min_(min), max_(max), albedo_(albedo), emission_(emission) {}
+
+bool AxisAlignedBox::Intersect(const Vector3f& o, const Vector3f& d, float t_max, PrimitiveHit* hit) const {
+  float t0 = -kInf, t1 = t_max;
+  int axis = -1;
+  for (int i = 0; i < 3; ++i) {
+    if (d[i] == 0.0f) {
+      if (o[i] < min_[i] || o[i] > max_[i]) return false;
+      continue;
+    }
+    const float inv = 1.0f / d[i];
+    float tn = (min_[i] - o[i]) * inv, tf = (max_[i] - o[i]) * inv;
+    if (tn > tf) std::swap(tn, tf);
+    if (tn > t0) {
+      t0 = tn;
+      axis = i;
+    }
+    t1 = std::min(t1, tf);
+    if (t0 > t1) return false;
+  }
+  if (axis < 0 || !(t0 > kEps) || !(t0 < t_max)) return false;  // from inside, or beyond t_max
+  hit->t = t0;
+  hit->normal = Vector3f::Zero();
+  hit->normal[axis] = d[axis] > 0.0f ? -1.0f : 1.0f;
+  hit->albedo = albedo_;
+  hit->emission = emission_;
+  return true;
+}
+
+VerticalCylinder::VerticalCylinder(const Vector2f& axis_xy, float radius, float z0, float z1, float albedo,
+                                   float emission)
+    : axis_(axis_xy), radius_(radius), z0_(z0), z1_(z1), albedo_(albedo), emission_(emission) {}
+
+bool VerticalCylinder::Intersect(const Vector3f& o, const Vector3f& d, float t_max, PrimitiveHit* hit) const {
+  float best = t_max;
+  Vector3f normal = Vector3f::UnitZ();
+  const float rx = o.x() - axis_.x(), ry = o.y() - axis_.y();
+  const float a = d.x() * d.x() + d.y() * d.y();
+  if (a > 0.0f) {
+    const float b = rx * d.x() + ry * d.y(), c = rx * rx + ry * ry - radius_ * radius_;
+    const float disc = b * b - a * c;
+    if (disc >= 0.0f && c > 0.0f) {  // from outside: the entry point
+      const float t = (-b - std::sqrt(disc)) / a;
+      const float z = o.z() + t * d.z();
+      if (t > kEps && t < best && z >= z0_ && z <= z1_) {
+        best = t;
+        normal = Vector3f((rx + t * d.x()) / radius_, (ry + t * d.y()) / radius_, 0.0f);
+      }
+    }
+  }
+  if (d.z() != 0.0f) {
+    const float cap = d.z() > 0.0f ? z0_ : z1_;  // the cap that faces the ray
+    const float t = (cap - o.z()) / d.z();
+    const float px = rx + t * d.x(), py = ry + t * d.y();
+    if (t > kEps && t < best && px * px + py * py <= radius_ * radius_) {
+      best = t;
+      normal = Vector3f(0.0f, 0.0f, d.z() > 0.0f ? -1.0f : 1.0f);
+    }
+  }
+  if (!(best < t_max)) return false;
+  hit->t = best;
+  hit->normal = normal;
+  hit->albedo = albedo_;
+  hit->emission = emission_;
+  return true;
+}
+
+Sphere::Sphere(const Vector3f& center, float radius, float albedo, float emission)
+    : center_(center), radius_(radius), albedo_(albedo), emission_(emission) {}
+
+bool Sphere::Intersect(const Vector3f& o, const Vector3f& d, float t_max, PrimitiveHit* hit) const {
+  const Vector3f r = o - center_;
+  const float b = r.dot(d), c = r.squaredNorm() - radius_ * radius_;
+  const float disc = b * b - c;
+  if (disc < 0.0f) return false;
+  const float sq = std::sqrt(disc);
+  float t = -b - sq;
+  if (!(t > kEps)) t = -b + sq;
+  if (!(t > kEps) || !(t < t_max)) return false;
+  hit->t = t;
+  hit->normal = (r + t * d) / radius_;
+  hit->albedo = albedo_;
+  hit->emission = emission_;
+  return true;
+}
+
+// ---- Options -------------------------------------------------------------------------------------
+
+std::string RenderOptions::Check() const {
+  auto finite = [](double v) { return std::isfinite(v); };
+  auto unit = [](double v) { return std::isfinite(v) && v >= 0.0 && v <= 1.0; };
+  if (samples_per_pixel < 1 || samples_per_pixel > 256) return "samples_per_pixel must be in [1, 256]";
+  if (!(finite(ambient) && ambient >= 0.0)) return "ambient must be a finite number >= 0";
+  if (lights.size() > 64) return "lights: at most 64";
+  for (size_t j = 0; j < lights.size(); ++j) {
+    if (!lights[j].position_cm.allFinite()) return "lights[" + std::to_string(j) + "].position must be finite";
+    if (!(finite(lights[j].intensity) && lights[j].intensity >= 0.0))
+      return "lights[" + std::to_string(j) + "].intensity must be a finite number >= 0";
+  }
+  if (!(finite(default_light_intensity) && default_light_intensity >= 0.0))
+    return "default_light_intensity must be a finite number >= 0";
+  if (!(finite(exposure) && exposure > 0.0)) return "exposure must be a finite number > 0";
+  if (!(finite(gamma) && gamma > 0.0)) return "gamma must be a finite number > 0";
+  if (!(finite(full_well_e) && full_well_e > 0.0)) return "full_well_e must be a finite number > 0";
+  if (!(finite(read_noise_e) && read_noise_e >= 0.0)) return "read_noise_e must be a finite number >= 0";
+  if (!(finite(defocus_sigma_px) && defocus_sigma_px >= 0.0 && defocus_sigma_px <= 20.0))
+    return "defocus_sigma_px must be in [0, 20]";
+  if (!(finite(motion_blur_sigma_px) && motion_blur_sigma_px >= 0.0 && motion_blur_sigma_px <= 20.0))
+    return "motion_blur_sigma_px must be in [0, 20]";
+  if (!finite(motion_blur_angle_rad)) return "motion_blur_angle_rad must be finite";
+  const RobotAppearance& r = robot;
+  if (!(finite(r.body_length_cm) && r.body_length_cm > 0.0)) return "robot.body_length_cm must be > 0";
+  if (!(finite(r.body_width_cm) && r.body_width_cm > 0.0)) return "robot.body_width_cm must be > 0";
+  if (!(finite(r.body_height_cm) && r.body_height_cm > 0.0)) return "robot.body_height_cm must be > 0";
+  if (!(finite(r.mast_radius_cm) && r.mast_radius_cm > 0.0)) return "robot.mast_radius_cm must be > 0";
+  if (!(finite(r.housing_radius_cm) && r.housing_radius_cm > 0.0)) return "robot.housing_radius_cm must be > 0";
+  if (!(finite(r.housing_depth_cm) && r.housing_depth_cm >= 0.0)) return "robot.housing_depth_cm must be >= 0";
+  if (!unit(r.body_albedo)) return "robot.body_albedo must be in [0, 1]";
+  if (!unit(r.mast_albedo)) return "robot.mast_albedo must be in [0, 1]";
+  if (!unit(r.housing_albedo)) return "robot.housing_albedo must be in [0, 1]";
+  if (!unit(r.mirror_albedo)) return "robot.mirror_albedo must be in [0, 1]";
+  if (threads < 0) return "threads must be >= 0 (0: one per core)";
+  // Cross-field.
+  if (2.0 * r.mast_radius_cm >= std::min(r.body_width_cm, r.body_length_cm))
+    return "robot.mast_radius_cm must leave the mast narrower than the body";
+  bool lit = ambient > 0.0 || (lights.empty() && default_light_intensity > 0.0);
+  for (const PointLight& l : lights) lit |= l.intensity > 0.0;
+  if (!lit) return "no light reaches the scene: ambient and every light intensity are 0";
+  return {};
+}
+
+std::vector<PointLight> DefaultLights(const Room& room, const RenderOptions& options) {
+  Vector2d lo = room.corners.front(), hi = room.corners.front();
+  for (const Vector2d& c : room.corners) {
+    lo = lo.cwiseMin(c);
+    hi = hi.cwiseMax(c);
+  }
+  const Vector2d size = hi - lo;
+  int nx = size.x() >= 250.0 ? 2 : 1, ny = size.y() >= 250.0 ? 2 : 1;
+  if (nx * ny == 1) (size.x() >= size.y() ? nx : ny) = 2;
+  const double z = room.ceiling_height_cm - 1.0;
+  std::vector<PointLight> lights;
+  for (int j = 0; j < ny; ++j) {
+    for (int i = 0; i < nx; ++i) {
+      const Vector2d p = lo + Vector2d((i + 0.5) / nx * size.x(), (j + 0.5) / ny * size.y());
+      if (InsidePolygon(room.corners, p) && Clearance(room.corners, p) >= 20.0)
+        lights.push_back(PointLight{Vector3d(p.x(), p.y(), z), options.default_light_intensity});
+    }
+  }
+  if (lights.empty()) {
+    Vector2d best = 0.5 * (lo + hi);
+    double best_clearance = -1.0;
+    for (int j = 0; j < 16; ++j) {
+      for (int i = 0; i < 16; ++i) {
+        const Vector2d p = lo + Vector2d((i + 0.5) / 16 * size.x(), (j + 0.5) / 16 * size.y());
+        if (!InsidePolygon(room.corners, p)) continue;
+        const double c = Clearance(room.corners, p);
+        if (c > best_clearance) {
+          best_clearance = c;
+          best = p;
+        }
+      }
+    }
+    lights.push_back(PointLight{Vector3d(best.x(), best.y(), z), options.default_light_intensity});
+  }
+  return lights;
+}
+
+// ---- Renderer ------------------------------------------------------------------------------------
+
+struct Renderer::Impl {
+  camera::Rig rig;
+  RenderOptions options;
+  int threads;
+  std::array<Bundle, 2> bundles;
+  std::vector<std::uint8_t> gamma_lut;  // indexed by sqrt(x) * (size - 1)
+
+  Impl(const camera::Rig& r, const RenderOptions& o) : rig(r), options(o), threads(ThreadCount(o.threads)) {
+    bundles[0] = BuildBundle(rig, CameraId::kLower, options, threads);
+    bundles[1] = BuildBundle(rig, CameraId::kUpper, options, threads);
+    gamma_lut.resize(kGammaLutSize);
+    for (int i = 0; i < kGammaLutSize; ++i) {
+      const double y = static_cast<double>(i) / (kGammaLutSize - 1);  // sqrt of the linear value
+      gamma_lut[i] = static_cast<std::uint8_t>(std::lround(255.0 * std::pow(y * y, 1.0 / options.gamma)));
+    }
+  }
+
+  bool blurs() const { return options.defocus_sigma_px > 0.0 || options.motion_blur_sigma_px > 0.0; }
+
+  // Traces both cameras into linear images; when `sensor` is given and nothing blurs, each row goes
+  // through the sensor as soon as it is traced (one pass over memory), otherwise after the blur.
+  void Run(const Room& room, const geometry::Pose2& room_from_vcs, std::span<const Primitive* const> objects,
+           std::array<cv::Mat, 2>* linear, std::array<cv::Mat, 2>* sensor, std::uint64_t seed) const {
+    const Scene scene = BuildScene(room, room_from_vcs, options, rig.options().l_bias_cm, objects);
+    const bool fused = sensor && !blurs();  // then rows go through a scratch row, no float image
+    for (int c = 0; c < 2; ++c) {
+      if (!fused) (*linear)[c] = cv::Mat::zeros(bundles[c].height, bundles[c].width, CV_32FC1);
+      if (sensor) (*sensor)[c] = cv::Mat::zeros(bundles[c].height, bundles[c].width, CV_8UC1);
+    }
+    // Work items: blocks of 4 rows of either camera.
+    constexpr int kRowsPerItem = 4;
+    const int items0 = (bundles[0].height + kRowsPerItem - 1) / kRowsPerItem;
+    const int items1 = (bundles[1].height + kRowsPerItem - 1) / kRowsPerItem;
+    const float exposure = static_cast<float>(options.exposure);
+    ParallelFor(items0 + items1, threads, [&](int item) {
+      const int c = item < items0 ? 0 : 1;
+      const int first = (item < items0 ? item : item - items0) * kRowsPerItem;
+      std::vector<float> scratch(fused ? bundles[c].width : 0);
+      for (int y = first; y < std::min(first + kRowsPerItem, bundles[c].height); ++y) {
+        float* row = fused ? scratch.data() : (*linear)[c].ptr<float>(y);
+        TraceRow(bundles[c], scene, y, exposure, row);
+        if (fused) SensorRow(bundles[c], c, y, seed, row, (*sensor)[c].ptr<std::uint8_t>(y));
+      }
+    });
+    if (!blurs()) return;
+    for (cv::Mat& image : *linear) {
+      if (options.defocus_sigma_px > 0.0)
+        cv::GaussianBlur(image, image, cv::Size(), options.defocus_sigma_px, options.defocus_sigma_px);
+      if (options.motion_blur_sigma_px > 0.0)
+        cv::filter2D(image, image, -1, MotionKernel(options.motion_blur_sigma_px, options.motion_blur_angle_rad));
+    }
+    if (!sensor) return;
+    ParallelFor(bundles[0].height + bundles[1].height, threads, [&](int item) {
+      const int c = item < bundles[0].height ? 0 : 1;
+      const int y = c == 0 ? item : item - bundles[0].height;
+      SensorRow(bundles[c], c, y, seed, (*linear)[c].ptr<float>(y), (*sensor)[c].ptr<std::uint8_t>(y));
+    });
+  }
+
+  // The sensor on one row: shot and read noise in electrons, clipping, gamma, 8 bits; black off
+  // the mirror. Its noise stream depends on (seed, camera, row) only.
+  void SensorRow(const Bundle& b, int camera, int y, std::uint64_t seed, const float* in, std::uint8_t* row) const {
+    if (b.row_x0[y] == b.row_x1[y]) return;
+    const float full_well = static_cast<float>(options.full_well_e);
+    const float read2 = static_cast<float>(options.read_noise_e * options.read_noise_e);
+    const float lut_scale = static_cast<float>(kGammaLutSize - 1);
+    SplitMix64 rng(StreamSeed(seed, 2, camera, y));
+    const std::uint8_t* mask = b.mask.ptr<std::uint8_t>(y);
+    float spare = 0.0f;
+    bool have_spare = false;
+    for (int x = b.row_x0[y]; x < b.row_x1[y]; ++x) {
+      if (!mask[x]) continue;
+      float v = std::max(in[x], 0.0f);
+      if (options.noise) {
+        float g;
+        if (have_spare) {
+          g = spare;
+          have_spare = false;
+        } else {  // Box-Muller: two standard normals from two uniforms
+          const float u1 = 1.0f - rng.Uniform(), u2 = rng.Uniform();
+          const float r = std::sqrt(-2.0f * std::log(u1));
+          const float a = static_cast<float>(kTwoPi) * u2;
+          g = r * std::cos(a);
+          spare = r * std::sin(a);
+          have_spare = true;
+        }
+        const float electrons = std::min(v, 1.0f) * full_well;
+        v = (electrons + std::sqrt(electrons + read2) * g) / full_well;
+      }
+      v = std::clamp(v, 0.0f, 1.0f);
+      row[x] = gamma_lut[static_cast<int>(std::sqrt(v) * lut_scale + 0.5f)];
+    }
+  }
+};
+
+Renderer::Renderer(const camera::Rig& rig, const RenderOptions& options)
+    : impl_(std::make_unique<Impl>(rig, options)) {}
+Renderer::~Renderer() = default;
+Renderer::Renderer(Renderer&&) noexcept = default;
+Renderer& Renderer::operator=(Renderer&&) noexcept = default;
+
+RenderedPair Renderer::Render(const Room& room, const geometry::Pose2& room_from_vcs) const {
+  return Render(room, room_from_vcs, impl_->options.seed);
+}
+
+RenderedPair Renderer::Render(const Room& room, const geometry::Pose2& room_from_vcs, std::uint64_t noise_seed,
+                              std::span<const Primitive* const> objects) const {
+  std::array<cv::Mat, 2> linear, sensor;
+  impl_->Run(room, room_from_vcs, objects, &linear, &sensor, noise_seed);
+  return RenderedPair{sensor[0], sensor[1]};
+}
+
+std::array<cv::Mat, 2> Renderer::RenderLinear(const Room& room, const geometry::Pose2& room_from_vcs,
+                                              std::span<const Primitive* const> objects) const {
+  std::array<cv::Mat, 2> linear;
+  impl_->Run(room, room_from_vcs, objects, &linear, nullptr, 0);
+  return linear;
+}
+
+const cv::Mat& Renderer::MirrorMask(CameraId id) const { return impl_->bundles[id == CameraId::kLower ? 0 : 1].mask; }
+
+const RenderOptions& Renderer::options() const { return impl_->options; }
+
+}  // namespace omnihouse::sim

@@ -1,0 +1,422 @@
+// SPDX-License-Identifier: MIT
+#include "omnihouse/sim/renderer.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <numbers>
+#include <random>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+
+#include "omnihouse/camera/mirror.h"
+#include "omnihouse/geometry/frames.h"
+
+namespace omnihouse::sim {
+namespace {
+
+using camera::CameraId;
+using Eigen::Vector2d;
+using Eigen::Vector3d;
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+Room RectangleRoom(double width_cm, double depth_cm) {
+  Room room;
+  room.name = "rectangle";
+  room.corners = {{0, 0}, {width_cm, 0}, {width_cm, depth_cm}, {0, depth_cm}};
+  return room;
+}
+
+// ../shared/rooms/box.json and l-room.json, transcribed.
+Room SharedBox() {
+  Room room = RectangleRoom(400, 300);
+  room.name = "box";
+  room.openings = {{Opening::Type::kDoor, 2, 60, 85, 0, 205}, {Opening::Type::kWindow, 1, 80, 120, 100, 180}};
+  room.start = {300, 50, 178 * kDeg};
+  return room;
+}
+Room SharedLRoom() {
+  Room room;
+  room.name = "l-room";
+  room.corners = {{0, 0}, {500, 0}, {500, 250}, {240, 250}, {240, 480}, {0, 480}};
+  room.openings = {{Opening::Type::kDoor, 5, 300, 90, 0, 200},
+                   {Opening::Type::kWindow, 0, 150, 140, 95, 185},
+                   {Opening::Type::kWindow, 3, 60, 100, 110, 190}};
+  room.start = {380, 50, 181 * kDeg};
+  return room;
+}
+Room SharedThesisLab() {
+  Room room;
+  room.name = "thesis-lab";
+  room.corners = {{0, 0}, {323, 0}, {323, 229.4}, {173, 229.4}, {173, 290.6}, {252.6, 290.6}, {252.6, 459.6}, {0, 459.6}};
+  room.openings = {{Opening::Type::kDoor, 7, 120, 90, 0, 200}, {Opening::Type::kWindow, 0, 110, 100, 120, 190}};
+  room.start = {250, 45, 184 * kDeg};
+  return room;
+}
+
+geometry::Pose2 StartPose(const Room& room) {
+  return geometry::GcsFromVehicle(room.start.x_cm, room.start.y_cm, room.start.heading_rad);
+}
+
+// The vehicle pose that puts the mast (CCS_local origin) at `mast` facing heading_rad.
+geometry::Pose2 PoseWithMastAt(const camera::Rig& rig, const Vector2d& mast, double heading_rad) {
+  const Vector2d forward(std::cos(heading_rad), std::sin(heading_rad));
+  const Vector2d v = mast - rig.options().l_bias_cm * forward;
+  return geometry::GcsFromVehicle(v.x(), v.y(), heading_rad);
+}
+
+// Bilinear sample of an 8-bit image, linearized by the camera's gamma.
+double LinearAt(const cv::Mat& image, const Vector2d& p, double gamma) {
+  const int x0 = static_cast<int>(std::floor(p.x())), y0 = static_cast<int>(std::floor(p.y()));
+  const double fx = p.x() - x0, fy = p.y() - y0;
+  auto at = [&](int x, int y) { return std::pow(image.at<std::uint8_t>(y, x) / 255.0, gamma); };
+  return (1 - fy) * ((1 - fx) * at(x0, y0) + fx * at(x0 + 1, y0)) + fy * ((1 - fx) * at(x0, y0 + 1) + fx * at(x0 + 1, y0 + 1));
+}
+
+// (1) Emissive spheres (radius 1 % of their distance) in a black room, the robot hidden: each is
+// found, by the intensity centroid, where HyperboloidalMirror::Project puts its centre.
+TEST(Renderer, MarkersAppearWhereTheExactModelProjectsThem) {
+  const camera::Rig rig{camera::RigOptions{}};
+  RenderOptions options;
+  options.samples_per_pixel = 9;
+  options.noise = false;
+  options.gamma = 1.0;
+  options.exposure = 1.0;
+  options.robot.visible = false;
+  const Renderer renderer(rig, options);
+  Room room = RectangleRoom(1200, 1200);
+  for (Eigen::Vector3d* m : {&room.materials.floor, &room.materials.wall, &room.materials.ceiling,
+                             &room.materials.mopboard})
+    *m = Vector3d::Zero();
+  const Vector2d mast(600, 600);
+  const geometry::Pose2 pose = PoseWithMastAt(rig, mast, 30 * kDeg);
+  const geometry::Pose2 room_from_local = geometry::GcsFromCcsLocalTransform(pose, rig.options().l_bias_cm);
+
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int measured[2] = {0, 0};
+  double worst[2] = {0, 0}, sum2[2] = {0, 0};
+  for (int round = 0; round < 5; ++round) {
+    std::vector<Sphere> spheres;
+    std::vector<Vector3d> centres_local;
+    for (int k = 0; k < 12; ++k) {
+      // One marker per 30 degrees of azimuth keeps their images apart.
+      const double az = (30.0 * k + 20.0 * (unit(rng) - 0.5)) * kDeg;
+      const double elevation = (-63.0 + 126.0 * unit(rng)) * kDeg;
+      const bool for_lower = elevation < 0 || (elevation < 9 * kDeg && unit(rng) < 0.5);
+      const double mh = rig.focal_height_cm(for_lower ? CameraId::kLower : CameraId::kUpper);
+      // A distance that keeps the marker between floor and ceiling.
+      double reach = 300.0;
+      if (std::tan(elevation) < 0) reach = std::min(reach, (mh - 3.0) / -std::tan(elevation));
+      if (std::tan(elevation) > 0) reach = std::min(reach, (247.0 - mh) / std::tan(elevation));
+      const double d = std::max(15.0, reach * (0.3 + 0.7 * unit(rng)));
+      const Vector3d p_local(d * std::cos(az), d * std::sin(az), mh + d * std::tan(elevation));
+      centres_local.push_back(p_local);
+      const Vector2d p_room = room_from_local(p_local.head<2>());
+      spheres.emplace_back(Eigen::Vector3f(p_room.x(), p_room.y(), p_local.z()), static_cast<float>(0.01 * d), 0.0f,
+                           0.8f);
+    }
+    std::vector<const Primitive*> objects;
+    for (const Sphere& s : spheres) objects.push_back(&s);
+    const RenderedPair pair = renderer.Render(room, pose, 1, objects);
+    for (const CameraId id : {CameraId::kLower, CameraId::kUpper}) {
+      const camera::HyperboloidalMirror mirror(rig.mirror_options(id));
+      const cv::Mat& image = pair.image(id);
+      for (const Vector3d& p_local : centres_local) {
+        const Vector3d p_ccs = rig.CcsFromLocal(id, p_local);
+        const double rho = std::atan2(p_ccs.z(), p_ccs.head<2>().norm());
+        // Whole markers only: 2 degrees clear of the ends of the camera's elevation range.
+        if (rho < mirror.min_elevation_rad() + 2 * kDeg || rho > mirror.max_elevation_rad() - 2 * kDeg) continue;
+        const auto expected = mirror.Project(p_ccs);
+        ASSERT_TRUE(expected);
+        const int cx = static_cast<int>(std::lround(expected->x())), cy = static_cast<int>(std::lround(expected->y()));
+        double w = 0, wx = 0, wy = 0;
+        for (int y = cy - 7; y <= cy + 7; ++y) {
+          for (int x = cx - 7; x <= cx + 7; ++x) {
+            const double v = image.at<std::uint8_t>(y, x);
+            w += v;
+            wx += v * x;
+            wy += v * y;
+          }
+        }
+        ASSERT_GT(w, 0.0) << CameraName(id) << " marker at elevation " << rho / kDeg << " not seen";
+        const double error = (Vector2d(wx / w, wy / w) - *expected).norm();
+        const int c = id == CameraId::kLower ? 0 : 1;
+        EXPECT_LT(error, 0.5) << CameraName(id) << " marker at elevation " << rho / kDeg << " deg, "
+                              << p_local.head<2>().norm() << " cm";
+        worst[c] = std::max(worst[c], error);
+        sum2[c] += error * error;
+        ++measured[c];
+      }
+    }
+  }
+  for (int c = 0; c < 2; ++c) {
+    std::printf("%s: %d markers, centroid error RMS %.3f px, max %.3f px\n", c == 0 ? "lower" : "upper", measured[c],
+                std::sqrt(sum2[c] / std::max(1, measured[c])), worst[c]);
+    EXPECT_GE(measured[c], 20);
+  }
+}
+
+// The law of reflection at the exact surface sends every pixel's ray through the focus (the
+// single viewpoint the renderer traces from).
+TEST(Renderer, ReflectedRaysPassThroughTheFocus) {
+  const camera::HyperboloidalMirror mirror{camera::MirrorOptions{}};
+  const Vector3d pinhole(0, 0, -2 * mirror.options().c_cm);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> px(0, 640), py(0, 480);
+  int hits = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const auto hit = mirror.IntersectPixelRay({px(rng), py(rng)});
+    if (!hit) continue;
+    ++hits;
+    const Vector3d in = (hit->point - pinhole).normalized();
+    const Vector3d out = in - 2 * in.dot(hit->normal) * hit->normal;
+    EXPECT_LT((out.normalized() - hit->point.normalized()).norm(), 1e-9);
+  }
+  EXPECT_GT(hits, 500);
+}
+
+// (2) Off the mirror every pixel is black; the blind centre shows the camera's housing and the
+// ring around it the robot's body (the vehicle mask), which a hidden robot would not.
+TEST(Renderer, OffMirrorIsBlackAndTheCentreShowsTheRobot) {
+  const camera::Rig rig{camera::RigOptions{}};
+  RenderOptions options;
+  const Renderer with_robot(rig, options);
+  options.robot.visible = false;
+  const Renderer without_robot(rig, options);
+  const Room room = SharedBox();
+  const RenderedPair a = with_robot.Render(room, StartPose(room));
+  const RenderedPair b = without_robot.Render(room, StartPose(room));
+  for (const CameraId id : {CameraId::kLower, CameraId::kUpper}) {
+    const camera::HyperboloidalMirror mirror(rig.mirror_options(id));
+    const cv::Mat& image = a.image(id);
+    ASSERT_EQ(image.type(), CV_8UC1);
+    ASSERT_EQ(image.cols, 640);
+    ASSERT_EQ(image.rows, 480);
+    int outside = 0, centre = 0;
+    double body_with = 0, body_without = 0;
+    int body_n = 0;
+    // The body's ring in the lower image: elevations -60 to -45 degrees see its top all round.
+    const double r0 = *mirror.RadiusOfElevation(-60 * kDeg), r1 = *mirror.RadiusOfElevation(-45 * kDeg);
+    for (int y = 0; y < image.rows; ++y) {
+      for (int x = 0; x < image.cols; ++x) {
+        const double r = (Vector2d(x, y) - mirror.options().center_px).norm();
+        const int v = image.at<std::uint8_t>(y, x);
+        if (r > mirror.rim_radius_px() + 1.5) {
+          ++outside;
+          ASSERT_EQ(v, 0) << CameraName(id) << " pixel " << x << "," << y << " off the mirror";
+          ASSERT_EQ(with_robot.MirrorMask(id).at<std::uint8_t>(y, x), 0);
+        } else if (r < mirror.inner_radius_px() - 1.5) {
+          ++centre;
+          EXPECT_GT(v, 0) << CameraName(id) << " blind centre " << x << "," << y;
+        } else if (id == CameraId::kLower && r > r0 && r < r1) {
+          body_with += v;
+          body_without += b.image(id).at<std::uint8_t>(y, x);
+          ++body_n;
+        }
+      }
+    }
+    EXPECT_GT(outside, 100000);
+    EXPECT_GT(centre, 1000);
+    if (id == CameraId::kLower) {
+      ASSERT_GT(body_n, 1000);
+      std::printf("lower ring -60..-45 deg: mean %.1f with the robot, %.1f without\n", body_with / body_n,
+                  body_without / body_n);
+      EXPECT_LT(body_with, 0.6 * body_without);  // the dark body hides the bright floor
+    }
+  }
+  // The housing (black) replaces what the centre would otherwise see.
+  const camera::HyperboloidalMirror lower(rig.mirror_options(CameraId::kLower));
+  const cv::Point c(static_cast<int>(lower.options().center_px.x()), static_cast<int>(lower.options().center_px.y()));
+  EXPECT_LT(a.lower.at<std::uint8_t>(c), b.lower.at<std::uint8_t>(c) / 2);
+}
+
+// (3) Facing a wall 100 cm from the mast, the lower image's floor/mopboard and mopboard/wall edges
+// lie at the radii the exact model gives for the wall's foot and the mopboard's top.
+TEST(Renderer, MopboardEdgesLieAtThePredictedRadii) {
+  const camera::Rig rig{camera::RigOptions{}};
+  RenderOptions options;
+  options.noise = false;
+  const Renderer sharp(rig, options);
+  // Symmetric blur softens the edges but must not move them.
+  options.defocus_sigma_px = 1.0;
+  options.motion_blur_sigma_px = 1.0;
+  options.motion_blur_angle_rad = 30 * kDeg;
+  const Renderer blurred(rig, options);
+  const Room room = RectangleRoom(400, 300);  // wall 2 at y = 300
+  for (const auto& [heading_deg, renderer] : {std::pair<double, const Renderer*>{90.0, &sharp},
+                                             {63.0, &sharp}, {90.0, &blurred}}) {
+    const double heading = heading_deg * kDeg;
+    // The mast 100 cm from wall 2 (y = 300), looking straight at it or obliquely.
+    const geometry::Pose2 pose = PoseWithMastAt(rig, {200, 200}, heading);
+    const cv::Mat lower = renderer->Render(room, pose).lower;
+    const camera::HyperboloidalMirror mirror(rig.mirror_options(CameraId::kLower));
+    const double mh = rig.focal_height_cm(CameraId::kLower);
+    // The room's +y direction in CCS_local, and the wall's distance along it: 100 cm.
+    const double toward_wall = std::numbers::pi - heading;  // room +y in CCS_local (theta = heading - 90 deg)
+    auto pixel_of = [&](double height_cm) {
+      const camera::Ray local{toward_wall, std::atan2(height_cm - mh, 100.0)};
+      return *mirror.Project(rig.CcsRayFromLocal(CameraId::kLower, local));
+    };
+    const Vector2d c = mirror.options().center_px;
+    const Vector2d foot = pixel_of(0.0), top = pixel_of(room.mopboard_height_cm);
+    const Vector2d dir = (foot - c).normalized();
+    const double r_foot = (foot - c).norm(), r_top = (top - c).norm();
+    ASSERT_GT(r_top - r_foot, 8.0);  // the band is wide enough to measure
+    auto at = [&](double r) { return LinearAt(lower, c + r * dir, options.gamma); };
+    auto mean = [&](double a, double b) {
+      double s = 0;
+      int n = 0;
+      for (double r = a; r <= b; r += 0.25, ++n) s += at(r);
+      return s / n;
+    };
+    // A falling (floor -> mopboard) or rising (mopboard -> wall) crossing of the mid level.
+    auto crossing = [&](double from, double to, double level) {
+      for (double r = from; r < to; r += 0.02)
+        if ((at(r) - level) * (at(from) - level) <= 0) return r;
+      return -1.0;
+    };
+    const double floor_level = mean(r_foot - 9, r_foot - 3), band_level = mean(r_foot + 3, r_top - 3);
+    const double wall_level = mean(r_top + 3, r_top + 9);
+    ASSERT_GT(floor_level, 3 * band_level);
+    ASSERT_GT(wall_level, 3 * band_level);
+    const double found_foot = crossing(r_foot - 3, r_foot + 3, 0.5 * (floor_level + band_level));
+    const double found_top = crossing(r_top - 3, r_top + 3, 0.5 * (wall_level + band_level));
+    std::printf("heading %.0f deg%s: wall foot at r = %.2f px (predicted %.2f), mopboard top at %.2f (predicted %.2f)\n",
+                heading_deg, renderer == &blurred ? ", blurred" : "", found_foot, r_foot, found_top, r_top);
+    EXPECT_NEAR(found_foot, r_foot, 1.0);
+    EXPECT_NEAR(found_top, r_top, 1.0);
+  }
+}
+
+// Shading: a floor point lit by one light has albedo * (ambient + I cos / d^2); one that a wall
+// of the L hides from it only the ambient term.
+TEST(Renderer, LambertShadingAndHardShadows) {
+  const camera::Rig rig{camera::RigOptions{}};
+  RenderOptions options;
+  options.noise = false;
+  options.ambient = 0.2;
+  options.exposure = 1.0;
+  options.robot.visible = false;
+  const Vector3d light(400, 60, 249);
+  options.lights = {PointLight{light, 3.0}};
+  const Renderer renderer(rig, options);
+  const Room room = SharedLRoom();  // the notch x > 240, y > 250 is outside
+  const Vector2d mast(200, 240);
+  const geometry::Pose2 pose = PoseWithMastAt(rig, mast, 0.0);
+  const geometry::Pose2 local_from_room =
+      geometry::GcsFromCcsLocalTransform(pose, rig.options().l_bias_cm).Inverse();
+  const std::array<cv::Mat, 2> linear = renderer.RenderLinear(room, pose);
+  const camera::HyperboloidalMirror mirror(rig.mirror_options(CameraId::kLower));
+  const double albedo = 0.2126 * 0.8 + 0.7152 * 0.8 + 0.0722 * 0.8;
+  struct Case {
+    Vector2d floor;
+    bool lit;
+  };
+  // Wall 3 (y = 250, x > 240) hides (230, 300) and (200, 450) from the light; (150, 200) and
+  // (260, 180) see it.
+  for (const Case& k : {Case{{150, 200}, true}, Case{{230, 300}, false}, Case{{200, 450}, false}, Case{{260, 180}, true}}) {
+    const Vector2d local = local_from_room(k.floor);
+    const Vector3d p_ccs = rig.CcsFromLocal(CameraId::kLower, Vector3d(local.x(), local.y(), 0.0));
+    const auto pixel = mirror.Project(p_ccs);
+    ASSERT_TRUE(pixel);
+    const Vector3d v = light - Vector3d(k.floor.x(), k.floor.y(), 0.0);
+    const double direct = 3.0 * 1e4 * v.z() / std::pow(v.norm(), 3);
+    const double expected = albedo * (options.ambient + (k.lit ? direct : 0.0));
+    const float got = linear[0].at<float>(static_cast<int>(std::lround(pixel->y())), static_cast<int>(std::lround(pixel->x())));
+    EXPECT_NEAR(got, expected, 0.02 * expected) << "floor point " << k.floor.transpose();
+  }
+}
+
+// (4) The same seed gives the same bytes (whatever the thread count); another seed other noise.
+TEST(Renderer, DeterministicPerSeed) {
+  const camera::Rig rig{camera::RigOptions{}};
+  RenderOptions options;
+  options.threads = 2;
+  const Renderer a(rig, options);
+  options.threads = 1;
+  const Renderer b(rig, options);
+  options.seed = 2;
+  const Renderer c(rig, options);
+  const Room room = SharedLRoom();
+  const geometry::Pose2 pose = StartPose(room);
+  auto same = [](const cv::Mat& x, const cv::Mat& y) {
+    return x.size() == y.size() && x.type() == y.type() && std::memcmp(x.data, y.data, x.total() * x.elemSize()) == 0;
+  };
+  const RenderedPair pa = a.Render(room, pose), pa2 = a.Render(room, pose), pb = b.Render(room, pose);
+  EXPECT_TRUE(same(pa.lower, pa2.lower) && same(pa.upper, pa2.upper));
+  EXPECT_TRUE(same(pa.lower, pb.lower) && same(pa.upper, pb.upper));
+  const RenderedPair pc = c.Render(room, pose), pn = a.Render(room, pose, 99);
+  EXPECT_FALSE(same(pa.lower, pc.lower));
+  EXPECT_FALSE(same(pa.upper, pn.upper));
+  // Noise only: the images differ by a few grey levels, not in content.
+  EXPECT_LT(cv::norm(pa.lower, pn.lower, cv::NORM_L1) / cv::countNonZero(a.MirrorMask(CameraId::kLower)), 4.0);
+}
+
+// (5) Check() names the first violated rule.
+TEST(RenderOptions, CheckNamesTheViolatedRule) {
+  EXPECT_EQ(RenderOptions{}.Check(), "");
+  auto message = [](auto edit) {
+    RenderOptions o;
+    edit(o);
+    return o.Check();
+  };
+  EXPECT_NE(message([](RenderOptions& o) { o.samples_per_pixel = 0; }).find("samples_per_pixel"), std::string::npos);
+  EXPECT_NE(message([](RenderOptions& o) { o.samples_per_pixel = 1000; }).find("samples_per_pixel"), std::string::npos);
+  EXPECT_NE(message([](RenderOptions& o) { o.ambient = -1; }).find("ambient"), std::string::npos);
+  EXPECT_NE(message([](RenderOptions& o) { o.gamma = 0; }).find("gamma"), std::string::npos);
+  EXPECT_NE(message([](RenderOptions& o) { o.exposure = NAN; }).find("exposure"), std::string::npos);
+  EXPECT_NE(message([](RenderOptions& o) { o.full_well_e = 0; }).find("full_well"), std::string::npos);
+  EXPECT_NE(message([](RenderOptions& o) { o.read_noise_e = -1; }).find("read_noise"), std::string::npos);
+  EXPECT_NE(message([](RenderOptions& o) { o.defocus_sigma_px = 30; }).find("defocus"), std::string::npos);
+  EXPECT_NE(message([](RenderOptions& o) { o.motion_blur_sigma_px = -1; }).find("motion_blur"), std::string::npos);
+  EXPECT_NE(message([](RenderOptions& o) { o.threads = -1; }).find("threads"), std::string::npos);
+  EXPECT_NE(message([](RenderOptions& o) { o.robot.body_albedo = 1.5; }).find("body_albedo"), std::string::npos);
+  EXPECT_NE(message([](RenderOptions& o) { o.lights = {PointLight{Vector3d(0, NAN, 0), 1}}; }).find("lights[0]"),
+            std::string::npos);
+  // Cross-field rules.
+  EXPECT_NE(message([](RenderOptions& o) { o.robot.mast_radius_cm = 20; }).find("mast"), std::string::npos);
+  EXPECT_NE(message([](RenderOptions& o) {
+              o.ambient = 0;
+              o.default_light_intensity = 0;
+            }).find("no light"),
+            std::string::npos);
+  EXPECT_NE(message([](RenderOptions& o) {
+              o.ambient = 0;
+              o.lights = {PointLight{Vector3d(1, 1, 1), 0}};
+            }).find("no light"),
+            std::string::npos);
+  EXPECT_EQ(message([](RenderOptions& o) {
+              o.ambient = 0;
+              o.lights = {PointLight{Vector3d(1, 1, 1), 1}};
+            }),
+            "");
+}
+
+TEST(DefaultLights, TwoToFourInsideTheRoomBelowTheCeiling) {
+  for (const Room& room : {SharedBox(), SharedLRoom(), SharedThesisLab(), RectangleRoom(120, 100)}) {
+    const std::vector<PointLight> lights = DefaultLights(room, RenderOptions{});
+    EXPECT_GE(lights.size(), 2u) << room.name;
+    EXPECT_LE(lights.size(), 4u) << room.name;
+    for (const PointLight& l : lights) EXPECT_DOUBLE_EQ(l.position_cm.z(), room.ceiling_height_cm - 1.0);
+  }
+  EXPECT_EQ(DefaultLights(SharedBox(), RenderOptions{}).size(), 4u);
+  EXPECT_EQ(DefaultLights(SharedLRoom(), RenderOptions{}).size(), 3u);  // one grid cell is outside the L
+}
+
+// Not a check: writes the shared rooms' images to /tmp for a look
+// (--gtest_also_run_disabled_tests --gtest_filter=*WritesPngs*).
+TEST(Renderer, DISABLED_WritesPngs) {
+  const camera::Rig rig{camera::RigOptions{}};
+  const Renderer renderer(rig, RenderOptions{});
+  for (const Room& room : {SharedBox(), SharedLRoom(), SharedThesisLab()}) {
+    const RenderedPair pair = renderer.Render(room, StartPose(room));
+    cv::imwrite("/tmp/render_" + room.name + "_lower.png", pair.lower);
+    cv::imwrite("/tmp/render_" + room.name + "_upper.png", pair.upper);
+  }
+}
+
+}  // namespace
+}  // namespace omnihouse::sim
