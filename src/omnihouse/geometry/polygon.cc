@@ -160,4 +160,11 @@ Clearance ShapeClearance(const std::array<Eigen::Vector2d, 4>& shape, const std:
   return c;
 }
 
+double DistanceToBoundary(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& polygon) {
+  double best = std::numeric_limits<double>::infinity();
+  for (size_t k = 0; k < polygon.size(); ++k)
+    best = std::min(best, PointSegmentDistance(p, polygon[k], polygon[(k + 1) % polygon.size()]));
+  return best;
+}
+
 }  // namespace omnihouse::geometry

@@ -23,6 +23,9 @@ bool PointInPolygon(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>
 // clearance) and must not have it decided for them; otherwise use PointInPolygon.
 bool EvenOddInside(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& polygon);
 
+// The distance from p to the nearest point of the polygon's boundary (any edge), same units.
+double DistanceToBoundary(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& polygon);
+
 // Distance between segments ab and cd; 0 when they intersect or touch (touching decided by an end
 // point's distance to the other segment being exactly 0).
 double SegmentDistance(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,

@@ -148,5 +148,12 @@ TEST(Polygon, RectangleSegmentClearanceMatchesDistanceAndDepth) {
   EXPECT_GT(inside, 200);
 }
 
+TEST(Polygon, DistanceToBoundary) {
+  EXPECT_DOUBLE_EQ(DistanceToBoundary({250, 45}, kBox), 45.0);
+  EXPECT_DOUBLE_EQ(DistanceToBoundary({390, 295}, kBox), 5.0);
+  EXPECT_DOUBLE_EQ(DistanceToBoundary({400, 100}, kBox), 0.0);
+  EXPECT_DOUBLE_EQ(DistanceToBoundary({403, 304}, kBox), 5.0);  // outside, nearest the corner
+}
+
 }  // namespace
 }  // namespace omnihouse::geometry

@@ -16,6 +16,7 @@
 
 #include "omnihouse/camera/mirror.h"
 #include "omnihouse/geometry/frames.h"
+#include "omnihouse/geometry/polygon.h"
 
 namespace omnihouse::sim {
 namespace {
@@ -519,27 +520,6 @@ Bundle BuildBundle(const camera::Rig& rig, CameraId id, const RenderOptions& opt
 
 // ---- Scene set-up --------------------------------------------------------------------------------
 
-bool InsidePolygon(const std::vector<Vector2d>& corners, const Vector2d& p) {
-  bool inside = false;
-  for (size_t i = 0, j = corners.size() - 1; i < corners.size(); j = i++) {
-    const Vector2d& a = corners[i];
-    const Vector2d& b = corners[j];
-    if ((a.y() > p.y()) != (b.y() > p.y()) && p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x())
-      inside = !inside;
-  }
-  return inside;
-}
-
-double Clearance(const std::vector<Vector2d>& corners, const Vector2d& p) {
-  double best = std::numeric_limits<double>::infinity();
-  for (size_t k = 0; k < corners.size(); ++k) {
-    const Vector2d a = corners[k], e = corners[(k + 1) % corners.size()] - a;
-    const double s = std::clamp(e.squaredNorm() > 0 ? (p - a).dot(e) / e.squaredNorm() : 0.0, 0.0, 1.0);
-    best = std::min(best, (a + s * e - p).norm());
-  }
-  return best;
-}
-
 Scene BuildScene(const Room& room, const geometry::Pose2& room_from_vcs, const RenderOptions& options,
                  double l_bias_cm, std::span<const Primitive* const> objects) {
   Scene sc;
@@ -884,7 +864,7 @@ std::vector<PointLight> DefaultLights(const Room& room, const RenderOptions& opt
   for (int j = 0; j < ny; ++j) {
     for (int i = 0; i < nx; ++i) {
       const Vector2d p = lo + Vector2d((i + 0.5) / nx * size.x(), (j + 0.5) / ny * size.y());
-      if (InsidePolygon(room.corners, p) && Clearance(room.corners, p) >= 20.0)
+      if (geometry::EvenOddInside(p, room.corners) && geometry::DistanceToBoundary(p, room.corners) >= 20.0)
         lights.push_back(PointLight{Vector3d(p.x(), p.y(), z), options.default_light_intensity});
     }
   }
@@ -894,8 +874,8 @@ std::vector<PointLight> DefaultLights(const Room& room, const RenderOptions& opt
     for (int j = 0; j < 16; ++j) {
       for (int i = 0; i < 16; ++i) {
         const Vector2d p = lo + Vector2d((i + 0.5) / 16 * size.x(), (j + 0.5) / 16 * size.y());
-        if (!InsidePolygon(room.corners, p)) continue;
-        const double c = Clearance(room.corners, p);
+        if (!geometry::EvenOddInside(p, room.corners)) continue;
+        const double c = geometry::DistanceToBoundary(p, room.corners);
         if (c > best_clearance) {
           best_clearance = c;
           best = p;
