@@ -17,9 +17,10 @@ configure: bootstrap
 build: configure
 	@cmake --build $(BUILD_DIR) -j $(JOBS)
 
-# The main job. Until the survey exists (a later issue) this runs the calibration demo.
+# The main job. Until the survey exists (a later issue) this calibrates the rig from the rendered
+# calibration scene.
 run: build
-	@$(BUILD_DIR)/omnihouse calibrate --demo --out $(OUT_DIR)
+	@$(BUILD_DIR)/omnihouse calibrate --scene default --out $(OUT_DIR)/rig-calibrated.json
 
 test: build
 	@cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)

@@ -1,13 +1,16 @@
 // SPDX-License-Identifier: MIT
 #include "omnihouse/cli/calibrate_command.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <numbers>
 #include <optional>
 #include <string>
 
+#include <opencv2/imgcodecs.hpp>
 #include <spdlog/fmt/fmt.h>
 
 #include "omnihouse/camera/checkerboard_calibration.h"
@@ -22,7 +25,7 @@
 #include "omnihouse/io/landmarks_file.h"
 #include "omnihouse/io/rig_file.h"
 #include "omnihouse/io/table_file.h"
-#include "omnihouse/sim/calibration_object.h"
+#include "omnihouse/sim/calibration_scene.h"
 
 namespace omnihouse::cli {
 namespace {
@@ -36,12 +39,13 @@ struct CalibrateArgs {
   std::string images;
   int holdout = 2;
   int pixel_origin = 0;
-  bool demo = false;
+  std::string scene;
   std::string out;
   std::string camera = "lower";
   bool decentering = false;
   int azimuth_samples = 360;
   int elevation_samples = 161;
+  double table_margin_deg = 1.5;
 };
 
 int Fail(int code, const std::string& message) {
@@ -53,8 +57,10 @@ camera::PanoTableOptions TableOptionsFor(const camera::RadialCamera& cam, const 
   camera::PanoTableOptions options;
   options.azimuth_samples = args.azimuth_samples;
   options.elevation_samples = args.elevation_samples;
-  options.min_elevation_rad = cam.min_elevation_rad;
-  options.max_elevation_rad = cam.max_elevation_rad;
+  // The calibration's range, widened by the margin (f_r extrapolated there) within (-90, 90) degrees.
+  const double margin = args.table_margin_deg * std::numbers::pi / 180.0, limit = std::numbers::pi / 2 - 1e-3;
+  options.min_elevation_rad = std::max(cam.min_elevation_rad - margin, -limit);
+  options.max_elevation_rad = std::min(cam.max_elevation_rad + margin, limit);
   return options;
 }
 
@@ -94,7 +100,10 @@ Result<LandmarkTable> CalibrateLandmarksFile(const std::string& path, const Cali
                            s.worst_landmark)
             << fmt::format("  elevation range:    {:.1f} to {:.1f} deg (in the camera's CCS)\n", s.min_elevation_rad * kRadToDeg,
                            s.max_elevation_rad * kRadToDeg)
-            << fmt::format("  image centre:       ({:.2f}, {:.2f}) px\n", cam.center_px.x(), cam.center_px.y());
+            << fmt::format("  image centre:       ({:.2f}, {:.2f}) px\n", cam.center_px.x(), cam.center_px.y())
+            << fmt::format("  table:              {} x {} entries, {:.1f} to {:.1f} deg\n", table_options.azimuth_samples,
+                           table_options.elevation_samples, table_options.min_elevation_rad * kRadToDeg,
+                           table_options.max_elevation_rad * kRadToDeg);
 
   LandmarkTable table;
   table.file.camera = file->camera;
@@ -189,54 +198,69 @@ int RunCorners(const CalibrateArgs& args) {
   return kExitOk;
 }
 
-// The built-in demo: the default rig, a simulated calibration object for each camera, landmark
-// files written and read back through the same path a user's files take, tables, and the rig.
-int RunDemo(const CalibrateArgs& args) {
-  std::error_code ec;
-  if (fs::exists(args.out, ec) && !fs::is_directory(args.out, ec))
-    return Fail(kExitBadInput, "--out " + args.out + ": is a file, expected a folder for the demo's output");
-  fs::create_directories(args.out, ec);
-  if (ec) return Fail(kExitJobFailed, "cannot create " + args.out + ": " + ec.message());
+// The calibration scene (§3.2.2, Fig. 3.5) for both cameras of the rig: the calibration object
+// rendered through the simulated cameras, its marks detected and identified in the images alone,
+// written as landmarks files measured from the mast's foot, and read back through the same path a
+// user's files take; then the tables and the calibrated rig.
+int RunScene(const CalibrateArgs& args) {
+  if (args.scene != "default")
+    return Fail(kExitBadInput, "--scene " + args.scene + ": unknown scene, expected \"default\"");
+  if (const fs::path parent = fs::path(args.out).parent_path(); !parent.empty()) {
+    std::error_code ec;
+    fs::create_directories(parent, ec);  // the output's folder, as `make run` expects
+  }
+  if (const auto problem = OutputFileProblem(args.out)) return Fail(kExitBadInput, *problem);
   io::RigFile rig_file;
   const camera::Rig rig(rig_file.rig);
-  std::cout << "Calibration demo on the default rig (landmarks: the exact mirror model plus 0.3 px noise;\n"
-               "rendered calibration images replace them when the simulator lands).\n";
+  const sim::CalibrationSceneOptions scene;
+  std::cout << "Calibration scene: the calibration object rendered through both simulated cameras, its\n"
+               "marks detected and identified in the images (OpenCV), nothing taken from the mirror model.\n";
+  const auto seen = sim::ObserveCalibrationScenes(rig, scene);
+  const fs::path out(args.out);
+  const std::string stem = (out.parent_path() / out.stem()).string();
+  std::string written;
   for (const camera::CameraId id : {camera::CameraId::kLower, camera::CameraId::kUpper}) {
-    sim::CalibrationObjectOptions object;
-    object.seed = id == camera::CameraId::kLower ? 1 : 2;
-    const sim::CalibrationObservation seen = sim::ObserveCalibrationObject(rig, id, object);
+    const sim::CalibrationSceneObservation& view = seen[id == camera::CameraId::kLower ? 0 : 1];
+    if (!view.missing.empty())
+      return Fail(kExitJobFailed, fmt::format("{} camera: {} marks not found or not identified (first: {})",
+                                              camera::CameraName(id), view.missing.size(), view.missing.front()));
+    const sim::CalibrationObservation& o = view.observation;
+    // Written as a user measures them: from the mast's foot O_w. The file keeps CCS positions
+    // relative to the focal point its own pair gives by (3.13), so shift them to that estimate.
+    const Eigen::Vector3d axis_shift(0, 0, o.focal_height_above_reference_cm);
+    const Eigen::Vector3d near = o.landmarks[0].p_in_ccs_cm + axis_shift;
+    const Eigen::Vector3d far = o.landmarks[1].p_in_ccs_cm + axis_shift;
+    const auto focal = camera::FocalPointHeight(near.head<2>().norm(), near.z(), far.head<2>().norm(), far.z());
+    if (!focal) return Fail(kExitJobFailed, "the calibration object's focal pair is degenerate");
     io::LandmarksFile landmarks;
     landmarks.camera = id;
     landmarks.width_px = rig.mirror_options(id).width_px;
     landmarks.height_px = rig.mirror_options(id).height_px;
-    // Written as a user measures them: from the mast's foot O_w. The file keeps CCS positions
-    // relative to the focal point its own pair gives by (3.13), so shift them to that estimate.
-    const Eigen::Vector3d axis_shift(0, 0, seen.focal_height_above_reference_cm);
-    const Eigen::Vector3d near = seen.landmarks[0].p_in_ccs_cm + axis_shift;
-    const Eigen::Vector3d far = seen.landmarks[1].p_in_ccs_cm + axis_shift;
-    const auto focal = camera::FocalPointHeight(near.head<2>().norm(), near.z(), far.head<2>().norm(), far.z());
-    if (!focal) return Fail(kExitJobFailed, "the calibration object's focal pair is degenerate");
-    landmarks.landmarks = seen.landmarks;
+    landmarks.landmarks = o.landmarks;
     for (camera::Landmark& l : landmarks.landmarks) l.p_in_ccs_cm += axis_shift - Eigen::Vector3d(0, 0, *focal);
-    landmarks.focal_pair = seen.focal_pair;
+    landmarks.focal_pair = o.focal_pair;
     landmarks.focal_height_above_reference_cm = *focal;
-    const std::string landmarks_path =
-        (fs::path(args.out) / (std::string(camera::CameraName(id)) + ".landmarks.json")).string();
-    if (const auto w = io::WriteLandmarksFile(landmarks_path, landmarks); !w)
-      return Fail(kExitJobFailed, w.error());
+    const std::string landmarks_path = stem + "." + camera::CameraName(id) + ".landmarks.json";
+    if (const auto w = io::WriteLandmarksFile(landmarks_path, landmarks); !w) return Fail(kExitJobFailed, w.error());
+    const std::string image_path = stem + "." + camera::CameraName(id) + ".scene.png";
+    if (!cv::imwrite(image_path, view.image)) return Fail(kExitJobFailed, "cannot write " + image_path);
+    std::cout << fmt::format("{} camera: {} marks detected, image centre ({:.2f}, {:.2f}) px from the mirror disc\n",
+                             camera::CameraName(id), o.landmarks.size(), view.disc.center_px.x(),
+                             view.disc.center_px.y());
     auto table = CalibrateLandmarksFile(landmarks_path, args);
     if (!table) return Fail(kExitJobFailed, table.error());
     (id == camera::CameraId::kLower ? rig_file.lower_table : rig_file.upper_table) = table->file.table;
     // The calibrated rig carries the focal heights as measured by (3.13), not the simulator's.
     (id == camera::CameraId::kLower ? rig_file.rig.lower_focal_height_cm : rig_file.rig.upper_focal_height_cm) =
         *table->focal_height_cm;
+    written += fmt::format("  {} and {}\n", landmarks_path, image_path);
   }
-  const std::string rig_path = (fs::path(args.out) / "rig-calibrated.json").string();
-  if (const auto w = io::WriteRigFile(rig_path, rig_file, io::TableStorage::kSiblingFiles); !w)
+  if (const auto w = io::WriteRigFile(args.out, rig_file, io::TableStorage::kSiblingFiles); !w)
     return Fail(kExitJobFailed, w.error());
   std::cout << "Output written to " << fs::absolute(args.out).lexically_normal().string()
-            << "/: rig-calibrated.json (the rig, with rig-calibrated.lower/upper.table.json beside it) and\n"
-               "lower/upper.landmarks.json (the landmarks it was calibrated from)\n";
+            << " (the calibrated rig, its tables beside it as " << out.stem().string()
+            << ".lower/upper.table.json),\nwith the landmarks and the rendered scenes:\n"
+            << written;
   return kExitOk;
 }
 
@@ -266,26 +290,31 @@ void AddCalibrateCommand(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember({0, 1}));
   cmd->add_flag("--decentering", args->decentering,
                 "With --corners: also fit decentering terms (p1, p2) for a slightly tilted mirror");
-  auto* demo = cmd->add_flag("--demo", args->demo, "Calibrate both cameras of the default rig from a simulated calibration object");
+  auto* scene = cmd->add_option("--scene", args->scene,
+                                "Calibrate both cameras of the built-in rig from a rendered calibration scene (\"default\")");
   // Checked in the callback rather than with ->required(), so that an unknown argument is named first.
-  cmd->add_option("--out", args->out, "Output: the table file (with --landmarks/--corners), or a folder (with --demo)");
+  cmd->add_option("--out", args->out, "Output: the table file (--landmarks, --corners) or the calibrated rig file (--scene)");
   cmd->add_option("--azimuth-samples", args->azimuth_samples, "Table columns M (3.18)")->capture_default_str()->check(CLI::Range(36, 3600));
   cmd->add_option("--elevation-samples", args->elevation_samples, "Table rows N (3.19)")->capture_default_str()->check(CLI::Range(8, 3600));
-  landmarks->excludes(corners)->excludes(demo);
-  corners->excludes(demo)->needs(images);
+  cmd->add_option("--table-margin", args->table_margin_deg,
+                  "Degrees the table reaches beyond the calibrated elevations (f_r extrapolated there)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 10.0));
+  landmarks->excludes(corners)->excludes(scene);
+  corners->excludes(scene)->needs(images);
   images->needs(corners);
   cmd->footer(
       "Examples:\n"
       "  omnihouse calibrate --landmarks lower.landmarks.json --out lower.table.json\n"
       "  omnihouse calibrate --corners corners_VMRImage.json --images vmr/ --pixel-origin 1 --holdout 2 \\\n"
       "      --decentering --out vmr.table.json\n"
-      "  omnihouse calibrate --demo --out out/");
+      "  omnihouse calibrate --scene default --out out/rig-calibrated.json");
   cmd->callback([args, cmd, &exit_code] {
     if (args->out.empty()) throw CLI::RequiredError("--out");
     if (!args->landmarks.empty()) exit_code = RunLandmarks(*args);
     else if (!args->corners.empty()) exit_code = RunCorners(*args);
-    else if (args->demo) exit_code = RunDemo(*args);
-    else throw CLI::RequiredError("one of --landmarks, --corners or --demo");
+    else if (!args->scene.empty()) exit_code = RunScene(*args);
+    else throw CLI::RequiredError("one of --landmarks, --corners or --scene");
     (void)cmd;
   });
 }

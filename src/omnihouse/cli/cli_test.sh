@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
 # End-to-end checks of the omnihouse command: help, usage errors and exit codes, the calibration
-# demo and the landmarks path. Usage: cli_test.sh <path/to/omnihouse>
+# calibration scene and the landmarks path. Usage: cli_test.sh <path/to/omnihouse>
 set -uo pipefail
 bin="$1"
 tmp=$(mktemp -d)
@@ -30,7 +30,7 @@ check "unknown argument is named" contains "$tmp/unk" "no-such-flag"
 check "unknown calibrate argument exits 2" [ "$code" -eq 2 ]
 check "unknown calibrate argument is named" contains "$tmp/unk3" "frob"
 
-"$bin" calibrate --demo --out "$tmp/demo" --azimuth-samples 100000 >"$tmp/big" 2>&1; code=$?
+"$bin" calibrate --scene default --out "$tmp/demo/rig.json" --azimuth-samples 100000 >"$tmp/big" 2>&1; code=$?
 check "an absurd table size exits 2" [ "$code" -eq 2 ]
 
 "$bin" frobnicate >"$tmp/unk2" 2>&1; code=$?
@@ -43,31 +43,36 @@ check "calibrate without an input exits 2" [ "$code" -eq 2 ]
 check "missing landmarks file exits 2" [ "$code" -eq 2 ]
 check "missing landmarks file is named" contains "$tmp/miss" "missing.json"
 
-"$bin" calibrate --demo --out "$tmp/demo" >"$tmp/demo.log" 2>&1; code=$?
-check "calibrate --demo exits 0" [ "$code" -eq 0 ]
-check "demo says where its output went" contains "$tmp/demo.log" "Output written to"
-check "demo wrote the calibrated rig" [ -s "$tmp/demo/rig-calibrated.json" ]
-check "demo wrote the lower landmarks" [ -s "$tmp/demo/lower.landmarks.json" ]
-check "demo wrote the upper table" [ -s "$tmp/demo/rig-calibrated.upper.table.json" ]
-# (3.13) from a focal pair whose far mark was aligned with the near one's noisy pixel: near, not equal.
+"$bin" calibrate --scene default --out "$tmp/demo/rig-calibrated.json" >"$tmp/demo.log" 2>&1; code=$?
+check "calibrate --scene default exits 0" [ "$code" -eq 0 ]
+check "the scene calibration says where its output went" contains "$tmp/demo.log" "Output written to"
+check "it wrote the calibrated rig" [ -s "$tmp/demo/rig-calibrated.json" ]
+check "it wrote the lower landmarks" [ -s "$tmp/demo/rig-calibrated.lower.landmarks.json" ]
+check "it wrote the upper table" [ -s "$tmp/demo/rig-calibrated.upper.table.json" ]
+check "it wrote the rendered lower scene" [ -s "$tmp/demo/rig-calibrated.lower.scene.png" ]
+check "every mark was detected in both images" [ "$(grep -c '194 marks detected' "$tmp/demo.log")" -eq 2 ]
+# (3.13) from the focal pair, the far mark rendered behind the near one.
 focal=$(sed -n 's/.*focal point (3.13): \([0-9.]*\) cm.*/\1/p' "$tmp/demo.log" | tr '\n' ' ')
-check "demo finds the focal points by (3.13) within 1 cm ($focal)" awk -v f="$focal" \
-  'BEGIN { split(f, v, " "); exit !(v[1] > 34 && v[1] < 36 && v[2] > 54 && v[2] < 56) }'
-check "the calibrated rig carries the measured focal height" grep -q '"focal_height": 35.[0-9]' "$tmp/demo/rig-calibrated.json"
+check "the focal points by (3.13) are within 0.1 cm ($focal)" awk -v f="$focal" \
+  'BEGIN { split(f, v, " "); exit !(v[1] > 34.9 && v[1] < 35.1 && v[2] > 54.9 && v[2] < 55.1) }'
+rms=$(sed -n 's/.*residual: *RMS \([0-9.]*\) px.*/\1/p' "$tmp/demo.log" | tr '\n' ' ')
+check "landmark residuals of the detected marks are below 0.15 px RMS ($rms)" awk -v f="$rms" \
+  'BEGIN { split(f, v, " "); exit !(v[1] < 0.15 && v[2] < 0.15) }'
 
-"$bin" calibrate --landmarks "$tmp/demo/lower.landmarks.json" --out "$tmp/lower.table.json" >"$tmp/lm.log" 2>&1; code=$?
+"$bin" calibrate --landmarks "$tmp/demo/rig-calibrated.lower.landmarks.json" --out "$tmp/lower.table.json" >"$tmp/lm.log" 2>&1; code=$?
 check "calibrate --landmarks exits 0" [ "$code" -eq 0 ]
 check "landmark summary prints RMS and max residual" contains "$tmp/lm.log" "RMS .* px, max .* px"
-check "landmark summary prints the elevation range" contains "$tmp/lm.log" "elevation range: *-65"
+check "landmark summary prints the elevation range" contains "$tmp/lm.log" "elevation range: *-63.5 to 8.5 deg"
+check "landmark summary prints the table's range" contains "$tmp/lm.log" "table: *360 x 161 entries, -65.0 to 10.0 deg"
 check "table file written" contains "$tmp/lower.table.json" '"format": *"omnihouse.pano_table/1"'
 check "table file records its calibration" contains "$tmp/lower.table.json" '"method": *"landmarks"'
 
-"$bin" calibrate --landmarks "$tmp/demo/lower.landmarks.json" --out "$tmp" >"$tmp/dir.log" 2>&1; code=$?
+"$bin" calibrate --landmarks "$tmp/demo/rig-calibrated.lower.landmarks.json" --out "$tmp" >"$tmp/dir.log" 2>&1; code=$?
 check "--out naming a folder exits 2 and says so" [ "$code" -eq 2 ]
 check "--out naming a folder is named" contains "$tmp/dir.log" "is a folder"
 
 # A landmark outside the image is refused, naming it.
-sed 's/"pixel": *\[[^]]*\]/"pixel": [900.0, 10.0]/' "$tmp/demo/lower.landmarks.json" >"$tmp/bad.json"
+sed 's/"pixel": *\[[^]]*\]/"pixel": [900.0, 10.0]/' "$tmp/demo/rig-calibrated.lower.landmarks.json" >"$tmp/bad.json"
 "$bin" calibrate --landmarks "$tmp/bad.json" --out "$tmp/y.json" >"$tmp/bad.log" 2>&1; code=$?
 check "landmark outside the image exits 2" [ "$code" -eq 2 ]
 check "landmark outside the image is named" contains "$tmp/bad.log" "L0"

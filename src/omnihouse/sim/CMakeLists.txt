@@ -6,6 +6,7 @@ omnihouse_add_library(sim
     room_generator.cc
     simulated_vehicle.cc
     renderer.cc
+    calibration_scene.cc
   PUBLIC_DEPS omnihouse_camera omnihouse_odometry omnihouse_robot omnihouse_geometry
   PRIVATE_DEPS ${OpenCV_LIBS}
 )
@@ -14,3 +15,4 @@ omnihouse_add_test(sim simulated_vehicle_test)
 omnihouse_add_test(sim room_test)
 omnihouse_add_test(sim room_generator_test)
 omnihouse_add_test(sim renderer_test DEPS ${OpenCV_LIBS})
+omnihouse_add_test(sim calibration_scene_test DEPS ${OpenCV_LIBS})
