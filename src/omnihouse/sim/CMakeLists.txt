@@ -5,6 +5,7 @@ omnihouse_add_library(sim
     room.cc
     room_generator.cc
     simulated_vehicle.cc
+    simulated_camera_pair.cc
     renderer.cc
     calibration_scene.cc
   PUBLIC_DEPS omnihouse_camera omnihouse_odometry omnihouse_robot omnihouse_geometry
@@ -16,3 +17,4 @@ omnihouse_add_test(sim room_test)
 omnihouse_add_test(sim room_generator_test)
 omnihouse_add_test(sim renderer_test DEPS ${OpenCV_LIBS})
 omnihouse_add_test(sim calibration_scene_test DEPS ${OpenCV_LIBS})
+omnihouse_add_test(sim simulated_camera_pair_test DEPS ${OpenCV_LIBS})
