@@ -1,0 +1,7 @@
+# SPDX-License-Identifier: MIT
+omnihouse_add_library(vision
+  SOURCES
+    mopboard_detector.cc
+  PUBLIC_DEPS omnihouse_geometry omnihouse_camera ${OpenCV_LIBS}
+)
+omnihouse_add_test(vision mopboard_detector_test DEPS omnihouse_sim ${OpenCV_LIBS})

@@ -1,0 +1,364 @@
+// SPDX-License-Identifier: MIT
+#include "omnihouse/vision/mopboard_detector.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "omnihouse/camera/mirror.h"
+#include "omnihouse/camera/rig.h"
+#include "omnihouse/geometry/frames.h"
+#include "omnihouse/geometry/pose2.h"
+#include "omnihouse/sim/calibration_scene.h"
+#include "omnihouse/sim/renderer.h"
+#include "omnihouse/sim/room.h"
+
+namespace omnihouse::vision {
+namespace {
+
+using camera::CameraId;
+using Eigen::Vector2d;
+using Eigen::Vector3d;
+constexpr double kDeg = std::numbers::pi / 180.0;
+// The fixed T the thesis mode uses: midway between floor (~175) and mopboard (~70) grey levels
+// under the default lighting.
+constexpr int kThesisThreshold = 120;
+
+// ../shared/rooms/box.json, transcribed (as in sim/renderer_test.cc).
+sim::Room SharedBox() {
+  sim::Room room;
+  room.name = "box";
+  room.corners = {{0, 0}, {400, 0}, {400, 300}, {0, 300}};
+  room.openings = {{sim::Opening::Type::kDoor, 2, 60, 85, 0, 205}, {sim::Opening::Type::kWindow, 1, 80, 120, 100, 180}};
+  room.start = {300, 50, 178 * kDeg};
+  return room;
+}
+
+geometry::Pose2 PoseWithMastAt(const camera::Rig& rig, const Vector2d& mast, double heading_rad) {
+  const Vector2d forward(std::cos(heading_rad), std::sin(heading_rad));
+  const Vector2d v = mast - rig.options().l_bias_cm * forward;
+  return geometry::GcsFromVehicle(v.x(), v.y(), heading_rad);
+}
+
+// Ground truth for one pose, from the exact model (tests may use it; the detector may not): the
+// image radius of the floor/mopboard boundary at an image azimuth, when a plain mopboard (no
+// door, >= 10 cm from a corner) is seen there with a band wide enough for Alg. 4.1's run of 10.
+class Truth {
+ public:
+  Truth(const camera::Rig& rig, const sim::Room& room, const geometry::Pose2& pose)
+      : rig_(rig), room_(room), mirror_(rig.mirror_options(CameraId::kLower)),
+        room_from_local_(geometry::GcsFromCcsLocalTransform(pose, rig.options().l_bias_cm)) {}
+
+  const Vector2d& center() const { return mirror_.options().center_px; }
+
+  // nullopt unless the azimuth faces a plain stretch of mopboard at least `min_band_px` wide.
+  std::optional<double> FootRadius(double image_azimuth_rad, double min_band_px = 12.0) const {
+    const camera::Ray local = rig_.LocalRayFromCcs(CameraId::kLower, camera::Ray{image_azimuth_rad, -0.3});
+    const Vector2d dir_local(std::cos(local.azimuth_rad), std::sin(local.azimuth_rad));
+    const Vector2d o = room_from_local_(Vector2d::Zero());
+    const Vector2d d = room_from_local_(dir_local) - o;
+    double best_t = 1e18;
+    int best_k = -1;
+    double best_s = 0;
+    for (int k = 0; k < room_.wall_count(); ++k) {
+      const Vector2d a = room_.WallStart(k), b = room_.WallEnd(k), e = b - a;
+      const double den = d.x() * e.y() - d.y() * e.x();
+      if (std::abs(den) < 1e-12) continue;
+      const Vector2d w = a - o;
+      const double t = (w.x() * e.y() - w.y() * e.x()) / den;
+      const double s = (w.x() * d.y() - w.y() * d.x()) / den;
+      if (t > 0 && s >= 0 && s <= 1 && t < best_t) best_t = t, best_k = k, best_s = s * e.norm();
+    }
+    if (best_k < 0) return std::nullopt;
+    if (best_s < 10 || best_s > room_.WallLength(best_k) - 10) return std::nullopt;
+    for (const sim::Opening& op : room_.openings)
+      if (op.wall == best_k && op.bottom_cm < room_.mopboard_height_cm + 1 && best_s > op.offset_cm - 5 &&
+          best_s < op.offset_cm + op.width_cm + 5)
+        return std::nullopt;
+    const auto radius_at = [&](double z) -> std::optional<double> {
+      const Vector3d p_local(best_t * dir_local.x(), best_t * dir_local.y(), z);
+      const auto px = mirror_.Project(rig_.CcsFromLocal(CameraId::kLower, p_local));
+      if (!px) return std::nullopt;
+      return (*px - center()).norm();
+    };
+    const auto foot = radius_at(0.0), top = radius_at(room_.mopboard_height_cm);
+    if (!foot || !top || *top - *foot < min_band_px) return std::nullopt;
+    return *foot;
+  }
+
+ private:
+  const camera::Rig& rig_;
+  const sim::Room& room_;
+  camera::HyperboloidalMirror mirror_;
+  geometry::Pose2 room_from_local_;
+};
+
+struct ErrorStats {
+  int compared = 0;   // scan lines facing a plain mopboard
+  int inliers = 0;    // detections within 3 px of the truth
+  double sum = 0, sum2 = 0, max_abs = 0;
+  void Add(double e) {
+    ++inliers;
+    sum += e;
+    sum2 += e * e;
+    max_abs = std::max(max_abs, std::abs(e));
+  }
+  double Mean() const { return inliers ? sum / inliers : NAN; }
+  double Rms() const { return inliers ? std::sqrt(sum2 / inliers) : NAN; }
+  double InlierRate() const { return compared ? static_cast<double>(inliers) / compared : 0.0; }
+};
+
+// Radial errors (detected radius - true radius, px, about the TRUE centre, at the detected
+// point's true azimuth) of the detections on lines facing a plain mopboard.
+// Lines whose true wall foot the robot's own body hides (the vehicle mask) are not compared: the
+// foot cannot be seen there.
+void Accumulate(const std::vector<EdgePoint>& edges, const Truth& truth, const MopboardDetectorOptions& options,
+                const cv::Mat& vehicle_mask, ErrorStats* stats) {
+  const int lines = static_cast<int>(std::lround((options.scan_end_deg - options.scan_start_deg) / options.angular_step_deg));
+  for (int k = 0; k < lines; ++k) {
+    const double theta = (options.scan_start_deg + k * options.angular_step_deg) * kDeg;
+    const std::optional<double> foot = truth.FootRadius(theta);
+    if (!foot) continue;
+    const Vector2d foot_px = truth.center() + *foot * Vector2d(std::cos(theta), std::sin(theta));
+    if (vehicle_mask.at<uchar>(cvRound(foot_px.y()), cvRound(foot_px.x())) != 0) continue;
+    ++stats->compared;
+    const auto it = std::find_if(edges.begin(), edges.end(), [&](const EdgePoint& e) { return std::abs(e.azimuth_rad - theta) < 1e-9; });
+    if (it == edges.end()) continue;
+    const Vector2d rel = it->pixel - truth.center();
+    const std::optional<double> r_true = truth.FootRadius(std::atan2(rel.y(), rel.x()), 0.0);
+    if (!r_true) continue;
+    const double error = rel.norm() - *r_true;
+    if (std::abs(error) < 3.0) stats->Add(error);
+  }
+}
+
+// The shared fixture: the rig, the vehicle mask (pixels that show the robot: rendered with and
+// without it in a huge empty room, plus the blind centre), the annulus from the model (the blind
+// centre's radius to the horizon's: where the floor can appear), the centre from the image.
+class MopboardDetectorTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const camera::HyperboloidalMirror mirror(rig_.mirror_options(CameraId::kLower));
+    sim::RenderOptions ro;
+    ro.noise = false;
+    const sim::Renderer with_robot(rig_, ro);
+    ro.robot.visible = false;
+    const sim::Renderer without_robot(rig_, ro);
+    sim::Room hall;
+    hall.corners = {{0, 0}, {3000, 0}, {3000, 3000}, {0, 3000}};
+    const geometry::Pose2 pose = PoseWithMastAt(rig_, {1500, 1500}, 0.0);
+    cv::Mat diff;
+    cv::absdiff(with_robot.Render(hall, pose).lower, without_robot.Render(hall, pose).lower, diff);
+    mask_ = diff > 6;
+    cv::circle(mask_, cv::Point(cvRound(mirror.options().center_px.x()), cvRound(mirror.options().center_px.y())),
+               static_cast<int>(std::ceil(mirror.inner_radius_px())) + 2, cv::Scalar(255), cv::FILLED);
+    cv::dilate(mask_, mask_, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(5, 5)));
+    inner_radius_px_ = mirror.inner_radius_px() + 2.0;
+    outer_radius_px_ = *mirror.RadiusOfElevation(0.0);
+  }
+
+  MopboardDetectorOptions Improved() const {
+    MopboardDetectorOptions o;
+    o.vehicle_mask = mask_;
+    o.inner_radius_px = inner_radius_px_;
+    o.outer_radius_px = outer_radius_px_;
+    o.angular_step_deg = 2.0;
+    return o;
+  }
+  MopboardDetectorOptions Thesis() const {
+    MopboardDetectorOptions o = Improved();
+    o.thesis_mode = true;
+    o.threshold = kThesisThreshold;
+    return o;
+  }
+
+  const camera::Rig rig_{camera::RigOptions{}};
+  cv::Mat mask_;
+  double inner_radius_px_ = 0, outer_radius_px_ = 0;
+};
+
+struct Pose {
+  Vector2d mast;
+  double heading_deg;
+};
+// Near walls, as when following them: Alg. 4.1's run of 10 black pixels needs a mopboard band
+// wider than 10 px, i.e. a wall within about 70 cm.
+const Pose kPoses[] = {{{200, 50}, 0}, {{350, 150}, 90}, {{60, 240}, 135}, {{120, 70}, 200}};
+
+// Alg. 4.1 against the improved detector on the same rendered images of the box room.
+TEST_F(MopboardDetectorTest, ImprovedBeatsThesisOnTheBoxRoom) {
+  const sim::Room room = SharedBox();
+  const sim::Renderer renderer(rig_, sim::RenderOptions{});
+  ErrorStats thesis, improved, improved_integer;
+  for (const Pose& p : kPoses) {
+    const geometry::Pose2 pose = PoseWithMastAt(rig_, p.mast, p.heading_deg * kDeg);
+    const cv::Mat lower = renderer.Render(room, pose).lower;
+    const auto disc = sim::DetectMirrorDisc(lower);
+    ASSERT_TRUE(disc);
+    const Truth truth(rig_, room, pose);
+    const MopboardDetectorOptions t = Thesis(), i = Improved();
+    MopboardDetectorOptions n = Improved();
+    n.subpixel = false;
+    Accumulate(DetectMopboardEdges(lower, disc->center_px, t), truth, t, mask_, &thesis);
+    Accumulate(DetectMopboardEdges(lower, disc->center_px, i), truth, i, mask_, &improved);
+    Accumulate(DetectMopboardEdges(lower, disc->center_px, n), truth, n, mask_, &improved_integer);
+  }
+  for (const auto& [name, s] : {std::pair<const char*, const ErrorStats*>{"thesis Alg. 4.1 (T = 120)", &thesis},
+                                {"improved, integer", &improved_integer}, {"improved, sub-pixel", &improved}})
+    std::printf("%-26s: %d/%d lines within 3 px; radial error mean %+.3f px, RMS %.3f px, max %.3f px\n", name,
+                s->inliers, s->compared, s->Mean(), s->Rms(), s->max_abs);
+  ASSERT_GE(thesis.compared, 60);
+  // Lines where the robot's own body hides the wall foot are left out (see Accumulate); on the
+  // rest both detectors find the edge.
+  EXPECT_GE(thesis.InlierRate(), 0.95);
+  EXPECT_GE(improved.InlierRate(), 0.95);
+  EXPECT_GE(improved.inliers, thesis.inliers - 3);
+  EXPECT_LT(improved.Rms(), thesis.Rms());
+  EXPECT_LT(improved.Rms(), 0.3);
+  EXPECT_LT(improved.max_abs, 1.0);
+}
+
+// Darker light and a darker floor: the fixed T sees the whole floor black (the first "edge" is
+// the annulus' start, garbage); Otsu's T inside the annulus still finds the mopboard.
+TEST_F(MopboardDetectorTest, OtsuSurvivesDarkLightingWhereAFixedThresholdFails) {
+  sim::Room room = SharedBox();
+  room.materials.floor = Vector3d(0.5, 0.5, 0.5);
+  sim::RenderOptions ro;
+  ro.exposure = 0.25;
+  const sim::Renderer renderer(rig_, ro);
+  ErrorStats thesis, improved;
+  for (const Pose& p : kPoses) {
+    const geometry::Pose2 pose = PoseWithMastAt(rig_, p.mast, p.heading_deg * kDeg);
+    const cv::Mat lower = renderer.Render(room, pose).lower;
+    const auto disc = sim::DetectMirrorDisc(lower);
+    ASSERT_TRUE(disc);
+    const Truth truth(rig_, room, pose);
+    const MopboardDetectorOptions t = Thesis(), i = Improved();
+    Accumulate(DetectMopboardEdges(lower, disc->center_px, t), truth, t, mask_, &thesis);
+    Accumulate(DetectMopboardEdges(lower, disc->center_px, i), truth, i, mask_, &improved);
+  }
+  std::printf("dark: thesis (T = %d) %d/%d lines within 3 px; Otsu sub-pixel %d/%d, mean %+.3f, RMS %.3f, max %.3f px\n",
+              kThesisThreshold, thesis.inliers, thesis.compared, improved.inliers, improved.compared, improved.Mean(),
+              improved.Rms(), improved.max_abs);
+  ASSERT_GE(improved.compared, 60);
+  EXPECT_LT(thesis.InlierRate(), 0.15);
+  EXPECT_GE(improved.InlierRate(), 0.95);
+  EXPECT_GT(improved.inliers, 4 * thesis.inliers);
+  EXPECT_LT(improved.Rms(), 0.5);
+}
+
+// A synthetic radial step (bright floor to r = 100.3 px, dark band to 130, bright beyond):
+// every line finds it, the integer pixel is p, the sub-pixel radius is within 0.15 px.
+TEST(DetectMopboardEdges, SyntheticRingEdge) {
+  const Vector2d c(160.0, 120.0);
+  cv::Mat image(240, 320, CV_8UC1);
+  constexpr int kSub = 8;  // area-sampled so that edge pixels carry their coverage
+  for (int y = 0; y < image.rows; ++y) {
+    for (int x = 0; x < image.cols; ++x) {
+      double s = 0;
+      for (int i = 0; i < kSub; ++i)
+        for (int j = 0; j < kSub; ++j) {
+          const double r = (Vector2d(x - 0.5 + (i + 0.5) / kSub, y - 0.5 + (j + 0.5) / kSub) - c).norm();
+          s += (r < 100.3 || r > 130) ? 0.5 : 0.02;
+        }
+      image.at<std::uint8_t>(y, x) = cv::saturate_cast<std::uint8_t>(255 * std::pow(s / (kSub * kSub), 1 / 2.2));
+    }
+  }
+  MopboardDetectorOptions o;
+  o.inner_radius_px = 50;
+  o.outer_radius_px = 118;  // the annulus ends inside the band: the run must still fit in it
+  o.angular_step_deg = 5;
+  const std::vector<EdgePoint> edges = DetectMopboardEdges(image, c, o);
+  ASSERT_EQ(edges.size(), 72u);
+  double worst = 0;
+  for (const EdgePoint& e : edges) {
+    worst = std::max(worst, std::abs((e.pixel - c).norm() - 100.3));
+    EXPECT_LT(((e.integer_pixel.cast<double>() - c).norm() - 100.3), 2.0);
+    // Counter-clockwise in (u, v): 90 degrees points to +v, i.e. down the displayed image.
+    if (std::abs(e.azimuth_rad - 90 * kDeg) < 1e-9) {
+      EXPECT_GT(e.integer_pixel.y(), c.y() + 90);
+    }
+  }
+  EXPECT_LT(worst, 0.15);
+  MopboardDetectorOptions t = o;
+  t.thesis_mode = true;
+  t.threshold = 120;
+  const std::vector<EdgePoint> thesis = DetectMopboardEdges(image, c, t);
+  ASSERT_EQ(thesis.size(), 72u);
+  for (const EdgePoint& e : thesis) EXPECT_EQ(e.pixel, e.integer_pixel.cast<double>());
+  // A masked sector is skipped; a scan range is honoured.
+  o.vehicle_mask = cv::Mat::zeros(image.size(), CV_8UC1);
+  cv::rectangle(o.vehicle_mask, cv::Rect(200, 0, 120, 240), cv::Scalar(255), cv::FILLED);  // u >= 200: right side
+  o.scan_start_deg = -30;
+  o.scan_end_deg = 30;
+  EXPECT_TRUE(DetectMopboardEdges(image, c, o).empty());
+  o.vehicle_mask = cv::Mat();
+  EXPECT_EQ(DetectMopboardEdges(image, c, o).size(), 12u);
+  // Too narrow a band for the run of 10: nothing.
+  o.min_black_run_px = 40;
+  o.outer_radius_px = 1e6;
+  EXPECT_TRUE(DetectMopboardEdges(image, c, o).empty());
+}
+
+TEST(OtsuThreshold, SplitsTwoLevelsAndRespectsTheMask) {
+  cv::Mat image(10, 10, CV_8UC1, cv::Scalar(40));
+  image(cv::Rect(0, 0, 10, 5)).setTo(200);
+  const auto t = OtsuThreshold(image, cv::Mat());
+  ASSERT_TRUE(t);
+  EXPECT_GT(*t, 40);
+  EXPECT_LE(*t, 200);
+  cv::Mat mask = cv::Mat::zeros(image.size(), CV_8UC1);
+  mask(cv::Rect(0, 0, 10, 5)).setTo(255);
+  EXPECT_FALSE(OtsuThreshold(image, mask));  // one value only
+  EXPECT_FALSE(OtsuThreshold(image, cv::Mat::zeros(image.size(), CV_8UC1)));
+}
+
+TEST(MopboardDetectorOptions, CheckNamesTheViolatedRule) {
+  EXPECT_EQ(MopboardDetectorOptions{}.Check(), "");
+  auto message = [](auto edit) {
+    MopboardDetectorOptions o;
+    edit(o);
+    return o.Check();
+  };
+  auto names = [](const std::string& m, const char* field) { return m.find(field) != std::string::npos; };
+  EXPECT_TRUE(names(message([](auto& o) { o.threshold = 256; }), "threshold"));
+  EXPECT_TRUE(names(message([](auto& o) { o.threshold = -1; }), "threshold"));
+  EXPECT_TRUE(names(message([](auto& o) { o.morphology_kernel_px = 4; }), "morphology_kernel_px"));
+  EXPECT_TRUE(names(message([](auto& o) { o.morphology_kernel_px = 0; }), "morphology_kernel_px"));
+  EXPECT_TRUE(names(message([](auto& o) { o.scan_start_deg = NAN; }), "scan_start_deg"));
+  EXPECT_TRUE(names(message([](auto& o) { o.scan_end_deg = -10; }), "scan_end_deg"));
+  EXPECT_TRUE(names(message([](auto& o) { o.scan_end_deg = 400; }), "at most 360"));
+  EXPECT_TRUE(names(message([](auto& o) { o.angular_step_deg = 0; }), "angular_step_deg"));
+  EXPECT_TRUE(names(message([](auto& o) { o.min_black_run_px = 0; }), "min_black_run_px"));
+  EXPECT_TRUE(names(message([](auto& o) { o.inner_radius_px = -1; }), "inner_radius_px"));
+  EXPECT_TRUE(names(message([](auto& o) { o.outer_radius_px = o.inner_radius_px; }), "outer_radius_px"));
+  EXPECT_TRUE(names(message([](auto& o) { o.vehicle_mask = cv::Mat(4, 4, CV_32FC1); }), "vehicle_mask"));
+  EXPECT_TRUE(names(message([](auto& o) { o.gamma = 0; }), "gamma"));
+  // Cross-field: thesis mode has a fixed T.
+  EXPECT_TRUE(names(message([](auto& o) { o.thesis_mode = true; }), "thesis_mode"));
+  EXPECT_EQ(message([](auto& o) {
+              o.thesis_mode = true;
+              o.threshold = 100;
+            }),
+            "");
+  // The detector refuses broken preconditions loudly.
+  MopboardDetectorOptions bad;
+  bad.angular_step_deg = -1;
+  EXPECT_THROW(DetectMopboardEdges(cv::Mat(4, 4, CV_8UC1, cv::Scalar(0)), Vector2d(2, 2), bad), std::invalid_argument);
+  MopboardDetectorOptions wrong_mask;
+  wrong_mask.vehicle_mask = cv::Mat::zeros(3, 3, CV_8UC1);
+  EXPECT_THROW(DetectMopboardEdges(cv::Mat(4, 4, CV_8UC1, cv::Scalar(0)), Vector2d(2, 2), wrong_mask),
+               std::invalid_argument);
+  EXPECT_THROW(DetectMopboardEdges(cv::Mat(), Vector2d(2, 2), MopboardDetectorOptions{}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace omnihouse::vision
