@@ -74,13 +74,7 @@ Result<Views> ParseCornersDocument(const Json& doc, const std::string& source) {
 }  // namespace
 
 Result<Views> ParseCorners(std::string_view json_text, std::string_view source) {
-  try {
-    Result<Json> doc = ParseStrictJson(json_text, source);
-    if (!doc) return Result<Views>::Error(doc.error());
-    return ParseCornersDocument(*doc, std::string(source));
-  } catch (const std::exception& e) {  // allocation failure; nothing else throws here
-    return Result<Views>::Error(std::string(source) + ": cannot read the corners (" + e.what() + ")");
-  }
+  return ParseAndRead<Views>(json_text, source, "corners", ParseCornersDocument);
 }
 
 Result<Views> ReadCornersFile(const std::filesystem::path& path) {

@@ -52,6 +52,20 @@ Result<Json> ParseStrictJson(std::string_view text, std::string_view source);
 // As ParseStrictJson, from a file; `path` names it in messages (also when it cannot be read).
 Result<Json> ReadStrictJsonFile(const std::string& path);
 
+// Parses `text` strictly and hands the document to read(doc, source), which returns Result<T>.
+// An allocation failure while reading becomes "<source>: cannot read the <what> (<reason>)":
+// readers never throw.
+template <typename T, typename ReadDocument>
+Result<T> ParseAndRead(std::string_view text, std::string_view source, std::string_view what, ReadDocument&& read) {
+  try {
+    Result<Json> doc = ParseStrictJson(text, source);
+    if (!doc) return Result<T>::Error(doc.error());
+    return read(*doc, std::string(source));
+  } catch (const std::exception& e) {  // allocation failure; nothing else throws here
+    return Result<T>::Error(std::string(source) + ": cannot read the " + std::string(what) + " (" + e.what() + ")");
+  }
+}
+
 // The text of a file, or "<path>: cannot read the file (<reason>)".
 Result<std::string> ReadTextFile(const std::string& path);
 // Writes `text` to `path` through a temporary sibling renamed into place, so that a reader never

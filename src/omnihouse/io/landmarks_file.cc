@@ -124,13 +124,7 @@ Result<LandmarksFile> ParseLandmarksDocument(const Json& doc, const std::string&
 }  // namespace
 
 Result<LandmarksFile> ParseLandmarksFile(std::string_view text, std::string_view source) {
-  try {
-    Result<Json> doc = ParseStrictJson(text, source);
-    if (!doc) return Result<LandmarksFile>::Error(doc.error());
-    return ParseLandmarksDocument(*doc, std::string(source));
-  } catch (const std::exception& e) {  // allocation failure; nothing else throws here
-    return Result<LandmarksFile>::Error(std::string(source) + ": cannot read the landmarks (" + e.what() + ")");
-  }
+  return ParseAndRead<LandmarksFile>(text, source, "landmarks", ParseLandmarksDocument);
 }
 
 Result<LandmarksFile> ReadLandmarksFile(const std::string& path) {

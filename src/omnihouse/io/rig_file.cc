@@ -186,13 +186,9 @@ std::string VehicleBody::Check() const {
 }
 
 Result<RigFile> ParseRigFile(std::string_view text, std::string_view source, const std::string& base_dir) {
-  try {
-    Result<Json> doc = ParseStrictJson(text, source);
-    if (!doc) return Result<RigFile>::Error(doc.error());
-    return ParseRigDocument(*doc, std::string(source), base_dir);
-  } catch (const std::exception& e) {  // allocation failure; nothing else throws here
-    return Result<RigFile>::Error(std::string(source) + ": cannot read the rig (" + e.what() + ")");
-  }
+  return ParseAndRead<RigFile>(text, source, "rig", [&](const Json& doc, const std::string& name) {
+    return ParseRigDocument(doc, name, base_dir);
+  });
 }
 
 Result<RigFile> ReadRigFile(const std::string& path) {

@@ -129,13 +129,9 @@ Json RoomJson(const sim::Room& room) {
 }  // namespace
 
 Result<sim::Room> ParseRoomFile(std::string_view text, std::string_view source, const sim::Footprint& footprint) {
-  try {
-    Result<Json> doc = ParseStrictJson(text, source);
-    if (!doc) return Result<sim::Room>::Error(doc.error());
-    return ParseRoomDocument(*doc, std::string(source), footprint);
-  } catch (const std::exception& e) {  // allocation failure; nothing else throws here
-    return Result<sim::Room>::Error(std::string(source) + ": cannot read the room (" + e.what() + ")");
-  }
+  return ParseAndRead<sim::Room>(text, source, "room", [&](const Json& doc, const std::string& name) {
+    return ParseRoomDocument(doc, name, footprint);
+  });
 }
 
 Result<sim::Room> ReadRoomFile(const std::string& path, const sim::Footprint& footprint) {

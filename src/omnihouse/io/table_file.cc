@@ -175,17 +175,13 @@ std::string TableToJson(const TableFile& file, JsonNode* out) {
 }  // namespace internal
 
 Result<TableFile> ParseTableFile(std::string_view text, std::string_view source) {
-  try {
-    Result<Json> doc = ParseStrictJson(text, source);
-    if (!doc) return Result<TableFile>::Error(doc.error());
-    JsonReader reader{std::string(source)};
-    ObjectFields root(reader, *doc, "");
+  return ParseAndRead<TableFile>(text, source, "table", [](const Json& doc, const std::string& name) -> Result<TableFile> {
+    JsonReader reader{name};
+    ObjectFields root(reader, doc, "");
     TableFile file;
     if (!internal::ReadTableObject(root, &file)) return Result<TableFile>::Error(reader.error());
     return file;
-  } catch (const std::exception& e) {  // allocation failure; nothing else throws here
-    return Result<TableFile>::Error(std::string(source) + ": cannot read the table (" + e.what() + ")");
-  }
+  });
 }
 
 Result<TableFile> ReadTableFile(const std::string& path) {
