@@ -9,6 +9,8 @@
 #include <string>
 
 #include <gtest/gtest.h>
+
+#include "omnihouse/testing/shared_rooms.h"
 #include <opencv2/imgcodecs.hpp>
 
 #include "omnihouse/camera/mirror.h"
@@ -29,32 +31,9 @@ Room RectangleRoom(double width_cm, double depth_cm) {
   return room;
 }
 
-// ../shared/rooms/box.json and l-room.json, transcribed.
-Room SharedBox() {
-  Room room = RectangleRoom(400, 300);
-  room.name = "box";
-  room.openings = {{Opening::Type::kDoor, 2, 60, 85, 0, 205}, {Opening::Type::kWindow, 1, 80, 120, 100, 180}};
-  room.start = {300, 50, 178 * kDeg};
-  return room;
-}
-Room SharedLRoom() {
-  Room room;
-  room.name = "l-room";
-  room.corners = {{0, 0}, {500, 0}, {500, 250}, {240, 250}, {240, 480}, {0, 480}};
-  room.openings = {{Opening::Type::kDoor, 5, 300, 90, 0, 200},
-                   {Opening::Type::kWindow, 0, 150, 140, 95, 185},
-                   {Opening::Type::kWindow, 3, 60, 100, 110, 190}};
-  room.start = {380, 50, 181 * kDeg};
-  return room;
-}
-Room SharedThesisLab() {
-  Room room;
-  room.name = "thesis-lab";
-  room.corners = {{0, 0}, {323, 0}, {323, 229.4}, {173, 229.4}, {173, 290.6}, {252.6, 290.6}, {252.6, 459.6}, {0, 459.6}};
-  room.openings = {{Opening::Type::kDoor, 7, 120, 90, 0, 200}, {Opening::Type::kWindow, 0, 110, 100, 120, 190}};
-  room.start = {250, 45, 184 * kDeg};
-  return room;
-}
+using omnihouse::testing::SharedBox;
+using omnihouse::testing::SharedLRoom;
+using omnihouse::testing::SharedThesisLab;
 
 geometry::Pose2 StartPose(const Room& room) {
   return geometry::GcsFromVehicle(room.start.x_cm, room.start.y_cm, room.start.heading_rad);

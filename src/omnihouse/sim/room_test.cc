@@ -11,6 +11,8 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include "omnihouse/testing/shared_rooms.h"
+
 namespace omnihouse::sim {
 namespace {
 
@@ -20,14 +22,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // ../shared/rooms/box.json: 400 x 300 cm, a door on wall 2, a window on wall 1, the start pose
 // beside wall 0 with the wall on the left.
-Room BoxRoom() {
-  Room room;
-  room.name = "box";
-  room.corners = {{0, 0}, {400, 0}, {400, 300}, {0, 300}};
-  room.openings = {{Opening::Type::kDoor, 2, 60, 85, 0, 205}, {Opening::Type::kWindow, 1, 80, 120, 100, 180}};
-  room.start = {300, 50, 178 * kDeg};
-  return room;
-}
+Room BoxRoom() { return omnihouse::testing::SharedBox(); }
 
 // The L-shaped room of ../shared/rooms/l-room.json (a reflex corner at corner 3).
 Room LRoom() {

@@ -10,6 +10,8 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+
+#include "omnihouse/testing/shared_rooms.h"
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -32,15 +34,7 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 // under the default lighting.
 constexpr int kThesisThreshold = 120;
 
-// ../shared/rooms/box.json, transcribed (as in sim/renderer_test.cc).
-sim::Room SharedBox() {
-  sim::Room room;
-  room.name = "box";
-  room.corners = {{0, 0}, {400, 0}, {400, 300}, {0, 300}};
-  room.openings = {{sim::Opening::Type::kDoor, 2, 60, 85, 0, 205}, {sim::Opening::Type::kWindow, 1, 80, 120, 100, 180}};
-  room.start = {300, 50, 178 * kDeg};
-  return room;
-}
+using omnihouse::testing::SharedBox;
 
 geometry::Pose2 PoseWithMastAt(const camera::Rig& rig, const Vector2d& mast, double heading_rad) {
   const Vector2d forward(std::cos(heading_rad), std::sin(heading_rad));
@@ -145,6 +139,9 @@ void Accumulate(const std::vector<EdgePoint>& edges, const Truth& truth, const M
 // centre's radius to the horizon's: where the floor can appear), the centre from the image.
 class MopboardDetectorTest : public ::testing::Test {
  protected:
+  // Renders the room at every test pose and accumulates each detector's errors on the same images.
+  void CompareOnPoses(const sim::Room& room, const sim::Renderer& renderer,
+                      const std::vector<std::pair<MopboardDetectorOptions, ErrorStats*>>& detectors) const;
   void SetUp() override {
     const camera::HyperboloidalMirror mirror(rig_.mirror_options(CameraId::kLower));
     sim::RenderOptions ro;
@@ -193,24 +190,29 @@ struct Pose {
 // wider than 10 px, i.e. a wall within about 70 cm.
 const Pose kPoses[] = {{{200, 50}, 0}, {{350, 150}, 90}, {{60, 240}, 135}, {{120, 70}, 200}};
 
-// Alg. 4.1 against the improved detector on the same rendered images of the box room.
-TEST_F(MopboardDetectorTest, ImprovedBeatsThesisOnTheBoxRoom) {
-  const sim::Room room = SharedBox();
-  const sim::Renderer renderer(rig_, sim::RenderOptions{});
-  ErrorStats thesis, improved, improved_integer;
+void MopboardDetectorTest::CompareOnPoses(
+    const sim::Room& room, const sim::Renderer& renderer,
+    const std::vector<std::pair<MopboardDetectorOptions, ErrorStats*>>& detectors) const {
   for (const Pose& p : kPoses) {
     const geometry::Pose2 pose = PoseWithMastAt(rig_, p.mast, p.heading_deg * kDeg);
     const cv::Mat lower = renderer.Render(room, pose).lower;
     const auto disc = sim::DetectMirrorDisc(lower);
     ASSERT_TRUE(disc);
     const Truth truth(rig_, room, pose);
-    const MopboardDetectorOptions t = Thesis(), i = Improved();
-    MopboardDetectorOptions n = Improved();
-    n.subpixel = false;
-    Accumulate(DetectMopboardEdges(lower, disc->center_px, t), truth, t, mask_, &thesis);
-    Accumulate(DetectMopboardEdges(lower, disc->center_px, i), truth, i, mask_, &improved);
-    Accumulate(DetectMopboardEdges(lower, disc->center_px, n), truth, n, mask_, &improved_integer);
+    for (const auto& [options, stats] : detectors)
+      Accumulate(DetectMopboardEdges(lower, disc->center_px, options), truth, options, mask_, stats);
   }
+}
+
+// Alg. 4.1 against the improved detector on the same rendered images of the box room.
+TEST_F(MopboardDetectorTest, ImprovedBeatsThesisOnTheBoxRoom) {
+  const sim::Room room = SharedBox();
+  const sim::Renderer renderer(rig_, sim::RenderOptions{});
+  ErrorStats thesis, improved, improved_integer;
+  MopboardDetectorOptions integer = Improved();
+  integer.subpixel = false;
+  ASSERT_NO_FATAL_FAILURE(
+      CompareOnPoses(room, renderer, {{Thesis(), &thesis}, {Improved(), &improved}, {integer, &improved_integer}}));
   for (const auto& [name, s] : {std::pair<const char*, const ErrorStats*>{"thesis Alg. 4.1 (T = 120)", &thesis},
                                 {"improved, integer", &improved_integer}, {"improved, sub-pixel", &improved}})
     std::printf("%-26s: %d/%d lines within 3 px; radial error mean %+.3f px, RMS %.3f px, max %.3f px\n", name,
@@ -235,16 +237,7 @@ TEST_F(MopboardDetectorTest, OtsuSurvivesDarkLightingWhereAFixedThresholdFails) 
   ro.exposure = 0.25;
   const sim::Renderer renderer(rig_, ro);
   ErrorStats thesis, improved;
-  for (const Pose& p : kPoses) {
-    const geometry::Pose2 pose = PoseWithMastAt(rig_, p.mast, p.heading_deg * kDeg);
-    const cv::Mat lower = renderer.Render(room, pose).lower;
-    const auto disc = sim::DetectMirrorDisc(lower);
-    ASSERT_TRUE(disc);
-    const Truth truth(rig_, room, pose);
-    const MopboardDetectorOptions t = Thesis(), i = Improved();
-    Accumulate(DetectMopboardEdges(lower, disc->center_px, t), truth, t, mask_, &thesis);
-    Accumulate(DetectMopboardEdges(lower, disc->center_px, i), truth, i, mask_, &improved);
-  }
+  ASSERT_NO_FATAL_FAILURE(CompareOnPoses(room, renderer, {{Thesis(), &thesis}, {Improved(), &improved}}));
   std::printf("dark: thesis (T = %d) %d/%d lines within 3 px; Otsu sub-pixel %d/%d, mean %+.3f, RMS %.3f, max %.3f px\n",
               kThesisThreshold, thesis.inliers, thesis.compared, improved.inliers, improved.compared, improved.Mean(),
               improved.Rms(), improved.max_abs);
