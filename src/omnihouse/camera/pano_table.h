@@ -65,6 +65,9 @@ class PanoTable {
   double Elevation(int j) const;  // rho_j, radians (3.19)
   const Eigen::Vector2d& Entry(int i, int j) const { return entries_[j * options_.azimuth_samples + i]; }
   const std::vector<Eigen::Vector2d>& entries() const { return entries_; }
+  // The image centre the table implies: the centre of its innermost ring (exact for a radial
+  // camera). Where a survey starts its radial scans.
+  const Eigen::Vector2d& center_px() const { return center_px_; }
 
   // Both look-ups cover the table's elevation range widened by half a row at each end (where the
   // nearest entry is still the first or last row), continuing the table linearly there.

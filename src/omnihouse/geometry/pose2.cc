@@ -45,4 +45,11 @@ double HeadingRad(const Pose2& gcs_from_vcs) {
   return NormalizeAngle(gcs_from_vcs.rotation_rad + std::numbers::pi / 2.0);
 }
 
+Pose2 AdvanceVehicle(const Pose2& gcs_from_vcs, double forward_cm, double left_cm, double dtheta_rad) {
+  const double heading = HeadingRad(gcs_from_vcs);
+  const Eigen::Vector2d f(std::cos(heading), std::sin(heading)), l(-f.y(), f.x());
+  const Eigen::Vector2d p = gcs_from_vcs.translation + forward_cm * f + left_cm * l;
+  return GcsFromVehicle(p.x(), p.y(), heading + dtheta_rad);
+}
+
 }  // namespace omnihouse::geometry

@@ -37,4 +37,9 @@ Pose2 GcsFromVehicle(double x_cm, double y_cm, double heading_rad);
 // pose, theta + pi/2, in (-pi, pi]. Inverse of GcsFromVehicle's heading argument.
 double HeadingRad(const Pose2& gcs_from_vcs);
 
+// A vehicle pose (gcs_from_vcs) moved by forward_cm along its heading and left_cm to its left,
+// then turned by dtheta_rad (counter-clockwise). The one motion model of the odometer, shared by
+// sim::SimulatedVehicle and the replay of a recorded session so their odometry agrees bit for bit.
+Pose2 AdvanceVehicle(const Pose2& gcs_from_vcs, double forward_cm, double left_cm, double dtheta_rad);
+
 }  // namespace omnihouse::geometry

@@ -8,7 +8,9 @@ omnihouse_add_library(io
     rig_file.cc
     landmarks_file.cc
     room_file.cc
-  PUBLIC_DEPS omnihouse_camera omnihouse_odometry omnihouse_sim
+    session_file.cc
+    recorded_session.cc
+  PUBLIC_DEPS omnihouse_camera omnihouse_odometry omnihouse_sim omnihouse_robot omnihouse_navigation
   PRIVATE_DEPS nlohmann_json::nlohmann_json opencv_imgcodecs
 )
 omnihouse_add_test(io corners_file_test DEPS nlohmann_json::nlohmann_json)
@@ -17,3 +19,4 @@ omnihouse_add_test(io table_file_test DEPS nlohmann_json::nlohmann_json)
 omnihouse_add_test(io rig_file_test DEPS nlohmann_json::nlohmann_json)
 omnihouse_add_test(io landmarks_file_test DEPS nlohmann_json::nlohmann_json)
 omnihouse_add_test(io room_file_test DEPS nlohmann_json::nlohmann_json)
+omnihouse_add_test(io session_file_test DEPS nlohmann_json::nlohmann_json opencv_imgcodecs)

@@ -12,6 +12,11 @@ double DriftCurve::DeviationCm(double distance_cm) const {
   return ((coeffs[3] * d + coeffs[2]) * d + coeffs[1]) * d + coeffs[0];
 }
 
+double DriftCurve::Slope(double distance_cm) const {
+  const double d = distance_cm;
+  return (3.0 * coeffs[3] * d + 2.0 * coeffs[2]) * d + coeffs[1];
+}
+
 DriftCurve ThesisDriftCurve() {
   return DriftCurve{{-0.000081164, -0.002033815, 0.000379467, -0.0000014478}};
 }
@@ -68,6 +73,12 @@ Eigen::Vector2d CorrectedPosition(const Eigen::Vector2d& p1_corrected, double he
   const double s = std::sin(heading_rad);
   return Eigen::Vector2d(distance_cm * c - d_y * s + p1_corrected.x(),   // (3.35)
                          distance_cm * s + d_y * c + p1_corrected.y());  // (3.36)
+}
+
+geometry::Pose2 CorrectedPose(const geometry::Pose2& gcs_from_vcs, double distance_cm, const DriftCurve& curve) {
+  const double heading = geometry::HeadingRad(gcs_from_vcs);
+  const Eigen::Vector2d p = CorrectedPosition(gcs_from_vcs.translation, heading, distance_cm, curve);
+  return geometry::GcsFromVehicle(p.x(), p.y(), heading + std::atan(curve.Slope(distance_cm)));
 }
 
 }  // namespace omnihouse::odometry

@@ -17,6 +17,8 @@
 
 #include <Eigen/Core>
 
+#include "omnihouse/geometry/pose2.h"
+
 namespace omnihouse::odometry {
 
 // (3.34) d_y = a_0 + a_1 D + a_2 D^2 + a_3 D^3: the vehicle's leftward deviation d_y (cm) from a
@@ -26,6 +28,8 @@ struct DriftCurve {
 
   // d_y in cm after moving distance_cm forward (meaningful over the calibrated range only).
   double DeviationCm(double distance_cm) const;
+  // d(d_y)/dD at distance_cm: the tangent of the angle the path has turned left by there.
+  double Slope(double distance_cm) const;
 };
 
 // (3.32) f(x) = -0.0000014478x^3 + 0.000379467x^2 - 0.002033815x - 0.000081164, the thesis'
@@ -79,5 +83,10 @@ double MoveDistanceCm(const Eigen::Vector2d& p1, const Eigen::Vector2d& p2);
 // (counter-clockwise from +x; the thesis' theta of §3.3.3): D ahead plus d_y(D) to the left.
 Eigen::Vector2d CorrectedPosition(const Eigen::Vector2d& p1_corrected, double heading_rad,
                                   double distance_cm, const DriftCurve& curve);
+
+// The corrected vehicle pose (GCS from VCS) after a straight move of distance_cm >= 0 from the
+// corrected pose gcs_from_vcs: the position of (3.35)-(3.36), and, beyond the thesis, the heading
+// turned left by atan(d_y'(D)), the direction the drifting path ends in.
+geometry::Pose2 CorrectedPose(const geometry::Pose2& gcs_from_vcs, double distance_cm, const DriftCurve& curve);
 
 }  // namespace omnihouse::odometry

@@ -17,14 +17,6 @@ double DriftSlope(const odometry::DriftCurve& c, double d) {
   return c.coeffs[1] + 2 * c.coeffs[2] * d + 3 * c.coeffs[3] * d * d;
 }
 
-// A pose moved by (forward, left) in its own frame and turned by dtheta.
-geometry::Pose2 Advance(const geometry::Pose2& pose, double forward, double left, double dtheta) {
-  const double heading = geometry::HeadingRad(pose);
-  const Eigen::Vector2d f(std::cos(heading), std::sin(heading)), l(-f.y(), f.x());
-  const Eigen::Vector2d p = pose.translation + forward * f + left * l;
-  return geometry::GcsFromVehicle(p.x(), p.y(), heading + dtheta);
-}
-
 }  // namespace
 
 std::string SimulatedVehicleOptions::Check() const {
@@ -64,7 +56,7 @@ bool SimulatedVehicle::Touches(const geometry::Pose2& room_from_vcs, int* wall) 
 robot::MotionStatus SimulatedVehicle::MoveForward(double distance_cm) {
   const int command = commands_++;
   distance_cm = std::max(0.0, distance_cm);
-  odometry_ = Advance(odometry_, distance_cm, 0.0, 0.0);  // the odometer knows the command only
+  odometry_ = geometry::AdvanceVehicle(odometry_, distance_cm, 0.0, 0.0);  // the odometer knows the command only
 
   // The true move (3.34): longer or shorter by slip, bent leftward along d_y, ending along its slope.
   const double travelled = distance_cm * (1.0 + Gaussian(options_.distance_slip_fraction));
@@ -75,18 +67,18 @@ robot::MotionStatus SimulatedVehicle::MoveForward(double distance_cm) {
   return Follow(command, steps, [&](double t) {
     const double s = travelled * t;
     const double dtheta = std::atan(DriftSlope(options_.drift, s)) + heading_slip * t;
-    return Advance(from, s, options_.drift.DeviationCm(s), dtheta);
+    return geometry::AdvanceVehicle(from, s, options_.drift.DeviationCm(s), dtheta);
   });
 }
 
 robot::MotionStatus SimulatedVehicle::Turn(double angle_rad) {
   const int command = commands_++;
-  odometry_ = Advance(odometry_, 0.0, 0.0, angle_rad);
+  odometry_ = geometry::AdvanceVehicle(odometry_, 0.0, 0.0, angle_rad);
   const double turned =
       angle_rad * (1.0 + Gaussian(options_.turn_slip_fraction)) + Gaussian(options_.turn_slip_deg * kDegToRad);
   const geometry::Pose2 from = room_from_vcs_;
   const int steps = std::max(1, static_cast<int>(std::ceil(std::abs(turned) / (2.0 * kDegToRad))));
-  return Follow(command, steps, [&](double t) { return Advance(from, 0.0, 0.0, turned * t); });
+  return Follow(command, steps, [&](double t) { return geometry::AdvanceVehicle(from, 0.0, 0.0, turned * t); });
 }
 
 robot::MotionStatus SimulatedVehicle::Follow(int command, int steps,

@@ -23,15 +23,18 @@ void Require(bool ok, const std::string& what) {
 // The Alg. 4.1 scan of one line over the binary image (0 = black): the first black pixel p at
 // radius >= r_begin followed by >= min_run black pixels, stopping at r_end. Pixels are visited
 // once each in order of radius (the digital line of rounded positions); masked pixels are never
-// black. Returns p's radius step index via *r_found (the radius at which p was reached).
+// black. With floor_first, p must follow an unmasked white (floor) pixel: a dark pixel right where
+// the line leaves the vehicle mask is not an edge, since the floor before it is hidden.
 struct ScanHit {
   Eigen::Vector2i pixel;
   double radius_px;
 };
 std::optional<ScanHit> ScanLine(const cv::Mat& binary, const cv::Mat& mask, const Eigen::Vector2d& center,
-                                const Eigen::Vector2d& dir, double r_begin, double r_end, int min_run) {
+                                const Eigen::Vector2d& dir, double r_begin, double r_end, int min_run,
+                                bool floor_first) {
   std::optional<ScanHit> candidate;
   int run = 0;  // black pixels after the candidate
+  bool armed = !floor_first;  // whether a black pixel may start a candidate
   Eigen::Vector2i last(-1, -1);
   for (double r = std::max(0.0, r_begin); r <= r_end; r += 0.5) {
     const Eigen::Vector2d q = center + r * dir;
@@ -44,9 +47,11 @@ std::optional<ScanHit> ScanLine(const cv::Mat& binary, const cv::Mat& mask, cons
     if (!black) {
       candidate.reset();
       run = 0;
+      armed = !floor_first || !masked;
       continue;
     }
     if (!candidate) {
+      if (!armed) continue;
       candidate = ScanHit{p, r};  // Alg. 4.1 Step 5.1: the first intersection black pixel p.
     } else if (++run >= min_run) {
       return candidate;  // Alg. 4.1 Step 5.2: p is followed by >= 10 consecutive black pixels.
@@ -245,7 +250,8 @@ std::vector<EdgePoint> DetectMopboardEdges(const cv::Mat& image, const Eigen::Ve
     const double theta = (options.scan_start_deg + k * options.angular_step_deg) * kDeg;
     const Eigen::Vector2d dir(std::cos(theta), std::sin(theta));
     const std::optional<ScanHit> hit =
-        ScanLine(binary, mask_roi, center_roi, dir, r_inner, r_outer, options.min_black_run_px);
+        ScanLine(binary, mask_roi, center_roi, dir, r_inner, r_outer, options.min_black_run_px,
+                 !thesis && options.floor_before_edge);
     if (!hit) continue;
     EdgePoint e;
     e.azimuth_rad = theta;

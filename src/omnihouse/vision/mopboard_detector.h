@@ -57,8 +57,12 @@ struct MopboardDetectorOptions {
   // The camera's gamma (8-bit value = 255 x^(1/gamma) of the linear value x), used only by the
   // sub-pixel refinement to linearize intensities; > 0, at most 10; 1 for a linear camera.
   double gamma = 2.2;
+  // The edge must follow floor: a scan line that leaves the vehicle mask onto a dark pixel (a wall
+  // foot hidden behind the body, the mopboard seen above it) reports no edge there, only where it
+  // crosses from floor to dark later. Alg. 4.1 takes the first dark pixel, wherever it is.
+  bool floor_before_edge = true;
   // Alg. 4.1 exactly: the fixed threshold T, erosion and dilation of the whole image, scanning
-  // from the image centre, integer pixels (subpixel and the annulus' inner radius are ignored).
+  // from the image centre, integer pixels (subpixel, floor_before_edge and the annulus' inner radius are ignored).
   bool thesis_mode = false;
 
   // Empty when valid, otherwise the first violated constraint (cross-field: thesis_mode needs a

@@ -1,0 +1,105 @@
+// SPDX-License-Identifier: MIT
+#include "omnihouse/navigation/perception.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <utility>
+
+#include <opencv2/imgproc.hpp>
+
+#include "omnihouse/geometry/frames.h"
+
+namespace omnihouse::navigation {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr int kOutlineSamples = 720;
+
+// Distance from the mast's foot along the floor direction phi (CCS_local) to the body box's outline.
+double DistanceToBodyOutline(double phi, const BodyBox& body, double l_bias_cm) {
+  const double c = std::cos(phi), s = std::sin(phi);
+  // The box in CCS_local: centred on V, which lies l_bias behind the mast (4.2).
+  const double x_edge = c > 0 ? body.width_cm / 2 : -body.width_cm / 2;
+  const double y_edge = s > 0 ? body.length_cm / 2 - l_bias_cm : -body.length_cm / 2 - l_bias_cm;
+  double t = 1e9;
+  if (std::abs(c) > 1e-12) t = std::min(t, x_edge / c);
+  if (std::abs(s) > 1e-12) t = std::min(t, y_edge / s);
+  return std::max(t, 0.0);
+}
+
+// The largest image radius over the table's columns at CCS elevation rho (0 if none maps).
+double RingRadius(const camera::PanoTable& table, double rho, bool largest) {
+  double r = largest ? 0.0 : 1e9;
+  for (int i = 0; i < table.options().azimuth_samples; ++i) {
+    const auto p = table.Forward(camera::Ray{table.Azimuth(i), rho});
+    if (!p) continue;
+    const double d = (*p - table.center_px()).norm();
+    r = largest ? std::max(r, d) : std::min(r, d);
+  }
+  return r;
+}
+
+}  // namespace
+
+cv::Mat BodyMask(const camera::PanoTable& table, const camera::Rig& rig, const BodyBox& body, double margin_deg) {
+  const camera::RigOptions& o = rig.options();
+  cv::Mat mask = cv::Mat::zeros(table.height_px(), table.width_px(), CV_8UC1);
+  const double lift = o.lower_focal_height_cm - body.height_cm;
+  std::vector<cv::Point> outline;
+  outline.reserve(kOutlineSamples);
+  const double lowest = table.options().min_elevation_rad;
+  for (int k = 0; k < kOutlineSamples; ++k) {
+    const double phi = 2 * std::numbers::pi * k / kOutlineSamples;
+    const double r = DistanceToBodyOutline(phi, body, o.l_bias_cm);
+    // The ray from the focal point over the box's top edge, raised by the margin.
+    const double rho = (lift > 0 ? -std::atan2(lift, r) : 0.0) + margin_deg * kDeg;
+    camera::Ray ray = rig.CcsRayFromLocal(camera::CameraId::kLower, camera::Ray{phi, rho});
+    ray.elevation_rad = std::max(ray.elevation_rad, lowest);
+    if (const auto p = table.Forward(ray))
+      outline.emplace_back(static_cast<int>(std::lround(p->x())), static_cast<int>(std::lround(p->y())));
+  }
+  if (outline.size() >= 3) cv::fillPoly(mask, std::vector<std::vector<cv::Point>>{outline}, cv::Scalar(255));
+  // The table's blind centre (inside its innermost ring), whatever the body.
+  const double blind = RingRadius(table, lowest, /*largest=*/true);
+  const cv::Point c(static_cast<int>(std::lround(table.center_px().x())), static_cast<int>(std::lround(table.center_px().y())));
+  cv::circle(mask, c, static_cast<int>(std::ceil(blind)) + 1, cv::Scalar(255), cv::FILLED);
+  return mask;
+}
+
+Perception::Perception(camera::PanoTable lower_table, const camera::RigOptions& rig, const BodyBox& body,
+                       const PerceptionOptions& options)
+    : table_(std::move(lower_table)), rig_(rig), options_(options), detector_(options.detector) {
+  detector_.vehicle_mask = BodyMask(table_, rig_, body, options.mask_margin_deg);
+  const camera::Ray outer_local{0.0, options.outer_elevation_deg * kDeg};
+  const double outer_rho = rig_.CcsRayFromLocal(camera::CameraId::kLower, outer_local).elevation_rad;
+  detector_.inner_radius_px = RingRadius(table_, table_.options().min_elevation_rad, /*largest=*/false);
+  detector_.outer_radius_px = RingRadius(table_, outer_rho, /*largest=*/true);
+}
+
+std::vector<FloorPoint> Perception::LocateEdges(const std::vector<vision::EdgePoint>& edges,
+                                                const geometry::Pose2& gcs_from_vcs) const {
+  std::vector<FloorPoint> points;
+  points.reserve(edges.size());
+  for (const vision::EdgePoint& e : edges) {
+    // Alg. 4.2 Step 2: the pixel's elevation (and azimuth) from the pano-mapping table.
+    const std::optional<camera::Ray> ray = table_.Inverse(e.pixel, options_.lookup);
+    if (!ray) continue;
+    // Step 3: the floor point in CCS_local, (4.7) and (4.15).
+    const std::optional<Eigen::Vector3d> floor = rig_.FloorPoint(*ray);
+    if (!floor || floor->head<2>().norm() > options_.max_range_cm) continue;
+    FloorPoint p;
+    p.edge = e;
+    p.p_in_local = floor->head<2>();
+    // Step 4: into the GCS, (4.3)-(4.6).
+    p.p_in_gcs = geometry::GcsFromCcsLocal(p.p_in_local, gcs_from_vcs, rig_.options().l_bias_cm);
+    points.push_back(p);
+  }
+  return points;
+}
+
+std::vector<FloorPoint> Perception::Locate(const cv::Mat& lower_image, const geometry::Pose2& gcs_from_vcs) const {
+  return LocateEdges(vision::DetectMopboardEdges(lower_image, table_.center_px(), detector_), gcs_from_vcs);
+}
+
+}  // namespace omnihouse::navigation

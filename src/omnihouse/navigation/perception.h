@@ -1,0 +1,79 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// What the survey sees in one lower omni-image: the mopboard edge points (Alg. 4.1, vision/) and
+// their floor positions (Alg. 4.2): each edge pixel through the calibrated pano-mapping table's
+// inverse look-up, the rig's floor triangulation (4.7), (4.15) into CCS_local, and (4.3)-(4.6)
+// into the GCS with the cycle's corrected pose. It uses only what the calibration gave: the table,
+// the focal height, the mount and yaw of the lower camera, l_bias, and the body's size.
+
+#include <vector>
+
+#include <Eigen/Core>
+#include <opencv2/core/mat.hpp>
+
+#include "omnihouse/camera/pano_table.h"
+#include "omnihouse/camera/rig.h"
+#include "omnihouse/geometry/pose2.h"
+#include "omnihouse/navigation/survey_record.h"
+#include "omnihouse/vision/mopboard_detector.h"
+
+namespace omnihouse::navigation {
+
+// The robot's body as a box centred on V (the Footprint), for the vehicle mask.
+struct BodyBox {
+  double length_cm = 44.0;  // along V_y
+  double width_cm = 38.0;   // along V_x
+  double height_cm = 22.0;  // its top above the floor, below the lower camera's focal point
+};
+
+struct PerceptionOptions {
+  // The edge detector. Its vehicle_mask, inner and outer radius are set by Perception from the
+  // calibration (any given here are replaced); the rest is used as given. Default: the improved
+  // detector (Otsu threshold, annulus, sub-pixel).
+  vision::MopboardDetectorOptions detector;
+  camera::LookupMethod lookup = camera::LookupMethod::kInterpolating;
+  // The body in the mask is grown by this much elevation, degrees (the body's edge blurs in the image).
+  double mask_margin_deg = 1.0;
+  // The scanned annulus reaches out to this elevation (degrees, < 0): the floor nearer than
+  // MH1 / tan(-this); farther edges are too foreshortened to locate.
+  double outer_elevation_deg = -4.0;
+  // Floor points farther from the mast than this are dropped (cm).
+  double max_range_cm = 800.0;
+};
+
+class Perception {
+ public:
+  // Preconditions: rig.Check() is empty; lower_table is the lower camera's calibrated table.
+  Perception(camera::PanoTable lower_table, const camera::RigOptions& rig, const BodyBox& body,
+             const PerceptionOptions& options);
+
+  // Alg. 4.1 and 4.2 on one lower image taken at gcs_from_vcs: the located edge points in scan
+  // order (edges whose look-up fails or that are beyond max_range_cm are left out).
+  std::vector<FloorPoint> Locate(const cv::Mat& lower_image, const geometry::Pose2& gcs_from_vcs) const;
+
+  // Alg. 4.2 alone for given edge pixels (e.g. Alg. 4.1's in thesis mode).
+  std::vector<FloorPoint> LocateEdges(const std::vector<vision::EdgePoint>& edges,
+                                      const geometry::Pose2& gcs_from_vcs) const;
+
+  // The detector options with the mask and annulus filled in, as Locate uses them.
+  const vision::MopboardDetectorOptions& detector_options() const { return detector_; }
+  const cv::Mat& vehicle_mask() const { return detector_.vehicle_mask; }
+  const Eigen::Vector2d& center_px() const { return table_.center_px(); }
+  const camera::Rig& rig() const { return rig_; }
+
+ private:
+  camera::PanoTable table_;
+  camera::Rig rig_;
+  PerceptionOptions options_;
+  vision::MopboardDetectorOptions detector_;
+};
+
+// The vehicle mask of the lower image: the pixels whose rays, by the calibrated table, meet the
+// body's box (seen from the lower focal point over the box's top edge) before the floor, grown by
+// margin_deg; CV_8UC1, 255 on the body. Pixels the table does not cover near the centre (the
+// mirror's blind centre, the camera's own housing) are masked too.
+cv::Mat BodyMask(const camera::PanoTable& lower_table, const camera::Rig& rig, const BodyBox& body,
+                 double margin_deg);
+
+}  // namespace omnihouse::navigation

@@ -1,0 +1,201 @@
+// SPDX-License-Identifier: MIT
+#include "omnihouse/navigation/survey.h"
+
+#include <cmath>
+#include <numbers>
+#include <utility>
+
+#include "omnihouse/geometry/frames.h"
+
+namespace omnihouse::navigation {
+namespace {
+
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+// The angle modulo pi/2, in [-pi/4, pi/4).
+double ModQuarter(double a) {
+  const double q = std::numbers::pi / 2;
+  return a - q * std::floor(a / q + 0.5);
+}
+
+bool InRange(double deg, double from, double to) {
+  // Whether azimuth deg lies in [from, to] (degrees, the range may wrap through 0).
+  auto wrap = [](double a) {
+    a = std::fmod(a, 360.0);
+    return a < 0 ? a + 360.0 : a;
+  };
+  const double span = to - from;
+  return wrap(deg - from) <= span + 1e-9;
+}
+
+}  // namespace
+
+std::string SurveyOptions::Check() const {
+  if (std::string e = following.Check(); !e.empty()) return "following: " + e;
+  if (capture_retries < 0) return "capture_retries must be >= 0";
+  if (max_cycles < 1) return "max_cycles must be >= 1";
+  if (!(return_tolerance_cm > 0)) return "return_tolerance_cm must be > 0";
+  return "";
+}
+
+SurveyLoop::SurveyLoop(const Perception& perception, const SurveyOptions& options)
+    : perception_(perception), options_(options) {
+  state_.wall_data.emplace_back();
+}
+
+void SurveyLoop::CorrectHeading(double wall_direction_local_rad) {
+  // The wall's direction in the GCS (CCS_local's axes are the VCS's).
+  const double gcs = state_.pose.rotation_rad + wall_direction_local_rad;
+  if (!state_.manhattan_reference_rad) {
+    state_.manhattan_reference_rad = ModQuarter(gcs);
+    return;
+  }
+  const double error = ModQuarter(gcs - *state_.manhattan_reference_rad);
+  if (std::abs(error) > options_.manhattan_max_deg * kDeg) return;
+  state_.pose.rotation_rad = geometry::NormalizeAngle(state_.pose.rotation_rad - error);
+}
+
+CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cameras, robot::ImagePair* images) {
+  CycleRecord r;
+  r.cycle = state_.cycle;
+  r.wall_index = state_.wall_index;
+  r.pose = state_.pose;
+  r.odometry = vehicle.Odometry();
+  *images = robot::ImagePair{};
+  if (done()) return r;
+  ++state_.cycle;
+
+  // Step 3.1: the image pair; a lost frame is taken again, never replaced by an old one.
+  std::optional<robot::ImagePair> pair;
+  for (int attempt = 0; attempt <= options_.capture_retries && !pair; ++attempt) {
+    pair = cameras.Capture();
+    if (!pair) ++r.capture_failures;
+  }
+  if (!pair) {
+    r.stop = state_.stop = StopReason::kCaptureFailed;
+    return r;
+  }
+  *images = *pair;
+  r.timestamp_s = pair->timestamp_s;
+
+  // Steps 3.2-3.4: edge points, their floor positions, the walls around.
+  r.points = perception_.Locate(pair->lower, state_.pose);
+  std::vector<Eigen::Vector2d> local;
+  local.reserve(r.points.size());
+  for (const FloorPoint& p : r.points) local.push_back(p.p_in_local);
+  const WallFollowingOptions& f = options_.following;
+  const Surroundings around = Survey(local, f);
+  r.distances = around.distances;
+  if (options_.manhattan_heading && around.left && around.distances.left) {
+    int n = 0;
+    for (const int k : around.left->segments) n += around.segments[k].size();
+    if (n >= options_.manhattan_min_points) CorrectHeading(around.left->direction_deg * kDeg);
+  }
+  r.pose = state_.pose;
+  for (FloorPoint& p : r.points)
+    p.p_in_gcs = geometry::GcsFromCcsLocal(p.p_in_local, state_.pose, perception_.rig().options().l_bias_cm);
+
+  // Step 3.4.3: S_L' (the left wall's points inside R_L) into WallData_index.
+  if (around.left) {
+    for (const int k : around.left->segments) {
+      const WallSegment& w = around.segments[k];
+      for (int j = w.begin; j < w.end; ++j) {
+        const int i = around.order[j];
+        const double az = std::atan2(local[i].y(), local[i].x()) * 180.0 / std::numbers::pi;
+        if (InRange(az, f.regions.left_from_deg, f.regions.left_to_deg)) r.left_wall_points.push_back(i);
+      }
+    }
+    std::vector<Eigen::Vector2d>& data = state_.wall_data[state_.wall_index];
+    for (const int i : r.left_wall_points) data.push_back(r.points[i].p_in_gcs);
+  }
+  if (around.distances.left) state_.control.after_left_turn = false;  // the new wall is beside now
+
+  // Step 3.7 (checked before moving): back at the start after the loop closed.
+  const Eigen::Vector2d to_start = geometry::VcsFromGcs(Eigen::Vector2d::Zero(), state_.pose);
+  const bool looped = std::abs(state_.net_turn_rad) >= kTwoPi - 0.1;
+  const bool near_start = looped && std::abs(to_start.x()) <= options_.return_tolerance_cm &&
+                          to_start.y() <= f.move_dist_fix_cm && to_start.y() >= -f.move_dist_fix_cm;
+
+  // Steps 3.5-3.6: Alg. 4.3 then Alg. 4.4.
+  Decision d = Decide(around, state_.control, f);
+  if (near_start) {
+    d = Decision{};
+    const double room = around.distances.front.value_or(1e9) - f.safe_range_front_cm;
+    d.forward_cm = std::clamp(std::min(to_start.y(), room), 0.0, f.move_dist_fix_cm);
+  }
+  if (d.blocked) {
+    r.stop = state_.stop = StopReason::kWallLost;
+    return r;
+  }
+  Command& c = r.command;
+  if (around.left) {
+    WallFollowingOptions straight_only = f;
+    if (d.forward_cm <= 0.0) straight_only.hold_distance_cm = 0.0;  // the hold steers moves, not turns
+    c.adjust_rad = AdjustmentRad(*around.left, straight_only);
+  }
+  c.forward_cm = d.forward_cm;
+  c.turn_rad = d.turn_rad;
+
+  // Act, keeping the corrected pose (3.35)-(3.36) of every motion.
+  auto turn = [&](double a) {
+    if (a == 0.0 || r.bumped) return;
+    r.bumped = vehicle.Turn(a).bumped;
+    state_.pose = geometry::GcsFromVehicle(state_.pose.translation.x(), state_.pose.translation.y(),
+                                           geometry::HeadingRad(state_.pose) + a);
+  };
+  turn(c.adjust_rad);
+  if (c.forward_cm > 0.0 && !r.bumped) {
+    r.bumped = vehicle.MoveForward(c.forward_cm).bumped;
+    state_.pose = odometry::CorrectedPose(state_.pose, c.forward_cm, options_.drift);
+    state_.distance_cm += c.forward_cm;
+  }
+  if (c.turn_rad != 0.0) {
+    turn(c.turn_rad);
+    state_.net_turn_rad += c.turn_rad;
+    ++state_.wall_index;
+    state_.wall_data.emplace_back();
+    state_.control.after_left_turn = c.turn_rad > 0;
+  }
+
+  if (r.bumped) state_.stop = StopReason::kCollision;
+  else if (near_start) state_.stop = StopReason::kBackAtStart;
+  else if (state_.cycle >= options_.max_cycles || std::abs(state_.net_turn_rad) > 2 * kTwoPi)
+    state_.stop = StopReason::kCycleLimit;
+  r.stop = state_.stop;
+  return r;
+}
+
+std::vector<std::vector<Eigen::Vector2d>> SurveyLoop::WallData() const {
+  std::vector<std::vector<Eigen::Vector2d>> walls = state_.wall_data;
+  if (state_.stop == StopReason::kBackAtStart && walls.size() >= 2) {
+    // The stretch after the last turn runs along wall 0 again.
+    std::vector<Eigen::Vector2d>& last = walls.back();
+    walls.front().insert(walls.front().end(), last.begin(), last.end());
+    walls.pop_back();
+  }
+  return walls;
+}
+
+SurveySummary RunSurvey(SurveyLoop& loop, robot::Vehicle& vehicle, robot::OmniCameraPair& cameras,
+                        const CycleSink& sink) {
+  SurveySummary s;
+  robot::ImagePair images;
+  while (!loop.done()) {
+    const CycleRecord r = loop.Step(vehicle, cameras, &images);
+    ++s.cycles;
+    if (sink) {
+      if (std::string e = sink(r, images); !e.empty()) {
+        s.sink_error = std::move(e);
+        break;
+      }
+    }
+  }
+  s.stop = loop.state().stop;
+  s.wall_data = loop.WallData();
+  s.walls = static_cast<int>(s.wall_data.size());
+  s.distance_cm = loop.state().distance_cm;
+  return s;
+}
+
+}  // namespace omnihouse::navigation

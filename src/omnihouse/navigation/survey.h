@@ -1,0 +1,103 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// The survey loop: Stage 1 of the thesis (§4.2, steps 2-3.7), vehicle navigation by mopboard
+// following. Each cycle captures the image pair, locates the mopboard edge points (Alg. 4.1, 4.2),
+// finds the walls around (the corner classifier (4.23)-(4.30)), adds the left wall's points to
+// WallData_index, adjusts the heading (Alg. 4.3), decides (Alg. 4.4) and moves, until the robot is
+// back at its start after a net turn of 360 degrees, or a safety condition stops it. It drives the
+// robot/ interfaces only, so it runs the same on the simulator, a recorded session and a robot.
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "omnihouse/geometry/pose2.h"
+#include "omnihouse/navigation/perception.h"
+#include "omnihouse/navigation/survey_record.h"
+#include "omnihouse/navigation/wall_following.h"
+#include "omnihouse/odometry/drift.h"
+#include "omnihouse/robot/omni_camera_pair.h"
+#include "omnihouse/robot/vehicle.h"
+
+namespace omnihouse::navigation {
+
+struct SurveyOptions {
+  WallFollowingOptions following;
+  odometry::DriftCurve drift = odometry::ThesisDriftCurve();  // the calibrated odometer (3.34)
+  int capture_retries = 3;          // failed captures re-tried per cycle before giving up
+  int max_cycles = 2000;            // a budget: a survey that has not closed its loop by then stops
+  // Back at the start: after a net turn of 360 degrees, within this lateral distance of the start
+  // position and at most one step before it along the path (cm).
+  double return_tolerance_cm = 45.0;
+  // Beyond the thesis: the walls meet at right angles (its setting), so each wall beside the robot
+  // tells the pose's heading modulo 90 degrees, relative to the first wall followed. The corrected
+  // pose's heading is reset to it whenever a wall of at least manhattan_min_points points is
+  // beside and the correction is below manhattan_max_deg; the odometer's heading drift (slip in
+  // every turn) then does not accumulate. Off: the odometry of (3.35)-(3.36) alone.
+  bool manhattan_heading = true;
+  int manhattan_min_points = 15;
+  double manhattan_max_deg = 5.0;
+
+  std::string Check() const;
+};
+
+// The loop's state between cycles (what --resume restores by replaying the recorded cycles).
+struct SurveyState {
+  int cycle = 0;
+  geometry::Pose2 pose;             // corrected, GCS from VCS
+  int wall_index = 0;               // advances at every 90-degree turn
+  double net_turn_rad = 0.0;        // of the 90-degree turns, counter-clockwise positive
+  double distance_cm = 0.0;         // driven forward
+  std::optional<double> manhattan_reference_rad;  // the first wall's GCS direction, modulo pi/2
+  ControlState control;
+  StopReason stop = StopReason::kNone;
+  std::vector<std::vector<Eigen::Vector2d>> wall_data;  // WallData_index, GCS points
+};
+
+class SurveyLoop {
+ public:
+  // Precondition: options.Check() is empty.
+  SurveyLoop(const Perception& perception, const SurveyOptions& options);
+
+  // One navigation cycle: capture (re-capturing a lost frame), perceive, decide, act. The record
+  // says what it saw and did; *images receives the pair (empty when the capture failed). Sets
+  // state().stop when the survey ends; a finished loop does nothing more.
+  CycleRecord Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cameras, robot::ImagePair* images);
+
+  const SurveyState& state() const { return state_; }
+  bool done() const { return state_.stop != StopReason::kNone; }
+
+  // The walls found: WallData_0..n-1 once back at the start (the stretch after the last turn is
+  // wall 0 again and joins it), else every index so far.
+  std::vector<std::vector<Eigen::Vector2d>> WallData() const;
+
+ private:
+  void CorrectHeading(double wall_direction_local_rad);
+
+  const Perception& perception_;
+  SurveyOptions options_;
+  SurveyState state_;
+};
+
+// What one cycle's record and images go to (a session writer, a progress line); returning an
+// error message stops the survey (e.g. the disk is full: never lose data silently).
+using CycleSink = std::function<std::string(const CycleRecord&, const robot::ImagePair&)>;
+
+struct SurveySummary {
+  StopReason stop = StopReason::kNone;
+  std::string sink_error;           // set when the sink stopped it
+  int cycles = 0;
+  int walls = 0;
+  double distance_cm = 0.0;
+  std::vector<std::vector<Eigen::Vector2d>> wall_data;
+};
+
+// Runs the loop to its end, handing every cycle to the sink.
+SurveySummary RunSurvey(SurveyLoop& loop, robot::Vehicle& vehicle, robot::OmniCameraPair& cameras,
+                        const CycleSink& sink);
+
+}  // namespace omnihouse::navigation

@@ -1,0 +1,242 @@
+// SPDX-License-Identifier: MIT
+#include "omnihouse/navigation/wall_following.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <numeric>
+
+namespace omnihouse::navigation {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+std::vector<Eigen::Vector2d> Slice(const std::vector<Eigen::Vector2d>& p, int begin, int end) {
+  return std::vector<Eigen::Vector2d>(p.begin() + begin, p.begin() + end);
+}
+
+std::optional<WallSegment> MakeSegment(const std::vector<Eigen::Vector2d>& p, int begin, int end) {
+  const auto fit = geometry::FitLine(Slice(p, begin, end));
+  if (!fit) return std::nullopt;
+  WallSegment s;
+  s.begin = begin;
+  s.end = end;
+  s.line = fit->line;
+  s.mean = fit->mean;
+  s.rms_cm = fit->rms_residual;
+  s.y_min = kInf;
+  s.y_max = -kInf;
+  for (int i = begin; i < end; ++i) s.y_min = std::min(s.y_min, p[i].y()), s.y_max = std::max(s.y_max, p[i].y());
+  const Eigen::Vector2d d = fit->line.Direction();
+  double deg = std::atan2(d.y(), d.x()) / kDeg;
+  if (deg < 0) deg += 180.0;
+  if (deg >= 180.0) deg -= 180.0;
+  s.direction_deg = deg;
+  return s;
+}
+
+void Split(const std::vector<Eigen::Vector2d>& p, int begin, int end, const SegmentOptions& o,
+           std::vector<WallSegment>* out) {
+  if (end - begin < o.min_points) return;
+  const std::optional<WallSegment> whole = MakeSegment(p, begin, end);
+  if (!whole) return;
+  if (whole->rms_cm > o.straight_rms_cm) {
+    // (4.23)-(4.30): the corner that best divides the run into two perpendicular walls.
+    const std::optional<CornerSplit> corner = ClassifyCorner(Slice(p, begin, end));
+    if (corner && corner->has_corner) {
+      const int mid = begin + corner->split_index + 1;  // P_t closes the first part
+      if (mid > begin && mid < end) {
+        Split(p, begin, mid, o, out);
+        Split(p, mid, end, o, out);
+        return;
+      }
+    }
+  }
+  out->push_back(*whole);
+}
+
+double AngleFrom90(double direction_deg) { return std::abs(direction_deg - 90.0); }
+bool IsParallel(const WallSegment& s, double tol) { return AngleFrom90(s.direction_deg) <= tol; }
+
+// Where a segment's line crosses the X_local axis (y = 0): its lateral position beside the mast.
+double CrossingX(const geometry::Line2& line) {
+  // a x + b y + c = 0 at y = 0; a is far from 0 for lines within 25 degrees of Y_local.
+  return std::abs(line.a) > 1e-9 ? -line.c / line.a : kInf;
+}
+
+}  // namespace
+
+std::string WallFollowingOptions::Check() const {
+  if (!(pass_length_near_cm > 0 && pass_length_far_cm > pass_length_near_cm))
+    return "need 0 < pass_length_near_cm < pass_length_far_cm";
+  if (!(move_dist_fix_cm > 0)) return "move_dist_fix_cm must be > 0";
+  if (!(safe_range_front_cm > 0)) return "safe_range_front_cm must be > 0";
+  if (!(safe_range_left_back_cm > 0)) return "safe_range_left_back_cm must be > 0";
+  if (!(corridor_half_width_cm > 0)) return "corridor_half_width_cm must be > 0";
+  if (!(parallel_tolerance_deg > 0 && parallel_tolerance_deg < 45)) return "parallel_tolerance_deg must be in (0, 45)";
+  if (!(hold_distance_cm >= 0 && hold_lookahead_cm > 0 && hold_max_deg >= 0 && hold_max_deg < 90))
+    return "need hold_distance_cm >= 0, hold_lookahead_cm > 0, hold_max_deg in [0, 90)";
+  if (!(segments.min_points >= 4)) return "segments.min_points must be >= 4 (the corner classifier's minimum)";
+  return regions.Check();
+}
+
+std::vector<WallSegment> SegmentWalls(const std::vector<Eigen::Vector2d>& p, const SegmentOptions& o) {
+  std::vector<WallSegment> out;
+  int run_begin = 0;
+  for (int i = 1; i <= static_cast<int>(p.size()); ++i) {
+    const bool cut = i == static_cast<int>(p.size()) ||
+                     (p[i] - p[i - 1]).norm() > o.gap_cm + o.gap_fraction * std::min(p[i].norm(), p[i - 1].norm());
+    if (!cut) continue;
+    Split(p, run_begin, i, o, &out);
+    run_begin = i;
+  }
+  return out;
+}
+
+Surroundings Survey(const std::vector<Eigen::Vector2d>& points, const WallFollowingOptions& o) {
+  Surroundings s;
+  // Scan order around the mast starting behind the robot (azimuth 270: right, ahead, left, back),
+  // so that the walls right, ahead and left of it are each one unbroken run.
+  auto key = [](const Eigen::Vector2d& p) {
+    double a = std::atan2(p.y(), p.x()) / kDeg - 270.0;
+    while (a < 0) a += 360.0;
+    while (a >= 360.0) a -= 360.0;
+    return a;
+  };
+  s.order.resize(points.size());
+  std::iota(s.order.begin(), s.order.end(), 0);
+  std::stable_sort(s.order.begin(), s.order.end(), [&](int i, int j) { return key(points[i]) < key(points[j]); });
+  std::vector<Eigen::Vector2d> ordered;
+  ordered.reserve(points.size());
+  for (const int i : s.order) ordered.push_back(points[i]);
+  s.segments = SegmentWalls(ordered, o.segments);
+
+  // D_F: the nearest obstacle in the corridor the body sweeps ahead.
+  for (const Eigen::Vector2d& p : points)
+    if (p.y() > 0 && std::abs(p.x()) <= o.corridor_half_width_cm)
+      s.distances.front = std::min(s.distances.front.value_or(kInf), p.y());
+
+  // Walls running along the path, left and right of the mast; collinear pieces (one wall seen in
+  // parts, e.g. where the body hides its foot beside the robot) are taken together.
+  struct Side {
+    int segment;
+    double distance, y_min, y_max;
+  };
+  std::vector<Side> left, right;
+  for (int k = 0; k < static_cast<int>(s.segments.size()); ++k) {
+    const WallSegment& w = s.segments[k];
+    if (!IsParallel(w, o.parallel_tolerance_deg)) continue;
+    const double x0 = CrossingX(w.line);
+    if (std::abs(x0) > o.pass_length_far_cm) continue;  // no wall beside within passLength_far
+    (x0 < 0 ? left : right).push_back({k, std::abs(x0), w.y_min, w.y_max});
+  }
+  auto merge = [](std::vector<Side>& sides) {
+    for (Side& a : sides)
+      for (const Side& b : sides)
+        if (std::abs(a.distance - b.distance) < 6.0) a.y_min = std::min(a.y_min, b.y_min), a.y_max = std::max(a.y_max, b.y_max);
+  };
+  merge(left);
+  merge(right);
+  auto beside = [](const Side& x) { return x.y_min <= 0.0 && x.y_max >= 0.0; };
+  // The wall beside the robot if there is one (the nearest), else the nearest end behind or start ahead.
+  const Side* best = nullptr;
+  auto rank = [&](const Side& x) {
+    if (beside(x)) return std::make_pair(0.0, x.distance);
+    return std::make_pair(1.0, x.y_max < 0 ? -x.y_max : x.y_min);
+  };
+  for (const Side& x : left)
+    if (!best || rank(x) < rank(*best)) best = &x;
+  if (best) {
+    // The left wall's line from all its collinear pieces.
+    LeftWall l;
+    std::vector<Eigen::Vector2d> pts;
+    for (const Side& x : left) {
+      if (std::abs(x.distance - best->distance) >= 6.0) continue;
+      l.segments.push_back(x.segment);
+      for (int i = s.segments[x.segment].begin; i < s.segments[x.segment].end; ++i) pts.push_back(ordered[i]);
+    }
+    const auto fit = geometry::FitLine(pts);
+    l.line = fit ? fit->line : s.segments[best->segment].line;
+    std::sort(l.segments.begin(), l.segments.end());
+    l.distance_cm = std::abs(l.line.SignedDistance(Eigen::Vector2d::Zero()));
+    l.y_min = best->y_min;
+    l.y_max = best->y_max;
+    const Eigen::Vector2d d = l.line.Direction();
+    double deg = std::atan2(d.y(), d.x()) / kDeg;
+    if (deg < 0) deg += 180.0;
+    if (deg >= 180.0) deg -= 180.0;
+    l.direction_deg = deg;
+    s.left = l;
+    if (beside(*best)) s.distances.left = l.distance_cm;
+    else if (best->y_max < 0) s.distances.left_back = -best->y_max;  // past the corner (Fig. 4.10(b))
+    // The wall ends ahead with open floor beyond: a convex corner to turn left at.
+    const double front = s.distances.front.value_or(kInf);
+    s.convex_end_ahead = beside(*best) && l.y_max < front - o.convex_margin_cm && l.y_max < 300.0;
+  }
+  for (const Side& x : right)
+    if (beside(x)) s.distances.right = std::min(s.distances.right.value_or(kInf), x.distance);
+  return s;
+}
+
+double HeadingAdjustmentRad(double wall_direction_deg) {
+  // Alg. 4.3 Step 3.2: theta_L0 > 90: turn left by theta_L0 - 90; < 90: right by 90 - theta_L0.
+  return (wall_direction_deg - 90.0) * kDeg;
+}
+
+double AdjustmentRad(const LeftWall& left, const WallFollowingOptions& o) {
+  double a = HeadingAdjustmentRad(left.direction_deg);
+  if (o.hold_distance_cm > 0) {
+    // Nearer than passLength_near the wall's foot hides behind the body: turn away at the full rate.
+    const double hold = left.distance_cm < o.pass_length_near_cm
+                            ? -o.hold_max_deg * kDeg
+                            : std::atan2(left.distance_cm - o.hold_distance_cm, o.hold_lookahead_cm);
+    a += std::clamp(hold, -o.hold_max_deg * kDeg, o.hold_max_deg * kDeg);
+  }
+  return a;
+}
+
+Decision Decide(const Surroundings& s, const ControlState& state, const WallFollowingOptions& o) {
+  Decision d;
+  const WallDistances& w = s.distances;
+  const double front = w.front.value_or(kInf);
+  const double room_ahead = front - o.safe_range_front_cm;
+  // Step 2.2 (and its Step 3.2): forward while the wall ahead allows, else turn right.
+  auto forward_or_turn_right = [&]() {
+    if (room_ahead >= 1.0) {
+      d.forward_cm = std::min(o.move_dist_fix_cm, room_ahead);
+      // A convex end seen within this step: go just safeRange_LB past it and turn (Step 3.1 ii).
+      if (s.convex_end_ahead && s.left) {
+        const double reach = s.left->y_max + o.safe_range_left_back_cm;
+        if (reach <= d.forward_cm) d.forward_cm = std::max(reach, 0.0), d.turn_rad = std::numbers::pi / 2;
+      }
+    } else {
+      d.turn_rad = -std::numbers::pi / 2;  // Step 3.2
+    }
+    return d;
+  };
+  // Step 1: after a left turn the new wall is not beside yet; go straight to Step 2.2.
+  if (state.after_left_turn && !w.left) {
+    if (!s.left) return forward_or_turn_right();  // its wall starts beyond the first step
+    if (s.left->y_min > 0) return forward_or_turn_right();
+  }
+  // Step 2.1: a wall beside (within the band, or steered back into it by the distance hold).
+  if (w.left) return forward_or_turn_right();
+  // Step 3.1: the wall beside ended behind: safeRange_LB past its end, then turn left.
+  if (w.left_back) {
+    const double missing = o.safe_range_left_back_cm - *w.left_back;
+    if (missing > 1.0) {
+      d.forward_cm = std::min(missing, std::max(room_ahead, 0.0));
+      if (d.forward_cm + 1.0 < missing) return d;  // the wall ahead stops it short: decide again
+    }
+    d.turn_rad = std::numbers::pi / 2;
+    return d;
+  }
+  // The left wall starts ahead (it was hidden or is being approached): forward to it.
+  if (s.left && s.left->y_min > 0) return forward_or_turn_right();
+  d.blocked = true;  // no wall on the left at all: do not drive blind
+  return d;
+}
+
+}  // namespace omnihouse::navigation

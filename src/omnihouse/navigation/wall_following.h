@@ -1,0 +1,122 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// Mopboard following, one cycle's reasoning (§4.5): the floor points of the lower image split into
+// straight wall segments, the walls beside, ahead and right of the robot and their distances, the
+// heading adjustment (Alg. 4.3) and the control decision (Alg. 4.4). Pure functions of CCS_local
+// points (X_local right, Y_local forward, cm, origin at the mast's foot).
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "omnihouse/geometry/line2.h"
+#include "omnihouse/navigation/corner_classifier.h"
+#include "omnihouse/navigation/survey_record.h"
+
+namespace omnihouse::navigation {
+
+// One straight run of consecutive scan points: points [begin, end) of the ordered set.
+struct WallSegment {
+  int begin = 0, end = 0;
+  geometry::Line2 line;           // total-least-squares fit
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  double rms_cm = 0.0;            // of the points about the line
+  double y_min = 0.0, y_max = 0.0;  // extent along Y_local (cm)
+  double direction_deg = 0.0;     // the line's direction from X_local, in [0, 180)
+  int size() const { return end - begin; }
+};
+
+struct SegmentOptions {
+  // Consecutive points farther apart than gap_cm + gap_fraction * range start a new segment
+  // (an occlusion, or two parallel walls at different depths).
+  double gap_cm = 20.0;
+  double gap_fraction = 0.15;
+  // A run this straight (RMS about its line, cm) is not split further by the corner classifier.
+  double straight_rms_cm = 1.5;
+  int min_points = 5;             // shorter runs are dropped
+};
+
+// The thesis' corner classifier (4.23)-(4.30) applied recursively (split at the corner it finds,
+// then each part again, until no part has a corner), after cutting the sequence at gaps. Input in
+// scan order (increasing azimuth around the mast).
+std::vector<WallSegment> SegmentWalls(const std::vector<Eigen::Vector2d>& ordered_points,
+                                      const SegmentOptions& options = {});
+
+struct WallFollowingOptions {
+  SegmentOptions segments;
+  // Alg. 4.4's thresholds (cm). The body is 44 x 38 cm and hides the floor within ~51 cm of the
+  // mast sideways (its top edge, 22 cm high, seen from the lower focal point at 35 cm), so the
+  // wall is followed at 75 cm: far enough to see its foot beside the robot, near enough to locate it.
+  double pass_length_near_cm = 55.0;   // passLength_near: nearer, the distance hold turns away at its full rate
+  double pass_length_far_cm = 110.0;   // passLength_far: a wall farther to the side is not followed
+  double move_dist_fix_cm = 30.0;      // moveDist_fix: one forward step between captures
+  double safe_range_front_cm = 75.0;   // safeRange_F: nearest approach to the wall ahead
+  double safe_range_left_back_cm = 75.0;  // safeRange_LB: how far past a convex corner before turning left
+  // The corridor the body sweeps forward: points within this half-width of the path are obstacles.
+  double corridor_half_width_cm = 34.0;
+  // A segment counts as parallel (beside) or perpendicular (ahead) within this angle (degrees).
+  double parallel_tolerance_deg = 25.0;
+  // Beyond the thesis: hold the distance to the left wall at hold_distance_cm by steering towards
+  // it over hold_lookahead_cm of travel, at most hold_max_deg per cycle (0 disables: Alg. 4.3 alone).
+  double hold_distance_cm = 75.0;
+  double hold_lookahead_cm = 60.0;
+  double hold_max_deg = 20.0;
+  // S_L' (4.20): the left wall's points added to WallData are those of R_L (the thesis' region).
+  RegionOptions regions;
+  // Points nearer than this to a convex end seen ahead are taken as the wall's end (cm).
+  double convex_margin_cm = 30.0;
+
+  std::string Check() const;
+};
+
+// The left wall as found in one scan.
+struct LeftWall {
+  std::vector<int> segments;       // its collinear pieces, into Surroundings::segments
+  geometry::Line2 line;
+  double distance_cm = 0.0;        // from the mast's foot to the line
+  double y_min = 0.0, y_max = 0.0; // its visible extent along Y_local
+  double direction_deg = 90.0;
+};
+
+// What one scan tells the navigation: the walls around and the distances of Alg. 4.4.
+struct Surroundings {
+  std::vector<WallSegment> segments;
+  std::vector<int> order;            // the scan-ordered point indices the segments index into
+  std::optional<LeftWall> left;
+  WallDistances distances;           // D_L (wall beside), D_F, D_R, D_LB
+  bool convex_end_ahead = false;     // the left wall ends ahead, with open floor beyond it
+};
+
+// Classifies the scan's points (CCS_local) into walls and measures the distances:
+// - left wall: the nearest segment left of the mast running within parallel_tolerance of Y_local;
+//   D_L is its distance when it reaches beside the robot (y_min <= 0 <= y_max); D_LB = -y_max when
+//   it ended behind the robot (the vehicle "exceeds the corner", Fig. 4.10(b));
+// - D_F: the nearest point ahead inside the swept corridor, or the nearest perpendicular segment
+//   ahead that crosses the corridor's line;
+// - D_R: the nearest parallel segment right of the mast.
+Surroundings Survey(const std::vector<Eigen::Vector2d>& points_in_local, const WallFollowingOptions& options);
+
+// Alg. 4.3 Step 3: the turn (counter-clockwise positive, radians) that makes the vehicle parallel to
+// a wall line whose direction is theta_L0 (degrees from V_x, in [0, 180)): theta_L0 - 90 degrees.
+double HeadingAdjustmentRad(double wall_direction_deg);
+
+// The heading adjustment of one cycle: Alg. 4.3 from the left wall, plus the distance hold.
+double AdjustmentRad(const LeftWall& left, const WallFollowingOptions& options);
+
+// Alg. 4.4 with the state it needs: whether the last cycle turned left (Step 1), extended to "until
+// the new left wall reaches beside the robot" (after a left turn at a convex corner the next wall
+// starts safeRange_LB ahead, more than one moveDist_fix away).
+struct ControlState {
+  bool after_left_turn = false;
+};
+struct Decision {
+  double forward_cm = 0.0;
+  double turn_rad = 0.0;
+  bool blocked = false;   // no safe motion: neither ahead nor a turn is justified (never drive blind)
+};
+Decision Decide(const Surroundings& s, const ControlState& state, const WallFollowingOptions& options);
+
+}  // namespace omnihouse::navigation
