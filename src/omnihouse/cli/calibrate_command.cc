@@ -266,6 +266,13 @@ int RunScene(const CalibrateArgs& args) {
 
 }  // namespace
 
+int CalibrateSceneInto(const std::string& out_path) {
+  CalibrateArgs args;
+  args.scene = "default";
+  args.out = out_path;
+  return RunScene(args);
+}
+
 void AddCalibrateCommand(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<CalibrateArgs>();
   CLI::App* cmd = app.add_subcommand("calibrate", "Calibrate an omni-camera into a pano-mapping table (§3.2)");

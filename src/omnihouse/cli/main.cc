@@ -8,6 +8,7 @@
 #include "omnihouse/cli/exit_codes.h"
 #include "omnihouse/cli/gen_room_command.h"
 #include "omnihouse/cli/render_command.h"
+#include "omnihouse/cli/survey_command.h"
 
 int main(int argc, char** argv) {
   using namespace omnihouse::cli;
@@ -20,6 +21,7 @@ int main(int argc, char** argv) {
   AddCalibrateCommand(app, exit_code);
   AddGenRoomCommand(app, exit_code);
   AddRenderCommand(app, exit_code);
+  AddSurveyCommand(app, exit_code);
 
   try {
     app.parse(argc, argv);

@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <utility>
 
 #include "omnihouse/io/json_fields.h"
@@ -13,7 +12,7 @@ namespace {
 
 // "Turn(-90 deg)", "MoveForward(25 cm)": a motion as messages show it.
 std::string MotionText(bool is_turn, double amount) {
-  if (is_turn) return "Turn(" + FormatNumber(amount * 180.0 / std::numbers::pi) + " deg)";
+  if (is_turn) return "Turn(" + FormatNumber(FileDegreesFromRadians(amount)) + " deg)";
   return "MoveForward(" + FormatNumber(amount) + " cm)";
 }
 

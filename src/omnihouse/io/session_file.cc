@@ -167,11 +167,16 @@ void ReadImageNames(ObjectFields& f, CycleRecord* r) {
   }
 }
 
-// "<file>: line 7: line 1, column 5: ..." from parsing one line reads "<file>: line 7, column 5: ...".
-std::string SingleLineMessage(const std::string& message, const std::string& where) {
-  const std::string inner = where + ": line 1, column ";
-  if (message.rfind(inner, 0) != 0) return message;
-  return where + ", column " + message.substr(inner.size());
+// The parser counts lines within the one line it is given: "<file>: line 7: line 1, column 5: ..."
+// reads "<file>: line 7, column 5: ...", and "... (line 1, column 23)" reads "... (column 23)".
+std::string SingleLineMessage(std::string message, const std::string& where) {
+  if (const std::string inner = where + ": line 1, column "; message.rfind(inner, 0) == 0) {
+    message = where + ", column " + message.substr(inner.size());
+  }
+  if (const size_t at = message.rfind(" (line 1, column "); at != std::string::npos) {
+    message.replace(at, std::string_view(" (line 1, column ").size(), " (column ");
+  }
+  return message;
 }
 
 // Reads line `line_number` (1-based) of the cycles file `file`, which must hold cycle `expected_cycle`.

@@ -144,12 +144,16 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
     state_.pose = geometry::GcsFromVehicle(state_.pose.translation.x(), state_.pose.translation.y(),
                                            geometry::HeadingRad(state_.pose) + a);
   };
+  // After a contact the rest of the command is not executed, and the record says so (a replay
+  // must issue exactly what the robot did).
   turn(c.adjust_rad);
-  if (c.forward_cm > 0.0 && !r.bumped) {
+  if (r.bumped) c.forward_cm = 0.0;
+  if (c.forward_cm > 0.0) {
     r.bumped = vehicle.MoveForward(c.forward_cm).bumped;
     state_.pose = odometry::CorrectedPose(state_.pose, c.forward_cm, options_.drift);
     state_.distance_cm += c.forward_cm;
   }
+  if (r.bumped) c.turn_rad = 0.0;
   if (c.turn_rad != 0.0) {
     turn(c.turn_rad);
     state_.net_turn_rad += c.turn_rad;

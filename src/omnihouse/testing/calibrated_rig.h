@@ -8,6 +8,7 @@
 // defaults). The truth (the simulator's rig) only renders the scene.
 
 #include <algorithm>
+#include <cmath>
 #include <numbers>
 #include <optional>
 
@@ -52,7 +53,8 @@ inline std::optional<CalibratedRig> CalibrateRigFromScene(const camera::RigOptio
     table_options.min_elevation_rad = std::max(cam.min_elevation_rad - margin, -limit);
     table_options.max_elevation_rad = std::min(cam.max_elevation_rad + margin, limit);
     (k == 0 ? out.lower_table : out.upper_table) = camera::PanoTable::Build(cam, table_options);
-    (k == 0 ? out.rig.lower_focal_height_cm : out.rig.upper_focal_height_cm) = *focal;
+    // The upper camera is inverted: its (3.13) distance comes out along its own, downward axis.
+    (k == 0 ? out.rig.lower_focal_height_cm : out.rig.upper_focal_height_cm) = std::abs(*focal);
   }
   return out;
 }

@@ -1,0 +1,214 @@
+// SPDX-License-Identifier: MIT
+#include "omnihouse/cli/survey_command.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+#include <spdlog/fmt/fmt.h>
+
+#include "omnihouse/cli/calibrate_command.h"
+#include "omnihouse/cli/default_room.h"
+#include "omnihouse/cli/exit_codes.h"
+#include "omnihouse/io/recorded_session.h"
+#include "omnihouse/io/rig_file.h"
+#include "omnihouse/io/room_file.h"
+#include "omnihouse/io/session_file.h"
+#include "omnihouse/navigation/perception.h"
+#include "omnihouse/navigation/survey.h"
+#include "omnihouse/sim/renderer.h"
+#include "omnihouse/sim/simulated_camera_pair.h"
+#include "omnihouse/sim/simulated_vehicle.h"
+
+namespace omnihouse::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct SurveyArgs {
+  std::string room;
+  std::string rig;
+  unsigned seed = 1;
+  std::string out = "out";
+  std::string resume;
+};
+
+int Fail(int code, const std::string& message) {
+  std::cerr << "omnihouse survey: " << message << "\n";
+  return code;
+}
+
+// While the recorded cycles of an interrupted survey are replayed, the simulated robot makes the
+// same motions (same seed, so the same true path) and so stands where the survey stopped.
+class ReplayingVehicle : public robot::Vehicle {
+ public:
+  ReplayingVehicle(io::RecordedVehicle& recorded, robot::Vehicle& live) : recorded_(recorded), live_(live) {}
+  robot::MotionStatus MoveForward(double d) override {
+    live_.MoveForward(d);
+    return recorded_.MoveForward(d);
+  }
+  robot::MotionStatus Turn(double a) override {
+    live_.Turn(a);
+    return recorded_.Turn(a);
+  }
+  geometry::Pose2 Odometry() const override { return recorded_.Odometry(); }
+
+ private:
+  io::RecordedVehicle& recorded_;
+  robot::Vehicle& live_;
+};
+
+// One progress line per cycle on a terminal (rewritten in place), nothing in a pipe.
+void Progress(const navigation::CycleRecord& r, const navigation::SurveyLoop& loop, int points) {
+  static const bool tty = ::isatty(::fileno(stdout)) != 0;
+  if (!tty) return;
+  std::printf("\rcycle %4d  wall %2d  %6.2f m driven  %6d points", r.cycle, r.wall_index,
+              loop.state().distance_cm / 100.0, points);
+  std::fflush(stdout);
+}
+
+int Run(const SurveyArgs& args) {
+  const auto started = std::chrono::steady_clock::now();
+  const bool resuming = !args.resume.empty();
+  const std::string out = resuming ? args.resume : args.out;
+  const std::string session_dir = (fs::path(out) / "session").string();
+
+  // The room and seed: from the arguments, or from the interrupted session's simulation record.
+  std::optional<io::Session> previous;
+  std::string room_text, room_source;
+  unsigned seed = args.seed;
+  if (resuming) {
+    auto read = io::ReadSession(session_dir);
+    if (!read) return Fail(kExitBadInput, read.error());
+    previous = std::move(*read);
+    if (!previous->simulation_json) return Fail(kExitBadInput, session_dir + ": not a simulated survey (no \"simulation\" in session.json)");
+    const auto sim = nlohmann::json::parse(*previous->simulation_json, nullptr, false);
+    if (!sim.is_object() || !sim.contains("room") || !sim["room"].is_string() || !sim.contains("seed") ||
+        !sim["seed"].is_number_unsigned())
+      return Fail(kExitBadInput, session_dir + "/session.json: simulation: expected {\"room\": file name, \"seed\": n}");
+    room_source = (fs::path(session_dir) / sim["room"].get<std::string>()).string();
+    seed = sim["seed"].get<unsigned>();
+    if (!previous->cycles.empty() && previous->cycles.back().stop != navigation::StopReason::kNone) {
+      std::cout << "The survey in " << session_dir << " has already ended ("
+                << navigation::StopReasonName(previous->cycles.back().stop) << "); nothing to resume.\n";
+      return kExitOk;
+    }
+  } else {
+    room_source = args.room;
+  }
+  Result<sim::Room> room = room_source.empty() ? io::ParseRoomFile(kDefaultRoomJson, "the built-in thesis-lab room")
+                                               : io::ReadRoomFile(room_source);
+  if (!room) return Fail(kExitBadInput, room.error());
+
+  // The rig calibration: the session's, the given file, or calibrate now.
+  io::RigFile rig;
+  if (previous) {
+    rig = previous->rig;
+  } else {
+    std::string rig_path = args.rig;
+    if (rig_path.empty()) {
+      rig_path = (fs::path(out) / "rig-calibrated.json").string();
+      std::cout << "Calibrating the cameras first (omnihouse calibrate --scene default --out " << rig_path << ")\n";
+      if (const int code = CalibrateSceneInto(rig_path); code != kExitOk) return code;
+    }
+    auto read = io::ReadRigFile(rig_path);
+    if (!read) return Fail(kExitBadInput, read.error());
+    rig = std::move(*read);
+  }
+  if (!rig.lower_table) return Fail(kExitBadInput, "the rig has no lower camera table: calibrate it first");
+
+  // The simulated robot: the built-in hardware (DESIGN.md's physical defaults) in the room. The
+  // survey gets only the calibration, never this.
+  sim::SimulatedVehicleOptions vehicle_options;
+  vehicle_options.seed = seed;
+  if (const auto problem = sim::ValidateRoom(*room, vehicle_options.footprint))
+    return Fail(kExitBadInput, room_source + ": " + problem->field + ": " + problem->message);
+  sim::SimulatedVehicle vehicle(*room, vehicle_options);
+  const sim::Renderer renderer(camera::Rig(io::RigFile{}.rig), sim::RenderOptions{});
+  sim::SimulatedCameraPairOptions camera_options;
+  camera_options.seed = seed;
+
+  navigation::BodyBox body{rig.vehicle.length_cm, rig.vehicle.width_cm, rig.vehicle.height_cm};
+  const navigation::Perception perception(*rig.lower_table, rig.rig, body, navigation::PerceptionOptions{});
+  navigation::SurveyOptions options;
+  options.drift = rig.drift;
+  navigation::SurveyLoop loop(perception, options);
+
+  // The session: started, or reopened after the replay of its recorded cycles.
+  std::optional<io::SessionWriter> writer;
+  if (previous) {
+    io::RecordedVehicle recorded_vehicle(previous->cycles);
+    io::RecordedCameraPair recorded_cameras(session_dir, previous->cycles);
+    ReplayingVehicle replaying(recorded_vehicle, vehicle);
+    robot::ImagePair images;
+    for (size_t k = 0; k < previous->cycles.size(); ++k) loop.Step(replaying, recorded_cameras, &images);
+    if (!recorded_cameras.problem().empty()) return Fail(kExitBadInput, recorded_cameras.problem());
+    if (!recorded_vehicle.problem().empty()) return Fail(kExitBadInput, recorded_vehicle.problem());
+    camera_options.seed = seed + static_cast<unsigned>(previous->cycles.size());  // fresh noise from here
+    auto w = io::SessionWriter::Resume(session_dir, static_cast<int>(previous->cycles.size()));
+    if (!w) return Fail(kExitJobFailed, w.error());
+    writer.emplace(std::move(*w));
+    std::cout << fmt::format("Resuming the survey in {} after {} recorded cycles (replayed).\n", session_dir,
+                             previous->cycles.size());
+  } else {
+    std::error_code ec;
+    fs::create_directories(session_dir, ec);
+    const std::string room_copy = "simulation-room.json";
+    nlohmann::json sim = {{"room", room_copy}, {"seed", seed}};
+    auto w = io::SessionWriter::Create(session_dir, rig, sim.dump(), io::ExistingSession::kOverwrite);
+    if (!w) return Fail(kExitJobFailed, w.error());
+    writer.emplace(std::move(*w));
+    if (const auto written = io::WriteRoomFile((fs::path(session_dir) / room_copy).string(), *room); !written)
+      return Fail(kExitJobFailed, written.error());
+  }
+  sim::SimulatedCameraPair cameras(renderer, *room, vehicle, camera_options);
+
+  int points = 0, bumps = 0;
+  const navigation::SurveySummary summary =
+      navigation::RunSurvey(loop, vehicle, cameras, [&](const navigation::CycleRecord& r, const robot::ImagePair& images) {
+        points += static_cast<int>(r.left_wall_points.size());
+        bumps += r.bumped ? 1 : 0;
+        Progress(r, loop, points);
+        const auto appended = writer->Append(r, images);
+        return appended ? std::string() : appended.error();
+      });
+  if (::isatty(::fileno(stdout))) std::printf("\n");
+  if (!summary.sink_error.empty()) return Fail(kExitJobFailed, "the session could not be written: " + summary.sink_error);
+
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  const bool back = summary.stop == navigation::StopReason::kBackAtStart;
+  std::cout << fmt::format(
+      "Survey of {}: {} after {} cycles; {} walls found, {:.2f} m driven, {} collisions, {:.1f} s. "
+      "The session (images, odometry and detected points of every cycle) is in {}.\n",
+      room->name.empty() ? "the room" : room->name,
+      back ? "back at the start" : fmt::format("stopped ({})", navigation::StopReasonName(summary.stop)),
+      writer->cycles(), summary.walls, summary.distance_cm / 100.0, bumps, seconds, session_dir);
+  return back ? kExitOk : kExitJobFailed;
+}
+
+}  // namespace
+
+void AddSurveyCommand(CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<SurveyArgs>();
+  CLI::App* cmd = app.add_subcommand("survey", "Survey a room: the robot follows the mopboards around it (Stage 1)");
+  auto* room = cmd->add_option("--room", args->room, "Room description (omnihouse.room/1) to simulate; default: the thesis' lab")
+                   ->check(CLI::ExistingFile);
+  auto* rig = cmd->add_option("--rig", args->rig, "Calibrated rig file; default: calibrate from the rendered scene first")
+                  ->check(CLI::ExistingFile);
+  auto* seed = cmd->add_option("--seed", args->seed, "Seed of the simulated noise, drift and slip")->capture_default_str();
+  auto* out = cmd->add_option("--out", args->out, "Output folder (its session/ is replaced)")->capture_default_str();
+  auto* resume = cmd->add_option("--resume", args->resume, "Continue the interrupted survey in this output folder")
+                     ->check(CLI::ExistingDirectory);
+  resume->excludes(room)->excludes(rig)->excludes(seed)->excludes(out);
+  cmd->footer("Example:\n  omnihouse survey --room ../shared/rooms/box.json --out out/box");
+  cmd->callback([args, &exit_code] { exit_code = Run(*args); });
+}
+
+}  // namespace omnihouse::cli
