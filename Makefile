@@ -17,10 +17,10 @@ configure: bootstrap
 build: configure
 	@cmake --build $(BUILD_DIR) -j $(JOBS)
 
-# The main job. Until the survey exists (a later issue) this calibrates the rig from the rendered
-# calibration scene.
+# The main job: calibrate the rig from the rendered calibration scene, then survey the built-in
+# default room (the thesis' lab) into $(OUT_DIR)/.
 run: build
-	@$(BUILD_DIR)/omnihouse calibrate --scene default --out $(OUT_DIR)/rig-calibrated.json
+	@$(BUILD_DIR)/omnihouse survey --out $(OUT_DIR)
 
 test: build
 	@cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)

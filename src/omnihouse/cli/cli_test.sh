@@ -130,5 +130,32 @@ check "gen-room without --seed exits 2" [ "$code" -eq 2 ]
 "$bin" gen-room --seed 1 --out "$tmp/no/such/folder/r.json" >"$tmp/nodir.log" 2>&1; code=$?
 check "gen-room into a missing folder exits 2" [ "$code" -eq 2 ]
 
+# survey: the default room (calibrating first), the session it records, --resume, bad input.
+"$bin" survey --out "$tmp/survey" >"$tmp/survey.log" 2>&1; code=$?
+check "survey exits 0" [ "$code" -eq 0 ]
+check "survey calibrates first" [ -s "$tmp/survey/rig-calibrated.json" ]
+check "survey summary: back at the start with the thesis lab's 8 walls" contains "$tmp/survey.log" "thesis-lab: back at the start after [0-9]* cycles; 8 walls found"
+check "survey summary names the session" contains "$tmp/survey.log" "survey/session"
+check "survey prints no progress lines into a pipe" bash -c "! grep -q \$'\\r' '$tmp/survey.log' && ! grep -q '^cycle ' '$tmp/survey.log'"
+check "the session holds one line per cycle" bash -c "[ \$(wc -l < '$tmp/survey/session/cycles.jsonl') -ge 30 ]"
+check "the session holds the image pairs" [ -s "$tmp/survey/session/images/cycle-0000.lower.png" ]
+check "the session holds the rig used" contains "$tmp/survey/session/rig.json" "omnihouse.rig/1"
+full=$(wc -l < "$tmp/survey/session/cycles.jsonl")
+head -n 12 "$tmp/survey/session/cycles.jsonl" > "$tmp/cut" && head -c 200 <(sed -n 13p "$tmp/survey/session/cycles.jsonl") >> "$tmp/cut"
+mv "$tmp/cut" "$tmp/survey/session/cycles.jsonl"
+"$bin" survey --resume "$tmp/survey" >"$tmp/resume.log" 2>&1; code=$?
+check "survey --resume of an interrupted survey exits 0" [ "$code" -eq 0 ]
+check "survey --resume replays the recorded cycles" contains "$tmp/resume.log" "after 12 recorded cycles"
+check "survey --resume finishes the same survey" bash -c "[ \$(wc -l < '$tmp/survey/session/cycles.jsonl') -eq $full ]"
+"$bin" survey --resume "$tmp/survey" >"$tmp/resume2.log" 2>&1; code=$?
+check "survey --resume of a finished survey exits 0 and says so" bash -c "[ $code -eq 0 ] && grep -q 'already ended' '$tmp/resume2.log'"
+sed -i '5s/.*/{"cycle": 4, broken/' "$tmp/survey/session/cycles.jsonl"
+"$bin" survey --resume "$tmp/survey" >"$tmp/broken.log" 2>&1; code=$?
+check "survey --resume of a broken log exits 2" [ "$code" -eq 2 ]
+check "the broken log line is named by file and line" contains "$tmp/broken.log" "cycles.jsonl: line 5"
+"$bin" survey --room "$tmp/no-such-room.json" --out "$tmp/s2" >"$tmp/noroom.log" 2>&1; code=$?
+check "survey with a missing room exits 2" [ "$code" -eq 2 ]
+check "survey names the missing room" contains "$tmp/noroom.log" "no-such-room.json"
+
 echo "$passes passed, $failures failed"
 [ "$failures" -eq 0 ]
