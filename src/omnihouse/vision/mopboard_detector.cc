@@ -29,6 +29,15 @@ struct ScanHit {
   Eigen::Vector2i pixel;
   double radius_px;
 };
+// std::lround, inlined (the libm call dominated the scan): half-way cases away from zero. For the
+// scan's coordinates (|x| < 2^52) the integer conversion truncates exactly and x - trunc(x) is
+// exact, so the result is std::lround's.
+inline long RoundHalfAway(double x) {
+  const double t = static_cast<double>(static_cast<long>(x));
+  const double f = x - t;
+  return static_cast<long>(f >= 0.5 ? t + 1.0 : (f <= -0.5 ? t - 1.0 : t));
+}
+
 std::optional<ScanHit> ScanLine(const cv::Mat& binary, const cv::Mat& mask, const Eigen::Vector2d& center,
                                 const Eigen::Vector2d& dir, double r_begin, double r_end, int min_run,
                                 bool floor_first) {
@@ -36,14 +45,20 @@ std::optional<ScanHit> ScanLine(const cv::Mat& binary, const cv::Mat& mask, cons
   int run = 0;  // black pixels after the candidate
   bool armed = !floor_first;  // whether a black pixel may start a candidate
   Eigen::Vector2i last(-1, -1);
+  const bool has_mask = !mask.empty();
+  const int cols = binary.cols, rows = binary.rows;
+  const std::uint8_t* const bin_data = binary.data;
+  const size_t bin_step = binary.step[0];
+  const std::uint8_t* const mask_data = has_mask ? mask.data : nullptr;
+  const size_t mask_step = has_mask ? mask.step[0] : 0;
   for (double r = std::max(0.0, r_begin); r <= r_end; r += 0.5) {
     const Eigen::Vector2d q = center + r * dir;
-    const Eigen::Vector2i p(static_cast<int>(std::lround(q.x())), static_cast<int>(std::lround(q.y())));
+    const Eigen::Vector2i p(static_cast<int>(RoundHalfAway(q.x())), static_cast<int>(RoundHalfAway(q.y())));
     if (p == last) continue;
     last = p;
-    if (p.x() < 0 || p.y() < 0 || p.x() >= binary.cols || p.y() >= binary.rows) break;
-    const bool masked = !mask.empty() && mask.at<std::uint8_t>(p.y(), p.x()) != 0;
-    const bool black = !masked && binary.at<std::uint8_t>(p.y(), p.x()) == 0;
+    if (p.x() < 0 || p.y() < 0 || p.x() >= cols || p.y() >= rows) break;
+    const bool masked = has_mask && mask_data[p.y() * mask_step + p.x()] != 0;
+    const bool black = !masked && bin_data[p.y() * bin_step + p.x()] == 0;
     if (!black) {
       candidate.reset();
       run = 0;
@@ -60,27 +75,28 @@ std::optional<ScanHit> ScanLine(const cv::Mat& binary, const cv::Mat& mask, cons
   return std::nullopt;
 }
 
-// Bilinear sample of a CV_32FC1 image at (u, v), clamped to the border.
-float Bilinear(const cv::Mat& image, double u, double v) {
+// Bilinear sample at (u, v), clamped to the border, of the linear image lut[g] of an 8-bit image g
+// (the linear values are looked up per sample instead of converting the whole image first).
+float Bilinear(const cv::Mat& image, const std::array<float, 256>& lut, double u, double v) {
   u = std::clamp(u, 0.0, image.cols - 1.000001);
   v = std::clamp(v, 0.0, image.rows - 1.000001);
   const int x0 = static_cast<int>(u), y0 = static_cast<int>(v);
   const float fx = static_cast<float>(u - x0), fy = static_cast<float>(v - y0);
-  const float* r0 = image.ptr<float>(y0);
-  const float* r1 = image.ptr<float>(std::min(y0 + 1, image.rows - 1));
+  const std::uint8_t* r0 = image.ptr<std::uint8_t>(y0);
+  const std::uint8_t* r1 = image.ptr<std::uint8_t>(std::min(y0 + 1, image.rows - 1));
   const int x1 = std::min(x0 + 1, image.cols - 1);
-  return (1 - fy) * ((1 - fx) * r0[x0] + fx * r0[x1]) + fy * ((1 - fx) * r1[x0] + fx * r1[x1]);
+  return (1 - fy) * ((1 - fx) * lut[r0[x0]] + fx * lut[r0[x1]]) + fy * ((1 - fx) * lut[r1[x0]] + fx * lut[r1[x1]]);
 }
 
 // The sub-pixel edge radius near r0 (the integer edge's radius): the outermost half-way crossing
 // of the linear intensity between the floor level (mean over [r0 - 6, r0 - 2]) and the mopboard
 // level (mean over [r0 + 2, r0 + 6]) within [r0 - 2, r0 + 2], interpolated linearly between
 // samples 0.25 px apart. nullopt when the levels do not show a falling edge.
-std::optional<double> SubpixelRadius(const cv::Mat& linear, const Eigen::Vector2d& center, const Eigen::Vector2d& dir,
-                                     double r0) {
+std::optional<double> SubpixelRadius(const cv::Mat& gray, const std::array<float, 256>& lut,
+                                     const Eigen::Vector2d& center, const Eigen::Vector2d& dir, double r0) {
   auto at = [&](double r) {
     const Eigen::Vector2d q = center + r * dir;
-    return static_cast<double>(Bilinear(linear, q.x(), q.y()));
+    return static_cast<double>(Bilinear(gray, lut, q.x(), q.y()));
   };
   auto mean = [&](double a, double b) {
     double s = 0;
@@ -227,21 +243,11 @@ std::vector<EdgePoint> DetectMopboardEdges(const cv::Mat& image, const Eigen::Ve
     cv::dilate(eroded, binary, kernel, cv::Point(-1, -1), 1, cv::BORDER_REPLICATE);
   }
 
-  // The linear image for the sub-pixel refinement, inside the processed region only.
-  cv::Mat linear;
+  // The camera's linearization for the sub-pixel refinement, as a table over the 8-bit values.
+  std::array<float, 256> lut{};
   const bool refine = options.subpixel && !thesis;
-  if (refine) {
-    cv::Mat lut(1, 256, CV_32FC1);
-    for (int g = 0; g < 256; ++g) lut.at<float>(g) = static_cast<float>(std::pow(g / 255.0, options.gamma));
-    cv::Mat as_float;
-    gray_roi.convertTo(as_float, CV_32FC1);
-    linear.create(gray_roi.size(), CV_32FC1);
-    for (int y = 0; y < gray_roi.rows; ++y) {
-      const std::uint8_t* g = gray_roi.ptr<std::uint8_t>(y);
-      float* l = linear.ptr<float>(y);
-      for (int x = 0; x < gray_roi.cols; ++x) l[x] = lut.at<float>(g[x]);
-    }
-  }
+  if (refine)
+    for (int g = 0; g < 256; ++g) lut[g] = static_cast<float>(std::pow(g / 255.0, options.gamma));
 
   std::vector<EdgePoint> edges;
   const int lines = static_cast<int>(std::ceil((options.scan_end_deg - options.scan_start_deg) / options.angular_step_deg - 1e-9));
@@ -260,7 +266,7 @@ std::vector<EdgePoint> DetectMopboardEdges(const cv::Mat& image, const Eigen::Ve
     if (refine) {
       // The edge lies within a pixel of p along the line: refine around p's radius.
       const double r0 = (hit->pixel.cast<double>() - center_roi).norm();
-      if (const std::optional<double> r = SubpixelRadius(linear, center_roi, dir, r0))
+      if (const std::optional<double> r = SubpixelRadius(gray_roi, lut, center_roi, dir, r0))
         e.pixel = center_px + *r * dir;
     }
     edges.push_back(e);
