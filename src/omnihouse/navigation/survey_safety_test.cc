@@ -1,0 +1,114 @@
+// SPDX-License-Identifier: MIT
+// Issue 4 §2: when perception fails the robot stops or re-captures; it never drives blind, and it
+// never drives on after a contact.
+
+#include <optional>
+
+#include <gtest/gtest.h>
+#include <opencv2/core.hpp>
+
+#include "omnihouse/navigation/survey.h"
+#include "omnihouse/sim/renderer.h"
+#include "omnihouse/testing/calibrated_rig.h"
+#include "omnihouse/testing/shared_rooms.h"
+
+namespace omnihouse::navigation {
+namespace {
+
+// A vehicle that only counts the motions it is given.
+class CountingVehicle : public robot::Vehicle {
+ public:
+  robot::MotionStatus MoveForward(double) override { return {++motions > bump_after}; }
+  robot::MotionStatus Turn(double) override { return {++motions > bump_after}; }
+  geometry::Pose2 Odometry() const override { return geometry::Pose2::Identity(); }
+  int motions = 0;
+  int bump_after = 1 << 30;
+};
+
+// Cameras that fail `failures` times, then deliver a uniform image (no mopboard anywhere).
+class FlatCameras : public robot::OmniCameraPair {
+ public:
+  FlatCameras(int failures, int grey) : failures_(failures), grey_(grey) {}
+  std::optional<robot::ImagePair> Capture() override {
+    ++captures;
+    if (failures_-- > 0) return std::nullopt;
+    robot::ImagePair p;
+    p.lower = cv::Mat(480, 640, CV_8UC1, cv::Scalar(grey_));
+    p.upper = p.lower.clone();
+    return p;
+  }
+  int captures = 0;
+
+ private:
+  int failures_;
+  int grey_;
+};
+
+const Perception& TestPerception() {
+  static const testing::CalibratedRig rig = *testing::CalibrateRigFromScene();
+  static const Perception perception(rig.lower_table, rig.rig, BodyBox{}, PerceptionOptions{});
+  return perception;
+}
+
+TEST(SurveySafety, ALostFrameIsCapturedAgain) {
+  CountingVehicle vehicle;
+  FlatCameras cameras(2, 200);  // two lost frames, then an image
+  SurveyLoop loop(TestPerception(), SurveyOptions{});
+  robot::ImagePair images;
+  const CycleRecord r = loop.Step(vehicle, cameras, &images);
+  EXPECT_EQ(r.capture_failures, 2);
+  EXPECT_EQ(cameras.captures, 3);
+  EXPECT_FALSE(images.lower.empty());
+}
+
+TEST(SurveySafety, StopsWithoutMovingWhenTheCamerasKeepFailing) {
+  CountingVehicle vehicle;
+  SurveyOptions options;
+  FlatCameras cameras(1000, 200);
+  SurveyLoop loop(TestPerception(), options);
+  const SurveySummary s = RunSurvey(loop, vehicle, cameras, nullptr);
+  EXPECT_EQ(s.stop, StopReason::kCaptureFailed);
+  EXPECT_EQ(cameras.captures, options.capture_retries + 1);
+  EXPECT_EQ(vehicle.motions, 0);
+}
+
+TEST(SurveySafety, DoesNotDriveBlindWithoutAWall) {
+  for (const int grey : {0, 200}) {  // all dark (lights out), all bright (no mopboard in view)
+    CountingVehicle vehicle;
+    FlatCameras cameras(0, grey);
+    SurveyLoop loop(TestPerception(), SurveyOptions{});
+    const SurveySummary s = RunSurvey(loop, vehicle, cameras, nullptr);
+    EXPECT_EQ(s.stop, StopReason::kWallLost) << "grey " << grey;
+    EXPECT_EQ(vehicle.motions, 0) << "grey " << grey;
+  }
+}
+
+// Cameras that always deliver the same pair.
+class FixedCameras : public robot::OmniCameraPair {
+ public:
+  explicit FixedCameras(robot::ImagePair pair) : pair_(std::move(pair)) {}
+  std::optional<robot::ImagePair> Capture() override { return pair_; }
+
+ private:
+  robot::ImagePair pair_;
+};
+
+TEST(SurveySafety, NeverDrivesOnAfterAContact) {
+  const sim::Room room = testing::SharedBox();
+  const sim::Renderer renderer(camera::Rig(camera::RigOptions{}), sim::RenderOptions{});
+  const auto rendered = renderer.Render(room, geometry::GcsFromVehicle(room.start.x_cm, room.start.y_cm, room.start.heading_rad));
+  robot::ImagePair pair;
+  pair.lower = rendered.lower;
+  pair.upper = rendered.upper;
+  CountingVehicle vehicle;
+  vehicle.bump_after = 0;  // the first motion touches something
+  FixedCameras cameras(pair);
+  SurveyLoop loop(TestPerception(), SurveyOptions{});
+  const SurveySummary s = RunSurvey(loop, vehicle, cameras, nullptr);
+  EXPECT_EQ(s.stop, StopReason::kCollision);
+  EXPECT_EQ(s.cycles, 1);
+  EXPECT_EQ(vehicle.motions, 1);
+}
+
+}  // namespace
+}  // namespace omnihouse::navigation
