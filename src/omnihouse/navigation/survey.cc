@@ -12,6 +12,9 @@ namespace {
 
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 constexpr double kDeg = std::numbers::pi / 180.0;
+// S_L' keeps the left wall's points within this distance of its fitted line (cm): several times
+// the floor points' noise near the robot (RMS about 1 cm), far below a corner's neighbour's offset.
+constexpr double kMaxLeftWallResidualCm = 5.0;
 
 // The angle modulo pi/2, in [-pi/4, pi/4).
 double ModQuarter(double a) {
@@ -103,7 +106,10 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
       for (int j = w.begin; j < w.end; ++j) {
         const int i = around.order[j];
         const double az = std::atan2(local[i].y(), local[i].x()) * 180.0 / std::numbers::pi;
-        if (InRange(az, f.regions.left_from_deg, f.regions.left_to_deg)) r.left_wall_points.push_back(i);
+        // A segment's end can hold a point of the next wall round a corner: only points on the line.
+        if (InRange(az, f.regions.left_from_deg, f.regions.left_to_deg) &&
+            std::abs(around.left->line.SignedDistance(local[i])) <= kMaxLeftWallResidualCm)
+          r.left_wall_points.push_back(i);
       }
     }
     std::vector<Eigen::Vector2d>& data = state_.wall_data[state_.wall_index];

@@ -228,7 +228,10 @@ Decision Decide(const Surroundings& s, const ControlState& state, const WallFoll
     const double missing = o.safe_range_left_back_cm - *w.left_back;
     if (missing > 1.0) {
       d.forward_cm = std::min(missing, std::max(room_ahead, 0.0));
-      if (d.forward_cm + 1.0 < missing) return d;  // the wall ahead stops it short: decide again
+      // The wall ahead stops it short: move what it allows and decide again; once it allows no
+      // more, turn here (a wall safeRange_F ahead leaves room to turn, and the distance hold then
+      // steers away from the new wall, nearer than safeRange_LB) rather than wait for ever.
+      if (d.forward_cm + 1.0 < missing && d.forward_cm >= 1.0) return d;
     }
     d.turn_rad = std::numbers::pi / 2;
     return d;

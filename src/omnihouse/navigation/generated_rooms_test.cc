@@ -1,0 +1,184 @@
+// SPDX-License-Identifier: MIT
+// Issue 4 §5: surveys of generated rooms (sim::GenerateRoom), 4 to 16 walls, with the default
+// noise, drift and slip. As in survey_test.cc the survey sees only the rendered images, its
+// commanded odometry and the rig calibrated from the rendered calibration scene; the truth (the
+// room, the true poses) is used here only to check. 56 rooms (8 seeds for each even wall count
+// 4..16): no contact in any room, at least 98 % back at the start with every wall, and every
+// WallData point of those near its true wall. One line per room and a summary are printed.
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "omnihouse/geometry/polygon.h"
+#include "omnihouse/navigation/survey.h"
+#include "omnihouse/sim/renderer.h"
+#include "omnihouse/sim/room_generator.h"
+#include "omnihouse/sim/simulated_camera_pair.h"
+#include "omnihouse/sim/simulated_vehicle.h"
+#include "omnihouse/testing/calibrated_rig.h"
+
+namespace omnihouse::navigation {
+namespace {
+
+const testing::CalibratedRig& Calibrated() {
+  static const testing::CalibratedRig rig = *testing::CalibrateRigFromScene();
+  return rig;
+}
+
+// For diagnosis only (the defaults are the test): GEN_LOG=1 prints every cycle, the room's corners
+// and each wall's points off by more than 3 cm; GEN_WALLS=k surveys only the rooms of k walls,
+// GEN_SEED0 and GEN_ROOMS choose the seeds.
+double EnvOr(const char* name, double fallback) {
+  const char* v = std::getenv(name);
+  return v ? std::atof(v) : fallback;
+}
+
+// What the survey needs of a room (docs/simulator.md, "What the survey needs of a room"): the
+// robot follows the wall 75 cm from the mast, stops 75 cm before a wall ahead and drives 75 cm
+// past a convex corner before turning left; its 44 x 38 cm body hides the floor within about
+// 51 cm. A wall between two concave corners must therefore be at least 75 + 75 cm long (after
+// the right turn at one end the other end must still be safeRange_F ahead: at 125 cm its foot is
+// hidden and the robot drives into it), and a corner must keep as far from the walls it does not
+// touch (at 100 or 125 cm the robot cannot get round a convex corner facing a wall: it turns
+// back and forth or stops with no wall beside). Measured: 150 / 150 cm completes every room
+// below. max_wall_cm 800 keeps each survey near 2 s (bounding box at most 8 x 8 m) and still
+// leaves room for 16 walls (the generator then needs more attempts than its default).
+sim::RoomGeneratorOptions SurveyableRoom(int walls) {
+  sim::RoomGeneratorOptions o;
+  o.walls = walls;
+  o.min_wall_cm = 150;
+  o.min_clearance_cm = 150;
+  o.max_wall_cm = 800;
+  o.max_attempts = 20000;
+  return o;
+}
+
+// The bound on every WallData point's distance from its true wall, in the GCS of the corrected
+// odometry: survey_test.cc's 3 cm (the floor points' error near the robot plus the pose's drift
+// round a small room) plus a drift proportional to the path. Without a loop closure the
+// corrected pose drifts along the path: its heading is reset, modulo 90 degrees, to the first
+// wall's direction as measured in the first cycles, and that measurement's error (about 1
+// degree) bends every later leg; each left turn adds its slip for the steps before the next wall
+// is beside. Measured over the 56 rooms: at most 3 cm + 0.47 % of the distance driven (14.2 cm
+// after 24 m, seed 1 with 16 walls).
+constexpr double kPointErrorCm = 3.0;
+constexpr double kDriftFraction = 0.0075;
+
+struct Outcome {
+  SurveySummary summary;
+  int collisions = 0;
+  double max_error_cm = 0.0;  // over every WallData point of a completed survey
+  double bound_cm = 0.0;      // kPointErrorCm + kDriftFraction * the distance driven
+};
+
+Outcome SurveyRoom(const sim::Room& room, std::uint32_t seed, bool log_cycles) {
+  const auto& cal = Calibrated();
+  const Perception perception(cal.lower_table, cal.rig, BodyBox{}, PerceptionOptions{});
+  sim::SimulatedVehicleOptions vehicle_options;
+  vehicle_options.seed = seed;
+  sim::SimulatedVehicle vehicle(room, vehicle_options);
+  const sim::Renderer renderer(camera::Rig(camera::RigOptions{}), sim::RenderOptions{});
+  sim::SimulatedCameraPairOptions camera_options;
+  camera_options.seed = seed;
+  sim::SimulatedCameraPair cameras(renderer, room, vehicle, camera_options);
+  SurveyOptions survey_options;
+  survey_options.max_cycles = 600;  // a failed room stops within this budget (a completed one needs < 200)
+  SurveyLoop loop(perception, survey_options);
+  Outcome o;
+  geometry::Pose2 true_at_capture = vehicle.TruePose();
+  o.summary = RunSurvey(loop, vehicle, cameras, [&](const CycleRecord& r, const robot::ImagePair&) {
+    if (log_cycles) {
+      auto opt = [](const std::optional<double>& v) { return v ? *v : -1.0; };
+      const geometry::Pose2 t = vehicle.TruePose();
+      const geometry::Pose2 truth = vehicle.RoomFromGcs().Inverse() * true_at_capture;
+      true_at_capture = t;
+      std::printf("  pose error %.2f cm, %.2f deg\n", (r.pose.translation - truth.translation).norm(),
+                  geometry::NormalizeAngle(r.pose.rotation_rad - truth.rotation_rad) * 57.2958);
+      std::printf("  cycle %d wall %d: L %.1f F %.1f R %.1f LB %.1f | adjust %.1f deg fwd %.1f turn %.0f deg%s"
+                  " | true (%.0f, %.0f, %.0f deg)\n",
+                  r.cycle, r.wall_index, opt(r.distances.left), opt(r.distances.front), opt(r.distances.right),
+                  opt(r.distances.left_back), r.command.adjust_rad * 57.2958, r.command.forward_cm,
+                  r.command.turn_rad * 57.2958, r.bumped ? " BUMP" : "", t.translation.x(), t.translation.y(),
+                  t.rotation_rad * 57.2958);
+    }
+    return std::string();
+  });
+  o.collisions = static_cast<int>(vehicle.collisions().size());
+  const int n = static_cast<int>(room.corners.size());
+  if (log_cycles)
+    for (int k = 0; k < n; ++k) std::printf("  corner %d: (%.0f, %.0f)\n", k, room.corners[k].x(), room.corners[k].y());
+  o.bound_cm = kPointErrorCm + kDriftFraction * o.summary.distance_cm;
+  if (o.summary.stop == StopReason::kBackAtStart && o.summary.walls == n) {
+    // Survey wall i lies along the room's wall (n - i) mod n (clockwise from wall 0).
+    for (int i = 0; i < o.summary.walls; ++i) {
+      const int k = (n - i) % n;
+      const Eigen::Vector2d a = room.corners[k], b = room.corners[(k + 1) % n];
+      double wall_max = 0.0;
+      for (const Eigen::Vector2d& p : o.summary.wall_data[i]) {
+        const Eigen::Vector2d q = vehicle.RoomFromGcs()(p);
+        const double d = geometry::SegmentDistance(q, q, a, b);
+        if (log_cycles && d > 3.0) std::printf("    wall %d point (%.1f, %.1f): %.2f cm off\n", i, q.x(), q.y(), d);
+        wall_max = std::max(wall_max, d);
+      }
+      if (log_cycles)
+        std::printf("  survey wall %d (room wall %d, %.0f cm): %zu points, max %.2f cm\n", i, k, (b - a).norm(),
+                    o.summary.wall_data[i].size(), wall_max);
+      o.max_error_cm = std::max(o.max_error_cm, wall_max);
+    }
+  }
+  return o;
+}
+
+
+TEST(GeneratedRoomsTest, SurveysReturnToStartWithEveryWall) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const bool log_cycles = std::getenv("GEN_LOG") != nullptr;
+  const int per_count = static_cast<int>(EnvOr("GEN_ROOMS", 8));
+  const int only_walls = static_cast<int>(EnvOr("GEN_WALLS", 0));
+  const int first_seed = static_cast<int>(EnvOr("GEN_SEED0", 1));
+  int rooms = 0, completed = 0, collisions = 0;
+  double worst_error = 0.0, worst_drift = 0.0;
+  for (int walls = 4; walls <= 16; walls += 2) {
+    if (only_walls && walls != only_walls) continue;
+    for (int k = 0; k < per_count; ++k) {
+      const unsigned seed = static_cast<unsigned>(first_seed + k);
+      const Result<sim::Room> room = sim::GenerateRoom(seed, SurveyableRoom(walls));
+      ASSERT_TRUE(room.ok()) << "seed " << seed << ", " << walls << " walls: " << room.error();
+      const auto r0 = std::chrono::steady_clock::now();
+      const Outcome o = SurveyRoom(*room, seed, log_cycles);
+      const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - r0).count();
+      const bool done = o.summary.stop == StopReason::kBackAtStart && o.summary.walls == walls;
+      ++rooms;
+      completed += done;
+      collisions += o.collisions;
+      if (done) {
+        worst_error = std::max(worst_error, o.max_error_cm);
+        worst_drift = std::max(worst_drift, (o.max_error_cm - kPointErrorCm) / o.summary.distance_cm);
+      }
+      std::printf("seed %u, %d walls: %s, %d survey walls, %d cycles, %.0f cm driven, %d collisions, max point error %.2f cm (bound %.1f) (%.1f s)\n",
+                  seed, walls, StopReasonName(o.summary.stop), o.summary.walls, o.summary.cycles, o.summary.distance_cm, o.collisions,
+                  o.max_error_cm, o.bound_cm, secs);
+      std::fflush(stdout);
+      EXPECT_EQ(o.collisions, 0) << room->name;
+      if (done) {
+        EXPECT_LE(o.max_error_cm, o.bound_cm) << room->name;
+      }
+    }
+  }
+  const double rate = rooms ? static_cast<double>(completed) / rooms : 0.0;
+  std::printf("summary: %d/%d rooms completed (%.1f %%), %d collisions, worst point error %.2f cm, at most %.1f cm + %.2f %% of the path, %.0f s\n",
+              completed, rooms, 100.0 * rate, collisions, worst_error, kPointErrorCm, 100.0 * worst_drift,
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  EXPECT_EQ(collisions, 0);
+  EXPECT_GE(rate, 0.98);
+}
+
+}  // namespace
+}  // namespace omnihouse::navigation
