@@ -13,17 +13,11 @@ namespace {
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 
-// The angle of a within [from, from + 360), so that ranges wrapping through 0 compare simply.
-double FromRangeStart(double angle_rad, double from_rad) {
-  double d = std::fmod(angle_rad - from_rad, 2 * std::numbers::pi);
-  return d < 0 ? d + 2 * std::numbers::pi : d;
-}
-
 std::vector<EdgeFloorPoint> InRange(const std::vector<EdgeFloorPoint>& points, double from_deg, double to_deg) {
-  const double from = from_deg * kDegToRad, width = (to_deg - from_deg) * kDegToRad;
+  const double from = from_deg * kDegToRad;
   std::vector<EdgeFloorPoint> out;
   for (const EdgeFloorPoint& p : points)
-    if (FromRangeStart(p.azimuth_rad, from) <= width + 1e-12) out.push_back(p);  // ends included
+    if (InAzimuthRange(p.azimuth_rad, from_deg, to_deg)) out.push_back(p);
   std::sort(out.begin(), out.end(), [&](const EdgeFloorPoint& a, const EdgeFloorPoint& b) {
     return FromRangeStart(a.azimuth_rad, from) < FromRangeStart(b.azimuth_rad, from);
   });
@@ -38,6 +32,15 @@ double SquaredDistances(const geometry::Line2& line, const std::vector<Eigen::Ve
 }
 
 }  // namespace
+
+double FromRangeStart(double angle_rad, double from_rad) {
+  double d = std::fmod(angle_rad - from_rad, 2 * std::numbers::pi);
+  return d < 0 ? d + 2 * std::numbers::pi : d;
+}
+
+bool InAzimuthRange(double azimuth_rad, double from_deg, double to_deg) {
+  return FromRangeStart(azimuth_rad, from_deg * kDegToRad) <= (to_deg - from_deg) * kDegToRad + 1e-12;  // ends included
+}
 
 std::string RegionOptions::Check() const {
   for (auto [from, to, name] : {std::tuple{left_from_deg, left_to_deg, "left"},

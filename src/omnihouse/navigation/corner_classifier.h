@@ -26,6 +26,12 @@ struct RegionOptions {
   std::string Check() const;
 };
 
+// The angle angle_rad taken within [from_rad, from_rad + 2 pi), so that ranges wrapping through 0
+// compare simply.
+double FromRangeStart(double angle_rad, double from_rad);
+// Whether azimuth_rad lies in the range [from_deg, to_deg] (ends included; the range may wrap through 0).
+bool InAzimuthRange(double azimuth_rad, double from_deg, double to_deg);
+
 // (4.19), (4.22): the points of each region, ordered by increasing azimuth within the region
 // (starting from the range's lower end, so a wrapped range stays in scan order).
 struct RegionSets {

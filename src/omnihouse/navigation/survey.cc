@@ -22,22 +22,14 @@ double ModQuarter(double a) {
   return a - q * std::floor(a / q + 0.5);
 }
 
-bool InRange(double deg, double from, double to) {
-  // Whether azimuth deg lies in [from, to] (degrees, the range may wrap through 0).
-  auto wrap = [](double a) {
-    a = std::fmod(a, 360.0);
-    return a < 0 ? a + 360.0 : a;
-  };
-  const double span = to - from;
-  return wrap(deg - from) <= span + 1e-9;
-}
-
 }  // namespace
 
 std::string SurveyOptions::Check() const {
   if (std::string e = following.Check(); !e.empty()) return "following: " + e;
   if (capture_retries < 0) return "capture_retries must be >= 0";
   if (max_cycles < 1) return "max_cycles must be >= 1";
+  if (manhattan_min_points < 2 || !(manhattan_max_deg > 0))
+    return "need manhattan_min_points >= 2 and manhattan_max_deg > 0";
   if (!(return_tolerance_cm > 0)) return "return_tolerance_cm must be > 0";
   return "";
 }
@@ -105,9 +97,9 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
       const WallSegment& w = around.segments[k];
       for (int j = w.begin; j < w.end; ++j) {
         const int i = around.order[j];
-        const double az = std::atan2(local[i].y(), local[i].x()) * 180.0 / std::numbers::pi;
+        const double az = std::atan2(local[i].y(), local[i].x());
         // A segment's end can hold a point of the next wall round a corner: only points on the line.
-        if (InRange(az, f.regions.left_from_deg, f.regions.left_to_deg) &&
+        if (InAzimuthRange(az, f.regions.left_from_deg, f.regions.left_to_deg) &&
             std::abs(around.left->line.SignedDistance(local[i])) <= kMaxLeftWallResidualCm)
           r.left_wall_points.push_back(i);
       }

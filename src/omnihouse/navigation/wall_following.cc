@@ -17,6 +17,14 @@ std::vector<Eigen::Vector2d> Slice(const std::vector<Eigen::Vector2d>& p, int be
   return std::vector<Eigen::Vector2d>(p.begin() + begin, p.begin() + end);
 }
 
+// A line's direction from X_local in degrees, in [0, 180).
+double DirectionDeg(const geometry::Line2& line) {
+  const Eigen::Vector2d d = line.Direction();
+  double deg = std::atan2(d.y(), d.x()) / kDeg;
+  if (deg < 0) deg += 180.0;
+  return deg >= 180.0 ? deg - 180.0 : deg;
+}
+
 std::optional<WallSegment> MakeSegment(const std::vector<Eigen::Vector2d>& p, int begin, int end) {
   const auto fit = geometry::FitLine(Slice(p, begin, end));
   if (!fit) return std::nullopt;
@@ -29,11 +37,7 @@ std::optional<WallSegment> MakeSegment(const std::vector<Eigen::Vector2d>& p, in
   s.y_min = kInf;
   s.y_max = -kInf;
   for (int i = begin; i < end; ++i) s.y_min = std::min(s.y_min, p[i].y()), s.y_max = std::max(s.y_max, p[i].y());
-  const Eigen::Vector2d d = fit->line.Direction();
-  double deg = std::atan2(d.y(), d.x()) / kDeg;
-  if (deg < 0) deg += 180.0;
-  if (deg >= 180.0) deg -= 180.0;
-  s.direction_deg = deg;
+  s.direction_deg = DirectionDeg(fit->line);
   return s;
 }
 
@@ -99,12 +103,7 @@ Surroundings Survey(const std::vector<Eigen::Vector2d>& points, const WallFollow
   Surroundings s;
   // Scan order around the mast starting behind the robot (azimuth 270: right, ahead, left, back),
   // so that the walls right, ahead and left of it are each one unbroken run.
-  auto key = [](const Eigen::Vector2d& p) {
-    double a = std::atan2(p.y(), p.x()) / kDeg - 270.0;
-    while (a < 0) a += 360.0;
-    while (a >= 360.0) a -= 360.0;
-    return a;
-  };
+  auto key = [](const Eigen::Vector2d& p) { return FromRangeStart(std::atan2(p.y(), p.x()), 270.0 * kDeg); };
   s.order.resize(points.size());
   std::iota(s.order.begin(), s.order.end(), 0);
   std::stable_sort(s.order.begin(), s.order.end(), [&](int i, int j) { return key(points[i]) < key(points[j]); });
@@ -163,11 +162,7 @@ Surroundings Survey(const std::vector<Eigen::Vector2d>& points, const WallFollow
     l.distance_cm = std::abs(l.line.SignedDistance(Eigen::Vector2d::Zero()));
     l.y_min = best->y_min;
     l.y_max = best->y_max;
-    const Eigen::Vector2d d = l.line.Direction();
-    double deg = std::atan2(d.y(), d.x()) / kDeg;
-    if (deg < 0) deg += 180.0;
-    if (deg >= 180.0) deg -= 180.0;
-    l.direction_deg = deg;
+    l.direction_deg = DirectionDeg(l.line);
     s.left = l;
     if (beside(*best)) s.distances.left = l.distance_cm;
     else if (best->y_max < 0) s.distances.left_back = -best->y_max;  // past the corner (Fig. 4.10(b))
