@@ -1,0 +1,136 @@
+// SPDX-License-Identifier: MIT
+// Alg. 4.3 and Alg. 4.4 on synthetic scans: the walls found around the robot, their distances and
+// the decisions, case by case (issue 4 §2).
+
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "omnihouse/navigation/wall_following.h"
+
+namespace omnihouse::navigation {
+namespace {
+
+using Eigen::Vector2d;
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+// Where the ray from the mast at azimuth a first meets one of the segments (CCS_local), like a
+// scan line of Alg. 4.1 meeting the mopboard; nothing when it meets none within 800 cm.
+std::vector<Vector2d> Scan(const std::vector<std::pair<Vector2d, Vector2d>>& walls, double noise_cm = 0.0) {
+  std::mt19937 rng(7);
+  std::normal_distribution<double> noise(0.0, noise_cm > 0 ? noise_cm : 1.0);
+  std::vector<Vector2d> points;
+  for (int k = 0; k < 360; ++k) {
+    const Vector2d d(std::cos(k * kDeg), std::sin(k * kDeg));
+    double best = 800.0;
+    for (const auto& [a, b] : walls) {
+      const Vector2d e = b - a;
+      const double den = d.x() * (-e.y()) - d.y() * (-e.x());
+      if (std::abs(den) < 1e-12) continue;
+      const Vector2d r = a;  // solve t d = a + s e
+      const double t = (r.x() * (-e.y()) - r.y() * (-e.x())) / den;
+      const double s = (d.x() * r.y() - d.y() * r.x()) / den;
+      if (t > 1.0 && s >= 0.0 && s <= 1.0) best = std::min(best, t);
+    }
+    if (best < 800.0) points.push_back(best * d + (noise_cm > 0 ? Vector2d(noise(rng), noise(rng)) : Vector2d::Zero()));
+  }
+  return points;
+}
+
+TEST(HeadingAdjustment, TurnsTowardsTheWallsDirection) {  // Alg. 4.3 Step 3.2
+  EXPECT_NEAR(HeadingAdjustmentRad(95.0), 5.0 * kDeg, 1e-12);   // theta > 90: left by theta - 90
+  EXPECT_NEAR(HeadingAdjustmentRad(84.0), -6.0 * kDeg, 1e-12);  // theta < 90: right by 90 - theta
+  EXPECT_EQ(HeadingAdjustmentRad(90.0), 0.0);                   // otherwise no adjustment
+}
+
+TEST(SegmentWalls, SplitsACornerIntoTwoStraightWalls) {
+  // A corner ahead-left: the left wall x = -75 up to y = 120, the front wall y = 120.
+  const auto points = Scan({{{-75, -300}, {-75, 120}}, {{-75, 120}, {300, 120}}}, 0.5);
+  const Surroundings s = Survey(points, WallFollowingOptions{});
+  ASSERT_GE(s.segments.size(), 2u);
+  ASSERT_TRUE(s.left);
+  EXPECT_NEAR(s.left->distance_cm, 75.0, 0.5);
+  EXPECT_NEAR(s.left->direction_deg, 90.0, 0.5);
+  // It ends at the corner, within one scan step: 1 degree at 141 cm meets the wall 58 degrees off
+  // its normal, 4.6 cm apart along it.
+  EXPECT_NEAR(s.left->y_max, 120.0, 4.7);
+  ASSERT_TRUE(s.distances.left && s.distances.front);
+  EXPECT_NEAR(*s.distances.front, 120.0, 1.5);
+  EXPECT_FALSE(s.convex_end_ahead);  // the left wall runs into the wall ahead: a concave corner
+}
+
+TEST(Decide, GoesForwardByMoveDistAlongAWall) {  // Step 2.1, 2.2 i
+  const auto points = Scan({{{-75, -300}, {-75, 400}}, {{-75, 400}, {300, 400}}});
+  const Decision d = Decide(Survey(points, {}), ControlState{}, WallFollowingOptions{});
+  EXPECT_EQ(d.forward_cm, WallFollowingOptions{}.move_dist_fix_cm);
+  EXPECT_EQ(d.turn_rad, 0.0);
+  EXPECT_FALSE(d.blocked);
+}
+
+TEST(Decide, StopsSafeRangeFBeforeTheWallAheadThenTurnsRight) {  // Step 2.2 ii, 3.2
+  const WallFollowingOptions o;
+  const auto near = Scan({{{-75, -300}, {-75, 90}}, {{-75, 90}, {300, 90}}});
+  const Decision d1 = Decide(Survey(near, o), ControlState{}, o);
+  EXPECT_NEAR(d1.forward_cm, 90.0 - o.safe_range_front_cm, 1.0);
+  EXPECT_EQ(d1.turn_rad, 0.0);
+  const auto at = Scan({{{-75, -300}, {-75, 75}}, {{-75, 75}, {300, 75}}});
+  const Decision d2 = Decide(Survey(at, o), ControlState{}, o);
+  EXPECT_EQ(d2.forward_cm, 0.0);
+  EXPECT_NEAR(d2.turn_rad, -std::numbers::pi / 2, 1e-12);
+}
+
+TEST(Decide, PastAConvexCornerGoesOnToSafeRangeLBThenTurnsLeft) {  // Step 3.1, Fig. 4.10(b)
+  const WallFollowingOptions o;
+  // The left wall ended 30 cm behind the mast; the next wall runs from its end to the left; the
+  // wall ahead is far.
+  const auto points = Scan({{{-75, -300}, {-75, -30}}, {{-75, -30}, {-400, -30}}, {{-400, 500}, {300, 500}}});
+  const Surroundings s = Survey(points, o);
+  ASSERT_TRUE(s.distances.left_back);
+  EXPECT_NEAR(*s.distances.left_back, 30.0, 3.0);
+  EXPECT_FALSE(s.distances.left);
+  const Decision d = Decide(s, ControlState{}, o);
+  EXPECT_NEAR(d.forward_cm, o.safe_range_left_back_cm - 30.0, 3.0);  // ii: forward, then left
+  EXPECT_NEAR(d.turn_rad, std::numbers::pi / 2, 1e-12);
+}
+
+TEST(Decide, AfterALeftTurnGoesStraightUntilTheNewWallIsBeside) {  // Step 1 (extended)
+  const WallFollowingOptions o;
+  // The new left wall starts 75 cm ahead.
+  const auto points = Scan({{{-75, 75}, {-75, 500}}, {{-75, 75}, {-400, 75}}, {{-75, 500}, {300, 500}}});
+  ControlState after_left;
+  after_left.after_left_turn = true;
+  const Surroundings s = Survey(points, o);
+  ASSERT_TRUE(s.left);
+  EXPECT_GT(s.left->y_min, 0.0);
+  const Decision d = Decide(s, after_left, o);
+  EXPECT_EQ(d.forward_cm, o.move_dist_fix_cm);
+  EXPECT_EQ(d.turn_rad, 0.0);
+}
+
+TEST(Decide, NoWallOnTheLeftIsBlocked) {  // never drive blind
+  const auto points = Scan({{{75, -300}, {75, 400}}});  // only a wall on the right
+  const Decision d = Decide(Survey(points, {}), ControlState{}, WallFollowingOptions{});
+  EXPECT_TRUE(d.blocked);
+  EXPECT_EQ(d.forward_cm, 0.0);
+  EXPECT_EQ(d.turn_rad, 0.0);
+}
+
+TEST(AdjustmentRad, HoldsTheDistanceToTheLeftWall) {
+  const WallFollowingOptions o;
+  LeftWall far;
+  far.distance_cm = o.hold_distance_cm + 20.0;
+  far.direction_deg = 90.0;
+  EXPECT_GT(AdjustmentRad(far, o), 0.0);  // too far: steer left, towards it
+  LeftWall near = far;
+  near.distance_cm = o.pass_length_near_cm - 1.0;
+  EXPECT_NEAR(AdjustmentRad(near, o), -o.hold_max_deg * kDeg, 1e-12);  // too near to see: away at full rate
+  WallFollowingOptions thesis = o;
+  thesis.hold_distance_cm = 0.0;  // Alg. 4.3 alone
+  EXPECT_EQ(AdjustmentRad(far, thesis), 0.0);
+}
+
+}  // namespace
+}  // namespace omnihouse::navigation
