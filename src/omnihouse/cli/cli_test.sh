@@ -153,6 +153,18 @@ sed -i '5s/.*/{"cycle": 4, broken/' "$tmp/survey/session/cycles.jsonl"
 "$bin" survey --resume "$tmp/survey" >"$tmp/broken.log" 2>&1; code=$?
 check "survey --resume of a broken log exits 2" [ "$code" -eq 2 ]
 check "the broken log line is named by file and line" contains "$tmp/broken.log" "cycles.jsonl: line 5"
+# A session with a missing or a truncated image: --resume names the cycle and the file.
+"$bin" survey --rig "$tmp/survey/rig-calibrated.json" --out "$tmp/s3" >/dev/null 2>&1
+head -n 10 "$tmp/s3/session/cycles.jsonl" > "$tmp/cut3" && mv "$tmp/cut3" "$tmp/s3/session/cycles.jsonl"
+mv "$tmp/s3/session/images/cycle-0003.lower.png" "$tmp/kept.png"
+"$bin" survey --resume "$tmp/s3" >"$tmp/noimg.log" 2>&1; code=$?
+check "survey --resume with a missing image exits 2" [ "$code" -eq 2 ]
+check "the missing image is named with its cycle" contains "$tmp/noimg.log" "cycle-0003.lower.png: cycle 3: the lower image is missing"
+mv "$tmp/kept.png" "$tmp/s3/session/images/cycle-0003.lower.png"
+head -c 2000 "$tmp/s3/session/images/cycle-0004.upper.png" > "$tmp/cut.png" && mv "$tmp/cut.png" "$tmp/s3/session/images/cycle-0004.upper.png"
+"$bin" survey --resume "$tmp/s3" >"$tmp/trunc.log" 2>&1; code=$?
+check "survey --resume with a truncated image exits 2" [ "$code" -eq 2 ]
+check "the truncated image is named with its cycle" contains "$tmp/trunc.log" "cycle-0004.upper.png: cycle 4: the upper image is truncated"
 "$bin" survey --room "$tmp/no-such-room.json" --out "$tmp/s2" >"$tmp/noroom.log" 2>&1; code=$?
 check "survey with a missing room exits 2" [ "$code" -eq 2 ]
 check "survey names the missing room" contains "$tmp/noroom.log" "no-such-room.json"
