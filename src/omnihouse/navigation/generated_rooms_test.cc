@@ -16,21 +16,12 @@
 
 #include <gtest/gtest.h>
 
-#include "omnihouse/geometry/polygon.h"
 #include "omnihouse/navigation/survey.h"
-#include "omnihouse/sim/renderer.h"
 #include "omnihouse/sim/room_generator.h"
-#include "omnihouse/sim/simulated_camera_pair.h"
-#include "omnihouse/sim/simulated_vehicle.h"
-#include "omnihouse/testing/calibrated_rig.h"
+#include "omnihouse/testing/simulated_survey.h"
 
 namespace omnihouse::navigation {
 namespace {
-
-const testing::CalibratedRig& Calibrated() {
-  static const testing::CalibratedRig rig = *testing::CalibrateRigFromScene();
-  return rig;
-}
 
 // For diagnosis only (the defaults are the test): GEN_LOG=1 prints every cycle, the room's corners
 // and each wall's points off by more than 3 cm; GEN_WALLS=k surveys only the rooms of k walls,
@@ -72,70 +63,50 @@ constexpr double kPointErrorCm = 3.0;
 constexpr double kDriftFraction = 0.0075;
 
 struct Outcome {
-  SurveySummary summary;
-  int collisions = 0;
+  testing::SimulatedSurvey survey;
   double max_error_cm = 0.0;  // over every WallData point of a completed survey
   double bound_cm = 0.0;      // kPointErrorCm + kDriftFraction * the distance driven
 };
 
 Outcome SurveyRoom(const sim::Room& room, std::uint32_t seed, bool log_cycles) {
-  const auto& cal = Calibrated();
-  const Perception perception(cal.lower_table, cal.rig, BodyBox{}, PerceptionOptions{});
-  sim::SimulatedVehicleOptions vehicle_options;
-  vehicle_options.seed = seed;
-  sim::SimulatedVehicle vehicle(room, vehicle_options);
-  const sim::Renderer renderer(camera::Rig(camera::RigOptions{}), sim::RenderOptions{});
-  sim::SimulatedCameraPairOptions camera_options;
-  camera_options.seed = seed;
-  sim::SimulatedCameraPair cameras(renderer, room, vehicle, camera_options);
-  SurveyOptions survey_options;
-  survey_options.max_cycles = 600;  // a failed room stops within this budget (a completed one needs < 200)
-  SurveyLoop loop(perception, survey_options);
+  SurveyOptions options;
+  options.max_cycles = 600;  // a failed room stops within this budget (a completed one needs < 200)
+  auto log = [&](const CycleRecord& r, const geometry::Pose2& truth, const sim::SimulatedVehicle& vehicle) {
+    if (!log_cycles) return;
+    auto opt = [](const std::optional<double>& v) { return v ? *v : -1.0; };
+    const geometry::Pose2 t = vehicle.TruePose();
+    std::printf("  pose error %.2f cm, %.2f deg\n", (r.pose.translation - truth.translation).norm(),
+                geometry::NormalizeAngle(r.pose.rotation_rad - truth.rotation_rad) * 57.2958);
+    std::printf("  cycle %d wall %d: L %.1f F %.1f R %.1f LB %.1f | adjust %.1f deg fwd %.1f turn %.0f deg%s"
+                " | true (%.0f, %.0f, %.0f deg)\n",
+                r.cycle, r.wall_index, opt(r.distances.left), opt(r.distances.front), opt(r.distances.right),
+                opt(r.distances.left_back), r.command.adjust_rad * 57.2958, r.command.forward_cm,
+                r.command.turn_rad * 57.2958, r.bumped ? " BUMP" : "", t.translation.x(), t.translation.y(),
+                t.rotation_rad * 57.2958);
+  };
   Outcome o;
-  geometry::Pose2 true_at_capture = vehicle.TruePose();
-  o.summary = RunSurvey(loop, vehicle, cameras, [&](const CycleRecord& r, const robot::ImagePair&) {
-    if (log_cycles) {
-      auto opt = [](const std::optional<double>& v) { return v ? *v : -1.0; };
-      const geometry::Pose2 t = vehicle.TruePose();
-      const geometry::Pose2 truth = vehicle.RoomFromGcs().Inverse() * true_at_capture;
-      true_at_capture = t;
-      std::printf("  pose error %.2f cm, %.2f deg\n", (r.pose.translation - truth.translation).norm(),
-                  geometry::NormalizeAngle(r.pose.rotation_rad - truth.rotation_rad) * 57.2958);
-      std::printf("  cycle %d wall %d: L %.1f F %.1f R %.1f LB %.1f | adjust %.1f deg fwd %.1f turn %.0f deg%s"
-                  " | true (%.0f, %.0f, %.0f deg)\n",
-                  r.cycle, r.wall_index, opt(r.distances.left), opt(r.distances.front), opt(r.distances.right),
-                  opt(r.distances.left_back), r.command.adjust_rad * 57.2958, r.command.forward_cm,
-                  r.command.turn_rad * 57.2958, r.bumped ? " BUMP" : "", t.translation.x(), t.translation.y(),
-                  t.rotation_rad * 57.2958);
-    }
-    return std::string();
-  });
-  o.collisions = static_cast<int>(vehicle.collisions().size());
-  const int n = static_cast<int>(room.corners.size());
+  o.survey = testing::RunSimulatedSurvey(room, seed, options, log);
+  const SurveySummary& s = o.survey.summary;
+  const int n = room.wall_count();
   if (log_cycles)
     for (int k = 0; k < n; ++k) std::printf("  corner %d: (%.0f, %.0f)\n", k, room.corners[k].x(), room.corners[k].y());
-  o.bound_cm = kPointErrorCm + kDriftFraction * o.summary.distance_cm;
-  if (o.summary.stop == StopReason::kBackAtStart && o.summary.walls == n) {
-    // Survey wall i lies along the room's wall (n - i) mod n (clockwise from wall 0).
-    for (int i = 0; i < o.summary.walls; ++i) {
-      const int k = (n - i) % n;
-      const Eigen::Vector2d a = room.corners[k], b = room.corners[(k + 1) % n];
-      double wall_max = 0.0;
-      for (const Eigen::Vector2d& p : o.summary.wall_data[i]) {
-        const Eigen::Vector2d q = vehicle.RoomFromGcs()(p);
-        const double d = geometry::SegmentDistance(q, q, a, b);
-        if (log_cycles && d > 3.0) std::printf("    wall %d point (%.1f, %.1f): %.2f cm off\n", i, q.x(), q.y(), d);
-        wall_max = std::max(wall_max, d);
+  o.bound_cm = kPointErrorCm + kDriftFraction * s.distance_cm;
+  if (s.stop == StopReason::kBackAtStart && s.walls == n) {
+    for (int i = 0; i < s.walls; ++i) {
+      const testing::WallCheck& w = o.survey.walls[i];
+      if (log_cycles) {
+        for (size_t j = 0; j < w.errors_cm.size(); ++j)
+          if (w.errors_cm[j] > 3.0)
+            std::printf("    wall %d point (%.1f, %.1f): %.2f cm off\n", i, w.points_in_room[j].x(),
+                        w.points_in_room[j].y(), w.errors_cm[j]);
+        std::printf("  survey wall %d (room wall %d, %.0f cm): %zu points, max %.2f cm\n", i, w.room_wall,
+                    room.WallLength(w.room_wall), w.errors_cm.size(), w.max_cm);
       }
-      if (log_cycles)
-        std::printf("  survey wall %d (room wall %d, %.0f cm): %zu points, max %.2f cm\n", i, k, (b - a).norm(),
-                    o.summary.wall_data[i].size(), wall_max);
-      o.max_error_cm = std::max(o.max_error_cm, wall_max);
+      o.max_error_cm = std::max(o.max_error_cm, w.max_cm);
     }
   }
   return o;
 }
-
 
 TEST(GeneratedRoomsTest, SurveysReturnToStartWithEveryWall) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -154,19 +125,19 @@ TEST(GeneratedRoomsTest, SurveysReturnToStartWithEveryWall) {
       const auto r0 = std::chrono::steady_clock::now();
       const Outcome o = SurveyRoom(*room, seed, log_cycles);
       const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - r0).count();
-      const bool done = o.summary.stop == StopReason::kBackAtStart && o.summary.walls == walls;
+      const bool done = o.survey.summary.stop == StopReason::kBackAtStart && o.survey.summary.walls == walls;
       ++rooms;
       completed += done;
-      collisions += o.collisions;
+      collisions += o.survey.collisions;
       if (done) {
         worst_error = std::max(worst_error, o.max_error_cm);
-        worst_drift = std::max(worst_drift, (o.max_error_cm - kPointErrorCm) / o.summary.distance_cm);
+        worst_drift = std::max(worst_drift, (o.max_error_cm - kPointErrorCm) / o.survey.summary.distance_cm);
       }
       std::printf("seed %u, %d walls: %s, %d survey walls, %d cycles, %.0f cm driven, %d collisions, max point error %.2f cm (bound %.1f) (%.1f s)\n",
-                  seed, walls, StopReasonName(o.summary.stop), o.summary.walls, o.summary.cycles, o.summary.distance_cm, o.collisions,
+                  seed, walls, StopReasonName(o.survey.summary.stop), o.survey.summary.walls, o.survey.summary.cycles, o.survey.summary.distance_cm, o.survey.collisions,
                   o.max_error_cm, o.bound_cm, secs);
       std::fflush(stdout);
-      EXPECT_EQ(o.collisions, 0) << room->name;
+      EXPECT_EQ(o.survey.collisions, 0) << room->name;
       if (done) {
         EXPECT_LE(o.max_error_cm, o.bound_cm) << room->name;
       }

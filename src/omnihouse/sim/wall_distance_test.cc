@@ -4,7 +4,7 @@
 // within 1 % at 1 m.
 //
 // Estimation side (honesty rules): the lower camera is calibrated from the rendered calibration
-// scene (detected marks -> CalibrateFromLandmarks, focal height by (3.13)), the image centre of the
+// scene (detected marks -> CalibrateFromLandmarks, focal height by (3.13); testing::CalibrateRigFromScene), the image centre of the
 // scan comes from the image (DetectMirrorDisc), each edge pixel goes through the table's inverse
 // look-up and Rig::FloorPoint of the calibrated rig. The truth (the simulator's rig and the room)
 // is used only to place the robot and to compare.
@@ -28,6 +28,7 @@
 #include "omnihouse/sim/calibration_scene.h"
 #include "omnihouse/sim/renderer.h"
 #include "omnihouse/sim/room.h"
+#include "omnihouse/testing/calibrated_rig.h"
 
 namespace omnihouse::sim {
 namespace {
@@ -36,49 +37,6 @@ using camera::CameraId;
 using Eigen::Vector2d;
 using Eigen::Vector3d;
 constexpr double kDeg = std::numbers::pi / 180.0;
-
-// The lower camera as a user would have it after `omnihouse calibrate --scene default`: its table
-// and the rig with the focal height measured by (3.13).
-struct CalibratedLower {
-  camera::PanoTable table;
-  camera::RigOptions rig_options;
-  double focal_height_cm = 0.0;
-  Vector2d center_px = Vector2d::Zero();
-  double fit_rms_px = 0.0;
-};
-
-std::optional<CalibratedLower> CalibrateLower(const camera::Rig& true_rig) {
-  const CalibrationSceneOptions scene;
-  const CalibrationSceneObservation seen = ObserveCalibrationScene(true_rig, CameraId::kLower, scene);
-  if (!seen.missing.empty() || seen.observation.landmarks.size() < 2) return std::nullopt;
-  const CalibrationObservation& o = seen.observation;
-  // As the CLI does: the marks measured from the mast's foot, the focal pair giving the focal
-  // point's height by (3.13), the positions then taken relative to that estimate.
-  const Vector3d lift(0, 0, o.focal_height_above_reference_cm);
-  const Vector3d near = o.landmarks[0].p_in_ccs_cm + lift, far = o.landmarks[1].p_in_ccs_cm + lift;
-  const auto focal = camera::FocalPointHeight(near.head<2>().norm(), near.z(), far.head<2>().norm(), far.z());
-  if (!focal) return std::nullopt;
-  std::vector<camera::Landmark> landmarks = o.landmarks;
-  for (camera::Landmark& l : landmarks) l.p_in_ccs_cm += lift - Vector3d(0, 0, *focal);
-  camera::LandmarkCalibrationOptions options;
-  options.width_px = seen.image.cols;
-  options.height_px = seen.image.rows;
-  const auto calibration = camera::CalibrateFromLandmarks(landmarks, options);
-  if (!calibration) return std::nullopt;
-  const camera::RadialCamera& cam = calibration->camera;
-  camera::PanoTableOptions table_options;  // 360 x 161, as the CLI
-  const double margin = 1.5 * kDeg, limit = std::numbers::pi / 2 - 1e-3;  // the CLI's --table-margin
-  table_options.min_elevation_rad = std::max(cam.min_elevation_rad - margin, -limit);
-  table_options.max_elevation_rad = std::min(cam.max_elevation_rad + margin, limit);
-  CalibratedLower out;
-  out.table = camera::PanoTable::Build(cam, table_options);
-  out.rig_options = camera::RigOptions{};  // the rig's assembly as designed...
-  out.rig_options.lower_focal_height_cm = *focal;  // ...with the focal height as measured
-  out.focal_height_cm = *focal;
-  out.center_px = cam.center_px;
-  out.fit_rms_px = calibration->summary.rms_px;
-  return out;
-}
 
 // The vehicle pose that puts the mast (CCS_local origin) at `mast` facing heading_rad.
 geometry::Pose2 PoseWithMastAt(double l_bias_cm, const Vector2d& mast, double heading_rad) {
@@ -146,13 +104,14 @@ struct DistanceEstimate {
 
 TEST(WallDistance, FloorMopboardBoundaryGivesTheWallDistanceWithinOnePercentAtOneMetre) {
   const camera::Rig true_rig{camera::RigOptions{}};  // the physical world
-  const auto calibrated = CalibrateLower(true_rig);
+  // The lower camera as a user has it after `omnihouse calibrate --scene default`.
+  const auto calibrated = testing::CalibrateRigFromScene(true_rig.options());
   ASSERT_TRUE(calibrated) << "calibration from the rendered scene failed";
-  const camera::Rig rig(calibrated->rig_options);  // what the estimation side knows
-  std::printf("lower camera calibrated from the rendered scene: fit RMS %.3f px, focal height (3.13) %.3f cm "
-              "(true %.3f), centre (%.2f, %.2f) px\n",
-              calibrated->fit_rms_px, calibrated->focal_height_cm, true_rig.focal_height_cm(CameraId::kLower),
-              calibrated->center_px.x(), calibrated->center_px.y());
+  const camera::Rig rig(calibrated->rig);  // what the estimation side knows
+  std::printf("lower camera calibrated from the rendered scene: focal height (3.13) %.3f cm (true %.3f), "
+              "centre (%.2f, %.2f) px\n",
+              calibrated->rig.lower_focal_height_cm, true_rig.focal_height_cm(CameraId::kLower),
+              calibrated->lower_table.center_px().x(), calibrated->lower_table.center_px().y());
 
   // The shared box's shape: 400 x 300, mopboard 8 cm, default materials. Wall 0 runs along y = 0.
   Room room;
@@ -186,7 +145,7 @@ TEST(WallDistance, FloorMopboardBoundaryGivesTheWallDistanceWithinOnePercentAtOn
       const auto r = FloorMopboardEdgeRadius(lower, disc->center_px, disc->radius_px, theta, render_options.gamma);
       ASSERT_TRUE(r) << "d " << d_true << " azimuth offset " << k;
       const Vector2d edge = disc->center_px + *r * Vector2d(std::cos(theta), std::sin(theta));
-      const auto ray = calibrated->table.Inverse(edge, camera::LookupMethod::kInterpolating);
+      const auto ray = calibrated->lower_table.Inverse(edge, camera::LookupMethod::kInterpolating);
       ASSERT_TRUE(ray) << "edge pixel (" << edge.x() << ", " << edge.y() << ") outside the table";
       const auto p = rig.FloorPoint(*ray);
       ASSERT_TRUE(p);

@@ -1,0 +1,96 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// For tests only: a whole survey of a room in the simulator, as `omnihouse survey` runs it (the
+// rig calibrated from the rendered scene, the simulated vehicle and cameras seeded alike), and
+// its WallData checked against the truth. The survey itself sees only what a real robot would;
+// the truth is used here to check, after the fact.
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "omnihouse/geometry/polygon.h"
+#include "omnihouse/geometry/pose2.h"
+#include "omnihouse/navigation/survey.h"
+#include "omnihouse/sim/renderer.h"
+#include "omnihouse/sim/simulated_camera_pair.h"
+#include "omnihouse/sim/simulated_vehicle.h"
+#include "omnihouse/testing/calibrated_rig.h"
+
+namespace omnihouse::testing {
+
+inline const CalibratedRig& SceneCalibratedRig() {
+  static const CalibratedRig rig = *CalibrateRigFromScene();
+  return rig;
+}
+
+// One survey wall against the room's wall it runs along.
+struct WallCheck {
+  int room_wall = 0;
+  std::vector<Eigen::Vector2d> points_in_room;  // the WallData points, through the true start pose
+  std::vector<double> errors_cm;                // each point's distance to the true wall segment
+  double max_cm = 0.0, rms_cm = 0.0;
+};
+
+struct SimulatedSurvey {
+  navigation::SurveySummary summary;
+  int collisions = 0;
+  double start_distance_cm = 0.0;  // the true distance from the start pose at the end
+  std::vector<WallCheck> walls;    // one per survey wall
+};
+
+// Called after every cycle with the record, the true pose at its capture (GCS from VCS) and the
+// vehicle (its true pose now).
+using CycleObserver = std::function<void(const navigation::CycleRecord&, const geometry::Pose2& true_at_capture,
+                                         const sim::SimulatedVehicle&)>;
+
+// The survey's walls run clockwise from wall 0 (the wall on the left at the start), so survey
+// wall i lies along the room's wall (n - i) mod n.
+inline SimulatedSurvey RunSimulatedSurvey(const sim::Room& room, std::uint32_t seed,
+                                          const navigation::SurveyOptions& options = {},
+                                          const CycleObserver& observe = nullptr) {
+  const CalibratedRig& cal = SceneCalibratedRig();
+  const navigation::Perception perception(cal.lower_table, cal.rig, navigation::BodyBox{},
+                                          navigation::PerceptionOptions{});
+  sim::SimulatedVehicleOptions vehicle_options;
+  vehicle_options.seed = seed;
+  sim::SimulatedVehicle vehicle(room, vehicle_options);
+  const sim::Renderer renderer(camera::Rig(camera::RigOptions{}), sim::RenderOptions{});
+  sim::SimulatedCameraPairOptions camera_options;
+  camera_options.seed = seed;
+  sim::SimulatedCameraPair cameras(renderer, room, vehicle, camera_options);
+  navigation::SurveyLoop loop(perception, options);
+  SimulatedSurvey out;
+  geometry::Pose2 room_at_capture = vehicle.TruePose();
+  out.summary = navigation::RunSurvey(loop, vehicle, cameras, [&](const navigation::CycleRecord& r, const robot::ImagePair&) {
+    if (observe) observe(r, vehicle.RoomFromGcs().Inverse() * room_at_capture, vehicle);
+    room_at_capture = vehicle.TruePose();
+    return std::string();
+  });
+  out.collisions = static_cast<int>(vehicle.collisions().size());
+  out.start_distance_cm = (vehicle.TruePose().translation - vehicle.RoomFromGcs().translation).norm();
+  const int n = room.wall_count();
+  for (int i = 0; i < out.summary.walls; ++i) {
+    WallCheck w;
+    w.room_wall = (n - i % n) % n;
+    double sum2 = 0.0;
+    for (const Eigen::Vector2d& p : out.summary.wall_data[i]) {
+      const Eigen::Vector2d q = vehicle.RoomFromGcs()(p);
+      const double d = geometry::SegmentDistance(q, q, room.WallStart(w.room_wall), room.WallEnd(w.room_wall));
+      w.points_in_room.push_back(q);
+      w.errors_cm.push_back(d);
+      w.max_cm = std::max(w.max_cm, d);
+      sum2 += d * d;
+    }
+    if (!w.errors_cm.empty()) w.rms_cm = std::sqrt(sum2 / w.errors_cm.size());
+    out.walls.push_back(std::move(w));
+  }
+  return out;
+}
+
+}  // namespace omnihouse::testing
