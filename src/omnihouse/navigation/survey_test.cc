@@ -61,5 +61,27 @@ TEST(SurveyTest, BoxReturnsToStartWithEveryWall) { ExpectCompleteSurvey(testing:
 TEST(SurveyTest, LRoomReturnsToStartWithEveryWall) { ExpectCompleteSurvey(testing::SharedLRoom()); }
 TEST(SurveyTest, ThesisLabReturnsToStartWithEveryWall) { ExpectCompleteSurvey(testing::SharedThesisLab()); }
 
+// The thesis' perception (Alg. 4.1 as written with T = 120, between the default floor's and
+// mopboard's grey levels; the nearest-entry look-up (4.18)) in the same loop, same seed: it closes
+// the loop too, with less accurate WallData. Measured (all points of all walls): RMS 1.64 / 1.63 /
+// 1.64 cm (box, l-room, thesis-lab; max 6.2 / 6.0 / 5.8 cm) against 0.71 / 0.69 / 0.83 cm improved.
+TEST(SurveyTest, ThesisPerceptionClosesTheLoopWithLessAccurateWallData) {
+  PerceptionOptions thesis;
+  thesis.detector.thesis_mode = true;
+  thesis.detector.threshold = 120;
+  thesis.lookup = camera::LookupMethod::kNearestEntry;
+  for (const sim::Room& room : {testing::SharedBox(), testing::SharedLRoom(), testing::SharedThesisLab()}) {
+    const testing::SimulatedSurvey t = testing::RunSimulatedSurvey(room, 1, SurveyOptions{}, nullptr, thesis);
+    const testing::SimulatedSurvey i = testing::RunSimulatedSurvey(room, 1);
+    const double rms_t = testing::OverallRmsCm(t.walls), rms_i = testing::OverallRmsCm(i.walls);
+    std::printf("%s: WallData RMS %.2f cm with the thesis' perception, %.2f cm improved\n", room.name.c_str(), rms_t, rms_i);
+    EXPECT_EQ(t.summary.stop, StopReason::kBackAtStart) << room.name;
+    EXPECT_EQ(t.summary.walls, room.wall_count()) << room.name;
+    EXPECT_EQ(t.collisions, 0) << room.name;
+    EXPECT_LT(rms_t, 2.0) << room.name;
+    EXPECT_LT(rms_i, 0.6 * rms_t) << room.name;
+  }
+}
+
 }  // namespace
 }  // namespace omnihouse::navigation

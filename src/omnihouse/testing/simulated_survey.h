@@ -37,6 +37,15 @@ struct WallCheck {
   double max_cm = 0.0, rms_cm = 0.0;
 };
 
+// The RMS of every WallData point's error over all walls.
+inline double OverallRmsCm(const std::vector<WallCheck>& walls) {
+  double sum2 = 0.0;
+  size_t n = 0;
+  for (const WallCheck& w : walls)
+    for (const double e : w.errors_cm) sum2 += e * e, ++n;
+  return n ? std::sqrt(sum2 / n) : 0.0;
+}
+
 struct SimulatedSurvey {
   navigation::SurveySummary summary;
   int collisions = 0;
@@ -53,10 +62,10 @@ using CycleObserver = std::function<void(const navigation::CycleRecord&, const g
 // wall i lies along the room's wall (n - i) mod n.
 inline SimulatedSurvey RunSimulatedSurvey(const sim::Room& room, std::uint32_t seed,
                                           const navigation::SurveyOptions& options = {},
-                                          const CycleObserver& observe = nullptr) {
+                                          const CycleObserver& observe = nullptr,
+                                          const navigation::PerceptionOptions& perception_options = {}) {
   const CalibratedRig& cal = SceneCalibratedRig();
-  const navigation::Perception perception(cal.lower_table, cal.rig, navigation::BodyBox{},
-                                          navigation::PerceptionOptions{});
+  const navigation::Perception perception(cal.lower_table, cal.rig, navigation::BodyBox{}, perception_options);
   sim::SimulatedVehicleOptions vehicle_options;
   vehicle_options.seed = seed;
   sim::SimulatedVehicle vehicle(room, vehicle_options);
