@@ -79,6 +79,12 @@ Perception::Perception(camera::PanoTable lower_table, const camera::RigOptions& 
 
 std::vector<FloorPoint> Perception::LocateEdges(const std::vector<vision::EdgePoint>& edges,
                                                 const geometry::Pose2& gcs_from_vcs) const {
+  std::vector<FloorPoint> points = LocalPoints(edges);
+  PlaceInGcs(points, gcs_from_vcs);
+  return points;
+}
+
+std::vector<FloorPoint> Perception::LocalPoints(const std::vector<vision::EdgePoint>& edges) const {
   std::vector<FloorPoint> points;
   points.reserve(edges.size());
   for (const vision::EdgePoint& e : edges) {
@@ -91,15 +97,24 @@ std::vector<FloorPoint> Perception::LocateEdges(const std::vector<vision::EdgePo
     FloorPoint p;
     p.edge = e;
     p.p_in_local = floor->head<2>();
-    // Step 4: into the GCS, (4.3)-(4.6).
-    p.p_in_gcs = geometry::GcsFromCcsLocal(p.p_in_local, gcs_from_vcs, rig_.options().l_bias_cm);
     points.push_back(p);
   }
   return points;
 }
 
+void Perception::PlaceInGcs(std::vector<FloorPoint>& points, const geometry::Pose2& gcs_from_vcs) const {
+  // Step 4: into the GCS, (4.3)-(4.6).
+  for (FloorPoint& p : points) p.p_in_gcs = geometry::GcsFromCcsLocal(p.p_in_local, gcs_from_vcs, rig_.options().l_bias_cm);
+}
+
+std::vector<FloorPoint> Perception::LocateLocal(const cv::Mat& lower_image) const {
+  return LocalPoints(vision::DetectMopboardEdges(lower_image, table_.center_px(), detector_));
+}
+
 std::vector<FloorPoint> Perception::Locate(const cv::Mat& lower_image, const geometry::Pose2& gcs_from_vcs) const {
-  return LocateEdges(vision::DetectMopboardEdges(lower_image, table_.center_px(), detector_), gcs_from_vcs);
+  std::vector<FloorPoint> points = LocateLocal(lower_image);
+  PlaceInGcs(points, gcs_from_vcs);
+  return points;
 }
 
 }  // namespace omnihouse::navigation

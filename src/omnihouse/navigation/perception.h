@@ -51,10 +51,14 @@ class Perception {
   // Alg. 4.1 and 4.2 on one lower image taken at gcs_from_vcs: the located edge points in scan
   // order (edges whose look-up fails or that are beyond max_range_cm are left out).
   std::vector<FloorPoint> Locate(const cv::Mat& lower_image, const geometry::Pose2& gcs_from_vcs) const;
-
   // Alg. 4.2 alone for given edge pixels (e.g. Alg. 4.1's in thesis mode).
   std::vector<FloorPoint> LocateEdges(const std::vector<vision::EdgePoint>& edges,
                                       const geometry::Pose2& gcs_from_vcs) const;
+  // Steps 1-3 only (CCS_local; p_in_gcs left zero), for a caller that settles the pose afterwards
+  // and then calls PlaceInGcs.
+  std::vector<FloorPoint> LocateLocal(const cv::Mat& lower_image) const;
+  // Alg. 4.2 Step 4, (4.3)-(4.6): every point's p_in_gcs from its p_in_local.
+  void PlaceInGcs(std::vector<FloorPoint>& points, const geometry::Pose2& gcs_from_vcs) const;
 
   // The detector options with the mask and annulus filled in, as Locate uses them.
   const vision::MopboardDetectorOptions& detector_options() const { return detector_; }
@@ -63,6 +67,8 @@ class Perception {
   const camera::Rig& rig() const { return rig_; }
 
  private:
+  std::vector<FloorPoint> LocalPoints(const std::vector<vision::EdgePoint>& edges) const;
+
   camera::PanoTable table_;
   camera::Rig rig_;
   PerceptionOptions options_;

@@ -75,7 +75,7 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
   r.timestamp_s = pair->timestamp_s;
 
   // Steps 3.2-3.4: edge points, their floor positions, the walls around.
-  r.points = perception_.Locate(pair->lower, state_.pose);
+  r.points = perception_.LocateLocal(pair->lower);
   std::vector<Eigen::Vector2d> local;
   local.reserve(r.points.size());
   for (const FloorPoint& p : r.points) local.push_back(p.p_in_local);
@@ -88,8 +88,7 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
     if (n >= options_.manhattan_min_points) CorrectHeading(around.left->direction_deg * kDeg);
   }
   r.pose = state_.pose;
-  for (FloorPoint& p : r.points)
-    p.p_in_gcs = geometry::GcsFromCcsLocal(p.p_in_local, state_.pose, perception_.rig().options().l_bias_cm);
+  perception_.PlaceInGcs(r.points, state_.pose);  // Alg. 4.2 Step 4 with the pose as settled
 
   // Step 3.4.3: S_L' (the left wall's points inside R_L) into WallData_index.
   if (around.left) {
