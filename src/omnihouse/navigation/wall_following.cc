@@ -12,6 +12,12 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// Pieces along the path whose lines cross beside the mast within this of each other are one wall
+// (cm): a few times the floor points' noise there, well below any step between parallel walls.
+constexpr double kCollinearCm = 6.0;
+// A left wall's end is taken as a convex corner only this near (cm): farther, the end of the
+// points is where the detection gives out, not where the wall does.
+constexpr double kConvexEndRangeCm = 300.0;
 
 std::vector<Eigen::Vector2d> Slice(const std::vector<Eigen::Vector2d>& p, int begin, int end) {
   return std::vector<Eigen::Vector2d>(p.begin() + begin, p.begin() + end);
@@ -134,7 +140,7 @@ Surroundings Survey(const std::vector<Eigen::Vector2d>& points, const WallFollow
   auto merge = [](std::vector<Side>& sides) {
     for (Side& a : sides)
       for (const Side& b : sides)
-        if (std::abs(a.distance - b.distance) < 6.0) a.y_min = std::min(a.y_min, b.y_min), a.y_max = std::max(a.y_max, b.y_max);
+        if (std::abs(a.distance - b.distance) < kCollinearCm) a.y_min = std::min(a.y_min, b.y_min), a.y_max = std::max(a.y_max, b.y_max);
   };
   merge(left);
   merge(right);
@@ -152,7 +158,7 @@ Surroundings Survey(const std::vector<Eigen::Vector2d>& points, const WallFollow
     LeftWall l;
     std::vector<Eigen::Vector2d> pts;
     for (const Side& x : left) {
-      if (std::abs(x.distance - best->distance) >= 6.0) continue;
+      if (std::abs(x.distance - best->distance) >= kCollinearCm) continue;
       l.segments.push_back(x.segment);
       for (int i = s.segments[x.segment].begin; i < s.segments[x.segment].end; ++i) pts.push_back(ordered[i]);
     }
@@ -168,7 +174,7 @@ Surroundings Survey(const std::vector<Eigen::Vector2d>& points, const WallFollow
     else if (best->y_max < 0) s.distances.left_back = -best->y_max;  // past the corner (Fig. 4.10(b))
     // The wall ends ahead with open floor beyond: a convex corner to turn left at.
     const double front = s.distances.front.value_or(kInf);
-    s.convex_end_ahead = beside(*best) && l.y_max < front - o.convex_margin_cm && l.y_max < 300.0;
+    s.convex_end_ahead = beside(*best) && l.y_max < front - o.convex_margin_cm && l.y_max < kConvexEndRangeCm;
   }
   for (const Side& x : right)
     if (beside(x)) s.distances.right = std::min(s.distances.right.value_or(kInf), x.distance);
