@@ -1,0 +1,7 @@
+# SPDX-License-Identifier: MIT
+omnihouse_add_library(layout
+  SOURCES
+    floor_layout.cc
+  PUBLIC_DEPS omnihouse_geometry Eigen3::Eigen
+)
+omnihouse_add_test(layout floor_layout_test)

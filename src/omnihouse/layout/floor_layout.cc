@@ -1,0 +1,136 @@
+// SPDX-License-Identifier: MIT
+#include "omnihouse/layout/floor_layout.h"
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include <Eigen/Dense>
+
+#include "omnihouse/geometry/line2.h"
+#include "omnihouse/geometry/polygon.h"
+
+namespace omnihouse::layout {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+// A wall's points as their mean and scatter matrix sum (p - mean)(p - mean)'.
+struct Scatter {
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  Eigen::Matrix2d scatter = Eigen::Matrix2d::Zero();
+  int n = 0;
+  // The squared distances of the points to the line through the mean with this unit direction.
+  double ErrorAlong(const Eigen::Vector2d& direction) const {
+    const Eigen::Vector2d normal(-direction.y(), direction.x());
+    return normal.dot(scatter * normal);
+  }
+};
+
+Scatter ScatterOf(const std::vector<Eigen::Vector2d>& points) {
+  Scatter s;
+  s.n = static_cast<int>(points.size());
+  for (const Eigen::Vector2d& p : points) s.mean += p;
+  s.mean /= std::max(1, s.n);
+  for (const Eigen::Vector2d& p : points) s.scatter += (p - s.mean) * (p - s.mean).transpose();
+  return s;
+}
+
+Eigen::Vector2d Rotated(const Eigen::Vector2d& d, int quarter_turns) {
+  Eigen::Vector2d r = d;
+  for (int q = 0; q < ((quarter_turns % 4) + 4) % 4; ++q) r = Eigen::Vector2d(-r.y(), r.x());
+  return r;
+}
+
+}  // namespace
+
+std::string ThesisOptimizerOptions::Check() const {
+  if (!(sweep_deg >= 0 && sweep_deg <= 45)) return "sweep_deg must be in [0, 45]";
+  if (!(step_deg > 0 && step_deg <= 10)) return "step_deg must be in (0, 10]";
+  return "";
+}
+
+std::optional<LineLayout> ThesisOptimize(const std::vector<std::vector<Eigen::Vector2d>>& walls,
+                                         const ThesisOptimizerOptions& options) {
+  const int n = static_cast<int>(walls.size());
+  if (n < 4 || !options.Check().empty()) return std::nullopt;
+  // Step 1: each wall's line and mean point.
+  std::vector<Scatter> scatter;
+  std::vector<Eigen::Vector2d> fitted;
+  for (const auto& w : walls) {
+    const auto fit = geometry::FitLine(w);
+    if (!fit) return std::nullopt;
+    scatter.push_back(ScatterOf(w));
+    fitted.push_back(fit->line.Direction());
+  }
+  const int steps = static_cast<int>(std::lround(2.0 * options.sweep_deg / options.step_deg));
+  LineLayout best;
+  best.total_error_cm2 = std::numeric_limits<double>::infinity();
+  // Step 2.1 / 2.7: every wall as the reference in turn.
+  for (int k = 0; k < n; ++k) {
+    const double theta_k = std::atan2(fitted[k].y(), fitted[k].x());
+    // Steps 2.2-2.5: its direction adjusted from -sweep to +sweep.
+    for (int s = 0; s <= steps; ++s) {
+      const double epsilon = -options.sweep_deg + s * options.step_deg;
+      const Eigen::Vector2d d(std::cos(theta_k + epsilon * kDeg), std::sin(theta_k + epsilon * kDeg));
+      // Steps 2.3-2.4: every other wall's line perpendicular to its former one, through its mean:
+      // wall k + i runs along d turned by i quarter turns.
+      double total = 0.0;
+      for (int i = 0; i < n; ++i) total += scatter[(k + i) % n].ErrorAlong(Rotated(d, i));
+      // Steps 2.6, 2.8: the global minimum.
+      if (total < best.total_error_cm2) {
+        best.total_error_cm2 = total;
+        best.reference_wall = k;
+        best.adjustment_deg = epsilon;
+        best.directions.assign(n, Eigen::Vector2d::Zero());
+        for (int i = 0; i < n; ++i) best.directions[(k + i) % n] = Rotated(d, i);
+      }
+    }
+  }
+  for (const Scatter& s : scatter) best.means.push_back(s.mean);
+  return best;
+}
+
+std::optional<FloorLayout> LayoutFromLines(const LineLayout& lines, const std::vector<std::vector<Eigen::Vector2d>>& walls,
+                                           const std::string& optimizer) {
+  const int n = static_cast<int>(lines.means.size());
+  if (n < 3 || static_cast<int>(lines.directions.size()) != n || static_cast<int>(walls.size()) != n) return std::nullopt;
+  FloorLayout out;
+  out.optimizer = optimizer;
+  for (int k = 0; k < n; ++k) {
+    const int j = (k + n - 1) % n;
+    // Corner k: where the lines of walls k - 1 and k meet (M_j + s d_j = M_k + t d_k).
+    Eigen::Matrix2d a;
+    a.col(0) = lines.directions[j];
+    a.col(1) = -lines.directions[k];
+    if (std::abs(a.determinant()) < 1e-9) return std::nullopt;
+    const Eigen::Vector2d st = a.inverse() * (lines.means[k] - lines.means[j]);
+    out.corners.push_back(lines.means[j] + st.x() * lines.directions[j]);
+  }
+  for (int k = 0; k < n; ++k) {
+    WallEstimate w;
+    w.length_cm = (out.corners[(k + 1) % n] - out.corners[k]).norm();
+    w.points = static_cast<int>(walls[k].size());
+    const Eigen::Vector2d normal(-lines.directions[k].y(), lines.directions[k].x());
+    double sum2 = 0.0;
+    for (const Eigen::Vector2d& p : walls[k]) sum2 += std::pow(normal.dot(p - lines.means[k]), 2);
+    w.rms_cm = w.points ? std::sqrt(sum2 / w.points) : 0.0;
+    out.walls.push_back(w);
+    out.perimeter_cm += w.length_cm;
+  }
+  out.area_cm2 = std::abs(geometry::SignedArea(out.corners));
+  return out;
+}
+
+std::optional<FloorLayout> ThesisFloorLayout(const std::vector<std::vector<Eigen::Vector2d>>& survey_walls,
+                                             const ThesisOptimizerOptions& options) {
+  // Counter-clockwise: the survey's wall 0, then its last wall, ..., its wall 1.
+  std::vector<std::vector<Eigen::Vector2d>> walls;
+  const int n = static_cast<int>(survey_walls.size());
+  for (int i = 0; i < n; ++i) walls.push_back(survey_walls[(n - i) % n]);
+  const std::optional<LineLayout> lines = ThesisOptimize(walls, options);
+  if (!lines) return std::nullopt;
+  return LayoutFromLines(*lines, walls, "thesis");
+}
+
+}  // namespace omnihouse::layout

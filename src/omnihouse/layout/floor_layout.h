@@ -1,0 +1,85 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// Stage 2 (thesis §5.2): the floor layout from the survey's WallData, and the layout a survey
+// hands over (layout.json, DESIGN.md "omnihouse.layout/1"). Plain data and pure functions.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace omnihouse::layout {
+
+// One wall of the layout: wall k runs from corner k to corner k + 1 (counter-clockwise seen from
+// above, as in room.json).
+struct WallEstimate {
+  double length_cm = 0.0;
+  std::optional<double> sigma_cm;  // 1-sigma uncertainty of the length, when the optimizer gives one
+  int points = 0;                  // WallData points fitted
+  double rms_cm = 0.0;             // of those points about the wall's line
+};
+
+// A door or window on a wall (DESIGN.md): offset along wall k from corner k to its near edge.
+struct OpeningEstimate {
+  enum class Type { kDoor, kWindow };
+  Type type = Type::kDoor;
+  int wall = 0;
+  double offset_cm = 0.0, width_cm = 0.0, bottom_cm = 0.0, top_cm = 0.0;
+};
+
+// The result of a survey, in the survey's GCS (origin at the start position, §3.1.1).
+struct FloorLayout {
+  std::vector<Eigen::Vector2d> corners;  // counter-clockwise
+  std::vector<WallEstimate> walls;       // walls[k] from corners[k] to corners[k + 1]
+  std::optional<double> ceiling_height_cm;
+  std::vector<OpeningEstimate> openings;
+  double perimeter_cm = 0.0;
+  double area_cm2 = 0.0;
+  std::string optimizer;                 // "thesis" (Alg. 5.1) or "joint"
+};
+
+}  // namespace omnihouse::layout
+
+namespace omnihouse::layout {
+
+// Alg. 5.1's search: each wall's fitted direction adjusted by -sweep..+sweep in steps of step.
+struct ThesisOptimizerOptions {
+  double sweep_deg = 10.0;  // Step 2.2: -10 .. +10 degrees
+  double step_deg = 0.1;    // Step 2.2: by 0.1 degree
+
+  std::string Check() const;
+};
+
+// Lines of a rectilinear floor layout, one per wall in the walls' cyclic order.
+struct LineLayout {
+  std::vector<Eigen::Vector2d> means;       // M_k, each wall's mean point (its line passes through it)
+  std::vector<Eigen::Vector2d> directions;  // unit direction of L'_k; neighbours are perpendicular
+  double total_error_cm2 = 0.0;             // e_min,k0 of Step 2.8: squared distances summed
+  int reference_wall = 0;                   // k0, the wall whose adjusted line fixed the others
+  double adjustment_deg = 0.0;              // epsilon at the minimum
+};
+
+// Alg. 5.1 Steps 1-2: the walls' point sets in cyclic order (adjacent walls consecutive, the last
+// adjacent to the first). Step 1's line is the total-least-squares line (the thesis' y-on-x LSE
+// of §3.3.2 cannot fit a wall parallel to the y axis); with every line through its mean point, a
+// wall's fitting error at direction phi is n * (normal' C normal) of its scatter matrix C, so
+// each candidate costs O(n). nullopt with fewer than 4 walls, a wall with fewer than 2 distinct
+// points, or invalid options.
+std::optional<LineLayout> ThesisOptimize(const std::vector<std::vector<Eigen::Vector2d>>& walls,
+                                         const ThesisOptimizerOptions& options = {});
+
+// Step 3: the layout of the lines: corner k where the lines of walls k - 1 and k meet, each wall's
+// length, its points and RMS about its line, perimeter and area. The walls must be in
+// counter-clockwise order (as layout.json); nullopt if neighbouring lines are parallel.
+std::optional<FloorLayout> LayoutFromLines(const LineLayout& lines, const std::vector<std::vector<Eigen::Vector2d>>& walls,
+                                           const std::string& optimizer);
+
+// Stage 2 with Alg. 5.1 on the survey's WallData, which runs clockwise (wall 0 the wall on the
+// robot's left at the start, then the next one round the room with the wall on the left): the
+// layout is returned counter-clockwise, its wall 0 the survey's wall 0.
+std::optional<FloorLayout> ThesisFloorLayout(const std::vector<std::vector<Eigen::Vector2d>>& survey_walls,
+                                             const ThesisOptimizerOptions& options = {});
+
+}  // namespace omnihouse::layout

@@ -1,0 +1,102 @@
+// SPDX-License-Identifier: MIT
+// Alg. 5.1 on synthetic wall points: the rectilinear layout that fits them.
+
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <vector>
+
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+
+#include "omnihouse/layout/floor_layout.h"
+
+namespace omnihouse::layout {
+namespace {
+
+using Eigen::Vector2d;
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+// The L-room of ../shared/rooms/l-room.json, turned by `turn` about the origin and shifted.
+std::vector<Vector2d> Corners(double turn_rad) {
+  const std::vector<Vector2d> c = {{0, 0}, {500, 0}, {500, 250}, {240, 250}, {240, 480}, {0, 480}};
+  const Eigen::Rotation2Dd r(turn_rad);
+  std::vector<Vector2d> out;
+  for (const Vector2d& p : c) out.push_back(r * p + Vector2d(-120, 40));
+  return out;
+}
+
+// Points along each wall (counter-clockwise order), 20 cm from its ends, noisy across it.
+std::vector<std::vector<Vector2d>> WallPoints(const std::vector<Vector2d>& corners, double sigma_cm, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> noise(0.0, sigma_cm);
+  std::vector<std::vector<Vector2d>> walls;
+  const int n = static_cast<int>(corners.size());
+  for (int k = 0; k < n; ++k) {
+    const Vector2d a = corners[k], b = corners[(k + 1) % n];
+    const Vector2d d = (b - a).normalized(), normal(-d.y(), d.x());
+    std::vector<Vector2d> w;
+    for (double s = 20; s <= (b - a).norm() - 20; s += 2.0) w.push_back(a + s * d + noise(rng) * normal);
+    walls.push_back(w);
+  }
+  return walls;
+}
+
+TEST(ThesisOptimize, RecoversAnExactRectilinearLayout) {
+  const auto corners = Corners(3.0 * kDeg);
+  const auto walls = WallPoints(corners, 0.0, 1);
+  const auto lines = ThesisOptimize(walls);
+  ASSERT_TRUE(lines);
+  const auto layout = LayoutFromLines(*lines, walls, "thesis");
+  ASSERT_TRUE(layout);
+  // The 0.1-degree grid contains the true 3 degrees up to rounding of the fitted start angle.
+  for (size_t k = 0; k < corners.size(); ++k) EXPECT_LT((layout->corners[k] - corners[k]).norm(), 0.6) << k;
+  EXPECT_NEAR(layout->perimeter_cm, 1960.0, 1.0);
+  EXPECT_NEAR(layout->area_cm2, 500.0 * 250 + 240.0 * 230, 200.0);
+  EXPECT_GT(layout->area_cm2, 0.0);
+}
+
+TEST(ThesisOptimize, NoisyPointsGiveWallLengthsWithinACentimetre) {
+  // 1 cm of noise across the walls, as a survey's floor points near the robot.
+  const auto corners = Corners(-7.3 * kDeg);
+  const auto walls = WallPoints(corners, 1.0, 2);
+  const auto layout = LayoutFromLines(*ThesisOptimize(walls), walls, "thesis");
+  ASSERT_TRUE(layout);
+  const int n = static_cast<int>(corners.size());
+  for (int k = 0; k < n; ++k) {
+    const double truth = (corners[(k + 1) % n] - corners[k]).norm();
+    EXPECT_NEAR(layout->walls[k].length_cm, truth, 1.0) << "wall " << k;
+    EXPECT_NEAR(layout->walls[k].rms_cm, 1.0, 0.15) << "wall " << k;
+  }
+}
+
+TEST(ThesisOptimize, EveryNeighbourIsPerpendicular) {
+  const auto walls = WallPoints(Corners(0.4), 2.0, 3);
+  const auto lines = ThesisOptimize(walls);
+  ASSERT_TRUE(lines);
+  for (size_t k = 0; k < walls.size(); ++k)
+    EXPECT_NEAR(lines->directions[k].dot(lines->directions[(k + 1) % walls.size()]), 0.0, 1e-12);
+}
+
+TEST(ThesisFloorLayout, TakesTheSurveysClockwiseOrder) {
+  const auto corners = Corners(0.0);
+  const auto ccw = WallPoints(corners, 0.5, 4);
+  // The survey's order: wall 0, then clockwise round the room.
+  std::vector<std::vector<Vector2d>> survey;
+  const int n = static_cast<int>(ccw.size());
+  for (int i = 0; i < n; ++i) survey.push_back(ccw[(n - i) % n]);
+  const auto layout = ThesisFloorLayout(survey);
+  ASSERT_TRUE(layout);
+  for (int k = 0; k < n; ++k) EXPECT_LT((layout->corners[k] - corners[k]).norm(), 1.0) << k;
+  EXPECT_EQ(layout->optimizer, "thesis");
+}
+
+TEST(ThesisOptimize, RefusesTooFewWalls) {
+  EXPECT_FALSE(ThesisOptimize({{{0, 0}, {1, 0}}, {{0, 0}, {0, 1}}, {{1, 1}, {2, 1}}}));
+  ThesisOptimizerOptions bad;
+  bad.step_deg = 0;
+  EXPECT_FALSE(ThesisOptimize(WallPoints(Corners(0), 0.5, 5), bad));
+}
+
+}  // namespace
+}  // namespace omnihouse::layout
