@@ -5,3 +5,4 @@ omnihouse_add_library(layout
   PUBLIC_DEPS omnihouse_geometry Eigen3::Eigen
 )
 omnihouse_add_test(layout floor_layout_test)
+omnihouse_add_test(layout survey_layout_test DEPS omnihouse_navigation omnihouse_sim)
