@@ -130,6 +130,31 @@ check "gen-room without --seed exits 2" [ "$code" -eq 2 ]
 "$bin" gen-room --seed 1 --out "$tmp/no/such/folder/r.json" >"$tmp/nodir.log" 2>&1; code=$?
 check "gen-room into a missing folder exits 2" [ "$code" -eq 2 ]
 
+# evaluate: a layout of the box 1 % long in x against box.json (when the shared data is there),
+# and bad input.
+if [ -f "$box" ]; then
+  cat >"$tmp/box.layout.json" <<'LAYOUT'
+{"format": "omnihouse.layout/1", "units": "cm", "frame": "gcs",
+ "corners": [[0, 0], [0, -404], [300, -404], [300, 0]],
+ "walls": [{"length": 404, "sigma": 0.4, "points": 800, "rms": 0.5}, {"length": 300, "sigma": null, "points": 600, "rms": 0.5},
+           {"length": 404, "sigma": 0.4, "points": 800, "rms": 0.5}, {"length": 300, "sigma": 0.4, "points": 600, "rms": 0.5}],
+ "ceiling_height": 250, "openings": [], "perimeter": 1408, "area": 121200, "optimizer": "thesis"}
+LAYOUT
+  "$bin" evaluate --room "$box" --layout "$tmp/box.layout.json" --out "$tmp/accuracy.json" >"$tmp/eval.log" 2>&1; code=$?
+  check "evaluate exits 0" [ "$code" -eq 0 ]
+  check "evaluate prints the per-wall table, the mean and the IoU" \
+    bash -c "grep -q '^ *0 *400.0 *404.0 *+4.00 *+1.00' '$tmp/eval.log' && grep -q 'mean |error|: 0.500 %, worst 1.000 %' '$tmp/eval.log' \
+      && grep -q '2-D IoU: *0.9901' '$tmp/eval.log'"
+  check "evaluate --out writes the JSON report" \
+    bash -c "grep -q '\"format\": *\"omnihouse.accuracy/1\"' '$tmp/accuracy.json' && grep -q '\"walls_matched\": *true' '$tmp/accuracy.json'"
+  sed 's/, {"length": 300, "sigma": 0.4, "points": 600, "rms": 0.5}\]/]/' "$tmp/box.layout.json" >"$tmp/bad.layout.json"
+  "$bin" evaluate --room "$box" --layout "$tmp/bad.layout.json" >"$tmp/evalbad.log" 2>&1; code=$?
+  check "evaluate of a layout with fewer walls than corners exits 2, naming the field" \
+    bash -c "[ $code -eq 2 ] && grep -q 'bad.layout.json: walls: expected one wall per corner (4), got 3' '$tmp/evalbad.log'"
+fi
+"$bin" evaluate --room "$tmp/room7.json" --layout "$tmp/no-such-layout.json" >"$tmp/evalmiss.log" 2>&1; code=$?
+check "evaluate with a missing layout exits 2 and names it" bash -c "[ $code -eq 2 ] && grep -q 'no-such-layout.json' '$tmp/evalmiss.log'"
+
 # survey: the default room (calibrating first), the session it records, --resume, bad input.
 "$bin" survey --out "$tmp/survey" >"$tmp/survey.log" 2>&1; code=$?
 check "survey exits 0" [ "$code" -eq 0 ]
@@ -140,6 +165,11 @@ check "survey prints no progress lines into a pipe" bash -c "! grep -q \$'\\r' '
 check "the session holds one line per cycle" bash -c "[ \$(wc -l < '$tmp/survey/session/cycles.jsonl') -ge 30 ]"
 check "the session holds the image pairs" [ -s "$tmp/survey/session/images/cycle-0000.lower.png" ]
 check "the session holds the rig used" contains "$tmp/survey/session/rig.json" "omnihouse.rig/1"
+check "survey writes the floor layout (Alg. 5.1)" contains "$tmp/survey/layout.json" '"format": *"omnihouse.layout/1"'
+if [ -n "${OMNIHOUSE_SHARED_DIR:-}" ] && [ -f "$OMNIHOUSE_SHARED_DIR/rooms/thesis-lab.json" ]; then
+  "$bin" evaluate --room "$OMNIHOUSE_SHARED_DIR/rooms/thesis-lab.json" --layout "$tmp/survey/layout.json" >"$tmp/seval.log" 2>&1; code=$?
+  check "evaluate of the survey's layout against thesis-lab matches its 8 walls" bash -c "[ $code -eq 0 ] && grep -q '8 walls matched' '$tmp/seval.log'"
+fi
 full=$(wc -l < "$tmp/survey/session/cycles.jsonl")
 head -n 12 "$tmp/survey/session/cycles.jsonl" > "$tmp/cut" && head -c 200 <(sed -n 13p "$tmp/survey/session/cycles.jsonl") >> "$tmp/cut"
 mv "$tmp/cut" "$tmp/survey/session/cycles.jsonl"

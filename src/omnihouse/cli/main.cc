@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include "omnihouse/cli/calibrate_command.h"
+#include "omnihouse/cli/evaluate_command.h"
 #include "omnihouse/cli/exit_codes.h"
 #include "omnihouse/cli/gen_room_command.h"
 #include "omnihouse/cli/render_command.h"
@@ -19,6 +20,7 @@ int main(int argc, char** argv) {
 
   int exit_code = kExitOk;
   AddCalibrateCommand(app, exit_code);
+  AddEvaluateCommand(app, exit_code);
   AddGenRoomCommand(app, exit_code);
   AddRenderCommand(app, exit_code);
   AddSurveyCommand(app, exit_code);

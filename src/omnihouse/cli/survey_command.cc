@@ -17,10 +17,12 @@
 #include "omnihouse/cli/calibrate_command.h"
 #include "omnihouse/cli/default_room.h"
 #include "omnihouse/cli/exit_codes.h"
+#include "omnihouse/io/layout_file.h"
 #include "omnihouse/io/recorded_session.h"
 #include "omnihouse/io/rig_file.h"
 #include "omnihouse/io/room_file.h"
 #include "omnihouse/io/session_file.h"
+#include "omnihouse/layout/floor_layout.h"
 #include "omnihouse/navigation/perception.h"
 #include "omnihouse/navigation/survey.h"
 #include "omnihouse/sim/renderer.h"
@@ -182,8 +184,19 @@ int Run(const SurveyArgs& args) {
   if (::isatty(::fileno(stdout))) std::printf("\n");
   if (!summary.sink_error.empty()) return Fail(kExitJobFailed, "the session could not be written: " + summary.sink_error);
 
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   const bool back = summary.stop == navigation::StopReason::kBackAtStart;
+  // Stage 2: the floor layout (Alg. 5.1) from WallData, once the loop is closed.
+  if (back) {
+    const auto floor = layout::ThesisFloorLayout(summary.wall_data);
+    if (!floor) return Fail(kExitJobFailed, "the floor layout could not be built from the walls found");
+    const std::string layout_path = (fs::path(out) / "layout.json").string();
+    if (const auto w = io::WriteLayoutFile(layout_path, *floor); !w) return Fail(kExitJobFailed, w.error());
+    std::cout << "Floor layout (Alg. 5.1), wall lengths in cm:";
+    for (size_t k = 0; k < floor->walls.size(); ++k) std::cout << fmt::format(" {:.1f}", floor->walls[k].length_cm);
+    std::cout << fmt::format("\nPerimeter {:.1f} cm, area {:.2f} m2, written to {}.\n", floor->perimeter_cm,
+                             floor->area_cm2 / 1e4, layout_path);
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   std::cout << fmt::format(
       "Survey of {}: {} after {} cycles; {} walls found, {:.2f} m driven, {} collisions, {:.1f} s. "
       "The session (images, odometry and detected points of every cycle) is in {}.\n",

@@ -1,0 +1,219 @@
+// SPDX-License-Identifier: MIT
+#include "omnihouse/io/layout_file.h"
+
+#include <cmath>
+#include <exception>
+#include <optional>
+#include <utility>
+
+#include "omnihouse/io/json_fields.h"
+
+namespace omnihouse::io {
+namespace {
+
+using layout::FloorLayout;
+using layout::OpeningEstimate;
+using layout::WallEstimate;
+
+// A finite number, or null for unknown (nullopt).
+bool NullableNumber(ObjectFields& f, std::string_view key, std::optional<double>* out) {
+  const Json* v = f.Get(key, "a finite number or null");
+  if (v == nullptr) return false;
+  if (v->is_null()) {
+    out->reset();
+    return true;
+  }
+  if (!v->is_number()) return f.Fail(key, "expected a finite number or null, got " + DescribeJson(*v));
+  double x = 0.0;
+  if (!f.reader().Number(*v, f.PathOf(key), &x)) return false;
+  *out = x;
+  return true;
+}
+
+// A finite number >= 0 (`what` names it in the message, e.g. "length in cm").
+bool NonNegative(ObjectFields& f, std::string_view key, std::string_view what, double* out) {
+  double x = 0.0;
+  if (!f.Number(key, &x)) return false;
+  if (x < 0) return f.Fail(key, "expected a non-negative " + std::string(what) + ", got " + FormatNumber(x));
+  *out = x;
+  return true;
+}
+
+void ReadWall(ObjectFields& f, WallEstimate* w) {
+  NonNegative(f, "length", "length in cm", &w->length_cm);
+  if (NullableNumber(f, "sigma", &w->sigma_cm) && w->sigma_cm && *w->sigma_cm < 0) {
+    f.Fail("sigma", "expected a non-negative 1-sigma length uncertainty in cm or null, got " + FormatNumber(*w->sigma_cm));
+  }
+  if (f.Int("points", &w->points) && w->points < 0) {
+    f.Fail("points", "expected a non-negative point count, got " + std::to_string(w->points));
+  }
+  NonNegative(f, "rms", "RMS in cm", &w->rms_cm);
+  f.Finish();
+}
+
+void ReadOpening(ObjectFields& f, int wall_count, OpeningEstimate* o) {
+  int type = 0;
+  if (f.Choice("type", {"door", "window"}, &type)) o->type = type == 0 ? OpeningEstimate::Type::kDoor : OpeningEstimate::Type::kWindow;
+  if (f.Int("wall", &o->wall) && (o->wall < 0 || o->wall >= wall_count)) {
+    f.Fail("wall", "expected a wall index in [0, " + std::to_string(wall_count - 1) + "], got " + std::to_string(o->wall));
+  }
+  f.Number("offset", &o->offset_cm);
+  f.Number("width", &o->width_cm);
+  f.Number("bottom", &o->bottom_cm);
+  f.Number("top", &o->top_cm);
+  f.Finish();
+}
+
+Result<FloorLayout> ParseLayoutDocument(const Json& doc, const std::string& source) {
+  JsonReader reader(source);
+  ObjectFields root(reader, doc, "");
+  FloorLayout layout;
+  if (!root.Tag("format", kLayoutFormat)) return Result<FloorLayout>::Error(reader.error());
+  root.Tag("units", "cm");
+  root.Tag("frame", "gcs");
+
+  if (const Json* list = root.Array("corners", "an array of corners [x, y] in cm")) {
+    for (size_t k = 0; k < list->size() && reader.ok(); ++k) {
+      double xy[2] = {0, 0};
+      if (reader.Numbers((*list)[k], ElementPath(root.PathOf("corners"), k), xy, "a corner [x, y] in cm")) {
+        layout.corners.emplace_back(xy[0], xy[1]);
+      }
+    }
+    if (reader.ok() && list->size() < 3) {
+      root.Fail("corners", "expected at least 3 corners, got " + std::to_string(list->size()));
+    }
+  }
+  if (const Json* list = root.Array("walls", "an array of walls {\"length\", \"sigma\", \"points\", \"rms\"}")) {
+    for (size_t k = 0; k < list->size() && reader.ok(); ++k) {
+      ObjectFields f(reader, (*list)[k], ElementPath(root.PathOf("walls"), k));
+      WallEstimate wall;
+      ReadWall(f, &wall);
+      layout.walls.push_back(wall);
+    }
+    if (reader.ok() && list->size() != layout.corners.size()) {
+      root.Fail("walls", "expected one wall per corner (" + std::to_string(layout.corners.size()) + "), got " +
+                             std::to_string(list->size()));
+    }
+  }
+  if (NullableNumber(root, "ceiling_height", &layout.ceiling_height_cm) && layout.ceiling_height_cm &&
+      *layout.ceiling_height_cm <= 0) {
+    root.Fail("ceiling_height", "expected a positive height in cm or null, got " + FormatNumber(*layout.ceiling_height_cm));
+  }
+  if (const Json* list = root.Array("openings", "an array of openings {\"type\", \"wall\", \"offset\", \"width\", \"bottom\", \"top\"}")) {
+    const int wall_count = static_cast<int>(layout.walls.size());
+    for (size_t k = 0; k < list->size() && reader.ok(); ++k) {
+      ObjectFields f(reader, (*list)[k], ElementPath(root.PathOf("openings"), k));
+      OpeningEstimate opening;
+      ReadOpening(f, wall_count, &opening);
+      layout.openings.push_back(opening);
+    }
+  }
+  NonNegative(root, "perimeter", "perimeter in cm", &layout.perimeter_cm);
+  NonNegative(root, "area", "area in cm^2", &layout.area_cm2);
+  int optimizer = 0;
+  if (root.Choice("optimizer", {"thesis", "joint"}, &optimizer)) layout.optimizer = optimizer == 0 ? "thesis" : "joint";
+  root.Finish();
+  if (!reader.ok()) return Result<FloorLayout>::Error(reader.error());
+  return layout;
+}
+
+// Null for unknown; the value otherwise.
+Json Nullable(const std::optional<double>& x) { return x ? Json(*x) : Json(nullptr); }
+
+Json LayoutJson(const FloorLayout& layout) {
+  Json j = Json::object();
+  j["format"] = kLayoutFormat;
+  j["units"] = "cm";
+  j["frame"] = "gcs";
+  Json corners = Json::array();
+  for (const Eigen::Vector2d& c : layout.corners) corners.push_back({c.x(), c.y()});
+  j["corners"] = std::move(corners);
+  Json walls = Json::array();
+  for (const WallEstimate& w : layout.walls) {
+    walls.push_back({{"length", w.length_cm}, {"sigma", Nullable(w.sigma_cm)}, {"points", w.points}, {"rms", w.rms_cm}});
+  }
+  j["walls"] = std::move(walls);
+  j["ceiling_height"] = Nullable(layout.ceiling_height_cm);
+  Json openings = Json::array();
+  for (const OpeningEstimate& o : layout.openings) {
+    openings.push_back({{"type", o.type == OpeningEstimate::Type::kDoor ? "door" : "window"},
+                        {"wall", o.wall},
+                        {"offset", o.offset_cm},
+                        {"width", o.width_cm},
+                        {"bottom", o.bottom_cm},
+                        {"top", o.top_cm}});
+  }
+  j["openings"] = std::move(openings);
+  j["perimeter"] = layout.perimeter_cm;
+  j["area"] = layout.area_cm2;
+  j["optimizer"] = layout.optimizer;
+  return j;
+}
+
+// The first non-finite number of `layout` as "<field>: expected a finite number, got <x>" (the
+// file would hold null there, which reads back as unknown or is refused, a poorer message).
+std::optional<std::string> NonFiniteField(const FloorLayout& layout) {
+  auto bad = [](const std::string& field, double x) -> std::optional<std::string> {
+    if (std::isfinite(x)) return std::nullopt;
+    return field + ": expected a finite number, got " + FormatNumber(x);
+  };
+  for (size_t k = 0; k < layout.corners.size(); ++k) {
+    for (int i = 0; i < 2; ++i) {
+      if (auto e = bad(ElementPath(ElementPath("corners", k), i), layout.corners[k][i])) return e;
+    }
+  }
+  for (size_t k = 0; k < layout.walls.size(); ++k) {
+    const WallEstimate& w = layout.walls[k];
+    const std::string path = ElementPath("walls", k);
+    if (auto e = bad(KeyPath(path, "length"), w.length_cm)) return e;
+    if (w.sigma_cm) {
+      if (auto e = bad(KeyPath(path, "sigma"), *w.sigma_cm)) return e;
+    }
+    if (auto e = bad(KeyPath(path, "rms"), w.rms_cm)) return e;
+  }
+  if (layout.ceiling_height_cm) {
+    if (auto e = bad("ceiling_height", *layout.ceiling_height_cm)) return e;
+  }
+  for (size_t k = 0; k < layout.openings.size(); ++k) {
+    const OpeningEstimate& o = layout.openings[k];
+    const std::string path = ElementPath("openings", k);
+    for (const auto& [key, x] : {std::pair{"offset", o.offset_cm}, std::pair{"width", o.width_cm},
+                                 std::pair{"bottom", o.bottom_cm}, std::pair{"top", o.top_cm}}) {
+      if (auto e = bad(KeyPath(path, key), x)) return e;
+    }
+  }
+  if (auto e = bad("perimeter", layout.perimeter_cm)) return e;
+  return bad("area", layout.area_cm2);
+}
+
+}  // namespace
+
+Result<FloorLayout> ParseLayoutFile(std::string_view text, std::string_view source) {
+  return ParseAndRead<FloorLayout>(text, source, "layout", [](const Json& doc, const std::string& name) {
+    return ParseLayoutDocument(doc, name);
+  });
+}
+
+Result<FloorLayout> ReadLayoutFile(const std::string& path) {
+  Result<std::string> text = ReadTextFile(path);
+  if (!text) return Result<FloorLayout>::Error(text.error());
+  return ParseLayoutFile(*text, path);
+}
+
+Result<bool> WriteLayoutFile(const std::string& path, const FloorLayout& layout) {
+  try {
+    if (const std::optional<std::string> problem = NonFiniteField(layout)) {
+      return Result<bool>::Error("cannot write " + path + ": " + *problem);
+    }
+    const std::string text = FormatJson(LayoutJson(layout));
+    // Refuse what the reader would refuse, so that every written file reads back.
+    Result<FloorLayout> check = ParseLayoutFile(text, path);
+    if (!check) return Result<bool>::Error("cannot write " + check.error());
+    if (const std::string e = WriteTextFile(path, text); !e.empty()) return Result<bool>::Error(e);
+    return true;
+  } catch (const std::exception& e) {
+    return Result<bool>::Error("cannot write " + path + ": " + e.what());
+  }
+}
+
+}  // namespace omnihouse::io
