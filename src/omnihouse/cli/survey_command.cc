@@ -10,6 +10,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 #include <spdlog/fmt/fmt.h>
@@ -23,6 +24,8 @@
 #include "omnihouse/io/room_file.h"
 #include "omnihouse/io/session_file.h"
 #include "omnihouse/layout/floor_layout.h"
+#include "omnihouse/layout/joint_layout.h"
+#include "omnihouse/layout/survey_stops.h"
 #include "omnihouse/navigation/perception.h"
 #include "omnihouse/navigation/survey.h"
 #include "omnihouse/sim/renderer.h"
@@ -40,6 +43,7 @@ struct SurveyArgs {
   unsigned seed = 1;
   std::string out = "out";
   std::string resume;
+  std::string optimizer = "joint";
 };
 
 int Fail(int code, const std::string& message) {
@@ -143,6 +147,7 @@ int Run(const SurveyArgs& args) {
   options.drift = rig.drift;
   navigation::SurveyLoop loop(perception, options);
 
+  std::vector<navigation::CycleRecord> cycles;  // every cycle of the survey, for the layout stage
   // The session: started, or reopened after the replay of its recorded cycles.
   std::optional<io::SessionWriter> writer;
   if (previous) {
@@ -150,7 +155,7 @@ int Run(const SurveyArgs& args) {
     io::RecordedCameraPair recorded_cameras(session_dir, previous->cycles);
     ReplayingVehicle replaying(recorded_vehicle, vehicle);
     robot::ImagePair images;
-    for (size_t k = 0; k < previous->cycles.size(); ++k) loop.Step(replaying, recorded_cameras, &images);
+    for (size_t k = 0; k < previous->cycles.size(); ++k) cycles.push_back(loop.Step(replaying, recorded_cameras, &images));
     if (!recorded_cameras.problem().empty()) return Fail(kExitBadInput, recorded_cameras.problem());
     if (!recorded_vehicle.problem().empty()) return Fail(kExitBadInput, recorded_vehicle.problem());
     camera_options.seed = seed + static_cast<unsigned>(previous->cycles.size());  // fresh noise from here
@@ -175,6 +180,7 @@ int Run(const SurveyArgs& args) {
   int points = 0, bumps = 0;
   const navigation::SurveySummary summary =
       navigation::RunSurvey(loop, vehicle, cameras, [&](const navigation::CycleRecord& r, const robot::ImagePair& images) {
+        cycles.push_back(r);
         points += static_cast<int>(r.left_wall_points.size());
         bumps += r.bumped ? 1 : 0;
         Progress(r, loop, points);
@@ -185,14 +191,27 @@ int Run(const SurveyArgs& args) {
   if (!summary.sink_error.empty()) return Fail(kExitJobFailed, "the session could not be written: " + summary.sink_error);
 
   const bool back = summary.stop == navigation::StopReason::kBackAtStart;
-  // Stage 2: the floor layout (Alg. 5.1) from WallData, once the loop is closed.
+  // Stage 2: the floor layout from WallData (Alg. 5.1), refined jointly with every stop's points
+  // and the odometry (the default), once the loop is closed.
   if (back) {
-    const auto floor = layout::ThesisFloorLayout(summary.wall_data);
+    auto floor = layout::ThesisFloorLayout(summary.wall_data);
     if (!floor) return Fail(kExitJobFailed, "the floor layout could not be built from the walls found");
+    std::string how = "Alg. 5.1";
+    if (args.optimizer == "joint") {
+      const layout::SurveyStops in = layout::StopsFromCycles(cycles, rig.drift, rig.rig.l_bias_cm);
+      const auto joint = layout::JointRefine(*floor, in.stops, in.motions);
+      if (!joint) return Fail(kExitJobFailed, "the joint refinement of the floor layout failed");
+      floor = joint->layout;
+      how = fmt::format("joint refinement of Alg. 5.1's layout, {} floor points", joint->observations);
+    }
     const std::string layout_path = (fs::path(out) / "layout.json").string();
     if (const auto w = io::WriteLayoutFile(layout_path, *floor); !w) return Fail(kExitJobFailed, w.error());
-    std::cout << "Floor layout (Alg. 5.1), wall lengths in cm:";
-    for (size_t k = 0; k < floor->walls.size(); ++k) std::cout << fmt::format(" {:.1f}", floor->walls[k].length_cm);
+    std::cout << "Floor layout (" << how << "), wall lengths in cm:";
+    for (const layout::WallEstimate& w : floor->walls) {
+      std::cout << fmt::format(" {:.1f}", w.length_cm);
+      if (w.sigma_cm) std::cout << fmt::format(" ± {:.1f}", *w.sigma_cm);
+      std::cout << (&w == &floor->walls.back() ? "" : ",");
+    }
     std::cout << fmt::format("\nPerimeter {:.1f} cm, area {:.2f} m2, written to {}.\n", floor->perimeter_cm,
                              floor->area_cm2 / 1e4, layout_path);
   }
@@ -219,6 +238,9 @@ void AddSurveyCommand(CLI::App& app, int& exit_code) {
   auto* out = cmd->add_option("--out", args->out, "Output folder (its session/ is replaced)")->capture_default_str();
   auto* resume = cmd->add_option("--resume", args->resume, "Continue the interrupted survey in this output folder")
                      ->check(CLI::ExistingDirectory);
+  cmd->add_option("--optimizer", args->optimizer, "Floor-layout optimizer: joint (default) or thesis (Alg. 5.1)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"joint", "thesis"}));
   resume->excludes(room)->excludes(rig)->excludes(seed)->excludes(out);
   cmd->footer("Example:\n  omnihouse survey --room ../shared/rooms/box.json --out out/box");
   cmd->callback([args, &exit_code] { exit_code = Run(*args); });

@@ -1,0 +1,192 @@
+// SPDX-License-Identifier: MIT
+#include "omnihouse/layout/joint_layout.h"
+
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <numbers>
+
+#include <ceres/ceres.h>
+#include <Eigen/Dense>
+
+#include "omnihouse/geometry/polygon.h"
+
+namespace omnihouse::layout {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr double kQuarter = std::numbers::pi / 2;
+
+// A floor point seen from a stop lies on its wall: n_k . (R(phi) p + t) = d_k, wall k running
+// along theta + k pi/2 (neighbouring walls of a rectilinear room are perpendicular).
+struct PointOnWall {
+  Eigen::Vector2d p;
+  int wall;
+  double sigma;
+  template <typename T>
+  bool operator()(const T* theta, const T* d, const T* pose, T* r) const {
+    const T a = theta[0] + T(wall * kQuarter);
+    const T nx = -ceres::sin(a), ny = ceres::cos(a);
+    const T c = ceres::cos(pose[2]), s = ceres::sin(pose[2]);
+    const T x = c * p.x() - s * p.y() + pose[0], y = s * p.x() + c * p.y() + pose[1];
+    r[0] = (nx * x + ny * y - d[0]) / T(sigma);
+    return true;
+  }
+};
+
+// The odometry between two stops: the relative pose the commanded motion predicts.
+struct Odometry {
+  Eigen::Vector2d t;
+  double phi, sigma_t, sigma_phi;
+  template <typename T>
+  bool operator()(const T* a, const T* b, T* r) const {
+    const T dx = b[0] - a[0], dy = b[1] - a[1];
+    const T c = ceres::cos(a[2]), s = ceres::sin(a[2]);
+    r[0] = (c * dx + s * dy - T(t.x())) / T(sigma_t);
+    r[1] = (-s * dx + c * dy - T(t.y())) / T(sigma_t);
+    const T e = b[2] - a[2] - T(phi);
+    r[2] = ceres::atan2(ceres::sin(e), ceres::cos(e)) / T(sigma_phi);
+    return true;
+  }
+};
+
+Eigen::Vector2d Normal(double theta, int wall) {
+  const double a = theta + wall * kQuarter;
+  return Eigen::Vector2d(-std::sin(a), std::cos(a));
+}
+
+// The wall of the layout a GCS point belongs to: the nearest within the gate, unless another
+// wall is within the gate too (near a corner: ambiguous). -1 for none.
+int Associate(const Eigen::Vector2d& q, const std::vector<Eigen::Vector2d>& corners, double gate) {
+  const int n = static_cast<int>(corners.size());
+  int best = -1, inside = 0;
+  double best_d = gate;
+  for (int k = 0; k < n; ++k) {
+    const double dist = geometry::SegmentDistance(q, q, corners[k], corners[(k + 1) % n]);
+    if (dist > gate) continue;
+    ++inside;
+    if (dist < best_d || best < 0) best_d = dist, best = k;
+  }
+  return inside == 1 ? best : -1;
+}
+
+}  // namespace
+
+std::string JointOptions::Check() const {
+  if (!(distance_sigma_fraction >= 0 && distance_sigma_floor_cm > 0)) return "need distance sigmas >= 0 and a floor > 0";
+  if (!(heading_sigma_deg_per_sqrt_m >= 0 && turn_sigma_fraction >= 0 && turn_sigma_deg > 0))
+    return "need heading and turn sigmas >= 0 (turn_sigma_deg > 0)";
+  if (!(point_sigma_cm > 0 && point_sigma_per_m_cm >= 0)) return "need point_sigma_cm > 0, point_sigma_per_m_cm >= 0";
+  if (!(association_gate_cm > 0 && max_point_range_cm > 0 && huber_sigmas > 0 && max_iterations > 0))
+    return "need a positive association gate, point range, Huber scale and iteration count";
+  return "";
+}
+
+std::optional<JointLayout> JointRefine(const FloorLayout& preliminary, const std::vector<Stop>& stops,
+                                       const std::vector<Motion>& motions, const JointOptions& o) {
+  const int n = static_cast<int>(preliminary.corners.size());
+  if (n < 4 || stops.empty() || motions.size() + 1 != stops.size() || !o.Check().empty()) return std::nullopt;
+
+  // Parameters: the orientation, the walls' offsets, the stops' poses (x, y, phi).
+  const Eigen::Vector2d w0 = preliminary.corners[1] - preliminary.corners[0];
+  double theta = std::atan2(w0.y(), w0.x());
+  std::vector<double> d(n);
+  for (int k = 0; k < n; ++k) d[k] = Normal(theta, k).dot(preliminary.corners[k]);
+  std::vector<std::array<double, 3>> pose(stops.size());
+  for (size_t s = 0; s < stops.size(); ++s)
+    pose[s] = {stops[s].pose.translation.x(), stops[s].pose.translation.y(), stops[s].pose.rotation_rad};
+
+  ceres::Problem problem;
+  JointLayout out;
+  std::vector<int> per_wall(n, 0);
+  std::vector<std::vector<std::pair<int, Eigen::Vector2d>>> used(n);  // (stop, point) per wall
+  for (size_t s = 0; s < stops.size(); ++s) {
+    for (const Eigen::Vector2d& p : stops[s].points_in_vcs) {
+      if (p.norm() > o.max_point_range_cm) continue;
+      const int k = Associate(stops[s].pose(p), preliminary.corners, o.association_gate_cm);
+      if (k < 0) continue;
+      const double sigma = o.point_sigma_cm + o.point_sigma_per_m_cm * p.norm() / 100.0;
+      problem.AddResidualBlock(new ceres::AutoDiffCostFunction<PointOnWall, 1, 1, 1, 3>(new PointOnWall{p, k, sigma}),
+                               new ceres::HuberLoss(o.huber_sigmas), &theta, &d[k], pose[s].data());
+      ++per_wall[k];
+      used[k].push_back({static_cast<int>(s), p});
+    }
+  }
+  for (int k = 0; k < n; ++k)
+    if (per_wall[k] < 2) return std::nullopt;  // a wall nothing was associated with
+  for (size_t s = 0; s + 1 < stops.size(); ++s) {
+    const Motion& m = motions[s];
+    const double sigma_t = o.distance_sigma_fraction * m.distance_cm + o.distance_sigma_floor_cm;
+    const double heading = o.heading_sigma_deg_per_sqrt_m * kDeg * std::sqrt(m.distance_cm / 100.0);
+    const double turn = o.turn_sigma_fraction * m.turned_rad;
+    const double sigma_phi = std::sqrt(heading * heading + turn * turn + 2.0 * std::pow(o.turn_sigma_deg * kDeg, 2));
+    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<Odometry, 3, 3, 3>(
+                                 new Odometry{m.relative.translation, m.relative.rotation_rad, sigma_t, sigma_phi}),
+                             nullptr, pose[s].data(), pose[s + 1].data());
+  }
+  problem.SetParameterBlockConstant(pose[0].data());  // stop 0 defines the GCS
+
+  ceres::Solver::Options options;
+  options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
+  options.max_num_iterations = o.max_iterations;
+  options.logging_type = ceres::SILENT;
+  ceres::Solver::Summary summary;
+  ceres::Solve(options, &problem, &summary);
+  if (!summary.IsSolutionUsable()) return std::nullopt;
+  out.converged = summary.termination_type == ceres::CONVERGENCE;
+  out.final_cost = summary.final_cost;
+
+  // The layout of the refined lines: corner k where walls k - 1 and k meet.
+  FloorLayout& l = out.layout;
+  l.optimizer = "joint";
+  l.ceiling_height_cm = preliminary.ceiling_height_cm;
+  l.openings = preliminary.openings;
+  for (int k = 0; k < n; ++k) {
+    const int j = (k + n - 1) % n;
+    Eigen::Matrix2d a;
+    a.row(0) = Normal(theta, j).transpose();
+    a.row(1) = Normal(theta, k).transpose();
+    l.corners.push_back(a.inverse() * Eigen::Vector2d(d[j], d[k]));
+  }
+  // Each wall's length is the distance between its neighbours' parallel lines, |d_k-1 + d_k+1|
+  // (n_k+1 = -n_k-1): its variance from the offsets' covariance.
+  ceres::Covariance::Options cov_options;
+  cov_options.algorithm_type = ceres::DENSE_SVD;
+  cov_options.null_space_rank = -1;
+  ceres::Covariance covariance(cov_options);
+  std::vector<std::pair<const double*, const double*>> blocks;
+  for (int k = 0; k < n; ++k) {
+    blocks.emplace_back(&d[k], &d[k]);
+    blocks.emplace_back(&d[(k + n - 1) % n], &d[(k + 1) % n]);
+  }
+  const bool have_cov = covariance.Compute(blocks, &problem);
+  for (int k = 0; k < n; ++k) {
+    WallEstimate w;
+    w.length_cm = (l.corners[(k + 1) % n] - l.corners[k]).norm();
+    w.points = per_wall[k];
+    double sum2 = 0.0;
+    for (const auto& [s, p] : used[k]) {
+      const double c = std::cos(pose[s][2]), sn = std::sin(pose[s][2]);
+      const Eigen::Vector2d q(c * p.x() - sn * p.y() + pose[s][0], sn * p.x() + c * p.y() + pose[s][1]);
+      sum2 += std::pow(Normal(theta, k).dot(q) - d[k], 2);
+    }
+    w.rms_cm = std::sqrt(sum2 / per_wall[k]);
+    if (have_cov) {
+      const int a = (k + n - 1) % n, b = (k + 1) % n;
+      double va = 0, vb = 0, cab = 0;
+      covariance.GetCovarianceBlock(&d[a], &d[a], &va);
+      covariance.GetCovarianceBlock(&d[b], &d[b], &vb);
+      covariance.GetCovarianceBlock(&d[a], &d[b], &cab);
+      const double var = va + vb + 2.0 * cab;
+      if (var >= 0) w.sigma_cm = std::sqrt(var);
+    }
+    l.walls.push_back(w);
+    l.perimeter_cm += w.length_cm;
+    out.observations += per_wall[k];
+  }
+  l.area_cm2 = std::abs(geometry::SignedArea(l.corners));
+  for (const auto& p : pose) out.poses.push_back(geometry::Pose2{Eigen::Vector2d(p[0], p[1]), p[2]});
+  return out;
+}
+
+}  // namespace omnihouse::layout

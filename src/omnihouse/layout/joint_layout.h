@@ -1,0 +1,73 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// The default floor-layout optimizer (`--optimizer joint`, issue 5 §1, beyond the thesis): one
+// least-squares refinement (Ceres) of a single Manhattan orientation, every wall's offset and
+// every survey pose, from all floor points of every stop (each associated with a wall of the
+// preliminary layout, robust loss), with the odometry between stops as priors. The loop closure
+// is in the data: the start wall is seen again at the end.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "omnihouse/geometry/pose2.h"
+#include "omnihouse/layout/floor_layout.h"
+
+namespace omnihouse::layout {
+
+// One stop of the survey: the pose the survey believed (GCS from VCS) and every floor point it
+// located there, in the VCS.
+struct Stop {
+  geometry::Pose2 pose;
+  std::vector<Eigen::Vector2d> points_in_vcs;
+};
+
+// The odometry between stop k and k + 1: the relative pose the commanded motion predicts (drift
+// corrected, VCS_k from VCS_k+1) and the amounts that set its uncertainty.
+struct Motion {
+  geometry::Pose2 relative;
+  double distance_cm = 0.0;   // driven straight
+  double turned_rad = 0.0;    // turned on the spot, in absolute value, summed
+};
+
+struct JointOptions {
+  // The odometer's noise (1 sigma): the simulated robot's slip model, docs/simulator.md.
+  double distance_sigma_fraction = 0.005;
+  double distance_sigma_floor_cm = 0.2;
+  double heading_sigma_deg_per_sqrt_m = 0.3;
+  double turn_sigma_fraction = 0.005;
+  double turn_sigma_deg = 0.1;
+  // A floor point's noise grows with its range from the mast: sigma = base + per_m * range.
+  double point_sigma_cm = 0.3;
+  double point_sigma_per_m_cm = 0.5;
+  // Points farther than this from the preliminary layout's nearest wall, or beyond this range
+  // from the vehicle, are not used (cm). Measured on the shared rooms, 3 seeds: up to 120 cm the
+  // perimeter is within 0.063 %; with points to 180 cm within 0.153 %, to 300 cm 0.218 %: farther
+  // floor points carry a systematic error of the calibration (they come out nearer), which
+  // shrinks the room.
+  double association_gate_cm = 12.0;
+  double max_point_range_cm = 120.0;
+  double huber_sigmas = 2.0;  // the robust loss's scale, in sigmas
+  int max_iterations = 100;
+
+  std::string Check() const;
+};
+
+struct JointLayout {
+  FloorLayout layout;          // corners, walls (with sigma), perimeter, area; optimizer "joint"
+  std::vector<geometry::Pose2> poses;  // the refined stop poses
+  int observations = 0;        // floor points used
+  double final_cost = 0.0;
+  bool converged = false;
+};
+
+// Refines `preliminary` (counter-clockwise walls, e.g. ThesisFloorLayout's) with the stops and
+// the motions between them (motions.size() == stops.size() - 1). Stop 0's pose is held fixed (it
+// defines the GCS). nullopt for inconsistent input or a failed solve.
+std::optional<JointLayout> JointRefine(const FloorLayout& preliminary, const std::vector<Stop>& stops,
+                                       const std::vector<Motion>& motions, const JointOptions& options = {});
+
+}  // namespace omnihouse::layout
