@@ -165,7 +165,12 @@ check "survey prints no progress lines into a pipe" bash -c "! grep -q \$'\\r' '
 check "the session holds one line per cycle" bash -c "[ \$(wc -l < '$tmp/survey/session/cycles.jsonl') -ge 30 ]"
 check "the session holds the image pairs" [ -s "$tmp/survey/session/images/cycle-0000.lower.png" ]
 check "the session holds the rig used" contains "$tmp/survey/session/rig.json" "omnihouse.rig/1"
-check "survey writes the floor layout (Alg. 5.1)" contains "$tmp/survey/layout.json" '"format": *"omnihouse.layout/1"'
+check "survey writes the floor layout" contains "$tmp/survey/layout.json" '"optimizer": *"joint"'
+"$bin" rebuild --session "$tmp/survey/session" --out "$tmp/rebuilt" >"$tmp/rebuild.log" 2>&1; code=$?
+check "rebuild from the session exits 0" [ "$code" -eq 0 ]
+check "rebuild gives the same layout.json as the survey that recorded it" cmp -s "$tmp/survey/layout.json" "$tmp/rebuilt/layout.json"
+"$bin" rebuild --session "$tmp/survey/session" --out "$tmp/rebuilt-thesis" --optimizer thesis >/dev/null 2>&1
+check "rebuild --optimizer thesis writes Alg. 5.1's layout" contains "$tmp/rebuilt-thesis/layout.json" '"optimizer": *"thesis"'
 if [ -n "${OMNIHOUSE_SHARED_DIR:-}" ] && [ -f "$OMNIHOUSE_SHARED_DIR/rooms/thesis-lab.json" ]; then
   "$bin" evaluate --room "$OMNIHOUSE_SHARED_DIR/rooms/thesis-lab.json" --layout "$tmp/survey/layout.json" >"$tmp/seval.log" 2>&1; code=$?
   check "evaluate of the survey's layout against thesis-lab matches its 8 walls" bash -c "[ $code -eq 0 ] && grep -q '8 walls matched' '$tmp/seval.log'"

@@ -8,6 +8,7 @@
 #include "omnihouse/cli/evaluate_command.h"
 #include "omnihouse/cli/exit_codes.h"
 #include "omnihouse/cli/gen_room_command.h"
+#include "omnihouse/cli/rebuild_command.h"
 #include "omnihouse/cli/render_command.h"
 #include "omnihouse/cli/survey_command.h"
 
@@ -24,6 +25,7 @@ int main(int argc, char** argv) {
   AddGenRoomCommand(app, exit_code);
   AddRenderCommand(app, exit_code);
   AddSurveyCommand(app, exit_code);
+  AddRebuildCommand(app, exit_code);
 
   try {
     app.parse(argc, argv);

@@ -18,14 +18,11 @@
 #include "omnihouse/cli/calibrate_command.h"
 #include "omnihouse/cli/default_room.h"
 #include "omnihouse/cli/exit_codes.h"
-#include "omnihouse/io/layout_file.h"
+#include "omnihouse/cli/layout_stage.h"
 #include "omnihouse/io/recorded_session.h"
 #include "omnihouse/io/rig_file.h"
 #include "omnihouse/io/room_file.h"
 #include "omnihouse/io/session_file.h"
-#include "omnihouse/layout/floor_layout.h"
-#include "omnihouse/layout/joint_layout.h"
-#include "omnihouse/layout/survey_stops.h"
 #include "omnihouse/navigation/perception.h"
 #include "omnihouse/navigation/survey.h"
 #include "omnihouse/sim/renderer.h"
@@ -191,29 +188,10 @@ int Run(const SurveyArgs& args) {
   if (!summary.sink_error.empty()) return Fail(kExitJobFailed, "the session could not be written: " + summary.sink_error);
 
   const bool back = summary.stop == navigation::StopReason::kBackAtStart;
-  // Stage 2: the floor layout from WallData (Alg. 5.1), refined jointly with every stop's points
-  // and the odometry (the default), once the loop is closed.
+  // Stage 2, once the loop is closed.
   if (back) {
-    auto floor = layout::ThesisFloorLayout(summary.wall_data);
-    if (!floor) return Fail(kExitJobFailed, "the floor layout could not be built from the walls found");
-    std::string how = "Alg. 5.1";
-    if (args.optimizer == "joint") {
-      const layout::SurveyStops in = layout::StopsFromCycles(cycles, rig.drift, rig.rig.l_bias_cm);
-      const auto joint = layout::JointRefine(*floor, in.stops, in.motions);
-      if (!joint) return Fail(kExitJobFailed, "the joint refinement of the floor layout failed");
-      floor = joint->layout;
-      how = fmt::format("joint refinement of Alg. 5.1's layout, {} floor points", joint->observations);
-    }
-    const std::string layout_path = (fs::path(out) / "layout.json").string();
-    if (const auto w = io::WriteLayoutFile(layout_path, *floor); !w) return Fail(kExitJobFailed, w.error());
-    std::cout << "Floor layout (" << how << "), wall lengths in cm:";
-    for (const layout::WallEstimate& w : floor->walls) {
-      std::cout << fmt::format(" {:.1f}", w.length_cm);
-      if (w.sigma_cm) std::cout << fmt::format(" ± {:.1f}", *w.sigma_cm);
-      std::cout << (&w == &floor->walls.back() ? "" : ",");
-    }
-    std::cout << fmt::format("\nPerimeter {:.1f} cm, area {:.2f} m2, written to {}.\n", floor->perimeter_cm,
-                             floor->area_cm2 / 1e4, layout_path);
+    if (const int code = BuildFloorLayout(summary, cycles, rig, args.optimizer, out, "omnihouse survey"); code != kExitOk)
+      return code;
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   std::cout << fmt::format(

@@ -1,0 +1,80 @@
+// SPDX-License-Identifier: MIT
+#include "omnihouse/cli/rebuild_command.h"
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <spdlog/fmt/fmt.h>
+
+#include "omnihouse/cli/exit_codes.h"
+#include "omnihouse/cli/layout_stage.h"
+#include "omnihouse/io/recorded_session.h"
+#include "omnihouse/io/session_file.h"
+#include "omnihouse/navigation/perception.h"
+#include "omnihouse/navigation/survey.h"
+
+namespace omnihouse::cli {
+namespace {
+
+struct RebuildArgs {
+  std::string session;
+  std::string out = "out";
+  std::string optimizer = "joint";
+};
+
+int Fail(int code, const std::string& message) {
+  std::cerr << "omnihouse rebuild: " << message << "\n";
+  return code;
+}
+
+// The recorded session replayed through the same survey loop (its images, its commands; the rig it
+// used), so WallData and every cycle come out as the survey had them, then the later stages.
+int Run(const RebuildArgs& args) {
+  auto session = io::ReadSession(args.session);
+  if (!session) return Fail(kExitBadInput, session.error());
+  const io::RigFile& rig = session->rig;
+  if (!rig.lower_table) return Fail(kExitBadInput, args.session + "/rig.json: the rig has no lower camera table");
+  const navigation::BodyBox body{rig.vehicle.length_cm, rig.vehicle.width_cm, rig.vehicle.height_cm};
+  const navigation::Perception perception(*rig.lower_table, rig.rig, body, navigation::PerceptionOptions{});
+  navigation::SurveyOptions options;
+  options.drift = rig.drift;
+  navigation::SurveyLoop loop(perception, options);
+  io::RecordedVehicle vehicle(*session);
+  io::RecordedCameraPair cameras(*session);
+  std::vector<navigation::CycleRecord> cycles;
+  const navigation::SurveySummary summary =
+      navigation::RunSurvey(loop, vehicle, cameras, [&](const navigation::CycleRecord& r, const robot::ImagePair&) {
+        cycles.push_back(r);
+        return std::string();
+      });
+  if (!cameras.problem().empty()) return Fail(kExitBadInput, cameras.problem());
+  if (!vehicle.problem().empty()) return Fail(kExitBadInput, vehicle.problem());
+  std::cout << fmt::format("Replayed {} recorded cycles from {}: {} walls.\n", cycles.size(), args.session, summary.walls);
+  if (summary.stop != navigation::StopReason::kBackAtStart)
+    return Fail(kExitJobFailed, fmt::format("the recorded survey did not close its loop ({}): no floor layout",
+                                            navigation::StopReasonName(summary.stop)));
+  std::error_code ec;
+  std::filesystem::create_directories(args.out, ec);
+  return BuildFloorLayout(summary, cycles, rig, args.optimizer, args.out, "omnihouse rebuild");
+}
+
+}  // namespace
+
+void AddRebuildCommand(CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<RebuildArgs>();
+  CLI::App* cmd = app.add_subcommand("rebuild", "Rebuild the layout offline from a recorded survey session");
+  cmd->add_option("--session", args->session, "The session folder a survey recorded (e.g. out/session)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  cmd->add_option("--out", args->out, "Output folder for layout.json")->capture_default_str();
+  cmd->add_option("--optimizer", args->optimizer, "Floor-layout optimizer: joint (default) or thesis (Alg. 5.1)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"joint", "thesis"}));
+  cmd->footer("Example:\n  omnihouse rebuild --session out/session --out out/rebuilt");
+  cmd->callback([args, &exit_code] { exit_code = Run(*args); });
+}
+
+}  // namespace omnihouse::cli
