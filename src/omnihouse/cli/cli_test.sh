@@ -171,6 +171,10 @@ check "rebuild from the session exits 0" [ "$code" -eq 0 ]
 check "rebuild gives the same layout.json as the survey that recorded it" cmp -s "$tmp/survey/layout.json" "$tmp/rebuilt/layout.json"
 "$bin" rebuild --session "$tmp/survey/session" --out "$tmp/rebuilt-thesis" --optimizer thesis >/dev/null 2>&1
 check "rebuild --optimizer thesis writes Alg. 5.1's layout" contains "$tmp/rebuilt-thesis/layout.json" '"optimizer": *"thesis"'
+"$bin" experiment --rig "$tmp/survey/rig-calibrated.json" --runs 2 --out "$tmp/exp" >"$tmp/exp.log" 2>&1; code=$?
+check "experiment --runs 2 exits 0" [ "$code" -eq 0 ]
+check "experiment writes Table 6.1 for both optimizers" \
+  bash -c "grep -q '2 of 2 surveys closed their loop' '$tmp/exp/experiment-thesis-lab.md' && grep -q '^| thesis (Alg. 5.1) |' '$tmp/exp/experiment-thesis-lab.md' && grep -q '^| joint |' '$tmp/exp/experiment-thesis-lab.md'"
 if [ -n "${OMNIHOUSE_SHARED_DIR:-}" ] && [ -f "$OMNIHOUSE_SHARED_DIR/rooms/thesis-lab.json" ]; then
   "$bin" evaluate --room "$OMNIHOUSE_SHARED_DIR/rooms/thesis-lab.json" --layout "$tmp/survey/layout.json" >"$tmp/seval.log" 2>&1; code=$?
   check "evaluate of the survey's layout against thesis-lab matches its 8 walls" bash -c "[ $code -eq 0 ] && grep -q '8 walls matched' '$tmp/seval.log'"

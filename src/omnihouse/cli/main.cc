@@ -7,6 +7,7 @@
 #include "omnihouse/cli/calibrate_command.h"
 #include "omnihouse/cli/evaluate_command.h"
 #include "omnihouse/cli/exit_codes.h"
+#include "omnihouse/cli/experiment_command.h"
 #include "omnihouse/cli/gen_room_command.h"
 #include "omnihouse/cli/rebuild_command.h"
 #include "omnihouse/cli/render_command.h"
@@ -26,6 +27,7 @@ int main(int argc, char** argv) {
   AddRenderCommand(app, exit_code);
   AddSurveyCommand(app, exit_code);
   AddRebuildCommand(app, exit_code);
+  AddExperimentCommand(app, exit_code);
 
   try {
     app.parse(argc, argv);
