@@ -72,6 +72,12 @@ Result<std::string> ReadTextFile(const std::string& path);
 // sees half a file. An empty string on success, else "<path>: <reason>".
 std::string WriteTextFile(const std::string& path, const std::string& text);
 
+// Writes `doc` (as FormatJson lays it out) to `path` once `reread(text, path)`, the file's own
+// reader, accepts the text, so that every written file reads back; otherwise the reader's message
+// as "cannot write <message>", and nothing is written.
+template <typename T, typename Reread>
+Result<bool> WriteReadableJson(const std::string& path, const Json& doc, Reread&& reread);
+
 // Formats `value` for people: objects one key per line, any object or array that fits in
 // `width` columns on one line, long arrays of numbers wrapped. Doubles are written as the
 // shortest decimal that reads back exactly (integral ones without ".0"); non-finite ones as null.
@@ -171,5 +177,14 @@ class ObjectFields {
   std::string path_;
   std::vector<std::string> known_;
 };
+
+template <typename T, typename Reread>
+Result<bool> WriteReadableJson(const std::string& path, const Json& doc, Reread&& reread) {
+  const std::string text = FormatJson(doc);
+  Result<T> check = reread(text, path);
+  if (!check) return Result<bool>::Error("cannot write " + check.error());
+  if (const std::string e = WriteTextFile(path, text); !e.empty()) return Result<bool>::Error(e);
+  return true;
+}
 
 }  // namespace omnihouse::io

@@ -205,12 +205,9 @@ Result<bool> WriteLayoutFile(const std::string& path, const FloorLayout& layout)
     if (const std::optional<std::string> problem = NonFiniteField(layout)) {
       return Result<bool>::Error("cannot write " + path + ": " + *problem);
     }
-    const std::string text = FormatJson(LayoutJson(layout));
-    // Refuse what the reader would refuse, so that every written file reads back.
-    Result<FloorLayout> check = ParseLayoutFile(text, path);
-    if (!check) return Result<bool>::Error("cannot write " + check.error());
-    if (const std::string e = WriteTextFile(path, text); !e.empty()) return Result<bool>::Error(e);
-    return true;
+    return WriteReadableJson<FloorLayout>(path, LayoutJson(layout), [](std::string_view text, const std::string& source) {
+      return ParseLayoutFile(text, source);
+    });
   } catch (const std::exception& e) {
     return Result<bool>::Error("cannot write " + path + ": " + e.what());
   }

@@ -146,12 +146,9 @@ Result<bool> WriteRoomFile(const std::string& path, const sim::Room& room, const
     if (const std::optional<sim::RoomProblem> problem = sim::ValidateRoom(room, footprint)) {
       return Result<bool>::Error("cannot write " + path + ": " + problem->field + ": " + problem->message);
     }
-    const std::string text = FormatJson(RoomJson(room));
-    // Refuse what the reader would refuse, so that every written file reads back.
-    Result<sim::Room> check = ParseRoomFile(text, path, footprint);
-    if (!check) return Result<bool>::Error("cannot write " + check.error());
-    if (const std::string e = WriteTextFile(path, text); !e.empty()) return Result<bool>::Error(e);
-    return true;
+    return WriteReadableJson<sim::Room>(path, RoomJson(room), [&](std::string_view text, const std::string& source) {
+      return ParseRoomFile(text, source, footprint);
+    });
   } catch (const std::exception& e) {
     return Result<bool>::Error("cannot write " + path + ": " + e.what());
   }
