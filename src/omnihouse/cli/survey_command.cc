@@ -85,7 +85,7 @@ int Run(const SurveyArgs& args) {
 
   // The room and seed: from the arguments, or from the interrupted session's simulation record.
   std::optional<io::Session> previous;
-  std::string room_text, room_source;
+  std::string room_source;
   unsigned seed = args.seed;
   if (resuming) {
     auto read = io::ReadSession(session_dir);
