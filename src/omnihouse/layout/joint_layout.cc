@@ -151,8 +151,7 @@ std::optional<JointLayout> JointRefine(const FloorLayout& preliminary, const std
   // Each wall's length is the distance between its neighbours' parallel lines, |d_k-1 + d_k+1|
   // (n_k+1 = -n_k-1): its variance from the offsets' covariance.
   ceres::Covariance::Options cov_options;
-  cov_options.algorithm_type = ceres::DENSE_SVD;
-  cov_options.null_space_rank = -1;
+  cov_options.algorithm_type = ceres::SPARSE_QR;  // the problem is sparse and of full rank (stop 0 is fixed)
   ceres::Covariance covariance(cov_options);
   std::vector<std::pair<const double*, const double*>> blocks;
   for (int k = 0; k < n; ++k) {
