@@ -166,6 +166,7 @@ check "the session holds one line per cycle" bash -c "[ \$(wc -l < '$tmp/survey/
 check "the session holds the image pairs" [ -s "$tmp/survey/session/images/cycle-0000.lower.png" ]
 check "the session holds the rig used" contains "$tmp/survey/session/rig.json" "omnihouse.rig/1"
 check "survey writes the floor layout" contains "$tmp/survey/layout.json" '"optimizer": *"joint"'
+check "survey writes the dimensioned floor plan" bash -c "grep -q '<svg ' '$tmp/survey/floorplan.svg' && [ \$(grep -c '<text' '$tmp/survey/floorplan.svg') -ge 8 ]"
 "$bin" rebuild --session "$tmp/survey/session" --out "$tmp/rebuilt" >"$tmp/rebuild.log" 2>&1; code=$?
 check "rebuild from the session exits 0" [ "$code" -eq 0 ]
 check "rebuild gives the same layout.json as the survey that recorded it" cmp -s "$tmp/survey/layout.json" "$tmp/rebuilt/layout.json"

@@ -7,6 +7,7 @@
 #include <spdlog/fmt/fmt.h>
 
 #include "omnihouse/cli/exit_codes.h"
+#include "omnihouse/io/floorplan_svg.h"
 #include "omnihouse/io/layout_file.h"
 #include "omnihouse/layout/floor_layout.h"
 #include "omnihouse/layout/joint_layout.h"
@@ -33,14 +34,16 @@ int BuildFloorLayout(const navigation::SurveySummary& summary, const std::vector
   }
   const std::string layout_path = (std::filesystem::path(out_dir) / "layout.json").string();
   if (const auto w = io::WriteLayoutFile(layout_path, *floor); !w) return fail(w.error());
+  const std::string plan_path = (std::filesystem::path(out_dir) / "floorplan.svg").string();
+  if (const auto w = io::WriteFloorplanSvg(plan_path, *floor); !w) return fail(w.error());
   std::cout << "Floor layout (" << how << "), wall lengths in cm:";
   for (const layout::WallEstimate& w : floor->walls) {
     std::cout << fmt::format(" {:.1f}", w.length_cm);
     if (w.sigma_cm) std::cout << fmt::format(" ± {:.1f}", *w.sigma_cm);
     std::cout << (&w == &floor->walls.back() ? "" : ",");
   }
-  std::cout << fmt::format("\nPerimeter {:.1f} cm, area {:.2f} m2, written to {}.\n", floor->perimeter_cm,
-                           floor->area_cm2 / 1e4, layout_path);
+  std::cout << fmt::format("\nPerimeter {:.1f} cm, area {:.2f} m2, written to {} and the plan to {}.\n",
+                           floor->perimeter_cm, floor->area_cm2 / 1e4, layout_path, plan_path);
   return kExitOk;
 }
 

@@ -1,0 +1,62 @@
+// SPDX-License-Identifier: MIT
+#include "omnihouse/io/floorplan_svg.h"
+
+#include <cmath>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "omnihouse/io/io_test_support.h"
+
+namespace omnihouse::io {
+namespace {
+
+layout::FloorLayout Box() {
+  layout::FloorLayout l;
+  l.corners = {{0, 0}, {400, 0}, {400, 300}, {0, 300}};
+  for (const double len : {400.0, 300.0, 400.0, 300.0}) l.walls.push_back({len, 0.4, 100, 0.5});
+  l.openings.push_back({layout::OpeningEstimate::Type::kDoor, 2, 60, 85, 0, 205});
+  l.openings.push_back({layout::OpeningEstimate::Type::kWindow, 1, 80, 120, 100, 180});
+  l.optimizer = "joint";
+  return l;
+}
+
+int Count(const std::string& text, const std::string& part) {
+  int n = 0;
+  for (size_t at = text.find(part); at != std::string::npos; at = text.find(part, at + 1)) ++n;
+  return n;
+}
+
+TEST(FloorplanSvg, DrawsThePlanToScaleWithEveryDimension) {
+  const std::string svg = FloorplanSvg(Box());
+  EXPECT_EQ(svg.rfind("<svg ", 0), 0u);
+  EXPECT_CONTAINS(svg, "</svg>");
+  // 1 unit = 1 cm with 80 cm margins: 560 x 460.
+  EXPECT_CONTAINS(svg, R"(viewBox="0 0 560.0 460.0")");
+  EXPECT_EQ(Count(svg, "400.0 ± 0.4 cm"), 2);
+  EXPECT_EQ(Count(svg, "300.0 ± 0.4 cm"), 2);
+  EXPECT_EQ(Count(svg, "class=\"door\""), 1);
+  EXPECT_EQ(Count(svg, "class=\"window\""), 1);
+  EXPECT_CONTAINS(svg, "door 85.0 cm, 0-205 cm high");
+  EXPECT_CONTAINS(svg, "window 120.0 cm, 100-180 cm high");
+  // North up: the GCS corner (0, 300) is at the page's top left inside the margin.
+  EXPECT_CONTAINS(svg, "80.0,80.0 ");
+  EXPECT_CONTAINS(svg, "80.0,380.0 ");
+}
+
+TEST(FloorplanSvg, WritesAndRefusesBrokenLayouts) {
+  testing::TempDir tmp;
+  const std::string path = (tmp.path() / "plan.svg").string();
+  ASSERT_TRUE(WriteFloorplanSvg(path, Box()));
+  const auto text = ReadTextFile(path);
+  ASSERT_TRUE(text);
+  EXPECT_EQ(*text, FloorplanSvg(Box()));
+  layout::FloorLayout bad = Box();
+  bad.corners[2].x() = std::nan("");
+  const auto refused = WriteFloorplanSvg((tmp.path() / "bad.svg").string(), bad);
+  ASSERT_FALSE(refused);
+  EXPECT_CONTAINS(refused.error(), "corners[2]");
+}
+
+}  // namespace
+}  // namespace omnihouse::io
