@@ -5,7 +5,7 @@
 set -uo pipefail
 bin="$1"
 tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+[ -n "${KEEP_TMP:-}" ] || trap 'rm -rf "$tmp"' EXIT; [ -n "${KEEP_TMP:-}" ] && echo "tmp: $tmp"
 failures=0
 passes=0
 check() {  # check <description> <condition...>

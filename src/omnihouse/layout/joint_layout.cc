@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "omnihouse/layout/joint_layout.h"
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -8,6 +9,7 @@
 
 #include <ceres/ceres.h>
 #include <Eigen/Dense>
+#include <Eigen/Sparse>
 
 #include "omnihouse/geometry/polygon.h"
 
@@ -70,6 +72,37 @@ int Associate(const Eigen::Vector2d& q, const std::vector<Eigen::Vector2d>& corn
   return inside == 1 ? best : -1;
 }
 
+// The covariance of the wall offsets d at the solution: (J'J)^-1 restricted to them, J the
+// Jacobian of every residual (robust loss applied) with respect to every free parameter (theta,
+// d, the poses but the fixed first). Empty if J'J cannot be factored.
+std::vector<std::vector<double>> OffsetCovariance(ceres::Problem& problem, double* theta, std::vector<double>& d,
+                                                  std::vector<std::array<double, 3>>& pose) {
+  ceres::Problem::EvaluateOptions eval;
+  eval.parameter_blocks.push_back(theta);
+  for (double& v : d) eval.parameter_blocks.push_back(&v);
+  for (size_t s = 1; s < pose.size(); ++s) eval.parameter_blocks.push_back(pose[s].data());
+  ceres::CRSMatrix crs;
+  if (!problem.Evaluate(eval, nullptr, nullptr, nullptr, &crs)) return {};
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(crs.values.size());
+  for (int r = 0; r < crs.num_rows; ++r)
+    for (int i = crs.rows[r]; i < crs.rows[r + 1]; ++i) entries.emplace_back(r, crs.cols[i], crs.values[i]);
+  Eigen::SparseMatrix<double> j(crs.num_rows, crs.num_cols);
+  j.setFromTriplets(entries.begin(), entries.end());
+  const Eigen::SparseMatrix<double> h = (j.transpose() * j).pruned();
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(h);
+  if (ldlt.info() != Eigen::Success) return {};
+  const int n = static_cast<int>(d.size());
+  std::vector<std::vector<double>> cov(n, std::vector<double>(n, 0.0));
+  for (int k = 0; k < n; ++k) {
+    Eigen::VectorXd e = Eigen::VectorXd::Zero(crs.num_cols);
+    e[1 + k] = 1.0;  // d_k's column: theta first, then the offsets
+    const Eigen::VectorXd x = ldlt.solve(e);
+    for (int m = 0; m < n; ++m) cov[k][m] = x[1 + m];
+  }
+  return cov;
+}
+
 }  // namespace
 
 std::string JointOptions::Check() const {
@@ -128,6 +161,10 @@ std::optional<JointLayout> JointRefine(const FloorLayout& preliminary, const std
 
   ceres::Solver::Options options;
   options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
+  // Eigen's sparse solvers, single-threaded: the same input gives the same bits on every run
+  // (`rebuild` must reproduce the survey's layout.json byte for byte; SuiteSparse through a
+  // multi-threaded BLAS does not).
+  options.sparse_linear_algebra_library_type = ceres::EIGEN_SPARSE;
   options.max_num_iterations = o.max_iterations;
   options.logging_type = ceres::SILENT;
   ceres::Solver::Summary summary;
@@ -149,16 +186,10 @@ std::optional<JointLayout> JointRefine(const FloorLayout& preliminary, const std
     l.corners.push_back(a.inverse() * Eigen::Vector2d(d[j], d[k]));
   }
   // Each wall's length is the distance between its neighbours' parallel lines, |d_k-1 + d_k+1|
-  // (n_k+1 = -n_k-1): its variance from the offsets' covariance.
-  ceres::Covariance::Options cov_options;
-  cov_options.algorithm_type = ceres::SPARSE_QR;  // the problem is sparse and of full rank (stop 0 is fixed)
-  ceres::Covariance covariance(cov_options);
-  std::vector<std::pair<const double*, const double*>> blocks;
-  for (int k = 0; k < n; ++k) {
-    blocks.emplace_back(&d[k], &d[k]);
-    blocks.emplace_back(&d[(k + n - 1) % n], &d[(k + 1) % n]);
-  }
-  const bool have_cov = covariance.Compute(blocks, &problem);
+  // (n_k+1 = -n_k-1): its variance from the offsets' covariance, the inverse of J'J at the
+  // solution. Computed here with Eigen's sparse LDL' (single-threaded, so the same bits every run:
+  // `rebuild` must reproduce the survey's layout.json byte for byte): one solve per wall offset.
+  const std::vector<std::vector<double>> offset_cov = OffsetCovariance(problem, &theta, d, pose);
   for (int k = 0; k < n; ++k) {
     WallEstimate w;
     w.length_cm = (l.corners[(k + 1) % n] - l.corners[k]).norm();
@@ -170,13 +201,9 @@ std::optional<JointLayout> JointRefine(const FloorLayout& preliminary, const std
       sum2 += std::pow(Normal(theta, k).dot(q) - d[k], 2);
     }
     w.rms_cm = std::sqrt(sum2 / per_wall[k]);
-    if (have_cov) {
+    if (!offset_cov.empty()) {
       const int a = (k + n - 1) % n, b = (k + 1) % n;
-      double va = 0, vb = 0, cab = 0;
-      covariance.GetCovarianceBlock(&d[a], &d[a], &va);
-      covariance.GetCovarianceBlock(&d[b], &d[b], &vb);
-      covariance.GetCovarianceBlock(&d[a], &d[b], &cab);
-      const double var = va + vb + 2.0 * cab;
+      const double var = offset_cov[a][a] + offset_cov[b][b] + 2.0 * offset_cov[a][b];
       if (var >= 0) w.sigma_cm = std::sqrt(var);
     }
     l.walls.push_back(w);
