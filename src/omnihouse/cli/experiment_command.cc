@@ -12,9 +12,9 @@
 
 #include <spdlog/fmt/fmt.h>
 
-#include "omnihouse/cli/calibrate_command.h"
 #include "omnihouse/cli/default_room.h"
 #include "omnihouse/cli/exit_codes.h"
+#include "omnihouse/cli/rig_setup.h"
 #include "omnihouse/eval/accuracy.h"
 #include "omnihouse/io/json_fields.h"
 #include "omnihouse/io/rig_file.h"
@@ -143,24 +143,17 @@ int Execute(const ExperimentArgs& args) {
   if (!room) return Fail(kExitBadInput, room.error());
   std::error_code ec;
   fs::create_directories(args.out, ec);
-  std::string rig_path = args.rig;
-  if (rig_path.empty()) {
-    rig_path = (fs::path(args.out) / "rig-calibrated.json").string();
-    std::cout << "Calibrating the cameras first (omnihouse calibrate --scene default --out " << rig_path << ")\n";
-    if (const int code = CalibrateSceneInto(rig_path); code != kExitOk) return code;
-  }
-  auto rig = io::ReadRigFile(rig_path);
-  if (!rig) return Fail(kExitBadInput, rig.error());
-  if (!rig->lower_table) return Fail(kExitBadInput, rig_path + ": the rig has no lower camera table");
+  io::RigFile rig;
+  std::string error;
+  if (const int code = CalibratedRig(args.rig, args.out, &rig, &error); code != kExitOk) return Fail(code, error);
   if (const auto problem = sim::ValidateRoom(*room, sim::SimulatedVehicleOptions{}.footprint))
     return Fail(kExitBadInput, (args.room.empty() ? "the built-in room" : args.room) + ": " + problem->field + ": " + problem->message);
 
-  const navigation::BodyBox body{rig->vehicle.length_cm, rig->vehicle.width_cm, rig->vehicle.height_cm};
-  const navigation::Perception perception(*rig->lower_table, rig->rig, body, navigation::PerceptionOptions{});
+  const navigation::Perception perception = SurveyPerception(rig);
   const sim::Renderer renderer(camera::Rig(io::RigFile{}.rig), sim::RenderOptions{});
   std::vector<Run> runs;
   for (int i = 0; i < args.runs; ++i) {
-    runs.push_back(SurveyOnce(*room, args.seed + i, *rig, perception, renderer));
+    runs.push_back(SurveyOnce(*room, args.seed + i, rig, perception, renderer));
     std::cout << fmt::format("run {}/{} (seed {}): {}\n", i + 1, args.runs, args.seed + i,
                              runs.back().closed ? fmt::format("thesis {:.3f} %, joint {:.3f} % mean width error",
                                                               runs.back().thesis.mean_abs_error_percent.value_or(-1),

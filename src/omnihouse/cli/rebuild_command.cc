@@ -11,6 +11,7 @@
 
 #include "omnihouse/cli/exit_codes.h"
 #include "omnihouse/cli/layout_stage.h"
+#include "omnihouse/cli/rig_setup.h"
 #include "omnihouse/io/recorded_session.h"
 #include "omnihouse/io/session_file.h"
 #include "omnihouse/navigation/perception.h"
@@ -37,8 +38,7 @@ int Run(const RebuildArgs& args) {
   if (!session) return Fail(kExitBadInput, session.error());
   const io::RigFile& rig = session->rig;
   if (!rig.lower_table) return Fail(kExitBadInput, args.session + "/rig.json: the rig has no lower camera table");
-  const navigation::BodyBox body{rig.vehicle.length_cm, rig.vehicle.width_cm, rig.vehicle.height_cm};
-  const navigation::Perception perception(*rig.lower_table, rig.rig, body, navigation::PerceptionOptions{});
+  const navigation::Perception perception = SurveyPerception(rig);
   navigation::SurveyOptions options;
   options.drift = rig.drift;
   navigation::SurveyLoop loop(perception, options);

@@ -15,10 +15,10 @@
 #include <nlohmann/json.hpp>
 #include <spdlog/fmt/fmt.h>
 
-#include "omnihouse/cli/calibrate_command.h"
 #include "omnihouse/cli/default_room.h"
 #include "omnihouse/cli/exit_codes.h"
 #include "omnihouse/cli/layout_stage.h"
+#include "omnihouse/cli/rig_setup.h"
 #include "omnihouse/io/recorded_session.h"
 #include "omnihouse/io/rig_file.h"
 #include "omnihouse/io/room_file.h"
@@ -115,17 +115,10 @@ int Run(const SurveyArgs& args) {
   if (previous) {
     rig = previous->rig;
   } else {
-    std::string rig_path = args.rig;
-    if (rig_path.empty()) {
-      rig_path = (fs::path(out) / "rig-calibrated.json").string();
-      std::cout << "Calibrating the cameras first (omnihouse calibrate --scene default --out " << rig_path << ")\n";
-      if (const int code = CalibrateSceneInto(rig_path); code != kExitOk) return code;
-    }
-    auto read = io::ReadRigFile(rig_path);
-    if (!read) return Fail(kExitBadInput, read.error());
-    rig = std::move(*read);
+    std::string error;
+    if (const int code = CalibratedRig(args.rig, out, &rig, &error); code != kExitOk) return Fail(code, error);
   }
-  if (!rig.lower_table) return Fail(kExitBadInput, "the rig has no lower camera table: calibrate it first");
+  if (!rig.lower_table) return Fail(kExitBadInput, session_dir + "/rig.json: the rig has no lower camera table");
 
   // The simulated robot: the built-in hardware (DESIGN.md's physical defaults) in the room. The
   // survey gets only the calibration, never this.
@@ -138,8 +131,7 @@ int Run(const SurveyArgs& args) {
   sim::SimulatedCameraPairOptions camera_options;
   camera_options.seed = seed;
 
-  navigation::BodyBox body{rig.vehicle.length_cm, rig.vehicle.width_cm, rig.vehicle.height_cm};
-  const navigation::Perception perception(*rig.lower_table, rig.rig, body, navigation::PerceptionOptions{});
+  const navigation::Perception perception = SurveyPerception(rig);
   navigation::SurveyOptions options;
   options.drift = rig.drift;
   navigation::SurveyLoop loop(perception, options);

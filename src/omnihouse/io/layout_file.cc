@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "omnihouse/io/json_fields.h"
+#include "omnihouse/io/opening_fields.h"
 
 namespace omnihouse::io {
 namespace {
@@ -52,15 +53,11 @@ void ReadWall(ObjectFields& f, WallEstimate* w) {
 }
 
 void ReadOpening(ObjectFields& f, int wall_count, OpeningEstimate* o) {
-  int type = 0;
-  if (f.Choice("type", {"door", "window"}, &type)) o->type = type == 0 ? OpeningEstimate::Type::kDoor : OpeningEstimate::Type::kWindow;
-  if (f.Int("wall", &o->wall) && (o->wall < 0 || o->wall >= wall_count)) {
+  o->wall = 0;
+  ReadOpeningFields(f, o);
+  if (o->wall < 0 || o->wall >= wall_count) {
     f.Fail("wall", "expected a wall index in [0, " + std::to_string(wall_count - 1) + "], got " + std::to_string(o->wall));
   }
-  f.Number("offset", &o->offset_cm);
-  f.Number("width", &o->width_cm);
-  f.Number("bottom", &o->bottom_cm);
-  f.Number("top", &o->top_cm);
   f.Finish();
 }
 
@@ -136,12 +133,7 @@ Json LayoutJson(const FloorLayout& layout) {
   j["ceiling_height"] = Nullable(layout.ceiling_height_cm);
   Json openings = Json::array();
   for (const OpeningEstimate& o : layout.openings) {
-    openings.push_back({{"type", o.type == OpeningEstimate::Type::kDoor ? "door" : "window"},
-                        {"wall", o.wall},
-                        {"offset", o.offset_cm},
-                        {"width", o.width_cm},
-                        {"bottom", o.bottom_cm},
-                        {"top", o.top_cm}});
+    openings.push_back(OpeningJson(o));
   }
   j["openings"] = std::move(openings);
   j["perimeter"] = layout.perimeter_cm;

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "omnihouse/io/json_fields.h"
+#include "omnihouse/io/opening_fields.h"
 
 namespace omnihouse::io {
 namespace {
@@ -21,13 +22,7 @@ std::array<std::pair<const char*, Eigen::Vector3d sim::Materials::*>, 6> Materia
 }
 
 void ReadOpening(ObjectFields& f, sim::Opening* o) {
-  int type = 0;
-  if (f.Choice("type", {"door", "window"}, &type)) o->type = type == 0 ? sim::Opening::Type::kDoor : sim::Opening::Type::kWindow;
-  f.Int("wall", &o->wall);
-  f.Number("offset", &o->offset_cm);
-  f.Number("width", &o->width_cm);
-  f.Number("bottom", &o->bottom_cm);
-  f.Number("top", &o->top_cm);
+  ReadOpeningFields(f, o);  // the wall index is checked by ValidateRoom
   f.Finish();
 }
 
@@ -114,12 +109,7 @@ Json RoomJson(const sim::Room& room) {
   j["materials"] = std::move(materials);
   Json openings = Json::array();
   for (const sim::Opening& o : room.openings) {
-    openings.push_back({{"type", o.type == sim::Opening::Type::kDoor ? "door" : "window"},
-                        {"wall", o.wall},
-                        {"offset", o.offset_cm},
-                        {"width", o.width_cm},
-                        {"bottom", o.bottom_cm},
-                        {"top", o.top_cm}});
+    openings.push_back(OpeningJson(o));
   }
   j["openings"] = std::move(openings);
   j["start"] = {{"x", room.start.x_cm}, {"y", room.start.y_cm}, {"heading_deg", FileDegreesFromRadians(room.start.heading_rad)}};

@@ -1,0 +1,23 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// What the commands that run a survey (survey, experiment, rebuild) share: the calibrated rig and
+// the perception built from it.
+
+#include <string>
+
+#include "omnihouse/io/rig_file.h"
+#include "omnihouse/navigation/perception.h"
+
+namespace omnihouse::cli {
+
+// The calibrated rig: read from rig_path, or, when it is empty, calibrated first from the rendered
+// scene into out_dir/rig-calibrated.json (`omnihouse calibrate --scene default`) and read back.
+// Returns the exit code; *error says what went wrong (the calibration prints its own messages).
+int CalibratedRig(const std::string& rig_path, const std::string& out_dir, io::RigFile* rig, std::string* error);
+
+// Stage 1's perception from the rig file: its lower table, the rig, the body's box; default
+// options. Precondition: rig.lower_table is set.
+navigation::Perception SurveyPerception(const io::RigFile& rig);
+
+}  // namespace omnihouse::cli
