@@ -131,14 +131,14 @@ check "gen-room without --seed exits 2" [ "$code" -eq 2 ]
 check "gen-room into a missing folder exits 2" [ "$code" -eq 2 ]
 
 # evaluate: a layout of the box 1 % long in x against box.json (when the shared data is there),
-# and bad input.
+# then the same with doors, windows, the ceiling's sigma and the mopboard, and bad input.
 if [ -f "$box" ]; then
   cat >"$tmp/box.layout.json" <<'LAYOUT'
 {"format": "omnihouse.layout/1", "units": "cm", "frame": "gcs",
  "corners": [[0, 0], [0, -404], [300, -404], [300, 0]],
  "walls": [{"length": 404, "sigma": 0.4, "points": 800, "rms": 0.5}, {"length": 300, "sigma": null, "points": 600, "rms": 0.5},
            {"length": 404, "sigma": 0.4, "points": 800, "rms": 0.5}, {"length": 300, "sigma": 0.4, "points": 600, "rms": 0.5}],
- "ceiling_height": 250, "openings": [], "perimeter": 1408, "area": 121200, "optimizer": "thesis"}
+ "ceiling_height": 250, "ceiling_sigma": null, "mopboard_height": 8, "openings": [], "perimeter": 1408, "area": 121200, "optimizer": "thesis"}
 LAYOUT
   "$bin" evaluate --room "$box" --layout "$tmp/box.layout.json" --out "$tmp/accuracy.json" >"$tmp/eval.log" 2>&1; code=$?
   check "evaluate exits 0" [ "$code" -eq 0 ]
@@ -147,6 +147,31 @@ LAYOUT
       && grep -q '2-D IoU: *0.9901' '$tmp/eval.log'"
   check "evaluate --out writes the JSON report" \
     bash -c "grep -q '\"format\": *\"omnihouse.accuracy/1\"' '$tmp/accuracy.json' && grep -q '\"walls_matched\": *true' '$tmp/accuracy.json'"
+  check "evaluate of a layout without openings: both of the box's missed, none claimed wrongly" \
+    bash -c "grep -q 'recall 0.000, precision 1.000, no edges compared' '$tmp/eval.log' && grep -q '^ *1 *1 *window *missed' '$tmp/eval.log' \
+      && grep -q '3-D IoU: *0.9901' '$tmp/eval.log'"
+  # The same walls with the ceiling 1 % high (sigma 1.25 cm), the mopboard 0.5 cm low, the door 1.5 cm
+  # to the right and 1 cm low at the top, the window typed as a door and an extra window on wall 0.
+  sed -e 's/"ceiling_height": 250, "ceiling_sigma": null, "mopboard_height": 8,/"ceiling_height": 252.5, "ceiling_sigma": 1.25, "mopboard_height": 7.5,/' \
+      -e 's/"openings": \[\]/"openings": [{"type": "window", "wall": 0, "offset": 150, "width": 100, "bottom": 100, "top": 180, "sigma": null}, {"type": "door", "wall": 1, "offset": 80, "width": 120, "bottom": 100, "top": 180, "sigma": null}, {"type": "door", "wall": 2, "offset": 61.5, "width": 85, "bottom": 0, "top": 204, "sigma": {"offset": 0.5, "width": 1, "bottom": 0.25, "top": 0.5}}]/' \
+      "$tmp/box.layout.json" >"$tmp/open.layout.json"
+  "$bin" evaluate --room "$box" --layout "$tmp/open.layout.json" --out "$tmp/open.accuracy.json" >"$tmp/evalopen.log" 2>&1; code=$?
+  check "evaluate with openings exits 0" [ "$code" -eq 0 ]
+  check "evaluate prints recall, precision, the worst edge and the target" contains "$tmp/evalopen.log" \
+    "2 real, 3 in the layout, 2 matched, 1 typed right: recall 0.500, precision 0.333, worst edge 1.50 cm (target 3 cm): target not met"
+  check "evaluate prints each opening's edge errors, the mistyped one and the extra one" \
+    bash -c "grep -q '^ *0 *2 *door *2 door *+1.50 *+1.50 *+0.00 *-1.00 *+0.00$' '$tmp/evalopen.log' \
+      && grep -q '^ *1 *1 *window *1 door! *+0.00' '$tmp/evalopen.log' && grep -q 'extra in the layout: opening 0$' '$tmp/evalopen.log'"
+  check "evaluate prints the 3-D IoU, the ceiling in sigmas and the mopboard" \
+    bash -c "grep -q '3-D IoU: *0.9803' '$tmp/evalopen.log' && grep -q '252.5 +- 1.25 cm estimated, +1.00 % (+2.00 sigma)' '$tmp/evalopen.log' \
+      && grep -q 'mopboard: *8.0 cm real, 7.5 cm estimated, -0.50 cm' '$tmp/evalopen.log'"
+  check "evaluate --out writes the openings, the 3-D IoU, the ceiling's sigma and the mopboard" \
+    bash -c "f='$tmp/open.accuracy.json'; grep -q '\"recall\": 0.5,' \$f && grep -q '\"precision\": 0.333' \$f \
+      && grep -q '\"max_abs_edge_error\": 1.5,' \$f && grep -q '\"target_met\": false' \$f \
+      && grep -q '\"unmatched_layout_openings\": \[0\]' \$f \
+      && grep -q '\"errors_in_sigma\": {\"offset\": 3, \"width\": 0, \"bottom\": 0, \"top\": -2}' \$f \
+      && grep -q '\"iou_3d\": {\"value\": 0.9802' \$f && grep -q '\"error_sigmas\": 2$' \$f \
+      && grep -q '\"mopboard_height\": {\"real\": 8, \"estimated\": 7.5, \"error\": -0.5' \$f"
   sed 's/, {"length": 300, "sigma": 0.4, "points": 600, "rms": 0.5}\]/]/' "$tmp/box.layout.json" >"$tmp/bad.layout.json"
   "$bin" evaluate --room "$box" --layout "$tmp/bad.layout.json" >"$tmp/evalbad.log" 2>&1; code=$?
   check "evaluate of a layout with fewer walls than corners exits 2, naming the field" \

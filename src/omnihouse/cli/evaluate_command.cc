@@ -37,6 +37,47 @@ int Fail(int code, const std::string& message) {
 
 io::Json Nullable(const std::optional<double>& x) { return x ? io::Json(*x) : io::Json(nullptr); }
 
+const char* TypeName(sim::Opening::Type t) { return t == sim::Opening::Type::kDoor ? "door" : "window"; }
+const char* TypeName(layout::OpeningEstimate::Type t) { return t == layout::OpeningEstimate::Type::kDoor ? "door" : "window"; }
+
+// One room opening and what it was matched to; every field but the room's is null when missed.
+io::Json OpeningJson(const layout::FloorLayout& layout, const eval::OpeningAccuracy& o) {
+  io::Json j = {{"room_opening", o.room_opening}, {"room_wall", o.room_wall}, {"type", TypeName(o.type)}};
+  const bool found = o.layout_opening.has_value();
+  j["layout_opening"] = found ? io::Json(*o.layout_opening) : io::Json(nullptr);
+  j["layout_wall"] = found ? io::Json(o.layout_wall) : io::Json(nullptr);
+  j["estimated_type"] = found ? io::Json(TypeName(layout.openings[*o.layout_opening].type)) : io::Json(nullptr);
+  j["type_correct"] = found ? io::Json(o.type_correct) : io::Json(nullptr);
+  j["overlap"] = found ? io::Json(o.overlap_cm) : io::Json(nullptr);
+  j["errors"] = found ? io::Json({{"left", o.left_error_cm}, {"right", o.right_error_cm}, {"bottom", o.bottom_error_cm},
+                                  {"top", o.top_error_cm}, {"width", o.width_error_cm},
+                                  {"max_abs_edge", o.max_abs_edge_error_cm}})
+                      : io::Json(nullptr);
+  j["errors_in_sigma"] = found && layout.openings[*o.layout_opening].sigma
+                             ? io::Json({{"offset", Nullable(o.offset_error_sigmas)}, {"width", Nullable(o.width_error_sigmas)},
+                                         {"bottom", Nullable(o.bottom_error_sigmas)}, {"top", Nullable(o.top_error_sigmas)}})
+                             : io::Json(nullptr);
+  return j;
+}
+
+io::Json OpeningsJson(const layout::FloorLayout& layout, const eval::AccuracyReport& r) {
+  io::Json list = io::Json::array();
+  for (const eval::OpeningAccuracy& o : r.openings) list.push_back(OpeningJson(layout, o));
+  const auto counted = [&r](int x) { return r.openings_compared ? io::Json(x) : io::Json(nullptr); };
+  return {{"real", r.openings_real},
+          {"estimated", r.openings_estimated},
+          {"recall", Nullable(r.opening_recall)},
+          {"precision", Nullable(r.opening_precision)},
+          {"compared", r.openings_compared},
+          {"matched", counted(r.openings_matched)},
+          {"typed_correctly", counted(r.openings_typed_correctly)},
+          {"max_abs_edge_error", Nullable(r.opening_max_abs_edge_error_cm)},
+          {"edge_target", r.opening_edge_target_cm},
+          {"target_met", r.openings_target_met},
+          {"room_openings", std::move(list)},
+          {"unmatched_layout_openings", r.unmatched_estimated}};
+}
+
 io::Json ReportJson(const EvaluateArgs& args, const sim::Room& room, const layout::FloorLayout& layout,
                     const eval::AccuracyReport& r) {
   io::Json walls = io::Json::array();
@@ -65,11 +106,53 @@ io::Json ReportJson(const EvaluateArgs& args, const sim::Room& room, const layou
                     {"corner_rms", Nullable(r.corner_rms_cm)}};
   j["area"] = {{"real", r.area_real_cm2}, {"estimated", r.area_estimated_cm2}, {"error_percent", r.area_error_percent}};
   j["iou_2d"] = {{"value", r.iou_2d}, {"row_spacing", r.iou_row_cm}};
+  j["iou_3d"] = {{"value", Nullable(r.iou_3d)}};
   j["ceiling_height"] = {{"real", r.ceiling_real_cm}, {"estimated", Nullable(r.ceiling_estimated_cm)},
-                         {"error", Nullable(r.ceiling_error_cm)}, {"error_percent", Nullable(r.ceiling_error_percent)}};
-  j["openings"] = {{"real", r.openings_real}, {"estimated", r.openings_estimated},
-                   {"recall", Nullable(r.opening_recall)}, {"precision", Nullable(r.opening_precision)}};
+                         {"error", Nullable(r.ceiling_error_cm)}, {"error_percent", Nullable(r.ceiling_error_percent)},
+                         {"sigma", Nullable(r.ceiling_sigma_cm)}, {"error_sigmas", Nullable(r.ceiling_error_sigmas)}};
+  j["mopboard_height"] = {{"real", r.mopboard_real_cm}, {"estimated", Nullable(r.mopboard_estimated_cm)},
+                          {"error", Nullable(r.mopboard_error_cm)}, {"error_percent", Nullable(r.mopboard_error_percent)}};
+  j["openings"] = OpeningsJson(layout, r);
   return j;
+}
+
+void PrintOpenings(const layout::FloorLayout& layout, const eval::AccuracyReport& r) {
+  if (!r.openings_compared) {
+    std::cout << fmt::format("  openings:     {} real, {} in the layout; not compared (walls not matched)\n", r.openings_real,
+                             r.openings_estimated);
+    return;
+  }
+  if (r.openings_real == 0 && r.openings_estimated == 0) {
+    std::cout << "  openings:     none in the room, none in the layout: nothing to find\n";
+    return;
+  }
+  const std::string worst = r.opening_max_abs_edge_error_cm
+                                ? fmt::format("worst edge {:.2f} cm", *r.opening_max_abs_edge_error_cm)
+                                : std::string("no edges compared");
+  std::cout << fmt::format("  openings:     {} real, {} in the layout, {} matched, {} typed right: recall {:.3f}, "
+                           "precision {:.3f}, {} (target {} cm): {}\n",
+                           r.openings_real, r.openings_estimated, r.openings_matched, r.openings_typed_correctly,
+                           *r.opening_recall, *r.opening_precision, worst, r.opening_edge_target_cm,
+                           r.openings_target_met ? "target met" : "target not met");
+  if (!r.openings.empty()) {
+    std::cout << "  opening  wall  type    found as       left cm  right cm  bottom cm  top cm  width cm\n";
+  }
+  for (const eval::OpeningAccuracy& o : r.openings) {
+    if (!o.layout_opening) {
+      std::cout << fmt::format("  {:7d}  {:4d}  {:6}  missed\n", o.room_opening, o.room_wall, TypeName(o.type));
+      continue;
+    }
+    const std::string as = fmt::format("{} {}{}", *o.layout_opening, TypeName(layout.openings[*o.layout_opening].type),
+                                       o.type_correct ? "" : "!");
+    std::cout << fmt::format("  {:7d}  {:4d}  {:6}  {:12}  {:+8.2f}  {:+8.2f}  {:+9.2f}  {:+6.2f}  {:+8.2f}\n", o.room_opening,
+                             o.room_wall, TypeName(o.type), as, o.left_error_cm, o.right_error_cm, o.bottom_error_cm,
+                             o.top_error_cm, o.width_error_cm);
+  }
+  if (!r.unmatched_estimated.empty()) {
+    std::string list;
+    for (int j : r.unmatched_estimated) list += (list.empty() ? "" : ", ") + std::to_string(j);
+    std::cout << fmt::format("  extra in the layout: opening{} {}\n", r.unmatched_estimated.size() > 1 ? "s" : "", list);
+  }
 }
 
 void PrintReport(const sim::Room& room, const layout::FloorLayout& layout, const eval::AccuracyReport& r) {
@@ -95,14 +178,24 @@ void PrintReport(const sim::Room& room, const layout::FloorLayout& layout, const
                            r.area_estimated_cm2 / 1e4, r.area_error_percent);
   if (r.corner_rms_cm) std::cout << fmt::format("  corner RMS:   {:.2f} cm after rigid alignment\n", *r.corner_rms_cm);
   std::cout << fmt::format("  2-D IoU:      {:.4f} (rows {} cm apart)\n", r.iou_2d, r.iou_row_cm);
+  if (r.iou_3d) {
+    std::cout << fmt::format("  3-D IoU:      {:.4f} (floors up to their ceilings)\n", *r.iou_3d);
+  } else {
+    std::cout << "  3-D IoU:      unknown (no ceiling height in the layout)\n";
+  }
   if (r.ceiling_estimated_cm) {
-    std::cout << fmt::format("  ceiling:      {:.1f} cm real, {:.1f} cm estimated, {:+.2f} %\n", r.ceiling_real_cm,
-                             *r.ceiling_estimated_cm, *r.ceiling_error_percent);
+    const std::string sigma = r.ceiling_sigma_cm ? fmt::format(" +- {:.2f}", *r.ceiling_sigma_cm) : "";
+    std::cout << fmt::format("  ceiling:      {:.1f} cm real, {:.1f}{} cm estimated, {:+.2f} %{}\n", r.ceiling_real_cm,
+                             *r.ceiling_estimated_cm, sigma, *r.ceiling_error_percent,
+                             r.ceiling_error_sigmas ? fmt::format(" ({:+.2f} sigma)", *r.ceiling_error_sigmas) : "");
   } else {
     std::cout << fmt::format("  ceiling:      {:.1f} cm real, unknown in the layout\n", r.ceiling_real_cm);
   }
-  std::cout << fmt::format("  openings:     {} real, {} in the layout (recall and precision not measured yet)\n",
-                           r.openings_real, r.openings_estimated);
+  if (r.mopboard_estimated_cm) {
+    std::cout << fmt::format("  mopboard:     {:.1f} cm real, {:.1f} cm estimated, {:+.2f} cm\n", r.mopboard_real_cm,
+                             *r.mopboard_estimated_cm, *r.mopboard_error_cm);
+  }
+  PrintOpenings(layout, r);
 }
 
 int Run(const EvaluateArgs& args) {
@@ -137,7 +230,8 @@ void AddEvaluateCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--out", args->out, "Also write the report as JSON (omnihouse.accuracy/1) to this file");
   cmd->footer(
       "Walls are matched cyclically (the best of every shift of the layout's corners after rigid\n"
-      "alignment); see docs/accuracy.md for what each figure means.\n"
+      "alignment), doors and windows on the matched walls by their overlap along the wall; see\n"
+      "docs/accuracy.md for what each figure means.\n"
       "Example:\n"
       "  omnihouse evaluate --room ../shared/rooms/thesis-lab.json --layout out/layout.json --out out/accuracy.json");
   cmd->callback([args, &exit_code] {

@@ -6,15 +6,18 @@
 
 #include "omnihouse/io/rig_file.h"
 #include "omnihouse/navigation/survey.h"
+#include "omnihouse/robot/omni_camera_pair.h"
 
 namespace omnihouse::cli {
 
-// Stage 2 for `survey` and `rebuild`: the floor layout from a closed survey's WallData (Alg. 5.1),
-// refined jointly with every cycle's points and the odometry when optimizer is "joint", written
-// to out_dir/layout.json and out_dir/floorplan.svg and summarized on stdout. Returns the exit code; errors go to stderr
-// prefixed with `command`.
+// Stages 2 and 3 for `survey` and `rebuild`: the floor layout from a closed survey's WallData
+// (Alg. 5.1), refined jointly with every cycle's points and the odometry when optimizer is "joint";
+// then the ceiling, the mopboard, the doors and windows from every cycle's image pair (`images`,
+// one per cycle; Stage 3 is left out, with a note, when the rig has no upper camera table).
+// Written to out_dir/layout.json, floorplan.svg, house.glb, house.obj and house.mtl, and
+// summarized on stdout. Returns the exit code; errors go to stderr prefixed with `command`.
 int BuildFloorLayout(const navigation::SurveySummary& summary, const std::vector<navigation::CycleRecord>& cycles,
-                     const io::RigFile& rig, const std::string& optimizer, const std::string& out_dir,
-                     const std::string& command);
+                     std::vector<robot::ImagePair> images, const io::RigFile& rig, const std::string& optimizer,
+                     const std::string& out_dir, const std::string& command);
 
 }  // namespace omnihouse::cli

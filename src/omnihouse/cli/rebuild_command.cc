@@ -45,9 +45,11 @@ int Run(const RebuildArgs& args) {
   io::RecordedVehicle vehicle(*session);
   io::RecordedCameraPair cameras(*session);
   std::vector<navigation::CycleRecord> cycles;
+  std::vector<robot::ImagePair> pairs;
   const navigation::SurveySummary summary =
-      navigation::RunSurvey(loop, vehicle, cameras, [&](const navigation::CycleRecord& r, const robot::ImagePair&) {
+      navigation::RunSurvey(loop, vehicle, cameras, [&](const navigation::CycleRecord& r, const robot::ImagePair& images) {
         cycles.push_back(r);
+        pairs.push_back(images);
         return std::string();
       });
   if (!cameras.problem().empty()) return Fail(kExitBadInput, cameras.problem());
@@ -58,7 +60,7 @@ int Run(const RebuildArgs& args) {
                                             navigation::StopReasonName(summary.stop)));
   std::error_code ec;
   std::filesystem::create_directories(args.out, ec);
-  return BuildFloorLayout(summary, cycles, rig, args.optimizer, args.out, "omnihouse rebuild");
+  return BuildFloorLayout(summary, cycles, std::move(pairs), rig, args.optimizer, args.out, "omnihouse rebuild");
 }
 
 }  // namespace

@@ -137,6 +137,7 @@ int Run(const SurveyArgs& args) {
   navigation::SurveyLoop loop(perception, options);
 
   std::vector<navigation::CycleRecord> cycles;  // every cycle of the survey, for the layout stage
+  std::vector<robot::ImagePair> pairs;          // and its images, for Stage 3
   // The session: started, or reopened after the replay of its recorded cycles.
   std::optional<io::SessionWriter> writer;
   if (previous) {
@@ -144,7 +145,10 @@ int Run(const SurveyArgs& args) {
     io::RecordedCameraPair recorded_cameras(session_dir, previous->cycles);
     ReplayingVehicle replaying(recorded_vehicle, vehicle);
     robot::ImagePair images;
-    for (size_t k = 0; k < previous->cycles.size(); ++k) cycles.push_back(loop.Step(replaying, recorded_cameras, &images));
+    for (size_t k = 0; k < previous->cycles.size(); ++k) {
+      cycles.push_back(loop.Step(replaying, recorded_cameras, &images));
+      pairs.push_back(images);
+    }
     if (!recorded_cameras.problem().empty()) return Fail(kExitBadInput, recorded_cameras.problem());
     if (!recorded_vehicle.problem().empty()) return Fail(kExitBadInput, recorded_vehicle.problem());
     camera_options.seed = seed + static_cast<unsigned>(previous->cycles.size());  // fresh noise from here
@@ -170,6 +174,7 @@ int Run(const SurveyArgs& args) {
   const navigation::SurveySummary summary =
       navigation::RunSurvey(loop, vehicle, cameras, [&](const navigation::CycleRecord& r, const robot::ImagePair& images) {
         cycles.push_back(r);
+        pairs.push_back(images);
         points += static_cast<int>(r.left_wall_points.size());
         bumps += r.bumped ? 1 : 0;
         Progress(r, loop, points);
@@ -182,7 +187,7 @@ int Run(const SurveyArgs& args) {
   const bool back = summary.stop == navigation::StopReason::kBackAtStart;
   // Stage 2, once the loop is closed.
   if (back) {
-    if (const int code = BuildFloorLayout(summary, cycles, rig, args.optimizer, out, "omnihouse survey"); code != kExitOk)
+    if (const int code = BuildFloorLayout(summary, cycles, std::move(pairs), rig, args.optimizer, out, "omnihouse survey"); code != kExitOk)
       return code;
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

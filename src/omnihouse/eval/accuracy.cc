@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 
 #include "omnihouse/geometry/polygon.h"
@@ -84,17 +85,110 @@ double OverlapLength(const std::vector<double>& a, const std::vector<double>& b)
   return length;
 }
 
+// error / sigma, or nullopt without a usable sigma.
+std::optional<double> InSigmas(double error, std::optional<double> sigma) {
+  if (!sigma || !(*sigma > 0)) return std::nullopt;
+  return error / *sigma;
+}
+
+// num / den, and 1 for an empty denominator: nothing to find is all found, nothing claimed is
+// nothing claimed wrongly (AccuracyReport::opening_recall).
+double VacuousRatio(int num, int den) { return den > 0 ? static_cast<double>(num) / den : 1.0; }
+
+// One estimated opening's errors against the true one it was matched to.
+void SetOpeningErrors(const sim::Opening& real, const layout::OpeningEstimate& est, OpeningAccuracy* a) {
+  a->type_correct = (est.type == layout::OpeningEstimate::Type::kDoor) == (real.type == sim::Opening::Type::kDoor);
+  a->left_error_cm = est.offset_cm - real.offset_cm;
+  a->right_error_cm = (est.offset_cm + est.width_cm) - (real.offset_cm + real.width_cm);
+  a->bottom_error_cm = est.bottom_cm - real.bottom_cm;
+  a->top_error_cm = est.top_cm - real.top_cm;
+  a->width_error_cm = est.width_cm - real.width_cm;
+  a->max_abs_edge_error_cm = std::max({std::abs(a->left_error_cm), std::abs(a->right_error_cm),
+                                       std::abs(a->bottom_error_cm), std::abs(a->top_error_cm)});
+  if (est.sigma) {
+    a->offset_error_sigmas = InSigmas(a->left_error_cm, est.sigma->offset_cm);
+    a->width_error_sigmas = InSigmas(a->width_error_cm, est.sigma->width_cm);
+    a->bottom_error_sigmas = InSigmas(a->bottom_error_cm, est.sigma->bottom_cm);
+    a->top_error_sigmas = InSigmas(a->top_error_cm, est.sigma->top_cm);
+  }
+}
+
+// Doors and windows matched on the matched walls (layout wall (k + shift) mod n is room wall k):
+// every pair on the same wall whose along-wall intervals overlap is a candidate; the largest
+// overlaps are taken first, each opening at most once.
+void CompareOpenings(const sim::Room& truth, const layout::FloorLayout& layout, int shift, double target_cm,
+                     AccuracyReport* report) {
+  const int n = truth.wall_count();
+  struct Candidate {
+    double overlap_cm;
+    int real, est;
+  };
+  std::vector<Candidate> candidates;
+  for (int i = 0; i < static_cast<int>(truth.openings.size()); ++i) {
+    const sim::Opening& r = truth.openings[i];
+    for (int j = 0; j < static_cast<int>(layout.openings.size()); ++j) {
+      const layout::OpeningEstimate& e = layout.openings[j];
+      if (e.wall < 0 || e.wall >= n || (e.wall - shift + n) % n != r.wall) continue;
+      const double overlap = std::min(r.offset_cm + r.width_cm, e.offset_cm + e.width_cm) - std::max(r.offset_cm, e.offset_cm);
+      if (overlap > 0) candidates.push_back({overlap, i, j});
+    }
+  }
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const Candidate& a, const Candidate& b) { return a.overlap_cm > b.overlap_cm; });
+
+  report->openings.resize(truth.openings.size());
+  for (size_t i = 0; i < truth.openings.size(); ++i) {
+    report->openings[i].room_opening = static_cast<int>(i);
+    report->openings[i].room_wall = truth.openings[i].wall;
+    report->openings[i].type = truth.openings[i].type;
+  }
+  std::vector<bool> est_used(layout.openings.size(), false);
+  for (const Candidate& c : candidates) {
+    OpeningAccuracy& a = report->openings[c.real];
+    if (a.layout_opening || est_used[c.est]) continue;
+    est_used[c.est] = true;
+    a.layout_opening = c.est;
+    a.layout_wall = layout.openings[c.est].wall;
+    a.overlap_cm = c.overlap_cm;
+    SetOpeningErrors(truth.openings[c.real], layout.openings[c.est], &a);
+  }
+  for (size_t j = 0; j < est_used.size(); ++j) {
+    if (!est_used[j]) report->unmatched_estimated.push_back(static_cast<int>(j));
+  }
+
+  double max_edge = -1.0;
+  for (const OpeningAccuracy& a : report->openings) {
+    if (!a.layout_opening) continue;
+    ++report->openings_matched;
+    if (a.type_correct) ++report->openings_typed_correctly;
+    max_edge = std::max(max_edge, a.max_abs_edge_error_cm);
+  }
+  if (max_edge >= 0) report->opening_max_abs_edge_error_cm = max_edge;
+  report->opening_recall = VacuousRatio(report->openings_typed_correctly, report->openings_real);
+  report->opening_precision = VacuousRatio(report->openings_typed_correctly, report->openings_estimated);
+  report->openings_target_met = *report->opening_recall == 1.0 && *report->opening_precision == 1.0 &&
+                                report->opening_max_abs_edge_error_cm.value_or(0.0) <= target_cm;
+}
+
 }  // namespace
 
 std::string EvaluateOptions::Check() const {
   if (!(iou_row_cm > 0 && std::isfinite(iou_row_cm))) return "iou_row_cm must be positive and finite";
   if (room_from_gcs_guess && !(room_from_gcs_guess->translation.allFinite() && std::isfinite(room_from_gcs_guess->rotation_rad)))
     return "room_from_gcs_guess must be finite";
+  if (!(opening_edge_target_cm >= 0 && std::isfinite(opening_edge_target_cm)))
+    return "opening_edge_target_cm must be non-negative and finite";
   return {};
 }
 
-double PolygonIou(const std::vector<Vector2d>& a, const std::vector<Vector2d>& b, double row_cm) {
-  if (a.size() < 3 && b.size() < 3) return 0.0;
+double PolygonOverlap::Iou() const {
+  const double uni = area_a + area_b - intersection;
+  return uni > 0 ? intersection / uni : 0.0;
+}
+
+PolygonOverlap PolygonOverlapAreas(const std::vector<Vector2d>& a, const std::vector<Vector2d>& b, double row_cm) {
+  PolygonOverlap overlap;
+  if (a.size() < 3 && b.size() < 3) return overlap;
   double y_min = std::numeric_limits<double>::infinity(), y_max = -y_min;
   for (const auto* polygon : {&a, &b}) {
     if (polygon->size() < 3) continue;
@@ -103,21 +197,27 @@ double PolygonIou(const std::vector<Vector2d>& a, const std::vector<Vector2d>& b
       y_max = std::max(y_max, p.y());
     }
   }
-  if (!(y_max > y_min)) return 0.0;
+  if (!(y_max > y_min)) return overlap;
   const long rows = std::max(1L, static_cast<long>(std::ceil((y_max - y_min) / row_cm)));
   const double dy = (y_max - y_min) / static_cast<double>(rows);
   std::vector<double> xa, xb;
-  double inter = 0.0, area_a = 0.0, area_b = 0.0;
   for (long r = 0; r < rows; ++r) {
     const double y = y_min + (static_cast<double>(r) + 0.5) * dy;
     if (a.size() >= 3) RowCrossings(a, y, &xa); else xa.clear();
     if (b.size() >= 3) RowCrossings(b, y, &xb); else xb.clear();
-    area_a += IntervalsLength(xa);
-    area_b += IntervalsLength(xb);
-    inter += OverlapLength(xa, xb);
+    overlap.area_a += IntervalsLength(xa);
+    overlap.area_b += IntervalsLength(xb);
+    overlap.intersection += OverlapLength(xa, xb);
   }
-  const double uni = area_a + area_b - inter;
-  return uni > 0 ? inter / uni : 0.0;
+  // Each row's lengths stand for a strip dy high.
+  overlap.area_a *= dy;
+  overlap.area_b *= dy;
+  overlap.intersection *= dy;
+  return overlap;
+}
+
+double PolygonIou(const std::vector<Vector2d>& a, const std::vector<Vector2d>& b, double row_cm) {
+  return PolygonOverlapAreas(a, b, row_cm).Iou();
 }
 
 AccuracyReport Evaluate(const sim::Room& truth, const layout::FloorLayout& layout, const EvaluateOptions& options) {
@@ -188,16 +288,35 @@ AccuracyReport Evaluate(const sim::Room& truth, const layout::FloorLayout& layou
   placed.reserve(layout.corners.size());
   for (const Vector2d& p : layout.corners) placed.push_back(report.room_from_gcs(p));
   report.iou_row_cm = options.iou_row_cm;
-  report.iou_2d = PolygonIou(truth.corners, placed, options.iou_row_cm);
+  const PolygonOverlap floor = PolygonOverlapAreas(truth.corners, placed, options.iou_row_cm);
+  report.iou_2d = floor.Iou();
 
   report.ceiling_real_cm = truth.ceiling_height_cm;
   if (layout.ceiling_height_cm) {
     report.ceiling_estimated_cm = *layout.ceiling_height_cm;
     report.ceiling_error_cm = *layout.ceiling_height_cm - truth.ceiling_height_cm;
     report.ceiling_error_percent = Percent(*report.ceiling_error_cm, truth.ceiling_height_cm);
+    report.ceiling_error_sigmas = InSigmas(*report.ceiling_error_cm, layout.ceiling_sigma_cm);
+    // Two prisms standing on the same floor share the overlap of their floors up to the lower ceiling.
+    const double h_r = truth.ceiling_height_cm, h_e = *layout.ceiling_height_cm;
+    const double shared = floor.intersection * std::min(h_r, h_e);
+    const double uni = floor.area_a * h_r + floor.area_b * h_e - shared;
+    report.iou_3d = uni > 0 ? shared / uni : 0.0;
   }
+  report.ceiling_sigma_cm = layout.ceiling_sigma_cm;
+
+  report.mopboard_real_cm = truth.mopboard_height_cm;
+  if (layout.mopboard_height_cm) {
+    report.mopboard_estimated_cm = *layout.mopboard_height_cm;
+    report.mopboard_error_cm = *layout.mopboard_height_cm - truth.mopboard_height_cm;
+    report.mopboard_error_percent = Percent(*report.mopboard_error_cm, truth.mopboard_height_cm);
+  }
+
   report.openings_real = static_cast<int>(truth.openings.size());
   report.openings_estimated = static_cast<int>(layout.openings.size());
+  report.opening_edge_target_cm = options.opening_edge_target_cm;
+  report.openings_compared = report.walls_matched;
+  if (report.openings_compared) CompareOpenings(truth, layout, report.shift, options.opening_edge_target_cm, &report);
   return report;
 }
 

@@ -12,8 +12,9 @@ omnihouse_add_library(io
     recorded_session.cc
     layout_file.cc
     floorplan_svg.cc
+    house_model.cc
   PUBLIC_DEPS omnihouse_camera omnihouse_odometry omnihouse_sim omnihouse_robot omnihouse_navigation omnihouse_layout
-  PRIVATE_DEPS nlohmann_json::nlohmann_json opencv_imgcodecs spdlog::spdlog
+  PRIVATE_DEPS nlohmann_json::nlohmann_json opencv_imgcodecs spdlog::spdlog TinyGLTF::TinyGLTF
 )
 omnihouse_add_test(io corners_file_test DEPS nlohmann_json::nlohmann_json)
 omnihouse_add_test(io json_fields_test DEPS nlohmann_json::nlohmann_json)
@@ -25,3 +26,4 @@ omnihouse_add_test(io layout_file_test DEPS nlohmann_json::nlohmann_json)
 omnihouse_add_test(io session_file_test DEPS nlohmann_json::nlohmann_json opencv_imgcodecs)
 omnihouse_add_test(io session_replay_test DEPS nlohmann_json::nlohmann_json)
 omnihouse_add_test(io floorplan_svg_test DEPS nlohmann_json::nlohmann_json)
+omnihouse_add_test(io house_model_test DEPS nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF)

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <sstream>
 
 #include <spdlog/fmt/fmt.h>
@@ -85,9 +86,16 @@ std::string FloorplanSvg(const layout::FloorLayout& layout, const FloorplanOptio
     svg << fmt::format(R"(  <g class="{}"><line x1="{:.1f}" y1="{:.1f}" x2="{:.1f}" y2="{:.1f}"/></g>)", door ? "door" : "window",
                        ps.x(), ps.y(), pe.x(), pe.y())
         << "\n";
+    // Inside the room, chained on one line: the offset from corner k to the near edge, then the
+    // width (each ± its sigma when the detector gives one).
+    const std::optional<double> width_sigma = w.sigma ? std::optional(w.sigma->width_cm) : std::nullopt;
+    const std::optional<double> offset_sigma = w.sigma ? std::optional(w.sigma->offset_cm) : std::nullopt;
     Dimension(svg, page, e, s, o.dimension_offset_cm * 0.5,
-              fmt::format("{} {:.1f} cm, {:.0f}-{:.0f} cm high", door ? "door" : "window", w.width_cm, w.bottom_cm, w.top_cm),
+              fmt::format("{} {}, {:.0f}-{:.0f} cm high", door ? "door" : "window", Label(w.width_cm, width_sigma), w.bottom_cm, w.top_cm),
               o.font_cm * 0.8, "dim opening");
+    if (w.offset_cm >= 0.05) {  // an opening in its corner (offset 0.0) needs none
+      Dimension(svg, page, s, a, o.dimension_offset_cm * 0.5, Label(w.offset_cm, offset_sigma), o.font_cm * 0.8, "dim opening-offset");
+    }
   }
   svg << "</svg>\n";
   return svg.str();

@@ -3,7 +3,9 @@
 
 // floorplan.svg: the floor layout drawn to scale (1 SVG unit = 1 cm, north up: +y of the GCS
 // points up the page) with every wall's length dimensioned outside it, and doors (green) and
-// windows (yellow, as the thesis' Fig. 6.7) on their walls with their widths.
+// windows (yellow, as the thesis' Fig. 6.7) on their walls, each dimensioned inside the room on
+// one line: its offset from its wall's corner k to its near edge, then its width and heights (with
+// ± their sigma when the layout has one).
 
 #include <string>
 

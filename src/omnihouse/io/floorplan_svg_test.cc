@@ -15,8 +15,8 @@ layout::FloorLayout Box() {
   layout::FloorLayout l;
   l.corners = {{0, 0}, {400, 0}, {400, 300}, {0, 300}};
   for (const double len : {400.0, 300.0, 400.0, 300.0}) l.walls.push_back({len, 0.4, 100, 0.5});
-  l.openings.push_back({layout::OpeningEstimate::Type::kDoor, 2, 60, 85, 0, 205});
-  l.openings.push_back({layout::OpeningEstimate::Type::kWindow, 1, 80, 120, 100, 180});
+  l.openings.push_back({layout::OpeningEstimate::Type::kDoor, 2, 60, 85, 0, 205, std::nullopt});
+  l.openings.push_back({layout::OpeningEstimate::Type::kWindow, 1, 80, 120, 100, 180, std::nullopt});
   l.optimizer = "joint";
   return l;
 }
@@ -42,6 +42,27 @@ TEST(FloorplanSvg, DrawsThePlanToScaleWithEveryDimension) {
   // North up: the GCS corner (0, 300) is at the page's top left inside the margin.
   EXPECT_CONTAINS(svg, "80.0,80.0 ");
   EXPECT_CONTAINS(svg, "80.0,380.0 ");
+}
+
+// Every door and window has its width and its offset from its wall's corner dimensioned, chained
+// on one line inside the room.
+TEST(FloorplanSvg, DimensionsEveryOpeningsOffsetAndWidth) {
+  layout::FloorLayout l = Box();
+  l.openings[0].sigma = layout::OpeningEstimate::Sigma{1.5, 0.8, 0, 1};
+  l.openings.push_back({layout::OpeningEstimate::Type::kWindow, 0, 0, 100, 90, 180, std::nullopt});  // in corner 0
+  const std::string svg = FloorplanSvg(l);
+  EXPECT_EQ(Count(svg, "class=\"dim opening\""), 3);
+  EXPECT_EQ(Count(svg, "class=\"dim opening-offset\""), 2);  // none for the window in its corner
+  EXPECT_CONTAINS(svg, "door 85.0 ± 0.8 cm, 0-205 cm high");
+  EXPECT_CONTAINS(svg, ">60.0 ± 1.5 cm</text>");
+  EXPECT_CONTAINS(svg, ">80.0 cm</text>");
+  EXPECT_CONTAINS(svg, "window 100.0 cm, 90-180 cm high");
+  // The door's offset: from its near edge (340, 300) to corner 2 (400, 300), 17.5 cm inside; the
+  // width runs on from the far edge (255, 300) to the near one.
+  EXPECT_CONTAINS(svg, R"(<g class="dim opening-offset"><line x1="420.0" y1="97.5" x2="480.0" y2="97.5"/>)");
+  EXPECT_CONTAINS(svg, R"(<g class="dim opening"><line x1="335.0" y1="97.5" x2="420.0" y2="97.5"/>)");
+  // The window on wall 1: from (400, 80) to corner 1 (400, 0).
+  EXPECT_CONTAINS(svg, R"(<g class="dim opening-offset"><line x1="462.5" y1="300.0" x2="462.5" y2="380.0"/>)");
 }
 
 TEST(FloorplanSvg, WritesAndRefusesBrokenLayouts) {

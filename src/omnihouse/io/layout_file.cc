@@ -52,12 +52,36 @@ void ReadWall(ObjectFields& f, WallEstimate* w) {
   f.Finish();
 }
 
+// An opening's "sigma": {"offset", "width", "bottom", "top"} (each a non-negative 1-sigma in cm),
+// or null when the detector gives none.
+void ReadOpeningSigma(ObjectFields& f, std::optional<OpeningEstimate::Sigma>* out) {
+  constexpr std::string_view kWhat = "an object {\"offset\", \"width\", \"bottom\", \"top\"} of 1-sigma uncertainties in cm, or null";
+  const Json* v = f.Get("sigma", kWhat);
+  if (v == nullptr) return;
+  if (v->is_null()) {
+    out->reset();
+    return;
+  }
+  if (!v->is_object()) {
+    f.Fail("sigma", "expected " + std::string(kWhat) + ", got " + DescribeJson(*v));
+    return;
+  }
+  ObjectFields s(f.reader(), *v, f.PathOf("sigma"));
+  OpeningEstimate::Sigma sigma;
+  NonNegative(s, "offset", "1-sigma offset uncertainty in cm", &sigma.offset_cm);
+  NonNegative(s, "width", "1-sigma width uncertainty in cm", &sigma.width_cm);
+  NonNegative(s, "bottom", "1-sigma bottom uncertainty in cm", &sigma.bottom_cm);
+  NonNegative(s, "top", "1-sigma top uncertainty in cm", &sigma.top_cm);
+  if (s.Finish()) *out = sigma;
+}
+
 void ReadOpening(ObjectFields& f, int wall_count, OpeningEstimate* o) {
   o->wall = 0;
   ReadOpeningFields(f, o);
   if (o->wall < 0 || o->wall >= wall_count) {
     f.Fail("wall", "expected a wall index in [0, " + std::to_string(wall_count - 1) + "], got " + std::to_string(o->wall));
   }
+  ReadOpeningSigma(f, &o->sigma);
   f.Finish();
 }
 
@@ -96,7 +120,16 @@ Result<FloorLayout> ParseLayoutDocument(const Json& doc, const std::string& sour
       *layout.ceiling_height_cm <= 0) {
     root.Fail("ceiling_height", "expected a positive height in cm or null, got " + FormatNumber(*layout.ceiling_height_cm));
   }
-  if (const Json* list = root.Array("openings", "an array of openings {\"type\", \"wall\", \"offset\", \"width\", \"bottom\", \"top\"}")) {
+  if (NullableNumber(root, "ceiling_sigma", &layout.ceiling_sigma_cm) && layout.ceiling_sigma_cm &&
+      *layout.ceiling_sigma_cm < 0) {
+    root.Fail("ceiling_sigma", "expected a non-negative 1-sigma height uncertainty in cm or null, got " +
+                                   FormatNumber(*layout.ceiling_sigma_cm));
+  }
+  if (NullableNumber(root, "mopboard_height", &layout.mopboard_height_cm) && layout.mopboard_height_cm &&
+      *layout.mopboard_height_cm <= 0) {
+    root.Fail("mopboard_height", "expected a positive height in cm or null, got " + FormatNumber(*layout.mopboard_height_cm));
+  }
+  if (const Json* list = root.Array("openings", "an array of openings {\"type\", \"wall\", \"offset\", \"width\", \"bottom\", \"top\", \"sigma\"}")) {
     const int wall_count = static_cast<int>(layout.walls.size());
     for (size_t k = 0; k < list->size() && reader.ok(); ++k) {
       ObjectFields f(reader, (*list)[k], ElementPath(root.PathOf("openings"), k));
@@ -131,9 +164,15 @@ Json LayoutJson(const FloorLayout& layout) {
   }
   j["walls"] = std::move(walls);
   j["ceiling_height"] = Nullable(layout.ceiling_height_cm);
+  j["ceiling_sigma"] = Nullable(layout.ceiling_sigma_cm);
+  j["mopboard_height"] = Nullable(layout.mopboard_height_cm);
   Json openings = Json::array();
   for (const OpeningEstimate& o : layout.openings) {
-    openings.push_back(OpeningJson(o));
+    Json opening = OpeningJson(o);
+    opening["sigma"] = o.sigma ? Json{{"offset", o.sigma->offset_cm}, {"width", o.sigma->width_cm},
+                                      {"bottom", o.sigma->bottom_cm}, {"top", o.sigma->top_cm}}
+                               : Json(nullptr);
+    openings.push_back(std::move(opening));
   }
   j["openings"] = std::move(openings);
   j["perimeter"] = layout.perimeter_cm;
@@ -163,15 +202,27 @@ std::optional<std::string> NonFiniteField(const FloorLayout& layout) {
     }
     if (auto e = bad(KeyPath(path, "rms"), w.rms_cm)) return e;
   }
-  if (layout.ceiling_height_cm) {
-    if (auto e = bad("ceiling_height", *layout.ceiling_height_cm)) return e;
+  for (const auto& [key, x] : {std::pair{"ceiling_height", &layout.ceiling_height_cm}, std::pair{"ceiling_sigma", &layout.ceiling_sigma_cm},
+                               std::pair{"mopboard_height", &layout.mopboard_height_cm}}) {
+    if (*x) {
+      if (auto e = bad(key, **x)) return e;
+    }
   }
+  // The four numbers of an opening, or of its sigma, under their keys.
+  auto bad_four = [&bad](const std::string& path, double offset, double width, double bottom, double top) {
+    std::optional<std::string> e;
+    for (const auto& [key, x] : {std::pair{"offset", offset}, std::pair{"width", width}, std::pair{"bottom", bottom}, std::pair{"top", top}}) {
+      if (!e) e = bad(KeyPath(path, key), x);
+    }
+    return e;
+  };
   for (size_t k = 0; k < layout.openings.size(); ++k) {
     const OpeningEstimate& o = layout.openings[k];
     const std::string path = ElementPath("openings", k);
-    for (const auto& [key, x] : {std::pair{"offset", o.offset_cm}, std::pair{"width", o.width_cm},
-                                 std::pair{"bottom", o.bottom_cm}, std::pair{"top", o.top_cm}}) {
-      if (auto e = bad(KeyPath(path, key), x)) return e;
+    if (auto e = bad_four(path, o.offset_cm, o.width_cm, o.bottom_cm, o.top_cm)) return e;
+    if (o.sigma) {
+      const OpeningEstimate::Sigma& s = *o.sigma;
+      if (auto e = bad_four(KeyPath(path, "sigma"), s.offset_cm, s.width_cm, s.bottom_cm, s.top_cm)) return e;
     }
   }
   if (auto e = bad("perimeter", layout.perimeter_cm)) return e;

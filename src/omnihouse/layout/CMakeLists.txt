@@ -4,8 +4,13 @@ omnihouse_add_library(layout
     floor_layout.cc
     joint_layout.cc
     survey_stops.cc
-  PUBLIC_DEPS omnihouse_geometry omnihouse_odometry omnihouse_navigation Eigen3::Eigen
+    house_mesh.cc
+    wall_images.cc
+    house_layout.cc
+  PUBLIC_DEPS omnihouse_geometry omnihouse_camera omnihouse_odometry omnihouse_navigation Eigen3::Eigen ${OpenCV_LIBS}
   PRIVATE_DEPS Ceres::ceres
 )
 omnihouse_add_test(layout floor_layout_test)
 omnihouse_add_test(layout survey_layout_test DEPS omnihouse_navigation omnihouse_sim)
+omnihouse_add_test(layout house_layout_test DEPS omnihouse_navigation omnihouse_sim omnihouse_eval)
+omnihouse_add_test(layout house_mesh_test)

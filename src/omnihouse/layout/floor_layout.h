@@ -27,6 +27,11 @@ struct OpeningEstimate {
   Type type = Type::kDoor;
   int wall = 0;
   double offset_cm = 0.0, width_cm = 0.0, bottom_cm = 0.0, top_cm = 0.0;
+  // 1-sigma uncertainties of the four numbers above, cm, when the detector gives them.
+  struct Sigma {
+    double offset_cm = 0.0, width_cm = 0.0, bottom_cm = 0.0, top_cm = 0.0;
+  };
+  std::optional<Sigma> sigma;
 };
 
 // The result of a survey, in the survey's GCS (origin at the start position, §3.1.1).
@@ -34,6 +39,8 @@ struct FloorLayout {
   std::vector<Eigen::Vector2d> corners;  // counter-clockwise
   std::vector<WallEstimate> walls;       // walls[k] from corners[k] to corners[k + 1]
   std::optional<double> ceiling_height_cm;
+  std::optional<double> ceiling_sigma_cm;    // 1-sigma of ceiling_height_cm
+  std::optional<double> mopboard_height_cm;  // measured from the lower images, or the configured constant
   std::vector<OpeningEstimate> openings;
   double perimeter_cm = 0.0;
   double area_cm2 = 0.0;

@@ -63,7 +63,8 @@ using CycleObserver = std::function<void(const navigation::CycleRecord&, const g
 inline SimulatedSurvey RunSimulatedSurvey(const sim::Room& room, std::uint32_t seed,
                                           const navigation::SurveyOptions& options = {},
                                           const CycleObserver& observe = nullptr,
-                                          const navigation::PerceptionOptions& perception_options = {}) {
+                                          const navigation::PerceptionOptions& perception_options = {},
+                                          std::vector<robot::ImagePair>* images = nullptr) {
   const CalibratedRig& cal = SceneCalibratedRig();
   const navigation::Perception perception(cal.lower_table, cal.rig, navigation::BodyBox{}, perception_options);
   sim::SimulatedVehicleOptions vehicle_options;
@@ -76,7 +77,8 @@ inline SimulatedSurvey RunSimulatedSurvey(const sim::Room& room, std::uint32_t s
   navigation::SurveyLoop loop(perception, options);
   SimulatedSurvey out;
   geometry::Pose2 room_at_capture = vehicle.TruePose();
-  out.summary = navigation::RunSurvey(loop, vehicle, cameras, [&](const navigation::CycleRecord& r, const robot::ImagePair&) {
+  out.summary = navigation::RunSurvey(loop, vehicle, cameras, [&](const navigation::CycleRecord& r, const robot::ImagePair& pair) {
+    if (images) images->push_back(pair);
     if (observe) observe(r, vehicle.RoomFromGcs().Inverse() * room_at_capture, vehicle);
     room_at_capture = vehicle.TruePose();
     return std::string();

@@ -2,6 +2,8 @@
 omnihouse_add_library(vision
   SOURCES
     mopboard_detector.cc
+    wall_objects.cc
   PUBLIC_DEPS omnihouse_geometry omnihouse_camera ${OpenCV_LIBS}
 )
 omnihouse_add_test(vision mopboard_detector_test DEPS omnihouse_sim ${OpenCV_LIBS})
+omnihouse_add_test(vision wall_objects_test)

@@ -1,0 +1,518 @@
+// SPDX-License-Identifier: MIT
+#include "omnihouse/layout/house_layout.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <numeric>
+
+#include <opencv2/imgproc.hpp>
+
+namespace omnihouse::layout {
+namespace {
+
+using camera::CameraId;
+
+double Median(std::vector<double> v) {
+  if (v.empty()) return std::nan("");
+  const size_t h = v.size() / 2;
+  std::nth_element(v.begin(), v.begin() + h, v.end());
+  const double hi = v[h];
+  if (v.size() % 2) return hi;
+  return 0.5 * (hi + *std::max_element(v.begin(), v.begin() + h));
+}
+
+// The median absolute deviation from the median, scaled to a normal sigma.
+double RobustSigma(const std::vector<double>& v) {
+  if (v.size() < 2) return 0.0;
+  const double m = Median(v);
+  std::vector<double> d;
+  for (double x : v) d.push_back(std::abs(x - m));
+  return 1.4826 * Median(d);
+}
+
+double Percentile(std::vector<float>& v, double q) {
+  if (v.empty()) return std::nan("");
+  const size_t k = std::min(v.size() - 1, static_cast<size_t>(q * (v.size() - 1) + 0.5));
+  std::nth_element(v.begin(), v.begin() + k, v.end());
+  return v[k];
+}
+
+// A wall image read bottom-up: j = 0 is the lowest row.
+struct Column {
+  const WallImage* w;
+  int c;
+  int rows() const { return w->gray.rows; }
+  float g(int j) const { return w->gray.at<float>(w->gray.rows - 1 - j, c); }
+  bool valid(int j) const { return j >= 0 && j < rows() && !std::isnan(g(j)); }
+  int stop(int j) const { return w->stop.at<int>(w->gray.rows - 1 - j, c); }
+  float cm_per_px(int j) const { return w->cm_per_px.at<float>(w->gray.rows - 1 - j, c); }
+  double center(int j) const { return w->z0_cm + (j + 0.5) * w->step_cm; }  // height of sample j
+};
+
+int IndexOfHeight(const WallImage& w, double z) { return static_cast<int>(std::floor((z - w.z0_cm) / w.step_cm)); }
+
+// The strongest step of a column's grey level between samples j - 1 and j for j in [lo, hi]:
+// `falling` looks for bright below and dark above (the ceiling's edge), else dark below and bright
+// above (the mopboard's top). Returns the edge's height where the level crosses the middle of the
+// two sides' means, and the contrast (step over the bright side), or nullopt.
+struct Step {
+  double z_cm, contrast;
+};
+std::optional<Step> StrongestStep(const Column& col, int lo, int hi, int window, bool falling) {
+  std::optional<Step> best;
+  double best_step = 0.0;
+  int best_j = -1;
+  double best_level = 0.0;
+  for (int j = std::max(lo, window); j <= hi && j + window <= col.rows(); ++j) {
+    double below = 0.0, above = 0.0;
+    bool ok = true;
+    for (int i = 1; i <= window && ok; ++i) {
+      ok = col.valid(j - i) && col.valid(j + i - 1);
+      if (ok) below += col.g(j - i), above += col.g(j + i - 1);
+    }
+    if (!ok) continue;
+    below /= window;
+    above /= window;
+    const double step = falling ? below - above : above - below;
+    if (step > best_step) {
+      best_step = step;
+      best_j = j;
+      best_level = 0.5 * (below + above);
+      const double bright = falling ? below : above;
+      best = Step{0.0, step / std::max(1.0, bright)};
+    }
+  }
+  if (!best) return std::nullopt;
+  // The crossing of the middle level nearest the step.
+  for (int d = 0; d <= window / 2; ++d) {
+    for (const int j : {best_j - d, best_j + d}) {
+      if (!col.valid(j - 1) || !col.valid(j)) continue;
+      const double a = col.g(j - 1), b = col.g(j);
+      if ((a - best_level) * (b - best_level) <= 0 && a != b) {
+        best->z_cm = col.center(j - 1) + vision::ThresholdCrossing(a, b, best_level) * col.w->step_cm;
+        return best;
+      }
+    }
+  }
+  best->z_cm = col.center(best_j) - 0.5 * col.w->step_cm;
+  return best;
+}
+
+// Every column's edge (the ceiling's in the upper images, the mopboard's in the lower), first over
+// [z_lo, z_hi], then again within +-15 cm of the first median; the median and its uncertainty.
+struct EdgeHeight {
+  std::optional<double> z_cm, sigma_cm;
+  int columns = 0;
+};
+EdgeHeight MedianEdge(const std::vector<WallImage>& walls, double z_lo, double z_hi, int window, bool falling,
+                      double min_contrast, double pose_sigma_cm) {
+  EdgeHeight out;
+  double around = std::nan("");
+  for (int pass = 0; pass < 2; ++pass) {
+    std::vector<double> z;
+    for (const WallImage& w : walls) {
+      const double lo = pass == 0 ? z_lo : around - 15.0, hi = pass == 0 ? z_hi : around + 15.0;
+      for (int c = 0; c < w.gray.cols; ++c) {
+        const auto step = StrongestStep(Column{&w, c}, IndexOfHeight(w, lo), IndexOfHeight(w, hi), window, falling);
+        if (step && step->contrast >= min_contrast) z.push_back(step->z_cm);
+      }
+    }
+    if (z.empty()) return out;
+    around = Median(z);
+    if (pass == 1) {
+      out.z_cm = around;
+      out.columns = static_cast<int>(z.size());
+      // Neighbouring columns see the edge through the same pixels: about one in ten is independent.
+      const double n_independent = std::max(1.0, z.size() / 10.0);
+      out.sigma_cm = std::hypot(RobustSigma(z) / std::sqrt(n_independent), pose_sigma_cm);
+    }
+  }
+  return out;
+}
+
+// The reference_percentile of the valid (not NaN) values within +-half of each element of
+// `line`: computed every few elements and linear in between; 0 where none is valid.
+std::vector<float> WindowPercentiles(const std::vector<float>& line, int half, double q) {
+  const int n = static_cast<int>(line.size());
+  const int stride = 5;
+  std::vector<float> at, buffer;
+  for (int k = 0; k * stride < n + stride - 1; ++k) {
+    const int i0 = std::min(k * stride, n - 1);
+    buffer.clear();
+    for (int i = std::max(0, i0 - half); i <= std::min(n - 1, i0 + half); ++i)
+      if (!std::isnan(line[i])) buffer.push_back(line[i]);
+    at.push_back(buffer.empty() ? 0.0f : static_cast<float>(Percentile(buffer, q)));
+  }
+  std::vector<float> out(n);
+  for (int i = 0; i < n; ++i) {
+    const size_t k = i / stride;
+    const float t = static_cast<float>(i % stride) / stride;
+    out[i] = k + 1 < at.size() ? at[k] + t * (at[k + 1] - at[k]) : at[k];
+  }
+  return out;
+}
+
+// The black samples of one wall image within the band of heights [z_lo, z_hi]: the threshold from
+// the wall's brightness around each sample, then erosion and dilation (Alg. 4.1 Steps 2-4).
+struct Binarized {
+  cv::Mat black;      // CV_8U, 1 black, in the wall image's rows and columns
+  cv::Mat threshold;  // CV_32F
+  int j_lo = 0, j_hi = 0;  // band, bottom-up sample indices
+};
+Binarized Binarize(const WallImage& w, double z_lo, double z_hi, const HouseLayoutOptions& o) {
+  Binarized b;
+  const int rows = w.gray.rows, cols = w.gray.cols;
+  b.j_lo = std::clamp(IndexOfHeight(w, z_lo), 0, rows - 1);
+  b.j_hi = std::clamp(IndexOfHeight(w, z_hi), 0, rows - 1);
+  b.black = cv::Mat::zeros(rows, cols, CV_8U);
+  b.threshold = cv::Mat(rows, cols, CV_32F, cv::Scalar(0));
+  if (b.j_hi <= b.j_lo) return b;
+  const int r_top = rows - 1 - b.j_hi, r_bottom = rows - 1 - b.j_lo;  // matrix rows of the band
+  const int half = std::max(1, static_cast<int>(o.reference_half_width_cm / w.step_cm));
+  // The reference along each column of the band (bottom-up), then along each row.
+  cv::Mat column_ref(rows, cols, CV_32F, cv::Scalar(0));
+  std::vector<float> line;
+  for (int c = 0; c < cols; ++c) {
+    line.clear();
+    for (int r = r_top; r <= r_bottom; ++r) line.push_back(w.gray.at<float>(r, c));
+    const std::vector<float> ref = WindowPercentiles(line, half, o.reference_percentile);
+    for (int r = r_top; r <= r_bottom; ++r) column_ref.at<float>(r, c) = ref[r - r_top];
+  }
+  for (int r = r_top; r <= r_bottom; ++r) {
+    line.assign(w.gray.ptr<float>(r), w.gray.ptr<float>(r) + cols);
+    const std::vector<float> row_ref = WindowPercentiles(line, half, o.reference_percentile);
+    for (int c = 0; c < cols; ++c) {
+      const float g = w.gray.at<float>(r, c);
+      const float t = static_cast<float>(o.threshold_fraction) * std::max(row_ref[c], column_ref.at<float>(r, c));
+      b.threshold.at<float>(r, c) = t;
+      if (!std::isnan(g) && g < t) b.black.at<uchar>(r, c) = 1;
+    }
+  }
+  const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_RECT, {3, 3});
+  cv::erode(b.black, b.black, kernel);
+  cv::dilate(b.black, b.black, kernel);
+  return b;
+}
+
+// One column's span of black samples in the band, bottom-up indices.
+struct ColumnSpan {
+  int first = 0, last = 0;
+  bool touches_bottom = false, clipped_top = false;
+  int stop = -1;
+};
+
+std::optional<ColumnSpan> ScanColumn(const WallImage& w, const Binarized& b, int c, const vision::TwoWayScanOptions& scan) {
+  const Column col{&w, c};
+  int lo = -1, hi = -1;
+  for (int j = b.j_lo; j <= b.j_hi; ++j)
+    if (col.valid(j)) {
+      if (lo < 0) lo = j;
+      hi = j;
+    }
+  if (lo < 0) return std::nullopt;
+  std::vector<std::uint8_t> line;
+  for (int j = lo; j <= hi; ++j) line.push_back(b.black.at<uchar>(w.gray.rows - 1 - j, c));
+  const auto span = vision::TwoWayScan(line, scan);
+  if (!span) return std::nullopt;
+  ColumnSpan s;
+  s.first = lo + span->first;
+  s.last = lo + span->last;
+  s.touches_bottom = s.first <= lo + 1;
+  s.clipped_top = s.last >= hi - 1 && hi < b.j_hi;
+  s.stop = col.stop((s.first + s.last) / 2);
+  return s;
+}
+
+bool Overlap(int a0, int a1, int b0, int b1) { return std::min(a1, b1) >= std::max(a0, b0); }
+
+struct Group {
+  int first_column = 0;
+  std::vector<ColumnSpan> spans;  // one per column from first_column
+  int last_column() const { return first_column + static_cast<int>(spans.size()) - 1; }
+};
+
+// An edge to a fraction of a sample along a profile through it: at(i) is the grey level i samples
+// from the coarse boundary the threshold gave (i < 0 outside the object, i >= 0 inside; NaN where
+// not seen). The edge is snapped to the strongest step within +-snap samples (a threshold on a
+// wall lit unevenly, or clipped at white, can stop short of the edge), then placed where the level
+// crosses half-way between the mean outside (3-5 samples out) and inside (3-5 samples in).
+// Returns its position in samples from the coarse boundary, positive inwards, or nullopt.
+std::optional<double> EdgeOffset(const std::function<float(int)>& at, int snap) {
+  int boundary = 0;
+  double best = 0.0;
+  for (int i = -snap; i <= snap; ++i) {
+    const float a = at(i - 1), b = at(i);
+    if (std::isnan(a) || std::isnan(b)) continue;
+    if (a - b > best) best = a - b, boundary = i;
+  }
+  if (!(best > 0.0)) return std::nullopt;
+  double outside = 0.0, inside = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    const float o = at(boundary - 4 - i), in = at(boundary + 3 + i);
+    if (std::isnan(o) || std::isnan(in)) return std::nullopt;
+    outside += o / 3.0;
+    inside += in / 3.0;
+  }
+  const double level = 0.5 * (outside + inside);
+  // The crossing nearest the snapped boundary (between samples boundary - 1 and boundary).
+  for (const int d : {0, -1, 1, -2, 2, -3}) {
+    const int i = boundary - 1 + d;
+    const float a = at(i), b = at(i + 1);
+    if (std::isnan(a) || std::isnan(b)) continue;
+    if ((a - level) * (b - level) <= 0 && a != b) return i + 0.5 + vision::ThresholdCrossing(a, b, level);
+  }
+  return std::nullopt;
+}
+
+// Measures an object from its columns' spans: each edge where the grey level crosses the threshold,
+// the median over the object's rows or columns.
+WallObject Measure(const WallImage& w, const Group& g, const HouseLayoutOptions& o) {
+  WallObject obj;
+  obj.wall = w.wall;
+  obj.camera = w.camera;
+  obj.first_column = g.first_column;
+  obj.last_column = g.last_column();
+  std::vector<double> firsts, lasts;
+  for (const ColumnSpan& s : g.spans) {
+    firsts.push_back(s.first);
+    lasts.push_back(s.last);
+    obj.touches_bottom |= s.touches_bottom;
+    obj.clipped_top |= s.clipped_top;
+    if (std::find(obj.stops.begin(), obj.stops.end(), s.stop) == obj.stops.end()) obj.stops.push_back(s.stop);
+  }
+  const int j_first = static_cast<int>(Median(firsts)), j_last = static_cast<int>(Median(lasts));
+  // Touching or clipped in most columns, not in one.
+  int touching = 0, clipped = 0;
+  for (const ColumnSpan& s : g.spans) touching += s.touches_bottom, clipped += s.clipped_top;
+  obj.touches_bottom = 2 * touching > static_cast<int>(g.spans.size());
+  obj.clipped_top = 2 * clipped > static_cast<int>(g.spans.size());
+
+  const auto gray = [&](int j, int c) { return w.gray.at<float>(w.gray.rows - 1 - j, c); };
+  const auto res = [&](int j, int c) { return w.cm_per_px.at<float>(w.gray.rows - 1 - j, c); };
+  const double step = w.step_cm;
+  const int margin = 3;
+  auto sigma = [&](const std::vector<double>& v, double cm_per_px) {
+    const double stat = v.size() > 1 ? 1.2533 * RobustSigma(v) / std::sqrt(static_cast<double>(v.size())) : step;
+    return std::sqrt(stat * stat + std::pow(o.edge_sigma_px * cm_per_px, 2) + o.pose_sigma_cm * o.pose_sigma_cm);
+  };
+  const auto valid = [&](int j, int c) { return j >= 0 && j < w.gray.rows && c >= 0 && c < w.gray.cols; };
+  const auto gray_or_nan = [&](int j, int c) { return valid(j, c) ? gray(j, c) : std::nanf(""); };
+  // Left and right: along the rows inside the object; `pos` is in samples from the boundary
+  // between the object's outermost column and the next one out, positive inwards.
+  for (const bool left : {true, false}) {
+    const int c_in = left ? obj.first_column : obj.last_column;
+    const int inward = left ? 1 : -1;
+    std::vector<double> s;
+    double resolution = 0.0;
+    for (int j = j_first + margin; j <= j_last - margin; ++j) {
+      const auto pos = EdgeOffset([&](int i) { return gray_or_nan(j, c_in + inward * i); }, o.edge_snap);
+      if (!pos) continue;
+      s.push_back(w.S(c_in) - inward * 0.5 * step + inward * *pos * step);
+      resolution = std::max(resolution, static_cast<double>(res(j, c_in)));
+    }
+    const double edge = s.empty() ? w.S(c_in) - inward * 0.5 * step : Median(s);
+    (left ? obj.left_cm : obj.right_cm) = edge;
+    (left ? obj.left_sigma_cm : obj.right_sigma_cm) = sigma(s, resolution);
+  }
+  // Bottom and top: along the columns inside the object.
+  for (const bool bottom : {true, false}) {
+    const int inward = bottom ? 1 : -1;
+    std::vector<double> z;
+    double resolution = 0.0;
+    for (size_t i = margin; i + margin < g.spans.size(); ++i) {
+      const int c = g.first_column + static_cast<int>(i);
+      const int j_in = bottom ? g.spans[i].first : g.spans[i].last;
+      const auto pos = EdgeOffset([&](int k) { return gray_or_nan(j_in + inward * k, c); }, o.edge_snap);
+      if (!pos) continue;
+      const Column col{&w, c};
+      z.push_back(col.center(j_in) - inward * 0.5 * step + inward * *pos * step);
+      resolution = std::max(resolution, static_cast<double>(res(j_in, c)));
+    }
+    const Column col{&w, obj.first_column};
+    const double edge = z.empty() ? (bottom ? col.center(j_first) - 0.5 * step : col.center(j_last) + 0.5 * step) : Median(z);
+    (bottom ? obj.bottom_cm : obj.top_cm) = edge;
+    (bottom ? obj.bottom_sigma_cm : obj.top_sigma_cm) = sigma(z, resolution);
+  }
+  return obj;
+}
+
+// Steps 3-4 on one camera's wall images: the individual objects (one image each) and the
+// combined ones.
+void FindObjects(const std::vector<WallImage>& walls, double z_lo, double z_hi, const HouseLayoutOptions& o,
+                 std::vector<WallObject>* individual, std::vector<WallObject>* combined) {
+  for (const WallImage& w : walls) {
+    const Binarized b = Binarize(w, z_lo, z_hi, o);
+    std::vector<Group> singles;  // per image
+    std::optional<ColumnSpan> previous;
+    for (int c = 0; c < w.gray.cols; ++c) {
+      const std::optional<ColumnSpan> s = ScanColumn(w, b, c, o.scan);
+      if (!s) {
+        previous.reset();
+        continue;
+      }
+      const bool continues = previous && Overlap(previous->first, previous->last, s->first, s->last);
+      if (!continues || previous->stop != s->stop) singles.push_back(Group{c, {}});
+      singles.back().spans.push_back(*s);
+      previous = s;
+    }
+    // Combining: consecutive individual objects that touch and overlap in height are one.
+    std::vector<Group> merged;
+    for (const Group& g : singles) {
+      if (!merged.empty()) {
+        Group& m = merged.back();
+        const ColumnSpan& a = m.spans.back();
+        const ColumnSpan& s = g.spans.front();
+        if (m.last_column() + 1 >= g.first_column && Overlap(a.first, a.last, s.first, s.last)) {
+          m.spans.insert(m.spans.end(), g.spans.begin(), g.spans.end());
+          continue;
+        }
+      }
+      merged.push_back(g);
+    }
+    const auto big_enough = [&](const WallObject& obj) {
+      return obj.right_cm - obj.left_cm >= o.min_object_width_cm &&
+             (obj.top_cm - obj.bottom_cm >= o.min_object_height_cm || obj.clipped_top || obj.touches_bottom);
+    };
+    for (const Group& g : singles)
+      if (WallObject obj = Measure(w, g, o); big_enough(obj)) individual->push_back(std::move(obj));
+    for (const Group& g : merged)
+      if (WallObject obj = Measure(w, g, o); big_enough(obj)) combined->push_back(std::move(obj));
+  }
+}
+
+double AlongOverlap(const WallObject& a, const WallObject& b) {
+  const double overlap = std::min(a.right_cm, b.right_cm) - std::max(a.left_cm, b.left_cm);
+  const double narrower = std::min(a.right_cm - a.left_cm, b.right_cm - b.left_cm);
+  return narrower > 0 ? overlap / narrower : 0.0;
+}
+
+// Inverse-variance mean of two measurements of one edge.
+std::pair<double, double> Fuse(double a, double sa, double b, double sb) {
+  const double wa = 1.0 / (sa * sa), wb = 1.0 / (sb * sb);
+  return {(wa * a + wb * b) / (wa + wb), std::sqrt(1.0 / (wa + wb))};
+}
+
+OpeningEstimate FromObject(const WallObject& o, OpeningEstimate::Type type) {
+  OpeningEstimate e;
+  e.type = type;
+  e.wall = o.wall;
+  e.offset_cm = o.left_cm;
+  e.width_cm = o.right_cm - o.left_cm;
+  e.bottom_cm = o.bottom_cm;
+  e.top_cm = o.top_cm;
+  e.sigma = OpeningEstimate::Sigma{o.left_sigma_cm, std::hypot(o.left_sigma_cm, o.right_sigma_cm), o.bottom_sigma_cm,
+                                   o.top_sigma_cm};
+  return e;
+}
+
+}  // namespace
+
+std::string HouseLayoutOptions::Check() const {
+  if (const std::string e = images.Check(); !e.empty()) return "images." + e;
+  if (const std::string e = scan.Check(); !e.empty()) return "scan." + e;
+  if (!(threshold_fraction > 0 && threshold_fraction < 1)) return "threshold_fraction: expected in (0, 1)";
+  if (!(reference_percentile > 0 && reference_percentile <= 1)) return "reference_percentile: expected in (0, 1]";
+  if (!(reference_half_width_cm > 0)) return "reference_half_width_cm: expected > 0";
+  if (!(mopboard_height_cm > 0)) return "mopboard_height_cm: expected > 0";
+  if (!(band_margin_cm >= 0)) return "band_margin_cm: expected >= 0";
+  if (edge_window < 2) return "edge_window: expected >= 2";
+  if (edge_snap < 0) return "edge_snap: expected >= 0";
+  if (!(ceiling_systematic_sigma_cm >= 0)) return "ceiling_systematic_sigma_cm: expected >= 0";
+  if (!(min_object_width_cm >= 0 && min_object_height_cm >= 0)) return "min_object_width_cm, min_object_height_cm: expected >= 0";
+  if (!(min_match_overlap > 0 && min_match_overlap <= 1)) return "min_match_overlap: expected in (0, 1]";
+  if (!(edge_sigma_px >= 0 && pose_sigma_cm >= 0)) return "edge_sigma_px, pose_sigma_cm: expected >= 0";
+  return "";
+}
+
+HouseLayoutResult DetectHouseLayout(const FloorLayout& floor, const std::vector<StopImages>& stops, const RigViews& rig,
+                                    const HouseLayoutOptions& o) {
+  HouseLayoutResult out;
+  const std::vector<WallImage> lower = BuildWallImages(floor, stops, rig, CameraId::kLower, o.images);
+  const std::vector<WallImage> upper = BuildWallImages(floor, stops, rig, CameraId::kUpper, o.images);
+
+  // Step 2: the ceiling's edge in the upper images, the mopboard's top in the lower ones.
+  const EdgeHeight ceiling = MedianEdge(upper, o.ceiling_search_from_cm, o.images.upper_z_max_cm, o.edge_window,
+                                        /*falling=*/true, 0.1, std::hypot(o.pose_sigma_cm, o.ceiling_systematic_sigma_cm));
+  out.ceiling_cm = ceiling.z_cm;
+  out.ceiling_sigma_cm = ceiling.sigma_cm;
+  out.ceiling_columns = ceiling.columns;
+  double mopboard = o.mopboard_height_cm;
+  if (o.measure_mopboard) {
+    const EdgeHeight m = MedianEdge(lower, 1.0, 30.0, 3, /*falling=*/false, 0.3, 0.0);
+    out.mopboard_cm = m.z_cm;
+    out.mopboard_columns = m.columns;
+    if (m.z_cm) mopboard = *m.z_cm;
+  }
+
+  // Steps 3-4 in the regions between the mopboard's top and the ceiling's edge.
+  const double top = out.ceiling_cm.value_or(o.images.upper_z_max_cm) - o.band_margin_cm;
+  FindObjects(lower, mopboard + o.band_margin_cm, top, o, &out.individual_lower, &out.combined_lower);
+  FindObjects(upper, mopboard + o.band_margin_cm, top, o, &out.individual_upper, &out.combined_upper);
+
+  // Step 5, Alg. 5.3 per wall.
+  std::vector<bool> used(out.combined_lower.size(), false);
+  for (const WallObject& o2 : out.combined_upper) {
+    int match = -1;
+    double best = o.min_match_overlap;
+    for (size_t j = 0; j < out.combined_lower.size(); ++j) {
+      const WallObject& o1 = out.combined_lower[j];
+      if (used[j] || o1.wall != o2.wall) continue;
+      if (const double overlap = AlongOverlap(o1, o2); overlap >= best) best = overlap, match = static_cast<int>(j);
+    }
+    if (match < 0) {
+      out.openings.push_back(FromObject(o2, OpeningEstimate::Type::kWindow));
+      continue;
+    }
+    used[match] = true;
+    const WallObject& o1 = out.combined_lower[match];
+    if (!o1.touches_bottom) {
+      // A window seen by both cameras: its bottom from the lower, its top from the upper.
+      OpeningEstimate e = FromObject(o2, OpeningEstimate::Type::kWindow);
+      e.bottom_cm = o1.bottom_cm;
+      e.sigma->bottom_cm = o1.bottom_sigma_cm;
+      out.openings.push_back(e);
+      continue;
+    }
+    // A door: its sides from both cameras, its top from the upper, its foot on the floor.
+    const auto [left, left_sigma] = Fuse(o1.left_cm, o1.left_sigma_cm, o2.left_cm, o2.left_sigma_cm);
+    const auto [right, right_sigma] = Fuse(o1.right_cm, o1.right_sigma_cm, o2.right_cm, o2.right_sigma_cm);
+    OpeningEstimate e;
+    e.type = OpeningEstimate::Type::kDoor;
+    e.wall = o2.wall;
+    e.offset_cm = left;
+    e.width_cm = right - left;
+    e.bottom_cm = 0.0;
+    e.top_cm = o2.top_cm;
+    e.sigma = OpeningEstimate::Sigma{left_sigma, std::hypot(left_sigma, right_sigma), 0.0, o2.top_sigma_cm};
+    out.openings.push_back(e);
+  }
+  for (size_t j = 0; j < out.combined_lower.size(); ++j)
+    if (!used[j]) out.openings.push_back(FromObject(out.combined_lower[j], OpeningEstimate::Type::kWindow));
+  std::stable_sort(out.openings.begin(), out.openings.end(), [](const OpeningEstimate& a, const OpeningEstimate& b) {
+    return a.wall != b.wall ? a.wall < b.wall : a.offset_cm < b.offset_cm;
+  });
+  return out;
+}
+
+std::vector<StopImages> SurveyStopImages(const std::vector<navigation::CycleRecord>& cycles,
+                                         const std::vector<geometry::Pose2>& poses,
+                                         std::vector<robot::ImagePair> images, int wall_count) {
+  std::vector<StopImages> stops;
+  for (size_t i = 0; i < cycles.size(); ++i) {
+    const int w = cycles[i].wall_index % wall_count;
+    stops.push_back({poses.empty() ? cycles[i].pose : poses[i], std::move(images[i].lower), std::move(images[i].upper),
+                     (wall_count - w) % wall_count});
+  }
+  return stops;
+}
+
+FloorLayout WithHouseLayout(FloorLayout floor, const HouseLayoutResult& house) {
+  floor.ceiling_height_cm = house.ceiling_cm;
+  floor.ceiling_sigma_cm = house.ceiling_sigma_cm;
+  floor.mopboard_height_cm = house.mopboard_cm;
+  floor.openings = house.openings;
+  return floor;
+}
+
+}  // namespace omnihouse::layout

@@ -1,0 +1,110 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// Stage 3 (thesis §5.3): from the floor layout and every stop's image pair to the 3-D house
+// layout — the ceiling height, the mopboard height, and the doors and windows with their offsets,
+// widths, bottoms and tops and 1-sigma uncertainties.
+//
+// The pipeline, per wall of the layout and per camera:
+//   1. the wall's scanning regions, side by side (Alg. 5.2; wall_images.h);
+//   2. beyond the thesis: the ceiling's edge (the wall below it is lit by the room's lamps, the
+//      ceiling beside them is not) and the mopboard's top edge, each the median over every column
+//      of every wall; the mopboard's measured height then excludes the mopboard from the regions
+//      (the thesis' pre-defined H is the fallback);
+//   3. binarization against the wall's own brightness around each point (the thesis uses one
+//      fixed threshold; a room's lamps light its walls unevenly), erosion and dilation (Alg. 4.1
+//      Steps 1-4), and the two-way scan with the black-ratio rule on every column (§5.3.3);
+//   4. neighbouring columns with overlapping spans are one individual object of one image; the
+//      individual objects of consecutive images of the same camera are combined by position;
+//   5. Alg. 5.3: an upper object with a lower object at the same place that touches the mopboard
+//      is a door, otherwise a window; lower objects left over are windows.
+// Each edge is located to a fraction of a sample where the grey level crosses the threshold;
+// heights follow from the wall's known distance, (4.16), through the wall images' geometry.
+
+#include <optional>
+#include <vector>
+
+#include "omnihouse/layout/floor_layout.h"
+#include "omnihouse/layout/wall_images.h"
+#include "omnihouse/navigation/survey_record.h"
+#include "omnihouse/robot/omni_camera_pair.h"
+#include "omnihouse/vision/wall_objects.h"
+
+namespace omnihouse::layout {
+
+struct HouseLayoutOptions {
+  WallImageOptions images;
+  // The two-way scan on a wall image's columns (samples of images.step_cm): a boundary starts a
+  // run of 5 black samples (the thesis' 10 pixels are about 4-5 cm on a wall 75 cm away).
+  vision::TwoWayScanOptions scan{5, 0.8};
+  // A sample is black below this fraction of the wall's brightness near it: the larger of the
+  // reference_percentile of its row within +-reference_half_width_cm and of its column.
+  double threshold_fraction = 0.7;
+  double reference_percentile = 0.75;
+  double reference_half_width_cm = 100.0;
+  // Alg. 5.2's H: the mopboard height when it is not measured (or measuring fails).
+  double mopboard_height_cm = 8.0;
+  bool measure_mopboard = true;
+  double band_margin_cm = 2.0;  // kept clear of the mopboard's top and the ceiling's edge
+  // The ceiling's edge is searched above this height (cm), with this many samples each side.
+  double ceiling_search_from_cm = 150.0;
+  int edge_window = 6;
+  // Beyond the pose's share, the ceiling's height carries this much 1-sigma uncertainty: the wall
+  // below the edge is lit by the lamps beside it and clipped at white in the images, which moves
+  // the located edge up; measured +0.3..+1.0 cm on the shared rooms.
+  double ceiling_systematic_sigma_cm = 0.5;
+  // An object's edge is snapped to the strongest step of the grey level within this many samples
+  // of where the threshold put it (see EdgeOffset in the .cc).
+  int edge_snap = 20;
+  // Objects smaller than this (cm) are noise.
+  double min_object_width_cm = 10.0, min_object_height_cm = 10.0;
+  // Alg. 5.3's "similar location": the along-wall overlap over the narrower object.
+  double min_match_overlap = 0.5;
+  // The uncertainty model of an edge: this many image pixels of localization error (at the
+  // image's resolution on the wall there) and this much from the stop pose and the wall's line.
+  double edge_sigma_px = 0.5;
+  double pose_sigma_cm = 0.5;
+
+  std::string Check() const;
+};
+
+// One object found through one camera on one wall: an individual object of one image, or a
+// combination of those of consecutive images.
+struct WallObject {
+  int wall = 0;
+  camera::CameraId camera = camera::CameraId::kLower;
+  int first_column = 0, last_column = 0;
+  double left_cm = 0.0, right_cm = 0.0, bottom_cm = 0.0, top_cm = 0.0;
+  double left_sigma_cm = 0.0, right_sigma_cm = 0.0, bottom_sigma_cm = 0.0, top_sigma_cm = 0.0;
+  bool touches_bottom = false;  // its span starts at the region's bottom (the mopboard's top)
+  bool clipped_top = false;     // its span ends where the camera's view ends
+  std::vector<int> stops;       // the images it was seen in
+};
+
+struct HouseLayoutResult {
+  std::optional<double> ceiling_cm, ceiling_sigma_cm;
+  int ceiling_columns = 0;       // columns whose ceiling edge was found
+  std::optional<double> mopboard_cm;
+  int mopboard_columns = 0;
+  std::vector<WallObject> individual_lower, individual_upper;  // step 4, per image
+  std::vector<WallObject> combined_lower, combined_upper;      // step 4, combined
+  std::vector<OpeningEstimate> openings;                       // step 5, by wall then offset
+};
+
+// Precondition: options.Check() is empty. Stops without images are skipped.
+HouseLayoutResult DetectHouseLayout(const FloorLayout& floor, const std::vector<StopImages>& stops, const RigViews& rig,
+                                    const HouseLayoutOptions& options = {});
+
+// The imaging spots of a survey: cycle i at poses[i] (the joint refinement's; the record's own
+// corrected pose when `poses` is empty) with images[i] (empty images: a cycle whose capture
+// failed), following layout wall (n - w) mod n for its WallData wall w (the survey runs clockwise,
+// the layout counter-clockwise from the same wall 0). Precondition: images.size() == cycles.size()
+// and poses is empty or as long.
+std::vector<StopImages> SurveyStopImages(const std::vector<navigation::CycleRecord>& cycles,
+                                         const std::vector<geometry::Pose2>& poses,
+                                         std::vector<robot::ImagePair> images, int wall_count);
+
+// `floor` with the result's ceiling, mopboard and openings filled in.
+FloorLayout WithHouseLayout(FloorLayout floor, const HouseLayoutResult& house);
+
+}  // namespace omnihouse::layout

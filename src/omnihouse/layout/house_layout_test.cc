@@ -1,0 +1,95 @@
+// SPDX-License-Identifier: MIT
+// Stage 3: the cover ranges of Alg. 5.2, and doors, windows, the ceiling and the mopboard of
+// simulated surveys of the shared rooms against the truth.
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "omnihouse/eval/accuracy.h"
+#include "omnihouse/layout/house_layout.h"
+#include "omnihouse/layout/wall_images.h"
+#include "omnihouse/testing/shared_rooms.h"
+#include "omnihouse/testing/simulated_house.h"
+
+namespace omnihouse::layout {
+namespace {
+
+TEST(CoverRanges, SpotsSplitTheWallAtTheirMidpoints) {
+  // Spots in survey order (the survey runs along a layout wall from its end to its start).
+  const std::vector<CoverRange> r = CoverRanges(300.0, {250.0, 190.0, 130.0, 40.0});
+  ASSERT_EQ(r.size(), 4u);
+  EXPECT_DOUBLE_EQ(r[0].begin_cm, 220.0);
+  EXPECT_DOUBLE_EQ(r[0].end_cm, 300.0);  // the first spot reaches the wall's nearer end
+  EXPECT_DOUBLE_EQ(r[1].begin_cm, 160.0);
+  EXPECT_DOUBLE_EQ(r[1].end_cm, 220.0);
+  EXPECT_DOUBLE_EQ(r[2].begin_cm, 85.0);
+  EXPECT_DOUBLE_EQ(r[2].end_cm, 160.0);
+  EXPECT_DOUBLE_EQ(r[3].begin_cm, 0.0);
+  EXPECT_DOUBLE_EQ(r[3].end_cm, 85.0);
+}
+
+TEST(CoverRanges, OneSpotCoversTheWallAndRangesAreClipped) {
+  const std::vector<CoverRange> one = CoverRanges(120.0, {60.0});
+  ASSERT_EQ(one.size(), 1u);
+  EXPECT_DOUBLE_EQ(one[0].begin_cm, 0.0);
+  EXPECT_DOUBLE_EQ(one[0].end_cm, 120.0);
+  // A spot beyond the wall's end (after the turn at a corner) still leaves the range on the wall.
+  const std::vector<CoverRange> r = CoverRanges(100.0, {-30.0, 50.0, 130.0});
+  EXPECT_DOUBLE_EQ(r[0].begin_cm, 0.0);
+  EXPECT_DOUBLE_EQ(r[0].end_cm, 10.0);
+  EXPECT_DOUBLE_EQ(r[2].begin_cm, 90.0);
+  EXPECT_DOUBLE_EQ(r[2].end_cm, 100.0);
+  EXPECT_TRUE(CoverRanges(100.0, {}).empty());
+}
+
+// Issue 5's targets for doors, windows and the ceiling on the shared rooms (default noise, drift
+// and slip), 3 seeds each: every door and window found and typed right with every edge within
+// 3 cm, nothing else found, the ceiling within 1 %; beyond them the mopboard within 1 cm, and
+// each edge's error within 3 of its sigma.
+TEST(HouseLayout, DoorsWindowsCeilingAndMopboardOfTheSharedRooms) {
+  double worst_edge = 0.0, worst_ceiling = 0.0, worst_z = 0.0;
+  for (const sim::Room& room : {testing::SharedBox(), testing::SharedLRoom(), testing::SharedThesisLab()}) {
+    for (unsigned seed = 1; seed <= 3; ++seed) {
+      const std::string what = room.name + " seed " + std::to_string(seed);
+      const testing::SimulatedHouse h = testing::RunSimulatedHouse(room, seed);
+      ASSERT_TRUE(h.joint) << what;
+      const eval::AccuracyReport a = eval::Evaluate(room, h.layout);
+      ASSERT_TRUE(a.walls_matched) << what;
+      ASSERT_EQ(a.shift, 0) << what;
+      std::printf("%s: ceiling %.2f +- %.2f cm (%+.2f %%), mopboard %.2f cm, %d/%d openings typed right, %zu extra, max edge "
+                  "error %.2f cm\n",
+                  what.c_str(), h.layout.ceiling_height_cm.value_or(-1), h.layout.ceiling_sigma_cm.value_or(-1),
+                  a.ceiling_error_percent.value_or(99), h.layout.mopboard_height_cm.value_or(-1), a.openings_typed_correctly,
+                  a.openings_real, a.unmatched_estimated.size(), a.opening_max_abs_edge_error_cm.value_or(-1));
+      for (const eval::OpeningAccuracy& o : a.openings) {
+        std::printf("  opening %d: left %+.2f right %+.2f bottom %+.2f top %+.2f cm\n", o.room_opening, o.left_error_cm,
+                    o.right_error_cm, o.bottom_error_cm, o.top_error_cm);
+        EXPECT_TRUE(o.layout_opening && o.type_correct) << what << " opening " << o.room_opening;
+        EXPECT_LE(o.max_abs_edge_error_cm, 3.0) << what << " opening " << o.room_opening;
+        for (const auto& z : {o.offset_error_sigmas, o.width_error_sigmas, o.bottom_error_sigmas, o.top_error_sigmas}) {
+          if (!z) continue;
+          worst_z = std::max(worst_z, std::abs(*z));
+          EXPECT_LE(std::abs(*z), 3.0) << what << " opening " << o.room_opening;
+        }
+        worst_edge = std::max(worst_edge, o.max_abs_edge_error_cm);
+      }
+      EXPECT_TRUE(a.openings_target_met) << what;
+      EXPECT_EQ(a.openings_estimated, a.openings_real) << what;
+      ASSERT_TRUE(a.ceiling_error_percent) << what;
+      EXPECT_LE(std::abs(*a.ceiling_error_percent), 1.0) << what;
+      worst_ceiling = std::max(worst_ceiling, std::abs(*a.ceiling_error_percent));
+      ASSERT_TRUE(a.ceiling_error_sigmas) << what;
+      EXPECT_LE(std::abs(*a.ceiling_error_sigmas), 3.0) << what;
+      ASSERT_TRUE(h.layout.mopboard_height_cm) << what;
+      EXPECT_NEAR(*h.layout.mopboard_height_cm, room.mopboard_height_cm, 1.0) << what;
+    }
+  }
+  std::printf("worst opening edge error %.2f cm (%.2f sigma), worst ceiling error %.2f %%\n", worst_edge, worst_z, worst_ceiling);
+}
+
+}  // namespace
+}  // namespace omnihouse::layout

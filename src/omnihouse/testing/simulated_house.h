@@ -1,0 +1,58 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// For tests only: Stages 1-3 of a simulated survey as `omnihouse survey` runs them with the
+// default optimizer: the survey, Alg. 5.1 and the joint refinement, then the doors, windows,
+// ceiling and mopboard from every stop's image pair.
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "omnihouse/layout/floor_layout.h"
+#include "omnihouse/layout/house_layout.h"
+#include "omnihouse/layout/joint_layout.h"
+#include "omnihouse/layout/survey_stops.h"
+#include "omnihouse/navigation/perception.h"
+#include "omnihouse/testing/simulated_survey.h"
+
+namespace omnihouse::testing {
+
+struct SimulatedHouse {
+  SimulatedSurvey survey;
+  std::optional<layout::FloorLayout> thesis;  // Alg. 5.1
+  std::optional<layout::JointLayout> joint;
+  layout::HouseLayoutResult house;            // Stage 3 on the joint layout
+  layout::FloorLayout layout;                 // the joint layout with Stage 3's results
+};
+
+// The calibrated rig as Stage 3 sees it.
+inline layout::RigViews SceneRigViews() {
+  const CalibratedRig& cal = SceneCalibratedRig();
+  const navigation::Perception perception(cal.lower_table, cal.rig, navigation::BodyBox{}, navigation::PerceptionOptions{});
+  return layout::RigViews{cal.lower_table, cal.upper_table, cal.rig, perception.vehicle_mask()};
+}
+
+// nullopt-free: a failed stage leaves the later fields empty (the caller asserts on them).
+inline SimulatedHouse RunSimulatedHouse(const sim::Room& room, std::uint32_t seed,
+                                        const layout::HouseLayoutOptions& options = {}) {
+  SimulatedHouse out;
+  std::vector<navigation::CycleRecord> cycles;
+  std::vector<robot::ImagePair> images;
+  out.survey = RunSimulatedSurvey(
+      room, seed, navigation::SurveyOptions{},
+      [&](const navigation::CycleRecord& r, const geometry::Pose2&, const sim::SimulatedVehicle&) { cycles.push_back(r); },
+      {}, &images);
+  out.thesis = layout::ThesisFloorLayout(out.survey.summary.wall_data);
+  if (!out.thesis) return out;
+  const layout::SurveyStops in = layout::StopsFromCycles(cycles, odometry::ThesisDriftCurve(), camera::RigOptions{}.l_bias_cm);
+  out.joint = layout::JointRefine(*out.thesis, in.stops, in.motions);
+  if (!out.joint) return out;
+  const int n = static_cast<int>(out.joint->layout.walls.size());
+  const std::vector<layout::StopImages> stops = layout::SurveyStopImages(cycles, out.joint->poses, std::move(images), n);
+  out.house = layout::DetectHouseLayout(out.joint->layout, stops, SceneRigViews(), options);
+  out.layout = layout::WithHouseLayout(out.joint->layout, out.house);
+  return out;
+}
+
+}  // namespace omnihouse::testing
