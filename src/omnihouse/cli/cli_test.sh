@@ -192,9 +192,17 @@ check "the session holds the image pairs" [ -s "$tmp/survey/session/images/cycle
 check "the session holds the rig used" contains "$tmp/survey/session/rig.json" "omnihouse.rig/1"
 check "survey writes the floor layout" contains "$tmp/survey/layout.json" '"optimizer": *"joint"'
 check "survey writes the dimensioned floor plan" bash -c "grep -q '<svg ' '$tmp/survey/floorplan.svg' && [ \$(grep -c '<text' '$tmp/survey/floorplan.svg') -ge 8 ]"
+check "survey finds the thesis lab's door and window" \
+  bash -c "grep -q '\"type\": *\"door\"' '$tmp/survey/layout.json' && grep -q '\"type\": *\"window\"' '$tmp/survey/layout.json'"
+check "survey measures the ceiling" bash -c "grep -q '\"ceiling_height\": *2[0-9][0-9]\\.' '$tmp/survey/layout.json'"
+check "survey summary gives the ceiling, the door and the window" contains "$tmp/survey.log" "Ceiling 2[0-9.]* ± [0-9.]* cm, mopboard [0-9.]* cm; 1 door, 1 window"
+check "survey writes house.glb (glTF 2.0 binary)" bash -c "[ \"\$(head -c 4 '$tmp/survey/house.glb')\" = glTF ]"
+check "survey writes house.obj with its materials" \
+  bash -c "grep -q '^mtllib house.mtl' '$tmp/survey/house.obj' && grep -q '^o door_' '$tmp/survey/house.obj' && grep -q '^newmtl window' '$tmp/survey/house.mtl'"
 "$bin" rebuild --session "$tmp/survey/session" --out "$tmp/rebuilt" >"$tmp/rebuild.log" 2>&1; code=$?
 check "rebuild from the session exits 0" [ "$code" -eq 0 ]
 check "rebuild gives the same layout.json as the survey that recorded it" cmp -s "$tmp/survey/layout.json" "$tmp/rebuilt/layout.json"
+check "rebuild gives the same house.obj" cmp -s "$tmp/survey/house.obj" "$tmp/rebuilt/house.obj"
 "$bin" rebuild --session "$tmp/survey/session" --out "$tmp/rebuilt-thesis" --optimizer thesis >/dev/null 2>&1
 check "rebuild --optimizer thesis writes Alg. 5.1's layout" contains "$tmp/rebuilt-thesis/layout.json" '"optimizer": *"thesis"'
 "$bin" experiment --rig "$tmp/survey/rig-calibrated.json" --runs 2 --out "$tmp/exp" >"$tmp/exp.log" 2>&1; code=$?

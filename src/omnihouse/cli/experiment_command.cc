@@ -20,6 +20,7 @@
 #include "omnihouse/io/rig_file.h"
 #include "omnihouse/io/room_file.h"
 #include "omnihouse/layout/floor_layout.h"
+#include "omnihouse/layout/house_layout.h"
 #include "omnihouse/layout/joint_layout.h"
 #include "omnihouse/layout/survey_stops.h"
 #include "omnihouse/navigation/perception.h"
@@ -54,7 +55,7 @@ struct Run {
 
 // One simulated survey (no session recorded) and both layouts of it, evaluated against the room.
 Run SurveyOnce(const sim::Room& room, unsigned seed, const io::RigFile& rig, const navigation::Perception& perception,
-               const sim::Renderer& renderer) {
+               const std::optional<layout::RigViews>& views, const sim::Renderer& renderer) {
   Run run;
   run.seed = seed;
   sim::SimulatedVehicleOptions vehicle_options;
@@ -67,9 +68,11 @@ Run SurveyOnce(const sim::Room& room, unsigned seed, const io::RigFile& rig, con
   options.drift = rig.drift;
   navigation::SurveyLoop loop(perception, options);
   std::vector<navigation::CycleRecord> cycles;
+  std::vector<robot::ImagePair> images;
   const navigation::SurveySummary summary =
-      navigation::RunSurvey(loop, vehicle, cameras, [&](const navigation::CycleRecord& r, const robot::ImagePair&) {
+      navigation::RunSurvey(loop, vehicle, cameras, [&](const navigation::CycleRecord& r, const robot::ImagePair& pair) {
         cycles.push_back(r);
+        images.push_back(pair);
         return std::string();
       });
   if (summary.stop != navigation::StopReason::kBackAtStart) return run;
@@ -80,7 +83,14 @@ Run SurveyOnce(const sim::Room& room, unsigned seed, const io::RigFile& rig, con
   if (!joint) return run;
   run.closed = true;
   run.thesis = eval::Evaluate(room, *thesis);
-  run.joint = eval::Evaluate(room, joint->layout);
+  layout::FloorLayout result = joint->layout;
+  if (views) {  // Stage 3 on the joint layout
+    const int n = static_cast<int>(result.walls.size());
+    result = layout::WithHouseLayout(
+        std::move(result),
+        layout::DetectHouseLayout(joint->layout, layout::SurveyStopImages(cycles, joint->poses, std::move(images), n), *views));
+  }
+  run.joint = eval::Evaluate(room, result);
   return run;
 }
 
@@ -133,6 +143,27 @@ std::string Table(const sim::Room& room, const std::vector<Run>& runs) {
     md << fmt::format("| thesis (Alg. 5.1) | {:.3f} | {:.3f} | {:.3f} |\n", sum_t / closed, worst_t, per_t / closed);
     md << fmt::format("| joint | {:.3f} | {:.3f} | {:.3f} |\n", sum_j / closed, worst_j, per_j / closed);
     md << "| the thesis' own (Table 6.1, real robot) | 2.745 | 13.4 | 0.21 |\n";
+    md << "\nDoors, windows and the ceiling (Stage 3 on the joint layout): per run the room's openings found and "
+          "typed right, the layout's openings matched to none, the largest error of any matched opening's edge "
+          "(left, right, bottom, top), and the ceiling height's error.\n\n";
+    md << "| run | openings typed right | extra | worst edge cm | ceiling cm | ceiling err % |\n|---|---|---|---|---|---|\n";
+    int all_found = 0;
+    double worst_edge = 0, worst_ceiling = 0;
+    for (const Run& r : runs) {
+      if (!r.closed || !r.joint.walls_matched) continue;
+      const eval::AccuracyReport& a = r.joint;
+      md << fmt::format("| {} | {} of {} | {} | {} | {} | {} |\n", &r - &runs[0] + 1, a.openings_typed_correctly,
+                        a.openings_real, a.unmatched_estimated.size(),
+                        a.opening_max_abs_edge_error_cm ? fmt::format("{:.2f}", *a.opening_max_abs_edge_error_cm) : "—",
+                        a.ceiling_estimated_cm ? fmt::format("{:.1f}", *a.ceiling_estimated_cm) : "—",
+                        a.ceiling_error_percent ? fmt::format("{:+.2f}", *a.ceiling_error_percent) : "—");
+      all_found += a.openings_target_met;
+      worst_edge = std::max(worst_edge, a.opening_max_abs_edge_error_cm.value_or(0.0));
+      worst_ceiling = std::max(worst_ceiling, std::abs(a.ceiling_error_percent.value_or(0.0)));
+    }
+    md << fmt::format("\nEvery opening found and typed right with every edge within 3 cm, nothing extra: {} of {} runs. "
+                      "Worst edge error {:.2f} cm, worst ceiling error {:.2f} %.\n",
+                      all_found, closed, worst_edge, worst_ceiling);
   }
   return md.str();
 }
@@ -150,10 +181,11 @@ int Execute(const ExperimentArgs& args) {
     return Fail(kExitBadInput, (args.room.empty() ? "the built-in room" : args.room) + ": " + problem->field + ": " + problem->message);
 
   const navigation::Perception perception = SurveyPerception(rig);
+  const std::optional<layout::RigViews> views = HouseRigViews(rig);
   const sim::Renderer renderer(camera::Rig(io::RigFile{}.rig), sim::RenderOptions{});
   std::vector<Run> runs;
   for (int i = 0; i < args.runs; ++i) {
-    runs.push_back(SurveyOnce(*room, args.seed + i, rig, perception, renderer));
+    runs.push_back(SurveyOnce(*room, args.seed + i, rig, perception, views, renderer));
     std::cout << fmt::format("run {}/{} (seed {}): {}\n", i + 1, args.runs, args.seed + i,
                              runs.back().closed ? fmt::format("thesis {:.3f} %, joint {:.3f} % mean width error",
                                                               runs.back().thesis.mean_abs_error_percent.value_or(-1),

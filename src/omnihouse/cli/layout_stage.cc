@@ -39,12 +39,10 @@ int BuildFloorLayout(const navigation::SurveySummary& summary, const std::vector
   }
   // Stage 3.
   std::string house_note;
-  if (rig.upper_table) {
-    const navigation::Perception perception = SurveyPerception(rig);
-    const layout::RigViews views{*rig.lower_table, *rig.upper_table, rig.rig, perception.vehicle_mask()};
+  if (const std::optional<layout::RigViews> views = HouseRigViews(rig)) {
     const int n = static_cast<int>(floor->walls.size());
     const layout::HouseLayoutResult house =
-        layout::DetectHouseLayout(*floor, layout::SurveyStopImages(cycles, poses, std::move(images), n), views);
+        layout::DetectHouseLayout(*floor, layout::SurveyStopImages(cycles, poses, std::move(images), n), *views);
     floor = layout::WithHouseLayout(std::move(*floor), house);
     int doors = 0;
     for (const layout::OpeningEstimate& o : floor->openings) doors += o.type == layout::OpeningEstimate::Type::kDoor;

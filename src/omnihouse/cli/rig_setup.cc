@@ -37,4 +37,9 @@ navigation::Perception SurveyPerception(const io::RigFile& rig) {
   return navigation::Perception(*rig.lower_table, rig.rig, body, navigation::PerceptionOptions{});
 }
 
+std::optional<layout::RigViews> HouseRigViews(const io::RigFile& rig) {
+  if (!rig.lower_table || !rig.upper_table) return std::nullopt;
+  return layout::RigViews{*rig.lower_table, *rig.upper_table, rig.rig, SurveyPerception(rig).vehicle_mask()};
+}
+
 }  // namespace omnihouse::cli

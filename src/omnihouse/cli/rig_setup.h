@@ -4,9 +4,11 @@
 // What the commands that run a survey (survey, experiment, rebuild) share: the calibrated rig and
 // the perception built from it.
 
+#include <optional>
 #include <string>
 
 #include "omnihouse/io/rig_file.h"
+#include "omnihouse/layout/wall_images.h"
 #include "omnihouse/navigation/perception.h"
 
 namespace omnihouse::cli {
@@ -19,5 +21,9 @@ int CalibratedRig(const std::string& rig_path, const std::string& out_dir, io::R
 // Stage 1's perception from the rig file: its lower table, the rig, the body's box; default
 // options. Precondition: rig.lower_table is set.
 navigation::Perception SurveyPerception(const io::RigFile& rig);
+
+// Stage 3's view of the rig file: both tables, the rig and the lower image's vehicle mask;
+// nullopt when the rig has no upper camera table.
+std::optional<layout::RigViews> HouseRigViews(const io::RigFile& rig);
 
 }  // namespace omnihouse::cli

@@ -202,7 +202,25 @@ struct ColumnSpan {
   int stop = -1;
 };
 
-std::optional<ColumnSpan> ScanColumn(const WallImage& w, const Binarized& b, int c, const vision::TwoWayScanOptions& scan) {
+// The contrast 1 - inside / outside across the boundary between samples j and j + step of a
+// column (j inside, j + step outside), from the means of 3 samples each side beyond the two
+// nearest (which the image's blur mixes); nullopt where a sample is not seen.
+std::optional<double> StepContrast(const Column& col, int j, int step) {
+  double inside = 0.0, outside = 0.0;
+  for (int i = 1; i <= 3; ++i) {
+    if (!col.valid(j - step * i) || !col.valid(j + step * (i + 1))) return std::nullopt;
+    inside += col.g(j - step * i);
+    outside += col.g(j + step * (i + 1));
+  }
+  return 1.0 - inside / std::max(1.0, outside);
+}
+
+// The two-way scan of one column. Beyond the thesis, each end of the span must be an edge: an end
+// the threshold put in a shading gradient (next to a lamp's bright patch the wall falls below the
+// threshold with no edge, or a door's top near the lamp stays above it) moves to the strongest
+// step within the span or edge_snap beyond the end, and a span with no such step at an end that
+// is not the region's is dropped.
+std::optional<ColumnSpan> ScanColumn(const WallImage& w, const Binarized& b, int c, const HouseLayoutOptions& o) {
   const Column col{&w, c};
   int lo = -1, hi = -1;
   for (int j = b.j_lo; j <= b.j_hi; ++j)
@@ -213,13 +231,29 @@ std::optional<ColumnSpan> ScanColumn(const WallImage& w, const Binarized& b, int
   if (lo < 0) return std::nullopt;
   std::vector<std::uint8_t> line;
   for (int j = lo; j <= hi; ++j) line.push_back(b.black.at<uchar>(w.gray.rows - 1 - j, c));
-  const auto span = vision::TwoWayScan(line, scan);
+  const auto span = vision::TwoWayScan(line, o.scan);
   if (!span) return std::nullopt;
   ColumnSpan s;
   s.first = lo + span->first;
   s.last = lo + span->last;
   s.touches_bottom = s.first <= lo + 1;
   s.clipped_top = s.last >= hi - 1 && hi < b.j_hi;
+  // step +1: the top end (outside above), -1: the bottom end (outside below).
+  for (const int step : {+1, -1}) {
+    const bool at_region_end = step > 0 ? s.clipped_top || s.last >= hi - 1 : s.touches_bottom;
+    if (at_region_end) continue;
+    int& end = step > 0 ? s.last : s.first;
+    if (StepContrast(col, end, step).value_or(0.0) >= o.min_edge_contrast) continue;
+    int best_j = -1;
+    double best = o.min_edge_contrast;
+    // Within the span, or up to edge_snap samples beyond this end (where the threshold stopped short).
+    const int from = step > 0 ? s.first + o.scan.min_run : std::max(lo, s.first - o.edge_snap);
+    const int to = step > 0 ? std::min(hi, s.last + o.edge_snap) : s.last - o.scan.min_run;
+    for (int j = from; j <= to; ++j)
+      if (const auto contrast = StepContrast(col, j, step); contrast && *contrast >= best) best = *contrast, best_j = j;
+    if (best_j < 0) return std::nullopt;
+    end = best_j;
+  }
   s.stop = col.stop((s.first + s.last) / 2);
   return s;
 }
@@ -237,8 +271,12 @@ struct Group {
 // not seen). The edge is snapped to the strongest step within +-snap samples (a threshold on a
 // wall lit unevenly, or clipped at white, can stop short of the edge), then placed where the level
 // crosses half-way between the mean outside (3-5 samples out) and inside (3-5 samples in).
-// Returns its position in samples from the coarse boundary, positive inwards, or nullopt.
-std::optional<double> EdgeOffset(const std::function<float(int)>& at, int snap) {
+// Returns its position in samples from the coarse boundary, positive inwards, and its contrast
+// 1 - inside / outside, or nullopt.
+struct Edge {
+  double position = 0.0, contrast = 0.0;
+};
+std::optional<Edge> EdgeOffset(const std::function<float(int)>& at, int snap) {
   int boundary = 0;
   double best = 0.0;
   for (int i = -snap; i <= snap; ++i) {
@@ -260,7 +298,8 @@ std::optional<double> EdgeOffset(const std::function<float(int)>& at, int snap) 
     const int i = boundary - 1 + d;
     const float a = at(i), b = at(i + 1);
     if (std::isnan(a) || std::isnan(b)) continue;
-    if ((a - level) * (b - level) <= 0 && a != b) return i + 0.5 + vision::ThresholdCrossing(a, b, level);
+    if ((a - level) * (b - level) <= 0 && a != b)
+      return Edge{i + 0.5 + vision::ThresholdCrossing(a, b, level), 1.0 - inside / std::max(1.0, outside)};
   }
   return std::nullopt;
 }
@@ -303,37 +342,43 @@ WallObject Measure(const WallImage& w, const Group& g, const HouseLayoutOptions&
   for (const bool left : {true, false}) {
     const int c_in = left ? obj.first_column : obj.last_column;
     const int inward = left ? 1 : -1;
-    std::vector<double> s;
+    std::vector<double> s, contrast;
     double resolution = 0.0;
     for (int j = j_first + margin; j <= j_last - margin; ++j) {
-      const auto pos = EdgeOffset([&](int i) { return gray_or_nan(j, c_in + inward * i); }, o.edge_snap);
-      if (!pos) continue;
-      s.push_back(w.S(c_in) - inward * 0.5 * step + inward * *pos * step);
+      const auto edge = EdgeOffset([&](int i) { return gray_or_nan(j, c_in + inward * i); }, o.edge_snap);
+      if (!edge) continue;
+      s.push_back(w.S(c_in) - inward * 0.5 * step + inward * edge->position * step);
+      contrast.push_back(edge->contrast);
       resolution = std::max(resolution, static_cast<double>(res(j, c_in)));
     }
     const double edge = s.empty() ? w.S(c_in) - inward * 0.5 * step : Median(s);
     (left ? obj.left_cm : obj.right_cm) = edge;
     (left ? obj.left_sigma_cm : obj.right_sigma_cm) = sigma(s, resolution);
+    (left ? obj.left_contrast : obj.right_contrast) = contrast.empty() ? 0.0 : Median(contrast);
   }
   // Bottom and top: along the columns inside the object.
   for (const bool bottom : {true, false}) {
     const int inward = bottom ? 1 : -1;
-    std::vector<double> z;
+    std::vector<double> z, contrast;
     double resolution = 0.0;
     for (size_t i = margin; i + margin < g.spans.size(); ++i) {
       const int c = g.first_column + static_cast<int>(i);
       const int j_in = bottom ? g.spans[i].first : g.spans[i].last;
-      const auto pos = EdgeOffset([&](int k) { return gray_or_nan(j_in + inward * k, c); }, o.edge_snap);
-      if (!pos) continue;
+      const auto edge = EdgeOffset([&](int k) { return gray_or_nan(j_in + inward * k, c); }, o.edge_snap);
+      if (!edge) continue;
       const Column col{&w, c};
-      z.push_back(col.center(j_in) - inward * 0.5 * step + inward * *pos * step);
+      z.push_back(col.center(j_in) - inward * 0.5 * step + inward * edge->position * step);
+      contrast.push_back(edge->contrast);
       resolution = std::max(resolution, static_cast<double>(res(j_in, c)));
     }
     const Column col{&w, obj.first_column};
     const double edge = z.empty() ? (bottom ? col.center(j_first) - 0.5 * step : col.center(j_last) + 0.5 * step) : Median(z);
     (bottom ? obj.bottom_cm : obj.top_cm) = edge;
     (bottom ? obj.bottom_sigma_cm : obj.top_sigma_cm) = sigma(z, resolution);
+    (bottom ? obj.bottom_contrast : obj.top_contrast) = contrast.empty() ? 0.0 : Median(contrast);
   }
+  // A top without contrast is no edge: the object went on where the region's samples ended.
+  if (obj.top_contrast < o.min_edge_contrast) obj.clipped_top = true;
   return obj;
 }
 
@@ -343,15 +388,19 @@ void FindObjects(const std::vector<WallImage>& walls, double z_lo, double z_hi, 
                  std::vector<WallObject>* individual, std::vector<WallObject>* combined) {
   for (const WallImage& w : walls) {
     const Binarized b = Binarize(w, z_lo, z_hi, o);
+    const int max_jump = static_cast<int>(std::ceil(o.max_span_jump_cm / w.step_cm));
     std::vector<Group> singles;  // per image
     std::optional<ColumnSpan> previous;
     for (int c = 0; c < w.gray.cols; ++c) {
-      const std::optional<ColumnSpan> s = ScanColumn(w, b, c, o.scan);
+      const std::optional<ColumnSpan> s = ScanColumn(w, b, c, o);
       if (!s) {
         previous.reset();
         continue;
       }
-      const bool continues = previous && Overlap(previous->first, previous->last, s->first, s->last);
+      // A column continues the object of the one before when their spans overlap and neither end
+      // jumps (a rectangle's ends are level; a shadow beside a door is not part of it).
+      const bool continues = previous && Overlap(previous->first, previous->last, s->first, s->last) &&
+                             std::abs(previous->first - s->first) <= max_jump && std::abs(previous->last - s->last) <= max_jump;
       if (!continues || previous->stop != s->stop) singles.push_back(Group{c, {}});
       singles.back().spans.push_back(*s);
       previous = s;
@@ -363,21 +412,46 @@ void FindObjects(const std::vector<WallImage>& walls, double z_lo, double z_hi, 
         Group& m = merged.back();
         const ColumnSpan& a = m.spans.back();
         const ColumnSpan& s = g.spans.front();
-        if (m.last_column() + 1 >= g.first_column && Overlap(a.first, a.last, s.first, s.last)) {
+        if (m.last_column() + 1 >= g.first_column && Overlap(a.first, a.last, s.first, s.last) &&
+            std::abs(a.first - s.first) <= max_jump && std::abs(a.last - s.last) <= max_jump) {
           m.spans.insert(m.spans.end(), g.spans.begin(), g.spans.end());
           continue;
         }
       }
       merged.push_back(g);
     }
-    const auto big_enough = [&](const WallObject& obj) {
-      return obj.right_cm - obj.left_cm >= o.min_object_width_cm &&
+    // Big enough, and with sharp sides: a shading gradient on an unevenly lit wall (a lamp near a
+    // short wall, a corner's shadow) can fall below the threshold, but not with this contrast.
+    const auto real = [&](const WallObject& obj) {
+      const bool sharp = obj.left_contrast >= o.min_edge_contrast && obj.right_contrast >= o.min_edge_contrast;
+      return sharp && obj.right_cm - obj.left_cm >= o.min_object_width_cm &&
              (obj.top_cm - obj.bottom_cm >= o.min_object_height_cm || obj.clipped_top || obj.touches_bottom);
     };
     for (const Group& g : singles)
-      if (WallObject obj = Measure(w, g, o); big_enough(obj)) individual->push_back(std::move(obj));
-    for (const Group& g : merged)
-      if (WallObject obj = Measure(w, g, o); big_enough(obj)) combined->push_back(std::move(obj));
+      if (WallObject obj = Measure(w, g, o); real(obj)) individual->push_back(std::move(obj));
+    // Split parts of one object rejoined: neighbours that touch, overlap in height, and meet
+    // without an edge between them (a door whose top runs into a shading gradient over part of
+    // its width was split where its spans jump); each object is then measured on its median span.
+    std::vector<Group> joined;
+    std::optional<WallObject> last;
+    for (const Group& g : merged) {
+      WallObject obj = Measure(w, g, o);
+      if (!joined.empty() && last) {
+        Group& m = joined.back();
+        const ColumnSpan& a = m.spans.back();
+        const ColumnSpan& s = g.spans.front();
+        if (m.last_column() + 1 >= g.first_column && Overlap(a.first, a.last, s.first, s.last) &&
+            last->right_contrast < o.min_edge_contrast && obj.left_contrast < o.min_edge_contrast) {
+          m.spans.insert(m.spans.end(), g.spans.begin(), g.spans.end());
+          last = Measure(w, m, o);
+          continue;
+        }
+      }
+      joined.push_back(g);
+      last = std::move(obj);
+    }
+    for (const Group& g : joined)
+      if (WallObject obj = Measure(w, g, o); real(obj)) combined->push_back(std::move(obj));
   }
 }
 
@@ -420,6 +494,8 @@ std::string HouseLayoutOptions::Check() const {
   if (edge_snap < 0) return "edge_snap: expected >= 0";
   if (!(ceiling_systematic_sigma_cm >= 0)) return "ceiling_systematic_sigma_cm: expected >= 0";
   if (!(min_object_width_cm >= 0 && min_object_height_cm >= 0)) return "min_object_width_cm, min_object_height_cm: expected >= 0";
+  if (!(max_span_jump_cm >= 0)) return "max_span_jump_cm: expected >= 0";
+  if (!(min_edge_contrast >= 0 && min_edge_contrast < 1)) return "min_edge_contrast: expected in [0, 1)";
   if (!(min_match_overlap > 0 && min_match_overlap <= 1)) return "min_match_overlap: expected in (0, 1]";
   if (!(edge_sigma_px >= 0 && pose_sigma_cm >= 0)) return "edge_sigma_px, pose_sigma_cm: expected >= 0";
   return "";

@@ -40,7 +40,7 @@ struct HouseLayoutOptions {
   // A sample is black below this fraction of the wall's brightness near it: the larger of the
   // reference_percentile of its row within +-reference_half_width_cm and of its column.
   double threshold_fraction = 0.7;
-  double reference_percentile = 0.75;
+  double reference_percentile = 0.9;
   double reference_half_width_cm = 100.0;
   // Alg. 5.2's H: the mopboard height when it is not measured (or measuring fails).
   double mopboard_height_cm = 8.0;
@@ -56,8 +56,14 @@ struct HouseLayoutOptions {
   // An object's edge is snapped to the strongest step of the grey level within this many samples
   // of where the threshold put it (see EdgeOffset in the .cc).
   int edge_snap = 20;
-  // Objects smaller than this (cm) are noise.
+  // Neighbouring columns belong to one object when their spans overlap and neither end moves by
+  // more than this (cm).
+  double max_span_jump_cm = 8.0;
+  // Objects smaller than this (cm) are noise, and so are those whose left or right edge has a
+  // median contrast 1 - inside / outside below min_edge_contrast; a top below it is taken for
+  // the end of the camera's view (clipped), not an edge.
   double min_object_width_cm = 10.0, min_object_height_cm = 10.0;
+  double min_edge_contrast = 0.15;
   // Alg. 5.3's "similar location": the along-wall overlap over the narrower object.
   double min_match_overlap = 0.5;
   // The uncertainty model of an edge: this many image pixels of localization error (at the
@@ -78,6 +84,8 @@ struct WallObject {
   double left_sigma_cm = 0.0, right_sigma_cm = 0.0, bottom_sigma_cm = 0.0, top_sigma_cm = 0.0;
   bool touches_bottom = false;  // its span starts at the region's bottom (the mopboard's top)
   bool clipped_top = false;     // its span ends where the camera's view ends
+  // Each edge's median contrast 1 - inside / outside across it (0 where none was measured).
+  double left_contrast = 0.0, right_contrast = 0.0, bottom_contrast = 0.0, top_contrast = 0.0;
   std::vector<int> stops;       // the images it was seen in
 };
 

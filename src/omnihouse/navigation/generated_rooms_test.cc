@@ -19,6 +19,7 @@
 #include "omnihouse/navigation/survey.h"
 #include "omnihouse/sim/room_generator.h"
 #include "omnihouse/testing/simulated_survey.h"
+#include "omnihouse/testing/surveyable_room.h"
 
 namespace omnihouse::navigation {
 namespace {
@@ -29,26 +30,6 @@ namespace {
 double EnvOr(const char* name, double fallback) {
   const char* v = std::getenv(name);
   return v ? std::atof(v) : fallback;
-}
-
-// What the survey needs of a room (docs/simulator.md, "What the survey needs of a room"): the
-// robot follows the wall 75 cm from the mast, stops 75 cm before a wall ahead and drives 75 cm
-// past a convex corner before turning left; its 44 x 38 cm body hides the floor within about
-// 51 cm. A wall between two concave corners must therefore be at least 75 + 75 cm long (after
-// the right turn at one end the other end must still be safeRange_F ahead: at 125 cm its foot is
-// hidden and the robot drives into it), and a corner must keep as far from the walls it does not
-// touch (at 100 or 125 cm the robot cannot get round a convex corner facing a wall: it turns
-// back and forth or stops with no wall beside). Measured: 150 / 150 cm completes every room
-// below. max_wall_cm 800 keeps each survey near 2 s (bounding box at most 8 x 8 m) and still
-// leaves room for 16 walls (the generator then needs more attempts than its default).
-sim::RoomGeneratorOptions SurveyableRoom(int walls) {
-  sim::RoomGeneratorOptions o;
-  o.walls = walls;
-  o.min_wall_cm = 150;
-  o.min_clearance_cm = 150;
-  o.max_wall_cm = 800;
-  o.max_attempts = 20000;
-  return o;
 }
 
 // The bound on every WallData point's distance from its true wall, in the GCS of the corrected
@@ -120,7 +101,7 @@ TEST(GeneratedRoomsTest, SurveysReturnToStartWithEveryWall) {
     if (only_walls && walls != only_walls) continue;
     for (int k = 0; k < per_count; ++k) {
       const unsigned seed = static_cast<unsigned>(first_seed + k);
-      const Result<sim::Room> room = sim::GenerateRoom(seed, SurveyableRoom(walls));
+      const Result<sim::Room> room = sim::GenerateRoom(seed, testing::SurveyableRoom(walls));
       ASSERT_TRUE(room.ok()) << "seed " << seed << ", " << walls << " walls: " << room.error();
       const auto r0 = std::chrono::steady_clock::now();
       const Outcome o = SurveyRoom(*room, seed, log_cycles);

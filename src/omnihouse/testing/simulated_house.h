@@ -33,14 +33,15 @@ inline layout::RigViews SceneRigViews() {
   return layout::RigViews{cal.lower_table, cal.upper_table, cal.rig, perception.vehicle_mask()};
 }
 
-// nullopt-free: a failed stage leaves the later fields empty (the caller asserts on them).
+// A failed stage leaves the later fields empty (the caller asserts on them).
 inline SimulatedHouse RunSimulatedHouse(const sim::Room& room, std::uint32_t seed,
-                                        const layout::HouseLayoutOptions& options = {}) {
+                                        const layout::HouseLayoutOptions& options = {},
+                                        const navigation::SurveyOptions& survey_options = {}) {
   SimulatedHouse out;
   std::vector<navigation::CycleRecord> cycles;
   std::vector<robot::ImagePair> images;
   out.survey = RunSimulatedSurvey(
-      room, seed, navigation::SurveyOptions{},
+      room, seed, survey_options,
       [&](const navigation::CycleRecord& r, const geometry::Pose2&, const sim::SimulatedVehicle&) { cycles.push_back(r); },
       {}, &images);
   out.thesis = layout::ThesisFloorLayout(out.survey.summary.wall_data);
