@@ -41,6 +41,7 @@ include(cmake/omnihouse.cmake)
 set(OMNIHOUSE_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "The project's shared/ folder")
 
 add_subdirectory(src/omnihouse)
+include(cmake/viewer.cmake)
 if(OMNIHOUSE_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

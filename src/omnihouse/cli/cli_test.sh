@@ -199,6 +199,22 @@ check "survey summary gives the ceiling, the door and the window" contains "$tmp
 check "survey writes house.glb (glTF 2.0 binary)" bash -c "[ \"\$(head -c 4 '$tmp/survey/house.glb')\" = glTF ]"
 check "survey writes house.obj with its materials" \
   bash -c "grep -q '^mtllib house.mtl' '$tmp/survey/house.obj' && grep -q '^o door_' '$tmp/survey/house.obj' && grep -q '^newmtl window' '$tmp/survey/house.mtl'"
+check "survey writes report.html with the model and the viewer inlined" \
+  bash -c "grep -q 'id=\"omnihouse-glb\"' '$tmp/survey/report.html' && grep -q 'id=\"table-walls\"' '$tmp/survey/report.html' && grep -q 'id=\"table-accuracy\"' '$tmp/survey/report.html'"
+# omnihouse view: serves the folder on loopback, nothing outside it.
+port=$((20000 + RANDOM % 20000))
+ln -s /etc/passwd "$tmp/survey/leak.txt"
+"$bin" view "$tmp/survey" --port "$port" >"$tmp/view.log" 2>&1 &
+view_pid=$!
+for _ in $(seq 50); do curl -s -o /dev/null "http://127.0.0.1:$port/" && break; sleep 0.1; done
+check "view serves report.html" bash -c "[ \"\$(curl -s -o /dev/null -w '%{http_code}' http://127.0.0.1:$port/report.html)\" = 200 ]"
+check "view serves the model with its type" bash -c "curl -s -I http://127.0.0.1:$port/house.glb | grep -qi 'content-type: model/gltf-binary'"
+check "view refuses ../" bash -c "s=\$(curl -s --path-as-is -o /dev/null -w '%{http_code}' 'http://127.0.0.1:$port/../cli_test_view_secret'); [ \"\$s\" = 403 ] || [ \"\$s\" = 404 ] || [ \"\$s\" = 400 ]"
+check "view refuses an absolute path" bash -c "s=\$(curl -s --path-as-is -o /dev/null -w '%{http_code}' 'http://127.0.0.1:$port//etc/passwd'); [ \"\$s\" = 403 ] || [ \"\$s\" = 404 ]"
+check "view refuses a symlink that leads out" bash -c "[ \"\$(curl -s -o /dev/null -w '%{http_code}' http://127.0.0.1:$port/leak.txt)\" = 403 ]"
+check "view prints its URL" contains "$tmp/view.log" "http://127.0.0.1:$port/"
+kill "$view_pid" 2>/dev/null; wait "$view_pid" 2>/dev/null
+rm -f "$tmp/survey/leak.txt"
 "$bin" rebuild --session "$tmp/survey/session" --out "$tmp/rebuilt" >"$tmp/rebuild.log" 2>&1; code=$?
 check "rebuild from the session exits 0" [ "$code" -eq 0 ]
 check "rebuild gives the same layout.json as the survey that recorded it" cmp -s "$tmp/survey/layout.json" "$tmp/rebuilt/layout.json"

@@ -10,6 +10,7 @@
 #include "omnihouse/io/floorplan_svg.h"
 #include "omnihouse/io/house_model.h"
 #include "omnihouse/io/layout_file.h"
+#include "omnihouse/cli/report_stage.h"
 #include "omnihouse/cli/rig_setup.h"
 #include "omnihouse/layout/house_layout.h"
 #include "omnihouse/layout/floor_layout.h"
@@ -20,7 +21,7 @@ namespace omnihouse::cli {
 
 int BuildFloorLayout(const navigation::SurveySummary& summary, const std::vector<navigation::CycleRecord>& cycles,
                      std::vector<robot::ImagePair> images, const io::RigFile& rig, const std::string& optimizer,
-                     const std::string& out_dir, const std::string& command) {
+                     const std::string& out_dir, const std::string& command, const ReportContext& report) {
   auto fail = [&](const std::string& message) {
     std::cerr << command << ": " << message << "\n";
     return kExitJobFailed;
@@ -39,10 +40,11 @@ int BuildFloorLayout(const navigation::SurveySummary& summary, const std::vector
   }
   // Stage 3.
   std::string house_note;
-  if (const std::optional<layout::RigViews> views = HouseRigViews(rig)) {
-    const int n = static_cast<int>(floor->walls.size());
-    const layout::HouseLayoutResult house =
-        layout::DetectHouseLayout(*floor, layout::SurveyStopImages(cycles, poses, std::move(images), n), *views);
+  const std::optional<layout::RigViews> views = HouseRigViews(rig);
+  const std::vector<layout::StopImages> stops =
+      layout::SurveyStopImages(cycles, poses, std::move(images), static_cast<int>(floor->walls.size()));
+  if (views) {
+    const layout::HouseLayoutResult house = layout::DetectHouseLayout(*floor, stops, *views);
     floor = layout::WithHouseLayout(std::move(*floor), house);
     int doors = 0;
     for (const layout::OpeningEstimate& o : floor->openings) doors += o.type == layout::OpeningEstimate::Type::kDoor;
@@ -61,13 +63,15 @@ int BuildFloorLayout(const navigation::SurveySummary& summary, const std::vector
   const std::string plan_path = (std::filesystem::path(out_dir) / "floorplan.svg").string();
   if (const auto w = io::WriteFloorplanSvg(plan_path, *floor); !w) return fail(w.error());
   if (const auto w = io::WriteHouseModel(out_dir, *floor); !w) return fail(w.error());
+  if (const std::string e = WriteReport(report, *floor, cycles, stops, views, rig.rig.l_bias_cm, out_dir); !e.empty())
+    return fail(e);
   std::cout << "Floor layout (" << how << "), wall lengths in cm:";
   for (const layout::WallEstimate& w : floor->walls) {
     std::cout << fmt::format(" {:.1f}", w.length_cm);
     if (w.sigma_cm) std::cout << fmt::format(" ± {:.1f}", *w.sigma_cm);
     std::cout << (&w == &floor->walls.back() ? "" : ",");
   }
-  std::cout << fmt::format("\nPerimeter {:.1f} cm, area {:.2f} m2, written to {}, the plan to {}, the 3-D model to house.glb and house.obj.\n",
+  std::cout << fmt::format("\nPerimeter {:.1f} cm, area {:.2f} m2, written to {}, the plan to {}, the 3-D model to house.glb and house.obj, the report to report.html.\n",
                            floor->perimeter_cm, floor->area_cm2 / 1e4, layout_path, plan_path);
   std::cout << house_note;
   return kExitOk;

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "omnihouse/cli/report_stage.h"
 #include "omnihouse/io/rig_file.h"
 #include "omnihouse/navigation/survey.h"
 #include "omnihouse/robot/omni_camera_pair.h"
@@ -14,10 +15,11 @@ namespace omnihouse::cli {
 // (Alg. 5.1), refined jointly with every cycle's points and the odometry when optimizer is "joint";
 // then the ceiling, the mopboard, the doors and windows from every cycle's image pair (`images`,
 // one per cycle; Stage 3 is left out, with a note, when the rig has no upper camera table).
-// Written to out_dir/layout.json, floorplan.svg, house.glb, house.obj and house.mtl, and
-// summarized on stdout. Returns the exit code; errors go to stderr prefixed with `command`.
+// Written to out_dir/layout.json, floorplan.svg, house.glb, house.obj, house.mtl and report.html
+// (titled, and with the accuracy when the truth is known, from `report`), and summarized on
+// stdout. Returns the exit code; errors go to stderr prefixed with `command`.
 int BuildFloorLayout(const navigation::SurveySummary& summary, const std::vector<navigation::CycleRecord>& cycles,
                      std::vector<robot::ImagePair> images, const io::RigFile& rig, const std::string& optimizer,
-                     const std::string& out_dir, const std::string& command);
+                     const std::string& out_dir, const std::string& command, const ReportContext& report);
 
 }  // namespace omnihouse::cli

@@ -12,6 +12,7 @@
 #include "omnihouse/cli/rebuild_command.h"
 #include "omnihouse/cli/render_command.h"
 #include "omnihouse/cli/survey_command.h"
+#include "omnihouse/cli/view_command.h"
 
 int main(int argc, char** argv) {
   using namespace omnihouse::cli;
@@ -28,6 +29,7 @@ int main(int argc, char** argv) {
   AddSurveyCommand(app, exit_code);
   AddRebuildCommand(app, exit_code);
   AddExperimentCommand(app, exit_code);
+  AddViewCommand(app, exit_code);
 
   try {
     app.parse(argc, argv);

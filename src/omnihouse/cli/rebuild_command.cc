@@ -60,7 +60,10 @@ int Run(const RebuildArgs& args) {
                                             navigation::StopReasonName(summary.stop)));
   std::error_code ec;
   std::filesystem::create_directories(args.out, ec);
-  return BuildFloorLayout(summary, cycles, std::move(pairs), rig, args.optimizer, args.out, "omnihouse rebuild");
+  return BuildFloorLayout(summary, cycles, std::move(pairs), rig, args.optimizer, args.out, "omnihouse rebuild",
+                          ReportContext{"The recorded survey", fmt::format("Rebuilt from the session {}: {} cycles, {} walls; optimizer {}.",
+                                                                          args.session, cycles.size(), summary.walls, args.optimizer),
+                                        std::nullopt});
 }
 
 }  // namespace

@@ -187,7 +187,13 @@ int Run(const SurveyArgs& args) {
   const bool back = summary.stop == navigation::StopReason::kBackAtStart;
   // Stage 2, once the loop is closed.
   if (back) {
-    if (const int code = BuildFloorLayout(summary, cycles, std::move(pairs), rig, args.optimizer, out, "omnihouse survey"); code != kExitOk)
+    if (const int code = BuildFloorLayout(summary, cycles, std::move(pairs), rig, args.optimizer, out, "omnihouse survey",
+                                        ReportContext{room->name.empty() ? "The surveyed room" : room->name,
+                                                      fmt::format("Simulated survey, seed {}: {} cycles, {:.1f} m driven, "
+                                                                  "{} walls; optimizer {}.",
+                                                                  seed, cycles.size(), summary.distance_cm / 100.0,
+                                                                  summary.walls, args.optimizer),
+                                                      *room}); code != kExitOk)
       return code;
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

@@ -81,6 +81,22 @@ std::vector<CoverRange> CoverRanges(double length_cm, const std::vector<double>&
   return out;
 }
 
+std::optional<Eigen::Vector2d> PixelOf(const Eigen::Vector3d& p, const geometry::Pose2& pose, const RigViews& views,
+                                       camera::CameraId camera, double elevation_margin_deg) {
+  const camera::Rig rig(views.rig);
+  const camera::PanoTable& table = camera == camera::CameraId::kLower ? views.lower_table : views.upper_table;
+  const geometry::Pose2 gcs_from_local = geometry::GcsFromCcsLocalTransform(pose, views.rig.l_bias_cm);
+  const Vector2d local = gcs_from_local.RotationMatrix().transpose() * (p.head<2>() - gcs_from_local.translation);
+  const camera::Ray ray = rig.CcsRayFromLocal(
+      camera, {std::atan2(local.y(), local.x()), std::atan2(p.z() - rig.focal_height_cm(camera), local.norm())});
+  if (ray.elevation_rad < table.options().min_elevation_rad + elevation_margin_deg * kDeg ||
+      ray.elevation_rad > table.options().max_elevation_rad - elevation_margin_deg * kDeg)
+    return std::nullopt;
+  const std::optional<Vector2d> px = table.Forward(ray);
+  if (!px || px->x() < 0 || px->y() < 0 || px->x() > table.width_px() - 1 || px->y() > table.height_px() - 1) return std::nullopt;
+  return px;
+}
+
 std::vector<WallImage> BuildWallImages(const FloorLayout& layout, const std::vector<StopImages>& stops,
                                        const RigViews& views, camera::CameraId camera,
                                        const WallImageOptions& options) {

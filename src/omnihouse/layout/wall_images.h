@@ -85,6 +85,12 @@ struct WallImage {
   double Z(int row) const { return z0_cm + (gray.rows - row - 0.5) * step_cm; }
 };
 
+// The pixel of `camera`'s image at which a stop at `pose` (GCS from VCS) sees the point p (GCS,
+// cm, z above the floor), through the calibrated table; nullopt outside the table's elevations
+// (less the margin) or the image.
+std::optional<Eigen::Vector2d> PixelOf(const Eigen::Vector3d& p, const geometry::Pose2& pose, const RigViews& rig,
+                                       camera::CameraId camera, double elevation_margin_deg = 1.0);
+
 // Every wall of `layout` through `camera`. Precondition: options.Check() is empty; the layout's
 // corners are counter-clockwise.
 std::vector<WallImage> BuildWallImages(const FloorLayout& layout, const std::vector<StopImages>& stops,
