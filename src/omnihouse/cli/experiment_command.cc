@@ -14,6 +14,7 @@
 
 #include "omnihouse/cli/default_room.h"
 #include "omnihouse/cli/exit_codes.h"
+#include "omnihouse/cli/progress.h"
 #include "omnihouse/cli/rig_setup.h"
 #include "omnihouse/eval/accuracy.h"
 #include "omnihouse/io/json_fields.h"
@@ -184,8 +185,11 @@ int Execute(const ExperimentArgs& args) {
   const std::optional<layout::RigViews> views = HouseRigViews(rig);
   const sim::Renderer renderer(camera::Rig(io::RigFile{}.rig), sim::RenderOptions{});
   std::vector<Run> runs;
+  ProgressBar bar;
   for (int i = 0; i < args.runs; ++i) {
+    bar.Update(static_cast<double>(i) / args.runs, fmt::format("surveying run {} of {} (seed {})", i + 1, args.runs, args.seed + i));
     runs.push_back(SurveyOnce(*room, args.seed + i, rig, perception, views, renderer));
+    bar.Finish();
     std::cout << fmt::format("run {}/{} (seed {}): {}\n", i + 1, args.runs, args.seed + i,
                              runs.back().closed ? fmt::format("thesis {:.3f} %, joint {:.3f} % mean width error",
                                                               runs.back().thesis.mean_abs_error_percent.value_or(-1),

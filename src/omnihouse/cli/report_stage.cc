@@ -7,6 +7,7 @@
 
 #include "omnihouse/eval/accuracy.h"
 #include "omnihouse/geometry/frames.h"
+#include "omnihouse/io/floorplan_svg.h"
 #include "omnihouse/io/json_fields.h"
 #include "omnihouse/io/report_html.h"
 #include "omnihouse/viewer/viewer_bundle.h"
@@ -14,8 +15,7 @@
 namespace omnihouse::cli {
 namespace {
 
-io::ReportTable AccuracyTable(const sim::Room& room, const layout::FloorLayout& floor) {
-  const eval::AccuracyReport a = eval::Evaluate(room, floor);
+io::ReportTable AccuracyTable(const sim::Room& room, const eval::AccuracyReport& a) {
   io::ReportTable t{fmt::format("Against the room \"{}\" it surveyed (simulation)", room.name), {"", "real", "estimated", "error"}, {}};
   for (const eval::WallAccuracy& w : a.walls)
     t.rows.push_back({fmt::format("wall {}", w.room_wall + 1), fmt::format("{:.1f} cm", w.real_cm), fmt::format("{:.1f} cm", w.estimated_cm),
@@ -84,8 +84,7 @@ std::string WriteReport(const ReportContext& context, const layout::FloorLayout&
   in.title = context.title;
   in.subtitle = context.subtitle;
   in.layout = floor;
-  for (const auto& [field, name] : {std::pair{&in.layout_json, "layout.json"}, std::pair{&in.house_glb, "house.glb"},
-                                    std::pair{&in.floorplan_svg, "floorplan.svg"}}) {
+  for (const auto& [field, name] : {std::pair{&in.layout_json, "layout.json"}, std::pair{&in.house_glb, "house.glb"}}) {
     const Result<std::string> text = io::ReadTextFile((fs::path(out_dir) / name).string());
     if (!text) return text.error();
     *field = *text;
@@ -126,7 +125,15 @@ std::string WriteReport(const ReportContext& context, const layout::FloorLayout&
     }
     in.images = {lower, upper};
   }
-  if (context.truth) in.accuracy = AccuracyTable(*context.truth, floor);
+  // The plan, with the room's true outline over it when it is known.
+  io::FloorplanOptions plan;
+  if (context.truth) {
+    const eval::AccuracyReport accuracy = eval::Evaluate(*context.truth, floor);
+    in.accuracy = AccuracyTable(*context.truth, accuracy);
+    const geometry::Pose2 gcs_from_room = accuracy.room_from_gcs.Inverse();
+    for (const Eigen::Vector2d& c : context.truth->corners) plan.truth_outline.push_back(gcs_from_room(c));
+  }
+  in.floorplan_svg = io::FloorplanSvg(floor, plan);
   const auto written = io::WriteReportHtml((fs::path(out_dir) / "report.html").string(), in);
   return written ? "" : written.error();
 }

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <numbers>
 #include <optional>
 #include <string>
 #include <vector>
@@ -18,7 +19,9 @@
 #include "omnihouse/cli/default_room.h"
 #include "omnihouse/cli/exit_codes.h"
 #include "omnihouse/cli/layout_stage.h"
+#include "omnihouse/cli/progress.h"
 #include "omnihouse/cli/rig_setup.h"
+#include "omnihouse/geometry/pose2.h"
 #include "omnihouse/io/recorded_session.h"
 #include "omnihouse/io/rig_file.h"
 #include "omnihouse/io/room_file.h"
@@ -69,13 +72,28 @@ class ReplayingVehicle : public robot::Vehicle {
 };
 
 // One progress line per cycle on a terminal (rewritten in place), nothing in a pipe.
-void Progress(const navigation::CycleRecord& r, const navigation::SurveyLoop& loop, int points) {
-  static const bool tty = ::isatty(::fileno(stdout)) != 0;
-  if (!tty) return;
-  std::printf("\rcycle %4d  wall %2d  %6.2f m driven  %6d points", r.cycle, r.wall_index,
-              loop.state().distance_cm / 100.0, points);
-  std::fflush(stdout);
-}
+// The survey is done when the robot has turned round once (360 degrees net, clockwise, in a
+// simple room): the bar shows the heading turned so far, unwrapped, over 360 degrees.
+class SurveyProgress {
+ public:
+  void Update(const navigation::CycleRecord& r, const navigation::SurveyLoop& loop, int points) {
+    const double heading = geometry::HeadingRad(r.pose);
+    if (first_) {
+      first_ = false;
+    } else {
+      turned_ += geometry::NormalizeAngle(heading - last_);
+    }
+    last_ = heading;
+    bar_.Update(std::abs(turned_) / (2.0 * std::numbers::pi),
+                fmt::format("cycle {}, wall {}, {:.2f} m, {} points", r.cycle, r.wall_index, loop.state().distance_cm / 100.0, points));
+  }
+  void Finish() { bar_.Finish(); }
+
+ private:
+  ProgressBar bar_;
+  bool first_ = true;
+  double last_ = 0.0, turned_ = 0.0;
+};
 
 int Run(const SurveyArgs& args) {
   const auto started = std::chrono::steady_clock::now();
@@ -171,17 +189,18 @@ int Run(const SurveyArgs& args) {
   sim::SimulatedCameraPair cameras(renderer, *room, vehicle, camera_options);
 
   int points = 0, bumps = 0;
+  SurveyProgress progress;
   const navigation::SurveySummary summary =
       navigation::RunSurvey(loop, vehicle, cameras, [&](const navigation::CycleRecord& r, const robot::ImagePair& images) {
         cycles.push_back(r);
         pairs.push_back(images);
         points += static_cast<int>(r.left_wall_points.size());
         bumps += r.bumped ? 1 : 0;
-        Progress(r, loop, points);
+        progress.Update(r, loop, points);
         const auto appended = writer->Append(r, images);
         return appended ? std::string() : appended.error();
       });
-  if (::isatty(::fileno(stdout))) std::printf("\n");
+  progress.Finish();
   if (!summary.sink_error.empty()) return Fail(kExitJobFailed, "the session could not be written: " + summary.sink_error);
 
   const bool back = summary.stop == navigation::StopReason::kBackAtStart;

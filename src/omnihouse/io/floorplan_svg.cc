@@ -16,10 +16,19 @@ namespace {
 
 using Eigen::Vector2d;
 
-// The page's coordinates: x as in the GCS, y flipped so that +y points up the page.
+// The page's coordinates: the GCS turned by -turn (so that the walls are square to the page),
+// then y flipped so that it points up the page.
 struct Page {
-  double min_x, max_y, margin;
-  Vector2d operator()(const Vector2d& p) const { return {p.x() - min_x + margin, max_y - p.y() + margin}; }
+  double turn = 0.0;
+  double min_x = 0.0, max_y = 0.0, margin = 0.0;
+  Vector2d Turned(const Vector2d& p) const {
+    const double c = std::cos(turn), s = std::sin(turn);
+    return {c * p.x() + s * p.y(), -s * p.x() + c * p.y()};
+  }
+  Vector2d operator()(const Vector2d& p) const {
+    const Vector2d q = Turned(p);
+    return {q.x() - min_x + margin, max_y - q.y() + margin};
+  }
 };
 
 std::string Label(double length_cm, const std::optional<double>& sigma_cm) {
@@ -54,19 +63,28 @@ std::string FloorplanOptions::Check() const {
 
 std::string FloorplanSvg(const layout::FloorLayout& layout, const FloorplanOptions& o) {
   const auto& c = layout.corners;
-  double min_x = c[0].x(), max_x = c[0].x(), min_y = c[0].y(), max_y = c[0].y();
-  for (const Vector2d& p : c) {
+  Page page;
+  // Wall 0's direction modulo 90 degrees, in [-45, 45): the plan's walls come out square to the page.
+  const Vector2d d0 = c[1 % c.size()] - c[0];
+  const double quarter = std::numbers::pi / 2;
+  const double angle = std::atan2(d0.y(), d0.x());
+  page.turn = angle - quarter * std::floor((angle + quarter / 2) / quarter);
+  double min_x = page.Turned(c[0]).x(), max_x = min_x, min_y = page.Turned(c[0]).y(), max_y = min_y;
+  for (const Vector2d& corner : c) {
+    const Vector2d p = page.Turned(corner);
     min_x = std::min(min_x, p.x()), max_x = std::max(max_x, p.x());
     min_y = std::min(min_y, p.y()), max_y = std::max(max_y, p.y());
   }
-  const Page page{min_x, max_y, o.margin_cm};
+  page.min_x = min_x;
+  page.max_y = max_y;
+  page.margin = o.margin_cm;
   const double width = max_x - min_x + 2 * o.margin_cm, height = max_y - min_y + 2 * o.margin_cm;
   std::ostringstream svg;
   svg << fmt::format(R"(<svg xmlns="http://www.w3.org/2000/svg" width="{0:.0f}" height="{1:.0f}" viewBox="0 0 {0:.1f} {1:.1f}">)", width, height)
       << "\n  <title>omnihouse floor plan (1 unit = 1 cm)</title>\n"
       << "  <style>.floor{fill:#f4f1ea;stroke:#222;stroke-width:3}.dim line{stroke:#555;stroke-width:1}"
          ".dim text,.opening text{fill:#222;font-family:sans-serif}.door line{stroke:#2e9e44;stroke-width:7}"
-         ".window line{stroke:#e0b400;stroke-width:7}</style>\n";
+         ".window line{stroke:#e0b400;stroke-width:7}.truth{fill:none;stroke:#c00;stroke-width:1.5;stroke-dasharray:8 5}</style>\n";
   svg << "  <polygon class=\"floor\" points=\"";
   for (const Vector2d& p : c) {
     const Vector2d q = page(p);
@@ -96,6 +114,14 @@ std::string FloorplanSvg(const layout::FloorLayout& layout, const FloorplanOptio
     if (w.offset_cm >= 0.05) {  // an opening in its corner (offset 0.0) needs none
       Dimension(svg, page, s, a, o.dimension_offset_cm * 0.5, Label(w.offset_cm, offset_sigma), o.font_cm * 0.8, "dim opening-offset");
     }
+  }
+  if (o.truth_outline.size() >= 3) {
+    svg << "  <polygon class=\"truth\" points=\"";
+    for (const Vector2d& p : o.truth_outline) {
+      const Vector2d q = page(p);
+      svg << fmt::format("{:.1f},{:.1f} ", q.x(), q.y());
+    }
+    svg << "\"><title>the room's true outline</title></polygon>\n";
   }
   svg << "</svg>\n";
   return svg.str();

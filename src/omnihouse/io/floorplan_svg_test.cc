@@ -2,6 +2,7 @@
 #include "omnihouse/io/floorplan_svg.h"
 
 #include <cmath>
+#include <numbers>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -42,6 +43,26 @@ TEST(FloorplanSvg, DrawsThePlanToScaleWithEveryDimension) {
   // North up: the GCS corner (0, 300) is at the page's top left inside the margin.
   EXPECT_CONTAINS(svg, "80.0,80.0 ");
   EXPECT_CONTAINS(svg, "80.0,380.0 ");
+}
+
+TEST(FloorplanSvg, TurnsATurnedLayoutSquareToThePage) {
+  // The box turned by 4 degrees about the origin: drawn as the box itself.
+  layout::FloorLayout turned = Box();
+  const double a = 4.0 * std::numbers::pi / 180.0;
+  for (Eigen::Vector2d& p : turned.corners) p = Eigen::Vector2d(std::cos(a) * p.x() - std::sin(a) * p.y(), std::sin(a) * p.x() + std::cos(a) * p.y());
+  const std::string svg = FloorplanSvg(turned);
+  EXPECT_CONTAINS(svg, R"(viewBox="0 0 560.0 460.0")");
+  EXPECT_CONTAINS(svg, "80.0,380.0 480.0,380.0 480.0,80.0 80.0,80.0 ");
+}
+
+TEST(FloorplanSvg, DrawsTheTrueOutlineDashedWhenGiven) {
+  EXPECT_EQ(Count(FloorplanSvg(Box()), "class=\"truth\""), 0);
+  FloorplanOptions o;
+  o.truth_outline = {{1, 0}, {401, 0}, {401, 300}, {1, 300}};
+  const std::string svg = FloorplanSvg(Box(), o);
+  EXPECT_EQ(Count(svg, "class=\"truth\""), 1);
+  // The same page mapping as the plan: (1, 300) at (81, 80).
+  EXPECT_CONTAINS(svg, "points=\"81.0,380.0 481.0,380.0 481.0,80.0 81.0,80.0 \"");
 }
 
 // Every door and window has its width and its offset from its wall's corner dimensioned, chained

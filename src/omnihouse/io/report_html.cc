@@ -289,7 +289,11 @@ std::string ReportHtml(const ReportInput& in) {
     << "<div id=\"view3d\"></div><div id=\"view3d-info\">Click a wall, a door or a window to see its dimensions.</div>"
     << "<p class=\"legend\">Drag to turn, right-drag to pan, scroll to zoom. Doors are green, windows yellow.</p></section>\n";
 
-  s << "<section id=\"plan\"><h2>Floor plan</h2><div class=\"plan\">" << InlineSvg(in.floorplan_svg) << "</div></section>\n";
+  s << "<section id=\"plan\"><h2>Floor plan</h2><div class=\"plan\">" << InlineSvg(in.floorplan_svg) << "</div>"
+    << (in.floorplan_svg.find("class=\"truth\"") != std::string::npos
+            ? "<p class=\"legend\">Dashed red: the room's true outline (simulation), placed by the best rigid fit.</p>"
+            : "")
+    << "</section>\n";
   s << "<section id=\"tables\"><h2>Measurements</h2>" << Table(SummaryTable(in.layout), "table-summary")
     << Table(WallTable(in.layout), "table-walls");
   if (!in.layout.openings.empty()) s << Table(OpeningTable(in.layout), "table-openings");
