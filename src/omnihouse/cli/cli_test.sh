@@ -215,6 +215,11 @@ check "view refuses a symlink that leads out" bash -c "[ \"\$(curl -s -o /dev/nu
 check "view prints its URL" contains "$tmp/view.log" "http://127.0.0.1:$port/"
 kill "$view_pid" 2>/dev/null; wait "$view_pid" 2>/dev/null
 rm -f "$tmp/survey/leak.txt"
+"$bin" survey --rig "$tmp/survey/rig-calibrated.json" --out "$tmp/json" --json >"$tmp/json.out" 2>"$tmp/json.err"; code=$?
+check "survey --json prints one JSON summary and nothing else" \
+  bash -c "[ $code -eq 0 ] && head -c 1 '$tmp/json.out' | grep -q '{' && grep -q '\"back_at_start\": true' '$tmp/json.out' && grep -q '\"doors\": 1' '$tmp/json.out' && ! grep -q 'Survey of' '$tmp/json.out'"
+"$bin" survey --rig "$tmp/survey/rig-calibrated.json" --out "$tmp/quiet" --quiet >"$tmp/quiet.out" 2>&1; code=$?
+check "survey --quiet prints nothing and still writes the result" bash -c "[ $code -eq 0 ] && [ ! -s '$tmp/quiet.out' ] && [ -s '$tmp/quiet/report.html' ]"
 "$bin" rebuild --session "$tmp/survey/session" --out "$tmp/rebuilt" >"$tmp/rebuild.log" 2>&1; code=$?
 check "rebuild from the session exits 0" [ "$code" -eq 0 ]
 check "rebuild gives the same layout.json as the survey that recorded it" cmp -s "$tmp/survey/layout.json" "$tmp/rebuilt/layout.json"

@@ -10,6 +10,7 @@
 #include <memory>
 #include <numbers>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,7 @@
 #include "omnihouse/cli/progress.h"
 #include "omnihouse/cli/rig_setup.h"
 #include "omnihouse/geometry/pose2.h"
+#include "omnihouse/io/layout_file.h"
 #include "omnihouse/io/recorded_session.h"
 #include "omnihouse/io/rig_file.h"
 #include "omnihouse/io/room_file.h"
@@ -44,6 +46,16 @@ struct SurveyArgs {
   std::string out = "out";
   std::string resume;
   std::string optimizer = "joint";
+  bool quiet = false;  // no progress bar and no report lines, only errors
+  bool json = false;   // one JSON summary on stdout, nothing else there
+};
+
+// What the JSON summary reports.
+struct SurveyOutcome {
+  std::string room, stop, out;
+  int cycles = 0, walls = 0, collisions = 0;
+  double distance_m = 0.0, seconds = 0.0;
+  bool back = false;
 };
 
 int Fail(int code, const std::string& message) {
@@ -76,6 +88,7 @@ class ReplayingVehicle : public robot::Vehicle {
 // simple room): the bar shows the heading turned so far, unwrapped, over 360 degrees.
 class SurveyProgress {
  public:
+  explicit SurveyProgress(bool enabled) : bar_(enabled) {}
   void Update(const navigation::CycleRecord& r, const navigation::SurveyLoop& loop, int points) {
     const double heading = geometry::HeadingRad(r.pose);
     if (first_) {
@@ -95,7 +108,7 @@ class SurveyProgress {
   double last_ = 0.0, turned_ = 0.0;
 };
 
-int Run(const SurveyArgs& args) {
+int Run(const SurveyArgs& args, SurveyOutcome* outcome) {
   const auto started = std::chrono::steady_clock::now();
   const bool resuming = !args.resume.empty();
   const std::string out = resuming ? args.resume : args.out;
@@ -189,7 +202,7 @@ int Run(const SurveyArgs& args) {
   sim::SimulatedCameraPair cameras(renderer, *room, vehicle, camera_options);
 
   int points = 0, bumps = 0;
-  SurveyProgress progress;
+  SurveyProgress progress(!args.quiet && !args.json);
   const navigation::SurveySummary summary =
       navigation::RunSurvey(loop, vehicle, cameras, [&](const navigation::CycleRecord& r, const robot::ImagePair& images) {
         cycles.push_back(r);
@@ -222,7 +235,27 @@ int Run(const SurveyArgs& args) {
       room->name.empty() ? "the room" : room->name,
       back ? "back at the start" : fmt::format("stopped ({})", navigation::StopReasonName(summary.stop)),
       writer->cycles(), summary.walls, summary.distance_cm / 100.0, bumps, seconds, session_dir);
+  *outcome = SurveyOutcome{room->name, navigation::StopReasonName(summary.stop), out, writer->cycles(), summary.walls, bumps,
+                           summary.distance_cm / 100.0, seconds, back};
   return back ? kExitOk : kExitJobFailed;
+}
+
+// The --json summary: the survey's outcome and, once back at the start, the layout's figures.
+nlohmann::ordered_json SummaryJson(const SurveyOutcome& o, int exit_code) {
+  nlohmann::ordered_json j = {{"format", "omnihouse.survey_summary/1"}, {"exit_code", exit_code}, {"room", o.room},
+                      {"back_at_start", o.back}, {"stop", o.stop}, {"cycles", o.cycles}, {"walls_found", o.walls},
+                      {"distance_m", o.distance_m}, {"collisions", o.collisions}, {"seconds", o.seconds}, {"out", o.out}};
+  if (o.back) {
+    if (const auto layout = io::ReadLayoutFile((fs::path(o.out) / "layout.json").string())) {
+      int doors = 0;
+      for (const layout::OpeningEstimate& e : layout->openings) doors += e.type == layout::OpeningEstimate::Type::kDoor;
+      j["layout"] = {{"walls", layout->walls.size()}, {"perimeter_cm", layout->perimeter_cm}, {"area_m2", layout->area_cm2 / 1e4},
+                     {"ceiling_cm", layout->ceiling_height_cm ? nlohmann::ordered_json(*layout->ceiling_height_cm) : nlohmann::ordered_json(nullptr)},
+                     {"doors", doors}, {"windows", static_cast<int>(layout->openings.size()) - doors}};
+      j["files"] = {"layout.json", "floorplan.svg", "house.glb", "house.obj", "house.mtl", "report.html", "session/"};
+    }
+  }
+  return j;
 }
 
 }  // namespace
@@ -243,7 +276,21 @@ void AddSurveyCommand(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember({"joint", "thesis"}));
   resume->excludes(room)->excludes(rig)->excludes(seed)->excludes(out);
   cmd->footer("Example:\n  omnihouse survey --room ../shared/rooms/box.json --out out/box");
-  cmd->callback([args, &exit_code] { exit_code = Run(*args); });
+  cmd->add_flag("--quiet", args->quiet, "Print nothing but errors (no progress bar, no summary)");
+  cmd->add_flag("--json", args->json, "Print one JSON summary on stdout instead of the report lines");
+  cmd->callback([args, &exit_code] {
+    SurveyOutcome outcome;
+    if (!args->quiet && !args->json) {
+      exit_code = Run(*args, &outcome);
+      return;
+    }
+    // Quiet: everything the stages print to stdout goes nowhere; errors still reach stderr.
+    std::ostringstream discarded;
+    std::streambuf* saved = std::cout.rdbuf(discarded.rdbuf());
+    exit_code = Run(*args, &outcome);
+    std::cout.rdbuf(saved);
+    if (args->json) std::cout << SummaryJson(outcome, exit_code).dump(2) << "\n";
+  });
 }
 
 }  // namespace omnihouse::cli
