@@ -15,6 +15,7 @@
 #include "omnihouse/cli/default_room.h"
 #include "omnihouse/cli/exit_codes.h"
 #include "omnihouse/cli/progress.h"
+#include "omnihouse/cli/quiet.h"
 #include "omnihouse/cli/rig_setup.h"
 #include "omnihouse/eval/accuracy.h"
 #include "omnihouse/io/json_fields.h"
@@ -41,6 +42,7 @@ struct ExperimentArgs {
   int runs = 9;
   unsigned seed = 1;
   std::string out = "out";
+  bool quiet = false;
 };
 
 int Fail(int code, const std::string& message) {
@@ -185,7 +187,7 @@ int Execute(const ExperimentArgs& args) {
   const std::optional<layout::RigViews> views = HouseRigViews(rig);
   const sim::Renderer renderer(camera::Rig(io::RigFile{}.rig), sim::RenderOptions{});
   std::vector<Run> runs;
-  ProgressBar bar;
+  ProgressBar bar(!args.quiet);
   for (int i = 0; i < args.runs; ++i) {
     bar.Update(static_cast<double>(i) / args.runs, fmt::format("surveying run {} of {} (seed {})", i + 1, args.runs, args.seed + i));
     runs.push_back(SurveyOnce(*room, args.seed + i, rig, perception, views, renderer));
@@ -215,7 +217,8 @@ void AddExperimentCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--seed", args->seed, "Seed of the first run (run i uses seed + i)")->capture_default_str();
   cmd->add_option("--out", args->out, "Output folder for the Markdown table")->capture_default_str();
   cmd->footer("Example:\n  omnihouse experiment --room ../shared/rooms/thesis-lab.json --runs 9");
-  cmd->callback([args, &exit_code] { exit_code = Execute(*args); });
+  cmd->add_flag("--quiet", args->quiet, "Print nothing but errors (the Markdown table is still written)");
+  cmd->callback([args, &exit_code] { exit_code = RunQuietly(args->quiet, [&] { return Execute(*args); }); });
 }
 
 }  // namespace omnihouse::cli

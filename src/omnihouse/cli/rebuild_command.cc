@@ -10,6 +10,7 @@
 #include <spdlog/fmt/fmt.h>
 
 #include "omnihouse/cli/exit_codes.h"
+#include "omnihouse/cli/quiet.h"
 #include "omnihouse/cli/layout_stage.h"
 #include "omnihouse/cli/rig_setup.h"
 #include "omnihouse/io/recorded_session.h"
@@ -24,6 +25,7 @@ struct RebuildArgs {
   std::string session;
   std::string out = "out";
   std::string optimizer = "joint";
+  bool quiet = false;
 };
 
 int Fail(int code, const std::string& message) {
@@ -79,7 +81,8 @@ void AddRebuildCommand(CLI::App& app, int& exit_code) {
       ->capture_default_str()
       ->check(CLI::IsMember({"joint", "thesis"}));
   cmd->footer("Example:\n  omnihouse rebuild --session out/session --out out/rebuilt");
-  cmd->callback([args, &exit_code] { exit_code = Run(*args); });
+  cmd->add_flag("--quiet", args->quiet, "Print nothing but errors");
+  cmd->callback([args, &exit_code] { exit_code = RunQuietly(args->quiet, [&] { return Run(*args); }); });
 }
 
 }  // namespace omnihouse::cli

@@ -10,7 +10,6 @@
 #include <memory>
 #include <numbers>
 #include <optional>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -21,6 +20,7 @@
 #include "omnihouse/cli/exit_codes.h"
 #include "omnihouse/cli/layout_stage.h"
 #include "omnihouse/cli/progress.h"
+#include "omnihouse/cli/quiet.h"
 #include "omnihouse/cli/rig_setup.h"
 #include "omnihouse/geometry/pose2.h"
 #include "omnihouse/io/layout_file.h"
@@ -280,15 +280,7 @@ void AddSurveyCommand(CLI::App& app, int& exit_code) {
   cmd->add_flag("--json", args->json, "Print one JSON summary on stdout instead of the report lines");
   cmd->callback([args, &exit_code] {
     SurveyOutcome outcome;
-    if (!args->quiet && !args->json) {
-      exit_code = Run(*args, &outcome);
-      return;
-    }
-    // Quiet: everything the stages print to stdout goes nowhere; errors still reach stderr.
-    std::ostringstream discarded;
-    std::streambuf* saved = std::cout.rdbuf(discarded.rdbuf());
-    exit_code = Run(*args, &outcome);
-    std::cout.rdbuf(saved);
+    exit_code = RunQuietly(args->quiet || args->json, [&] { return Run(*args, &outcome); });
     if (args->json) std::cout << SummaryJson(outcome, exit_code).dump(2) << "\n";
   });
 }
