@@ -104,11 +104,11 @@ std::string FloorplanSvg(const layout::FloorLayout& layout, const FloorplanOptio
     svg << fmt::format(R"(  <g class="{}"><line x1="{:.1f}" y1="{:.1f}" x2="{:.1f}" y2="{:.1f}"/></g>)", door ? "door" : "window",
                        ps.x(), ps.y(), pe.x(), pe.y())
         << "\n";
-    // Inside the room, chained on one line: the offset from corner k to the near edge, then the
-    // width (each ± its sigma when the detector gives one).
+    // Inside the room: the offset from corner k to the near edge, and farther in (so that the two
+    // labels do not overlap) the width and the heights (each ± its sigma when the detector gives one).
     const std::optional<double> width_sigma = w.sigma ? std::optional(w.sigma->width_cm) : std::nullopt;
     const std::optional<double> offset_sigma = w.sigma ? std::optional(w.sigma->offset_cm) : std::nullopt;
-    Dimension(svg, page, e, s, o.dimension_offset_cm * 0.5,
+    Dimension(svg, page, e, s, o.dimension_offset_cm * 1.1,
               fmt::format("{} {}, {:.0f}-{:.0f} cm high", door ? "door" : "window", Label(w.width_cm, width_sigma), w.bottom_cm, w.top_cm),
               o.font_cm * 0.8, "dim opening");
     if (w.offset_cm >= 0.05) {  // an opening in its corner (offset 0.0) needs none

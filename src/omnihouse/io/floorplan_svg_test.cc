@@ -65,8 +65,8 @@ TEST(FloorplanSvg, DrawsTheTrueOutlineDashedWhenGiven) {
   EXPECT_CONTAINS(svg, "points=\"81.0,380.0 481.0,380.0 481.0,80.0 81.0,80.0 \"");
 }
 
-// Every door and window has its width and its offset from its wall's corner dimensioned, chained
-// on one line inside the room.
+// Every door and window has its width and its offset from its wall's corner dimensioned inside
+// the room, the width's line farther in than the offset's.
 TEST(FloorplanSvg, DimensionsEveryOpeningsOffsetAndWidth) {
   layout::FloorLayout l = Box();
   l.openings[0].sigma = layout::OpeningEstimate::Sigma{1.5, 0.8, 0, 1};
@@ -79,9 +79,9 @@ TEST(FloorplanSvg, DimensionsEveryOpeningsOffsetAndWidth) {
   EXPECT_CONTAINS(svg, ">80.0 cm</text>");
   EXPECT_CONTAINS(svg, "window 100.0 cm, 90-180 cm high");
   // The door's offset: from its near edge (340, 300) to corner 2 (400, 300), 17.5 cm inside; the
-  // width runs on from the far edge (255, 300) to the near one.
+  // width from the far edge (255, 300) to the near one, 38.5 cm inside (clear of the offset's label).
   EXPECT_CONTAINS(svg, R"(<g class="dim opening-offset"><line x1="420.0" y1="97.5" x2="480.0" y2="97.5"/>)");
-  EXPECT_CONTAINS(svg, R"(<g class="dim opening"><line x1="335.0" y1="97.5" x2="420.0" y2="97.5"/>)");
+  EXPECT_CONTAINS(svg, R"(<g class="dim opening"><line x1="335.0" y1="118.5" x2="420.0" y2="118.5"/>)");
   // The window on wall 1: from (400, 80) to corner 1 (400, 0).
   EXPECT_CONTAINS(svg, R"(<g class="dim opening-offset"><line x1="462.5" y1="300.0" x2="462.5" y2="380.0"/>)");
 }
