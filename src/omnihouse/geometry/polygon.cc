@@ -11,14 +11,6 @@ namespace {
 
 double Cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
-// Distance from p to the segment ab (a point when a == b).
-double PointSegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  const Eigen::Vector2d ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (a + t * ab - p).norm();
-}
-
 // The orientation tests of segments ab and cd: on which side of line ab lie c and d (ab_c, ab_d),
 // and on which side of line cd lie a and b (cd_a, cd_b).
 struct Orientations {
@@ -50,6 +42,18 @@ double PointRectangleDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& h
 }
 
 }  // namespace
+
+double PointSegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const Eigen::Vector2d ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (a + t * ab - p).norm();
+}
+
+bool SegmentsProperlyCross(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
+                           const Eigen::Vector2d& d) {
+  return ProperlyCross(Orient(a, b, c, d));
+}
 
 double SignedArea(const std::vector<Eigen::Vector2d>& polygon) {
   double twice = 0.0;

@@ -26,6 +26,14 @@ bool EvenOddInside(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>&
 // The distance from p to the nearest point of the polygon's boundary (any edge), same units.
 double DistanceToBoundary(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& polygon);
 
+// Distance from p to the segment ab (a point when a == b).
+double PointSegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b);
+
+// Whether segments ab and cd cross properly: each one's ends strictly on opposite sides of the
+// other's line (touching or collinear overlap does not count).
+bool SegmentsProperlyCross(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
+                           const Eigen::Vector2d& d);
+
 // Distance between segments ab and cd; 0 when they intersect or touch (touching decided by an end
 // point's distance to the other segment being exactly 0).
 double SegmentDistance(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,

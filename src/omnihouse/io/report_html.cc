@@ -11,6 +11,7 @@
 #include <opencv2/imgproc.hpp>
 #include <spdlog/fmt/fmt.h>
 
+#include "omnihouse/geometry/polygon.h"
 #include "omnihouse/io/json_fields.h"
 
 // TinyGLTF's base64 encoder (exported by Debian's libtinygltf; its header declares it only in the
@@ -259,8 +260,7 @@ WallResiduals AssignToWalls(const FloorLayout& layout, const std::vector<Vector2
     for (int k = 0; k < n; ++k) {
       const Vector2d a = layout.corners[k], b = layout.corners[(k + 1) % n];
       const Vector2d e = b - a;
-      const double t = std::clamp((p - a).dot(e) / e.squaredNorm(), 0.0, 1.0);
-      const double d = (p - (a + t * e)).norm();
+      const double d = geometry::PointSegmentDistance(p, a, b);
       if (d <= best_d) {
         best_d = d;
         best = k;

@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "omnihouse/geometry/frames.h"
+#include "omnihouse/geometry/polygon.h"
 
 namespace omnihouse::layout {
 namespace {
@@ -18,13 +19,18 @@ using Eigen::Vector2d;
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
 
-double Cross(const Vector2d& a, const Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
-// True when segments p-q and a-b cross (touching at an end point does not count).
-bool SegmentsCross(const Vector2d& p, const Vector2d& q, const Vector2d& a, const Vector2d& b) {
-  const double d1 = Cross(q - p, a - p), d2 = Cross(q - p, b - p);
-  const double d3 = Cross(b - a, p - a), d4 = Cross(b - a, q - a);
-  return ((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0));
+// Through `camera`'s calibrated table, the pixel that sees the point at horizontal position
+// `local` (CCS_local, cm) and height z: nullopt when the ray's elevation from the focal point is
+// above max_local_el or its CCS elevation outside [min_el, max_el] (radians), or the table does
+// not cover it. The one projection of PixelOf and BuildWallImages.
+std::optional<Vector2d> ProjectLocal(const camera::Rig& rig, const camera::PanoTable& table, camera::CameraId camera,
+                                     const Vector2d& local, double z, double min_el, double max_el, double max_local_el) {
+  const camera::Ray in_local{std::atan2(local.y(), local.x()), std::atan2(z - rig.focal_height_cm(camera), local.norm())};
+  if (in_local.elevation_rad > max_local_el) return std::nullopt;
+  const camera::Ray ray = rig.CcsRayFromLocal(camera, in_local);
+  if (ray.elevation_rad < min_el || ray.elevation_rad > max_el) return std::nullopt;
+  return table.Forward(ray);
 }
 
 // Bilinear grey level at a pixel (x right, y down, (0, 0) the centre of the top-left pixel).
@@ -87,12 +93,9 @@ std::optional<Eigen::Vector2d> PixelOf(const Eigen::Vector3d& p, const geometry:
   const camera::PanoTable& table = camera == camera::CameraId::kLower ? views.lower_table : views.upper_table;
   const geometry::Pose2 gcs_from_local = geometry::GcsFromCcsLocalTransform(pose, views.rig.l_bias_cm);
   const Vector2d local = gcs_from_local.RotationMatrix().transpose() * (p.head<2>() - gcs_from_local.translation);
-  const camera::Ray ray = rig.CcsRayFromLocal(
-      camera, {std::atan2(local.y(), local.x()), std::atan2(p.z() - rig.focal_height_cm(camera), local.norm())});
-  if (ray.elevation_rad < table.options().min_elevation_rad + elevation_margin_deg * kDeg ||
-      ray.elevation_rad > table.options().max_elevation_rad - elevation_margin_deg * kDeg)
-    return std::nullopt;
-  const std::optional<Vector2d> px = table.Forward(ray);
+  const std::optional<Vector2d> px =
+      ProjectLocal(rig, table, camera, local, p.z(), table.options().min_elevation_rad + elevation_margin_deg * kDeg,
+                   table.options().max_elevation_rad - elevation_margin_deg * kDeg, std::numeric_limits<double>::infinity());
   if (!px || px->x() < 0 || px->y() < 0 || px->x() > table.width_px() - 1 || px->y() > table.height_px() - 1) return std::nullopt;
   return px;
 }
@@ -103,7 +106,6 @@ std::vector<WallImage> BuildWallImages(const FloorLayout& layout, const std::vec
   const camera::Rig rig(views.rig);
   const bool lower = camera == camera::CameraId::kLower;
   const camera::PanoTable& table = lower ? views.lower_table : views.upper_table;
-  const double focal = rig.focal_height_cm(camera);
   const double min_el = table.options().min_elevation_rad + options.elevation_margin_deg * kDeg;
   const double max_el = table.options().max_elevation_rad - options.elevation_margin_deg * kDeg;
   const double max_local_el = options.max_elevation_deg * kDeg;
@@ -165,7 +167,7 @@ std::vector<WallImage> BuildWallImages(const FloorLayout& layout, const std::vec
         if (-v.dot(normal) < cos_max_incidence * range) continue;
         bool hidden = false;
         for (int j = 0; j < n && !hidden; ++j)
-          if (j != k) hidden = SegmentsCross(geo[i].mast, x, layout.corners[j], layout.corners[(j + 1) % n]);
+          if (j != k) hidden = geometry::SegmentsProperlyCross(geo[i].mast, x, layout.corners[j], layout.corners[(j + 1) % n]);
         if (hidden) continue;
         candidates.emplace_back(static_cast<int>(i) == owner ? -1.0 : range, static_cast<int>(i));
       }
@@ -175,18 +177,13 @@ std::vector<WallImage> BuildWallImages(const FloorLayout& layout, const std::vec
         for (const auto& [unused, i] : candidates) {
           const StopGeometry& g = geo[i];
           const Vector2d local = g.local_from_gcs * (x - g.mast);
-          const double range = local.norm();
-          const camera::Ray in_local{std::atan2(local.y(), local.x()), std::atan2(z - focal, range)};
-          if (in_local.elevation_rad > max_local_el) continue;
-          const camera::Ray ray = rig.CcsRayFromLocal(camera, in_local);
-          if (ray.elevation_rad < min_el || ray.elevation_rad > max_el) continue;
-          const std::optional<Vector2d> px = table.Forward(ray);
+          const std::optional<Vector2d> px = ProjectLocal(rig, table, camera, local, z, min_el, max_el, max_local_el);
           if (!px || px->x() < 0 || px->y() < 0 || px->x() >= g.image.cols - 1 || px->y() >= g.image.rows - 1) continue;
           const int ix = static_cast<int>(std::lround(px->x())), iy = static_cast<int>(std::lround(px->y()));
           if (lower && !views.lower_mask.empty() && views.lower_mask.at<uchar>(iy, ix) != 0) continue;
           // The image's resolution on the wall here: how far one step up moves in the image.
-          const camera::Ray up = rig.CcsRayFromLocal(camera, {in_local.azimuth_rad, std::atan2(z + options.step_cm - focal, range)});
-          const std::optional<Vector2d> px_up = table.Forward(up);
+          constexpr double kAny = std::numeric_limits<double>::infinity();
+          const std::optional<Vector2d> px_up = ProjectLocal(rig, table, camera, local, z + options.step_cm, -kAny, kAny, kAny);
           w.gray.at<float>(r, c) = Bilinear(g.image, *px);
           w.stop.at<int>(r, c) = i;
           if (px_up) w.cm_per_px.at<float>(r, c) = static_cast<float>(options.step_cm / std::max(1e-3, (*px_up - *px).norm()));
