@@ -433,25 +433,25 @@ void FindObjects(const std::vector<WallImage>& walls, double z_lo, double z_hi, 
     // without an edge between them (a door whose top runs into a shading gradient over part of
     // its width was split where its spans jump); each object is then measured on its median span.
     std::vector<Group> joined;
-    std::optional<WallObject> last;
+    std::vector<WallObject> measured;  // measured[i] of joined[i]
     for (const Group& g : merged) {
       WallObject obj = Measure(w, g, o);
-      if (!joined.empty() && last) {
+      if (!joined.empty()) {
         Group& m = joined.back();
         const ColumnSpan& a = m.spans.back();
         const ColumnSpan& s = g.spans.front();
         if (m.last_column() + 1 >= g.first_column && Overlap(a.first, a.last, s.first, s.last) &&
-            last->right_contrast < o.min_edge_contrast && obj.left_contrast < o.min_edge_contrast) {
+            measured.back().right_contrast < o.min_edge_contrast && obj.left_contrast < o.min_edge_contrast) {
           m.spans.insert(m.spans.end(), g.spans.begin(), g.spans.end());
-          last = Measure(w, m, o);
+          measured.back() = Measure(w, m, o);
           continue;
         }
       }
       joined.push_back(g);
-      last = std::move(obj);
+      measured.push_back(std::move(obj));
     }
-    for (const Group& g : joined)
-      if (WallObject obj = Measure(w, g, o); real(obj)) combined->push_back(std::move(obj));
+    for (WallObject& obj : measured)
+      if (real(obj)) combined->push_back(std::move(obj));
   }
 }
 
