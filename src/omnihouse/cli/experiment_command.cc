@@ -21,10 +21,7 @@
 #include "omnihouse/io/json_fields.h"
 #include "omnihouse/io/rig_file.h"
 #include "omnihouse/io/room_file.h"
-#include "omnihouse/layout/floor_layout.h"
-#include "omnihouse/layout/house_layout.h"
-#include "omnihouse/layout/joint_layout.h"
-#include "omnihouse/layout/survey_stops.h"
+#include "omnihouse/layout/survey_house.h"
 #include "omnihouse/navigation/perception.h"
 #include "omnihouse/navigation/survey.h"
 #include "omnihouse/sim/renderer.h"
@@ -79,20 +76,12 @@ Run SurveyOnce(const sim::Room& room, unsigned seed, const io::RigFile& rig, con
         return std::string();
       });
   if (summary.stop != navigation::StopReason::kBackAtStart) return run;
-  const auto thesis = layout::ThesisFloorLayout(summary.wall_data);
-  if (!thesis) return run;
-  const layout::SurveyStops in = layout::StopsFromCycles(cycles, rig.drift, rig.rig.l_bias_cm);
-  const auto joint = layout::JointRefine(*thesis, in.stops, in.motions);
-  if (!joint) return run;
+  const Result<layout::SurveyHouse> built = layout::BuildSurveyHouse(summary.wall_data, cycles, std::move(images), rig.drift,
+                                                                     rig.rig.l_bias_cm, /*refine_jointly=*/true, views);
+  if (!built) return run;
   run.closed = true;
-  run.thesis = eval::Evaluate(room, *thesis);
-  layout::FloorLayout result = joint->layout;
-  if (views) {  // Stage 3 on the joint layout
-    const int n = static_cast<int>(result.walls.size());
-    result = layout::WithHouseLayout(
-        std::move(result),
-        layout::DetectHouseLayout(joint->layout, layout::SurveyStopImages(cycles, joint->poses, std::move(images), n), *views));
-  }
+  run.thesis = eval::Evaluate(room, built->thesis);
+  const layout::FloorLayout& result = built->layout;  // the joint layout with Stage 3's
   run.joint = eval::Evaluate(room, result);
   return run;
 }

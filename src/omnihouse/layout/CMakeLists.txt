@@ -7,6 +7,7 @@ omnihouse_add_library(layout
     house_mesh.cc
     wall_images.cc
     house_layout.cc
+    survey_house.cc
   PUBLIC_DEPS omnihouse_geometry omnihouse_camera omnihouse_odometry omnihouse_navigation Eigen3::Eigen ${OpenCV_LIBS}
   PRIVATE_DEPS Ceres::ceres
 )

@@ -12,7 +12,7 @@
 #include "omnihouse/layout/floor_layout.h"
 #include "omnihouse/layout/house_layout.h"
 #include "omnihouse/layout/joint_layout.h"
-#include "omnihouse/layout/survey_stops.h"
+#include "omnihouse/layout/survey_house.h"
 #include "omnihouse/navigation/perception.h"
 #include "omnihouse/testing/simulated_survey.h"
 
@@ -44,15 +44,14 @@ inline SimulatedHouse RunSimulatedHouse(const sim::Room& room, std::uint32_t see
       room, seed, survey_options,
       [&](const navigation::CycleRecord& r, const geometry::Pose2&, const sim::SimulatedVehicle&) { cycles.push_back(r); },
       {}, &images);
-  out.thesis = layout::ThesisFloorLayout(out.survey.summary.wall_data);
-  if (!out.thesis) return out;
-  const layout::SurveyStops in = layout::StopsFromCycles(cycles, odometry::ThesisDriftCurve(), camera::RigOptions{}.l_bias_cm);
-  out.joint = layout::JointRefine(*out.thesis, in.stops, in.motions);
-  if (!out.joint) return out;
-  const int n = static_cast<int>(out.joint->layout.walls.size());
-  const std::vector<layout::StopImages> stops = layout::SurveyStopImages(cycles, out.joint->poses, std::move(images), n);
-  out.house = layout::DetectHouseLayout(out.joint->layout, stops, SceneRigViews(), options);
-  out.layout = layout::WithHouseLayout(out.joint->layout, out.house);
+  Result<layout::SurveyHouse> built =
+      layout::BuildSurveyHouse(out.survey.summary.wall_data, cycles, std::move(images), odometry::ThesisDriftCurve(),
+                               camera::RigOptions{}.l_bias_cm, /*refine_jointly=*/true, SceneRigViews(), options);
+  if (!built) return out;
+  out.thesis = std::move(built->thesis);
+  out.joint = std::move(built->joint);
+  out.house = std::move(*built->house);
+  out.layout = std::move(built->layout);
   return out;
 }
 

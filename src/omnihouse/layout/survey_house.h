@@ -1,0 +1,39 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// Stages 2 and 3 after a closed survey, as `survey`, `rebuild` and `experiment` run them: Alg. 5.1
+// on WallData, the joint refinement when asked, then the ceiling, mopboard, doors and windows
+// from every cycle's image pair when the rig has both tables.
+
+#include <optional>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "omnihouse/geometry/result.h"
+#include "omnihouse/layout/floor_layout.h"
+#include "omnihouse/layout/house_layout.h"
+#include "omnihouse/layout/joint_layout.h"
+#include "omnihouse/navigation/survey_record.h"
+#include "omnihouse/odometry/drift.h"
+#include "omnihouse/robot/omni_camera_pair.h"
+
+namespace omnihouse::layout {
+
+struct SurveyHouse {
+  FloorLayout thesis;                      // Alg. 5.1 on WallData
+  std::optional<JointLayout> joint;        // when refined jointly
+  std::vector<StopImages> stops;           // every cycle at the pose the result used, with its images
+  std::optional<HouseLayoutResult> house;  // Stage 3, when the rig's views are given
+  FloorLayout layout;                      // the result: the joint (or Alg. 5.1's) layout with Stage 3's
+};
+
+// `images` holds one pair per cycle. Errors: "the floor layout could not be built from the walls
+// found", "the joint refinement of the floor layout failed".
+Result<SurveyHouse> BuildSurveyHouse(const std::vector<std::vector<Eigen::Vector2d>>& wall_data,
+                                     const std::vector<navigation::CycleRecord>& cycles,
+                                     std::vector<robot::ImagePair> images, const odometry::DriftCurve& drift,
+                                     double l_bias_cm, bool refine_jointly, const std::optional<RigViews>& views,
+                                     const HouseLayoutOptions& options = {});
+
+}  // namespace omnihouse::layout
