@@ -13,6 +13,8 @@ check() {  # check <description> <condition...>
   if "$@"; then echo "ok   $what"; passes=$((passes + 1)); else echo "FAIL $what"; failures=$((failures + 1)); fi
 }
 contains() { grep -q -- "$2" "$1"; }
+# json <file> <JavaScript condition on j>: the whole file is one JSON document and the condition holds.
+json() { node -e 'const j = JSON.parse(require("fs").readFileSync(process.argv[1], "utf8")); process.exit(eval(process.argv[2]) ? 0 : 1)' "$1" "$2"; }
 
 "$bin" --help >"$tmp/help" 2>&1; code=$?
 check "--help exits 0" [ "$code" -eq 0 ]
@@ -216,23 +218,32 @@ check "view prints its URL" contains "$tmp/view.log" "http://127.0.0.1:$port/"
 kill "$view_pid" 2>/dev/null; wait "$view_pid" 2>/dev/null
 rm -f "$tmp/survey/leak.txt"
 "$bin" survey --rig "$tmp/survey/rig-calibrated.json" --out "$tmp/json" --json >"$tmp/json.out" 2>"$tmp/json.err"; code=$?
+check "survey --json exits 0" [ "$code" -eq 0 ]
 check "survey --json prints one JSON summary and nothing else" \
-  bash -c "[ $code -eq 0 ] && head -c 1 '$tmp/json.out' | grep -q '{' && grep -q '\"back_at_start\": true' '$tmp/json.out' && grep -q '\"doors\": 1' '$tmp/json.out' && ! grep -q 'Survey of' '$tmp/json.out'"
+  json "$tmp/json.out" 'j.format === "omnihouse.survey_summary/1" && j.back_at_start && j.layout.walls === 8 && j.layout.doors === 1 && j.files.includes("report.html")'
 "$bin" survey --rig "$tmp/survey/rig-calibrated.json" --out "$tmp/quiet" --quiet >"$tmp/quiet.out" 2>&1; code=$?
 check "survey --quiet prints nothing and still writes the result" bash -c "[ $code -eq 0 ] && [ ! -s '$tmp/quiet.out' ] && [ -s '$tmp/quiet/report.html' ]"
 "$bin" rebuild --session "$tmp/survey/session" --out "$tmp/rebuilt" >"$tmp/rebuild.log" 2>&1; code=$?
 check "rebuild from the session exits 0" [ "$code" -eq 0 ]
 check "rebuild gives the same layout.json as the survey that recorded it" cmp -s "$tmp/survey/layout.json" "$tmp/rebuilt/layout.json"
 check "rebuild gives the same house.obj" cmp -s "$tmp/survey/house.obj" "$tmp/rebuilt/house.obj"
-"$bin" rebuild --session "$tmp/survey/session" --out "$tmp/rebuilt-thesis" --optimizer thesis >/dev/null 2>&1
+"$bin" rebuild --session "$tmp/survey/session" --out "$tmp/rebuilt-thesis" --optimizer thesis --json >"$tmp/rebuild.json" 2>&1; code=$?
+check "rebuild --json exits 0" [ "$code" -eq 0 ]
+check "rebuild --json prints its summary, with the layout's walls" \
+  json "$tmp/rebuild.json" 'j.format === "omnihouse.rebuild_summary/1" && j.exit_code === 0 && j.optimizer === "thesis" && j.cycles > 10 && j.layout.walls === 8'
 check "rebuild --optimizer thesis writes Alg. 5.1's layout" contains "$tmp/rebuilt-thesis/layout.json" '"optimizer": *"thesis"'
-"$bin" experiment --rig "$tmp/survey/rig-calibrated.json" --runs 2 --out "$tmp/exp" >"$tmp/exp.log" 2>&1; code=$?
+"$bin" experiment --rig "$tmp/survey/rig-calibrated.json" --runs 2 --out "$tmp/exp" --json >"$tmp/exp.json" 2>"$tmp/exp.err"; code=$?
 check "experiment --runs 2 exits 0" [ "$code" -eq 0 ]
+check "experiment --json: both runs compared, joint better than 0.5 % mean" \
+  json "$tmp/exp.json" 'j.format === "omnihouse.experiment_summary/1" && j.runs.length === 2 && j.over_the_runs.compared === 2 && j.over_the_runs.joint.mean_error_percent < 0.5 && j.runs[1].seed === 2'
 check "experiment writes Table 6.1 for both optimizers" \
   bash -c "grep -q '2 of 2 surveys closed their loop' '$tmp/exp/experiment-thesis-lab.md' && grep -q '^| thesis (Alg. 5.1) |' '$tmp/exp/experiment-thesis-lab.md' && grep -q '^| joint |' '$tmp/exp/experiment-thesis-lab.md'"
 if [ -n "${OMNIHOUSE_SHARED_DIR:-}" ] && [ -f "$OMNIHOUSE_SHARED_DIR/rooms/thesis-lab.json" ]; then
   "$bin" evaluate --room "$OMNIHOUSE_SHARED_DIR/rooms/thesis-lab.json" --layout "$tmp/survey/layout.json" >"$tmp/seval.log" 2>&1; code=$?
   check "evaluate of the survey's layout against thesis-lab matches its 8 walls" bash -c "[ $code -eq 0 ] && grep -q '8 walls matched' '$tmp/seval.log'"
+  "$bin" evaluate --room "$OMNIHOUSE_SHARED_DIR/rooms/thesis-lab.json" --layout "$tmp/survey/layout.json" --json >"$tmp/seval.json" 2>&1; code=$?
+  check "evaluate --json prints the accuracy report" \
+    json "$tmp/seval.json" 'j.format === "omnihouse.accuracy/1" && j.walls_matched && j.walls.length === 8 && j.mean_abs_error_percent < 0.5'
 fi
 full=$(wc -l < "$tmp/survey/session/cycles.jsonl")
 head -n 12 "$tmp/survey/session/cycles.jsonl" > "$tmp/cut" && head -c 200 <(sed -n 13p "$tmp/survey/session/cycles.jsonl") >> "$tmp/cut"

@@ -28,6 +28,7 @@ struct EvaluateArgs {
   std::string room;
   std::string layout;
   std::string out;
+  bool json = false;  // the report as JSON on stdout instead of the text
 };
 
 int Fail(int code, const std::string& message) {
@@ -207,13 +208,15 @@ int Run(const EvaluateArgs& args) {
   const Result<layout::FloorLayout> layout = io::ReadLayoutFile(args.layout);
   if (!layout) return Fail(kExitBadInput, layout.error());
   const eval::AccuracyReport report = eval::Evaluate(*room, *layout);
-  PrintReport(*room, *layout, report);
+  const io::Json json = ReportJson(args, *room, *layout, report);
+  if (args.json) {
+    std::cout << json.dump(2) << "\n";
+  } else {
+    PrintReport(*room, *layout, report);
+  }
   if (!args.out.empty()) {
-    if (const std::string e = io::WriteTextFile(args.out, io::FormatJson(ReportJson(args, *room, *layout, report)));
-        !e.empty()) {
-      return Fail(kExitJobFailed, e);
-    }
-    std::cout << "Report written to " << fs::absolute(args.out).lexically_normal().string() << "\n";
+    if (const std::string e = io::WriteTextFile(args.out, io::FormatJson(json)); !e.empty()) return Fail(kExitJobFailed, e);
+    if (!args.json) std::cout << "Report written to " << fs::absolute(args.out).lexically_normal().string() << "\n";
   }
   return kExitOk;
 }
@@ -228,6 +231,7 @@ void AddEvaluateCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--room", args->room, "Room file (omnihouse.room/1), the ground truth");
   cmd->add_option("--layout", args->layout, "Layout file (omnihouse.layout/1), e.g. a survey's layout.json");
   cmd->add_option("--out", args->out, "Also write the report as JSON (omnihouse.accuracy/1) to this file");
+  cmd->add_flag("--json", args->json, "Print the report as JSON (omnihouse.accuracy/1) on stdout instead of the text");
   cmd->footer(
       "Walls are matched cyclically (the best of every shift of the layout's corners after rigid\n"
       "alignment), doors and windows on the matched walls by their overlap along the wall; see\n"

@@ -40,6 +40,7 @@ struct ExperimentArgs {
   unsigned seed = 1;
   std::string out = "out";
   bool quiet = false;
+  bool json = false;  // one JSON summary on stdout, nothing else there
 };
 
 int Fail(int code, const std::string& message) {
@@ -86,6 +87,39 @@ Run SurveyOnce(const sim::Room& room, unsigned seed, const io::RigFile& rig, con
   return run;
 }
 
+bool Compared(const Run& r) { return r.closed && r.thesis.walls_matched && r.joint.walls_matched; }
+
+// The figures over every run whose survey closed its loop and whose walls matched the room's.
+struct Totals {
+  int compared = 0;
+  double thesis_mean = 0, joint_mean = 0;            // mean of the runs' average |error| %
+  double thesis_worst = 0, joint_worst = 0;          // worst wall |error| %
+  double thesis_perimeter = 0, joint_perimeter = 0;  // mean perimeter |error| %
+  int openings_all_right = 0;                        // runs with every opening found, typed right, within 3 cm
+  double worst_edge_cm = 0, worst_ceiling_percent = 0;
+};
+
+Totals Summarize(const std::vector<Run>& runs) {
+  Totals t;
+  for (const Run& r : runs) {
+    if (!Compared(r)) continue;
+    ++t.compared;
+    t.thesis_mean += *r.thesis.mean_abs_error_percent;
+    t.joint_mean += *r.joint.mean_abs_error_percent;
+    t.thesis_worst = std::max(t.thesis_worst, *r.thesis.max_abs_error_percent);
+    t.joint_worst = std::max(t.joint_worst, *r.joint.max_abs_error_percent);
+    t.thesis_perimeter += std::abs(r.thesis.perimeter_error_percent);
+    t.joint_perimeter += std::abs(r.joint.perimeter_error_percent);
+    t.openings_all_right += r.joint.openings_target_met;
+    t.worst_edge_cm = std::max(t.worst_edge_cm, r.joint.opening_max_abs_edge_error_cm.value_or(0.0));
+    t.worst_ceiling_percent = std::max(t.worst_ceiling_percent, std::abs(r.joint.ceiling_error_percent.value_or(0.0)));
+  }
+  if (t.compared > 0) {
+    for (double* x : {&t.thesis_mean, &t.joint_mean, &t.thesis_perimeter, &t.joint_perimeter}) *x /= t.compared;
+  }
+  return t;
+}
+
 // Table 6.1's columns for both optimizers, as Markdown (also what is printed).
 std::string Table(const sim::Room& room, const std::vector<Run>& runs) {
   std::ostringstream md;
@@ -96,15 +130,13 @@ std::string Table(const sim::Room& room, const std::vector<Run>& runs) {
   md << "| run | wall | real cm | thesis cm | thesis err % | joint cm | joint err % | thesis avg % | joint avg % | "
         "thesis perimeter (err %) | joint perimeter (err %) |\n";
   md << "|---|---|---|---|---|---|---|---|---|---|---|\n";
-  double sum_t = 0, sum_j = 0, worst_t = 0, worst_j = 0, per_t = 0, per_j = 0;
-  int closed = 0;
+  const Totals totals = Summarize(runs);
   for (const Run& r : runs) {
-    if (!r.closed || !r.thesis.walls_matched || !r.joint.walls_matched) {
+    if (!Compared(r)) {
       md << fmt::format("| {} (seed {}) | — | the survey did not close its loop or its walls did not match | | | | | | | | |\n",
                         &r - &runs[0] + 1, r.seed);
       continue;
     }
-    ++closed;
     for (size_t k = 0; k < r.thesis.walls.size(); ++k) {
       const eval::WallAccuracy& t = r.thesis.walls[k];
       const eval::WallAccuracy& j = r.joint.walls[k];
@@ -121,46 +153,78 @@ std::string Table(const sim::Room& room, const std::vector<Run>& runs) {
                                             std::abs(r.joint.perimeter_error_percent))
                               : "");
     }
-    sum_t += *r.thesis.mean_abs_error_percent;
-    sum_j += *r.joint.mean_abs_error_percent;
-    worst_t = std::max(worst_t, *r.thesis.max_abs_error_percent);
-    worst_j = std::max(worst_j, *r.joint.max_abs_error_percent);
-    per_t += std::abs(r.thesis.perimeter_error_percent);
-    per_j += std::abs(r.joint.perimeter_error_percent);
   }
   md << fmt::format("\nReal perimeter {:.1f} cm. {} of {} surveys closed their loop.\n\n", runs.empty() ? 0.0 : runs[0].thesis.perimeter_real_cm,
-                    closed, runs.size());
-  if (closed > 0) {
+                    totals.compared, runs.size());
+  if (totals.compared > 0) {
     md << "| | mean of the runs' average error % | worst wall error % | mean perimeter error % |\n|---|---|---|---|\n";
-    md << fmt::format("| thesis (Alg. 5.1) | {:.3f} | {:.3f} | {:.3f} |\n", sum_t / closed, worst_t, per_t / closed);
-    md << fmt::format("| joint | {:.3f} | {:.3f} | {:.3f} |\n", sum_j / closed, worst_j, per_j / closed);
+    md << fmt::format("| thesis (Alg. 5.1) | {:.3f} | {:.3f} | {:.3f} |\n", totals.thesis_mean, totals.thesis_worst,
+                      totals.thesis_perimeter);
+    md << fmt::format("| joint | {:.3f} | {:.3f} | {:.3f} |\n", totals.joint_mean, totals.joint_worst, totals.joint_perimeter);
     md << "| the thesis' own (Table 6.1, real robot) | 2.745 | 13.4 | 0.21 |\n";
     md << "\nDoors, windows and the ceiling (Stage 3 on the joint layout): per run the room's openings found and "
           "typed right, the layout's openings matched to none, the largest error of any matched opening's edge "
           "(left, right, bottom, top), and the ceiling height's error.\n\n";
     md << "| run | openings typed right | extra | worst edge cm | ceiling cm | ceiling err % |\n|---|---|---|---|---|---|\n";
-    int all_found = 0;
-    double worst_edge = 0, worst_ceiling = 0;
     for (const Run& r : runs) {
-      if (!r.closed || !r.joint.walls_matched) continue;
+      if (!Compared(r)) continue;
       const eval::AccuracyReport& a = r.joint;
       md << fmt::format("| {} | {} of {} | {} | {} | {} | {} |\n", &r - &runs[0] + 1, a.openings_typed_correctly,
                         a.openings_real, a.unmatched_estimated.size(),
                         a.opening_max_abs_edge_error_cm ? fmt::format("{:.2f}", *a.opening_max_abs_edge_error_cm) : "—",
                         a.ceiling_estimated_cm ? fmt::format("{:.1f}", *a.ceiling_estimated_cm) : "—",
                         a.ceiling_error_percent ? fmt::format("{:+.2f}", *a.ceiling_error_percent) : "—");
-      all_found += a.openings_target_met;
-      worst_edge = std::max(worst_edge, a.opening_max_abs_edge_error_cm.value_or(0.0));
-      worst_ceiling = std::max(worst_ceiling, std::abs(a.ceiling_error_percent.value_or(0.0)));
     }
     md << fmt::format("\nEvery opening found and typed right with every edge within 3 cm, nothing extra: {} of {} runs. "
                       "Worst edge error {:.2f} cm, worst ceiling error {:.2f} %.\n",
-                      all_found, closed, worst_edge, worst_ceiling);
+                      totals.openings_all_right, totals.compared, totals.worst_edge_cm, totals.worst_ceiling_percent);
   }
   return md.str();
 }
 
-int Execute(const ExperimentArgs& args) {
+// The Markdown table's figures for --json: per run, then over the runs.
+io::Json RunsJson(const std::vector<Run>& runs) {
+  const auto widths = [](const eval::AccuracyReport& a) {
+    return io::Json{{"mean_abs_error_percent", a.mean_abs_error_percent.value_or(0.0)},
+                    {"max_abs_error_percent", a.max_abs_error_percent.value_or(0.0)},
+                    {"perimeter_error_percent", a.perimeter_error_percent}};
+  };
+  io::Json list = io::Json::array();
+  for (const Run& r : runs) {
+    io::Json j = {{"seed", r.seed}, {"closed", r.closed}, {"compared", Compared(r)}};
+    if (Compared(r)) {
+      const eval::AccuracyReport& a = r.joint;
+      j["thesis"] = widths(r.thesis);
+      j["joint"] = widths(a);
+      j["openings"] = {{"real", a.openings_real}, {"typed_correctly", a.openings_typed_correctly},
+                       {"extra", a.unmatched_estimated.size()},
+                       {"worst_edge_cm", a.opening_max_abs_edge_error_cm ? io::Json(*a.opening_max_abs_edge_error_cm) : io::Json(nullptr)}};
+      j["ceiling_error_percent"] = a.ceiling_error_percent ? io::Json(*a.ceiling_error_percent) : io::Json(nullptr);
+    }
+    list.push_back(std::move(j));
+  }
+  return list;
+}
+
+io::Json TotalsJson(const Totals& t) {
+  if (t.compared == 0) return {{"compared", 0}};  // nothing to average
+  return {{"compared", t.compared},
+          {"thesis", {{"mean_error_percent", t.thesis_mean}, {"worst_wall_error_percent", t.thesis_worst},
+                      {"mean_perimeter_error_percent", t.thesis_perimeter}}},
+          {"joint", {{"mean_error_percent", t.joint_mean}, {"worst_wall_error_percent", t.joint_worst},
+                     {"mean_perimeter_error_percent", t.joint_perimeter}}},
+          {"runs_with_every_opening_right", t.openings_all_right},
+          {"worst_edge_cm", t.worst_edge_cm},
+          {"worst_ceiling_error_percent", t.worst_ceiling_percent}};
+}
+
+// What --json reports besides the runs: the room and the table's file.
+struct ExperimentOutcome {
+  std::string room, table;
+  std::vector<Run> runs;
+};
+
+int Execute(const ExperimentArgs& args, ExperimentOutcome* outcome) {
   Result<sim::Room> room = args.room.empty() ? io::ParseRoomFile(kDefaultRoomJson, "the built-in thesis-lab room")
                                              : io::ReadRoomFile(args.room);
   if (!room) return Fail(kExitBadInput, room.error());
@@ -176,7 +240,7 @@ int Execute(const ExperimentArgs& args) {
   const std::optional<layout::RigViews> views = HouseRigViews(rig);
   const sim::Renderer renderer(camera::Rig(io::RigFile{}.rig), sim::RenderOptions{});
   std::vector<Run> runs;
-  ProgressBar bar(!args.quiet);
+  ProgressBar bar(!args.quiet && !args.json);
   for (int i = 0; i < args.runs; ++i) {
     bar.Update(static_cast<double>(i) / args.runs, fmt::format("surveying run {} of {} (seed {})", i + 1, args.runs, args.seed + i));
     runs.push_back(SurveyOnce(*room, args.seed + i, rig, perception, views, renderer));
@@ -192,6 +256,7 @@ int Execute(const ExperimentArgs& args) {
   const std::string md_path = (fs::path(args.out) / ("experiment-" + (room->name.empty() ? std::string("room") : room->name) + ".md")).string();
   if (const std::string e = io::WriteTextFile(md_path, md); !e.empty()) return Fail(kExitJobFailed, e);
   std::cout << "Written to " << md_path << "\n";
+  *outcome = ExperimentOutcome{room->name, md_path, std::move(runs)};
   return kExitOk;
 }
 
@@ -207,7 +272,17 @@ void AddExperimentCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--out", args->out, "Output folder for the Markdown table")->capture_default_str();
   cmd->footer("Example:\n  omnihouse experiment --room ../shared/rooms/thesis-lab.json --runs 9");
   cmd->add_flag("--quiet", args->quiet, "Print nothing but errors (the Markdown table is still written)");
-  cmd->callback([args, &exit_code] { exit_code = RunQuietly(args->quiet, [&] { return Execute(*args); }); });
+  cmd->add_flag("--json", args->json, "Print one JSON summary on stdout instead of the table (still written)");
+  cmd->callback([args, &exit_code] {
+    ExperimentOutcome outcome;
+    exit_code = RunQuietly(args->quiet || args->json, [&] { return Execute(*args, &outcome); });
+    if (!args->json) return;
+    io::Json j = {{"format", "omnihouse.experiment_summary/1"}, {"exit_code", exit_code}, {"room", outcome.room},
+                  {"runs_requested", args->runs}, {"first_seed", args->seed}, {"table", outcome.table}};
+    j["runs"] = RunsJson(outcome.runs);
+    j["over_the_runs"] = TotalsJson(Summarize(outcome.runs));
+    std::cout << j.dump(2) << "\n";
+  });
 }
 
 }  // namespace omnihouse::cli

@@ -10,9 +10,10 @@
 #include <spdlog/fmt/fmt.h>
 
 #include "omnihouse/cli/exit_codes.h"
-#include "omnihouse/cli/quiet.h"
 #include "omnihouse/cli/layout_stage.h"
+#include "omnihouse/cli/quiet.h"
 #include "omnihouse/cli/rig_setup.h"
+#include "omnihouse/cli/summary_json.h"
 #include "omnihouse/io/recorded_session.h"
 #include "omnihouse/io/session_file.h"
 #include "omnihouse/navigation/perception.h"
@@ -26,6 +27,14 @@ struct RebuildArgs {
   std::string out = "out";
   std::string optimizer = "joint";
   bool quiet = false;
+  bool json = false;  // one JSON summary on stdout, nothing else there
+};
+
+// What the JSON summary reports.
+struct RebuildOutcome {
+  int cycles = 0, walls = 0;
+  std::string stop;
+  bool back = false;
 };
 
 int Fail(int code, const std::string& message) {
@@ -35,7 +44,7 @@ int Fail(int code, const std::string& message) {
 
 // The recorded session replayed through the same survey loop (its images, its commands; the rig it
 // used), so WallData and every cycle come out as the survey had them, then the later stages.
-int Run(const RebuildArgs& args) {
+int Run(const RebuildArgs& args, RebuildOutcome* outcome) {
   auto session = io::ReadSession(args.session);
   if (!session) return Fail(kExitBadInput, session.error());
   const io::RigFile& rig = session->rig;
@@ -57,6 +66,8 @@ int Run(const RebuildArgs& args) {
   if (!cameras.problem().empty()) return Fail(kExitBadInput, cameras.problem());
   if (!vehicle.problem().empty()) return Fail(kExitBadInput, vehicle.problem());
   std::cout << fmt::format("Replayed {} recorded cycles from {}: {} walls.\n", cycles.size(), args.session, summary.walls);
+  *outcome = RebuildOutcome{static_cast<int>(cycles.size()), summary.walls, navigation::StopReasonName(summary.stop),
+                            summary.stop == navigation::StopReason::kBackAtStart};
   if (summary.stop != navigation::StopReason::kBackAtStart)
     return Fail(kExitJobFailed, fmt::format("the recorded survey did not close its loop ({}): no floor layout",
                                             navigation::StopReasonName(summary.stop)));
@@ -66,6 +77,15 @@ int Run(const RebuildArgs& args) {
                           ReportContext{"The recorded survey", fmt::format("Rebuilt from the session {}: {} cycles, {} walls; optimizer {}.",
                                                                           args.session, cycles.size(), summary.walls, args.optimizer),
                                         std::nullopt});
+}
+
+// The --json summary: the replay's outcome and, once its loop closed, the layout's figures.
+io::Json SummaryJson(const RebuildArgs& args, const RebuildOutcome& o, int exit_code) {
+  io::Json j = {{"format", "omnihouse.rebuild_summary/1"}, {"exit_code", exit_code}, {"session", args.session},
+                {"optimizer", args.optimizer}, {"back_at_start", o.back}, {"stop", o.stop}, {"cycles", o.cycles},
+                {"walls_found", o.walls}, {"out", args.out}};
+  if (exit_code == kExitOk) AddOutputSummary(args.out, j);
+  return j;
 }
 
 }  // namespace
@@ -82,7 +102,12 @@ void AddRebuildCommand(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember({"joint", "thesis"}));
   cmd->footer("Example:\n  omnihouse rebuild --session out/session --out out/rebuilt");
   cmd->add_flag("--quiet", args->quiet, "Print nothing but errors");
-  cmd->callback([args, &exit_code] { exit_code = RunQuietly(args->quiet, [&] { return Run(*args); }); });
+  cmd->add_flag("--json", args->json, "Print one JSON summary on stdout instead of the report lines");
+  cmd->callback([args, &exit_code] {
+    RebuildOutcome outcome;
+    exit_code = RunQuietly(args->quiet || args->json, [&] { return Run(*args, &outcome); });
+    if (args->json) std::cout << SummaryJson(*args, outcome, exit_code).dump(2) << "\n";
+  });
 }
 
 }  // namespace omnihouse::cli

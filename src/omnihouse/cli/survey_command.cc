@@ -22,6 +22,7 @@
 #include "omnihouse/cli/progress.h"
 #include "omnihouse/cli/quiet.h"
 #include "omnihouse/cli/rig_setup.h"
+#include "omnihouse/cli/summary_json.h"
 #include "omnihouse/geometry/pose2.h"
 #include "omnihouse/io/layout_file.h"
 #include "omnihouse/io/recorded_session.h"
@@ -241,19 +242,13 @@ int Run(const SurveyArgs& args, SurveyOutcome* outcome) {
 }
 
 // The --json summary: the survey's outcome and, once back at the start, the layout's figures.
-nlohmann::ordered_json SummaryJson(const SurveyOutcome& o, int exit_code) {
-  nlohmann::ordered_json j = {{"format", "omnihouse.survey_summary/1"}, {"exit_code", exit_code}, {"room", o.room},
-                      {"back_at_start", o.back}, {"stop", o.stop}, {"cycles", o.cycles}, {"walls_found", o.walls},
-                      {"distance_m", o.distance_m}, {"collisions", o.collisions}, {"seconds", o.seconds}, {"out", o.out}};
+io::Json SummaryJson(const SurveyOutcome& o, int exit_code) {
+  io::Json j = {{"format", "omnihouse.survey_summary/1"}, {"exit_code", exit_code}, {"room", o.room},
+                {"back_at_start", o.back}, {"stop", o.stop}, {"cycles", o.cycles}, {"walls_found", o.walls},
+                {"distance_m", o.distance_m}, {"collisions", o.collisions}, {"seconds", o.seconds}, {"out", o.out}};
   if (o.back) {
-    if (const auto layout = io::ReadLayoutFile((fs::path(o.out) / "layout.json").string())) {
-      int doors = 0;
-      for (const layout::OpeningEstimate& e : layout->openings) doors += e.type == layout::OpeningEstimate::Type::kDoor;
-      j["layout"] = {{"walls", layout->walls.size()}, {"perimeter_cm", layout->perimeter_cm}, {"area_m2", layout->area_cm2 / 1e4},
-                     {"ceiling_cm", layout->ceiling_height_cm ? nlohmann::ordered_json(*layout->ceiling_height_cm) : nlohmann::ordered_json(nullptr)},
-                     {"doors", doors}, {"windows", static_cast<int>(layout->openings.size()) - doors}};
-      j["files"] = {"layout.json", "floorplan.svg", "house.glb", "house.obj", "house.mtl", "report.html", "session/"};
-    }
+    AddOutputSummary(o.out, j);
+    if (j.contains("files")) j["files"].push_back("session/");
   }
   return j;
 }
