@@ -39,6 +39,93 @@ function describe(name, layout) {
   return name;
 }
 
+// The model's frame (glTF, metres, +Y up) from the survey's GCS (cm, +z up): (x, y, z) cm is
+// (x / 100, z / 100, -y / 100) m (docs/formats.md, "house.glb").
+function modelPoint(p, heightM) { return new THREE.Vector3(p[0] / 100, heightM, -p[1] / 100); }
+
+function segmentDistance(p, a, b) {
+  const dx = b[0] - a[0], dy = b[1] - a[1];
+  const t = Math.max(0, Math.min(1, ((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / (dx * dx + dy * dy || 1)));
+  return Math.hypot(p[0] - a[0] - t * dx, p[1] - a[1] - t * dy);
+}
+
+function segmentsCross(a, b, c, d) {
+  const side = (p, q, r) => Math.sign((q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0]));
+  return side(a, b, c) * side(a, b, d) < 0 && side(c, d, a) * side(c, d, b) < 0;
+}
+
+// The floor polygon (counter-clockwise, cm) moved `d` cm in from every wall: each corner where its
+// two walls' inward-shifted lines meet. Null when that loop is not the room's shape any more (a
+// passage narrower than 2d, an edge turned round, the loop crossing itself).
+function insetLoop(corners, d) {
+  const n = corners.length;
+  const dir = (k) => {
+    const a = corners[k], b = corners[(k + 1) % n];
+    const l = Math.hypot(b[0] - a[0], b[1] - a[1]);
+    return [(b[0] - a[0]) / l, (b[1] - a[1]) / l];
+  };
+  const loop = [];
+  for (let k = 0; k < n; ++k) {
+    const u = dir((k + n - 1) % n), v = dir(k);  // the walls into and out of corner k
+    const nu = [-u[1], u[0]], nv = [-v[1], v[0]];  // their inward normals (left of a counter-clockwise walk)
+    const cross = u[0] * v[1] - u[1] * v[0];
+    const c = corners[k];
+    if (Math.abs(cross) < 1e-6) { loop.push([c[0] + d * nv[0], c[1] + d * nv[1]]); continue; }
+    // c + d nu + s u = c + d nv + t v  ->  s = d ((nv - nu) x v) / (u x v)
+    const w = [d * (nv[0] - nu[0]), d * (nv[1] - nu[1])];
+    const s = (w[0] * v[1] - w[1] * v[0]) / cross;
+    loop.push([c[0] + d * nu[0] + s * u[0], c[1] + d * nu[1] + s * u[1]]);
+  }
+  for (let k = 0; k < n; ++k) {
+    const a = loop[k], b = loop[(k + 1) % n], v = dir(k);
+    if ((b[0] - a[0]) * v[0] + (b[1] - a[1]) * v[1] <= 0) return null;  // the edge turned round
+    for (let j = 0; j < n; ++j) {
+      if (segmentDistance(a, corners[j], corners[(j + 1) % n]) < 0.99 * d) return null;  // too near a wall
+      if (j !== k && segmentsCross(a, b, loop[j], loop[(j + 1) % n])) return null;
+    }
+  }
+  return loop;
+}
+
+// How far a ray from p along the unit vector u runs before it meets a wall (cm; Infinity if none).
+function rayToWall(corners, p, u) {
+  let best = Infinity;
+  for (let k = 0; k < corners.length; ++k) {
+    const a = corners[k], b = corners[(k + 1) % corners.length];
+    const e = [b[0] - a[0], b[1] - a[1]], w = [a[0] - p[0], a[1] - p[1]];
+    const den = u[0] * e[1] - u[1] * e[0];
+    if (Math.abs(den) < 1e-9) continue;
+    const t = (w[0] * e[1] - w[1] * e[0]) / den;      // along the ray
+    const s = (w[0] * u[1] - w[1] * u[0]) / den;      // along the wall
+    if (t > 1e-6 && s >= 0 && s <= 1) best = Math.min(best, t);
+  }
+  return best;
+}
+
+// Where to look from p walking along dir: of the directions 10 to 110 degrees to the left of the
+// way (into the room; the loop runs counter-clockwise), the one that sees farthest across the room,
+// so that the view takes in the room rather than the nearest wall.
+function gaze(corners, p, dir) {
+  let best = null, far = -1;
+  for (let deg = 10; deg <= 110; deg += 10) {
+    const a = (deg * Math.PI) / 180;
+    const u = [dir[0] * Math.cos(a) - dir[1] * Math.sin(a), dir[0] * Math.sin(a) + dir[1] * Math.cos(a)];
+    const d = rayToWall(corners, p, u);
+    if (d > far + 1) { far = d; best = u; }
+  }
+  return best;
+}
+
+// The walk-around path: the floor polygon inset as far as the room allows, up to 80 cm from the
+// walls, so that the walk stays inside the room whatever its shape.
+function walkLoop(corners) {
+  for (const d of [80, 60, 45, 30, 20, 12]) {
+    const loop = insetLoop(corners, d);
+    if (loop) return { loop, inset: d };
+  }
+  return null;
+}
+
 // Labels over doors and windows: small sprites drawn from a canvas.
 function label(text, color) {
   const canvas = document.createElement('canvas');
@@ -83,7 +170,26 @@ function start() {
   const controls = new OrbitControls(camera, renderer.domElement);
   controls.enableDamping = false;
 
-  const state = { model: null, ceiling: null, parts: [], box: null, walking: false, walkAngle: 0 };
+  const state = { model: null, ceiling: null, parts: [], box: null, walking: false, walked: 0, look: null, last: 0 };
+  const walk = walkLoop(layout.corners);
+  const walkLength = walk ? walk.loop.reduce((sum, p, k, l) => {
+    const q = l[(k + 1) % l.length];
+    return sum + Math.hypot(q[0] - p[0], q[1] - p[1]);
+  }, 0) : 0;
+  // The point `s` cm along the walk from its start (inset corner 0), and the unit direction there.
+  function walkAt(s) {
+    const l = walk.loop;
+    s = ((s % walkLength) + walkLength) % walkLength;
+    for (let k = 0; ; k = (k + 1) % l.length) {
+      const p = l[k], q = l[(k + 1) % l.length];
+      const len = Math.hypot(q[0] - p[0], q[1] - p[1]);
+      if (s <= len || k === l.length - 1) {
+        const t = Math.min(1, s / len);
+        return { at: [p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1])], dir: [(q[0] - p[0]) / len, (q[1] - p[1]) / len] };
+      }
+      s -= len;
+    }
+  }
   const ready = new Promise((resolve, reject) => {
     new GLTFLoader().parse(glb, '', (gltf) => {
       state.model = gltf.scene;
@@ -135,9 +241,13 @@ function start() {
     controls.update();
   }
   function walkView() {
+    if (!walk) return;
     state.walking = true;
-    state.walkAngle = 0;
-    lens(50);
+    state.walked = 0;
+    state.look = null;
+    state.last = performance.now();
+    if (state.ceiling) state.ceiling.visible = true;  // inside a room, as one sees it
+    lens(55);
   }
   function toggleCeiling() {
     if (state.ceiling) state.ceiling.visible = !state.ceiling.visible;
@@ -146,6 +256,8 @@ function start() {
   document.getElementById('btn-top').addEventListener('click', topView);
   document.getElementById('btn-walk').addEventListener('click', walkView);
   document.getElementById('btn-ceiling').addEventListener('click', toggleCeiling);
+
+  controls.addEventListener('start', () => { state.walking = false; });  // dragging takes over from the walk
 
   const raycaster = new THREE.Raycaster();
   renderer.domElement.addEventListener('click', (event) => {
@@ -158,11 +270,20 @@ function start() {
 
   function frame() {
     if (state.walking && state.box) {
-      // Round the room at eye height, looking at its centre.
-      const c = center(), s = size();
-      state.walkAngle += 0.004;
-      camera.position.set(c.x + 0.3 * s.x * Math.cos(state.walkAngle), 1.6, c.z + 0.3 * s.z * Math.sin(state.walkAngle));
-      controls.target.set(c.x, 1.2, c.z);
+      // Round the room along the walk loop at eye height and 40 cm/s, looking across the room.
+      const now = performance.now();
+      const dt = Math.min(0.1, (now - state.last) / 1000);
+      state.walked += 40 * dt;
+      state.last = now;
+      const { at, dir } = walkAt(state.walked);
+      const want = gaze(layout.corners, at, dir);
+      if (!state.look) state.look = want;
+      const f = 1 - Math.exp(-dt / 1.5);  // the gaze turns smoothly, with a 1.5 s lag
+      const look = [state.look[0] + f * (want[0] - state.look[0]), state.look[1] + f * (want[1] - state.look[1])];
+      const l = Math.hypot(look[0], look[1]) || 1;
+      state.look = [look[0] / l, look[1] / l];
+      camera.position.copy(modelPoint(at, 1.6));
+      controls.target.copy(modelPoint([at[0] + 300 * state.look[0], at[1] + 300 * state.look[1]], 1.4));
     }
     controls.update();
     renderer.render(scene, camera);
@@ -187,6 +308,11 @@ function start() {
       return n;
     },
     ceilingVisible() { return state.ceiling ? state.ceiling.visible : null; },
+    // The walk-around loop in the survey's GCS (cm) and how far in from the walls it runs.
+    walkLoop() { return walk; },
+    walking() { return state.walking; },
+    // The camera's position in the survey's GCS (cm): [x, y, height].
+    cameraPosition() { return [camera.position.x * 100, -camera.position.z * 100, camera.position.y * 100]; },
     // Where a part's centre (e.g. 'wall_2') is in the current view, in page pixels (for clicking
     // on it), or null when there is no such part or the centre is behind the camera or off-screen.
     screenPoint(part) {

@@ -3,7 +3,8 @@
 // from the build's node_modules, opens the page from file:// with the network cut off, waits for
 // the model and checks the 3-D viewer: the scene's walls, doors and windows against the page's own
 // layout.json, a perspective and a top screenshot that are not blank and differ, the ceiling
-// toggle, a click on a wall showing its measured length, no console errors, no request off the page.
+// toggle, the walk-around staying inside the room, a click on a wall showing its measured length,
+// no console errors, no request off the page.
 //   node report_browser_test.mjs <report.html> <viewer build dir (its node_modules)> <screenshot dir>
 // Prints one line per check and "N passed, N failed"; exits 1 on any failure.
 import { existsSync, mkdirSync } from 'node:fs';
@@ -108,10 +109,49 @@ try {
     const sd = stddev(views[view]);
     check(`the ${view} view is not blank (grey-level sd ${sd.toFixed(1)} > 10)`, sd > 10);
   }
+  // The walk-around view (still on after its button): its loop and the camera stay inside the room,
+  // clear of every wall, and the camera moves. Checked with the test's own geometry on layout.json.
+  const corners = layout.corners;
+  const wallDistance = (p) => Math.min(...corners.map((a, k) => {
+    const b = corners[(k + 1) % corners.length];
+    const dx = b[0] - a[0], dy = b[1] - a[1];
+    const t = Math.max(0, Math.min(1, ((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / (dx * dx + dy * dy)));
+    return Math.hypot(p[0] - a[0] - t * dx, p[1] - a[1] - t * dy);
+  }));
+  const inside = (p) => {  // even-odd rule
+    let odd = false;
+    for (let k = 0, j = corners.length - 1; k < corners.length; j = k++) {
+      const a = corners[k], b = corners[j];
+      if ((a[1] > p[1]) !== (b[1] > p[1]) && p[0] < a[0] + ((p[1] - a[1]) * (b[0] - a[0])) / (b[1] - a[1])) odd = !odd;
+    }
+    return odd;
+  };
+  const walk = await page.evaluate(() => window.omnihouseViewer.walkLoop());
+  if (check('the walk-around loop exists and keeps at least 30 cm from the walls', walk && walk.inset >= 30, JSON.stringify(walk))) {
+    // Every loop point (its corners and 20 points along each side) inside the room and clear of the walls.
+    const along = walk.loop.flatMap((p, k) => {
+      const q = walk.loop[(k + 1) % walk.loop.length];
+      return Array.from({ length: 20 }, (_, i) => [p[0] + (i / 20) * (q[0] - p[0]), p[1] + (i / 20) * (q[1] - p[1])]);
+    });
+    const clearance = Math.min(...along.map(wallDistance));
+    check(`the walk-around loop lies inside the room, ${walk.inset} cm from the walls (nearest ${clearance.toFixed(1)} cm)`,
+          along.every(inside) && clearance >= walk.inset - 1);
+    const seen = [];
+    for (let i = 0; i < 5; ++i) {
+      seen.push(await page.evaluate(() => window.omnihouseViewer.cameraPosition()));
+      await page.waitForTimeout(500);
+    }
+    const moved = Math.hypot(seen[4][0] - seen[0][0], seen[4][1] - seen[0][1]);
+    check(`walking, the camera stays inside the room at eye height and moves (${moved.toFixed(0)} cm in 2 s)`,
+          seen.every((p) => inside(p) && wallDistance(p) >= walk.inset - 1 && Math.abs(p[2] - 160) < 1) && moved > 10,
+          JSON.stringify(seen.map((p) => p.map((x) => Math.round(x)))));
+    await page.locator('#view3d').screenshot({ path: join(shotDir, 'walk-later.png') });
+  }
+
   const differ = changed(views.perspective, views.top);
   check(`the top view differs from the perspective view (${(100 * differ).toFixed(0)} % of pixels > 10 %)`, differ > 0.1);
 
-  // The ceiling toggle (the top view hid the ceiling; the button brings it back, then hides it).
+  // The ceiling toggle (the walk showed the ceiling; the button hides it, then brings it back).
   const before = await page.evaluate(() => window.omnihouseViewer.ceilingVisible());
   await page.click('#btn-ceiling');
   const after = await page.evaluate(() => window.omnihouseViewer.ceilingVisible());
