@@ -31,6 +31,8 @@ check "unknown argument is named" contains "$tmp/unk" "no-such-flag"
 "$bin" calibrate --frob >"$tmp/unk3" 2>&1; code=$?
 check "unknown calibrate argument exits 2" [ "$code" -eq 2 ]
 check "unknown calibrate argument is named" contains "$tmp/unk3" "frob"
+check "a command's usage error names the command and its help" \
+  bash -c "grep -q '^omnihouse calibrate: ' '$tmp/unk3' && grep -q \"omnihouse calibrate --help\" '$tmp/unk3'"
 
 "$bin" calibrate --scene default --out "$tmp/demo/rig.json" --azimuth-samples 100000 >"$tmp/big" 2>&1; code=$?
 check "an absurd table size exits 2" [ "$code" -eq 2 ]
@@ -252,6 +254,12 @@ mv "$tmp/cut" "$tmp/survey/session/cycles.jsonl"
 check "survey --resume of an interrupted survey exits 0" [ "$code" -eq 0 ]
 check "survey --resume replays the recorded cycles" contains "$tmp/resume.log" "after 12 recorded cycles"
 check "survey --resume finishes the same survey" bash -c "[ \$(wc -l < '$tmp/survey/session/cycles.jsonl') -eq $full ]"
+"$bin" rebuild --session "$tmp/survey" --out "$tmp/wrong" >"$tmp/wrongsession.log" 2>&1; code=$?
+check "rebuild given an output folder exits 2 and names its session folder" \
+  bash -c "[ $code -eq 2 ] && grep -q -- '--session $tmp/survey/session' '$tmp/wrongsession.log'"
+"$bin" survey --resume "$tmp/survey/session" >"$tmp/wrongresume.log" 2>&1; code=$?
+check "survey --resume given a folder with no session/ exits 2 and says what it takes" \
+  bash -c "[ $code -eq 2 ] && grep -q 'the --out folder of an interrupted survey' '$tmp/wrongresume.log'"
 "$bin" survey --resume "$tmp/survey" >"$tmp/resume2.log" 2>&1; code=$?
 check "survey --resume of a finished survey exits 0 and says so" bash -c "[ $code -eq 0 ] && grep -q 'already ended' '$tmp/resume2.log'"
 sed -i '5s/.*/{"cycle": 4, broken/' "$tmp/survey/session/cycles.jsonl"

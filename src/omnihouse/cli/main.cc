@@ -40,7 +40,11 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "omnihouse: " << e.what() << "\nRun 'omnihouse --help' for usage.\n";
+    // Named by the command it was given to, when there is one, and pointing at that command's help.
+    const auto given = app.get_subcommands();
+    const std::string command = given.empty() ? "omnihouse" : "omnihouse " + given.front()->get_name();
+    std::cerr << command << ": " << e.what() << "\nRun '" << command << " --help' for "
+              << (given.empty() ? "the commands" : "its options and an example") << ".\n";
     return kExitBadInput;
   }
   if (app.get_subcommands().empty()) {

@@ -45,6 +45,14 @@ int Fail(int code, const std::string& message) {
 // The recorded session replayed through the same survey loop (its images, its commands; the rig it
 // used), so WallData and every cycle come out as the survey had them, then the later stages.
 int Run(const RebuildArgs& args, RebuildOutcome* outcome) {
+  namespace fs = std::filesystem;
+  if (!fs::is_regular_file(fs::path(args.session) / "session.json")) {
+    const bool out_folder = fs::is_regular_file(fs::path(args.session) / "session" / "session.json");
+    return Fail(kExitBadInput, out_folder ? fmt::format("{}: this is a survey's output folder; its session is {}/session "
+                                                        "(--session {}/session)", args.session, args.session, args.session)
+                                          : fmt::format("{}: no session.json: --session takes the session/ folder a survey "
+                                                        "recorded (e.g. out/session)", args.session));
+  }
   auto session = io::ReadSession(args.session);
   if (!session) return Fail(kExitBadInput, session.error());
   const io::RigFile& rig = session->rig;

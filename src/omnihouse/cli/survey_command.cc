@@ -64,6 +64,25 @@ int Fail(int code, const std::string& message) {
   return code;
 }
 
+// Why a survey stopped short, and what to look at.
+std::string StopAdvice(navigation::StopReason reason) {
+  switch (reason) {
+    case navigation::StopReason::kCollision:
+      return "it touched a wall or an obstacle (it never drives on after a contact); check that the room's start "
+             "(room.json \"start\") leaves the robot clear of the walls, then survey again";
+    case navigation::StopReason::kCaptureFailed:
+      return "the cameras gave no image pair after the retries; check the cameras (a real robot's driver) and survey again";
+    case navigation::StopReason::kWallLost:
+      return "it saw no mopboard on its left for too many cycles; the start must be beside wall 0 and face along it "
+             "(room.json \"start\"), and the lower camera's table must fit the rig (omnihouse calibrate)";
+    case navigation::StopReason::kCycleLimit:
+      return "it used up its cycle and turn budget before coming back to the start (a room larger or more jagged "
+             "than the survey expects)";
+    default:
+      return navigation::StopReasonName(reason);
+  }
+}
+
 // While the recorded cycles of an interrupted survey are replayed, the simulated robot makes the
 // same motions (same seed, so the same true path) and so stands where the survey stopped.
 class ReplayingVehicle : public robot::Vehicle {
@@ -120,6 +139,9 @@ int Run(const SurveyArgs& args, SurveyOutcome* outcome) {
   std::string room_source;
   unsigned seed = args.seed;
   if (resuming) {
+    if (!fs::is_regular_file(fs::path(session_dir) / "session.json"))
+      return Fail(kExitBadInput, fmt::format("{}: no session/session.json: --resume takes the --out folder of an interrupted "
+                                             "survey (the folder holding session/)", out));
     auto read = io::ReadSession(session_dir);
     if (!read) return Fail(kExitBadInput, read.error());
     previous = std::move(*read);
@@ -238,7 +260,8 @@ int Run(const SurveyArgs& args, SurveyOutcome* outcome) {
       writer->cycles(), summary.walls, summary.distance_cm / 100.0, bumps, seconds, session_dir);
   *outcome = SurveyOutcome{room->name, navigation::StopReasonName(summary.stop), out, writer->cycles(), summary.walls, bumps,
                            summary.distance_cm / 100.0, seconds, back};
-  return back ? kExitOk : kExitJobFailed;
+  if (!back) return Fail(kExitJobFailed, "the robot stopped before closing its loop, so there is no layout: " + StopAdvice(summary.stop));
+  return kExitOk;
 }
 
 // The --json summary: the survey's outcome and, once back at the start, the layout's figures.
