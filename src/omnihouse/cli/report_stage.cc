@@ -96,18 +96,17 @@ std::string WriteReport(const ReportContext& context, const layout::FloorLayout&
     for (const navigation::FloorPoint& p : cycles[i].points)
       in.points.push_back(geometry::GcsFromCcsLocal(p.p_in_local, stops[i].pose, l_bias_cm));
   }
-  // One image pair: the stop nearest the first opening (else the one with the most points).
+  // One image pair: the stop that sees the most of the doors' and windows' outlines in both
+  // cameras (else, in a room without any, the one with the most floor points).
   int best = -1;
-  double best_score = -1e300;
+  double best_score = -1;
   for (size_t i = 0; i < stops.size(); ++i) {
     if (stops[i].lower.empty() || stops[i].upper.empty()) continue;
-    double score = static_cast<double>(cycles[i].points.size());
-    if (!floor.openings.empty()) {
-      const layout::OpeningEstimate& o = floor.openings.front();
-      const int n = static_cast<int>(floor.corners.size());
-      const Eigen::Vector2d a = floor.corners[o.wall], b = floor.corners[(o.wall + 1) % n];
-      const Eigen::Vector2d mid = a + (o.offset_cm + 0.5 * o.width_cm) * (b - a).normalized();
-      score = -(geometry::CcsLocalOriginInGcs(stops[i].pose, l_bias_cm) - mid).norm();
+    double score = static_cast<double>(cycles[i].points.size()) / 1e6;
+    if (views) {
+      for (const layout::OpeningEstimate& o : floor.openings)
+        for (camera::CameraId camera : {camera::CameraId::kLower, camera::CameraId::kUpper})
+          for (const auto& piece : OpeningOutline(floor, o, stops[i], *views, camera)) score += static_cast<double>(piece.size());
     }
     if (score > best_score) best_score = score, best = static_cast<int>(i);
   }
