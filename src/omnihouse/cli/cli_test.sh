@@ -240,6 +240,16 @@ check "experiment --json: both runs compared, joint better than 0.5 % mean" \
   json "$tmp/exp.json" 'j.format === "omnihouse.experiment_summary/1" && j.runs.length === 2 && j.over_the_runs.compared === 2 && j.over_the_runs.joint.mean_error_percent < 0.5 && j.runs[1].seed === 2'
 check "experiment writes Table 6.1 for both optimizers" \
   bash -c "grep -q '2 of 2 surveys closed their loop' '$tmp/exp/experiment-thesis-lab.md' && grep -q '^| thesis (Alg. 5.1) |' '$tmp/exp/experiment-thesis-lab.md' && grep -q '^| joint |' '$tmp/exp/experiment-thesis-lab.md'"
+"$bin" stress --rig "$tmp/survey/rig-calibrated.json" --rooms 2 --min-walls 4 --max-walls 6 --seed 100 --out "$tmp/stress" \
+  --json >"$tmp/stress.json" 2>"$tmp/stress.err"; code=$?
+check "stress over 2 generated rooms exits 0 (every target met)" [ "$code" -eq 0 ]
+check "stress --json: a 4- and a 6-wall room, each closed and meeting every target" \
+  json "$tmp/stress.json" 'j.format === "omnihouse.stress_summary/1" && j.rooms.length === 2 && j.rooms[0].walls === 4 && j.rooms[1].walls === 6 && j.rooms.every((r) => r.closed && r.targets_met && r.joint.mean_abs_error_percent < 0.5) && j.rooms_meeting_every_target === 2'
+check "stress writes its table" contains "$tmp/stress/stress.md" "Every target met in 2 of 2 rooms surveyed"
+"$bin" gen-room --seed 101 --walls 6 --out "$tmp/gen101.json" >/dev/null 2>&1
+check "stress's room file is gen-room's for the same seed and walls" cmp -s "$tmp/gen101.json" "$tmp/stress/rooms/generated-101-6.json"
+"$bin" stress --rooms 1 --min-walls 5 --out "$tmp/stress-odd" >"$tmp/stress-odd.log" 2>&1; code=$?
+check "stress with an odd wall count exits 2 and says so" bash -c "[ $code -eq 2 ] && grep -q 'expected even wall counts' '$tmp/stress-odd.log'"
 if [ -n "${OMNIHOUSE_SHARED_DIR:-}" ] && [ -f "$OMNIHOUSE_SHARED_DIR/rooms/thesis-lab.json" ]; then
   "$bin" evaluate --room "$OMNIHOUSE_SHARED_DIR/rooms/thesis-lab.json" --layout "$tmp/survey/layout.json" >"$tmp/seval.log" 2>&1; code=$?
   check "evaluate of the survey's layout against thesis-lab matches its 8 walls" bash -c "[ $code -eq 0 ] && grep -q '8 walls matched' '$tmp/seval.log'"

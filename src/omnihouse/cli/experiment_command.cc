@@ -17,15 +17,13 @@
 #include "omnihouse/cli/progress.h"
 #include "omnihouse/cli/quiet.h"
 #include "omnihouse/cli/rig_setup.h"
+#include "omnihouse/cli/simulated_run.h"
 #include "omnihouse/eval/accuracy.h"
 #include "omnihouse/io/json_fields.h"
 #include "omnihouse/io/rig_file.h"
 #include "omnihouse/io/room_file.h"
-#include "omnihouse/layout/survey_house.h"
 #include "omnihouse/navigation/perception.h"
-#include "omnihouse/navigation/survey.h"
 #include "omnihouse/sim/renderer.h"
-#include "omnihouse/sim/simulated_camera_pair.h"
 #include "omnihouse/sim/simulated_vehicle.h"
 
 namespace omnihouse::cli {
@@ -48,47 +46,6 @@ int Fail(int code, const std::string& message) {
   return code;
 }
 
-struct Run {
-  unsigned seed = 0;
-  bool closed = false;
-  eval::AccuracyReport thesis, joint;
-};
-
-// One simulated survey (no session recorded) and both layouts of it, evaluated against the room.
-Run SurveyOnce(const sim::Room& room, unsigned seed, const io::RigFile& rig, const navigation::Perception& perception,
-               const std::optional<layout::RigViews>& views, const sim::Renderer& renderer) {
-  Run run;
-  run.seed = seed;
-  sim::SimulatedVehicleOptions vehicle_options;
-  vehicle_options.seed = seed;
-  sim::SimulatedVehicle vehicle(room, vehicle_options);
-  sim::SimulatedCameraPairOptions camera_options;
-  camera_options.seed = seed;
-  sim::SimulatedCameraPair cameras(renderer, room, vehicle, camera_options);
-  navigation::SurveyOptions options;
-  options.drift = rig.drift;
-  navigation::SurveyLoop loop(perception, options);
-  std::vector<navigation::CycleRecord> cycles;
-  std::vector<robot::ImagePair> images;
-  const navigation::SurveySummary summary =
-      navigation::RunSurvey(loop, vehicle, cameras, [&](const navigation::CycleRecord& r, const robot::ImagePair& pair) {
-        cycles.push_back(r);
-        images.push_back(pair);
-        return std::string();
-      });
-  if (summary.stop != navigation::StopReason::kBackAtStart) return run;
-  const Result<layout::SurveyHouse> built = layout::BuildSurveyHouse(summary.wall_data, cycles, std::move(images), rig.drift,
-                                                                     rig.rig.l_bias_cm, /*refine_jointly=*/true, views);
-  if (!built) return run;
-  run.closed = true;
-  run.thesis = eval::Evaluate(room, built->thesis);
-  const layout::FloorLayout& result = built->layout;  // the joint layout with Stage 3's
-  run.joint = eval::Evaluate(room, result);
-  return run;
-}
-
-bool Compared(const Run& r) { return r.closed && r.thesis.walls_matched && r.joint.walls_matched; }
-
 // The figures over every run whose survey closed its loop and whose walls matched the room's.
 struct Totals {
   int compared = 0;
@@ -99,9 +56,9 @@ struct Totals {
   double worst_edge_cm = 0, worst_ceiling_percent = 0;
 };
 
-Totals Summarize(const std::vector<Run>& runs) {
+Totals Summarize(const std::vector<SimulatedRun>& runs) {
   Totals t;
-  for (const Run& r : runs) {
+  for (const SimulatedRun& r : runs) {
     if (!Compared(r)) continue;
     ++t.compared;
     t.thesis_mean += *r.thesis.mean_abs_error_percent;
@@ -121,7 +78,7 @@ Totals Summarize(const std::vector<Run>& runs) {
 }
 
 // Table 6.1's columns for both optimizers, as Markdown (also what is printed).
-std::string Table(const sim::Room& room, const std::vector<Run>& runs) {
+std::string Table(const sim::Room& room, const std::vector<SimulatedRun>& runs) {
   std::ostringstream md;
   md << fmt::format("# Table 6.1 in simulation: {} ({} runs)\n\n", room.name, runs.size());
   md << "Per run and wall: the real width, each optimizer's estimated width and |error| %; per run the average\n"
@@ -131,7 +88,7 @@ std::string Table(const sim::Room& room, const std::vector<Run>& runs) {
         "thesis perimeter (err %) | joint perimeter (err %) |\n";
   md << "|---|---|---|---|---|---|---|---|---|---|---|\n";
   const Totals totals = Summarize(runs);
-  for (const Run& r : runs) {
+  for (const SimulatedRun& r : runs) {
     if (!Compared(r)) {
       md << fmt::format("| {} (seed {}) | — | the survey did not close its loop or its walls did not match | | | | | | | | |\n",
                         &r - &runs[0] + 1, r.seed);
@@ -166,7 +123,7 @@ std::string Table(const sim::Room& room, const std::vector<Run>& runs) {
           "typed right, the layout's openings matched to none, the largest error of any matched opening's edge "
           "(left, right, bottom, top), and the ceiling height's error.\n\n";
     md << "| run | openings typed right | extra | worst edge cm | ceiling cm | ceiling err % |\n|---|---|---|---|---|---|\n";
-    for (const Run& r : runs) {
+    for (const SimulatedRun& r : runs) {
       if (!Compared(r)) continue;
       const eval::AccuracyReport& a = r.joint;
       md << fmt::format("| {} | {} of {} | {} | {} | {} | {} |\n", &r - &runs[0] + 1, a.openings_typed_correctly,
@@ -183,14 +140,14 @@ std::string Table(const sim::Room& room, const std::vector<Run>& runs) {
 }
 
 // The Markdown table's figures for --json: per run, then over the runs.
-io::Json RunsJson(const std::vector<Run>& runs) {
+io::Json RunsJson(const std::vector<SimulatedRun>& runs) {
   const auto widths = [](const eval::AccuracyReport& a) {
     return io::Json{{"mean_abs_error_percent", a.mean_abs_error_percent.value_or(0.0)},
                     {"max_abs_error_percent", a.max_abs_error_percent.value_or(0.0)},
                     {"perimeter_error_percent", a.perimeter_error_percent}};
   };
   io::Json list = io::Json::array();
-  for (const Run& r : runs) {
+  for (const SimulatedRun& r : runs) {
     io::Json j = {{"seed", r.seed}, {"closed", r.closed}, {"compared", Compared(r)}};
     if (Compared(r)) {
       const eval::AccuracyReport& a = r.joint;
@@ -221,7 +178,7 @@ io::Json TotalsJson(const Totals& t) {
 // What --json reports besides the runs: the room and the table's file.
 struct ExperimentOutcome {
   std::string room, table;
-  std::vector<Run> runs;
+  std::vector<SimulatedRun> runs;
 };
 
 int Execute(const ExperimentArgs& args, ExperimentOutcome* outcome) {
@@ -239,7 +196,7 @@ int Execute(const ExperimentArgs& args, ExperimentOutcome* outcome) {
   const navigation::Perception perception = SurveyPerception(rig);
   const std::optional<layout::RigViews> views = HouseRigViews(rig);
   const sim::Renderer renderer(camera::Rig(io::RigFile{}.rig), sim::RenderOptions{});
-  std::vector<Run> runs;
+  std::vector<SimulatedRun> runs;
   ProgressBar bar(!args.quiet && !args.json);
   for (int i = 0; i < args.runs; ++i) {
     bar.Update(static_cast<double>(i) / args.runs, fmt::format("surveying run {} of {} (seed {})", i + 1, args.runs, args.seed + i));
@@ -249,7 +206,8 @@ int Execute(const ExperimentArgs& args, ExperimentOutcome* outcome) {
                              runs.back().closed ? fmt::format("thesis {:.3f} %, joint {:.3f} % mean width error",
                                                               runs.back().thesis.mean_abs_error_percent.value_or(-1),
                                                               runs.back().joint.mean_abs_error_percent.value_or(-1))
-                                                : "the survey did not close its loop");
+                                                : "the survey did not close its loop")
+              << std::flush;  // a line per run as it ends, also into a file
   }
   const std::string md = Table(*room, runs);
   std::cout << "\n" << md;

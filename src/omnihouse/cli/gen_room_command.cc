@@ -25,7 +25,8 @@ constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 
 struct GenRoomArgs {
   unsigned seed = 0;
-  sim::RoomGeneratorOptions options;
+  // Rooms the survey can drive round, unless the flags say otherwise (docs/simulator.md).
+  sim::RoomGeneratorOptions options = sim::SurveyableRoomOptions(8);
   std::string out;
 };
 
@@ -43,7 +44,7 @@ int Run(const GenRoomArgs& args) {
   if (std::string problem = args.options.Check(); !problem.empty()) {
     // Name the flag the user typed for the options this command exposes.
     for (const auto& [field, flag] : {std::pair{"walls:", "--walls"}, std::pair{"min_wall_cm:", "--min-wall"},
-                                      std::pair{"max_wall_cm:", "--max-wall"}})
+                                      std::pair{"max_wall_cm:", "--max-wall"}, std::pair{"min_clearance_cm:", "--min-clearance"}})
       if (problem.rfind(field, 0) == 0) problem = std::string(flag) + problem.substr(std::string(field).size() - 1);
     return Fail(kExitBadInput, problem);
   }
@@ -86,10 +87,13 @@ void AddGenRoomCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--min-wall", o.min_wall_cm, "Shortest wall, cm")->capture_default_str();
   cmd->add_option("--max-wall", o.max_wall_cm, "Longest wall, cm (and the largest extent of the room)")
       ->capture_default_str();
+  cmd->add_option("--min-clearance", o.min_clearance_cm, "Least distance from a corner to the walls it does not touch, cm")
+      ->capture_default_str();
   cmd->add_option("--out", args->out, "Output room file (JSON)");
   cmd->footer(
       "Doors (80-95 cm wide, 200-210 cm high) and windows are put on random walls; the start pose is\n"
-      "beside wall 0 with the wall on the robot's left, 45 cm from it.\n"
+      "beside wall 0 with the wall on the robot's left, 45 cm from it. The defaults make rooms the survey\n"
+      "can drive round (walls and clearances of 150 cm or more, docs/simulator.md).\n"
       "Example:\n"
       "  omnihouse gen-room --seed 7 --walls 12 --out room.json");
   cmd->callback([args, seed, &exit_code] {

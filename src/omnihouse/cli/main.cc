@@ -11,6 +11,7 @@
 #include "omnihouse/cli/gen_room_command.h"
 #include "omnihouse/cli/rebuild_command.h"
 #include "omnihouse/cli/render_command.h"
+#include "omnihouse/cli/stress_command.h"
 #include "omnihouse/cli/survey_command.h"
 #include "omnihouse/cli/view_command.h"
 
@@ -29,6 +30,7 @@ int main(int argc, char** argv) {
   AddSurveyCommand(app, exit_code);
   AddRebuildCommand(app, exit_code);
   AddExperimentCommand(app, exit_code);
+  AddStressCommand(app, exit_code);
   AddViewCommand(app, exit_code);
 
   try {

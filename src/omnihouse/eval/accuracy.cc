@@ -7,6 +7,8 @@
 #include <optional>
 #include <stdexcept>
 
+#include <spdlog/fmt/fmt.h>
+
 #include "omnihouse/geometry/polygon.h"
 
 namespace omnihouse::eval {
@@ -318,6 +320,31 @@ AccuracyReport Evaluate(const sim::Room& truth, const layout::FloorLayout& layou
   report.openings_compared = report.walls_matched;
   if (report.openings_compared) CompareOpenings(truth, layout, report.shift, options.opening_edge_target_cm, &report);
   return report;
+}
+
+std::vector<std::string> MissedTargets(const AccuracyReport& r, const AccuracyTargets& t) {
+  std::vector<std::string> missed;
+  if (!r.walls_matched || !r.mean_abs_error_percent || !r.max_abs_error_percent) {
+    missed.push_back(fmt::format("walls not matched ({} in the room, {} in the layout)", r.room_walls, r.layout_walls));
+  } else {
+    if (*r.mean_abs_error_percent > t.mean_wall_percent)
+      missed.push_back(fmt::format("mean wall {:.3f} % > {:g} %", *r.mean_abs_error_percent, t.mean_wall_percent));
+    if (*r.max_abs_error_percent > t.worst_wall_percent)
+      missed.push_back(fmt::format("worst wall {:.3f} % > {:g} %", *r.max_abs_error_percent, t.worst_wall_percent));
+  }
+  if (std::abs(r.perimeter_error_percent) > t.perimeter_percent)
+    missed.push_back(fmt::format("perimeter {:+.3f} % beyond {:g} %", r.perimeter_error_percent, t.perimeter_percent));
+  if (!r.ceiling_error_percent) {
+    missed.push_back("no ceiling height");
+  } else if (std::abs(*r.ceiling_error_percent) > t.ceiling_percent) {
+    missed.push_back(fmt::format("ceiling {:+.2f} % beyond {:g} %", *r.ceiling_error_percent, t.ceiling_percent));
+  }
+  if (r.openings_compared && !r.openings_target_met) {
+    missed.push_back(fmt::format("openings: {} of {} typed right, {} extra, worst edge {}", r.openings_typed_correctly,
+                                 r.openings_real, r.unmatched_estimated.size(),
+                                 r.opening_max_abs_edge_error_cm ? fmt::format("{:.2f} cm", *r.opening_max_abs_edge_error_cm) : "—"));
+  }
+  return missed;
 }
 
 }  // namespace omnihouse::eval

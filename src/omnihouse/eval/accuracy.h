@@ -144,6 +144,21 @@ struct AccuracyReport {
 // (ties to the lower room, then layout index), each opening at most once, whatever their types.
 AccuracyReport Evaluate(const sim::Room& truth, const layout::FloorLayout& layout, const EvaluateOptions& options = {});
 
+// DESIGN.md's accuracy targets ("Accuracy targets"), per survey. Percentages are of |error|.
+struct AccuracyTargets {
+  double mean_wall_percent = 0.5;   // mean wall-width error
+  double worst_wall_percent = 2.0;  // the worst wall's
+  double perimeter_percent = 0.1;
+  double ceiling_percent = 1.0;
+  // Doors and windows: AccuracyReport::openings_target_met (every one found and typed right, none
+  // extra, every edge within EvaluateOptions::opening_edge_target_cm).
+};
+
+// The targets `report` misses, each as a short phrase naming the figure, its value and the target
+// (e.g. "worst wall 2.31 % > 2 %"), in the order of AccuracyTargets; empty when it meets them all.
+// Walls that could not be matched miss every wall target at once ("walls not matched").
+std::vector<std::string> MissedTargets(const AccuracyReport& report, const AccuracyTargets& targets = {});
+
 // The 2-D intersection over union of two simple polygons (any orientation, same frame), by
 // scanlines `row_cm` apart: exact along each row, rows sampled at their mid-lines. 0 when both
 // are empty.

@@ -416,6 +416,44 @@ TEST(AccuracyOpenings, EdgeTargetIsInclusive) {
   EXPECT_TRUE(Evaluate(room, layout, options).openings_target_met);
 }
 
+TEST(AccuracyTargets, MissedTargetsNameEachFigure) {
+  const sim::Room room = SharedLRoom();  // walls 500, 250, 260, 230, 240, 480 cm; ceiling 250 cm; 3 openings
+  layout::FloorLayout layout = LayoutOf(room, SomeMotion());
+  for (const sim::Opening& o : room.openings) layout.openings.push_back(EstimateOf(o));
+  layout.ceiling_height_cm = 250.0;
+  EXPECT_TRUE(MissedTargets(Evaluate(room, layout)).empty());
+  layout.ceiling_height_cm.reset();
+  EXPECT_EQ(MissedTargets(Evaluate(room, layout)), std::vector<std::string>{"no ceiling height"});
+  layout.ceiling_height_cm = 253.0;  // +1.2 %
+  EXPECT_EQ(MissedTargets(Evaluate(room, layout)), std::vector<std::string>{"ceiling +1.20 % beyond 1 %"});
+  layout.ceiling_height_cm = 250.0;
+  // Wall 0 (500 cm) said 4 % long: mean 0.667 %, worst 4 %, perimeter +1.020 % (20 of 1960 cm).
+  layout.walls[0].length_cm *= 1.04;
+  layout.perimeter_cm += 20.0;
+  const std::vector<std::string> missed = MissedTargets(Evaluate(room, layout));
+  ASSERT_EQ(missed.size(), 3u);
+  EXPECT_EQ(missed[0], "mean wall 0.667 % > 0.5 %");
+  EXPECT_EQ(missed[1], "worst wall 4.000 % > 2 %");
+  EXPECT_EQ(missed[2], "perimeter +1.020 % beyond 0.1 %");
+  AccuracyTargets loose;
+  loose.mean_wall_percent = 1.0;
+  loose.worst_wall_percent = 4.0;
+  loose.perimeter_percent = 1.1;
+  EXPECT_TRUE(MissedTargets(Evaluate(room, layout), loose).empty());  // 4 % is within 4 %
+}
+
+TEST(AccuracyTargets, UnmatchedWallsAndOpeningsAreMisses) {
+  const sim::Room room = SharedThesisLab();  // one door, one window
+  layout::FloorLayout layout = LayoutOf(room, SomeMotion());
+  layout.ceiling_height_cm = room.ceiling_height_cm;
+  const std::vector<std::string> missed = MissedTargets(Evaluate(room, layout));
+  ASSERT_EQ(missed.size(), 1u);
+  EXPECT_EQ(missed[0], "openings: 0 of 2 typed right, 0 extra, worst edge —");
+  layout.corners.pop_back();
+  layout.walls.pop_back();
+  EXPECT_EQ(MissedTargets(Evaluate(room, layout)).front(), "walls not matched (8 in the room, 7 in the layout)");
+}
+
 TEST(PolygonIou, KnownOverlaps) {
   const std::vector<Vector2d> square = {{0, 0}, {100, 0}, {100, 100}, {0, 100}};
   const std::vector<Vector2d> shifted = {{50, 0}, {150, 0}, {150, 100}, {50, 100}};

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Issue 5 §4's targets on generated rooms (sim::GenerateRoom, the rooms the survey can drive
-// round: testing/surveyable_room.h), with the default noise, drift and slip: Stages 1-3 as
+// round: sim::SurveyableRoomOptions), with the default noise, drift and slip: Stages 1-3 as
 // `omnihouse survey` runs them, the result scored by eval::Evaluate against the room. Asserted per
 // room: mean wall-width error <= 0.5 %, worst wall <= 2 %, perimeter <= 0.1 %, every door and
 // window found and typed right with every edge within 3 cm and nothing else found, the ceiling
@@ -18,7 +18,6 @@
 #include "omnihouse/eval/accuracy.h"
 #include "omnihouse/sim/room_generator.h"
 #include "omnihouse/testing/simulated_house.h"
-#include "omnihouse/testing/surveyable_room.h"
 
 namespace omnihouse::layout {
 namespace {
@@ -34,7 +33,7 @@ TEST(GeneratedHouses, MeetIssue5Targets) {
   for (int walls = 4; walls <= 12; walls += 2) {
     for (int k = 0; k < per_count; ++k) {
       const unsigned seed = 100 + static_cast<unsigned>(k);
-      const Result<sim::Room> room = sim::GenerateRoom(seed, testing::SurveyableRoom(walls));
+      const Result<sim::Room> room = sim::GenerateRoom(seed, sim::SurveyableRoomOptions(walls));
       ASSERT_TRUE(room.ok()) << room.error();
       const std::string what = "seed " + std::to_string(seed) + ", " + std::to_string(walls) + " walls";
       const auto t0 = std::chrono::steady_clock::now();

@@ -19,7 +19,6 @@
 #include "omnihouse/navigation/survey.h"
 #include "omnihouse/sim/room_generator.h"
 #include "omnihouse/testing/simulated_survey.h"
-#include "omnihouse/testing/surveyable_room.h"
 
 namespace omnihouse::navigation {
 namespace {
@@ -101,7 +100,7 @@ TEST(GeneratedRoomsTest, SurveysReturnToStartWithEveryWall) {
     if (only_walls && walls != only_walls) continue;
     for (int k = 0; k < per_count; ++k) {
       const unsigned seed = static_cast<unsigned>(first_seed + k);
-      const Result<sim::Room> room = sim::GenerateRoom(seed, testing::SurveyableRoom(walls));
+      const Result<sim::Room> room = sim::GenerateRoom(seed, sim::SurveyableRoomOptions(walls));
       ASSERT_TRUE(room.ok()) << "seed " << seed << ", " << walls << " walls: " << room.error();
       const auto r0 = std::chrono::steady_clock::now();
       const Outcome o = SurveyRoom(*room, seed, log_cycles);

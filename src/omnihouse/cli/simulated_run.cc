@@ -1,0 +1,50 @@
+// SPDX-License-Identifier: MIT
+#include "omnihouse/cli/simulated_run.h"
+
+#include <utility>
+#include <vector>
+
+#include "omnihouse/layout/survey_house.h"
+#include "omnihouse/sim/simulated_camera_pair.h"
+#include "omnihouse/sim/simulated_vehicle.h"
+
+namespace omnihouse::cli {
+
+SimulatedRun SurveyOnce(const sim::Room& room, unsigned seed, const io::RigFile& rig, const navigation::Perception& perception,
+                        const std::optional<layout::RigViews>& views, const sim::Renderer& renderer,
+                        const navigation::SurveyOptions& survey_options) {
+  SimulatedRun run;
+  run.seed = seed;
+  sim::SimulatedVehicleOptions vehicle_options;
+  vehicle_options.seed = seed;
+  sim::SimulatedVehicle vehicle(room, vehicle_options);
+  sim::SimulatedCameraPairOptions camera_options;
+  camera_options.seed = seed;
+  sim::SimulatedCameraPair cameras(renderer, room, vehicle, camera_options);
+  navigation::SurveyOptions options = survey_options;
+  options.drift = rig.drift;
+  navigation::SurveyLoop loop(perception, options);
+  std::vector<navigation::CycleRecord> cycles;
+  std::vector<robot::ImagePair> images;
+  const navigation::SurveySummary summary =
+      navigation::RunSurvey(loop, vehicle, cameras, [&](const navigation::CycleRecord& r, const robot::ImagePair& pair) {
+        cycles.push_back(r);
+        images.push_back(pair);
+        return std::string();
+      });
+  run.stop = summary.stop;
+  run.cycles = static_cast<int>(cycles.size());
+  if (summary.stop != navigation::StopReason::kBackAtStart) return run;
+  const Result<layout::SurveyHouse> built = layout::BuildSurveyHouse(summary.wall_data, cycles, std::move(images), rig.drift,
+                                                                     rig.rig.l_bias_cm, /*refine_jointly=*/true, views);
+  if (!built) {
+    run.problem = built.error();
+    return run;
+  }
+  run.closed = true;
+  run.thesis = eval::Evaluate(room, built->thesis);
+  run.joint = eval::Evaluate(room, built->layout);
+  return run;
+}
+
+}  // namespace omnihouse::cli

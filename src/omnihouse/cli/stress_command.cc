@@ -1,0 +1,238 @@
+// SPDX-License-Identifier: MIT
+#include "omnihouse/cli/stress_command.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <spdlog/fmt/fmt.h>
+
+#include "omnihouse/cli/exit_codes.h"
+#include "omnihouse/cli/progress.h"
+#include "omnihouse/cli/quiet.h"
+#include "omnihouse/cli/rig_setup.h"
+#include "omnihouse/cli/simulated_run.h"
+#include "omnihouse/eval/accuracy.h"
+#include "omnihouse/io/json_fields.h"
+#include "omnihouse/io/room_file.h"
+#include "omnihouse/sim/room_generator.h"
+#include "omnihouse/sim/simulated_vehicle.h"
+
+namespace omnihouse::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct StressArgs {
+  int rooms = 10;
+  int min_walls = 4;
+  int max_walls = 12;
+  unsigned seed = 1;
+  std::string rig;
+  std::string out = "out/stress";
+  bool quiet = false;
+  bool json = false;
+};
+
+int Fail(int code, const std::string& message) {
+  std::cerr << "omnihouse stress: " << message << "\n";
+  return code;
+}
+
+// One generated room, its survey and what it missed of DESIGN.md's targets.
+struct RoomRun {
+  std::string name, file;
+  int walls = 0;
+  SimulatedRun run;
+  std::vector<std::string> missed;  // empty: every target met
+  double seconds = 0.0;
+  std::string not_generated;        // why the generator found no such room (then nothing else is set)
+};
+
+// Room i of the run: the wall counts from min to max in steps of 2, round and round; seed + i.
+int WallsOf(const StressArgs& a, int i) { return a.min_walls + 2 * (i % ((a.max_walls - a.min_walls) / 2 + 1)); }
+
+std::string Outcome(const RoomRun& r) {
+  if (!r.not_generated.empty()) return "skipped: " + r.not_generated;
+  if (!r.run.closed)
+    return r.run.problem.empty() ? fmt::format("no layout: the survey stopped ({})", navigation::StopReasonName(r.run.stop))
+                                 : "no layout: " + r.run.problem;
+  if (r.missed.empty()) return "every target met";
+  std::string s = "MISSED ";
+  for (const std::string& m : r.missed) s += (&m == &r.missed.front() ? "" : "; ") + m;
+  return s;
+}
+
+std::string Percent(const std::optional<double>& x, const char* format = "{:.3f}") {
+  return x ? fmt::format(fmt::runtime(format), *x) : "—";
+}
+
+std::string Table(const StressArgs& args, const std::vector<RoomRun>& rooms) {
+  std::ostringstream md;
+  md << fmt::format("# Stress run: {} generated rooms of {} to {} walls, seeds {} to {}\n\n", rooms.size(), args.min_walls,
+                    args.max_walls, args.seed, args.seed + rooms.size() - 1);
+  md << "Each room from `omnihouse gen-room --seed S --walls N` (the surveyable defaults), surveyed once with noise, "
+        "drift and slip drawn from the same seed, Stages 1-3 with the joint optimizer, scored against the room. "
+        "Targets (DESIGN.md): mean wall <= 0.5 %, worst wall <= 2 %, perimeter <= 0.1 %, every door and window "
+        "found and typed right with edges within 3 cm and nothing extra, ceiling within 1 %. Alg. 5.1's mean and worst "
+        "on the same survey beside them.\n\n";
+  md << "| room | walls | cycles | joint mean % | joint worst % | perimeter % | openings right | extra | worst edge cm | "
+        "ceiling % | thesis mean % | thesis worst % | outcome |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  int met = 0;
+  double worst_mean = 0, worst_wall = 0, worst_perimeter = 0, worst_edge = 0, worst_ceiling = 0;
+  for (const RoomRun& r : rooms) {
+    const eval::AccuracyReport& a = r.run.joint;
+    const bool scored = r.run.closed;
+    md << fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", r.name, r.walls, r.run.cycles,
+                      scored ? Percent(a.mean_abs_error_percent) : "—", scored ? Percent(a.max_abs_error_percent) : "—",
+                      scored ? fmt::format("{:+.3f}", a.perimeter_error_percent) : "—",
+                      scored ? fmt::format("{} of {}", a.openings_typed_correctly, a.openings_real) : "—",
+                      scored ? std::to_string(a.unmatched_estimated.size()) : "—",
+                      scored ? Percent(a.opening_max_abs_edge_error_cm, "{:.2f}") : "—",
+                      scored ? Percent(a.ceiling_error_percent, "{:+.2f}") : "—",
+                      scored ? Percent(r.run.thesis.mean_abs_error_percent) : "—",
+                      scored ? Percent(r.run.thesis.max_abs_error_percent) : "—", Outcome(r));
+    if (!scored) continue;
+    met += r.missed.empty();
+    worst_mean = std::max(worst_mean, a.mean_abs_error_percent.value_or(0.0));
+    worst_wall = std::max(worst_wall, a.max_abs_error_percent.value_or(0.0));
+    worst_perimeter = std::max(worst_perimeter, std::abs(a.perimeter_error_percent));
+    worst_edge = std::max(worst_edge, a.opening_max_abs_edge_error_cm.value_or(0.0));
+    worst_ceiling = std::max(worst_ceiling, std::abs(a.ceiling_error_percent.value_or(0.0)));
+  }
+  const auto surveyed = std::count_if(rooms.begin(), rooms.end(), [](const RoomRun& r) { return r.not_generated.empty(); });
+  md << fmt::format("\nEvery target met in {} of {} rooms surveyed ({} skipped: no such room for the seed). Worst over the rooms: mean wall {:.3f} %, wall {:.3f} %, "
+                    "perimeter {:.3f} %, opening edge {:.2f} cm, ceiling {:.2f} %.\n",
+                    met, surveyed, rooms.size() - surveyed, worst_mean, worst_wall, worst_perimeter, worst_edge, worst_ceiling);
+  return md.str();
+}
+
+io::Json Nullable(const std::optional<double>& x) { return x ? io::Json(*x) : io::Json(nullptr); }
+
+io::Json SummaryJson(const StressArgs& args, const std::vector<RoomRun>& rooms, const std::string& table, int exit_code) {
+  io::Json list = io::Json::array();
+  int met = 0;
+  for (const RoomRun& r : rooms) {
+    const eval::AccuracyReport& a = r.run.joint;
+    io::Json j = {{"name", r.name}, {"file", r.not_generated.empty() ? io::Json(r.file) : io::Json(nullptr)}, {"walls", r.walls}, {"seed", r.run.seed}, {"cycles", r.run.cycles},
+                  {"stop", navigation::StopReasonName(r.run.stop)}, {"closed", r.run.closed}, {"seconds", r.seconds}};
+    if (r.run.closed) {
+      j["joint"] = {{"mean_abs_error_percent", Nullable(a.mean_abs_error_percent)},
+                    {"max_abs_error_percent", Nullable(a.max_abs_error_percent)},
+                    {"perimeter_error_percent", a.perimeter_error_percent},
+                    {"openings_real", a.openings_real},
+                    {"openings_typed_correctly", a.openings_typed_correctly},
+                    {"openings_extra", a.unmatched_estimated.size()},
+                    {"worst_edge_cm", Nullable(a.opening_max_abs_edge_error_cm)},
+                    {"ceiling_error_percent", Nullable(a.ceiling_error_percent)}};
+      j["thesis"] = {{"mean_abs_error_percent", Nullable(r.run.thesis.mean_abs_error_percent)},
+                     {"max_abs_error_percent", Nullable(r.run.thesis.max_abs_error_percent)},
+                     {"perimeter_error_percent", r.run.thesis.perimeter_error_percent}};
+    }
+    j["generated"] = r.not_generated.empty();
+    j["targets_met"] = r.run.closed && r.missed.empty();
+    j["missed"] = r.run.closed ? io::Json(r.missed) : io::Json::array({Outcome(r)});
+    met += r.run.closed && r.missed.empty();
+    list.push_back(std::move(j));
+  }
+  return {{"format", "omnihouse.stress_summary/1"}, {"exit_code", exit_code}, {"rooms_requested", args.rooms},
+          {"min_walls", args.min_walls}, {"max_walls", args.max_walls}, {"first_seed", args.seed}, {"table", table},
+          {"rooms_meeting_every_target", met}, {"rooms", std::move(list)}};
+}
+
+int Execute(const StressArgs& args, std::vector<RoomRun>* rooms, std::string* table_path) {
+  if (args.min_walls % 2 != 0 || args.max_walls % 2 != 0 || args.max_walls < args.min_walls)
+    return Fail(kExitBadInput, fmt::format("--min-walls {} --max-walls {}: expected even wall counts, min <= max",
+                                           args.min_walls, args.max_walls));
+  std::error_code ec;
+  fs::create_directories(fs::path(args.out) / "rooms", ec);
+  if (ec) return Fail(kExitBadInput, fmt::format("--out {}: cannot create the folder ({})", args.out, ec.message()));
+  io::RigFile rig;
+  std::string error;
+  if (const int code = CalibratedRig(args.rig, args.out, &rig, &error); code != kExitOk) return Fail(code, error);
+  const navigation::Perception perception = SurveyPerception(rig);
+  const std::optional<layout::RigViews> views = HouseRigViews(rig);
+  const sim::Renderer renderer(camera::Rig(io::RigFile{}.rig), sim::RenderOptions{});
+  navigation::SurveyOptions survey;
+  survey.max_cycles = 600;  // as the generated-room tests: no generated room needs half of it
+
+  ProgressBar bar(!args.quiet && !args.json);
+  for (int i = 0; i < args.rooms; ++i) {
+    RoomRun r;
+    r.walls = WallsOf(args, i);
+    const unsigned seed = args.seed + static_cast<unsigned>(i);
+    bar.Update(static_cast<double>(i) / args.rooms, fmt::format("room {} of {} ({} walls, seed {})", i + 1, args.rooms, r.walls, seed));
+    const Result<sim::Room> room = sim::GenerateRoom(seed, sim::SurveyableRoomOptions(r.walls));
+    if (!room) {  // rare with many walls: the seed has no such room; the run goes on without it
+      r.name = fmt::format("generated-{}-{}", seed, r.walls);
+      r.run.seed = seed;
+      r.not_generated = room.error();
+      std::cout << fmt::format("room {}/{} {}: {}\n", i + 1, args.rooms, r.name, Outcome(r));
+      rooms->push_back(std::move(r));
+      continue;
+    }
+    r.name = room->name;
+    r.file = (fs::path(args.out) / "rooms" / (room->name + ".json")).string();
+    if (const auto written = io::WriteRoomFile(r.file, *room); !written) return Fail(kExitJobFailed, written.error());
+    const auto started = std::chrono::steady_clock::now();
+    r.run = SurveyOnce(*room, seed, rig, perception, views, renderer, survey);
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    if (r.run.closed) r.missed = eval::MissedTargets(r.run.joint);
+    bar.Finish();
+    std::cout << fmt::format("room {}/{} {} ({} walls, {} cycles, {:.1f} s): {}\n", i + 1, args.rooms, r.name, r.walls,
+                             r.run.cycles, r.seconds,
+                             r.run.closed ? fmt::format("joint mean {} %, worst {} %, perimeter {:+.3f} %; {}",
+                                                        Percent(r.run.joint.mean_abs_error_percent),
+                                                        Percent(r.run.joint.max_abs_error_percent),
+                                                        r.run.joint.perimeter_error_percent, Outcome(r))
+                                          : Outcome(r))
+              << std::flush;  // a line per room as it ends, also into a file
+    rooms->push_back(std::move(r));
+  }
+  const std::string md = Table(args, *rooms);
+  std::cout << "\n" << md;
+  *table_path = (fs::path(args.out) / "stress.md").string();
+  if (const std::string e = io::WriteTextFile(*table_path, md); !e.empty()) return Fail(kExitJobFailed, e);
+  std::cout << "Written to " << *table_path << "; each room's file is in " << (fs::path(args.out) / "rooms").string()
+            << " (survey one again with omnihouse survey --room FILE --seed S).\n";
+  const bool all = std::all_of(rooms->begin(), rooms->end(),
+                               [](const RoomRun& r) { return !r.not_generated.empty() || (r.run.closed && r.missed.empty()); });
+  if (!all) return Fail(kExitJobFailed, "not every room met every target (see the table)");
+  return kExitOk;
+}
+
+}  // namespace
+
+void AddStressCommand(CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<StressArgs>();
+  CLI::App* cmd = app.add_subcommand("stress", "Survey many generated rooms and check each against the accuracy targets");
+  cmd->add_option("--rooms", args->rooms, "Number of rooms")->capture_default_str()->check(CLI::Range(1, 10000));
+  cmd->add_option("--min-walls", args->min_walls, "Fewest walls, even")->capture_default_str()->check(CLI::Range(4, 16));
+  cmd->add_option("--max-walls", args->max_walls, "Most walls, even (room i has min + 2 i walls, round and round)")
+      ->capture_default_str()
+      ->check(CLI::Range(4, 16));
+  cmd->add_option("--seed", args->seed, "Seed of the first room (room i uses seed + i, for the room and its survey)")
+      ->capture_default_str();
+  cmd->add_option("--rig", args->rig, "Calibrated rig file; default: calibrate from the rendered scene first")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--out", args->out, "Output folder: stress.md and rooms/")->capture_default_str();
+  cmd->add_flag("--quiet", args->quiet, "Print nothing but errors (the table is still written)");
+  cmd->add_flag("--json", args->json, "Print one JSON summary on stdout instead of the table");
+  cmd->footer(
+      "Exit code 0 when every room met every target, 1 when one did not (the table says which and why).\n"
+      "Example:\n"
+      "  omnihouse stress --rooms 20 --min-walls 4 --max-walls 12 --seed 100");
+  cmd->callback([args, &exit_code] {
+    std::vector<RoomRun> rooms;
+    std::string table;
+    exit_code = RunQuietly(args->quiet || args->json, [&] { return Execute(*args, &rooms, &table); });
+    if (args->json) std::cout << SummaryJson(*args, rooms, table, exit_code).dump(2) << "\n";
+  });
+}
+
+}  // namespace omnihouse::cli
