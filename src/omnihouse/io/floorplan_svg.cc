@@ -43,13 +43,6 @@ Vector2d NormalizedOr(const Vector2d& v, const Vector2d& fallback) {
 }
 
 // Wall 0's direction modulo 90 degrees, in [-45, 45): turned by it, the plan's walls come out square to the page.
-double SquaringTurn(const std::vector<Vector2d>& corners) {
-  const Vector2d d0 = corners[1 % corners.size()] - corners[0];
-  const double quarter = std::numbers::pi / 2;
-  const double angle = std::atan2(d0.y(), d0.x());
-  return angle - quarter * std::floor((angle + quarter / 2) / quarter);
-}
-
 Vector2d Turned(double turn, const Vector2d& p) {
   const double c = std::cos(turn), s = std::sin(turn);
   return {c * p.x() + s * p.y(), -s * p.x() + c * p.y()};
@@ -285,7 +278,7 @@ std::vector<DimensionRequest> DimensionRequests(const layout::FloorLayout& layou
 FloorplanPage PageAround(const layout::FloorLayout& layout, const std::vector<PlacedLabel>& labels,
                          const FloorplanOptions& o) {
   FloorplanPage page;
-  page.turn_rad = SquaringTurn(layout.corners);
+  page.turn_rad = FloorplanTurnRad(layout.corners);
   Eigen::AlignedBox2d room, all;
   for (const Vector2d& p : layout.corners) room.extend(Turned(page.turn_rad, p));
   all.extend(room.min() - Vector2d::Constant(o.margin_cm));
@@ -325,6 +318,13 @@ void DrawDimension(std::ostringstream& svg, const FloorplanPage& page, const Pla
 }
 
 }  // namespace
+
+double FloorplanTurnRad(const std::vector<Vector2d>& corners) {
+  const Vector2d d0 = corners[1 % corners.size()] - corners[0];
+  const double quarter = std::numbers::pi / 2;
+  const double angle = std::atan2(d0.y(), d0.x());
+  return angle - quarter * std::floor((angle + quarter / 2) / quarter);
+}
 
 std::array<Eigen::Vector2d, 4> PlacedLabel::Box() const {
   return geometry::OrientedRectangle(center, direction_rad, length_cm, height_cm);

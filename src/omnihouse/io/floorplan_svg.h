@@ -75,6 +75,11 @@ struct FloorplanLabels {
 // it, grown to hold every label. Preconditions as WriteFloorplanSvg (at least 3 finite corners).
 FloorplanLabels PlaceFloorplanLabels(const layout::FloorLayout& layout, const FloorplanOptions& options = {});
 
+// The turn that puts the plan's walls square to the page: wall 0's direction modulo 90 degrees,
+// in [-45, 45) degrees, in radians (the page shows the layout turned by minus this). The report's
+// evidence plot uses it too, so that the two read alike. At least 2 corners.
+double FloorplanTurnRad(const std::vector<Eigen::Vector2d>& corners);
+
 // The SVG text of the plan. The layout's corners are counter-clockwise (layout.json).
 std::string FloorplanSvg(const layout::FloorLayout& layout, const FloorplanOptions& options = {});
 

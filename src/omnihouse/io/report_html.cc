@@ -12,6 +12,7 @@
 #include <spdlog/fmt/fmt.h>
 
 #include "omnihouse/geometry/polygon.h"
+#include "omnihouse/io/floorplan_svg.h"
 #include "omnihouse/io/json_fields.h"
 
 // TinyGLTF's base64 encoder (exported by Debian's libtinygltf; its header declares it only in the
@@ -117,22 +118,33 @@ ReportTable SummaryTable(const FloorLayout& l) {
   return t;
 }
 
-// Maps GCS cm to SVG pixels (y up on the page) over a bounding box.
+// Maps GCS cm to SVG pixels over a bounding box: turned by -turn (as the plan, walls square to the
+// page), y up on the page.
 struct Frame {
-  double x0 = 0, y1 = 0, scale = 1;
+  double turn = 0, x0 = 0, y1 = 0, scale = 1;
   int width = 0, height = 0;
-  std::string P(const Vector2d& p) const { return fmt::format("{:.1f},{:.1f}", (p.x() - x0) * scale, (y1 - p.y()) * scale); }
-  double X(double x) const { return (x - x0) * scale; }
-  double Y(double y) const { return (y1 - y) * scale; }
+  Vector2d Turned(const Vector2d& p) const {
+    const double c = std::cos(turn), s = std::sin(turn);
+    return {c * p.x() + s * p.y(), -s * p.x() + c * p.y()};
+  }
+  Vector2d At(const Vector2d& p) const {
+    const Vector2d q = Turned(p);
+    return {(q.x() - x0) * scale, (y1 - q.y()) * scale};
+  }
+  std::string P(const Vector2d& p) const {
+    const Vector2d q = At(p);
+    return fmt::format("{:.1f},{:.1f}", q.x(), q.y());
+  }
 };
 
-Frame FrameOver(const std::vector<Vector2d>& points, int width_px) {
-  Vector2d lo = points.front(), hi = points.front();
-  for (const Vector2d& p : points) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+Frame FrameOver(const std::vector<Vector2d>& points, double turn, int width_px) {
+  Frame f;
+  f.turn = turn;
+  Vector2d lo = f.Turned(points.front()), hi = lo;
+  for (const Vector2d& p : points) lo = lo.cwiseMin(f.Turned(p)), hi = hi.cwiseMax(f.Turned(p));
   const double margin = 30.0;
   lo -= Vector2d(margin, margin);
   hi += Vector2d(margin, margin);
-  Frame f;
   f.x0 = lo.x();
   f.y1 = hi.y();
   f.scale = width_px / std::max(1.0, hi.x() - lo.x());
@@ -146,7 +158,7 @@ std::string EvidencePlot(const ReportInput& in, const WallResiduals& assigned) {
   std::vector<Vector2d> all = in.layout.corners;
   for (const geometry::Pose2& p : in.stops) all.push_back(p.translation);
   if (all.empty()) return "";
-  const Frame f = FrameOver(all, 760);
+  const Frame f = FrameOver(all, in.layout.corners.size() >= 2 ? FloorplanTurnRad(in.layout.corners) : 0.0, 760);
   std::ostringstream s;
   s << fmt::format("<svg id=\"evidence-path\" xmlns=\"http://www.w3.org/2000/svg\" width=\"{}\" height=\"{}\" viewBox=\"0 0 {} {}\">",
                    f.width, f.height, f.width, f.height);
@@ -156,23 +168,29 @@ std::string EvidencePlot(const ReportInput& in, const WallResiduals& assigned) {
   s << "\"/>";
   for (size_t i = 0; i < in.points.size(); ++i) {
     const int k = assigned.wall[i];
-    s << fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"1.4\" fill=\"{}\" fill-opacity=\"0.6\"/>", f.X(in.points[i].x()),
-                     f.Y(in.points[i].y()), k < 0 ? "#bbb" : WallColour(k));
+    const Vector2d q = f.At(in.points[i]);
+    s << fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"1.4\" fill=\"{}\" fill-opacity=\"0.6\"/>", q.x(), q.y(),
+                     k < 0 ? "#bbb" : WallColour(k));
   }
   if (!in.stops.empty()) {
     s << "<polyline fill=\"none\" stroke=\"#555\" stroke-width=\"0.8\" stroke-dasharray=\"3 2\" points=\"";
     for (const geometry::Pose2& p : in.stops) s << f.P(p.translation) << " ";
     s << "\"/>";
     for (const geometry::Pose2& p : in.stops)
-      s << fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"2\" fill=\"#0645ad\"/>", f.X(p.translation.x()), f.Y(p.translation.y()));
+      s << fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"2\" fill=\"#0645ad\"/>", f.At(p.translation).x(), f.At(p.translation).y());
     s << fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"5\" fill=\"none\" stroke=\"#d00\" stroke-width=\"2\"/>",
-                     f.X(in.stops.front().translation.x()), f.Y(in.stops.front().translation.y()));
+                     f.At(in.stops.front().translation).x(), f.At(in.stops.front().translation).y());
   }
   const int n = static_cast<int>(in.layout.corners.size());
+  // Each wall's number just inside the room at its middle (left of the counter-clockwise walls),
+  // clear of its points.
   for (int k = 0; k < n; ++k) {
-    const Vector2d mid = 0.5 * (in.layout.corners[k] + in.layout.corners[(k + 1) % n]);
-    s << fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"12\" fill=\"{}\" text-anchor=\"middle\">{}</text>", f.X(mid.x()),
-                     f.Y(mid.y()), WallColour(k), k + 1);
+    const Vector2d a = in.layout.corners[k], b = in.layout.corners[(k + 1) % n];
+    const Vector2d d = (b - a).normalized();
+    const Vector2d mid = f.At(0.5 * (a + b) + (16.0 / f.scale) * Vector2d(-d.y(), d.x()));
+    s << fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"12\" fill=\"{}\" text-anchor=\"middle\" "
+                     "dominant-baseline=\"middle\">{}</text>",
+                     mid.x(), mid.y(), WallColour(k), k + 1);
   }
   s << "</svg>\n";
   return s.str();
@@ -244,7 +262,9 @@ section { margin: 2em 0; }
 .buttons button { margin-right: 0.5em; padding: 0.3em 0.9em; }
 table { border-collapse: collapse; margin: 0.8em 0; } caption { text-align: left; font-weight: bold; padding: 0.3em 0; }
 th, td { border: 1px solid #ddd; padding: 0.25em 0.7em; text-align: right; } th { background: #f4f4f4; }
-figure { display: inline-block; margin: 0.5em; } figcaption { color: #555; font-size: 0.9em; }
+figure { display: inline-block; vertical-align: top; margin: 0.5em; max-width: calc(50% - 1.5em); }
+figure img { width: 100%; height: auto; } figcaption { color: #555; font-size: 0.9em; }
+@media print { .buttons, #view3d-info, .legend { display: none; } section { break-inside: avoid; } }
 .plan svg { max-width: 100%; height: auto; border: 1px solid #eee; }
 .legend { color: #555; font-size: 0.9em; }
 )";
