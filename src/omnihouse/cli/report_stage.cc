@@ -133,6 +133,12 @@ std::string WriteReport(const ReportContext& context, const layout::FloorLayout&
     for (const Eigen::Vector2d& c : context.truth->corners) plan.truth_outline.push_back(gcs_from_room(c));
   }
   in.floorplan_svg = io::FloorplanSvg(floor, plan);
+  for (const auto& [name, what] : {std::pair{"layout.json", "walls, doors, windows, ceiling and mopboard with their σ (docs/formats.md)"},
+                                   std::pair{"floorplan.svg", "the plan to scale, for printing or a drawing program"},
+                                   std::pair{"house.glb", "the 3-D model (glTF 2.0, metres, +Y up)"},
+                                   std::pair{"house.obj", "the same model for CAD tools (with house.mtl)"},
+                                   std::pair{"session/", "what the robot saw and did at every stop: enough to rebuild everything"}})
+    if (fs::exists(fs::path(out_dir) / name)) in.files.emplace_back(name, what);
   const auto written = io::WriteReportHtml((fs::path(out_dir) / "report.html").string(), in);
   return written ? "" : written.error();
 }

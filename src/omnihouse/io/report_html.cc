@@ -328,6 +328,12 @@ std::string ReportHtml(const ReportInput& in) {
     << ResidualPlot(in.layout, assigned);
   for (const ReportImage& image : in.images) s << ImageFigure(image);
   s << "</section>\n";
+  if (!in.files.empty()) {
+    s << "<section id=\"files\"><h2>Files</h2><p class=\"legend\">Beside this page, in its folder:</p><ul>";
+    for (const auto& [path, what] : in.files)
+      s << "<li><a href=\"" << Escape(path) << "\">" << Escape(path) << "</a>: " << Escape(what) << "</li>";
+    s << "</ul></section>\n";
+  }
 
   // The model and the layout for the viewer, then the viewer itself.
   s << "<script id=\"omnihouse-layout\" type=\"application/json\">" << in.layout_json << "</script>\n";

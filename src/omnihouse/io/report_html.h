@@ -11,6 +11,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -50,6 +51,9 @@ struct ReportInput {
   std::vector<Eigen::Vector2d> points;              // every stop's floor points
   std::vector<ReportImage> images;
   std::optional<ReportTable> accuracy;              // against the room's truth, when known
+  // The files beside the page, linked by relative path: {path, what it is}, e.g.
+  // {"house.obj", "the 3-D model for CAD tools"}.
+  std::vector<std::pair<std::string, std::string>> files;
 };
 
 // Points assigned to the layout wall nearest each (within gate_cm of its segment, else -1), and

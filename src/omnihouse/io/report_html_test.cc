@@ -69,6 +69,17 @@ TEST(ReportHtml, NoOpeningsTableWithoutOpeningsAndNoAccuracyWithoutTruth) {
   EXPECT_EQ(html.find("id=\"table-accuracy\""), std::string::npos);
 }
 
+TEST(ReportHtml, LinksTheFilesBesideItByRelativePath) {
+  ReportInput in;
+  in.layout = Box();
+  in.floorplan_svg = "<svg></svg>";
+  EXPECT_EQ(ReportHtml(in).find("id=\"files\""), std::string::npos);  // none given, no section
+  in.files = {{"house.obj", "the model for CAD tools"}, {"a&b.json", "escaped"}};
+  const std::string html = ReportHtml(in);
+  EXPECT_NE(html.find("<a href=\"house.obj\">house.obj</a>: the model for CAD tools"), std::string::npos);
+  EXPECT_NE(html.find("<a href=\"a&amp;b.json\">a&amp;b.json</a>: escaped"), std::string::npos);
+}
+
 TEST(AssignToWalls, NearestWallWithinTheGateAndTheSignedResidual) {
   const WallResiduals r = AssignToWalls(Box(), {{150, 0.5}, {250, -0.4}, {399.2, 150}, {200, 150}, {3, 2}}, 12.0);
   ASSERT_EQ(r.wall.size(), 5u);

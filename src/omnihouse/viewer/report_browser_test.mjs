@@ -9,7 +9,7 @@
 // Prints one line per check and "N passed, N failed"; exits 1 on any failure.
 import { existsSync, mkdirSync } from 'node:fs';
 import { createRequire } from 'node:module';
-import { join, resolve } from 'node:path';
+import { dirname, join, resolve } from 'node:path';
 import { pathToFileURL } from 'node:url';
 
 const [reportPath, viewerDir, shotDir] = process.argv.slice(2);
@@ -187,6 +187,13 @@ try {
   const missing = numbers.map((x) => x.toFixed(1)).filter((s) => !text.includes(s));
   check('the report shows every wall length, opening offset, width and top, and the ceiling of layout.json',
         missing.length === 0, `missing ${missing.join(', ')}`);
+
+  // The files section links what lies beside the page, by relative path.
+  const hrefs = await page.$$eval('#files a', (as) => as.map((a) => a.getAttribute('href')));
+  const absent = hrefs.filter((h) => !existsSync(join(dirname(resolve(reportPath)), h)));
+  check(`the page links the files beside it (${hrefs.join(', ')})`,
+        ['layout.json', 'floorplan.svg', 'house.glb', 'house.obj', 'session/'].every((f) => hrefs.includes(f)) && absent.length === 0,
+        `missing on disk: ${absent.join(', ')}`);
 
   check('no console errors', consoleErrors.length === 0, consoleErrors.join(' | '));
   check('no request leaves the page', offPage.length === 0, offPage.join(' '));
