@@ -126,21 +126,23 @@ function walkLoop(corners) {
   return null;
 }
 
-// Labels over doors and windows: small sprites drawn from a canvas.
-function label(text, color) {
+// Labels over doors and windows: small sprites drawn from a canvas, the text on the part's colour.
+function label(text, background, color) {
   const canvas = document.createElement('canvas');
   canvas.width = 256;
   canvas.height = 64;
   const g = canvas.getContext('2d');
-  g.fillStyle = 'rgba(255,255,255,0.85)';
+  g.fillStyle = background;
   g.fillRect(0, 0, 256, 64);
   g.fillStyle = color;
   g.font = 'bold 40px sans-serif';
   g.textAlign = 'center';
   g.textBaseline = 'middle';
   g.fillText(text, 128, 32);
-  const sprite = new THREE.Sprite(new THREE.SpriteMaterial({ map: new THREE.CanvasTexture(canvas), depthTest: false }));
-  sprite.scale.set(0.8, 0.2, 1);
+  const texture = new THREE.CanvasTexture(canvas);
+  texture.colorSpace = THREE.SRGBColorSpace;  // the canvas' colours as drawn, not washed out
+  const sprite = new THREE.Sprite(new THREE.SpriteMaterial({ map: texture, depthTest: false }));
+  sprite.scale.set(1.0, 0.25, 1);
   sprite.renderOrder = 10;
   return sprite;
 }
@@ -206,7 +208,7 @@ function start() {
           const c = o.geometry.boundingBox.getCenter(new THREE.Vector3());
           // Numbered among its own kind ("door 1", "window 1"), not among all openings.
           const nth = layout.openings.slice(0, Number(m[2])).filter((p) => p.type === m[1]).length + 1;
-          const sprite = label(`${m[1]} ${nth}`, m[1] === 'door' ? '#1b6e1b' : '#8a6d00');
+          const sprite = m[1] === 'door' ? label(`door ${nth}`, '#1b6e1b', '#ffffff') : label(`window ${nth}`, '#e0b400', '#222222');
           sprite.position.copy(c).add(new THREE.Vector3(0, 0.25, 0));
           o.parent.add(sprite);
         }
