@@ -153,21 +153,42 @@ std::vector<float> WindowPercentiles(const std::vector<float>& line, int half, d
   return out;
 }
 
-// The black samples of one wall image within the band of heights [z_lo, z_hi]: the threshold from
-// the wall's brightness around each sample, then erosion and dilation (Alg. 4.1 Steps 2-4).
+// The black samples of one wall image within the band between the edges at z_bottom (the
+// mopboard's top) and z_top (the ceiling's), less the margins: the threshold from the wall's
+// brightness around each sample, then erosion and dilation (Alg. 4.1 Steps 2-4).
 struct Binarized {
   cv::Mat black;      // CV_8U, 1 black, in the wall image's rows and columns
   cv::Mat threshold;  // CV_32F
   int j_lo = 0, j_hi = 0;  // band, bottom-up sample indices
+  // Each column's band within [j_lo, j_hi]: clear of the edges by band_margin_px pixels of the
+  // view each sample came from, where that is more than band_margin_cm.
+  std::vector<int> column_lo, column_hi;
+  // Whether the band's top is the ceiling's edge less the margins (else the wall image's top).
+  bool top_at_ceiling = false;
 };
-Binarized Binarize(const WallImage& w, double z_lo, double z_hi, const HouseLayoutOptions& o) {
+Binarized Binarize(const WallImage& w, double z_bottom, double z_top, const HouseLayoutOptions& o) {
   Binarized b;
   const int rows = w.gray.rows, cols = w.gray.cols;
-  b.j_lo = std::clamp(IndexOfHeight(w, z_lo), 0, rows - 1);
-  b.j_hi = std::clamp(IndexOfHeight(w, z_hi), 0, rows - 1);
+  b.j_lo = std::clamp(IndexOfHeight(w, z_bottom + o.band_margin_cm), 0, rows - 1);
+  b.j_hi = std::clamp(IndexOfHeight(w, z_top - o.band_margin_cm), 0, rows - 1);
+  b.top_at_ceiling = IndexOfHeight(w, z_top - o.band_margin_cm) < rows;
   b.black = cv::Mat::zeros(rows, cols, CV_8U);
   b.threshold = cv::Mat(rows, cols, CV_32F, cv::Scalar(0));
+  b.column_lo.assign(cols, b.j_lo);
+  b.column_hi.assign(cols, b.j_hi);
   if (b.j_hi <= b.j_lo) return b;
+  for (int c = 0; c < cols; ++c) {
+    const Column col{&w, c};
+    // A sample's blur reaches band_margin_px of its own view's pixels (0 where not seen).
+    const auto blur_cm = [&](int j) {
+      const double cm = o.band_margin_px * col.cm_per_px(j);
+      return cm > o.band_margin_cm ? cm : 0.0;
+    };
+    int& lo = b.column_lo[c];
+    int& hi = b.column_hi[c];
+    while (hi > lo && col.center(hi) + blur_cm(hi) > z_top) --hi;
+    while (lo < hi && col.center(lo) - blur_cm(lo) < z_bottom) ++lo;
+  }
   const int r_top = rows - 1 - b.j_hi, r_bottom = rows - 1 - b.j_lo;  // matrix rows of the band
   const int half = std::max(1, static_cast<int>(o.reference_half_width_cm / w.step_cm));
   // The reference along each column of the band (bottom-up), then along each row.
@@ -219,11 +240,11 @@ std::optional<double> StepContrast(const Column& col, int j, int step) {
 // the threshold put in a shading gradient (next to a lamp's bright patch the wall falls below the
 // threshold with no edge, or a door's top near the lamp stays above it) moves to the strongest
 // step within the span or edge_snap beyond the end, and a span with no such step at an end that
-// is not the region's is dropped.
+// is not the region's bottom or the end of the view or wall image is dropped.
 std::optional<ColumnSpan> ScanColumn(const WallImage& w, const Binarized& b, int c, const HouseLayoutOptions& o) {
   const Column col{&w, c};
   int lo = -1, hi = -1;
-  for (int j = b.j_lo; j <= b.j_hi; ++j)
+  for (int j = b.column_lo[c]; j <= b.column_hi[c]; ++j)
     if (col.valid(j)) {
       if (lo < 0) lo = j;
       hi = j;
@@ -237,10 +258,13 @@ std::optional<ColumnSpan> ScanColumn(const WallImage& w, const Binarized& b, int
   s.first = lo + span->first;
   s.last = lo + span->last;
   s.touches_bottom = s.first <= lo + 1;
-  s.clipped_top = s.last >= hi - 1 && hi < b.j_hi;
+  s.clipped_top = s.last >= hi - 1 && hi < b.column_hi[c];
   // step +1: the top end (outside above), -1: the bottom end (outside below).
   for (const int step : {+1, -1}) {
-    const bool at_region_end = step > 0 ? s.clipped_top || s.last >= hi - 1 : s.touches_bottom;
+    // A door or window ends below the ceiling: a span running into the band's top there is a
+    // shadow or shading reaching the ceiling, not an object's top, and must find its edge.
+    const bool at_region_end =
+        step > 0 ? s.clipped_top || (s.last >= hi - 1 && !(b.top_at_ceiling && hi == b.column_hi[c])) : s.touches_bottom;
     if (at_region_end) continue;
     int& end = step > 0 ? s.last : s.first;
     if (StepContrast(col, end, step).value_or(0.0) >= o.min_edge_contrast) continue;
@@ -384,10 +408,10 @@ WallObject Measure(const WallImage& w, const Group& g, const HouseLayoutOptions&
 
 // Steps 3-4 on one camera's wall images: the individual objects (one image each) and the
 // combined ones.
-void FindObjects(const std::vector<WallImage>& walls, double z_lo, double z_hi, const HouseLayoutOptions& o,
+void FindObjects(const std::vector<WallImage>& walls, double z_bottom, double z_top, const HouseLayoutOptions& o,
                  std::vector<WallObject>* individual, std::vector<WallObject>* combined) {
   for (const WallImage& w : walls) {
-    const Binarized b = Binarize(w, z_lo, z_hi, o);
+    const Binarized b = Binarize(w, z_bottom, z_top, o);
     const int max_jump = static_cast<int>(std::ceil(o.max_span_jump_cm / w.step_cm));
     std::vector<Group> singles;  // per image
     std::optional<ColumnSpan> previous;
@@ -490,6 +514,7 @@ std::string HouseLayoutOptions::Check() const {
   if (!(reference_half_width_cm > 0)) return "reference_half_width_cm: expected > 0";
   if (!(mopboard_height_cm > 0)) return "mopboard_height_cm: expected > 0";
   if (!(band_margin_cm >= 0)) return "band_margin_cm: expected >= 0";
+  if (!(band_margin_px >= 0)) return "band_margin_px: expected >= 0";
   if (edge_window < 2) return "edge_window: expected >= 2";
   if (edge_snap < 0) return "edge_snap: expected >= 0";
   if (!(ceiling_systematic_sigma_cm >= 0)) return "ceiling_systematic_sigma_cm: expected >= 0";
@@ -522,9 +547,9 @@ HouseLayoutResult DetectHouseLayout(const FloorLayout& floor, const std::vector<
   }
 
   // Steps 3-4 in the regions between the mopboard's top and the ceiling's edge.
-  const double top = out.ceiling_cm.value_or(o.images.upper_z_max_cm) - o.band_margin_cm;
-  FindObjects(lower, mopboard + o.band_margin_cm, top, o, &out.individual_lower, &out.combined_lower);
-  FindObjects(upper, mopboard + o.band_margin_cm, top, o, &out.individual_upper, &out.combined_upper);
+  const double top = out.ceiling_cm.value_or(o.images.upper_z_max_cm);
+  FindObjects(lower, mopboard, top, o, &out.individual_lower, &out.combined_lower);
+  FindObjects(upper, mopboard, top, o, &out.individual_upper, &out.combined_upper);
 
   // Step 5, Alg. 5.3 per wall.
   std::vector<bool> used(out.combined_lower.size(), false);

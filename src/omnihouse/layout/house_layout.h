@@ -45,7 +45,12 @@ struct HouseLayoutOptions {
   // Alg. 5.2's H: the mopboard height when it is not measured (or measuring fails).
   double mopboard_height_cm = 8.0;
   bool measure_mopboard = true;
-  double band_margin_cm = 2.0;  // kept clear of the mopboard's top and the ceiling's edge
+  // The regions are kept clear of the mopboard's top and the ceiling's edge by band_margin_cm, and
+  // by band_margin_px pixels of the image each sample came from where that is more: near the
+  // ceiling only views from 1.7 m or more away stay within the 55 degree limit, at about 5 cm a
+  // pixel, and their blur and resampling spread the edge about 2.4 pixels (12 cm) down the wall.
+  double band_margin_cm = 2.0;
+  double band_margin_px = 3.0;
   // The ceiling's edge is searched above this height (cm), with this many samples each side.
   double ceiling_search_from_cm = 150.0;
   int edge_window = 6;

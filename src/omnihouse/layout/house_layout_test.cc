@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -89,6 +90,36 @@ TEST(HouseLayout, DoorsWindowsCeilingAndMopboardOfTheSharedRooms) {
     }
   }
   std::printf("worst opening edge error %.2f cm (%.2f sigma), worst ceiling error %.2f %%\n", worst_edge, worst_z, worst_ceiling);
+}
+
+// A door 20 cm from a corner of a short wall whose far end is lit to white by a lamp: above the
+// door the wall is barely above the threshold (0.7 of the lamp-lit part), and the band's top is
+// seen only from stops 1.7 m or more away (the 55 degree limit), at about 5 cm per image pixel, where
+// the ceiling's blurred edge reaches 10 cm down. With a band margin of 2 cm those samples were
+// black, the two-way scan of six of the door's columns started there and failed the black ratio,
+// and the door, split without an edge between its parts, was lost to the upper camera (found as a
+// low window). The room is `omnihouse gen-room --walls 12 --seed 246`.
+TEST(HouseLayout, DoorUnderALampLitWallBelowABlurredCeilingEdge) {
+  constexpr double kDeg = std::numbers::pi / 180.0;
+  sim::Room room;
+  room.name = "generated-246-12";
+  room.corners = {{723, 0},   {723, 180}, {496, 180}, {496, 504}, {334, 504}, {334, 674},
+                  {183, 674}, {183, 430}, {0, 430},   {0, 260},   {338, 260}, {338, 0}};
+  room.ceiling_height_cm = 297;
+  room.openings = {{sim::Opening::Type::kDoor, 3, 20, 92, 0, 209}};
+  room.start = {678, 105, 270 * kDeg};
+  const testing::SimulatedHouse h = testing::RunSimulatedHouse(room, 246);
+  ASSERT_TRUE(h.joint);
+  const eval::AccuracyReport a = eval::Evaluate(room, h.layout);
+  ASSERT_TRUE(a.walls_matched);
+  ASSERT_EQ(a.openings.size(), 1u);
+  const eval::OpeningAccuracy& o = a.openings[0];
+  std::printf("door: found %d typed right %d, left %+.2f right %+.2f bottom %+.2f top %+.2f cm\n", o.layout_opening.has_value(),
+              o.type_correct, o.left_error_cm, o.right_error_cm, o.bottom_error_cm, o.top_error_cm);
+  EXPECT_TRUE(o.layout_opening && o.type_correct);
+  EXPECT_LE(o.max_abs_edge_error_cm, 3.0);
+  EXPECT_TRUE(a.openings_target_met);
+  EXPECT_EQ(a.openings_estimated, a.openings_real);
 }
 
 }  // namespace
