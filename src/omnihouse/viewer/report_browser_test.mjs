@@ -178,6 +178,27 @@ try {
   check('a click on a wall shows "Wall N: length ..." with its length from layout.json', wallHit !== null,
         JSON.stringify(described));
   if (wallHit) console.log(`     ${wallHit}`);
+  // And a click on a door or window (from the top view, where none hides behind a wall) describes
+  // it with its width from layout.json.
+  if (layout.openings.length > 0) {
+    await page.click('#btn-top');
+    await frames(page);
+    let openingHit = null;
+    const seen = [];
+    for (let i = 0; i < layout.openings.length && !openingHit; ++i) {
+      const o = layout.openings[i];
+      const at = await page.evaluate((name) => window.omnihouseViewer.screenPoint(name), `${o.type}_${i}`);
+      if (!at) continue;
+      await page.mouse.click(at.x, at.y);
+      const text = (await page.textContent('#view3d-info')).trim();
+      seen.push(text);
+      const kind = o.type === 'door' ? 'Door' : 'Window';
+      if (text.startsWith(`${kind} on wall ${o.wall + 1}:`) && text.includes(`width ${o.width.toFixed(1)}`)) openingHit = text;
+    }
+    check('a click on a door or window shows "Door/Window on wall N: ... width ..." from layout.json', openingHit !== null,
+          JSON.stringify(seen));
+    if (openingHit) console.log(`     ${openingHit}`);
+  }
 
   // The plan and the tables show the measured numbers (one decimal, as the report prints them).
   const text = await page.evaluate(() => document.body.innerText);
