@@ -87,6 +87,14 @@ function insetLoop(corners, d) {
   return loop;
 }
 
+// The turn that puts wall 0 square to the screen: its direction modulo 90 degrees, in [-45, 45)
+// (as io::FloorplanTurnRad turns floorplan.svg).
+function planTurn(corners) {
+  const quarter = Math.PI / 2;
+  const a = Math.atan2(corners[1][1] - corners[0][1], corners[1][0] - corners[0][0]);
+  return a - quarter * Math.floor((a + quarter / 2) / quarter);
+}
+
 // How far a ray from p along the unit vector u runs before it meets a wall (cm; Infinity if none).
 function rayToWall(corners, p, u) {
   let best = Infinity;
@@ -238,7 +246,10 @@ function start() {
     // High enough that the walls' tops fill the view with a margin (x across the screen, z up it).
     const t = Math.tan(THREE.MathUtils.degToRad(camera.fov) / 2);
     const d = 1.15 * Math.max(s.z / 2 / t, s.x / 2 / (t * camera.aspect));
-    camera.position.set(c.x, state.box.max.y + d, c.z + 0.001);
+    // Turned as floorplan.svg is (wall 0 square to the screen): the screen's up is the GCS direction
+    // turn + 90 degrees, which a camera a hair off the vertical, on the other side, gives.
+    const turn = planTurn(layout.corners);
+    camera.position.set(c.x + 0.001 * Math.sin(turn), state.box.max.y + d, c.z + 0.001 * Math.cos(turn));
     controls.target.copy(c);
     controls.update();
   }

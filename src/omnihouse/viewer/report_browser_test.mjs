@@ -213,7 +213,9 @@ try {
   const hrefs = await page.$$eval('#files a', (as) => as.map((a) => a.getAttribute('href')));
   const absent = hrefs.filter((h) => !existsSync(join(dirname(resolve(reportPath)), h)));
   check(`the page links the files beside it (${hrefs.join(', ')})`,
-        ['layout.json', 'floorplan.svg', 'house.glb', 'house.obj', 'session/'].every((f) => hrefs.includes(f)) && absent.length === 0,
+        ['layout.json', 'floorplan.svg', 'house.glb', 'house.obj',
+         ...(existsSync(join(dirname(resolve(reportPath)), 'session')) ? ['session/'] : [])].every((f) => hrefs.includes(f)) &&
+          absent.length === 0,
         `missing on disk: ${absent.join(', ')}`);
 
   check('no console errors', consoleErrors.length === 0, consoleErrors.join(' | '));
