@@ -248,6 +248,12 @@ check "stress --json: a 4- and a 6-wall room, each closed and meeting every targ
 check "stress writes its table" contains "$tmp/stress/stress.md" "Every target met in 2 of 2 rooms surveyed"
 "$bin" gen-room --seed 101 --walls 6 --out "$tmp/gen101.json" >/dev/null 2>&1
 check "stress's room file is gen-room's for the same seed and walls" cmp -s "$tmp/gen101.json" "$tmp/stress/rooms/generated-101-6.json"
+# On a terminal (a pty from util-linux's script, Debian-essential) the same run shows a progress bar
+# with an ETA, rewritten in place.
+script -qec "'$bin' stress --rig '$tmp/survey/rig-calibrated.json' --rooms 2 --min-walls 4 --max-walls 4 --seed 100 --out '$tmp/stress-tty'" \
+  /dev/null >"$tmp/stress-tty.log" 2>&1
+check "stress on a terminal shows a progress bar with an ETA" \
+  bash -c "grep -q 'ETA [0-9]' '$tmp/stress-tty.log' && grep -q 'room 2 of 2' '$tmp/stress-tty.log' && grep -q \$'\\r' '$tmp/stress-tty.log'"
 "$bin" stress --rooms 1 --min-walls 5 --out "$tmp/stress-odd" >"$tmp/stress-odd.log" 2>&1; code=$?
 check "stress with an odd wall count exits 2 and says so" bash -c "[ $code -eq 2 ] && grep -q 'expected even wall counts' '$tmp/stress-odd.log'"
 if [ -n "${OMNIHOUSE_SHARED_DIR:-}" ] && [ -f "$OMNIHOUSE_SHARED_DIR/rooms/thesis-lab.json" ]; then
