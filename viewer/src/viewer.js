@@ -90,6 +90,7 @@ function insetLoop(corners, d) {
 // The turn that puts wall 0 square to the screen: its direction modulo 90 degrees, in [-45, 45)
 // (as io::FloorplanTurnRad turns floorplan.svg).
 function planTurn(corners) {
+  if (corners.length < 2) return 0;
   const quarter = Math.PI / 2;
   const a = Math.atan2(corners[1][1] - corners[0][1], corners[1][0] - corners[0][0]);
   return a - quarter * Math.floor((a + quarter / 2) / quarter);
@@ -127,6 +128,7 @@ function gaze(corners, p, dir) {
 // The walk-around path: the floor polygon inset as far as the room allows, up to 80 cm from the
 // walls, so that the walk stays inside the room whatever its shape.
 function walkLoop(corners) {
+  if (corners.length < 3) return null;
   for (const d of [80, 60, 45, 30, 20, 12]) {
     const loop = insetLoop(corners, d);
     if (loop) return { loop, inset: d };
@@ -270,7 +272,14 @@ function start() {
   document.getElementById('btn-walk').addEventListener('click', walkView);
   document.getElementById('btn-ceiling').addEventListener('click', toggleCeiling);
 
-  controls.addEventListener('start', () => { state.walking = false; });  // dragging takes over from the walk
+  // Dragging or zooming takes over from the walk (a click, to read a part's dimensions, does not).
+  let pressedAt = null;
+  renderer.domElement.addEventListener('pointerdown', (e) => { pressedAt = [e.clientX, e.clientY]; });
+  renderer.domElement.addEventListener('pointerup', () => { pressedAt = null; });
+  renderer.domElement.addEventListener('pointermove', (e) => {
+    if (pressedAt && Math.hypot(e.clientX - pressedAt[0], e.clientY - pressedAt[1]) > 4) state.walking = false;
+  });
+  renderer.domElement.addEventListener('wheel', () => { state.walking = false; }, { passive: true });
 
   const raycaster = new THREE.Raycaster();
   renderer.domElement.addEventListener('click', (event) => {

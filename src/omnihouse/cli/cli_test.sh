@@ -229,7 +229,7 @@ check "survey --quiet prints nothing and still writes the result" bash -c "[ $co
 check "rebuild from the session exits 0" [ "$code" -eq 0 ]
 check "rebuild gives the same layout.json as the survey that recorded it" cmp -s "$tmp/survey/layout.json" "$tmp/rebuilt/layout.json"
 check "rebuild gives the same house.obj" cmp -s "$tmp/survey/house.obj" "$tmp/rebuilt/house.obj"
-"$bin" rebuild --session "$tmp/survey/session" --out "$tmp/rebuilt-thesis" --optimizer thesis --json >"$tmp/rebuild.json" 2>&1; code=$?
+"$bin" rebuild --session "$tmp/survey/session" --out "$tmp/rebuilt-thesis" --optimizer thesis --json >"$tmp/rebuild.json" 2>"$tmp/rebuild.err"; code=$?
 check "rebuild --json exits 0" [ "$code" -eq 0 ]
 check "rebuild --json prints its summary, with the layout's walls" \
   json "$tmp/rebuild.json" 'j.format === "omnihouse.rebuild_summary/1" && j.exit_code === 0 && j.optimizer === "thesis" && j.cycles > 10 && j.layout.walls === 8'
@@ -239,27 +239,27 @@ check "experiment --runs 2 exits 0" [ "$code" -eq 0 ]
 check "experiment --json: both runs compared, joint better than 0.5 % mean" \
   json "$tmp/exp.json" 'j.format === "omnihouse.experiment_summary/1" && j.runs.length === 2 && j.over_the_runs.compared === 2 && j.over_the_runs.joint.mean_error_percent < 0.5 && j.runs[1].seed === 2'
 check "experiment writes Table 6.1 for both optimizers" \
-  bash -c "grep -q '2 of 2 surveys closed their loop' '$tmp/exp/experiment-thesis-lab.md' && grep -q '^| thesis (Alg. 5.1) |' '$tmp/exp/experiment-thesis-lab.md' && grep -q '^| joint |' '$tmp/exp/experiment-thesis-lab.md'"
+  bash -c "grep -q '2 of 2 surveys closed their loop with every wall matched' '$tmp/exp/experiment-thesis-lab.md' && grep -q '^| thesis (Alg. 5.1) |' '$tmp/exp/experiment-thesis-lab.md' && grep -q '^| joint |' '$tmp/exp/experiment-thesis-lab.md'"
 "$bin" stress --rig "$tmp/survey/rig-calibrated.json" --rooms 2 --min-walls 4 --max-walls 6 --seed 100 --out "$tmp/stress" \
   --json >"$tmp/stress.json" 2>"$tmp/stress.err"; code=$?
 check "stress over 2 generated rooms exits 0 (every target met)" [ "$code" -eq 0 ]
 check "stress --json: a 4- and a 6-wall room, each closed and meeting every target" \
-  json "$tmp/stress.json" 'j.format === "omnihouse.stress_summary/1" && j.rooms.length === 2 && j.rooms[0].walls === 4 && j.rooms[1].walls === 6 && j.rooms.every((r) => r.closed && r.targets_met && r.joint.mean_abs_error_percent < 0.5) && j.rooms_meeting_every_target === 2'
+  json "$tmp/stress.json" 'j.format === "omnihouse.stress_summary/1" && j.rooms.length === 2 && j.rooms[0].walls === 4 && j.rooms[1].walls === 6 && j.rooms.every((r) => r.closed && r.targets_met && r.joint.mean_abs_error_percent < 0.5) && j.rooms_surveyed === 2 && j.rooms_skipped === 0 && j.rooms_meeting_every_target === 2'
 check "stress writes its table" contains "$tmp/stress/stress.md" "Every target met in 2 of 2 rooms surveyed"
 "$bin" gen-room --seed 101 --walls 6 --out "$tmp/gen101.json" >/dev/null 2>&1
 check "stress's room file is gen-room's for the same seed and walls" cmp -s "$tmp/gen101.json" "$tmp/stress/rooms/generated-101-6.json"
 # On a terminal (a pty from util-linux's script, Debian-essential) the same run shows a progress bar
 # with an ETA, rewritten in place.
 script -qec "'$bin' stress --rig '$tmp/survey/rig-calibrated.json' --rooms 2 --min-walls 4 --max-walls 4 --seed 100 --out '$tmp/stress-tty'" \
-  /dev/null >"$tmp/stress-tty.log" 2>&1
+  /dev/null >"$tmp/stress-tty.log" 2>&1; code=$?
 check "stress on a terminal shows a progress bar with an ETA" \
-  bash -c "grep -q 'ETA [0-9]' '$tmp/stress-tty.log' && grep -q 'room 2 of 2' '$tmp/stress-tty.log' && grep -q \$'\\r' '$tmp/stress-tty.log'"
+  bash -c "[ $code -eq 0 ] && grep -q 'ETA [0-9]' '$tmp/stress-tty.log' && grep -q 'room 2 of 2' '$tmp/stress-tty.log' && grep -q \$'\\r' '$tmp/stress-tty.log'"
 "$bin" stress --rooms 1 --min-walls 5 --out "$tmp/stress-odd" >"$tmp/stress-odd.log" 2>&1; code=$?
 check "stress with an odd wall count exits 2 and says so" bash -c "[ $code -eq 2 ] && grep -q 'expected even wall counts' '$tmp/stress-odd.log'"
 if [ -n "${OMNIHOUSE_SHARED_DIR:-}" ] && [ -f "$OMNIHOUSE_SHARED_DIR/rooms/thesis-lab.json" ]; then
   "$bin" evaluate --room "$OMNIHOUSE_SHARED_DIR/rooms/thesis-lab.json" --layout "$tmp/survey/layout.json" >"$tmp/seval.log" 2>&1; code=$?
   check "evaluate of the survey's layout against thesis-lab matches its 8 walls" bash -c "[ $code -eq 0 ] && grep -q '8 walls matched' '$tmp/seval.log'"
-  "$bin" evaluate --room "$OMNIHOUSE_SHARED_DIR/rooms/thesis-lab.json" --layout "$tmp/survey/layout.json" --json >"$tmp/seval.json" 2>&1; code=$?
+  "$bin" evaluate --room "$OMNIHOUSE_SHARED_DIR/rooms/thesis-lab.json" --layout "$tmp/survey/layout.json" --json >"$tmp/seval.json" 2>"$tmp/seval.err"; code=$?
   check "evaluate --json prints the accuracy report" \
     json "$tmp/seval.json" 'j.format === "omnihouse.accuracy/1" && j.walls_matched && j.walls.length === 8 && j.mean_abs_error_percent < 0.5'
 fi

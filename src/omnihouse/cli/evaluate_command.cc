@@ -11,6 +11,7 @@
 
 #include "omnihouse/cli/exit_codes.h"
 #include "omnihouse/cli/output_paths.h"
+#include "omnihouse/cli/summary_json.h"
 #include "omnihouse/eval/accuracy.h"
 #include "omnihouse/io/json_fields.h"  // FormatJson and WriteTextFile for the report
 #include "omnihouse/io/layout_file.h"
@@ -35,8 +36,6 @@ int Fail(int code, const std::string& message) {
   std::cerr << "omnihouse evaluate: " << message << "\n";
   return code;
 }
-
-io::Json Nullable(const std::optional<double>& x) { return x ? io::Json(*x) : io::Json(nullptr); }
 
 const char* TypeName(sim::Opening::Type t) { return t == sim::Opening::Type::kDoor ? "door" : "window"; }
 const char* TypeName(layout::OpeningEstimate::Type t) { return t == layout::OpeningEstimate::Type::kDoor ? "door" : "window"; }

@@ -18,6 +18,7 @@
 #include "omnihouse/cli/quiet.h"
 #include "omnihouse/cli/rig_setup.h"
 #include "omnihouse/cli/simulated_run.h"
+#include "omnihouse/cli/summary_json.h"
 #include "omnihouse/eval/accuracy.h"
 #include "omnihouse/io/json_fields.h"
 #include "omnihouse/io/rig_file.h"
@@ -111,7 +112,9 @@ std::string Table(const sim::Room& room, const std::vector<SimulatedRun>& runs) 
                               : "");
     }
   }
-  md << fmt::format("\nReal perimeter {:.1f} cm. {} of {} surveys closed their loop.\n\n", runs.empty() ? 0.0 : runs[0].thesis.perimeter_real_cm,
+  double perimeter = 0.0;
+  for (int k = 0; k < room.wall_count(); ++k) perimeter += room.WallLength(k);
+  md << fmt::format("\nReal perimeter {:.1f} cm. {} of {} surveys closed their loop with every wall matched.\n\n", perimeter,
                     totals.compared, runs.size());
   if (totals.compared > 0) {
     md << "| | mean of the runs' average error % | worst wall error % | mean perimeter error % |\n|---|---|---|---|\n";
@@ -141,22 +144,12 @@ std::string Table(const sim::Room& room, const std::vector<SimulatedRun>& runs) 
 
 // The Markdown table's figures for --json: per run, then over the runs.
 io::Json RunsJson(const std::vector<SimulatedRun>& runs) {
-  const auto widths = [](const eval::AccuracyReport& a) {
-    return io::Json{{"mean_abs_error_percent", a.mean_abs_error_percent.value_or(0.0)},
-                    {"max_abs_error_percent", a.max_abs_error_percent.value_or(0.0)},
-                    {"perimeter_error_percent", a.perimeter_error_percent}};
-  };
   io::Json list = io::Json::array();
   for (const SimulatedRun& r : runs) {
     io::Json j = {{"seed", r.seed}, {"closed", r.closed}, {"compared", Compared(r)}};
     if (Compared(r)) {
-      const eval::AccuracyReport& a = r.joint;
-      j["thesis"] = widths(r.thesis);
-      j["joint"] = widths(a);
-      j["openings"] = {{"real", a.openings_real}, {"typed_correctly", a.openings_typed_correctly},
-                       {"extra", a.unmatched_estimated.size()},
-                       {"worst_edge_cm", a.opening_max_abs_edge_error_cm ? io::Json(*a.opening_max_abs_edge_error_cm) : io::Json(nullptr)}};
-      j["ceiling_error_percent"] = a.ceiling_error_percent ? io::Json(*a.ceiling_error_percent) : io::Json(nullptr);
+      j["thesis"] = WidthFiguresJson(r.thesis);
+      j["joint"] = HouseFiguresJson(r.joint);
     }
     list.push_back(std::move(j));
   }

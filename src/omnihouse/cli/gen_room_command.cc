@@ -83,12 +83,14 @@ void AddGenRoomCommand(CLI::App& app, int& exit_code) {
   // --seed and --out are checked in the callback rather than with ->required(), so that an unknown
   // argument is named first.
   auto* seed = cmd->add_option("--seed", args->seed, "Random seed: the same seed and options give the same room");
-  cmd->add_option("--walls", o.walls, "Number of walls, even, 4..24")->capture_default_str();
-  cmd->add_option("--min-wall", o.min_wall_cm, "Shortest wall, cm")->capture_default_str();
+  cmd->add_option("--walls", o.walls, "Number of walls, even, 4..24 (up to 16 within the default 8 m; more need --max-wall)")
+      ->capture_default_str();
+  auto* min_wall = cmd->add_option("--min-wall", o.min_wall_cm, "Shortest wall, cm")->capture_default_str();
   cmd->add_option("--max-wall", o.max_wall_cm, "Longest wall, cm (and the largest extent of the room)")
       ->capture_default_str();
-  cmd->add_option("--min-clearance", o.min_clearance_cm, "Least distance from a corner to the walls it does not touch, cm")
-      ->capture_default_str();
+  auto* clearance = cmd->add_option("--min-clearance", o.min_clearance_cm,
+                                    "Least distance from a corner to the walls it does not touch, cm (at most --min-wall)")
+                        ->capture_default_str();
   cmd->add_option("--out", args->out, "Output room file (JSON)");
   cmd->footer(
       "Doors (80-95 cm wide, 200-210 cm high) and windows are put on random walls; the start pose is\n"
@@ -96,8 +98,11 @@ void AddGenRoomCommand(CLI::App& app, int& exit_code) {
       "can drive round (walls and clearances of 150 cm or more, docs/simulator.md).\n"
       "Example:\n"
       "  omnihouse gen-room --seed 7 --walls 12 --out room.json");
-  cmd->callback([args, seed, &exit_code] {
+  cmd->callback([args, seed, min_wall, clearance, &exit_code] {
     if (seed->count() == 0) throw CLI::RequiredError("--seed");
+    // A shorter --min-wall alone brings the clearance down with it (it may not exceed the shortest wall).
+    if (min_wall->count() > 0 && clearance->count() == 0)
+      args->options.min_clearance_cm = std::min(args->options.min_clearance_cm, args->options.min_wall_cm);
     if (args->out.empty()) throw CLI::RequiredError("--out");
     exit_code = Run(*args);
   });

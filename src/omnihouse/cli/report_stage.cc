@@ -96,8 +96,8 @@ std::string WriteReport(const ReportContext& context, const layout::FloorLayout&
     for (const navigation::FloorPoint& p : cycles[i].points)
       in.points.push_back(geometry::GcsFromCcsLocal(p.p_in_local, stops[i].pose, l_bias_cm));
   }
-  // One image pair: the stop that sees the most of the doors' and windows' outlines in both
-  // cameras (else, in a room without any, the one with the most floor points).
+  // One image pair: the stop that sees the most of the doors' and windows' outlines, the two
+  // cameras' samples added up (else, in a room without any, the one with the most floor points).
   int best = -1;
   double best_score = -1;
   for (size_t i = 0; i < stops.size(); ++i) {

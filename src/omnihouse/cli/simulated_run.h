@@ -17,6 +17,7 @@
 
 namespace omnihouse::cli {
 
+// What SurveyOnce gives: how the survey ended and both layouts' accuracy.
 struct SimulatedRun {
   unsigned seed = 0;
   navigation::StopReason stop = navigation::StopReason::kNone;

@@ -2,10 +2,12 @@
 #include "omnihouse/cli/stress_command.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -17,11 +19,11 @@
 #include "omnihouse/cli/quiet.h"
 #include "omnihouse/cli/rig_setup.h"
 #include "omnihouse/cli/simulated_run.h"
+#include "omnihouse/cli/summary_json.h"
 #include "omnihouse/eval/accuracy.h"
 #include "omnihouse/io/json_fields.h"
 #include "omnihouse/io/room_file.h"
 #include "omnihouse/sim/room_generator.h"
-#include "omnihouse/sim/simulated_vehicle.h"
 
 namespace omnihouse::cli {
 namespace {
@@ -112,36 +114,36 @@ std::string Table(const StressArgs& args, const std::vector<RoomRun>& rooms) {
   return md.str();
 }
 
-io::Json Nullable(const std::optional<double>& x) { return x ? io::Json(*x) : io::Json(nullptr); }
-
 io::Json SummaryJson(const StressArgs& args, const std::vector<RoomRun>& rooms, const std::string& table, int exit_code) {
   io::Json list = io::Json::array();
-  int met = 0;
+  int met = 0, skipped = 0;
   for (const RoomRun& r : rooms) {
-    const eval::AccuracyReport& a = r.run.joint;
-    io::Json j = {{"name", r.name}, {"file", r.not_generated.empty() ? io::Json(r.file) : io::Json(nullptr)}, {"walls", r.walls}, {"seed", r.run.seed}, {"cycles", r.run.cycles},
-                  {"stop", navigation::StopReasonName(r.run.stop)}, {"closed", r.run.closed}, {"seconds", r.seconds}};
-    if (r.run.closed) {
-      j["joint"] = {{"mean_abs_error_percent", Nullable(a.mean_abs_error_percent)},
-                    {"max_abs_error_percent", Nullable(a.max_abs_error_percent)},
-                    {"perimeter_error_percent", a.perimeter_error_percent},
-                    {"openings_real", a.openings_real},
-                    {"openings_typed_correctly", a.openings_typed_correctly},
-                    {"openings_extra", a.unmatched_estimated.size()},
-                    {"worst_edge_cm", Nullable(a.opening_max_abs_edge_error_cm)},
-                    {"ceiling_error_percent", Nullable(a.ceiling_error_percent)}};
-      j["thesis"] = {{"mean_abs_error_percent", Nullable(r.run.thesis.mean_abs_error_percent)},
-                     {"max_abs_error_percent", Nullable(r.run.thesis.max_abs_error_percent)},
-                     {"perimeter_error_percent", r.run.thesis.perimeter_error_percent}};
+    const bool generated = r.not_generated.empty();
+    io::Json j = {{"name", r.name}, {"file", generated ? io::Json(r.file) : io::Json(nullptr)}, {"walls", r.walls},
+                  {"seed", r.run.seed}, {"generated", generated}};
+    if (!generated) {
+      j["skipped"] = r.not_generated;
+      ++skipped;
+      list.push_back(std::move(j));
+      continue;
     }
-    j["generated"] = r.not_generated.empty();
-    j["targets_met"] = r.run.closed && r.missed.empty();
+    j["cycles"] = r.run.cycles;
+    j["stop"] = navigation::StopReasonName(r.run.stop);
+    j["closed"] = r.run.closed;
+    j["seconds"] = r.seconds;
+    if (r.run.closed) {
+      j["joint"] = HouseFiguresJson(r.run.joint);
+      j["thesis"] = WidthFiguresJson(r.run.thesis);
+    }
+    const bool all_met = r.run.closed && r.missed.empty();
+    j["targets_met"] = all_met;
     j["missed"] = r.run.closed ? io::Json(r.missed) : io::Json::array({Outcome(r)});
-    met += r.run.closed && r.missed.empty();
+    met += all_met;
     list.push_back(std::move(j));
   }
   return {{"format", "omnihouse.stress_summary/1"}, {"exit_code", exit_code}, {"rooms_requested", args.rooms},
           {"min_walls", args.min_walls}, {"max_walls", args.max_walls}, {"first_seed", args.seed}, {"table", table},
+          {"rooms_surveyed", static_cast<int>(rooms.size()) - skipped}, {"rooms_skipped", skipped},
           {"rooms_meeting_every_target", met}, {"rooms", std::move(list)}};
 }
 
@@ -158,9 +160,6 @@ int Execute(const StressArgs& args, std::vector<RoomRun>* rooms, std::string* ta
   const navigation::Perception perception = SurveyPerception(rig);
   const std::optional<layout::RigViews> views = HouseRigViews(rig);
   const sim::Renderer renderer(camera::Rig(io::RigFile{}.rig), sim::RenderOptions{});
-  navigation::SurveyOptions survey;
-  survey.max_cycles = 600;  // as the generated-room tests: no generated room needs half of it
-
   ProgressBar bar(!args.quiet && !args.json);
   for (int i = 0; i < args.rooms; ++i) {
     RoomRun r;
@@ -169,6 +168,7 @@ int Execute(const StressArgs& args, std::vector<RoomRun>* rooms, std::string* ta
     bar.Update(static_cast<double>(i) / args.rooms, fmt::format("room {} of {} ({} walls, seed {})", i + 1, args.rooms, r.walls, seed));
     const Result<sim::Room> room = sim::GenerateRoom(seed, sim::SurveyableRoomOptions(r.walls));
     if (!room) {  // rare with many walls: the seed has no such room; the run goes on without it
+      bar.Finish();
       r.name = fmt::format("generated-{}-{}", seed, r.walls);
       r.run.seed = seed;
       r.not_generated = room.error();
@@ -180,7 +180,7 @@ int Execute(const StressArgs& args, std::vector<RoomRun>* rooms, std::string* ta
     r.file = (fs::path(args.out) / "rooms" / (room->name + ".json")).string();
     if (const auto written = io::WriteRoomFile(r.file, *room); !written) return Fail(kExitJobFailed, written.error());
     const auto started = std::chrono::steady_clock::now();
-    r.run = SurveyOnce(*room, seed, rig, perception, views, renderer, survey);
+    r.run = SurveyOnce(*room, seed, rig, perception, views, renderer);  // as `omnihouse survey` does
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     if (r.run.closed) r.missed = eval::MissedTargets(r.run.joint);
     bar.Finish();
@@ -199,7 +199,8 @@ int Execute(const StressArgs& args, std::vector<RoomRun>* rooms, std::string* ta
   *table_path = (fs::path(args.out) / "stress.md").string();
   if (const std::string e = io::WriteTextFile(*table_path, md); !e.empty()) return Fail(kExitJobFailed, e);
   std::cout << "Written to " << *table_path << "; each room's file is in " << (fs::path(args.out) / "rooms").string()
-            << " (survey one again with omnihouse survey --room FILE --seed S).\n";
+            << fmt::format(" (survey one again with omnihouse survey --room FILE --seed S --rig {}).\n",
+                           args.rig.empty() ? (fs::path(args.out) / "rig-calibrated.json").string() : args.rig);
   const bool all = std::all_of(rooms->begin(), rooms->end(),
                                [](const RoomRun& r) { return !r.not_generated.empty() || (r.run.closed && r.missed.empty()); });
   if (!all) return Fail(kExitJobFailed, "not every room met every target (see the table)");

@@ -240,6 +240,10 @@ int Run(const SurveyArgs& args, SurveyOutcome* outcome) {
   if (!summary.sink_error.empty()) return Fail(kExitJobFailed, "the session could not be written: " + summary.sink_error);
 
   const bool back = summary.stop == navigation::StopReason::kBackAtStart;
+  const auto seconds_so_far = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(); };
+  // What --json reports, known now also if a later stage fails.
+  *outcome = SurveyOutcome{room->name, navigation::StopReasonName(summary.stop), out, writer->cycles(), summary.walls, bumps,
+                           summary.distance_cm / 100.0, seconds_so_far(), back};
   // Stage 2, once the loop is closed.
   if (back) {
     if (const int code = BuildFloorLayout(summary, cycles, std::move(pairs), rig, args.optimizer, out, "omnihouse survey",
@@ -251,15 +255,14 @@ int Run(const SurveyArgs& args, SurveyOutcome* outcome) {
                                                       *room}); code != kExitOk)
       return code;
   }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  const double seconds = seconds_so_far();
+  outcome->seconds = seconds;
   std::cout << fmt::format(
       "Survey of {}: {} after {} cycles; {} walls found, {:.2f} m driven, {} collisions, {:.1f} s. "
       "The session (images, odometry and detected points of every cycle) is in {}.\n",
       room->name.empty() ? "the room" : room->name,
       back ? "back at the start" : fmt::format("stopped ({})", navigation::StopReasonName(summary.stop)),
       writer->cycles(), summary.walls, summary.distance_cm / 100.0, bumps, seconds, session_dir);
-  *outcome = SurveyOutcome{room->name, navigation::StopReasonName(summary.stop), out, writer->cycles(), summary.walls, bumps,
-                           summary.distance_cm / 100.0, seconds, back};
   if (!back) return Fail(kExitJobFailed, "the robot stopped before closing its loop, so there is no layout: " + StopAdvice(summary.stop));
   return kExitOk;
 }
@@ -269,7 +272,7 @@ io::Json SummaryJson(const SurveyOutcome& o, int exit_code) {
   io::Json j = {{"format", "omnihouse.survey_summary/1"}, {"exit_code", exit_code}, {"room", o.room},
                 {"back_at_start", o.back}, {"stop", o.stop}, {"cycles", o.cycles}, {"walls_found", o.walls},
                 {"distance_m", o.distance_m}, {"collisions", o.collisions}, {"seconds", o.seconds}, {"out", o.out}};
-  if (o.back) {
+  if (o.back && exit_code == kExitOk) {
     AddOutputSummary(o.out, j);
     if (j.contains("files")) j["files"].push_back("session/");
   }

@@ -327,16 +327,17 @@ std::vector<std::string> MissedTargets(const AccuracyReport& r, const AccuracyTa
   if (!r.walls_matched || !r.mean_abs_error_percent || !r.max_abs_error_percent) {
     missed.push_back(fmt::format("walls not matched ({} in the room, {} in the layout)", r.room_walls, r.layout_walls));
   } else {
-    if (*r.mean_abs_error_percent > t.mean_wall_percent)
+    // Written !(x <= target) throughout, so that a NaN figure counts as missed.
+    if (!(*r.mean_abs_error_percent <= t.mean_wall_percent))
       missed.push_back(fmt::format("mean wall {:.3f} % > {:g} %", *r.mean_abs_error_percent, t.mean_wall_percent));
-    if (*r.max_abs_error_percent > t.worst_wall_percent)
+    if (!(*r.max_abs_error_percent <= t.worst_wall_percent))
       missed.push_back(fmt::format("worst wall {:.3f} % > {:g} %", *r.max_abs_error_percent, t.worst_wall_percent));
   }
-  if (std::abs(r.perimeter_error_percent) > t.perimeter_percent)
+  if (!(std::abs(r.perimeter_error_percent) <= t.perimeter_percent))
     missed.push_back(fmt::format("perimeter {:+.3f} % beyond {:g} %", r.perimeter_error_percent, t.perimeter_percent));
   if (!r.ceiling_error_percent) {
     missed.push_back("no ceiling height");
-  } else if (std::abs(*r.ceiling_error_percent) > t.ceiling_percent) {
+  } else if (!(std::abs(*r.ceiling_error_percent) <= t.ceiling_percent)) {
     missed.push_back(fmt::format("ceiling {:+.2f} % beyond {:g} %", *r.ceiling_error_percent, t.ceiling_percent));
   }
   if (r.openings_compared && !r.openings_target_met) {

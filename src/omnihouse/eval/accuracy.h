@@ -155,7 +155,7 @@ struct AccuracyTargets {
 };
 
 // The targets `report` misses, each as a short phrase naming the figure, its value and the target
-// (e.g. "worst wall 2.31 % > 2 %"), in the order of AccuracyTargets; empty when it meets them all.
+// (e.g. "worst wall 2.310 % > 2 %"; a NaN figure is a miss), in the order of AccuracyTargets; empty when it meets them all.
 // Walls that could not be matched miss every wall target at once ("walls not matched").
 std::vector<std::string> MissedTargets(const AccuracyReport& report, const AccuracyTargets& targets = {});
 

@@ -429,7 +429,6 @@ TEST(AccuracyTargets, MissedTargetsNameEachFigure) {
   layout.ceiling_height_cm = 250.0;
   // Wall 0 (500 cm) said 4 % long: mean 0.667 %, worst 4 %, perimeter +1.020 % (20 of 1960 cm).
   layout.walls[0].length_cm *= 1.04;
-  layout.perimeter_cm += 20.0;
   const std::vector<std::string> missed = MissedTargets(Evaluate(room, layout));
   ASSERT_EQ(missed.size(), 3u);
   EXPECT_EQ(missed[0], "mean wall 0.667 % > 0.5 %");
@@ -446,12 +445,28 @@ TEST(AccuracyTargets, UnmatchedWallsAndOpeningsAreMisses) {
   const sim::Room room = SharedThesisLab();  // one door, one window
   layout::FloorLayout layout = LayoutOf(room, SomeMotion());
   layout.ceiling_height_cm = room.ceiling_height_cm;
-  const std::vector<std::string> missed = MissedTargets(Evaluate(room, layout));
-  ASSERT_EQ(missed.size(), 1u);
-  EXPECT_EQ(missed[0], "openings: 0 of 2 typed right, 0 extra, worst edge —");
+  EXPECT_EQ(MissedTargets(Evaluate(room, layout)), std::vector<std::string>{"openings: 0 of 2 typed right, 0 extra, worst edge —"});
+  // Both found, one 3.5 cm off at an edge (the target is 3 cm).
+  for (const sim::Opening& o : room.openings) layout.openings.push_back(EstimateOf(o));
+  layout.openings[0].width_cm += 3.5;
+  EXPECT_EQ(MissedTargets(Evaluate(room, layout)), std::vector<std::string>{"openings: 2 of 2 typed right, 0 extra, worst edge 3.50 cm"});
+  // Unmatched walls: the wall targets at once, and the openings are not compared; the perimeter
+  // (a wall short) and the ceiling still are.
   layout.corners.pop_back();
   layout.walls.pop_back();
-  EXPECT_EQ(MissedTargets(Evaluate(room, layout)).front(), "walls not matched (8 in the room, 7 in the layout)");
+  const std::vector<std::string> missed = MissedTargets(Evaluate(room, layout));
+  ASSERT_EQ(missed.size(), 2u);
+  EXPECT_EQ(missed[0], "walls not matched (8 in the room, 7 in the layout)");
+  EXPECT_EQ(missed[1].rfind("perimeter ", 0), 0u) << missed[1];
+}
+
+TEST(AccuracyTargets, ANanFigureIsAMiss) {
+  AccuracyReport r;
+  r.walls_matched = true;
+  r.mean_abs_error_percent = std::nan("");
+  r.max_abs_error_percent = 0.1;
+  r.ceiling_error_percent = 0.1;
+  EXPECT_EQ(MissedTargets(r), std::vector<std::string>{"mean wall nan % > 0.5 %"});
 }
 
 TEST(PolygonIou, KnownOverlaps) {

@@ -224,7 +224,9 @@ PlacedLabel Place(const DimensionRequest& r, const std::vector<const PlacedLabel
         ShortenExtensions(c, placed, walls);
         if (!Collides(c, placed, walls)) return c;
       }
-  return AtPlace(r, r.home_side, r.offset_cm, 0.0);
+  PlacedLabel fallback = AtPlace(r, r.home_side, r.offset_cm, 0.0);
+  fallback.clear = false;
+  return fallback;
 }
 
 PlacedLabel Unplaced(std::string text, const char* css_class, double font_cm) {
@@ -320,6 +322,7 @@ void DrawDimension(std::ostringstream& svg, const FloorplanPage& page, const Pla
 }  // namespace
 
 double FloorplanTurnRad(const std::vector<Vector2d>& corners) {
+  if (corners.size() < 2) return 0.0;
   const Vector2d d0 = corners[1 % corners.size()] - corners[0];
   const double quarter = std::numbers::pi / 2;
   const double angle = std::atan2(d0.y(), d0.x());

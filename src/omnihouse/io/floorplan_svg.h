@@ -46,6 +46,8 @@ struct PlacedLabel {
   Eigen::Vector2d center = Eigen::Vector2d::Zero();
   double direction_rad = 0.0;
   double length_cm = 0.0, height_cm = 0.0;
+  // False when no candidate place was free and the label was put in its usual place regardless.
+  bool clear = true;
 
   std::array<Eigen::Vector2d, 4> Box() const;  // counter-clockwise corners, layout frame
 };
@@ -61,6 +63,7 @@ struct FloorplanPage {
   Eigen::Vector2d ToPage(const Eigen::Vector2d& p_in_layout) const;
 };
 
+// Where PlaceFloorplanLabels put every dimension, and the page that holds them.
 struct FloorplanLabels {
   FloorplanPage page;
   // In drawing order: walls 0..n-1, then per opening its width's dimension and (unless it sits in
@@ -77,7 +80,7 @@ FloorplanLabels PlaceFloorplanLabels(const layout::FloorLayout& layout, const Fl
 
 // The turn that puts the plan's walls square to the page: wall 0's direction modulo 90 degrees,
 // in [-45, 45) degrees, in radians (the page shows the layout turned by minus this). The report's
-// evidence plot uses it too, so that the two read alike. At least 2 corners.
+// evidence plot uses it too, so that the two read alike. 0 for fewer than 2 corners.
 double FloorplanTurnRad(const std::vector<Eigen::Vector2d>& corners);
 
 // The SVG text of the plan. The layout's corners are counter-clockwise (layout.json).

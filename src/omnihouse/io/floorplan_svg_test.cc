@@ -14,6 +14,7 @@
 
 #include "omnihouse/geometry/polygon.h"
 #include "omnihouse/io/io_test_support.h"
+#include "omnihouse/sim/room_generator.h"
 
 namespace omnihouse::io {
 namespace {
@@ -184,7 +185,7 @@ TEST(FloorplanLabels, KeepTheThesisLabsNotchReadable) {
   EXPECT_EQ(PlaceFloorplanLabels(lab).labels.size(), 8u + 2u + 2u);
 }
 
-TEST(FloorplanLabels, KeepGeneratedRectilinearRoomsReadable) {
+TEST(FloorplanLabels, KeepHandMadeRectilinearRoomsReadable) {
   const std::vector<std::pair<std::string, layout::FloorLayout>> rooms = {
       {"U with a 60 cm slot",
        Room({{0, 0}, {400, 0}, {400, 300}, {230, 300}, {230, 100}, {170, 100}, {170, 300}, {0, 300}},
@@ -200,6 +201,27 @@ TEST(FloorplanLabels, KeepGeneratedRectilinearRoomsReadable) {
     ExpectLabelsClear(room, name);
     ExpectLabelsClear(Room(room.corners, room.openings, 7.0), name + ", turned 7 degrees");
   }
+}
+
+// The rooms the survey is tested on (sim::GenerateRoom with the surveyable options), 4 to 16 walls,
+// with their doors and windows: every label finds a free place.
+TEST(FloorplanLabels, KeepRoomsFromTheGeneratorReadable) {
+  int rooms = 0;
+  for (int walls = 4; walls <= 16; walls += 2) {
+    for (unsigned seed = 1; seed <= 6; ++seed) {
+      const Result<sim::Room> room = sim::GenerateRoom(seed, sim::SurveyableRoomOptions(walls));
+      if (!room) continue;  // a seed without such a room (rare at 16 walls)
+      std::vector<layout::OpeningEstimate> openings;
+      for (const sim::Opening& o : room->openings)
+        openings.push_back(o.type == sim::Opening::Type::kDoor ? Door(o.wall, o.offset_cm, o.width_cm)
+                                                               : Window(o.wall, o.offset_cm, o.width_cm));
+      const layout::FloorLayout l = Room(room->corners, openings);
+      ExpectLabelsClear(l, room->name);
+      for (const PlacedLabel& label : PlaceFloorplanLabels(l).labels) EXPECT_TRUE(label.clear) << room->name << ": " << label.text;
+      ++rooms;
+    }
+  }
+  EXPECT_GE(rooms, 40);
 }
 
 // Problem 2 of the old plan: an opening's label sat between its dimension line and its wall, where

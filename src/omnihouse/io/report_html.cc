@@ -158,7 +158,7 @@ std::string EvidencePlot(const ReportInput& in, const WallResiduals& assigned) {
   std::vector<Vector2d> all = in.layout.corners;
   for (const geometry::Pose2& p : in.stops) all.push_back(p.translation);
   if (all.empty()) return "";
-  const Frame f = FrameOver(all, in.layout.corners.size() >= 2 ? FloorplanTurnRad(in.layout.corners) : 0.0, 760);
+  const Frame f = FrameOver(all, FloorplanTurnRad(in.layout.corners), 760);
   std::ostringstream s;
   s << fmt::format("<svg id=\"evidence-path\" xmlns=\"http://www.w3.org/2000/svg\" width=\"{}\" height=\"{}\" viewBox=\"0 0 {} {}\">",
                    f.width, f.height, f.width, f.height);

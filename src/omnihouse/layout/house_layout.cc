@@ -166,12 +166,13 @@ struct Binarized {
   // Whether the band's top is the ceiling's edge less the margins (else the wall image's top).
   bool top_at_ceiling = false;
 };
-Binarized Binarize(const WallImage& w, double z_bottom, double z_top, const HouseLayoutOptions& o) {
+// top_is_ceiling: z_top is the measured ceiling's edge (else the top of the upper wall images).
+Binarized Binarize(const WallImage& w, double z_bottom, double z_top, bool top_is_ceiling, const HouseLayoutOptions& o) {
   Binarized b;
   const int rows = w.gray.rows, cols = w.gray.cols;
   b.j_lo = std::clamp(IndexOfHeight(w, z_bottom + o.band_margin_cm), 0, rows - 1);
   b.j_hi = std::clamp(IndexOfHeight(w, z_top - o.band_margin_cm), 0, rows - 1);
-  b.top_at_ceiling = IndexOfHeight(w, z_top - o.band_margin_cm) < rows;
+  b.top_at_ceiling = top_is_ceiling && IndexOfHeight(w, z_top - o.band_margin_cm) < rows;
   b.black = cv::Mat::zeros(rows, cols, CV_8U);
   b.threshold = cv::Mat(rows, cols, CV_32F, cv::Scalar(0));
   b.column_lo.assign(cols, b.j_lo);
@@ -408,10 +409,10 @@ WallObject Measure(const WallImage& w, const Group& g, const HouseLayoutOptions&
 
 // Steps 3-4 on one camera's wall images: the individual objects (one image each) and the
 // combined ones.
-void FindObjects(const std::vector<WallImage>& walls, double z_bottom, double z_top, const HouseLayoutOptions& o,
-                 std::vector<WallObject>* individual, std::vector<WallObject>* combined) {
+void FindObjects(const std::vector<WallImage>& walls, double z_bottom, double z_top, bool top_is_ceiling,
+                 const HouseLayoutOptions& o, std::vector<WallObject>* individual, std::vector<WallObject>* combined) {
   for (const WallImage& w : walls) {
-    const Binarized b = Binarize(w, z_bottom, z_top, o);
+    const Binarized b = Binarize(w, z_bottom, z_top, top_is_ceiling, o);
     const int max_jump = static_cast<int>(std::ceil(o.max_span_jump_cm / w.step_cm));
     std::vector<Group> singles;  // per image
     std::optional<ColumnSpan> previous;
@@ -548,8 +549,9 @@ HouseLayoutResult DetectHouseLayout(const FloorLayout& floor, const std::vector<
 
   // Steps 3-4 in the regions between the mopboard's top and the ceiling's edge.
   const double top = out.ceiling_cm.value_or(o.images.upper_z_max_cm);
-  FindObjects(lower, mopboard, top, o, &out.individual_lower, &out.combined_lower);
-  FindObjects(upper, mopboard, top, o, &out.individual_upper, &out.combined_upper);
+  const bool top_is_ceiling = out.ceiling_cm.has_value();
+  FindObjects(lower, mopboard, top, top_is_ceiling, o, &out.individual_lower, &out.combined_lower);
+  FindObjects(upper, mopboard, top, top_is_ceiling, o, &out.individual_upper, &out.combined_upper);
 
   // Step 5, Alg. 5.3 per wall.
   std::vector<bool> used(out.combined_lower.size(), false);

@@ -146,6 +146,18 @@ try {
           seen.every((p) => inside(p) && wallDistance(p) >= walk.inset - 1 && Math.abs(p[2] - 160) < 1) && moved > 10,
           JSON.stringify(seen.map((p) => p.map((x) => Math.round(x)))));
     await page.locator('#view3d').screenshot({ path: join(shotDir, 'walk-later.png') });
+    // A click (to read a part's dimensions) leaves the walk on; a drag takes over from it.
+    const box = await page.locator('#view3d canvas').boundingBox();
+    const cx = box.x + box.width / 2, cy = box.y + box.height / 2;
+    await page.mouse.click(cx, cy);
+    const afterClick = await page.evaluate(() => window.omnihouseViewer.walking());
+    await page.mouse.move(cx, cy);
+    await page.mouse.down();
+    await page.mouse.move(cx + 60, cy + 10, { steps: 5 });
+    await page.mouse.up();
+    const afterDrag = await page.evaluate(() => window.omnihouseViewer.walking());
+    check('a click leaves the walk-around on, a drag ends it', afterClick === true && afterDrag === false,
+          `after the click ${afterClick}, after the drag ${afterDrag}`);
   }
 
   const differ = changed(views.perspective, views.top);
@@ -220,7 +232,7 @@ try {
 
   check('no console errors', consoleErrors.length === 0, consoleErrors.join(' | '));
   check('no request leaves the page', offPage.length === 0, offPage.join(' '));
-  console.log(`     screenshots: ${resolve(shotDir)}/{perspective,top,walk}.png`);
+  console.log(`     screenshots: ${resolve(shotDir)}/{perspective,top,walk,walk-later}.png`);
 } catch (e) {
   check('the browser test ran to the end', false, e.stack || String(e));
 } finally {
