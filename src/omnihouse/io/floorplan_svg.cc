@@ -43,11 +43,6 @@ Vector2d NormalizedOr(const Vector2d& v, const Vector2d& fallback) {
 }
 
 // Wall 0's direction modulo 90 degrees, in [-45, 45): turned by it, the plan's walls come out square to the page.
-Vector2d Turned(double turn, const Vector2d& p) {
-  const double c = std::cos(turn), s = std::sin(turn);
-  return {c * p.x() + s * p.y(), -s * p.x() + c * p.y()};
-}
-
 std::vector<Segment> Walls(const std::vector<Vector2d>& corners) {
   std::vector<Segment> walls;
   for (size_t k = 0; k < corners.size(); ++k) walls.push_back({corners[k], corners[(k + 1) % corners.size()]});
@@ -282,11 +277,11 @@ FloorplanPage PageAround(const layout::FloorLayout& layout, const std::vector<Pl
   FloorplanPage page;
   page.turn_rad = FloorplanTurnRad(layout.corners);
   Eigen::AlignedBox2d room, all;
-  for (const Vector2d& p : layout.corners) room.extend(Turned(page.turn_rad, p));
+  for (const Vector2d& p : layout.corners) room.extend(TurnedOntoPage(page.turn_rad, p));
   all.extend(room.min() - Vector2d::Constant(o.margin_cm));
   all.extend(room.max() + Vector2d::Constant(o.margin_cm));
   const auto extend_padded = [&](const Vector2d& p) {
-    const Vector2d q = Turned(page.turn_rad, p);
+    const Vector2d q = TurnedOntoPage(page.turn_rad, p);
     all.extend(q - Vector2d::Constant(kPagePadCm));
     all.extend(q + Vector2d::Constant(kPagePadCm));
   };
@@ -294,7 +289,7 @@ FloorplanPage PageAround(const layout::FloorLayout& layout, const std::vector<Pl
     for (const Vector2d& p : l.Box()) extend_padded(p);
     for (const Segment& s : l.lines) extend_padded(s[0]), extend_padded(s[1]);
   }
-  for (const Vector2d& p : o.truth_outline) all.extend(Turned(page.turn_rad, p));
+  for (const Vector2d& p : o.truth_outline) all.extend(TurnedOntoPage(page.turn_rad, p));
   page.left_cm = all.min().x();
   page.top_cm = all.max().y();
   page.width_cm = all.sizes().x();
@@ -321,6 +316,11 @@ void DrawDimension(std::ostringstream& svg, const FloorplanPage& page, const Pla
 
 }  // namespace
 
+Vector2d TurnedOntoPage(double turn_rad, const Vector2d& p) {
+  const double c = std::cos(turn_rad), s = std::sin(turn_rad);
+  return {c * p.x() + s * p.y(), -s * p.x() + c * p.y()};
+}
+
 double FloorplanTurnRad(const std::vector<Vector2d>& corners) {
   if (corners.size() < 2) return 0.0;
   const Vector2d d0 = corners[1 % corners.size()] - corners[0];
@@ -334,7 +334,7 @@ std::array<Eigen::Vector2d, 4> PlacedLabel::Box() const {
 }
 
 Eigen::Vector2d FloorplanPage::ToPage(const Eigen::Vector2d& p_in_layout) const {
-  const Vector2d q = Turned(turn_rad, p_in_layout);
+  const Vector2d q = TurnedOntoPage(turn_rad, p_in_layout);
   return {q.x() - left_cm, top_cm - q.y()};
 }
 

@@ -83,6 +83,9 @@ FloorplanLabels PlaceFloorplanLabels(const layout::FloorLayout& layout, const Fl
 // evidence plot uses it too, so that the two read alike. 0 for fewer than 2 corners.
 double FloorplanTurnRad(const std::vector<Eigen::Vector2d>& corners);
 
+// p turned by -turn_rad about the origin: the layout's frame as the page shows it (y still up).
+Eigen::Vector2d TurnedOntoPage(double turn_rad, const Eigen::Vector2d& p);
+
 // The SVG text of the plan. The layout's corners are counter-clockwise (layout.json).
 std::string FloorplanSvg(const layout::FloorLayout& layout, const FloorplanOptions& options = {});
 

@@ -123,10 +123,7 @@ ReportTable SummaryTable(const FloorLayout& l) {
 struct Frame {
   double turn = 0, x0 = 0, y1 = 0, scale = 1;
   int width = 0, height = 0;
-  Vector2d Turned(const Vector2d& p) const {
-    const double c = std::cos(turn), s = std::sin(turn);
-    return {c * p.x() + s * p.y(), -s * p.x() + c * p.y()};
-  }
+  Vector2d Turned(const Vector2d& p) const { return TurnedOntoPage(turn, p); }
   Vector2d At(const Vector2d& p) const {
     const Vector2d q = Turned(p);
     return {(q.x() - x0) * scale, (y1 - q.y()) * scale};
