@@ -51,10 +51,9 @@ int Fail(int code, const std::string& message) {
 struct Totals {
   int compared = 0;
   double thesis_mean = 0, joint_mean = 0;            // mean of the runs' average |error| %
-  double thesis_worst = 0, joint_worst = 0;          // worst wall |error| %
   double thesis_perimeter = 0, joint_perimeter = 0;  // mean perimeter |error| %
+  WorstFigures thesis_worst, joint_worst;
   int openings_all_right = 0;                        // runs with every opening found, typed right, within 3 cm
-  double worst_edge_cm = 0, worst_ceiling_percent = 0;
 };
 
 Totals Summarize(const std::vector<SimulatedRun>& runs) {
@@ -64,13 +63,11 @@ Totals Summarize(const std::vector<SimulatedRun>& runs) {
     ++t.compared;
     t.thesis_mean += *r.thesis.mean_abs_error_percent;
     t.joint_mean += *r.joint.mean_abs_error_percent;
-    t.thesis_worst = std::max(t.thesis_worst, *r.thesis.max_abs_error_percent);
-    t.joint_worst = std::max(t.joint_worst, *r.joint.max_abs_error_percent);
+    t.thesis_worst.Add(r.thesis);
+    t.joint_worst.Add(r.joint);
     t.thesis_perimeter += std::abs(r.thesis.perimeter_error_percent);
     t.joint_perimeter += std::abs(r.joint.perimeter_error_percent);
     t.openings_all_right += r.joint.openings_target_met;
-    t.worst_edge_cm = std::max(t.worst_edge_cm, r.joint.opening_max_abs_edge_error_cm.value_or(0.0));
-    t.worst_ceiling_percent = std::max(t.worst_ceiling_percent, std::abs(r.joint.ceiling_error_percent.value_or(0.0)));
   }
   if (t.compared > 0) {
     for (double* x : {&t.thesis_mean, &t.joint_mean, &t.thesis_perimeter, &t.joint_perimeter}) *x /= t.compared;
@@ -118,9 +115,9 @@ std::string Table(const sim::Room& room, const std::vector<SimulatedRun>& runs) 
                     totals.compared, runs.size());
   if (totals.compared > 0) {
     md << "| | mean of the runs' average error % | worst wall error % | mean perimeter error % |\n|---|---|---|---|\n";
-    md << fmt::format("| thesis (Alg. 5.1) | {:.3f} | {:.3f} | {:.3f} |\n", totals.thesis_mean, totals.thesis_worst,
+    md << fmt::format("| thesis (Alg. 5.1) | {:.3f} | {:.3f} | {:.3f} |\n", totals.thesis_mean, totals.thesis_worst.wall_percent,
                       totals.thesis_perimeter);
-    md << fmt::format("| joint | {:.3f} | {:.3f} | {:.3f} |\n", totals.joint_mean, totals.joint_worst, totals.joint_perimeter);
+    md << fmt::format("| joint | {:.3f} | {:.3f} | {:.3f} |\n", totals.joint_mean, totals.joint_worst.wall_percent, totals.joint_perimeter);
     md << "| the thesis' own (Table 6.1, real robot) | 2.745 | 13.4 | 0.21 |\n";
     md << "\nDoors, windows and the ceiling (Stage 3 on the joint layout): per run the room's openings found and "
           "typed right, the layout's openings matched to none, the largest error of any matched opening's edge "
@@ -137,7 +134,7 @@ std::string Table(const sim::Room& room, const std::vector<SimulatedRun>& runs) 
     }
     md << fmt::format("\nEvery opening found and typed right with every edge within 3 cm, nothing extra: {} of {} runs. "
                       "Worst edge error {:.2f} cm, worst ceiling error {:.2f} %.\n",
-                      totals.openings_all_right, totals.compared, totals.worst_edge_cm, totals.worst_ceiling_percent);
+                      totals.openings_all_right, totals.compared, totals.joint_worst.edge_cm, totals.joint_worst.ceiling_percent);
   }
   return md.str();
 }
@@ -159,13 +156,13 @@ io::Json RunsJson(const std::vector<SimulatedRun>& runs) {
 io::Json TotalsJson(const Totals& t) {
   if (t.compared == 0) return {{"compared", 0}};  // nothing to average
   return {{"compared", t.compared},
-          {"thesis", {{"mean_error_percent", t.thesis_mean}, {"worst_wall_error_percent", t.thesis_worst},
+          {"thesis", {{"mean_error_percent", t.thesis_mean}, {"worst_wall_error_percent", t.thesis_worst.wall_percent},
                       {"mean_perimeter_error_percent", t.thesis_perimeter}}},
-          {"joint", {{"mean_error_percent", t.joint_mean}, {"worst_wall_error_percent", t.joint_worst},
+          {"joint", {{"mean_error_percent", t.joint_mean}, {"worst_wall_error_percent", t.joint_worst.wall_percent},
                      {"mean_perimeter_error_percent", t.joint_perimeter}}},
           {"runs_with_every_opening_right", t.openings_all_right},
-          {"worst_edge_cm", t.worst_edge_cm},
-          {"worst_ceiling_error_percent", t.worst_ceiling_percent}};
+          {"worst_edge_cm", t.joint_worst.edge_cm},
+          {"worst_ceiling_error_percent", t.joint_worst.ceiling_percent}};
 }
 
 // What --json reports besides the runs: the room and the table's file.

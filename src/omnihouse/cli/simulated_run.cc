@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "omnihouse/cli/simulated_run.h"
 
+#include <algorithm>
+#include <cmath>
 #include <utility>
 #include <vector>
 
@@ -9,6 +11,14 @@
 #include "omnihouse/sim/simulated_vehicle.h"
 
 namespace omnihouse::cli {
+
+void WorstFigures::Add(const eval::AccuracyReport& a) {
+  mean_wall_percent = std::max(mean_wall_percent, a.mean_abs_error_percent.value_or(0.0));
+  wall_percent = std::max(wall_percent, a.max_abs_error_percent.value_or(0.0));
+  perimeter_percent = std::max(perimeter_percent, std::abs(a.perimeter_error_percent));
+  edge_cm = std::max(edge_cm, a.opening_max_abs_edge_error_cm.value_or(0.0));
+  ceiling_percent = std::max(ceiling_percent, std::abs(a.ceiling_error_percent.value_or(0.0)));
+}
 
 SimulatedRun SurveyOnce(const sim::Room& room, unsigned seed, const io::RigFile& rig, const navigation::Perception& perception,
                         const std::optional<layout::RigViews>& views, const sim::Renderer& renderer,

@@ -34,6 +34,13 @@ SimulatedRun SurveyOnce(const sim::Room& room, unsigned seed, const io::RigFile&
                         const std::optional<layout::RigViews>& views, const sim::Renderer& renderer,
                         const navigation::SurveyOptions& survey_options = {});
 
+// The worst figures (absolute values) over the layouts Add()ed; 0 before any, and for a figure a
+// layout does not have.
+struct WorstFigures {
+  double mean_wall_percent = 0, wall_percent = 0, perimeter_percent = 0, edge_cm = 0, ceiling_percent = 0;
+  void Add(const eval::AccuracyReport& a);
+};
+
 // Both layouts' width errors compared: closed, and both matched the room's walls.
 inline bool Compared(const SimulatedRun& r) { return r.closed && r.thesis.walls_matched && r.joint.walls_matched; }
 

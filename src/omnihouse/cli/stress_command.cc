@@ -86,7 +86,7 @@ std::string Table(const StressArgs& args, const std::vector<RoomRun>& rooms) {
   md << "| room | walls | cycles | joint mean % | joint worst % | perimeter % | openings right | extra | worst edge cm | "
         "ceiling % | thesis mean % | thesis worst % | outcome |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   int met = 0;
-  double worst_mean = 0, worst_wall = 0, worst_perimeter = 0, worst_edge = 0, worst_ceiling = 0;
+  WorstFigures worst;
   for (const RoomRun& r : rooms) {
     const eval::AccuracyReport& a = r.run.joint;
     const bool scored = r.run.closed;
@@ -101,16 +101,13 @@ std::string Table(const StressArgs& args, const std::vector<RoomRun>& rooms) {
                       scored ? Percent(r.run.thesis.max_abs_error_percent) : "—", Outcome(r));
     if (!scored) continue;
     met += r.missed.empty();
-    worst_mean = std::max(worst_mean, a.mean_abs_error_percent.value_or(0.0));
-    worst_wall = std::max(worst_wall, a.max_abs_error_percent.value_or(0.0));
-    worst_perimeter = std::max(worst_perimeter, std::abs(a.perimeter_error_percent));
-    worst_edge = std::max(worst_edge, a.opening_max_abs_edge_error_cm.value_or(0.0));
-    worst_ceiling = std::max(worst_ceiling, std::abs(a.ceiling_error_percent.value_or(0.0)));
+    worst.Add(a);
   }
   const auto surveyed = std::count_if(rooms.begin(), rooms.end(), [](const RoomRun& r) { return r.not_generated.empty(); });
   md << fmt::format("\nEvery target met in {} of {} rooms surveyed ({} skipped: no such room for the seed). Worst over the rooms: mean wall {:.3f} %, wall {:.3f} %, "
                     "perimeter {:.3f} %, opening edge {:.2f} cm, ceiling {:.2f} %.\n",
-                    met, surveyed, rooms.size() - surveyed, worst_mean, worst_wall, worst_perimeter, worst_edge, worst_ceiling);
+                    met, surveyed, rooms.size() - surveyed, worst.mean_wall_percent, worst.wall_percent,
+                    worst.perimeter_percent, worst.edge_cm, worst.ceiling_percent);
   return md.str();
 }
 
