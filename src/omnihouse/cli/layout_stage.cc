@@ -34,8 +34,7 @@ int BuildFloorLayout(const navigation::SurveySummary& summary, const std::vector
                                        : "Alg. 5.1";
   std::string house_note;
   if (views) {
-    int doors = 0;
-    for (const layout::OpeningEstimate& o : floor.openings) doors += o.type == layout::OpeningEstimate::Type::kDoor;
+    const int doors = layout::DoorCount(floor);
     house_note = fmt::format("Ceiling {}, mopboard {}; {} door{}, {} window{}.\n",
                              floor.ceiling_height_cm ? fmt::format("{:.1f} ± {:.1f} cm", *floor.ceiling_height_cm,
                                                                     floor.ceiling_sigma_cm.value_or(0.0))

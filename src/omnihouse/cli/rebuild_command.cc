@@ -63,14 +63,9 @@ int Run(const RebuildArgs& args, RebuildOutcome* outcome) {
   navigation::SurveyLoop loop(perception, options);
   io::RecordedVehicle vehicle(*session);
   io::RecordedCameraPair cameras(*session);
-  std::vector<navigation::CycleRecord> cycles;
-  std::vector<robot::ImagePair> pairs;
-  const navigation::SurveySummary summary =
-      navigation::RunSurvey(loop, vehicle, cameras, [&](const navigation::CycleRecord& r, const robot::ImagePair& images) {
-        cycles.push_back(r);
-        pairs.push_back(images);
-        return std::string();
-      });
+  navigation::KeptSurvey kept = navigation::RunSurveyKeepingCycles(loop, vehicle, cameras);
+  const navigation::SurveySummary& summary = kept.summary;
+  const std::vector<navigation::CycleRecord>& cycles = kept.cycles;
   if (!cameras.problem().empty()) return Fail(kExitBadInput, cameras.problem());
   if (!vehicle.problem().empty()) return Fail(kExitBadInput, vehicle.problem());
   std::cout << fmt::format("Replayed {} recorded cycles from {}: {} walls.\n", cycles.size(), args.session, summary.walls);
@@ -81,7 +76,7 @@ int Run(const RebuildArgs& args, RebuildOutcome* outcome) {
                                             navigation::StopReasonName(summary.stop)));
   std::error_code ec;
   std::filesystem::create_directories(args.out, ec);
-  return BuildFloorLayout(summary, cycles, std::move(pairs), rig, args.optimizer, args.out, "omnihouse rebuild",
+  return BuildFloorLayout(summary, cycles, std::move(kept.images), rig, args.optimizer, args.out, "omnihouse rebuild",
                           ReportContext{"The recorded survey", fmt::format("Rebuilt from the session {}: {} cycles, {} walls; optimizer {}.",
                                                                           args.session, cycles.size(), summary.walls, args.optimizer),
                                         std::nullopt});

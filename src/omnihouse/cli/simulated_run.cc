@@ -34,19 +34,12 @@ SimulatedRun SurveyOnce(const sim::Room& room, unsigned seed, const io::RigFile&
   navigation::SurveyOptions options = survey_options;
   options.drift = rig.drift;
   navigation::SurveyLoop loop(perception, options);
-  std::vector<navigation::CycleRecord> cycles;
-  std::vector<robot::ImagePair> images;
-  const navigation::SurveySummary summary =
-      navigation::RunSurvey(loop, vehicle, cameras, [&](const navigation::CycleRecord& r, const robot::ImagePair& pair) {
-        cycles.push_back(r);
-        images.push_back(pair);
-        return std::string();
-      });
-  run.stop = summary.stop;
-  run.cycles = static_cast<int>(cycles.size());
-  if (summary.stop != navigation::StopReason::kBackAtStart) return run;
-  const Result<layout::SurveyHouse> built = layout::BuildSurveyHouse(summary.wall_data, cycles, std::move(images), rig.drift,
-                                                                     rig.rig.l_bias_cm, /*refine_jointly=*/true, views);
+  navigation::KeptSurvey kept = navigation::RunSurveyKeepingCycles(loop, vehicle, cameras);
+  run.stop = kept.summary.stop;
+  run.cycles = static_cast<int>(kept.cycles.size());
+  if (run.stop != navigation::StopReason::kBackAtStart) return run;
+  const Result<layout::SurveyHouse> built = layout::BuildSurveyHouse(kept.summary.wall_data, kept.cycles, std::move(kept.images),
+                                                                     rig.drift, rig.rig.l_bias_cm, /*refine_jointly=*/true, views);
   if (!built) {
     run.problem = built.error();
     return run;

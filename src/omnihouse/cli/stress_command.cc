@@ -56,6 +56,8 @@ struct RoomRun {
   std::string not_generated;        // why the generator found no such room (then nothing else is set)
 };
 
+bool MetEveryTarget(const RoomRun& r) { return r.run.closed && r.missed.empty(); }
+
 // Room i of the run: the wall counts from min to max in steps of 2, round and round; seed + i.
 int WallsOf(const StressArgs& a, int i) { return a.min_walls + 2 * (i % ((a.max_walls - a.min_walls) / 2 + 1)); }
 
@@ -88,24 +90,22 @@ std::string Table(const StressArgs& args, const std::vector<RoomRun>& rooms) {
   int met = 0;
   WorstFigures worst;
   for (const RoomRun& r : rooms) {
+    if (!r.run.closed) {  // nothing scored
+      md << fmt::format("| {} | {} | {} | — | — | — | — | — | — | — | — | — | {} |\n", r.name, r.walls, r.run.cycles, Outcome(r));
+      continue;
+    }
     const eval::AccuracyReport& a = r.run.joint;
-    const bool scored = r.run.closed;
-    md << fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", r.name, r.walls, r.run.cycles,
-                      scored ? Percent(a.mean_abs_error_percent) : "—", scored ? Percent(a.max_abs_error_percent) : "—",
-                      scored ? fmt::format("{:+.3f}", a.perimeter_error_percent) : "—",
-                      scored ? fmt::format("{} of {}", a.openings_typed_correctly, a.openings_real) : "—",
-                      scored ? std::to_string(a.unmatched_estimated.size()) : "—",
-                      scored ? Percent(a.opening_max_abs_edge_error_cm, "{:.2f}") : "—",
-                      scored ? Percent(a.ceiling_error_percent, "{:+.2f}") : "—",
-                      scored ? Percent(r.run.thesis.mean_abs_error_percent) : "—",
-                      scored ? Percent(r.run.thesis.max_abs_error_percent) : "—", Outcome(r));
-    if (!scored) continue;
-    met += r.missed.empty();
+    md << fmt::format("| {} | {} | {} | {} | {} | {:+.3f} | {} of {} | {} | {} | {} | {} | {} | {} |\n", r.name, r.walls,
+                      r.run.cycles, Percent(a.mean_abs_error_percent), Percent(a.max_abs_error_percent),
+                      a.perimeter_error_percent, a.openings_typed_correctly, a.openings_real, a.unmatched_estimated.size(),
+                      Percent(a.opening_max_abs_edge_error_cm, "{:.2f}"), Percent(a.ceiling_error_percent, "{:+.2f}"),
+                      Percent(r.run.thesis.mean_abs_error_percent), Percent(r.run.thesis.max_abs_error_percent), Outcome(r));
+    met += MetEveryTarget(r);
     worst.Add(a);
   }
   const auto surveyed = std::count_if(rooms.begin(), rooms.end(), [](const RoomRun& r) { return r.not_generated.empty(); });
-  md << fmt::format("\nEvery target met in {} of {} rooms surveyed ({} skipped: no such room for the seed). Worst over the rooms: mean wall {:.3f} %, wall {:.3f} %, "
-                    "perimeter {:.3f} %, opening edge {:.2f} cm, ceiling {:.2f} %.\n",
+  md << fmt::format("\nEvery target met in {} of {} rooms surveyed ({} skipped: no such room for the seed). Worst over the "
+                    "rooms: mean wall {:.3f} %, wall {:.3f} %, perimeter {:.3f} %, opening edge {:.2f} cm, ceiling {:.2f} %.\n",
                     met, surveyed, rooms.size() - surveyed, worst.mean_wall_percent, worst.wall_percent,
                     worst.perimeter_percent, worst.edge_cm, worst.ceiling_percent);
   return md.str();
@@ -132,10 +132,9 @@ io::Json SummaryJson(const StressArgs& args, const std::vector<RoomRun>& rooms, 
       j["joint"] = HouseFiguresJson(r.run.joint);
       j["thesis"] = WidthFiguresJson(r.run.thesis);
     }
-    const bool all_met = r.run.closed && r.missed.empty();
-    j["targets_met"] = all_met;
+    j["targets_met"] = MetEveryTarget(r);
     j["missed"] = r.run.closed ? io::Json(r.missed) : io::Json::array({Outcome(r)});
-    met += all_met;
+    met += MetEveryTarget(r);
     list.push_back(std::move(j));
   }
   return {{"format", "omnihouse.stress_summary/1"}, {"exit_code", exit_code}, {"rooms_requested", args.rooms},
@@ -199,7 +198,7 @@ int Execute(const StressArgs& args, std::vector<RoomRun>* rooms, std::string* ta
             << fmt::format(" (survey one again with omnihouse survey --room FILE --seed S --rig {}).\n",
                            args.rig.empty() ? (fs::path(args.out) / "rig-calibrated.json").string() : args.rig);
   const bool all = std::all_of(rooms->begin(), rooms->end(),
-                               [](const RoomRun& r) { return !r.not_generated.empty() || (r.run.closed && r.missed.empty()); });
+                               [](const RoomRun& r) { return !r.not_generated.empty() || MetEveryTarget(r); });
   if (!all) return Fail(kExitJobFailed, "not every room met every target (see the table)");
   return kExitOk;
 }

@@ -26,8 +26,7 @@ io::Json HouseFiguresJson(const eval::AccuracyReport& a) {
 }
 
 io::Json LayoutSummaryJson(const layout::FloorLayout& layout) {
-  int doors = 0;
-  for (const layout::OpeningEstimate& e : layout.openings) doors += e.type == layout::OpeningEstimate::Type::kDoor;
+  const int doors = layout::DoorCount(layout);
   return {{"walls", layout.walls.size()},
           {"perimeter_cm", layout.perimeter_cm},
           {"area_m2", layout.area_cm2 / 1e4},

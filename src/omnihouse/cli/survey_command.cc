@@ -24,7 +24,6 @@
 #include "omnihouse/cli/rig_setup.h"
 #include "omnihouse/cli/summary_json.h"
 #include "omnihouse/geometry/pose2.h"
-#include "omnihouse/io/layout_file.h"
 #include "omnihouse/io/recorded_session.h"
 #include "omnihouse/io/rig_file.h"
 #include "omnihouse/io/room_file.h"

@@ -105,8 +105,7 @@ ReportTable OpeningTable(const FloorLayout& l) {
 }
 
 ReportTable SummaryTable(const FloorLayout& l) {
-  int doors = 0;
-  for (const OpeningEstimate& o : l.openings) doors += o.type == OpeningEstimate::Type::kDoor;
+  const int doors = layout::DoorCount(l);
   ReportTable t{"The room", {"", ""}, {}};
   t.rows.push_back({"floor area", fmt::format("{:.2f} m²", l.area_cm2 / 1e4)});
   t.rows.push_back({"perimeter", fmt::format("{:.1f} cm", l.perimeter_cm)});

@@ -47,6 +47,13 @@ struct FloorLayout {
   std::string optimizer;                 // "thesis" (Alg. 5.1) or "joint"
 };
 
+// How many of the layout's openings are doors (the rest are windows).
+inline int DoorCount(const FloorLayout& layout) {
+  int doors = 0;
+  for (const OpeningEstimate& o : layout.openings) doors += o.type == OpeningEstimate::Type::kDoor;
+  return doors;
+}
+
 }  // namespace omnihouse::layout
 
 namespace omnihouse::layout {

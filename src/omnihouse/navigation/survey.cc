@@ -199,4 +199,14 @@ SurveySummary RunSurvey(SurveyLoop& loop, robot::Vehicle& vehicle, robot::OmniCa
   return s;
 }
 
+KeptSurvey RunSurveyKeepingCycles(SurveyLoop& loop, robot::Vehicle& vehicle, robot::OmniCameraPair& cameras) {
+  KeptSurvey kept;
+  kept.summary = RunSurvey(loop, vehicle, cameras, [&](const CycleRecord& r, const robot::ImagePair& images) {
+    kept.cycles.push_back(r);
+    kept.images.push_back(images);
+    return std::string();
+  });
+  return kept;
+}
+
 }  // namespace omnihouse::navigation

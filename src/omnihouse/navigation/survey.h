@@ -100,4 +100,13 @@ struct SurveySummary {
 SurveySummary RunSurvey(SurveyLoop& loop, robot::Vehicle& vehicle, robot::OmniCameraPair& cameras,
                         const CycleSink& sink);
 
+// A survey kept whole in memory, for the later stages when no session is written (or one is
+// replayed): its summary and every cycle's record and image pair, in order.
+struct KeptSurvey {
+  SurveySummary summary;
+  std::vector<CycleRecord> cycles;
+  std::vector<robot::ImagePair> images;
+};
+KeptSurvey RunSurveyKeepingCycles(SurveyLoop& loop, robot::Vehicle& vehicle, robot::OmniCameraPair& cameras);
+
 }  // namespace omnihouse::navigation
