@@ -42,7 +42,7 @@ Vector2d NormalizedOr(const Vector2d& v, const Vector2d& fallback) {
   return n > 1e-9 ? Vector2d(v / n) : fallback;
 }
 
-// Wall 0's direction modulo 90 degrees, in [-45, 45): turned by it, the plan's walls come out square to the page.
+// The room's walls as segments, wall k from corner k to corner k + 1.
 std::vector<Segment> Walls(const std::vector<Vector2d>& corners) {
   std::vector<Segment> walls;
   for (size_t k = 0; k < corners.size(); ++k) walls.push_back({corners[k], corners[(k + 1) % corners.size()]});
