@@ -36,6 +36,7 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
 endif()
 
 include(cmake/omnihouse.cmake)
+include(cmake/module_boundaries.cmake)
 
 # Where the tests find ../shared (real calibration data); absent data makes those tests skip.
 set(OMNIHOUSE_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "The project's shared/ folder")

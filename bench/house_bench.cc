@@ -28,12 +28,12 @@ struct HouseFixture {
     const sim::Room room = testing::SharedThesisLab();
     std::vector<navigation::CycleRecord> cycles;
     std::vector<robot::ImagePair> images;
-    const testing::SimulatedSurvey s = testing::RunSimulatedSurvey(
+    const testing::SimulatedSurvey s = testing::RunIdealUnitSurvey(
         room, 1, navigation::SurveyOptions{},
         [&](const navigation::CycleRecord& r, const geometry::Pose2&, const sim::SimulatedVehicle&) { cycles.push_back(r); },
         {}, &images);
     const auto thesis = ThesisFloorLayout(s.summary.wall_data);
-    const SurveyStops in = StopsFromCycles(cycles, odometry::ThesisDriftCurve(), camera::RigOptions{}.l_bias_cm);
+    const SurveyStops in = StopsFromCycles(cycles, odometry::Odometer{}, camera::RigOptions{}.l_bias_cm);
     const auto joint = thesis ? JointRefine(*thesis, in.stops, in.motions) : std::nullopt;
     if (!joint) {
       std::fprintf(stderr, "house_bench: the survey's layout failed\n");
@@ -41,7 +41,7 @@ struct HouseFixture {
     }
     floor = joint->layout;
     stops = SurveyStopImages(cycles, joint->poses, std::move(images), room.wall_count());
-    views = testing::SceneRigViews();
+    views = testing::IdealUnitRigViews();
   }
 };
 

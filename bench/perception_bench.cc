@@ -34,14 +34,13 @@ struct Fixture {
   vision::MopboardDetectorOptions thesis_detector;
 
   Fixture() {
-    const auto calibrated = testing::CalibrateRigFromScene();
+    const auto calibrated = testing::CalibrateRigFromScene(sim::DefaultHardware());
     if (!calibrated) {
       std::fprintf(stderr, "perception_bench: calibration from the rendered scene failed\n");
       std::exit(2);
     }
     cal = *calibrated;
-    const camera::Rig true_rig{camera::RigOptions{}};
-    const sim::Renderer renderer(true_rig, sim::RenderOptions{});
+    const sim::Renderer renderer(sim::DefaultHardware(), sim::RenderOptions{});
     struct P {
       sim::Room room;
       Eigen::Vector2d mast;
@@ -53,7 +52,7 @@ struct Fixture {
                     {testing::SharedBox(), {200, 50}, 180}};
     for (const P& p : ps) {
       const double h = p.heading_deg * kDeg;
-      const Eigen::Vector2d v = p.mast - true_rig.options().l_bias_cm * Eigen::Vector2d(std::cos(h), std::sin(h));
+      const Eigen::Vector2d v = p.mast - sim::DefaultHardware().l_bias_cm * Eigen::Vector2d(std::cos(h), std::sin(h));
       poses.push_back(geometry::GcsFromVehicle(v.x(), v.y(), h));
       images.push_back(renderer.Render(p.room, poses.back()).lower);
     }

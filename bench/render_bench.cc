@@ -46,7 +46,7 @@ Room GeneratedRoom(int walls) {
 }
 
 const Renderer& SharedRenderer() {
-  static const Renderer renderer(camera::Rig{camera::RigOptions{}}, RenderOptions{});
+  static const Renderer renderer(DefaultHardware(), RenderOptions{});
   return renderer;
 }
 
@@ -70,9 +70,9 @@ void BM_RenderPair(benchmark::State& state, Room room) {
 }
 
 void BM_RendererSetUp(benchmark::State& state) {
-  const camera::Rig rig{camera::RigOptions{}};
+  const Hardware unit = DefaultHardware();
   for (auto _ : state) {
-    Renderer renderer(rig, RenderOptions{});
+    Renderer renderer(unit, RenderOptions{});
     benchmark::DoNotOptimize(&renderer);
   }
 }

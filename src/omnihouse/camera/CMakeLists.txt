@@ -7,6 +7,7 @@ omnihouse_add_library(camera
     mirror.cc
     landmark_calibration.cc
     rig.cc
+    rig_calibration.cc
   PUBLIC_DEPS Eigen3::Eigen
   PRIVATE_DEPS Ceres::ceres
 )

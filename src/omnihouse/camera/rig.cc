@@ -9,8 +9,6 @@ namespace omnihouse::camera {
 const char* CameraName(CameraId id) { return id == CameraId::kLower ? "lower" : "upper"; }
 
 std::string RigOptions::Check() const {
-  if (std::string e = lower_mirror.Check(); !e.empty()) return "lower camera mirror: " + e;
-  if (std::string e = upper_mirror.Check(); !e.empty()) return "upper camera mirror: " + e;
   if (!(std::isfinite(lower_focal_height_cm) && lower_focal_height_cm > 0.0))
     return "lower camera focal_height (MH1) must be positive";
   if (!(std::isfinite(upper_focal_height_cm) && upper_focal_height_cm > lower_focal_height_cm))
@@ -22,10 +20,6 @@ std::string RigOptions::Check() const {
 }
 
 Rig::Rig(const RigOptions& options) : options_(options) {}
-
-const MirrorOptions& Rig::mirror_options(CameraId id) const {
-  return id == CameraId::kLower ? options_.lower_mirror : options_.upper_mirror;
-}
 
 double Rig::focal_height_cm(CameraId id) const {
   return id == CameraId::kLower ? options_.lower_focal_height_cm : options_.upper_focal_height_cm;

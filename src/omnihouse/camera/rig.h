@@ -6,7 +6,6 @@
 
 #include <Eigen/Core>
 
-#include "omnihouse/camera/mirror.h"
 #include "omnihouse/camera/radial.h"
 
 namespace omnihouse::camera {
@@ -27,9 +26,10 @@ enum class Mount { kUpright, kInverted };
 //
 // The thesis puts the minus sign of (4.15) on the lower camera's X because its lower CCS is the
 // turned one; here the lower camera is upright, so the same turn, and the sign, belong to the upper.
+//
+// These are the robot's calibration, not the hardware: what the user measured or the calibration
+// estimated (the mirrors themselves are known to the robot only through its pano-mapping tables).
 struct RigOptions {
-  MirrorOptions lower_mirror;
-  MirrorOptions upper_mirror;
   double lower_focal_height_cm = 35.0;  // MH_1: height of the lower mirror's focal point, > 0
   double upper_focal_height_cm = 55.0;  // MH_2: height of the upper mirror's focal point, > MH_1
   Mount lower_mount = Mount::kUpright;
@@ -53,7 +53,6 @@ class Rig {
   explicit Rig(const RigOptions& options);
   const RigOptions& options() const { return options_; }
 
-  const MirrorOptions& mirror_options(CameraId id) const;
   double focal_height_cm(CameraId id) const;
   Mount mount(CameraId id) const;
   double yaw_rad(CameraId id) const;

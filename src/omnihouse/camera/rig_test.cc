@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "omnihouse/camera/mirror.h"
 #include "omnihouse/camera/pano_table.h"
 #include "omnihouse/geometry/frames.h"
 #include "omnihouse/geometry/pose2.h"
@@ -30,8 +31,9 @@ PanoTable ExactTable(const HyperboloidalMirror& mirror) {
 class RigTest : public ::testing::Test {
  protected:
   Rig rig_{RigOptions{}};
-  HyperboloidalMirror lower_{RigOptions{}.lower_mirror};
-  HyperboloidalMirror upper_{RigOptions{}.upper_mirror};
+  // The design mirror behind both cameras (the rig itself holds no mirror: that is hardware).
+  HyperboloidalMirror lower_{MirrorOptions{}};
+  HyperboloidalMirror upper_{MirrorOptions{}};
   PanoTable lower_table_ = ExactTable(lower_);
   PanoTable upper_table_ = ExactTable(upper_);
 
@@ -148,7 +150,7 @@ TEST(Rig, YawAboutTheMast) {
   options.lower_yaw_rad = 0.3;
   options.upper_yaw_rad = -1.2;
   const Rig rig(options);
-  const HyperboloidalMirror lower(options.lower_mirror);
+  const HyperboloidalMirror lower{MirrorOptions{}};
   const PanoTable table = ExactTable(lower);
   std::mt19937 rng(17);
   std::uniform_real_distribution<double> coord(-300, 300), height(0, 250);
@@ -176,7 +178,7 @@ TEST(Rig, YawAboutTheMast) {
 
 TEST(RigOptions, CheckNamesTheCamera) {
   RigOptions o;
-  o.upper_mirror.focal_px = -3;
+  o.upper_yaw_rad = std::nan("");
   EXPECT_NE(o.Check().find("upper camera"), std::string::npos);
   o = RigOptions{};
   o.upper_focal_height_cm = 20;

@@ -8,7 +8,7 @@ configure_file(default_room.cc.in ${CMAKE_CURRENT_BINARY_DIR}/default_room.cc @O
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)  # Debian's libcpp-httplib-dev, for `omnihouse view`
 add_executable(omnihouse main.cc calibrate_command.cc evaluate_command.cc gen_room_command.cc render_command.cc survey_command.cc
-               rebuild_command.cc layout_stage.cc report_stage.cc experiment_command.cc rig_setup.cc view_command.cc progress.cc summary_json.cc simulated_run.cc stress_command.cc
+               rebuild_command.cc layout_stage.cc report_stage.cc experiment_command.cc rig_setup.cc view_command.cc progress.cc summary_json.cc simulated_run.cc stress_command.cc hardware_option.cc gen_hardware_command.cc odometry_setup.cc calibrate_odometry_command.cc
                ${CMAKE_CURRENT_BINARY_DIR}/default_room.cc)
 target_include_directories(omnihouse PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(omnihouse PRIVATE omnihouse_io omnihouse_sim omnihouse_camera omnihouse_navigation omnihouse_layout omnihouse_eval omnihouse_viewer_bundle

@@ -19,6 +19,7 @@
 #include "omnihouse/camera/pano_table.h"
 #include "omnihouse/camera/rig.h"
 #include "omnihouse/cli/exit_codes.h"
+#include "omnihouse/cli/hardware_option.h"
 #include "omnihouse/cli/output_paths.h"
 #include "omnihouse/io/corners_file.h"
 #include "omnihouse/io/image_file.h"
@@ -40,6 +41,8 @@ struct CalibrateArgs {
   int holdout = 2;
   int pixel_origin = 0;
   std::string scene;
+  std::string hardware;
+  double tape_error_cm = -1;  // < 0: TapeErrorFor(hardware)
   std::string out;
   std::string camera = "lower";
   bool decentering = false;
@@ -198,11 +201,11 @@ int RunCorners(const CalibrateArgs& args) {
   return kExitOk;
 }
 
-// The calibration scene (§3.2.2, Fig. 3.5) for both cameras of the rig: the calibration object
+// The calibration scene (§3.2.2, Fig. 3.5) for both cameras of the unit: the calibration object
 // rendered through the simulated cameras, its marks detected and identified in the images alone,
-// written as landmarks files measured from the mast's foot, and read back through the same path a
-// user's files take; then the tables and the calibrated rig.
-int RunScene(const CalibrateArgs& args) {
+// each camera calibrated from them (sim::CalibrateInScene); written as the calibrated rig with its
+// tables, and each camera's landmarks file and rendered scene beside it.
+int RunScene(const CalibrateArgs& args, const sim::Hardware& hardware) {
   if (args.scene != "default")
     return Fail(kExitBadInput, "--scene " + args.scene + ": unknown scene, expected \"default\"");
   if (const fs::path parent = fs::path(args.out).parent_path(); !parent.empty()) {
@@ -210,49 +213,47 @@ int RunScene(const CalibrateArgs& args) {
     fs::create_directories(parent, ec);  // the output's folder, as `make run` expects
   }
   if (const auto problem = OutputFileProblem(args.out)) return Fail(kExitBadInput, *problem);
+  std::cout << "Calibration scene: the calibration object rendered through both simulated cameras of the unit\n"
+               "\"" << hardware.name << "\", its marks detected and identified in the images (OpenCV), placed and\n"
+               "measured as a person does (tape-measure error), nothing taken from the hardware.\n";
+  camera::TableCoverage coverage;
+  coverage.azimuth_samples = args.azimuth_samples;
+  coverage.elevation_samples = args.elevation_samples;
+  coverage.margin_deg = args.table_margin_deg;
+  sim::CalibrationSceneOptions scene;
+  scene.tape_error_cm = args.tape_error_cm;
+  const auto calibrated = sim::CalibrateInScene(hardware, scene, coverage);
+  if (!calibrated) return Fail(kExitJobFailed, calibrated.error());
   io::RigFile rig_file;
-  const camera::Rig rig(rig_file.rig);
-  const sim::CalibrationSceneOptions scene;
-  std::cout << "Calibration scene: the calibration object rendered through both simulated cameras, its\n"
-               "marks detected and identified in the images (OpenCV), nothing taken from the mirror model.\n";
-  const auto seen = sim::ObserveCalibrationScenes(rig, scene);
+  rig_file.rig = calibrated->rig;
   const fs::path out(args.out);
   const std::string stem = (out.parent_path() / out.stem()).string();
   std::string written;
   for (const camera::CameraId id : {camera::CameraId::kLower, camera::CameraId::kUpper}) {
-    const sim::CalibrationSceneObservation& view = seen[id == camera::CameraId::kLower ? 0 : 1];
-    if (!view.missing.empty())
-      return Fail(kExitJobFailed, fmt::format("{} camera: {} marks not found or not identified (first: {})",
-                                              camera::CameraName(id), view.missing.size(), view.missing.front()));
-    const sim::CalibrationObservation& o = view.observation;
-    // Written as a user measures them: from the mast's foot O_w. The file keeps CCS positions
-    // relative to the focal point its own pair gives by (3.13), so shift them to that estimate.
-    const Eigen::Vector3d axis_shift(0, 0, o.focal_height_above_reference_cm);
-    const Eigen::Vector3d near = o.landmarks[0].p_in_ccs_cm + axis_shift;
-    const Eigen::Vector3d far = o.landmarks[1].p_in_ccs_cm + axis_shift;
-    const auto focal = camera::FocalPointHeight(near.head<2>().norm(), near.z(), far.head<2>().norm(), far.z());
-    if (!focal) return Fail(kExitJobFailed, "the calibration object's focal pair is degenerate");
+    const int k = id == camera::CameraId::kLower ? 0 : 1;
+    const sim::CalibrationSceneObservation& view = calibrated->seen[k];
+    const camera::CameraCalibration& cal = calibrated->cameras[k];
+    // The landmarks file keeps the marks in the calibrated CCS, given from the mast's foot along
+    // the axis ("axis" frame), so that `calibrate --landmarks` on it gives the same table.
     io::LandmarksFile landmarks;
     landmarks.camera = id;
-    landmarks.width_px = rig.mirror_options(id).width_px;
-    landmarks.height_px = rig.mirror_options(id).height_px;
-    landmarks.landmarks = o.landmarks;
-    for (camera::Landmark& l : landmarks.landmarks) l.p_in_ccs_cm += axis_shift - Eigen::Vector3d(0, 0, *focal);
-    landmarks.focal_pair = o.focal_pair;
-    landmarks.focal_height_above_reference_cm = *focal;
+    landmarks.width_px = view.sightings.width_px;
+    landmarks.height_px = view.sightings.height_px;
+    landmarks.landmarks = cal.landmarks_in_ccs;
+    landmarks.focal_pair = cal.focal_pair;
+    landmarks.focal_height_above_reference_cm =
+        id == camera::CameraId::kLower ? cal.focal_height_cm : -cal.focal_height_cm;
     const std::string landmarks_path = stem + "." + camera::CameraName(id) + ".landmarks.json";
     if (const auto w = io::WriteLandmarksFile(landmarks_path, landmarks); !w) return Fail(kExitJobFailed, w.error());
     const std::string image_path = stem + "." + camera::CameraName(id) + ".scene.png";
     if (!cv::imwrite(image_path, view.image)) return Fail(kExitJobFailed, "cannot write " + image_path);
-    std::cout << fmt::format("{} camera: {} marks detected, image centre ({:.2f}, {:.2f}) px from the mirror disc\n",
-                             camera::CameraName(id), o.landmarks.size(), view.disc.center_px.x(),
-                             view.disc.center_px.y());
-    auto table = CalibrateLandmarksFile(landmarks_path, args);
-    if (!table) return Fail(kExitJobFailed, table.error());
-    (id == camera::CameraId::kLower ? rig_file.lower_table : rig_file.upper_table) = table->file.table;
-    // The calibrated rig carries the focal heights as measured by (3.13), not the simulator's.
-    (id == camera::CameraId::kLower ? rig_file.rig.lower_focal_height_cm : rig_file.rig.upper_focal_height_cm) =
-        *table->focal_height_cm;
+    const auto& s = cal.fit.summary;
+    std::cout << fmt::format("{} camera: {} marks detected, image centre ({:.2f}, {:.2f}) px\n", camera::CameraName(id),
+                             s.landmarks_used, cal.fit.camera.center_px.x(), cal.fit.camera.center_px.y())
+              << fmt::format("  focal point (3.13): {:.2f} cm above the mast's foot; yaw {:.2f} deg\n",
+                             cal.focal_height_cm, cal.yaw_rad * kRadToDeg)
+              << fmt::format("  residual:           RMS {:.3f} px, max {:.3f} px ({})\n", s.rms_px, s.max_px, s.worst_landmark);
+    (id == camera::CameraId::kLower ? rig_file.lower_table : rig_file.upper_table) = cal.table;
     written += fmt::format("  {} and {}\n", landmarks_path, image_path);
   }
   if (const auto w = io::WriteRigFile(args.out, rig_file, io::TableStorage::kSiblingFiles); !w)
@@ -266,11 +267,12 @@ int RunScene(const CalibrateArgs& args) {
 
 }  // namespace
 
-int CalibrateSceneInto(const std::string& out_path) {
+int CalibrateSceneInto(const std::string& out_path, const sim::Hardware& hardware, double tape_error_cm) {
   CalibrateArgs args;
   args.scene = "default";
+  args.tape_error_cm = tape_error_cm;
   args.out = out_path;
-  return RunScene(args);
+  return RunScene(args, hardware);
 }
 
 void AddCalibrateCommand(CLI::App& app, int& exit_code) {
@@ -298,7 +300,13 @@ void AddCalibrateCommand(CLI::App& app, int& exit_code) {
   cmd->add_flag("--decentering", args->decentering,
                 "With --corners: also fit decentering terms (p1, p2) for a slightly tilted mirror");
   auto* scene = cmd->add_option("--scene", args->scene,
-                                "Calibrate both cameras of the built-in rig from a rendered calibration scene (\"default\")");
+                                "Calibrate both cameras of the simulated unit from a rendered calibration scene (\"default\")");
+  AddHardwareOption(cmd, args->hardware)->needs(scene);
+  cmd->add_option("--tape-error", args->tape_error_cm,
+                  "With --scene: how far off (cm, each coordinate) the person's tape puts the calibration object's "
+                  "marks; default 0.3, 0 with --hardware ideal")
+      ->check(CLI::Range(0.0, 5.0))
+      ->needs(scene);
   // Checked in the callback rather than with ->required(), so that an unknown argument is named first.
   cmd->add_option("--out", args->out, "Output: the table file (--landmarks, --corners) or the calibrated rig file (--scene)");
   cmd->add_option("--azimuth-samples", args->azimuth_samples, "Table columns M (3.18)")->capture_default_str()->check(CLI::Range(36, 3600));
@@ -320,7 +328,11 @@ void AddCalibrateCommand(CLI::App& app, int& exit_code) {
     if (args->out.empty()) throw CLI::RequiredError("--out");
     if (!args->landmarks.empty()) exit_code = RunLandmarks(*args);
     else if (!args->corners.empty()) exit_code = RunCorners(*args);
-    else if (!args->scene.empty()) exit_code = RunScene(*args);
+    else if (!args->scene.empty()) {
+      const auto hardware = LoadHardware(args->hardware);
+      if (args->tape_error_cm < 0) args->tape_error_cm = TapeErrorFor(args->hardware);
+      exit_code = hardware ? RunScene(*args, *hardware) : Fail(kExitBadInput, hardware.error());
+    }
     else throw CLI::RequiredError("one of --landmarks, --corners or --scene");
     (void)cmd;
   });

@@ -5,14 +5,17 @@
 
 #include <CLI/CLI.hpp>
 
+#include "omnihouse/sim/hardware.h"
+
 namespace omnihouse::cli {
 
 // `omnihouse calibrate`: landmarks file, checkerboard corners, or the built-in demo -> pano-mapping
 // table(s). Sets exit_code when the command runs.
 void AddCalibrateCommand(CLI::App& app, int& exit_code);
 
-// `omnihouse calibrate --scene default --out out_path` with the default table options, for
-// commands that calibrate first (survey). Returns its exit code; prints as it does.
-int CalibrateSceneInto(const std::string& out_path);
+// `omnihouse calibrate --scene default --out out_path --tape-error ...` of the simulated unit
+// `hardware` with the default table options, for commands that calibrate first (survey). Returns its exit code;
+// prints as it does.
+int CalibrateSceneInto(const std::string& out_path, const sim::Hardware& hardware, double tape_error_cm);
 
 }  // namespace omnihouse::cli

@@ -47,8 +47,9 @@ check "calibrate without an input exits 2" [ "$code" -eq 2 ]
 check "missing landmarks file exits 2" [ "$code" -eq 2 ]
 check "missing landmarks file is named" contains "$tmp/miss" "missing.json"
 
-"$bin" calibrate --scene default --out "$tmp/demo/rig-calibrated.json" >"$tmp/demo.log" 2>&1; code=$?
-check "calibrate --scene default exits 0" [ "$code" -eq 0 ]
+# The ideal unit (the robot's nominal assumptions, an exact tape): the algorithms' own accuracy.
+"$bin" calibrate --scene default --hardware ideal --out "$tmp/demo/rig-calibrated.json" >"$tmp/demo.log" 2>&1; code=$?
+check "calibrate --scene default --hardware ideal exits 0" [ "$code" -eq 0 ]
 check "the scene calibration says where its output went" contains "$tmp/demo.log" "Output written to"
 check "it wrote the calibrated rig" [ -s "$tmp/demo/rig-calibrated.json" ]
 check "it wrote the lower landmarks" [ -s "$tmp/demo/rig-calibrated.lower.landmarks.json" ]
@@ -62,6 +63,25 @@ check "the focal points by (3.13) are within 0.1 cm ($focal)" awk -v f="$focal" 
 rms=$(sed -n 's/.*residual: *RMS \([0-9.]*\) px.*/\1/p' "$tmp/demo.log" | tr '\n' ' ')
 check "landmark residuals of the detected marks are below 0.15 px RMS ($rms)" awk -v f="$rms" \
   'BEGIN { split(f, v, " "); exit !(v[1] < 0.15 && v[2] < 0.15) }'
+# The built-in imperfect unit, measured with a tape 3 mm off: its focal heights come out as the unit's
+# really are (34.65 and 54.64 cm) give or take the tape, and its yaw is estimated.
+"$bin" calibrate --scene default --out "$tmp/unit/rig-calibrated.json" >"$tmp/unit.log" 2>&1; code=$?
+check "calibrate --scene default (the default unit) exits 0" [ "$code" -eq 0 ]
+focal=$(sed -n 's/.*focal point (3.13): \([0-9.]*\) cm.*/\1/p' "$tmp/unit.log" | tr '\n' ' ')
+check "the default unit's focal points are its own, not the design's ($focal)" awk -v f="$focal" \
+  'BEGIN { split(f, v, " "); exit !(v[1] > 34.0 && v[1] < 34.9 && v[2] > 54.0 && v[2] < 54.9) }'
+check "the default unit's calibration estimates the cameras' yaw" contains "$tmp/unit.log" "yaw -0.[0-9]* deg"
+check "a calibrated rig holds no mirror" bash -c "! grep -q '\"mirror\"' '$tmp/unit/rig-calibrated.json'"
+"$bin" gen-hardware --seed 7 --out "$tmp/unit-7.json" >"$tmp/genhw.log" 2>&1; code=$?
+check "gen-hardware writes a unit" bash -c "[ $code -eq 0 ] && grep -q '\"format\": \"omnihouse.hardware/1\"' '$tmp/unit-7.json'"
+"$bin" gen-hardware --seed 7 --out "$tmp/unit-7b.json" >/dev/null 2>&1
+check "gen-hardware: the same seed gives the same bytes" cmp -s "$tmp/unit-7.json" "$tmp/unit-7b.json"
+sed 's/"tilt_deg": [0-9.e-]*/"tilt_deg": 9/' "$tmp/unit-7.json" >"$tmp/unit-bad.json"
+"$bin" gen-room --seed 3 --walls 4 --out "$tmp/hwroom.json" >/dev/null 2>&1
+"$bin" render --room "$tmp/hwroom.json" --x 300 --y 50 --heading 178 --hardware "$tmp/unit-bad.json" \
+  --out "$tmp/render-bad" >"$tmp/hwbad.log" 2>&1; code=$?
+check "a hardware file out of range exits 2 and names the field" \
+  bash -c "[ $code -eq 2 ] && grep -q 'unit-bad.json: cameras.lower.tilt_deg: expected a tilt in \[0, 5\] degrees, got 9' '$tmp/hwbad.log'"
 
 "$bin" calibrate --landmarks "$tmp/demo/rig-calibrated.lower.landmarks.json" --out "$tmp/lower.table.json" >"$tmp/lm.log" 2>&1; code=$?
 check "calibrate --landmarks exits 0" [ "$code" -eq 0 ]
@@ -185,7 +205,7 @@ fi
 check "evaluate with a missing layout exits 2 and names it" bash -c "[ $code -eq 2 ] && grep -q 'no-such-layout.json' '$tmp/evalmiss.log'"
 
 # survey: the default room (calibrating first), the session it records, --resume, bad input.
-"$bin" survey --out "$tmp/survey" >"$tmp/survey.log" 2>&1; code=$?
+"$bin" survey --hardware ideal --out "$tmp/survey" >"$tmp/survey.log" 2>&1; code=$?
 check "survey exits 0" [ "$code" -eq 0 ]
 check "survey calibrates first" [ -s "$tmp/survey/rig-calibrated.json" ]
 check "survey summary: back at the start with the thesis lab's 8 walls" contains "$tmp/survey.log" "thesis-lab: back at the start after [0-9]* cycles; 8 walls found"
@@ -194,10 +214,16 @@ check "survey prints no progress lines into a pipe" bash -c "! grep -q \$'\\r' '
 check "the session holds one line per cycle" bash -c "[ \$(wc -l < '$tmp/survey/session/cycles.jsonl') -ge 30 ]"
 check "the session holds the image pairs" [ -s "$tmp/survey/session/images/cycle-0000.lower.png" ]
 check "the session holds the rig used" contains "$tmp/survey/session/rig.json" "omnihouse.rig/1"
+check "the session holds the simulated unit (for --resume)" contains "$tmp/survey/session/simulation-hardware.json" '"name": "ideal"'
+check "the session records each cycle's encoder ticks" contains "$tmp/survey/session/cycles.jsonl" '"ticks":{"adjust":\['
+
 check "survey writes the floor layout" contains "$tmp/survey/layout.json" '"optimizer": *"joint"'
 check "survey writes the dimensioned floor plan" bash -c "grep -q '<svg ' '$tmp/survey/floorplan.svg' && [ \$(grep -c '<text' '$tmp/survey/floorplan.svg') -ge 8 ]"
 check "survey finds the thesis lab's door and window" \
   bash -c "grep -q '\"type\": *\"door\"' '$tmp/survey/layout.json' && grep -q '\"type\": *\"window\"' '$tmp/survey/layout.json'"
+"$bin" survey --rig "$tmp/unit/rig-calibrated.json" --out "$tmp/unit-survey" >"$tmp/unit-survey.log" 2>&1; code=$?
+check "the default unit, calibrated as a person does, surveys the lab round (make run's path)" \
+  bash -c "[ $code -eq 0 ] && grep -q 'thesis-lab: back at the start after [0-9]* cycles; 8 walls found' '$tmp/unit-survey.log'"
 check "survey measures the ceiling" bash -c "grep -q '\"ceiling_height\": *2[0-9][0-9]\\.' '$tmp/survey/layout.json'"
 check "survey summary gives the ceiling, the door and the window" contains "$tmp/survey.log" "Ceiling 2[0-9.]* ± [0-9.]* cm, mopboard [0-9.]* cm; 1 door, 1 window"
 check "survey writes house.glb (glTF 2.0 binary)" bash -c "[ \"\$(head -c 4 '$tmp/survey/house.glb')\" = glTF ]"
@@ -219,11 +245,11 @@ check "view refuses a symlink that leads out" bash -c "[ \"\$(curl -s -o /dev/nu
 check "view prints its URL" contains "$tmp/view.log" "http://127.0.0.1:$port/"
 kill "$view_pid" 2>/dev/null; wait "$view_pid" 2>/dev/null
 rm -f "$tmp/survey/leak.txt"
-"$bin" survey --rig "$tmp/survey/rig-calibrated.json" --out "$tmp/json" --json >"$tmp/json.out" 2>"$tmp/json.err"; code=$?
+"$bin" survey --hardware ideal --rig "$tmp/survey/rig-calibrated.json" --out "$tmp/json" --json >"$tmp/json.out" 2>"$tmp/json.err"; code=$?
 check "survey --json exits 0" [ "$code" -eq 0 ]
 check "survey --json prints one JSON summary and nothing else" \
   json "$tmp/json.out" 'j.format === "omnihouse.survey_summary/1" && j.back_at_start && j.layout.walls === 8 && j.layout.doors === 1 && j.files.includes("report.html")'
-"$bin" survey --rig "$tmp/survey/rig-calibrated.json" --out "$tmp/quiet" --quiet >"$tmp/quiet.out" 2>&1; code=$?
+"$bin" survey --hardware ideal --rig "$tmp/survey/rig-calibrated.json" --out "$tmp/quiet" --quiet >"$tmp/quiet.out" 2>&1; code=$?
 check "survey --quiet prints nothing and still writes the result" bash -c "[ $code -eq 0 ] && [ ! -s '$tmp/quiet.out' ] && [ -s '$tmp/quiet/report.html' ]"
 "$bin" rebuild --session "$tmp/survey/session" --out "$tmp/rebuilt" >"$tmp/rebuild.log" 2>&1; code=$?
 check "rebuild from the session exits 0" [ "$code" -eq 0 ]
@@ -234,13 +260,13 @@ check "rebuild --json exits 0" [ "$code" -eq 0 ]
 check "rebuild --json prints its summary, with the layout's walls" \
   json "$tmp/rebuild.json" 'j.format === "omnihouse.rebuild_summary/1" && j.exit_code === 0 && j.optimizer === "thesis" && j.cycles > 10 && j.layout.walls === 8'
 check "rebuild --optimizer thesis writes Alg. 5.1's layout" contains "$tmp/rebuilt-thesis/layout.json" '"optimizer": *"thesis"'
-"$bin" experiment --rig "$tmp/survey/rig-calibrated.json" --runs 2 --out "$tmp/exp" --json >"$tmp/exp.json" 2>"$tmp/exp.err"; code=$?
+"$bin" experiment --hardware ideal --rig "$tmp/survey/rig-calibrated.json" --runs 2 --out "$tmp/exp" --json >"$tmp/exp.json" 2>"$tmp/exp.err"; code=$?
 check "experiment --runs 2 exits 0" [ "$code" -eq 0 ]
 check "experiment --json: both runs compared, joint better than 0.5 % mean" \
   json "$tmp/exp.json" 'j.format === "omnihouse.experiment_summary/1" && j.runs.length === 2 && j.over_the_runs.compared === 2 && j.over_the_runs.joint.mean_error_percent < 0.5 && j.runs[1].seed === 2'
 check "experiment writes Table 6.1 for both optimizers" \
   bash -c "grep -q '2 of 2 surveys closed their loop with every wall matched' '$tmp/exp/experiment-thesis-lab.md' && grep -q '^| thesis (Alg. 5.1) |' '$tmp/exp/experiment-thesis-lab.md' && grep -q '^| joint |' '$tmp/exp/experiment-thesis-lab.md'"
-"$bin" stress --rig "$tmp/survey/rig-calibrated.json" --rooms 2 --min-walls 4 --max-walls 6 --seed 100 --out "$tmp/stress" \
+"$bin" stress --hardware ideal --rig "$tmp/survey/rig-calibrated.json" --rooms 2 --min-walls 4 --max-walls 6 --seed 100 --out "$tmp/stress" \
   --json >"$tmp/stress.json" 2>"$tmp/stress.err"; code=$?
 check "stress over 2 generated rooms exits 0 (every target met)" [ "$code" -eq 0 ]
 check "stress --json: a 4- and a 6-wall room, each closed and meeting every target" \
@@ -250,7 +276,7 @@ check "stress writes its table" contains "$tmp/stress/stress.md" "Every target m
 check "stress's room file is gen-room's for the same seed and walls" cmp -s "$tmp/gen101.json" "$tmp/stress/rooms/generated-101-6.json"
 # On a terminal (a pty from util-linux's script, Debian-essential) the same run shows a progress bar
 # with an ETA, rewritten in place.
-script -qec "'$bin' stress --rig '$tmp/survey/rig-calibrated.json' --rooms 2 --min-walls 4 --max-walls 4 --seed 100 --out '$tmp/stress-tty'" \
+script -qec "'$bin' stress --hardware ideal --rig '$tmp/survey/rig-calibrated.json' --rooms 2 --min-walls 4 --max-walls 4 --seed 100 --out '$tmp/stress-tty'" \
   /dev/null >"$tmp/stress-tty.log" 2>&1; code=$?
 check "stress on a terminal shows a progress bar with an ETA" \
   bash -c "[ $code -eq 0 ] && grep -q 'ETA [0-9]' '$tmp/stress-tty.log' && grep -q 'room 2 of 2' '$tmp/stress-tty.log' && grep -q \$'\\r' '$tmp/stress-tty.log'"
@@ -283,7 +309,7 @@ sed -i '5s/.*/{"cycle": 4, broken/' "$tmp/survey/session/cycles.jsonl"
 check "survey --resume of a broken log exits 2" [ "$code" -eq 2 ]
 check "the broken log line is named by file and line" contains "$tmp/broken.log" "cycles.jsonl: line 5"
 # A session with a missing or a truncated image: --resume names the cycle and the file.
-"$bin" survey --rig "$tmp/survey/rig-calibrated.json" --out "$tmp/s3" >/dev/null 2>&1
+"$bin" survey --hardware ideal --rig "$tmp/survey/rig-calibrated.json" --out "$tmp/s3" >/dev/null 2>&1
 head -n 10 "$tmp/s3/session/cycles.jsonl" > "$tmp/cut3" && mv "$tmp/cut3" "$tmp/s3/session/cycles.jsonl"
 mv "$tmp/s3/session/images/cycle-0003.lower.png" "$tmp/kept.png"
 "$bin" survey --resume "$tmp/s3" >"$tmp/noimg.log" 2>&1; code=$?

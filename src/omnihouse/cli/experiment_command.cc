@@ -14,6 +14,7 @@
 
 #include "omnihouse/cli/default_room.h"
 #include "omnihouse/cli/exit_codes.h"
+#include "omnihouse/cli/hardware_option.h"
 #include "omnihouse/cli/progress.h"
 #include "omnihouse/cli/quiet.h"
 #include "omnihouse/cli/rig_setup.h"
@@ -37,6 +38,7 @@ struct ExperimentArgs {
   std::string rig;
   int runs = 9;
   unsigned seed = 1;
+  std::string hardware;
   std::string out = "out";
   bool quiet = false;
   bool json = false;  // one JSON summary on stdout, nothing else there
@@ -179,18 +181,20 @@ int Execute(const ExperimentArgs& args, ExperimentOutcome* outcome) {
   fs::create_directories(args.out, ec);
   io::RigFile rig;
   std::string error;
-  if (const int code = CalibratedRig(args.rig, args.out, &rig, &error); code != kExitOk) return Fail(code, error);
-  if (const auto problem = sim::ValidateRoom(*room, sim::SimulatedVehicleOptions{}.footprint))
+  const Result<sim::Hardware> hardware = LoadHardware(args.hardware);
+  if (!hardware) return Fail(kExitBadInput, hardware.error());
+  if (const int code = CalibratedRig(args.rig, args.out, *hardware, TapeErrorFor(args.hardware), &rig, &error); code != kExitOk) return Fail(code, error);
+  if (const auto problem = sim::ValidateRoom(*room, sim::FootprintOf(hardware->vehicle)))
     return Fail(kExitBadInput, (args.room.empty() ? "the built-in room" : args.room) + ": " + problem->field + ": " + problem->message);
 
   const navigation::Perception perception = SurveyPerception(rig);
   const std::optional<layout::RigViews> views = HouseRigViews(rig);
-  const sim::Renderer renderer(camera::Rig(io::RigFile{}.rig), sim::RenderOptions{});
+  const sim::Renderer renderer(*hardware, sim::RenderOptions{});
   std::vector<SimulatedRun> runs;
   ProgressBar bar(!args.quiet && !args.json);
   for (int i = 0; i < args.runs; ++i) {
     bar.Update(static_cast<double>(i) / args.runs, fmt::format("surveying run {} of {} (seed {})", i + 1, args.runs, args.seed + i));
-    runs.push_back(SurveyOnce(*room, args.seed + i, rig, perception, views, renderer));
+    runs.push_back(SurveyOnce(*room, args.seed + i, *hardware, rig, perception, views, renderer));
     bar.Finish();
     std::cout << fmt::format("run {}/{} (seed {}): {}\n", i + 1, args.runs, args.seed + i,
                              runs.back().closed ? fmt::format("thesis {:.3f} %, joint {:.3f} % mean width error",
@@ -217,6 +221,7 @@ void AddExperimentCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--rig", args->rig, "Calibrated rig file; default: calibrate from the rendered scene first")->check(CLI::ExistingFile);
   cmd->add_option("--runs", args->runs, "Number of surveys")->capture_default_str()->check(CLI::Range(1, 1000));
   cmd->add_option("--seed", args->seed, "Seed of the first run (run i uses seed + i)")->capture_default_str();
+  AddHardwareOption(cmd, args->hardware);
   cmd->add_option("--out", args->out, "Output folder for the Markdown table")->capture_default_str();
   cmd->footer("Example:\n  omnihouse experiment --room ../shared/rooms/thesis-lab.json --runs 9");
   cmd->add_flag("--quiet", args->quiet, "Print nothing but errors (the Markdown table is still written)");

@@ -24,7 +24,7 @@ int BuildFloorLayout(const navigation::SurveySummary& summary, const std::vector
     return kExitJobFailed;
   };
   const std::optional<layout::RigViews> views = HouseRigViews(rig);
-  Result<layout::SurveyHouse> built = layout::BuildSurveyHouse(summary.wall_data, cycles, std::move(images), rig.drift,
+  Result<layout::SurveyHouse> built = layout::BuildSurveyHouse(summary.wall_data, cycles, std::move(images), rig.odometer,
                                                                rig.rig.l_bias_cm, optimizer == "joint", views);
   if (!built) return fail(built.error());
   const layout::FloorLayout& floor = built->layout;

@@ -5,9 +5,11 @@
 #include <CLI/CLI.hpp>
 
 #include "omnihouse/cli/calibrate_command.h"
+#include "omnihouse/cli/calibrate_odometry_command.h"
 #include "omnihouse/cli/evaluate_command.h"
 #include "omnihouse/cli/exit_codes.h"
 #include "omnihouse/cli/experiment_command.h"
+#include "omnihouse/cli/gen_hardware_command.h"
 #include "omnihouse/cli/gen_room_command.h"
 #include "omnihouse/cli/rebuild_command.h"
 #include "omnihouse/cli/render_command.h"
@@ -24,8 +26,10 @@ int main(int argc, char** argv) {
 
   int exit_code = kExitOk;
   AddCalibrateCommand(app, exit_code);
+  AddCalibrateOdometryCommand(app, exit_code);
   AddEvaluateCommand(app, exit_code);
   AddGenRoomCommand(app, exit_code);
+  AddGenHardwareCommand(app, exit_code);
   AddRenderCommand(app, exit_code);
   AddSurveyCommand(app, exit_code);
   AddRebuildCommand(app, exit_code);

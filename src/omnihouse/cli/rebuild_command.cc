@@ -59,7 +59,7 @@ int Run(const RebuildArgs& args, RebuildOutcome* outcome) {
   if (!rig.lower_table) return Fail(kExitBadInput, args.session + "/rig.json: the rig has no lower camera table");
   const navigation::Perception perception = SurveyPerception(rig);
   navigation::SurveyOptions options;
-  options.drift = rig.drift;
+  options.odometer = rig.odometer;
   navigation::SurveyLoop loop(perception, options);
   io::RecordedVehicle vehicle(*session);
   io::RecordedCameraPair cameras(*session);

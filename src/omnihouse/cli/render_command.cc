@@ -12,6 +12,7 @@
 #include <spdlog/fmt/fmt.h>
 
 #include "omnihouse/cli/exit_codes.h"
+#include "omnihouse/cli/hardware_option.h"
 #include "omnihouse/geometry/polygon.h"
 #include "omnihouse/geometry/pose2.h"
 #include "omnihouse/io/rig_file.h"
@@ -25,7 +26,7 @@ namespace fs = std::filesystem;
 
 struct RenderArgs {
   std::string room;
-  std::string rig;
+  std::string hardware;
   double x_cm = 0, y_cm = 0, heading_deg = 0;
   std::string out;
   int samples = 4;
@@ -41,12 +42,8 @@ int Fail(int code, const std::string& message) {
 int Run(const RenderArgs& args) {
   const auto room = io::ReadRoomFile(args.room);
   if (!room) return Fail(kExitBadInput, room.error());
-  io::RigFile rig_file;
-  if (!args.rig.empty()) {
-    auto read = io::ReadRigFile(args.rig);
-    if (!read) return Fail(kExitBadInput, read.error());
-    rig_file = std::move(*read);
-  }
+  const Result<sim::Hardware> hardware = LoadHardware(args.hardware);
+  if (!hardware) return Fail(kExitBadInput, hardware.error());
   if (!geometry::PointInPolygon({args.x_cm, args.y_cm}, room->corners))
     return Fail(kExitBadInput, fmt::format("--x {} --y {}: the vehicle must stand inside the room \"{}\"", args.x_cm,
                                            args.y_cm, room->name));
@@ -59,7 +56,7 @@ int Run(const RenderArgs& args) {
   std::error_code ec;
   fs::create_directories(args.out, ec);
   if (ec || !fs::is_directory(args.out, ec)) return Fail(kExitBadInput, "--out " + args.out + ": cannot create the folder");
-  const sim::Renderer renderer(camera::Rig(rig_file.rig), options);
+  const sim::Renderer renderer(*hardware, options);
   const sim::RenderedPair pair = renderer.Render(
       *room, geometry::GcsFromVehicle(args.x_cm, args.y_cm, args.heading_deg * std::numbers::pi / 180.0));
   for (const auto& [name, image] : {std::pair{"lower.png", &pair.lower}, std::pair{"upper.png", &pair.upper}}) {
@@ -79,7 +76,7 @@ void AddRenderCommand(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<RenderArgs>();
   CLI::App* cmd = app.add_subcommand("render", "Render the rig's two omni-images at one pose in a room");
   cmd->add_option("--room", args->room, "Room file (omnihouse.room/1)")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--rig", args->rig, "Rig file (omnihouse.rig/1); default: the built-in rig")->check(CLI::ExistingFile);
+  AddHardwareOption(cmd, args->hardware);
   cmd->add_option("--x", args->x_cm, "Vehicle origin V, room frame, cm")->required();
   cmd->add_option("--y", args->y_cm, "Vehicle origin V, room frame, cm")->required();
   cmd->add_option("--heading", args->heading_deg, "Forward direction, degrees counter-clockwise from +x")->required();

@@ -10,13 +10,16 @@
 #include "omnihouse/io/rig_file.h"
 #include "omnihouse/layout/wall_images.h"
 #include "omnihouse/navigation/perception.h"
+#include "omnihouse/sim/hardware.h"
 
 namespace omnihouse::cli {
 
-// The calibrated rig: read from rig_path, or, when it is empty, calibrated first from the rendered
-// scene into out_dir/rig-calibrated.json (`omnihouse calibrate --scene default`) and read back.
-// Returns the exit code; *error says what went wrong (the calibration prints its own messages).
-int CalibratedRig(const std::string& rig_path, const std::string& out_dir, io::RigFile* rig, std::string* error);
+// The calibrated rig: read from rig_path, or, when it is empty, the simulated unit `hardware`
+// (measured with a tape `tape_error_cm` off) calibrated first from the rendered scene into out_dir/rig-calibrated.json (`omnihouse calibrate
+// --scene default --hardware ...`) and read back. Returns the exit code; *error says what went
+// wrong (the calibration prints its own messages).
+int CalibratedRig(const std::string& rig_path, const std::string& out_dir, const sim::Hardware& hardware,
+                  double tape_error_cm, io::RigFile* rig, std::string* error);
 
 // Stage 1's perception from the rig file: its lower table, the rig, the body's box; default
 // options. Precondition: rig.lower_table is set.

@@ -20,26 +20,28 @@ void WorstFigures::Add(const eval::AccuracyReport& a) {
   ceiling_percent = std::max(ceiling_percent, std::abs(a.ceiling_error_percent.value_or(0.0)));
 }
 
-SimulatedRun SurveyOnce(const sim::Room& room, unsigned seed, const io::RigFile& rig, const navigation::Perception& perception,
+SimulatedRun SurveyOnce(const sim::Room& room, unsigned seed, const sim::Hardware& hardware, const io::RigFile& rig,
+                        const navigation::Perception& perception,
                         const std::optional<layout::RigViews>& views, const sim::Renderer& renderer,
                         const navigation::SurveyOptions& survey_options) {
   SimulatedRun run;
   run.seed = seed;
   sim::SimulatedVehicleOptions vehicle_options;
+  vehicle_options.hardware = hardware.vehicle;
   vehicle_options.seed = seed;
   sim::SimulatedVehicle vehicle(room, vehicle_options);
   sim::SimulatedCameraPairOptions camera_options;
   camera_options.seed = seed;
   sim::SimulatedCameraPair cameras(renderer, room, vehicle, camera_options);
   navigation::SurveyOptions options = survey_options;
-  options.drift = rig.drift;
+  options.odometer = rig.odometer;
   navigation::SurveyLoop loop(perception, options);
   navigation::KeptSurvey kept = navigation::RunSurveyKeepingCycles(loop, vehicle, cameras);
   run.stop = kept.summary.stop;
   run.cycles = static_cast<int>(kept.cycles.size());
   if (run.stop != navigation::StopReason::kBackAtStart) return run;
   const Result<layout::SurveyHouse> built = layout::BuildSurveyHouse(kept.summary.wall_data, kept.cycles, std::move(kept.images),
-                                                                     rig.drift, rig.rig.l_bias_cm, /*refine_jointly=*/true, views);
+                                                                     rig.odometer, rig.rig.l_bias_cm, /*refine_jointly=*/true, views);
   if (!built) {
     run.problem = built.error();
     return run;

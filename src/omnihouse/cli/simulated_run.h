@@ -28,9 +28,11 @@ struct SimulatedRun {
   std::string problem;           // why no layout when the loop closed but a stage failed
 };
 
-// Surveys `room` with noise, drift and slip drawn from `seed` and builds both layouts (Stage 3 when
-// `views` is set), scored by eval::Evaluate.
-SimulatedRun SurveyOnce(const sim::Room& room, unsigned seed, const io::RigFile& rig, const navigation::Perception& perception,
+// Surveys `room` with the unit `hardware` (its vehicle; `renderer` is built from the same unit),
+// noise and slip drawn from `seed`, and builds both layouts (Stage 3 when `views` is set), scored
+// by eval::Evaluate. The survey uses only `rig`, the unit's calibration.
+SimulatedRun SurveyOnce(const sim::Room& room, unsigned seed, const sim::Hardware& hardware, const io::RigFile& rig,
+                        const navigation::Perception& perception,
                         const std::optional<layout::RigViews>& views, const sim::Renderer& renderer,
                         const navigation::SurveyOptions& survey_options = {});
 

@@ -15,6 +15,7 @@
 #include <spdlog/fmt/fmt.h>
 
 #include "omnihouse/cli/exit_codes.h"
+#include "omnihouse/cli/hardware_option.h"
 #include "omnihouse/cli/progress.h"
 #include "omnihouse/cli/quiet.h"
 #include "omnihouse/cli/rig_setup.h"
@@ -35,6 +36,7 @@ struct StressArgs {
   int min_walls = 4;
   int max_walls = 12;
   unsigned seed = 1;
+  std::string hardware;
   std::string rig;
   std::string out = "out/stress";
   bool quiet = false;
@@ -152,10 +154,12 @@ int Execute(const StressArgs& args, std::vector<RoomRun>* rooms, std::string* ta
   if (ec) return Fail(kExitBadInput, fmt::format("--out {}: cannot create the folder ({})", args.out, ec.message()));
   io::RigFile rig;
   std::string error;
-  if (const int code = CalibratedRig(args.rig, args.out, &rig, &error); code != kExitOk) return Fail(code, error);
+  const Result<sim::Hardware> hardware = LoadHardware(args.hardware);
+  if (!hardware) return Fail(kExitBadInput, hardware.error());
+  if (const int code = CalibratedRig(args.rig, args.out, *hardware, TapeErrorFor(args.hardware), &rig, &error); code != kExitOk) return Fail(code, error);
   const navigation::Perception perception = SurveyPerception(rig);
   const std::optional<layout::RigViews> views = HouseRigViews(rig);
-  const sim::Renderer renderer(camera::Rig(io::RigFile{}.rig), sim::RenderOptions{});
+  const sim::Renderer renderer(*hardware, sim::RenderOptions{});
   ProgressBar bar(!args.quiet && !args.json);
   for (int i = 0; i < args.rooms; ++i) {
     RoomRun r;
@@ -176,7 +180,7 @@ int Execute(const StressArgs& args, std::vector<RoomRun>* rooms, std::string* ta
     r.file = (fs::path(args.out) / "rooms" / (room->name + ".json")).string();
     if (const auto written = io::WriteRoomFile(r.file, *room); !written) return Fail(kExitJobFailed, written.error());
     const auto started = std::chrono::steady_clock::now();
-    r.run = SurveyOnce(*room, seed, rig, perception, views, renderer);  // as `omnihouse survey` does
+    r.run = SurveyOnce(*room, seed, *hardware, rig, perception, views, renderer);  // as `omnihouse survey` does
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     if (r.run.closed) r.missed = eval::MissedTargets(r.run.joint);
     bar.Finish();
@@ -213,6 +217,7 @@ void AddStressCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--max-walls", args->max_walls, "Most walls, even (room i has min + 2 i walls, round and round)")
       ->capture_default_str()
       ->check(CLI::Range(4, 16));
+  AddHardwareOption(cmd, args->hardware);
   cmd->add_option("--seed", args->seed, "Seed of the first room (room i uses seed + i, for the room and its survey)")
       ->capture_default_str();
   cmd->add_option("--rig", args->rig, "Calibrated rig file; default: calibrate from the rendered scene first")

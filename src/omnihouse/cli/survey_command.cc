@@ -18,12 +18,14 @@
 
 #include "omnihouse/cli/default_room.h"
 #include "omnihouse/cli/exit_codes.h"
+#include "omnihouse/cli/hardware_option.h"
 #include "omnihouse/cli/layout_stage.h"
 #include "omnihouse/cli/progress.h"
 #include "omnihouse/cli/quiet.h"
 #include "omnihouse/cli/rig_setup.h"
 #include "omnihouse/cli/summary_json.h"
 #include "omnihouse/geometry/pose2.h"
+#include "omnihouse/io/hardware_file.h"
 #include "omnihouse/io/recorded_session.h"
 #include "omnihouse/io/rig_file.h"
 #include "omnihouse/io/room_file.h"
@@ -42,6 +44,7 @@ namespace fs = std::filesystem;
 struct SurveyArgs {
   std::string room;
   std::string rig;
+  std::string hardware;
   unsigned seed = 1;
   std::string out = "out";
   std::string resume;
@@ -95,7 +98,7 @@ class ReplayingVehicle : public robot::Vehicle {
     live_.Turn(a);
     return recorded_.Turn(a);
   }
-  geometry::Pose2 Odometry() const override { return recorded_.Odometry(); }
+  robot::WheelTicks Odometry() const override { return recorded_.Odometry(); }
 
  private:
   io::RecordedVehicle& recorded_;
@@ -136,6 +139,7 @@ int Run(const SurveyArgs& args, SurveyOutcome* outcome) {
   // The room and seed: from the arguments, or from the interrupted session's simulation record.
   std::optional<io::Session> previous;
   std::string room_source;
+  std::string hardware_source = args.hardware;
   unsigned seed = args.seed;
   if (resuming) {
     if (!fs::is_regular_file(fs::path(session_dir) / "session.json"))
@@ -148,8 +152,12 @@ int Run(const SurveyArgs& args, SurveyOutcome* outcome) {
     const auto sim = nlohmann::json::parse(*previous->simulation_json, nullptr, false);
     if (!sim.is_object() || !sim.contains("room") || !sim["room"].is_string() || !sim.contains("seed") ||
         !sim["seed"].is_number_unsigned())
-      return Fail(kExitBadInput, session_dir + "/session.json: simulation: expected {\"room\": file name, \"seed\": n}");
+      return Fail(kExitBadInput, session_dir + "/session.json: simulation: expected {\"room\": file name, \"seed\": n, "
+                                               "\"hardware\": file name}");
     room_source = (fs::path(session_dir) / sim["room"].get<std::string>()).string();
+    if (!sim.contains("hardware") || !sim["hardware"].is_string())
+      return Fail(kExitBadInput, session_dir + "/session.json: simulation.hardware: expected the hardware file's name");
+    hardware_source = (fs::path(session_dir) / sim["hardware"].get<std::string>()).string();
     seed = sim["seed"].get<unsigned>();
     if (!previous->cycles.empty() && previous->cycles.back().stop != navigation::StopReason::kNone) {
       std::cout << "The survey in " << session_dir << " has already ended ("
@@ -162,31 +170,34 @@ int Run(const SurveyArgs& args, SurveyOutcome* outcome) {
   Result<sim::Room> room = room_source.empty() ? io::ParseRoomFile(kDefaultRoomJson, "the built-in thesis-lab room")
                                                : io::ReadRoomFile(room_source);
   if (!room) return Fail(kExitBadInput, room.error());
+  const Result<sim::Hardware> hardware = LoadHardware(hardware_source);
+  if (!hardware) return Fail(kExitBadInput, hardware.error());
 
-  // The rig calibration: the session's, the given file, or calibrate now.
+  // The rig calibration: the session's, the given file, or calibrate this unit now.
   io::RigFile rig;
   if (previous) {
     rig = previous->rig;
   } else {
     std::string error;
-    if (const int code = CalibratedRig(args.rig, out, &rig, &error); code != kExitOk) return Fail(code, error);
+    if (const int code = CalibratedRig(args.rig, out, *hardware, TapeErrorFor(hardware_source), &rig, &error); code != kExitOk) return Fail(code, error);
   }
   if (!rig.lower_table) return Fail(kExitBadInput, session_dir + "/rig.json: the rig has no lower camera table");
 
-  // The simulated robot: the built-in hardware (DESIGN.md's physical defaults) in the room. The
-  // survey gets only the calibration, never this.
+  // The simulated robot: the unit's hardware in the room. The survey gets only the calibration,
+  // never this.
   sim::SimulatedVehicleOptions vehicle_options;
+  vehicle_options.hardware = hardware->vehicle;
   vehicle_options.seed = seed;
-  if (const auto problem = sim::ValidateRoom(*room, vehicle_options.footprint))
+  if (const auto problem = sim::ValidateRoom(*room, sim::FootprintOf(hardware->vehicle)))
     return Fail(kExitBadInput, room_source + ": " + problem->field + ": " + problem->message);
   sim::SimulatedVehicle vehicle(*room, vehicle_options);
-  const sim::Renderer renderer(camera::Rig(io::RigFile{}.rig), sim::RenderOptions{});
+  const sim::Renderer renderer(*hardware, sim::RenderOptions{});
   sim::SimulatedCameraPairOptions camera_options;
   camera_options.seed = seed;
 
   const navigation::Perception perception = SurveyPerception(rig);
   navigation::SurveyOptions options;
-  options.drift = rig.drift;
+  options.odometer = rig.odometer;
   navigation::SurveyLoop loop(perception, options);
 
   std::vector<navigation::CycleRecord> cycles;  // every cycle of the survey, for the layout stage
@@ -213,12 +224,14 @@ int Run(const SurveyArgs& args, SurveyOutcome* outcome) {
   } else {
     std::error_code ec;
     fs::create_directories(session_dir, ec);
-    const std::string room_copy = "simulation-room.json";
-    nlohmann::json sim = {{"room", room_copy}, {"seed", seed}};
+    const std::string room_copy = "simulation-room.json", hardware_copy = "simulation-hardware.json";
+    nlohmann::json sim = {{"room", room_copy}, {"seed", seed}, {"hardware", hardware_copy}};
     auto w = io::SessionWriter::Create(session_dir, rig, sim.dump(), io::ExistingSession::kOverwrite);
     if (!w) return Fail(kExitJobFailed, w.error());
     writer.emplace(std::move(*w));
     if (const auto written = io::WriteRoomFile((fs::path(session_dir) / room_copy).string(), *room); !written)
+      return Fail(kExitJobFailed, written.error());
+    if (const auto written = io::WriteHardwareFile((fs::path(session_dir) / hardware_copy).string(), *hardware); !written)
       return Fail(kExitJobFailed, written.error());
   }
   sim::SimulatedCameraPair cameras(renderer, *room, vehicle, camera_options);
@@ -287,14 +300,15 @@ void AddSurveyCommand(CLI::App& app, int& exit_code) {
                    ->check(CLI::ExistingFile);
   auto* rig = cmd->add_option("--rig", args->rig, "Calibrated rig file; default: calibrate from the rendered scene first")
                   ->check(CLI::ExistingFile);
-  auto* seed = cmd->add_option("--seed", args->seed, "Seed of the simulated noise, drift and slip")->capture_default_str();
+  auto* seed = cmd->add_option("--seed", args->seed, "Seed of the simulated noise and slip")->capture_default_str();
+  auto* hardware = AddHardwareOption(cmd, args->hardware);
   auto* out = cmd->add_option("--out", args->out, "Output folder (its session/ is replaced)")->capture_default_str();
   auto* resume = cmd->add_option("--resume", args->resume, "Continue the interrupted survey in this output folder")
                      ->check(CLI::ExistingDirectory);
   cmd->add_option("--optimizer", args->optimizer, "Floor-layout optimizer: joint (default) or thesis (Alg. 5.1)")
       ->capture_default_str()
       ->check(CLI::IsMember({"joint", "thesis"}));
-  resume->excludes(room)->excludes(rig)->excludes(seed)->excludes(out);
+  resume->excludes(room)->excludes(rig)->excludes(seed)->excludes(out)->excludes(hardware);
   cmd->footer("Example:\n  omnihouse survey --room ../shared/rooms/box.json --out out/box");
   cmd->add_flag("--quiet", args->quiet, "Print nothing but errors (no progress bar, no summary)");
   cmd->add_flag("--json", args->json, "Print one JSON summary on stdout instead of the report lines");

@@ -6,6 +6,8 @@ omnihouse_add_library(io
     json_fields.cc
     table_file.cc
     rig_file.cc
+    hardware_file.cc
+    drift_table_file.cc
     landmarks_file.cc
     room_file.cc
     session_file.cc
@@ -22,6 +24,8 @@ omnihouse_add_test(io corners_file_test DEPS nlohmann_json::nlohmann_json)
 omnihouse_add_test(io json_fields_test DEPS nlohmann_json::nlohmann_json)
 omnihouse_add_test(io table_file_test DEPS nlohmann_json::nlohmann_json)
 omnihouse_add_test(io rig_file_test DEPS nlohmann_json::nlohmann_json)
+omnihouse_add_test(io hardware_file_test DEPS nlohmann_json::nlohmann_json)
+omnihouse_add_test(io drift_table_file_test DEPS nlohmann_json::nlohmann_json)
 omnihouse_add_test(io landmarks_file_test DEPS nlohmann_json::nlohmann_json)
 omnihouse_add_test(io room_file_test DEPS nlohmann_json::nlohmann_json)
 omnihouse_add_test(io layout_file_test DEPS nlohmann_json::nlohmann_json)

@@ -50,9 +50,13 @@ std::optional<robot::ImagePair> RecordedCameraPair::Capture() {
 RecordedVehicle::RecordedVehicle(const std::vector<navigation::CycleRecord>& cycles) {
   for (const navigation::CycleRecord& c : cycles) {
     const size_t first = motions_.size();
-    if (c.command.adjust_rad != 0.0) motions_.push_back({true, c.command.adjust_rad, c.cycle, "adjust_rad"});
-    if (c.command.forward_cm != 0.0) motions_.push_back({false, c.command.forward_cm, c.cycle, "forward_cm"});
-    if (c.command.turn_rad != 0.0) motions_.push_back({true, c.command.turn_rad, c.cycle, "turn_rad"});
+    const odometry::CycleTicks& t = c.ticks;
+    if (c.command.adjust_rad != 0.0)
+      motions_.push_back({true, c.command.adjust_rad, c.cycle, "adjust_rad", false, {t.adjust_left, t.adjust_right}});
+    if (c.command.forward_cm != 0.0)
+      motions_.push_back({false, c.command.forward_cm, c.cycle, "forward_cm", false, {t.forward_left, t.forward_right}});
+    if (c.command.turn_rad != 0.0)
+      motions_.push_back({true, c.command.turn_rad, c.cycle, "turn_rad", false, {t.turn_left, t.turn_right}});
     if (c.bumped && motions_.size() > first) motions_.back().bumped = true;
     last_cycle_ = c.cycle;
   }
@@ -64,24 +68,16 @@ robot::MotionStatus RecordedVehicle::Turn(double angle_rad) { return Replay(true
 
 robot::MotionStatus RecordedVehicle::Replay(bool is_turn, double amount) {
   if (!problem_.empty()) return {true};
-  // As sim::SimulatedVehicle: a move never goes backwards, and the odometer knows the command only.
-  const double commanded = is_turn ? amount : std::max(0.0, amount);
-  const auto integrate = [&] {
-    odometry_ = is_turn ? geometry::AdvanceVehicle(odometry_, 0.0, 0.0, commanded)
-                        : geometry::AdvanceVehicle(odometry_, commanded, 0.0, 0.0);
-  };
   if (next_ < motions_.size()) {
     const Motion& expected = motions_[next_];
     if (expected.is_turn == is_turn && std::abs(expected.amount - amount) <= kReplayTolerance) {
       ++next_;
-      integrate();
+      ticks_.left += expected.ticks.left;
+      ticks_.right += expected.ticks.right;
       return {expected.bumped};
     }
   }
-  if (std::abs(amount) <= kReplayTolerance) {  // not in the log, and changes nothing
-    integrate();
-    return {false};
-  }
+  if (std::abs(amount) <= kReplayTolerance) return {false};  // not in the log, and moves nothing
   if (next_ < motions_.size()) {
     const Motion& expected = motions_[next_];
     problem_ = "cycle " + std::to_string(expected.cycle) + ": expected " + MotionText(expected.is_turn, expected.amount) +

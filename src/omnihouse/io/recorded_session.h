@@ -47,11 +47,10 @@ class RecordedCameraPair : public robot::OmniCameraPair {
 // The logged vehicle. The logged motions are, per cycle in order, the parts of its Command
 // (survey_record.h's order of execution) that are non-zero: Turn(adjust_rad), MoveForward(forward_cm),
 // Turn(turn_rad). Each MoveForward / Turn must be the next logged motion, its amount within
-// kReplayTolerance; the odometer then integrates the commanded amount exactly as
-// sim::SimulatedVehicle's does (geometry::AdvanceVehicle), starting at the identity, and the
-// motion reports bumped on the last motion of a cycle whose record says bumped. A motion of zero
-// length (within the tolerance) that is not the next logged one is accepted as a no-op (it is
-// integrated too, as the simulator would), since the log cannot show it. Any other motion, or one
+// kReplayTolerance; the encoders then count the ticks the record logged for that part (from
+// zero), and the motion reports bumped on the last motion of a cycle whose record says bumped. A
+// motion of zero length (within the tolerance) that is not the next logged one is accepted as a
+// no-op that counts nothing, since the log cannot show it. Any other motion, or one
 // after the last logged motion, is a divergence: the first is kept as problem(), naming the cycle
 // and what was expected, and it and every later motion report bumped (and leave the odometry
 // unchanged) so that a survey stops there.
@@ -64,7 +63,7 @@ class RecordedVehicle : public robot::Vehicle {
 
   robot::MotionStatus MoveForward(double distance_cm) override;
   robot::MotionStatus Turn(double angle_rad) override;
-  geometry::Pose2 Odometry() const override { return odometry_; }
+  robot::WheelTicks Odometry() const override { return ticks_; }
 
   // The first divergence from the log, or empty.
   const std::string& problem() const { return problem_; }
@@ -78,13 +77,14 @@ class RecordedVehicle : public robot::Vehicle {
     int cycle = 0;
     const char* part = ""; // the Command field it comes from
     bool bumped = false;   // the cycle's last motion, in a bumped cycle
+    robot::WheelTicks ticks;  // what the encoders counted in it
   };
   robot::MotionStatus Replay(bool is_turn, double amount);
 
   std::vector<Motion> motions_;
   size_t next_ = 0;
   int last_cycle_ = -1;  // the last cycle's number, for messages after the end
-  geometry::Pose2 odometry_ = geometry::Pose2::Identity();
+  robot::WheelTicks ticks_;
   std::string problem_;
 };
 

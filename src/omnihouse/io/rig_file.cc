@@ -12,32 +12,8 @@ namespace {
 
 constexpr std::string_view kMountNames[] = {"upright", "inverted"};
 
-bool ReadMirror(ObjectFields& f, camera::MirrorOptions* out) {
-  camera::MirrorOptions m;
-  f.Number("a", &m.a_cm);
-  f.Number("b", &m.b_cm);
-  const bool has_c = f.OptionalNumber("c", &m.c_cm);
-  f.Number("focal_px", &m.focal_px);
-  f.Number("rim_radius", &m.rim_radius_cm);
-  f.Number("min_elevation_deg", &m.min_elevation_deg);
-  double center[2] = {0, 0};
-  if (f.Numbers("center_px", center, "the image centre [u0, v0] in px")) m.center_px = {center[0], center[1]};
-  f.ImageSize("image_size", &m.width_px, &m.height_px);
-  if (!f.Finish()) return false;
-  const double c = std::hypot(m.a_cm, m.b_cm);
-  if (!has_c) {
-    m.c_cm = c;
-  } else if (!(std::abs(m.c_cm - c) <= 1e-6 * c)) {
-    return f.Fail("c", "expected sqrt(a^2 + b^2) = " + FormatNumber(c) + " (the hyperboloid's focal half-distance), got " +
-                           FormatNumber(m.c_cm) + "; omit c to have it computed");
-  }
-  if (const std::string e = m.Check(); !e.empty()) return f.FailCheck(e);
-  *out = m;
-  return true;
-}
-
 // The optional "table" of a camera: a path relative to base_dir, or an inline table object.
-bool ReadCameraTable(ObjectFields& camera_fields, camera::CameraId id, const camera::MirrorOptions& mirror,
+bool ReadCameraTable(ObjectFields& camera_fields, camera::CameraId id,
                      const std::string& base_dir, std::optional<camera::PanoTable>* out) {
   JsonReader& reader = camera_fields.reader();
   const Json* v = camera_fields.GetOptional("table");
@@ -62,18 +38,11 @@ bool ReadCameraTable(ObjectFields& camera_fields, camera::CameraId id, const cam
     return reader.Fail(path, std::string("expected the table of the ") + camera::CameraName(id) +
                                  " camera, got one for the " + camera::CameraName(table.camera) + " camera" + where);
   }
-  if (table.table.width_px() != mirror.width_px || table.table.height_px() != mirror.height_px) {
-    return reader.Fail(path, "expected a table for " + std::to_string(mirror.width_px) + "x" +
-                                 std::to_string(mirror.height_px) + " images (the mirror's image_size), got " +
-                                 std::to_string(table.table.width_px()) + "x" +
-                                 std::to_string(table.table.height_px()) + where);
-  }
   *out = std::move(table.table);
   return true;
 }
 
-void ReadCamera(ObjectFields& f, camera::CameraId id, const std::string& base_dir, camera::MirrorOptions* mirror,
-                camera::Mount* mount, double* focal_height_cm, double* yaw_rad,
+void ReadCamera(ObjectFields& f, camera::CameraId id, const std::string& base_dir, camera::Mount* mount, double* focal_height_cm, double* yaw_rad,
                 std::optional<camera::PanoTable>* table) {
   int mount_index = 0;
   if (f.Choice("mount", {kMountNames[0], kMountNames[1]}, &mount_index)) {
@@ -82,9 +51,12 @@ void ReadCamera(ObjectFields& f, camera::CameraId id, const std::string& base_di
   f.Number("focal_height", focal_height_cm);
   double yaw_deg = 0.0;
   if (f.OptionalNumber("yaw_deg", &yaw_deg)) *yaw_rad = RadiansFromFileDegrees(yaw_deg);
-  ObjectFields mirror_fields = f.Object("mirror");
-  if (!f.reader().ok() || !ReadMirror(mirror_fields, mirror)) return;
-  if (!ReadCameraTable(f, id, *mirror, base_dir, table)) return;
+  if (f.Has("mirror")) {
+    f.Fail("mirror", "a rig file holds the robot's calibration only (tables, focal heights, yaws); the mirror "
+                     "itself is hardware truth, for the simulator's hardware file (omnihouse.hardware/1)");
+    return;
+  }
+  if (!ReadCameraTable(f, id, base_dir, table)) return;
   f.Finish();
 }
 
@@ -100,18 +72,22 @@ Result<RigFile> ParseRigDocument(const Json& doc, const std::string& source, con
   vehicle.Number("length", &file.vehicle.length_cm);
   vehicle.Number("width", &file.vehicle.width_cm);
   vehicle.Number("height", &file.vehicle.height_cm);
-  vehicle.Number("wheel_diameter", &file.vehicle.wheel_diameter_cm);
+  odometry::WheelModel& wheels = file.odometer.wheels;
+  vehicle.Number("wheel_diameter", &wheels.wheel_diameter_cm);
+  vehicle.OptionalNumber("wheel_base", &wheels.wheel_base_cm);
+  if (vehicle.Has("encoder_ticks_per_rev")) vehicle.Int("encoder_ticks_per_rev", &wheels.ticks_per_rev);
   vehicle.Number("l_bias", &rig.l_bias_cm);
   if (vehicle.Finish()) {
     if (const std::string e = file.vehicle.Check(); !e.empty()) vehicle.FailCheck(e);
+    else if (const std::string w = wheels.Check(); !w.empty()) vehicle.FailCheck(w);
   }
 
   ObjectFields cameras = root.Object("cameras");
   ObjectFields lower = cameras.Object("lower");
-  ReadCamera(lower, camera::CameraId::kLower, base_dir, &rig.lower_mirror, &rig.lower_mount,
+  ReadCamera(lower, camera::CameraId::kLower, base_dir, &rig.lower_mount,
              &rig.lower_focal_height_cm, &rig.lower_yaw_rad, &file.lower_table);
   ObjectFields upper = cameras.Object("upper");
-  ReadCamera(upper, camera::CameraId::kUpper, base_dir, &rig.upper_mirror, &rig.upper_mount,
+  ReadCamera(upper, camera::CameraId::kUpper, base_dir, &rig.upper_mount,
              &rig.upper_focal_height_cm, &rig.upper_yaw_rad, &file.upper_table);
   cameras.Finish();
   if (reader.ok() && !(rig.lower_focal_height_cm > 0)) {
@@ -124,8 +100,11 @@ Result<RigFile> ParseRigDocument(const Json& doc, const std::string& source, con
   }
 
   if (std::optional<ObjectFields> odometer = root.OptionalObject("odometer")) {
-    odometer->Numbers("drift_coefficients", file.drift.coeffs, "the drift curve's [a0, a1, a2, a3] (3.34)");
-    odometer->Finish();
+    odometer->Numbers("drift_coefficients", file.odometer.drift.coeffs, "the drift curve's [a0, a1, a2, a3] (3.34)");
+    odometer->OptionalNumber("distance_scale", &wheels.distance_scale);
+    if (odometer->Finish()) {
+      if (const std::string w = wheels.Check(); !w.empty()) odometer->FailCheck(w);
+    }
   }
   root.Finish();
   if (reader.ok()) {
@@ -136,25 +115,11 @@ Result<RigFile> ParseRigDocument(const Json& doc, const std::string& source, con
   return file;
 }
 
-Json MirrorToJson(const camera::MirrorOptions& m) {
-  Json j = Json::object();
-  j["a"] = m.a_cm;
-  j["b"] = m.b_cm;
-  j["c"] = m.c_cm;
-  j["focal_px"] = m.focal_px;
-  j["rim_radius"] = m.rim_radius_cm;
-  j["min_elevation_deg"] = m.min_elevation_deg;
-  j["center_px"] = {m.center_px.x(), m.center_px.y()};
-  j["image_size"] = {m.width_px, m.height_px};
-  return j;
-}
-
-Json CameraToJson(const camera::MirrorOptions& mirror, camera::Mount mount, double focal_height_cm, double yaw_rad) {
+Json CameraToJson(camera::Mount mount, double focal_height_cm, double yaw_rad) {
   Json j = Json::object();
   j["mount"] = kMountNames[mount == camera::Mount::kUpright ? 0 : 1];
   j["focal_height"] = focal_height_cm;
   if (yaw_rad != 0.0) j["yaw_deg"] = FileDegreesFromRadians(yaw_rad);
-  j["mirror"] = MirrorToJson(mirror);
   return j;
 }
 
@@ -167,11 +132,14 @@ Json RigToJson(const RigFile& file) {
   j["vehicle"] = {{"length", file.vehicle.length_cm},
                   {"width", file.vehicle.width_cm},
                   {"height", file.vehicle.height_cm},
-                  {"wheel_diameter", file.vehicle.wheel_diameter_cm},
+                  {"wheel_diameter", file.odometer.wheels.wheel_diameter_cm},
+                  {"wheel_base", file.odometer.wheels.wheel_base_cm},
+                  {"encoder_ticks_per_rev", file.odometer.wheels.ticks_per_rev},
                   {"l_bias", rig.l_bias_cm}};
-  j["cameras"] = {{"lower", CameraToJson(rig.lower_mirror, rig.lower_mount, rig.lower_focal_height_cm, rig.lower_yaw_rad)},
-                  {"upper", CameraToJson(rig.upper_mirror, rig.upper_mount, rig.upper_focal_height_cm, rig.upper_yaw_rad)}};
-  j["odometer"] = {{"drift_coefficients", file.drift.coeffs}};
+  j["cameras"] = {{"lower", CameraToJson(rig.lower_mount, rig.lower_focal_height_cm, rig.lower_yaw_rad)},
+                  {"upper", CameraToJson(rig.upper_mount, rig.upper_focal_height_cm, rig.upper_yaw_rad)}};
+  j["odometer"] = {{"drift_coefficients", file.odometer.drift.coeffs},
+                   {"distance_scale", file.odometer.wheels.distance_scale}};
   return j;
 }
 
@@ -181,7 +149,6 @@ std::string VehicleBody::Check() const {
   if (!(std::isfinite(length_cm) && length_cm > 0)) return "length must be a positive number of cm";
   if (!(std::isfinite(width_cm) && width_cm > 0)) return "width must be a positive number of cm";
   if (!(std::isfinite(height_cm) && height_cm > 0)) return "height must be a positive number of cm";
-  if (!(std::isfinite(wheel_diameter_cm) && wheel_diameter_cm > 0)) return "wheel_diameter must be a positive number of cm";
   return {};
 }
 

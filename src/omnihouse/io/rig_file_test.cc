@@ -34,21 +34,7 @@ camera::PanoTable SmallTable(double min_deg, double max_deg) {
   return camera::PanoTable::Build(cam, options);
 }
 
-void ExpectSameMirror(const camera::MirrorOptions& a, const camera::MirrorOptions& b) {
-  EXPECT_EQ(a.a_cm, b.a_cm);
-  EXPECT_EQ(a.b_cm, b.b_cm);
-  EXPECT_EQ(a.c_cm, b.c_cm);
-  EXPECT_EQ(a.focal_px, b.focal_px);
-  EXPECT_EQ(a.rim_radius_cm, b.rim_radius_cm);
-  EXPECT_EQ(a.min_elevation_deg, b.min_elevation_deg);
-  EXPECT_EQ(a.center_px, b.center_px);
-  EXPECT_EQ(a.width_px, b.width_px);
-  EXPECT_EQ(a.height_px, b.height_px);
-}
-
 void ExpectSameRig(const RigFile& a, const RigFile& b) {
-  ExpectSameMirror(a.rig.lower_mirror, b.rig.lower_mirror);
-  ExpectSameMirror(a.rig.upper_mirror, b.rig.upper_mirror);
   EXPECT_EQ(a.rig.lower_focal_height_cm, b.rig.lower_focal_height_cm);
   EXPECT_EQ(a.rig.upper_focal_height_cm, b.rig.upper_focal_height_cm);
   EXPECT_EQ(a.rig.lower_mount, b.rig.lower_mount);
@@ -57,8 +43,11 @@ void ExpectSameRig(const RigFile& a, const RigFile& b) {
   EXPECT_EQ(a.vehicle.length_cm, b.vehicle.length_cm);
   EXPECT_EQ(a.vehicle.width_cm, b.vehicle.width_cm);
   EXPECT_EQ(a.vehicle.height_cm, b.vehicle.height_cm);
-  EXPECT_EQ(a.vehicle.wheel_diameter_cm, b.vehicle.wheel_diameter_cm);
-  EXPECT_EQ(a.drift.coeffs, b.drift.coeffs);
+  EXPECT_EQ(a.odometer.wheels.wheel_diameter_cm, b.odometer.wheels.wheel_diameter_cm);
+  EXPECT_EQ(a.odometer.wheels.wheel_base_cm, b.odometer.wheels.wheel_base_cm);
+  EXPECT_EQ(a.odometer.wheels.ticks_per_rev, b.odometer.wheels.ticks_per_rev);
+  EXPECT_EQ(a.odometer.wheels.distance_scale, b.odometer.wheels.distance_scale);
+  EXPECT_EQ(a.odometer.drift.coeffs, b.odometer.drift.coeffs);
   EXPECT_NEAR(a.rig.lower_yaw_rad, b.rig.lower_yaw_rad, 1e-15);
   EXPECT_NEAR(a.rig.upper_yaw_rad, b.rig.upper_yaw_rad, 1e-15);
   EXPECT_EQ(a.lower_table.has_value(), b.lower_table.has_value());
@@ -78,13 +67,14 @@ void ExpectTablesClose(const camera::PanoTable& a, const camera::PanoTable& b) {
 
 RigFile SampleRig() {
   RigFile file;
-  file.rig.lower_mirror.focal_px = 395.5;
-  file.rig.upper_mirror.center_px = {321.25, 238.0};
   file.rig.upper_focal_height_cm = 57.3;
   file.rig.l_bias_cm = -2.5;
   file.rig.upper_yaw_rad = 0.25;
-  file.vehicle.wheel_diameter_cm = 18.5;
-  file.drift.coeffs = {0.0, -0.002, 0.0004, -1.4e-6};
+  file.odometer.wheels.wheel_diameter_cm = 18.5;
+  file.odometer.wheels.wheel_base_cm = 32.5;
+  file.odometer.wheels.ticks_per_rev = 2048;
+  file.odometer.wheels.distance_scale = 1.004;
+  file.odometer.drift.coeffs = {0.0, -0.002, 0.0004, -1.4e-6};
   file.lower_table = SmallTable(-65, 10);
   file.upper_table = SmallTable(-10, 65);
   return file;
@@ -144,23 +134,24 @@ TEST(RigFile, TablePathIsRelativeToTheRigFile) {
   std::filesystem::create_directories(dir.File("sub/tables"));
   TableFile table{camera::CameraId::kLower, SmallTable(-65, 10), std::nullopt, ""};
   ASSERT_TRUE(WriteTableFile(dir.File("sub/tables/low.json"), table).ok());
-  std::string text = DefaultRigJson();
-  const std::string anchor = "\"focal_height\": 35,";
-  text.replace(text.find(anchor), anchor.size(), anchor + " \"table\": \"tables/low.json\",");
-  Spit(dir.File("sub/rig.json"), text);
+  Json doc = *ParseStrictJson(DefaultRigJson(), "rig.json");
+  doc["cameras"]["lower"]["table"] = "tables/low.json";
+  Spit(dir.File("sub/rig.json"), FormatJson(doc));
   Result<RigFile> r = ReadRigFile(dir.File("sub/rig.json"));
   ASSERT_TRUE(r.ok()) << r.error();
   ASSERT_TRUE(r->lower_table.has_value());
   EXPECT_FALSE(r->upper_table.has_value());
 }
 
-TEST(RigFile, FocalHalfDistanceMayBeOmitted) {
+TEST(RigFile, AMirrorBlockIsRefused) {
+  // A rig file is calibration: the mirror belongs to the hardware (omnihouse.hardware/1).
   Result<Json> doc = ParseStrictJson(DefaultRigJson(), "rig.json");
   ASSERT_TRUE(doc.ok());
-  (*doc)["cameras"]["lower"]["mirror"].erase("c");
+  (*doc)["cameras"]["lower"]["mirror"] = {{"a", 2.8}};
   Result<RigFile> r = ParseRigFile(FormatJson(*doc), "rig.json", "");
-  ASSERT_TRUE(r.ok()) << r.error();
-  EXPECT_DOUBLE_EQ(r->rig.lower_mirror.c_cm, std::hypot(2.8, 2.3));
+  ASSERT_FALSE(r.ok());
+  EXPECT_CONTAINS(r.error(), "rig.json: cameras.lower.mirror: a rig file holds the robot's calibration only");
+  EXPECT_CONTAINS(r.error(), "omnihouse.hardware/1");
 }
 
 TEST(RigFile, WriterRefusesAnInvalidRigAndWritesNothing) {
@@ -188,36 +179,27 @@ TEST(RigFile, BrokenFilesNameTheFileAndTheField) {
       {"format", [](Json& j) { j["format"] = "omnihouse.rig/2"; }, nullptr,
        {": format: expected \"omnihouse.rig/1\", got a string \"omnihouse.rig/2\""}},
       {"units", [](Json& j) { j["units"] = "mm"; }, nullptr, {": units: expected \"cm\""}},
-      {"unknown_key", [](Json& j) { j["cameras"]["lower"]["mirror"]["d"] = 1; }, nullptr,
-       {": cameras.lower.mirror.d: unknown key; expected only a, b, c, focal_px"}},
+      {"unknown_key", [](Json& j) { j["cameras"]["lower"]["d"] = 1; }, nullptr,
+       {": cameras.lower.d: unknown key; expected only mount, focal_height, yaw_deg, table"}},
+      {"wrong_type", [](Json& j) { j["cameras"]["upper"]["focal_height"] = "55"; }, nullptr,
+       {": cameras.upper.focal_height: expected a finite number, got a string \"55\""}},
+      {"overflow", nullptr,
+       [](std::string& t) { Replace(t, "\"focal_height\": 55", "\"focal_height\": 1e999"); },
+       {": cameras.upper.focal_height: expected a finite number, got 1e999"}},
+      {"wheel_base", [](Json& j) { j["vehicle"]["wheel_base"] = -3; }, nullptr, {": vehicle.wheel_base: wheel_base must be positive"}},
+      {"distance_scale", [](Json& j) { j["odometer"]["distance_scale"] = 7; }, nullptr,
+       {": odometer.distance_scale: distance_scale must be in (0.5, 2)"}},
       {"unknown_camera", [](Json& j) { j["cameras"]["middle"] = Json::object(); }, nullptr, {": cameras.middle: unknown key"}},
       {"missing", [](Json& j) { j["vehicle"].erase("length"); }, nullptr,
        {": vehicle.length: expected a finite number, the key is missing"}},
       {"missing_camera", [](Json& j) { j["cameras"].erase("upper"); }, nullptr,
        {": cameras.upper: expected an object, the key is missing"}},
-      {"wrong_type", [](Json& j) { j["cameras"]["upper"]["mirror"]["focal_px"] = "401"; }, nullptr,
-       {": cameras.upper.mirror.focal_px: expected a finite number, got a string \"401\""}},
-      {"overflow", nullptr,
-       [](std::string& t) { Replace(t, "\"focal_px\": 401", "\"focal_px\": 1e999"); },
-       {": cameras.lower.mirror.focal_px: expected a finite number, got 1e999"}},
       {"mount", [](Json& j) { j["cameras"]["lower"]["mount"] = "sideways"; }, nullptr,
        {": cameras.lower.mount: expected one of \"upright\", \"inverted\", got a string \"sideways\""}},
       {"mh2_below_mh1", [](Json& j) { j["cameras"]["upper"]["focal_height"] = 30; }, nullptr,
        {": cameras.upper.focal_height: expected the upper camera's focal point above the lower one's (MH2 > MH1 = 35 cm), got 30"}},
       {"mh1_negative", [](Json& j) { j["cameras"]["lower"]["focal_height"] = -1; }, nullptr,
        {": cameras.lower.focal_height: expected a positive height"}},
-      {"c_inconsistent", [](Json& j) { j["cameras"]["upper"]["mirror"]["c"] = 3.5; }, nullptr,
-       {": cameras.upper.mirror.c: expected sqrt(a^2 + b^2) = 3.6235341863986", "got 3.5"}},
-      {"negative_a", [](Json& j) { j["cameras"]["upper"]["mirror"]["a"] = -2.8; j["cameras"]["upper"]["mirror"].erase("c"); },
-       nullptr, {": cameras.upper.mirror.a: a must be a positive number of cm"}},
-      {"min_elevation_above_rim", [](Json& j) { j["cameras"]["lower"]["mirror"]["min_elevation_deg"] = 60; }, nullptr,
-       {": cameras.lower.mirror.min_elevation_deg: min_elevation must be below the elevation of the mirror's rim"}},
-      {"rim_outside_image", [](Json& j) { j["cameras"]["lower"]["mirror"]["image_size"] = {320, 240}; }, nullptr,
-       {": cameras.lower.mirror: the mirror's rim circle must lie inside the image"}},
-      {"image_size_type", [](Json& j) { j["cameras"]["lower"]["mirror"]["image_size"] = {640.5, 480}; }, nullptr,
-       {": cameras.lower.mirror.image_size[0]: expected a positive integer (px), got the number 640.5"}},
-      {"center_length", [](Json& j) { j["cameras"]["lower"]["mirror"]["center_px"] = {1, 2, 3}; }, nullptr,
-       {": cameras.lower.mirror.center_px: expected the image centre [u0, v0] in px"}},
       {"vehicle", [](Json& j) { j["vehicle"]["width"] = 0; }, nullptr, {": vehicle.width: width must be a positive"}},
       {"drift", [](Json& j) { j["odometer"]["drift_coefficients"] = {1, 2, 3}; }, nullptr,
        {": odometer.drift_coefficients: expected the drift curve's [a0, a1, a2, a3]"}},

@@ -4,6 +4,7 @@
 #include <array>
 #include <cerrno>
 #include <cstdio>
+#include <cmath>
 #include <cstring>
 #include <exception>
 #include <filesystem>
@@ -131,6 +132,27 @@ void ReadCommand(ObjectFields& f, navigation::Command* out) {
   f.Finish();
 }
 
+// "ticks": {"adjust": [l, r], "forward": [l, r], "turn": [l, r]}, each wheel's encoder count in
+// each part of the command.
+void ReadTicks(ObjectFields& f, odometry::CycleTicks* out) {
+  auto pair = [&](std::string_view key, std::int64_t* left, std::int64_t* right) {
+    double v[2] = {0, 0};
+    if (!f.Numbers(key, v, "[left, right] encoder ticks, integers")) return;
+    for (const double x : v) {
+      if (!(x == std::floor(x) && std::abs(x) <= 9.0e15)) {
+        f.Fail(key, "expected [left, right] encoder ticks as integers, got " + FormatNumber(x));
+        return;
+      }
+    }
+    *left = static_cast<std::int64_t>(v[0]);
+    *right = static_cast<std::int64_t>(v[1]);
+  };
+  pair("adjust", &out->adjust_left, &out->adjust_right);
+  pair("forward", &out->forward_left, &out->forward_right);
+  pair("turn", &out->turn_left, &out->turn_right);
+  f.Finish();
+}
+
 void ReadBool(ObjectFields& f, std::string_view key, bool* out) {
   const Json* v = f.Get(key, "true or false");
   if (v == nullptr) return;
@@ -214,6 +236,8 @@ Result<CycleRecord> ParseCycleLine(std::string_view line, const std::string& fil
   ReadDistances(distances, &r.distances);
   ObjectFields command = root.Object("command");
   ReadCommand(command, &r.command);
+  ObjectFields ticks = root.Object("ticks");
+  ReadTicks(ticks, &r.ticks);
   ReadBool(root, "bumped", &r.bumped);
   ReadStop(root, &r.stop);
   ReadImageNames(root, &r);
@@ -332,6 +356,10 @@ Json CycleJson(const CycleRecord& r) {
   j["command"]["adjust_deg"] = FileDegreesFromRadians(r.command.adjust_rad);
   j["command"]["forward"] = r.command.forward_cm;
   j["command"]["turn_deg"] = FileDegreesFromRadians(r.command.turn_rad);
+  const odometry::CycleTicks& t = r.ticks;
+  j["ticks"] = {{"adjust", {t.adjust_left, t.adjust_right}},
+                {"forward", {t.forward_left, t.forward_right}},
+                {"turn", {t.turn_left, t.turn_right}}};
   j["bumped"] = r.bumped;
   j["stop"] = navigation::StopReasonName(r.stop);
   if (!r.lower_image.empty()) j["lower_image"] = r.lower_image;

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-// The recorded survey session, `omnihouse.session/1` (docs/formats.md; DESIGN.md, "session/"): a
+// The recorded survey session, `omnihouse.session/2` (docs/formats.md; DESIGN.md, "session/"): a
 // folder holding everything the robot saw and did, written while it drives so that a crash loses
 // at most the cycle in flight and a survey can be resumed or replayed offline.
 //
@@ -25,7 +25,7 @@
 namespace omnihouse::io {
 
 // The format tag of session.json.
-inline constexpr std::string_view kSessionFormat = "omnihouse.session/1";
+inline constexpr std::string_view kSessionFormat = "omnihouse.session/2";
 
 // A session as ReadSession finds it.
 struct Session {

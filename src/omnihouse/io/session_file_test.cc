@@ -214,7 +214,7 @@ TEST(SessionFile, FolderLayout) {
   const std::string text = Slurp(dir + "/cycles.jsonl");
   EXPECT_EQ(Lines(text).size(), 2u);
   EXPECT_EQ(text.back(), '\n');
-  EXPECT_CONTAINS(Slurp(dir + "/session.json"), "\"format\": \"omnihouse.session/1\"");
+  EXPECT_CONTAINS(Slurp(dir + "/session.json"), "\"format\": \"omnihouse.session/2\"");
   // No temporary image left behind.
   for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(dir) / "images")) {
     EXPECT_EQ(entry.path().string().find(".tmp"), std::string::npos) << entry.path();
@@ -519,9 +519,9 @@ TEST(SessionFile, MissingOrBrokenHeaderAndRig) {
   std::filesystem::remove(dir + "/session.json");
   expect_error(dir + "/session.json: cannot read the file");
   std::string text = header;
-  Replace(text, "omnihouse.session/1", "omnihouse.session/2");
+  Replace(text, "omnihouse.session/2", "omnihouse.session/1");
   Spit(dir + "/session.json", text);
-  expect_error(dir + "/session.json: format: expected \"omnihouse.session/1\", got a string \"omnihouse.session/2\"");
+  expect_error(dir + "/session.json: format: expected \"omnihouse.session/2\", got a string \"omnihouse.session/1\"");
   text = header;
   Replace(text, "\"cycles\": \"cycles.jsonl\"", "\"cycles\": \"cycles.jsonl\", \"extra\": 1");
   Spit(dir + "/session.json", text);
@@ -601,6 +601,11 @@ std::vector<CycleRecord> HandMadeCycles() {
   cycles[1].command = {0.0, 25.5, -std::numbers::pi / 2};
   cycles[2].command = {-1.25 * kDeg, 0.0, std::numbers::pi / 2};
   cycles[3].command = {0.5 * kDeg, 40.0, 0.0};
+  // What the encoders counted in each part (a bump cut the last move short).
+  cycles[0].ticks = {-170, 171, 9624, 9627, 0, 0};
+  cycles[1].ticks = {0, 0, 8181, 8180, 26650, -26655};
+  cycles[2].ticks = {106, -107, 0, 0, -26652, 26649};
+  cycles[3].ticks = {-42, 43, 4100, 4096, 0, 0};
   cycles[3].bumped = true;
   cycles[3].stop = StopReason::kCollision;
   return cycles;
@@ -625,12 +630,9 @@ TEST(RecordedSession, ReplaysCapturesAndMotionsInOrder) {
   const Session session = WriteAndRead(tmp.File("s"), cycles);
   RecordedCameraPair cameras(session);
   RecordedVehicle vehicle(session);
-  // The simulator's odometer, driven by the same commands, is what the replay must reproduce.
-  sim::SimulatedVehicleOptions options;
-  options.slip = false;
-  sim::SimulatedVehicle simulated(omnihouse::testing::SharedBox(), options);
-
-  EXPECT_EQ(vehicle.Odometry().translation, Eigen::Vector2d::Zero());
+  // The encoders count, part by part, what the record logged.
+  robot::WheelTicks expected;
+  EXPECT_EQ(vehicle.Odometry(), expected);
   for (const CycleRecord& c : cycles) {
     SCOPED_TRACE("cycle " + std::to_string(c.cycle));
     for (int f = 0; f < c.capture_failures; ++f) EXPECT_FALSE(cameras.Capture().has_value());
@@ -641,24 +643,26 @@ TEST(RecordedSession, ReplaysCapturesAndMotionsInOrder) {
     EXPECT_EQ(pair->timestamp_s, c.timestamp_s);
     // The survey loop: the command's non-zero parts in order, and a zero move it may issue.
     std::vector<robot::MotionStatus> status;
+    const odometry::CycleTicks& t = c.ticks;
     if (c.command.adjust_rad != 0) {
       status.push_back(vehicle.Turn(c.command.adjust_rad));
-      simulated.Turn(c.command.adjust_rad);
+      expected = {expected.left + t.adjust_left, expected.right + t.adjust_right};
+      EXPECT_EQ(vehicle.Odometry(), expected);
     }
     if (c.command.forward_cm != 0) {
       status.push_back(vehicle.MoveForward(c.command.forward_cm));
-      simulated.MoveForward(c.command.forward_cm);
+      expected = {expected.left + t.forward_left, expected.right + t.forward_right};
+      EXPECT_EQ(vehicle.Odometry(), expected);
     } else {
       EXPECT_FALSE(vehicle.MoveForward(0.0).bumped);
-      simulated.MoveForward(0.0);
+      EXPECT_EQ(vehicle.Odometry(), expected);  // a zero move counts nothing
     }
     if (c.command.turn_rad != 0) {
       status.push_back(vehicle.Turn(c.command.turn_rad));
-      simulated.Turn(c.command.turn_rad);
+      expected = {expected.left + t.turn_left, expected.right + t.turn_right};
     }
     for (size_t i = 0; i < status.size(); ++i) EXPECT_EQ(status[i].bumped, c.bumped && i + 1 == status.size()) << i;
-    EXPECT_EQ(vehicle.Odometry().translation, simulated.Odometry().translation);
-    EXPECT_EQ(vehicle.Odometry().rotation_rad, simulated.Odometry().rotation_rad);
+    EXPECT_EQ(vehicle.Odometry(), expected);
   }
   EXPECT_TRUE(vehicle.problem().empty()) << vehicle.problem();
   EXPECT_TRUE(vehicle.finished());
@@ -673,11 +677,11 @@ TEST(RecordedSession, DivergenceIsReportedAndStopsTheSurvey) {
     RecordedVehicle vehicle(cycles);
     EXPECT_FALSE(vehicle.Turn(2.0 * kDeg).bumped);
     EXPECT_FALSE(vehicle.MoveForward(30.0 + 0.5e-9).bumped);  // within the tolerance
-    const geometry::Pose2 before = vehicle.Odometry();
+    const robot::WheelTicks before = vehicle.Odometry();
     EXPECT_TRUE(vehicle.MoveForward(25.4).bumped);
     EXPECT_EQ(vehicle.problem(), "cycle 1: expected MoveForward(25.5 cm) (the command's forward_cm), got MoveForward(25.4 cm)");
     EXPECT_TRUE(vehicle.MoveForward(25.5).bumped);  // stays stopped
-    EXPECT_EQ(vehicle.Odometry().translation, before.translation);
+    EXPECT_EQ(vehicle.Odometry(), before);
     EXPECT_CONTAINS(vehicle.problem(), "cycle 1:");
   }
   {

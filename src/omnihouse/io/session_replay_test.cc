@@ -19,7 +19,9 @@ namespace {
 
 TEST(SessionReplay, GivesTheSameWallDataToTheLastBit) {
   testing::TempDir tmp;
-  const auto calibrated = omnihouse::testing::CalibrateRigFromScene();
+  // The default (imperfect) unit, calibrated as `omnihouse survey` calibrates it.
+  const sim::Hardware unit = sim::DefaultHardware();
+  const auto calibrated = omnihouse::testing::CalibrateRigFromScene(unit);
   ASSERT_TRUE(calibrated);
   RigFile calibration;
   calibration.rig = calibrated->rig;
@@ -35,8 +37,10 @@ TEST(SessionReplay, GivesTheSameWallDataToTheLastBit) {
 
   // Record: the box room, dropping some frames so that re-captures are replayed too.
   const sim::Room room = omnihouse::testing::SharedBox();
-  sim::SimulatedVehicle vehicle(room, sim::SimulatedVehicleOptions{});
-  const sim::Renderer renderer(camera::Rig(camera::RigOptions{}), sim::RenderOptions{});
+  sim::SimulatedVehicleOptions vehicle_options;
+  vehicle_options.hardware = unit.vehicle;
+  sim::SimulatedVehicle vehicle(room, vehicle_options);
+  const sim::Renderer renderer(unit, sim::RenderOptions{});
   sim::SimulatedCameraPairOptions camera_options;
   camera_options.drop_probability = 0.1;
   sim::SimulatedCameraPair cameras(renderer, room, vehicle, camera_options);

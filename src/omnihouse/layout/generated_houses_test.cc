@@ -37,7 +37,7 @@ TEST(GeneratedHouses, MeetIssue5Targets) {
       ASSERT_TRUE(room.ok()) << room.error();
       const std::string what = "seed " + std::to_string(seed) + ", " + std::to_string(walls) + " walls";
       const auto t0 = std::chrono::steady_clock::now();
-      const testing::SimulatedHouse h = testing::RunSimulatedHouse(*room, seed, {}, survey);
+      const testing::SimulatedHouse h = testing::RunIdealUnitHouse(*room, seed, {}, survey);
       const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       ASSERT_EQ(h.survey.summary.stop, navigation::StopReason::kBackAtStart) << what;
       ASSERT_TRUE(h.thesis && h.joint) << what;

@@ -592,6 +592,10 @@ HouseLayoutResult DetectHouseLayout(const FloorLayout& floor, const std::vector<
   }
   for (size_t j = 0; j < out.combined_lower.size(); ++j)
     if (!used[j]) out.openings.push_back(FromObject(out.combined_lower[j], OpeningEstimate::Type::kWindow));
+  // No opening without an extent: a window whose fused bottom (lower camera) reaches its top (upper
+  // camera) was two objects that do not belong together, not a window (layout.json requires top >
+  // bottom and width > 0).
+  std::erase_if(out.openings, [](const OpeningEstimate& e) { return !(e.top_cm > e.bottom_cm && e.width_cm > 0); });
   std::stable_sort(out.openings.begin(), out.openings.end(), [](const OpeningEstimate& a, const OpeningEstimate& b) {
     return a.wall != b.wall ? a.wall < b.wall : a.offset_cm < b.offset_cm;
   });

@@ -101,7 +101,7 @@ struct HouseLayoutResult {
   int mopboard_columns = 0;
   std::vector<WallObject> individual_lower, individual_upper;  // step 4, per image
   std::vector<WallObject> combined_lower, combined_upper;      // step 4, combined
-  std::vector<OpeningEstimate> openings;                       // step 5, by wall then offset
+  std::vector<OpeningEstimate> openings;                       // step 5, by wall then offset; each top > bottom, width > 0
 };
 
 // Precondition: options.Check() is empty. Stops without images are skipped.

@@ -56,7 +56,7 @@ TEST(HouseLayout, DoorsWindowsCeilingAndMopboardOfTheSharedRooms) {
   for (const sim::Room& room : {testing::SharedBox(), testing::SharedLRoom(), testing::SharedThesisLab()}) {
     for (unsigned seed = 1; seed <= 3; ++seed) {
       const std::string what = room.name + " seed " + std::to_string(seed);
-      const testing::SimulatedHouse h = testing::RunSimulatedHouse(room, seed);
+      const testing::SimulatedHouse h = testing::RunIdealUnitHouse(room, seed);
       ASSERT_TRUE(h.joint) << what;
       const eval::AccuracyReport a = eval::Evaluate(room, h.layout);
       ASSERT_TRUE(a.walls_matched) << what;
@@ -108,7 +108,7 @@ TEST(HouseLayout, DoorUnderALampLitWallBelowABlurredCeilingEdge) {
   room.ceiling_height_cm = 297;
   room.openings = {{sim::Opening::Type::kDoor, 3, 20, 92, 0, 209}};
   room.start = {678, 105, 270 * kDeg};
-  const testing::SimulatedHouse h = testing::RunSimulatedHouse(room, 246);
+  const testing::SimulatedHouse h = testing::RunIdealUnitHouse(room, 246);
   ASSERT_TRUE(h.joint);
   const eval::AccuracyReport a = eval::Evaluate(room, h.layout);
   ASSERT_TRUE(a.walls_matched);

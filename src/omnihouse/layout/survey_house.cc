@@ -9,7 +9,7 @@ namespace omnihouse::layout {
 
 Result<SurveyHouse> BuildSurveyHouse(const std::vector<std::vector<Eigen::Vector2d>>& wall_data,
                                      const std::vector<navigation::CycleRecord>& cycles,
-                                     std::vector<robot::ImagePair> images, const odometry::DriftCurve& drift,
+                                     std::vector<robot::ImagePair> images, const odometry::Odometer& odometer,
                                      double l_bias_cm, bool refine_jointly, const std::optional<RigViews>& views,
                                      const HouseLayoutOptions& options) {
   SurveyHouse out;
@@ -19,7 +19,7 @@ Result<SurveyHouse> BuildSurveyHouse(const std::vector<std::vector<Eigen::Vector
   out.layout = out.thesis;
   std::vector<geometry::Pose2> poses;  // empty: the records' own poses (Alg. 5.1)
   if (refine_jointly) {
-    const SurveyStops in = StopsFromCycles(cycles, drift, l_bias_cm);
+    const SurveyStops in = StopsFromCycles(cycles, odometer, l_bias_cm);
     out.joint = JointRefine(out.thesis, in.stops, in.motions);
     if (!out.joint) return Result<SurveyHouse>::Error("the joint refinement of the floor layout failed");
     out.layout = out.joint->layout;

@@ -32,7 +32,7 @@ struct SurveyHouse {
 // found", "the joint refinement of the floor layout failed".
 Result<SurveyHouse> BuildSurveyHouse(const std::vector<std::vector<Eigen::Vector2d>>& wall_data,
                                      const std::vector<navigation::CycleRecord>& cycles,
-                                     std::vector<robot::ImagePair> images, const odometry::DriftCurve& drift,
+                                     std::vector<robot::ImagePair> images, const odometry::Odometer& odometer,
                                      double l_bias_cm, bool refine_jointly, const std::optional<RigViews>& views,
                                      const HouseLayoutOptions& options = {});
 

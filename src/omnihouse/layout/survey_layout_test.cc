@@ -44,13 +44,13 @@ TEST(SurveyLayout, ThesisAndJointOptimizersOnTheSharedRooms) {
   for (const sim::Room& room : {testing::SharedBox(), testing::SharedLRoom(), testing::SharedThesisLab()}) {
     for (unsigned seed = 1; seed <= 3; ++seed) {
       std::vector<navigation::CycleRecord> cycles;
-      const testing::SimulatedSurvey s = testing::RunSimulatedSurvey(
+      const testing::SimulatedSurvey s = testing::RunIdealUnitSurvey(
           room, seed, navigation::SurveyOptions{},
           [&](const navigation::CycleRecord& r, const geometry::Pose2&, const sim::SimulatedVehicle&) { cycles.push_back(r); });
       ASSERT_EQ(s.summary.walls, room.wall_count());
       const auto thesis = ThesisFloorLayout(s.summary.wall_data);
       ASSERT_TRUE(thesis);
-      const SurveyStops in = StopsFromCycles(cycles, odometry::ThesisDriftCurve(), camera::RigOptions{}.l_bias_cm);
+      const SurveyStops in = StopsFromCycles(cycles, odometry::Odometer{}, camera::RigOptions{}.l_bias_cm);
       const auto joint = JointRefine(*thesis, in.stops, in.motions);
       ASSERT_TRUE(joint);
       const Widths t = Errors(room, *thesis), j = Errors(room, joint->layout);

@@ -6,6 +6,7 @@ omnihouse_add_library(navigation
     wall_following.cc
     survey.cc
     survey_record.cc
+    drift_calibration.cc
   PUBLIC_DEPS omnihouse_geometry omnihouse_camera omnihouse_odometry omnihouse_vision Eigen3::Eigen ${OpenCV_LIBS}
 )
 omnihouse_add_test(navigation corner_classifier_test)

@@ -65,7 +65,7 @@ Outcome SurveyRoom(const sim::Room& room, std::uint32_t seed, bool log_cycles) {
                 t.rotation_rad * 57.2958);
   };
   Outcome o;
-  o.survey = testing::RunSimulatedSurvey(room, seed, options, log);
+  o.survey = testing::RunIdealUnitSurvey(room, seed, options, log);
   const SurveySummary& s = o.survey.summary;
   const int n = room.wall_count();
   if (log_cycles)

@@ -26,7 +26,7 @@
 #include "omnihouse/navigation/perception.h"
 #include "omnihouse/sim/renderer.h"
 #include "omnihouse/sim/room.h"
-#include "omnihouse/testing/calibrated_rig.h"
+#include "omnihouse/testing/simulated_survey.h"
 #include "omnihouse/testing/shared_rooms.h"
 
 namespace omnihouse::navigation {
@@ -41,8 +41,7 @@ constexpr double kMaxRangeCm = 250.0;  // points scored: within this of the mast
 constexpr double kOutlierCm = 10.0;
 
 const testing::CalibratedRig& Calibrated() {
-  static const testing::CalibratedRig rig = *testing::CalibrateRigFromScene();
-  return rig;
+  return testing::IdealUnitCalibratedRig();
 }
 
 geometry::Pose2 PoseWithMastAt(double l_bias_cm, const Vector2d& mast, double heading_rad) {
@@ -117,8 +116,8 @@ TEST(Perception, ImprovedBeatsThesisAlg41And42OnFloorPointsAgainstTheTrueWalls) 
   thesis_detector.thesis_mode = true;
   thesis_detector.threshold = kThesisThreshold;
 
-  const camera::Rig true_rig{camera::RigOptions{}};
-  const sim::Renderer renderer(true_rig, sim::RenderOptions{});  // default: noise on
+  const camera::Rig true_rig{camera::RigOptions{}};  // the ideal unit's geometry
+  const sim::Renderer renderer(sim::IdealHardware(), sim::RenderOptions{});  // default: noise on
   const double l_bias = cal.rig.l_bias_cm;
   Stats thesis, better;
   std::uint64_t seed = 1;
@@ -173,9 +172,9 @@ TEST(BodyMask, CoversTheRenderedBody) {
   const camera::Rig true_rig{camera::RigOptions{}};
   sim::RenderOptions ro;
   ro.noise = false;
-  const sim::Renderer with_robot(true_rig, ro);
+  const sim::Renderer with_robot(sim::IdealHardware(), ro);
   ro.robot.visible = false;
-  const sim::Renderer without_robot(true_rig, ro);
+  const sim::Renderer without_robot(sim::IdealHardware(), ro);
   const cv::Mat& disc = with_robot.MirrorMask(camera::CameraId::kLower);
   for (const SurveyPose& sp : {kPoses[0], kPoses[5]}) {
     sim::Room room = sp.room();

@@ -26,6 +26,7 @@ double ModQuarter(double a) {
 
 std::string SurveyOptions::Check() const {
   if (std::string e = following.Check(); !e.empty()) return "following: " + e;
+  if (std::string e = odometer.wheels.Check(); !e.empty()) return "odometer: " + e;
   if (capture_retries < 0) return "capture_retries must be >= 0";
   if (max_cycles < 1) return "max_cycles must be >= 1";
   if (manhattan_min_points < 2 || !(manhattan_max_deg > 0))
@@ -56,7 +57,7 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
   r.cycle = state_.cycle;
   r.wall_index = state_.wall_index;
   r.pose = state_.pose;
-  r.odometry = vehicle.Odometry();
+  r.odometry = state_.odometry;
   *images = robot::ImagePair{};
   if (done()) return r;
   ++state_.cycle;
@@ -134,30 +135,37 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
   c.forward_cm = d.forward_cm;
   c.turn_rad = d.turn_rad;
 
-  // Act, keeping the corrected pose (3.35)-(3.36) of every motion.
-  auto turn = [&](double a) {
-    if (a == 0.0 || r.bumped) return;
-    r.bumped = vehicle.Turn(a).bumped;
-    state_.pose = geometry::GcsFromVehicle(state_.pose.translation.x(), state_.pose.translation.y(),
-                                           geometry::HeadingRad(state_.pose) + a);
+  // Act, counting what the encoders measured in each part of the command.
+  auto measure = [&](auto&& motion, std::int64_t* left, std::int64_t* right) {
+    const robot::WheelTicks before = vehicle.Odometry();
+    r.bumped = motion().bumped;
+    const robot::WheelTicks moved = vehicle.Odometry() - before;
+    *left = moved.left;
+    *right = moved.right;
   };
   // After a contact the rest of the command is not executed, and the record says so (a replay
   // must issue exactly what the robot did).
-  turn(c.adjust_rad);
+  odometry::CycleTicks& t = r.ticks;
+  if (c.adjust_rad != 0.0) measure([&] { return vehicle.Turn(c.adjust_rad); }, &t.adjust_left, &t.adjust_right);
   if (r.bumped) c.forward_cm = 0.0;
   if (c.forward_cm > 0.0) {
-    r.bumped = vehicle.MoveForward(c.forward_cm).bumped;
-    state_.pose = odometry::CorrectedPose(state_.pose, c.forward_cm, options_.drift);
+    measure([&] { return vehicle.MoveForward(c.forward_cm); }, &t.forward_left, &t.forward_right);
     state_.distance_cm += c.forward_cm;
   }
   if (r.bumped) c.turn_rad = 0.0;
   if (c.turn_rad != 0.0) {
-    turn(c.turn_rad);
+    measure([&] { return vehicle.Turn(c.turn_rad); }, &t.turn_left, &t.turn_right);
     state_.net_turn_rad += c.turn_rad;
     ++state_.wall_index;
     state_.wall_data.emplace_back();
     state_.control.after_left_turn = c.turn_rad > 0;
   }
+  // The corrected pose (3.35)-(3.36) from the measured motion, as Stage 2 computes it.
+  state_.pose = state_.pose * odometry::CorrectedCycleMotion(t, options_.odometer).relative;
+  const odometry::WheelModel& wheels = options_.odometer.wheels;
+  state_.odometry = state_.odometry * odometry::MeasuredMotion(t.adjust_left, t.adjust_right, wheels) *
+                    odometry::MeasuredMotion(t.forward_left, t.forward_right, wheels) *
+                    odometry::MeasuredMotion(t.turn_left, t.turn_right, wheels);
 
   if (r.bumped) state_.stop = StopReason::kCollision;
   else if (near_start) state_.stop = StopReason::kBackAtStart;

@@ -19,7 +19,7 @@
 #include "omnihouse/navigation/perception.h"
 #include "omnihouse/navigation/survey_record.h"
 #include "omnihouse/navigation/wall_following.h"
-#include "omnihouse/odometry/drift.h"
+#include "omnihouse/odometry/wheel_odometry.h"
 #include "omnihouse/robot/omni_camera_pair.h"
 #include "omnihouse/robot/vehicle.h"
 
@@ -27,7 +27,9 @@ namespace omnihouse::navigation {
 
 struct SurveyOptions {
   WallFollowingOptions following;
-  odometry::DriftCurve drift = odometry::ThesisDriftCurve();  // the calibrated odometer (3.34)
+  // The robot's odometer as calibrated: its wheel model turns the encoders' ticks into motion, its
+  // drift curve (3.34) adds what the encoders cannot see.
+  odometry::Odometer odometer;
   int capture_retries = 3;          // failed captures re-tried per cycle before giving up
   int max_cycles = 2000;            // a budget: a survey that has not closed its loop by then stops
   // Back at the start: after a net turn of 360 degrees, within this lateral distance of the start
@@ -49,6 +51,7 @@ struct SurveyOptions {
 struct SurveyState {
   int cycle = 0;
   geometry::Pose2 pose;             // corrected, GCS from VCS
+  geometry::Pose2 odometry;         // the encoders' motion integrated, uncorrected, GCS from VCS
   int wall_index = 0;               // advances at every 90-degree turn
   double net_turn_rad = 0.0;        // of the 90-degree turns, counter-clockwise positive
   double distance_cm = 0.0;         // driven forward

@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 
 #include "omnihouse/geometry/pose2.h"
+#include "omnihouse/odometry/wheel_odometry.h"
 #include "omnihouse/vision/mopboard_detector.h"
 
 namespace omnihouse::navigation {
@@ -52,13 +53,14 @@ struct CycleRecord {
   int cycle = 0;                 // 0-based
   int capture_failures = 0;      // failed captures before the pair of this cycle (re-captured)
   double timestamp_s = 0.0;      // of the image pair
-  geometry::Pose2 odometry;      // the vehicle's own odometer (raw), GCS from VCS, at the capture
+  geometry::Pose2 odometry;      // the encoders' motion integrated (raw, uncorrected), GCS from VCS, at the capture
   geometry::Pose2 pose;          // the corrected pose (3.35)-(3.36), GCS from VCS, at the capture
   int wall_index = 0;            // WallData_index the left wall's points went to
   std::vector<FloorPoint> points;        // every detected edge point of the lower image, scan order
   std::vector<int> left_wall_points;     // indices into points: S_L', added to WallData_index
   WallDistances distances;
   Command command;
+  odometry::CycleTicks ticks;    // what the encoders counted in each part of the command
   bool bumped = false;           // the command's motion reported a contact
   StopReason stop = StopReason::kNone;   // set on the last cycle
   // The image pair's file names, relative to the session folder (set by the session writer).

@@ -9,7 +9,7 @@
 
 #include "omnihouse/navigation/survey.h"
 #include "omnihouse/sim/renderer.h"
-#include "omnihouse/testing/calibrated_rig.h"
+#include "omnihouse/testing/simulated_survey.h"
 #include "omnihouse/testing/shared_rooms.h"
 
 namespace omnihouse::navigation {
@@ -20,7 +20,7 @@ class CountingVehicle : public robot::Vehicle {
  public:
   robot::MotionStatus MoveForward(double) override { return {++motions > bump_after}; }
   robot::MotionStatus Turn(double) override { return {++motions > bump_after}; }
-  geometry::Pose2 Odometry() const override { return geometry::Pose2::Identity(); }
+  robot::WheelTicks Odometry() const override { return {}; }
   int motions = 0;
   int bump_after = 1 << 30;
 };
@@ -45,7 +45,7 @@ class FlatCameras : public robot::OmniCameraPair {
 };
 
 const Perception& TestPerception() {
-  static const testing::CalibratedRig rig = *testing::CalibrateRigFromScene();
+  const testing::CalibratedRig& rig = testing::IdealUnitCalibratedRig();
   static const Perception perception(rig.lower_table, rig.rig, BodyBox{}, PerceptionOptions{});
   return perception;
 }
@@ -95,7 +95,7 @@ class FixedCameras : public robot::OmniCameraPair {
 
 TEST(SurveySafety, NeverDrivesOnAfterAContact) {
   const sim::Room room = testing::SharedBox();
-  const sim::Renderer renderer(camera::Rig(camera::RigOptions{}), sim::RenderOptions{});
+  const sim::Renderer renderer(sim::IdealHardware(), sim::RenderOptions{});
   const auto rendered = renderer.Render(room, geometry::GcsFromVehicle(room.start.x_cm, room.start.y_cm, room.start.heading_rad));
   robot::ImagePair pair;
   pair.lower = rendered.lower;

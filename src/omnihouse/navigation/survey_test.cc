@@ -21,7 +21,7 @@ namespace {
 
 // Surveys the room with seed 1 and prints what it found (DIAG=1: the pose error of every cycle).
 testing::SimulatedSurvey SurveyRoom(const sim::Room& room) {
-  const testing::SimulatedSurvey o = testing::RunSimulatedSurvey(
+  const testing::SimulatedSurvey o = testing::RunIdealUnitSurvey(
       room, 1, SurveyOptions{}, [](const CycleRecord& r, const geometry::Pose2& truth, const sim::SimulatedVehicle&) {
         if (std::getenv("DIAG"))
           std::printf("  cycle %d: pose error %.2f cm, heading error %.3f deg\n", r.cycle,
@@ -71,8 +71,8 @@ TEST(SurveyTest, ThesisPerceptionClosesTheLoopWithLessAccurateWallData) {
   thesis.detector.threshold = 120;
   thesis.lookup = camera::LookupMethod::kNearestEntry;
   for (const sim::Room& room : {testing::SharedBox(), testing::SharedLRoom(), testing::SharedThesisLab()}) {
-    const testing::SimulatedSurvey t = testing::RunSimulatedSurvey(room, 1, SurveyOptions{}, nullptr, thesis);
-    const testing::SimulatedSurvey i = testing::RunSimulatedSurvey(room, 1);
+    const testing::SimulatedSurvey t = testing::RunIdealUnitSurvey(room, 1, SurveyOptions{}, nullptr, thesis);
+    const testing::SimulatedSurvey i = testing::RunIdealUnitSurvey(room, 1);
     const double rms_t = testing::OverallRmsCm(t.walls), rms_i = testing::OverallRmsCm(i.walls);
     std::printf("%s: WallData RMS %.2f cm with the thesis' perception, %.2f cm improved\n", room.name.c_str(), rms_t, rms_i);
     EXPECT_EQ(t.summary.stop, StopReason::kBackAtStart) << room.name;

@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: MIT
 omnihouse_add_library(sim
   SOURCES
+    hardware.cc
     calibration_object.cc
     room.cc
     room_generator.cc
@@ -11,6 +12,7 @@ omnihouse_add_library(sim
   PUBLIC_DEPS omnihouse_camera omnihouse_odometry omnihouse_robot omnihouse_geometry
   PRIVATE_DEPS ${OpenCV_LIBS}
 )
+omnihouse_add_test(sim hardware_test)
 omnihouse_add_test(sim calibration_object_test)
 omnihouse_add_test(sim simulated_vehicle_test)
 omnihouse_add_test(sim room_test)

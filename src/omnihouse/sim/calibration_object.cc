@@ -8,9 +8,14 @@
 
 namespace omnihouse::sim {
 
-CalibrationObservation ObserveCalibrationObject(const camera::Rig& rig, camera::CameraId id,
+CalibrationObservation ObserveCalibrationObject(const Hardware& hardware, camera::CameraId id,
                                                 const CalibrationObjectOptions& options) {
-  const camera::HyperboloidalMirror mirror(rig.mirror_options(id));
+  const camera::HyperboloidalMirror mirror(hardware.camera(id).TrueMirror());
+  // Only the coaxial part of the unit's geometry: this stand-in places marks in the camera's CCS.
+  camera::RigOptions coaxial;
+  coaxial.lower_focal_height_cm = hardware.lower.focal_height_cm;
+  coaxial.upper_focal_height_cm = hardware.upper.focal_height_cm;
+  const camera::Rig rig(coaxial);
   std::mt19937 rng(options.seed);
   std::normal_distribution<double> noise(0.0, options.pixel_noise_px);
   CalibrationObservation observation;

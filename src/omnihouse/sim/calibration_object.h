@@ -7,6 +7,7 @@
 
 #include "omnihouse/camera/landmark_calibration.h"
 #include "omnihouse/camera/rig.h"
+#include "omnihouse/sim/hardware.h"
 
 namespace omnihouse::sim {
 
@@ -36,7 +37,7 @@ struct CalibrationObservation {
 
 // Until the simulator renders images (a later issue), a mark's pixel is the exact mirror model's
 // projection plus Gaussian noise standing in for detection error.
-CalibrationObservation ObserveCalibrationObject(const camera::Rig& rig, camera::CameraId id,
+CalibrationObservation ObserveCalibrationObject(const Hardware& hardware, camera::CameraId id,
                                                 const CalibrationObjectOptions& options);
 
 }  // namespace omnihouse::sim

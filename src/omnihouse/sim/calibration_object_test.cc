@@ -16,11 +16,12 @@ namespace {
 using camera::CameraId;
 
 TEST(CalibrationObject, MarksLieInTheRoomAndSpanTheFieldOfView) {
-  const camera::Rig rig{camera::RigOptions{}};
+  const camera::Rig rig{camera::RigOptions{}};  // the ideal unit's geometry
+  const Hardware unit = IdealHardware();
   const CalibrationObjectOptions options;
   for (const CameraId id : {CameraId::kLower, CameraId::kUpper}) {
-    const CalibrationObservation seen = ObserveCalibrationObject(rig, id, options);
-    const camera::HyperboloidalMirror mirror(rig.mirror_options(id));
+    const CalibrationObservation seen = ObserveCalibrationObject(unit, id, options);
+    const camera::HyperboloidalMirror mirror(unit.camera(id).TrueMirror());
     EXPECT_EQ(seen.landmarks.size(), 2u + options.poles * options.marks_per_pole);
     double lo = 1e9, hi = -1e9;
     for (const camera::Landmark& l : seen.landmarks) {
@@ -42,9 +43,9 @@ TEST(CalibrationObject, MarksLieInTheRoomAndSpanTheFieldOfView) {
 // The focal pair lies (to the detection noise) on one ray through O_m, so (3.13) from the mast's
 // foot finds the focal height.
 TEST(CalibrationObject, FocalPairFixesTheFocalHeight) {
-  const camera::Rig rig{camera::RigOptions{}};
+  const camera::Rig rig{camera::RigOptions{}};  // the ideal unit's geometry
   for (const CameraId id : {CameraId::kLower, CameraId::kUpper}) {
-    const CalibrationObservation seen = ObserveCalibrationObject(rig, id, CalibrationObjectOptions{});
+    const CalibrationObservation seen = ObserveCalibrationObject(IdealHardware(), id, CalibrationObjectOptions{});
     ASSERT_EQ(seen.focal_pair[0], seen.landmarks[0].id);
     ASSERT_EQ(seen.focal_pair[1], seen.landmarks[1].id);
     const double lift = seen.focal_height_above_reference_cm;
@@ -72,15 +73,14 @@ namespace {
 // known positions seen through the exact mirror and triangulated with the estimated MH_1. This is
 // the floor accuracy the survey can expect from the default calibration object (0.3 px noise).
 TEST(CalibrationObject, FloorAccuracyThroughTheCalibratedLowerCamera) {
-  camera::RigOptions truth;
-  const camera::Rig true_rig(truth);
-  const camera::HyperboloidalMirror mirror(truth.lower_mirror);
+  camera::RigOptions truth;  // the ideal unit's geometry
+  const camera::HyperboloidalMirror mirror(IdealHardware().lower.TrueMirror());
   double worst[3] = {0, 0, 0};
   const double distances[3] = {100, 200, 400};
   for (unsigned seed = 1; seed <= 5; ++seed) {
     CalibrationObjectOptions options;
     options.seed = seed;
-    CalibrationObservation seen = ObserveCalibrationObject(true_rig, camera::CameraId::kLower, options);
+    CalibrationObservation seen = ObserveCalibrationObject(IdealHardware(), camera::CameraId::kLower, options);
     const double lift = seen.focal_height_above_reference_cm;
     const Eigen::Vector3d a = seen.landmarks[0].p_in_ccs_cm, b = seen.landmarks[1].p_in_ccs_cm;
     const double estimated = *camera::FocalPointHeight(a.head<2>().norm(), a.z() + lift, b.head<2>().norm(), b.z() + lift);
@@ -98,7 +98,7 @@ TEST(CalibrationObject, FloorAccuracyThroughTheCalibratedLowerCamera) {
       for (int step = 0; step < 72; ++step) {
         const double az = step * 5 * std::numbers::pi / 180;
         const Eigen::Vector3d p(distances[k] * std::cos(az), distances[k] * std::sin(az), 0);
-        const auto ray = table.Inverse(*mirror.Project(true_rig.CcsFromLocal(camera::CameraId::kLower, p)));
+        const auto ray = table.Inverse(*mirror.Project(camera::Rig(truth).CcsFromLocal(camera::CameraId::kLower, p)));
         ASSERT_TRUE(ray);
         worst[k] = std::max(worst[k], (*rig.FloorPoint(*ray) - p).norm());
       }

@@ -6,6 +6,7 @@
 #include <limits>
 #include <memory>
 #include <numbers>
+#include <random>
 
 #include <Eigen/Dense>
 #include <opencv2/imgproc.hpp>
@@ -84,40 +85,61 @@ CalibrationSceneOptions::CalibrationSceneOptions() {
   render.samples_per_pixel = 9;
 }
 
-std::vector<SceneMark> CalibrationSceneLayout(const camera::Rig& rig, camera::CameraId id,
+std::vector<SceneMark> CalibrationSceneLayout(const Hardware& hardware, camera::CameraId id,
                                               const CalibrationSceneOptions& options) {
-  const camera::HyperboloidalMirror mirror(rig.mirror_options(id));
+  const camera::HyperboloidalMirror mirror(hardware.camera(id).TrueMirror());
+  const Eigen::Isometry3d local_from_ccs = hardware.LocalFromCcs(id);
   const CalibrationObjectOptions& lay = options.layout;
-  const double fh = rig.focal_height_cm(id);
+  const double fh = local_from_ccs.translation().z();
   const double frac = options.mark_radius_fraction, clear = options.floor_clearance_cm;
-  // The farthest horizontal distance of a mark on this CCS ray: the pole, or where the sphere
+  auto direction = [](const camera::Ray& r) {
+    return Eigen::Vector3d(std::cos(r.azimuth_rad) * std::cos(r.elevation_rad),
+                           std::sin(r.azimuth_rad) * std::cos(r.elevation_rad), std::sin(r.elevation_rad));
+  };
+  // The farthest distance from O_m of a mark on this CCS ray: the pole, or where the sphere
   // (radius frac * distance) would touch the floor or the ceiling.
   auto reach = [&](const camera::Ray& ray_in_ccs) {
-    const double rho = rig.LocalRayFromCcs(id, ray_in_ccs).elevation_rad;
-    double d = lay.pole_distance_cm;
-    const double grow = frac / std::cos(rho);
-    if (rho < 0) d = std::min(d, (fh - clear) / (std::tan(-rho) + grow));
-    if (rho > 0) d = std::min(d, (lay.ceiling_height_cm - fh - clear) / (std::tan(rho) + grow));
-    return d;
+    const Eigen::Vector3d d = local_from_ccs.linear() * direction(ray_in_ccs);
+    const double horizontal = d.head<2>().norm();
+    double t = lay.pole_distance_cm / horizontal;
+    if (d.z() < 0) t = std::min(t, (fh - clear) / (-d.z() + frac));
+    if (d.z() > 0) t = std::min(t, (lay.ceiling_height_cm - fh - clear) / (d.z() + frac));
+    return t;
   };
-  auto at = [](const camera::Ray& r, double d) {
-    return Eigen::Vector3d(d * std::cos(r.azimuth_rad), d * std::sin(r.azimuth_rad), d * std::tan(r.elevation_rad));
+  std::mt19937_64 rng(options.layout.seed * 2 + (id == camera::CameraId::kLower ? 0 : 1));
+  auto tape = [&] {
+    Eigen::Vector3d e;
+    for (int k = 0; k < 3; ++k) e[k] = options.tape_error_cm * (2.0 * (static_cast<double>(rng() >> 11) * 0x1.0p-53) - 1.0);
+    return e;
+  };
+  const Eigen::Vector3d object_offset = tape();
+  // The user's view of a measured position: the nominal camera (mount only) at its nominal height.
+  camera::RigOptions nominal_options;
+  const camera::Rig nominal(nominal_options);
+  auto mark = [&](const std::string& name, const Eigen::Vector3d& p_in_ccs, int ray, const Eigen::Vector3d& error) {
+    SceneMark m;
+    m.id = name;
+    m.ray = ray;
+    m.p_true_in_local_cm = local_from_ccs * p_in_ccs;
+    m.p_measured_in_local_cm = m.p_true_in_local_cm + error;
+    m.p_in_ccs_cm = nominal.CcsFromLocal(id, m.p_measured_in_local_cm);
+    return m;
   };
   std::vector<SceneMark> marks;
   const double lo = mirror.min_elevation_rad() + options.elevation_margin_deg * kDeg;
   const double hi = mirror.max_elevation_rad() - options.elevation_margin_deg * kDeg;
-  // The focal pair on a ray halfway between two poles.
+  // The focal pair on a ray halfway between two poles, each mark measured on its own.
   const camera::Ray pair_ray{0.0, lo + 0.5 * (hi - lo)};
-  const Eigen::Vector3d near = at(pair_ray, 0.4 * reach(pair_ray));
-  marks.push_back({"L0", near, lay.poles});
+  const Eigen::Vector3d near = 0.4 * reach(pair_ray) * direction(pair_ray);
+  marks.push_back(mark("L0", near, lay.poles, tape()));
   // Behind it on the ray from the true O_m (the CCS origin) through its true centre.
-  marks.push_back({"L1", near * (reach(pair_ray) / near.head<2>().norm()), lay.poles});
+  marks.push_back(mark("L1", reach(pair_ray) * direction(pair_ray), lay.poles, tape()));
   for (int p = 0; p < lay.poles; ++p) {
     const double theta = (p + 0.5) * 2 * kPi / lay.poles;
     for (int m = 0; m < lay.marks_per_pole; ++m) {
       const double t = (m + (p % 2 == 0 ? 0.0 : 0.5)) / (lay.marks_per_pole - 0.5);
       const camera::Ray ray{theta, lo + std::min(t, 1.0) * (hi - lo)};
-      marks.push_back({"L" + std::to_string(marks.size()), at(ray, reach(ray)), p});
+      marks.push_back(mark("L" + std::to_string(marks.size()), reach(ray) * direction(ray), p, object_offset));
     }
   }
   return marks;
@@ -276,27 +298,28 @@ Identification IdentifyMarks(const std::vector<DetectedBlob>& blobs, const Eigen
 
 namespace {
 
-CalibrationSceneObservation Observe(const Renderer& renderer, const camera::Rig& rig, camera::CameraId id,
+CalibrationSceneObservation Observe(const Renderer& renderer, const Hardware& hardware, camera::CameraId id,
                                     const CalibrationSceneOptions& options) {
-  const std::vector<SceneMark> marks = CalibrationSceneLayout(rig, id, options);
+  const std::vector<SceneMark> marks = CalibrationSceneLayout(hardware, id, options);
   // The mast at the room's centre, the vehicle facing +y.
   const double heading = kPi / 2;
   const Eigen::Vector2d forward(std::cos(heading), std::sin(heading));
-  const Eigen::Vector2d v = -rig.options().l_bias_cm * forward;
+  const Eigen::Vector2d v = -hardware.l_bias_cm * forward;
   const geometry::Pose2 pose = geometry::GcsFromVehicle(v.x(), v.y(), heading);
-  const geometry::Pose2 room_from_local = geometry::GcsFromCcsLocalTransform(pose, rig.options().l_bias_cm);
+  const geometry::Pose2 room_from_local = geometry::GcsFromCcsLocalTransform(pose, hardware.l_bias_cm);
   const Room room = DarkRoom(options, geometry::Pose2{v, 0.0}, heading);
+  const Eigen::Vector3d focal_point = hardware.LocalFromCcs(id).translation();
 
   const int rays = options.layout.poles + 1;
   std::vector<SphereCluster> clusters(rays);
   SphereCluster far_cluster;
   for (size_t k = 0; k < marks.size(); ++k) {
     const SceneMark& m = marks[k];
-    const Eigen::Vector3d p_local = rig.LocalFromCcs(id, m.p_in_ccs_cm);
+    const Eigen::Vector3d& p_local = m.p_true_in_local_cm;
     const Eigen::Vector2d p_room = room_from_local(p_local.head<2>());
     const Eigen::Vector3f c(static_cast<float>(p_room.x()), static_cast<float>(p_room.y()),
                             static_cast<float>(p_local.z()));
-    const float r = static_cast<float>(options.mark_radius_fraction * m.p_in_ccs_cm.norm());
+    const float r = static_cast<float>(options.mark_radius_fraction * (p_local - focal_point).norm());
     (k == 1 ? far_cluster : clusters[m.ray]).Add(c, r, static_cast<float>(options.mark_emission));
   }
   std::vector<const Primitive*> objects;
@@ -305,18 +328,24 @@ CalibrationSceneObservation Observe(const Renderer& renderer, const camera::Rig&
   const std::vector<const Primitive*> far_objects{&far_cluster};
 
   CalibrationSceneObservation result;
-  result.observation.focal_height_above_reference_cm = -rig.CcsFromLocal(id, Eigen::Vector3d::Zero()).z();
   const std::uint64_t seed = options.layout.seed * 4 + (id == camera::CameraId::kLower ? 0 : 2);
   result.image = renderer.Render(room, pose, seed, objects).image(id).clone();
   result.far_mark_image = renderer.Render(room, pose, seed + 1, far_objects).image(id).clone();
 
   // ---- From here on: the images and the measured layout only. ----
+  camera::CameraSightings& sightings = result.sightings;
+  sightings.camera = id;
+  sightings.mount = camera::RigOptions{}.lower_mount;
+  if (id == camera::CameraId::kUpper) sightings.mount = camera::RigOptions{}.upper_mount;
+  sightings.width_px = result.image.cols;
+  sightings.height_px = result.image.rows;
   const auto disc = DetectMirrorDisc(result.image);
   if (!disc) {
     for (const SceneMark& m : marks) result.missing.push_back(m.id);
     return result;
   }
   result.disc = *disc;
+  sightings.center_guess_px = disc->center_px;
   const double gamma = options.render.gamma;  // the camera's, a sensor property
   std::vector<SceneMark> main_marks(marks.begin(), marks.end());
   main_marks.erase(main_marks.begin() + 1);  // L1 is not in the first render
@@ -329,32 +358,65 @@ CalibrationSceneObservation Observe(const Renderer& renderer, const camera::Rig&
   result.missing.insert(result.missing.end(), far.missing.begin(), far.missing.end());
   result.unassigned_blobs = main.unassigned_blobs + far.unassigned_blobs;
 
-  std::vector<camera::Landmark>& out = result.observation.landmarks;
+  auto measured = [&](const camera::Landmark& l) {
+    const auto it = std::find_if(marks.begin(), marks.end(), [&](const SceneMark& m) { return m.id == l.id; });
+    return camera::MarkSighting{l.id, it->p_measured_in_local_cm, l.pixel};
+  };
   const auto l0 = std::find_if(main.landmarks.begin(), main.landmarks.end(), [](const auto& l) { return l.id == "L0"; });
   if (l0 != main.landmarks.end() && !far.landmarks.empty()) {
-    out.push_back(*l0);
-    out.push_back(far.landmarks.front());
-    result.observation.focal_pair = {"L0", "L1"};
-    result.focal_pair_separation_px = (out[0].pixel - out[1].pixel).norm();
+    sightings.marks.push_back(measured(*l0));
+    sightings.marks.push_back(measured(far.landmarks.front()));
+    result.focal_pair_separation_px = (l0->pixel - far.landmarks.front().pixel).norm();
   }
   for (const camera::Landmark& l : main.landmarks)
-    if (l.id != "L0") out.push_back(l);
+    if (l.id != "L0") sightings.marks.push_back(measured(l));
   return result;
 }
 
 }  // namespace
 
-CalibrationSceneObservation ObserveCalibrationScene(const camera::Rig& rig, camera::CameraId id,
+CalibrationSceneObservation ObserveCalibrationScene(const Hardware& hardware, camera::CameraId id,
                                                     const CalibrationSceneOptions& options) {
-  const Renderer renderer(rig, options.render);
-  return Observe(renderer, rig, id, options);
+  const Renderer renderer(hardware, options.render);
+  return Observe(renderer, hardware, id, options);
 }
 
-std::array<CalibrationSceneObservation, 2> ObserveCalibrationScenes(const camera::Rig& rig,
+std::array<CalibrationSceneObservation, 2> ObserveCalibrationScenes(const Hardware& hardware,
                                                                     const CalibrationSceneOptions& options) {
-  const Renderer renderer(rig, options.render);
-  return {Observe(renderer, rig, camera::CameraId::kLower, options),
-          Observe(renderer, rig, camera::CameraId::kUpper, options)};
+  const Renderer renderer(hardware, options.render);
+  return {Observe(renderer, hardware, camera::CameraId::kLower, options),
+          Observe(renderer, hardware, camera::CameraId::kUpper, options)};
+}
+
+Room DriftCalibrationRoom() {
+  Room room;
+  room.name = "drift-calibration-hall";
+  room.description = "A long straight wall for the odometer's drift calibration run (§3.3).";
+  room.corners = {{0, 0}, {800, 0}, {800, 300}, {0, 300}};
+  room.start = {100.0, 300.0 - 75.0, 0.0};
+  return room;
+}
+
+Result<SceneCalibration> CalibrateInScene(const Hardware& hardware, const CalibrationSceneOptions& options,
+                                          const camera::TableCoverage& coverage) {
+  using R = Result<SceneCalibration>;
+  SceneCalibration out;
+  out.seen = ObserveCalibrationScenes(hardware, options);
+  for (int k = 0; k < 2; ++k) {
+    const CalibrationSceneObservation& view = out.seen[k];
+    const char* name = camera::CameraName(view.sightings.camera);
+    if (!view.missing.empty())
+      return R::Error(std::string(name) + " camera: " + std::to_string(view.missing.size()) +
+                      " marks not found or not identified (first: " + view.missing.front() + ")");
+    auto calibrated = camera::CalibrateCameraFromSightings(view.sightings, camera::LandmarkCalibrationOptions{}, coverage);
+    if (!calibrated) return R::Error(std::string(name) + " camera: " + calibrated.error());
+    out.cameras[k] = std::move(*calibrated);
+  }
+  out.rig.lower_focal_height_cm = out.cameras[0].focal_height_cm;
+  out.rig.upper_focal_height_cm = out.cameras[1].focal_height_cm;
+  out.rig.lower_yaw_rad = out.cameras[0].yaw_rad;
+  out.rig.upper_yaw_rad = out.cameras[1].yaw_rad;
+  return out;
 }
 
 }  // namespace omnihouse::sim

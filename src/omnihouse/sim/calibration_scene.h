@@ -5,8 +5,8 @@
 // spheres in a dark, far-walled room, rendered through the exact mirror by the Renderer (the
 // physical world), then DETECTED in the 8-bit image with OpenCV and IDENTIFIED from the known
 // layout only. The detection side (DetectMirrorDisc, DetectMarks, IdentifyMarks) sees nothing
-// but the image, the camera's gamma and the marks' measured 3-D positions: never MirrorOptions
-// or the mirror model (DESIGN.md, "Honesty rules").
+// but the image, the camera's gamma and the marks' measured 3-D positions: never the hardware,
+// its mirror model or the marks' true positions (DESIGN.md, "Honesty rules").
 
 #include <array>
 #include <optional>
@@ -18,6 +18,9 @@
 
 #include "omnihouse/camera/landmark_calibration.h"
 #include "omnihouse/camera/rig.h"
+#include "omnihouse/camera/rig_calibration.h"
+#include "omnihouse/geometry/result.h"
+#include "omnihouse/sim/hardware.h"
 #include "omnihouse/sim/calibration_object.h"
 #include "omnihouse/sim/renderer.h"
 
@@ -39,22 +42,30 @@ struct CalibrationSceneOptions {
   // Detection: a pixel belongs to a mark when its linear value exceeds this fraction of the
   // brightest pixel of the image (> 0, < 1).
   double detection_threshold = 0.2;
+  // The user's tape: each measured coordinate within +-this of the truth, cm, >= 0.
+  double tape_error_cm = 0.3;
 
   CalibrationSceneOptions();
 };
 
-// A mark of the layout as the user knows it: its position, measured, in the camera's CCS, and
-// which ray (pole) it sits on. The scene also knows its true one (the same here: exact tape).
+// A mark of the layout: where it really is (the scene renders it there), where the user's tape
+// says it is, and which ray (pole) it sits on. p_in_ccs_cm is the user's view used to identify it
+// in the image: the measured position in the nominal CCS (mount only, no yaw, nominal height).
 struct SceneMark {
   std::string id;
-  Eigen::Vector3d p_in_ccs_cm;
+  Eigen::Vector3d p_in_ccs_cm = Eigen::Vector3d::Zero();
   int ray = 0;   // index into the layout's rays: 0 .. poles-1 the poles, poles the focal ray
+  Eigen::Vector3d p_true_in_local_cm = Eigen::Vector3d::Zero();
+  Eigen::Vector3d p_measured_in_local_cm = Eigen::Vector3d::Zero();
 };
 
-// The scene's marks for one camera. The first two are the focal pair: "L0" near (40 % of its
-// ray's reach) and "L1" far, placed physically behind it on the ray from the TRUE focal point O_m
-// through L0's true centre (the scene is the world: it may place objects using the truth).
-std::vector<SceneMark> CalibrationSceneLayout(const camera::Rig& rig, camera::CameraId id,
+// The scene's marks for one camera, placed through the unit's true camera (the scene is the
+// world). The first two are the focal pair: "L0" near (40 % of its ray's reach) and "L1" far,
+// placed on the ray from the true focal point O_m through L0's centre, as a person does who moves
+// L1 until it hides behind L0 in the image. The measured positions carry tape-measure error: the
+// object's placement as a whole (one offset per axis) and each focal mark's own, each uniform
+// within +-options.tape_error_cm, seeded by options.layout.seed and the camera.
+std::vector<SceneMark> CalibrationSceneLayout(const Hardware& hardware, camera::CameraId id,
                                               const CalibrationSceneOptions& options);
 
 // ---- Detection side: image only -------------------------------------------------------------
@@ -93,9 +104,9 @@ Identification IdentifyMarks(const std::vector<DetectedBlob>& blobs, const Eigen
 // ---- The whole procedure for one camera --------------------------------------------------------
 
 struct CalibrationSceneObservation {
-  // Identified landmarks, the focal pair first when both were found; focal_pair and
-  // focal_height_above_reference_cm as in CalibrationObservation.
-  CalibrationObservation observation;
+  // The identified marks with their measured positions and detected pixels, the focal pair first
+  // when both were found, and the mirror disc's centre as the centre guess.
+  camera::CameraSightings sightings;
   std::vector<std::string> missing;
   int unassigned_blobs = 0;
   MirrorDisc disc;                        // the image-centre estimate used for identification
@@ -104,12 +115,30 @@ struct CalibrationSceneObservation {
   cv::Mat far_mark_image;                 // the render with the far mark alone (L0 removed)
 };
 
-// Renders the camera's marks (the far focal mark in a second render, with L0 taken away: it
-// would hide it), detects and identifies them. Precondition: rig and options are valid.
-CalibrationSceneObservation ObserveCalibrationScene(const camera::Rig& rig, camera::CameraId id,
+// Renders the camera's marks through the unit (the far focal mark in a second render, with L0
+// taken away: it would hide it), detects and identifies them. Precondition: hardware and options
+// are valid.
+CalibrationSceneObservation ObserveCalibrationScene(const Hardware& hardware, camera::CameraId id,
                                                     const CalibrationSceneOptions& options);
 // Both cameras with one Renderer (the ray bundles are built once); [0] lower, [1] upper.
-std::array<CalibrationSceneObservation, 2> ObserveCalibrationScenes(const camera::Rig& rig,
+std::array<CalibrationSceneObservation, 2> ObserveCalibrationScenes(const Hardware& hardware,
                                                                     const CalibrationSceneOptions& options);
+
+// The drift calibration's room (`omnihouse calibrate-odometry --scene wall`): a hall 8 m long and
+// 3 m wide, plain and lit, the robot's start 75 cm (mast to wall) beside its long wall 2, facing
+// along it with the wall on its left, 6 m of clear floor ahead.
+Room DriftCalibrationRoom();
+
+// `omnihouse calibrate --scene default` without the files: both cameras observed in the scene and
+// calibrated from what was seen (camera::CalibrateCameraFromSightings). The rig holds what the
+// calibration found (focal heights, yaws) and the nominal mounts and l_bias; nothing of the
+// hardware but what its images showed.
+struct SceneCalibration {
+  camera::RigOptions rig;
+  std::array<camera::CameraCalibration, 2> cameras;   // [0] lower, [1] upper
+  std::array<CalibrationSceneObservation, 2> seen;
+};
+Result<SceneCalibration> CalibrateInScene(const Hardware& hardware, const CalibrationSceneOptions& options = {},
+                                          const camera::TableCoverage& coverage = {});
 
 }  // namespace omnihouse::sim

@@ -10,6 +10,7 @@
 
 #include "omnihouse/camera/mirror.h"
 #include "omnihouse/camera/pano_table.h"
+#include "omnihouse/camera/rig_calibration.h"
 
 namespace omnihouse::sim {
 namespace {
@@ -17,75 +18,103 @@ namespace {
 using camera::CameraId;
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-// One rendering of the default scene for both cameras, shared by the tests (it is the slow part).
-const std::array<CalibrationSceneObservation, 2>& Scenes() {
-  static const auto* scenes = new std::array<CalibrationSceneObservation, 2>(
-      ObserveCalibrationScenes(camera::Rig{camera::RigOptions{}}, CalibrationSceneOptions{}));
+int Index(CameraId id) { return id == CameraId::kLower ? 0 : 1; }
+
+CalibrationSceneOptions ExactTape() {
+  CalibrationSceneOptions options;
+  options.tape_error_cm = 0.0;
+  return options;
+}
+
+// One rendering of the scene for both cameras of the ideal unit with an exact tape, shared by the
+// tests (it is the slow part).
+const std::array<CalibrationSceneObservation, 2>& IdealScenes() {
+  static const auto* scenes = new std::array<CalibrationSceneObservation, 2>(ObserveCalibrationScenes(IdealHardware(), ExactTape()));
   return *scenes;
 }
 
-// Every mark is found and identified, at the pixel the exact model projects its centre to. The
-// test may use the exact model; the scene's detection side does not.
+// The pixel the unit's exact mirror shows a point of CCS_local at.
+std::optional<Eigen::Vector2d> TruePixel(const Hardware& unit, CameraId id, const Eigen::Vector3d& p_in_local) {
+  const camera::HyperboloidalMirror mirror(unit.camera(id).TrueMirror());
+  return mirror.Project(unit.LocalFromCcs(id).inverse() * p_in_local);
+}
+
+// Every mark is found and identified at the pixel the exact model projects its true centre to, on
+// the ideal unit and on a tilted, yawed, decentred one. The test may use the exact model; the
+// scene's detection side does not.
 TEST(CalibrationScene, EveryMarkIsFoundWhereTheExactModelProjectsIt) {
-  const camera::Rig rig{camera::RigOptions{}};
+  Hardware tilted = DrawHardware(11);
+  tilted.lower.tilt_deg = tilted.upper.tilt_deg = 1.0;
+  tilted.lower.yaw_deg = 1.8;
+  tilted.upper.yaw_deg = -1.6;
+  tilted.mast_tilt_deg = 0.5;
   const CalibrationSceneOptions options;
-  for (const CameraId id : {CameraId::kLower, CameraId::kUpper}) {
-    const CalibrationSceneObservation& seen = Scenes()[id == CameraId::kLower ? 0 : 1];
-    const camera::HyperboloidalMirror mirror(rig.mirror_options(id));
-    const auto layout = CalibrationSceneLayout(rig, id, options);
-    EXPECT_TRUE(seen.missing.empty()) << CameraName(id) << ": " << seen.missing.size() << " missing, first "
-                                      << (seen.missing.empty() ? "" : seen.missing.front());
-    EXPECT_EQ(seen.unassigned_blobs, 0) << CameraName(id);
-    ASSERT_EQ(seen.observation.landmarks.size(), layout.size()) << CameraName(id);
-    EXPECT_EQ(seen.observation.focal_pair[0], "L0");
-    EXPECT_EQ(seen.observation.focal_pair[1], "L1");
-    EXPECT_LT((seen.disc.center_px - mirror.options().center_px).norm(), 1.0) << CameraName(id);
-    double worst = 0, sum2 = 0;
-    std::string worst_id;
-    for (const camera::Landmark& l : seen.observation.landmarks) {
-      const auto expected = mirror.Project(l.p_in_ccs_cm);
-      ASSERT_TRUE(expected) << l.id;
-      const double e = (l.pixel - *expected).norm();
-      EXPECT_LT(e, 0.5) << CameraName(id) << " " << l.id;
-      sum2 += e * e;
-      if (e > worst) {
-        worst = e;
-        worst_id = l.id;
+  for (const Hardware* unit : {new Hardware(IdealHardware()), &tilted}) {
+    const auto scenes = unit == &tilted ? ObserveCalibrationScenes(tilted, options) : IdealScenes();
+    for (const CameraId id : {CameraId::kLower, CameraId::kUpper}) {
+      const CalibrationSceneObservation& seen = scenes[Index(id)];
+      const auto layout = CalibrationSceneLayout(*unit, id, unit == &tilted ? options : ExactTape());
+      SCOPED_TRACE(unit->name + " " + CameraName(id));
+      EXPECT_TRUE(seen.missing.empty()) << seen.missing.size() << " missing, first "
+                                        << (seen.missing.empty() ? "" : seen.missing.front());
+      EXPECT_EQ(seen.unassigned_blobs, 0);
+      ASSERT_EQ(seen.sightings.marks.size(), layout.size());
+      EXPECT_EQ(seen.sightings.marks[0].id, "L0");
+      EXPECT_EQ(seen.sightings.marks[1].id, "L1");
+      EXPECT_LT((seen.disc.center_px - unit->camera(id).TrueMirror().center_px).norm(), 1.0);
+      double worst = 0;
+      for (const camera::MarkSighting& m : seen.sightings.marks) {
+        const auto it = std::find_if(layout.begin(), layout.end(), [&](const SceneMark& s) { return s.id == m.id; });
+        ASSERT_NE(it, layout.end());
+        EXPECT_EQ(m.p_in_local_cm, it->p_measured_in_local_cm);  // the robot gets the tape's numbers
+        const auto expected = TruePixel(*unit, id, it->p_true_in_local_cm);
+        ASSERT_TRUE(expected) << m.id;
+        worst = std::max(worst, (m.pixel - *expected).norm());
       }
+      std::printf("%s %s: %zu marks, worst detection error %.3f px, focal pair %.3f px apart\n", unit->name.c_str(),
+                  CameraName(id), seen.sightings.marks.size(), worst, seen.focal_pair_separation_px);
+      EXPECT_LT(worst, 0.5);
+      EXPECT_LT(seen.focal_pair_separation_px, 0.5);
     }
-    std::printf("%s: %zu marks, detection error RMS %.3f px, max %.3f px (%s); centre estimate off by %.3f px "
-                "(rim fit RMS %.2f px); focal pair %.3f px apart\n",
-                CameraName(id), seen.observation.landmarks.size(),
-                std::sqrt(sum2 / seen.observation.landmarks.size()), worst, worst_id.c_str(),
-                (seen.disc.center_px - mirror.options().center_px).norm(), seen.disc.fit_rms_px,
-                seen.focal_pair_separation_px);
-    EXPECT_LT(seen.focal_pair_separation_px, 0.5);
   }
 }
 
-// Issue 3 §5, second bullet: the table calibrated from the rendered scene, against the exact model
-// over every pixel of the mirror's field of view.
-TEST(CalibrationScene, CalibratedTableMatchesTheExactModelOverTheWholeImage) {
-  const camera::Rig rig{camera::RigOptions{}};
+// The tape: the object as a whole within +-tape_error_cm per axis, the two focal marks each on
+// their own; the truth is where the scene renders them.
+TEST(CalibrationScene, MeasuredPositionsCarryTheTapesError) {
   const CalibrationSceneOptions options;
   for (const CameraId id : {CameraId::kLower, CameraId::kUpper}) {
-    const CalibrationSceneObservation& seen = Scenes()[id == CameraId::kLower ? 0 : 1];
-    const camera::HyperboloidalMirror mirror(rig.mirror_options(id));
-    // (3.13) from the pair, measured from the mast's foot.
-    const double lift = seen.observation.focal_height_above_reference_cm;
-    ASSERT_GE(seen.observation.landmarks.size(), 2u);
-    const Eigen::Vector3d a = seen.observation.landmarks[0].p_in_ccs_cm, b = seen.observation.landmarks[1].p_in_ccs_cm;
-    const auto h = camera::FocalPointHeight(a.head<2>().norm(), a.z() + lift, b.head<2>().norm(), b.z() + lift);
-    ASSERT_TRUE(h);
-    EXPECT_NEAR(*h, lift, 1e-6);  // exact: the far mark was placed on the true ray
+    const auto marks = CalibrationSceneLayout(DefaultHardware(), id, options);
+    const Eigen::Vector3d object = marks[2].p_measured_in_local_cm - marks[2].p_true_in_local_cm;
+    EXPECT_GT(object.norm(), 0.0);
+    for (size_t k = 0; k < marks.size(); ++k) {
+      const Eigen::Vector3d e = marks[k].p_measured_in_local_cm - marks[k].p_true_in_local_cm;
+      EXPECT_LE(e.cwiseAbs().maxCoeff(), options.tape_error_cm + 1e-12);
+      if (k >= 2) {
+        EXPECT_LT((e - object).norm(), 1e-9) << marks[k].id;
+      }
+    }
+    const auto exact = CalibrationSceneLayout(DefaultHardware(), id, ExactTape());
+    for (const SceneMark& m : exact) EXPECT_EQ(m.p_measured_in_local_cm, m.p_true_in_local_cm);
+  }
+}
 
-    const auto calibration = camera::CalibrateFromLandmarks(seen.observation.landmarks, camera::LandmarkCalibrationOptions{});
-    ASSERT_TRUE(calibration) << calibration.error();
-    camera::PanoTableOptions table_options;
+// Issue 3 §5, second bullet: the ideal unit's table calibrated from the rendered scene, against the
+// exact model over every pixel of the mirror's field of view; (3.13) exact with an exact tape.
+TEST(CalibrationScene, CalibratedTableMatchesTheExactModelOverTheWholeImage) {
+  const Hardware unit = IdealHardware();
+  const CalibrationSceneOptions options = ExactTape();
+  for (const CameraId id : {CameraId::kLower, CameraId::kUpper}) {
+    const CalibrationSceneObservation& seen = IdealScenes()[Index(id)];
+    const camera::HyperboloidalMirror mirror(unit.camera(id).TrueMirror());
+    camera::TableCoverage coverage;
     // The marks stop elevation_margin_deg inside the field of view: the table goes on to its edge.
-    table_options.min_elevation_rad = calibration->camera.min_elevation_rad - options.elevation_margin_deg * kDeg;
-    table_options.max_elevation_rad = calibration->camera.max_elevation_rad + options.elevation_margin_deg * kDeg;
-    const camera::PanoTable table = camera::PanoTable::Build(calibration->camera, table_options);
+    coverage.margin_deg = options.elevation_margin_deg;
+    const auto calibrated = camera::CalibrateCameraFromSightings(seen.sightings, camera::LandmarkCalibrationOptions{}, coverage);
+    ASSERT_TRUE(calibrated) << calibrated.error();
+    EXPECT_NEAR(calibrated->focal_height_cm, unit.camera(id).focal_height_cm, 1e-6);  // L1 was placed on the true ray
+    EXPECT_NEAR(calibrated->yaw_rad, 0.0, 0.02 * kDeg);
+    const camera::PanoTable& table = calibrated->table;
     double sum2 = 0, worst = 0;
     int count = 0, failed = 0;
     Eigen::Vector2d worst_pixel(0, 0);
@@ -102,8 +131,8 @@ TEST(CalibrationScene, CalibratedTableMatchesTheExactModelOverTheWholeImage) {
           ++failed;
           continue;
         }
-        // The exact model's pixel of the looked-up ray, without the field-of-view cut (a ray a hair
-        // beyond the rim still has a well-defined radius).
+        // The exact model's pixel of the looked-up ray (turned back by the estimated yaw), without
+        // the field-of-view cut (a ray a hair beyond the rim still has a well-defined radius).
         const auto r = mirror.RadiusOfElevation(ray->elevation_rad);
         if (!r) {
           ++failed;
@@ -122,7 +151,7 @@ TEST(CalibrationScene, CalibratedTableMatchesTheExactModelOverTheWholeImage) {
     }
     const double rms = std::sqrt(sum2 / std::max(1, count));
     std::printf("%s: fit %s; inverse look-up over %d pixels: RMS %.3f px, max %.3f px at (%.0f, %.0f), %d failed\n",
-                CameraName(id), calibration->summary.BriefReport().c_str(), count, rms, worst, worst_pixel.x(),
+                CameraName(id), calibrated->fit.summary.BriefReport().c_str(), count, rms, worst, worst_pixel.x(),
                 worst_pixel.y(), failed);
     EXPECT_EQ(failed, 0);
     EXPECT_LE(rms, 0.3);
@@ -130,49 +159,70 @@ TEST(CalibrationScene, CalibratedTableMatchesTheExactModelOverTheWholeImage) {
   }
 }
 
-// Nothing of MirrorOptions reaches the detection side: with both mirrors' axes moved off the
+// An imperfect unit calibrated as a person does: the yaw is found from the images, the focal
+// height by (3.13) is as wrong as the tape makes it, and the centre follows the decentring.
+TEST(CalibrationScene, AnImperfectUnitCalibratesWithRealisticErrors) {
+  const Hardware unit = DefaultHardware();
+  const auto calibrated = CalibrateInScene(unit);
+  ASSERT_TRUE(calibrated) << calibrated.error();
+  const double yaws[2] = {calibrated->rig.lower_yaw_rad, calibrated->rig.upper_yaw_rad};
+  const double heights[2] = {calibrated->rig.lower_focal_height_cm, calibrated->rig.upper_focal_height_cm};
+  for (const CameraId id : {CameraId::kLower, CameraId::kUpper}) {
+    const CameraHardware& c = unit.camera(id);
+    const camera::CameraCalibration& cal = calibrated->cameras[Index(id)];
+    std::printf("%s: yaw %.3f deg (true %.3f), focal height %.3f cm (true %.3f), centre (%.2f, %.2f) (true %.2f, %.2f), "
+                "%s\n",
+                CameraName(id), yaws[Index(id)] / kDeg, c.yaw_deg, heights[Index(id)], c.focal_height_cm,
+                cal.fit.camera.center_px.x(), cal.fit.camera.center_px.y(), c.TrueMirror().center_px.x(),
+                c.TrueMirror().center_px.y(), cal.fit.summary.BriefReport().c_str());
+    // The tilts of the camera and the mast turn its view too: the yaw comes out within them.
+    EXPECT_NEAR(yaws[Index(id)] / kDeg, c.yaw_deg, 0.1 + c.tilt_deg + unit.mast_tilt_deg);
+    EXPECT_NEAR(heights[Index(id)], c.focal_height_cm, 2.0);
+    EXPECT_GT(std::abs(heights[Index(id)] - c.focal_height_cm), 1e-3);  // the tape's error enters
+    EXPECT_LT((cal.fit.camera.center_px - c.TrueMirror().center_px).norm(), 1.5 + 20 * c.tilt_deg * kDeg * 230);
+  }
+}
+
+// Nothing of the mirror reaches the detection side: with both mirrors' axes moved off the
 // sensor's centre (as a real assembly would be), and smaller marks (0.6 % of their distance), the
 // image centre is found from the disc, and every mark is found and identified as before.
 TEST(CalibrationScene, DetectionFollowsAnOffCentreMirrorAndSmallerMarks) {
-  camera::RigOptions rig_options;
-  rig_options.lower_mirror.center_px += Eigen::Vector2d(6.3, -4.2);
-  rig_options.upper_mirror.center_px += Eigen::Vector2d(-5.1, 3.7);
-  ASSERT_EQ(rig_options.Check(), "");
-  const camera::Rig rig(rig_options);
-  CalibrationSceneOptions options;
+  Hardware unit = IdealHardware();
+  unit.lower.decentring_px = Eigen::Vector2d(6.3, -4.2);
+  unit.upper.decentring_px = Eigen::Vector2d(-5.1, 3.7);
+  ASSERT_EQ(unit.Check(), "");
+  CalibrationSceneOptions options = ExactTape();
   options.mark_radius_fraction = 0.006;
   options.layout.seed = 5;
-  const auto scenes = ObserveCalibrationScenes(rig, options);
+  const auto scenes = ObserveCalibrationScenes(unit, options);
   for (const CameraId id : {CameraId::kLower, CameraId::kUpper}) {
-    const CalibrationSceneObservation& seen = scenes[id == CameraId::kLower ? 0 : 1];
-    const camera::HyperboloidalMirror mirror(rig.mirror_options(id));
+    const CalibrationSceneObservation& seen = scenes[Index(id)];
+    const camera::HyperboloidalMirror mirror(unit.camera(id).TrueMirror());
     EXPECT_TRUE(seen.missing.empty()) << CameraName(id) << ": " << seen.missing.size() << " missing";
     EXPECT_EQ(seen.unassigned_blobs, 0);
-    EXPECT_EQ(seen.observation.landmarks.size(), CalibrationSceneLayout(rig, id, options).size());
+    const auto layout = CalibrationSceneLayout(unit, id, options);
+    EXPECT_EQ(seen.sightings.marks.size(), layout.size());
     EXPECT_LT((seen.disc.center_px - mirror.options().center_px).norm(), 1.0);
     double worst = 0;
-    for (const camera::Landmark& l : seen.observation.landmarks)
-      worst = std::max(worst, (l.pixel - *mirror.Project(l.p_in_ccs_cm)).norm());
+    for (size_t k = 0; k < seen.sightings.marks.size(); ++k) {
+      const camera::MarkSighting& m = seen.sightings.marks[k];
+      const auto it = std::find_if(layout.begin(), layout.end(), [&](const SceneMark& s) { return s.id == m.id; });
+      worst = std::max(worst, (m.pixel - *TruePixel(unit, id, it->p_true_in_local_cm)).norm());
+    }
     std::printf("%s, off-centre mirror, 0.6 %% marks: centre estimate off by %.3f px, worst mark %.3f px\n",
                 CameraName(id), (seen.disc.center_px - mirror.options().center_px).norm(), worst);
     EXPECT_LT(worst, 0.5);
-    const auto calibration = camera::CalibrateFromLandmarks(seen.observation.landmarks, [&] {
-      camera::LandmarkCalibrationOptions o;
-      o.width_px = mirror.options().width_px;
-      o.height_px = mirror.options().height_px;
-      return o;
-    }());
-    ASSERT_TRUE(calibration) << calibration.error();
-    EXPECT_LT((calibration->camera.center_px - mirror.options().center_px).norm(), 0.1);
+    const auto calibrated = camera::CalibrateCameraFromSightings(seen.sightings, camera::LandmarkCalibrationOptions{});
+    ASSERT_TRUE(calibrated) << calibrated.error();
+    EXPECT_LT((calibrated->fit.camera.center_px - mirror.options().center_px).norm(), 0.1);
   }
 }
 
 // A ray whose blobs do not match its marks in number is not guessed at: its marks are reported.
 TEST(CalibrationScene, AMissingBlobMakesItsPoleUnidentified) {
-  const camera::Rig rig{camera::RigOptions{}};
-  const CalibrationSceneOptions options;
-  const CalibrationSceneObservation& seen = Scenes()[0];
-  std::vector<SceneMark> marks = CalibrationSceneLayout(rig, CameraId::kLower, options);
+  const CalibrationSceneOptions options = ExactTape();
+  const CalibrationSceneObservation& seen = IdealScenes()[0];
+  std::vector<SceneMark> marks = CalibrationSceneLayout(IdealHardware(), CameraId::kLower, options);
   marks.erase(marks.begin() + 1);  // the far focal mark is not in the main render
   std::vector<DetectedBlob> blobs = DetectMarks(seen.image, options.render.gamma, options.detection_threshold);
   ASSERT_EQ(blobs.size(), marks.size());

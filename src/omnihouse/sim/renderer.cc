@@ -386,10 +386,11 @@ std::pair<int, int> Strata(int n) {
   return {rows, n / rows};
 }
 
-// The z range, CCS_local, of a camera part spanning [z0, z1] along its CCS Z axis.
-std::pair<float, float> LocalZRange(const camera::Rig& rig, CameraId id, double z0, double z1) {
-  const double h = rig.focal_height_cm(id);
-  const bool upright = rig.mount(id) == camera::Mount::kUpright;
+// The z range, CCS_local, of a camera part spanning [z0, z1] along its CCS Z axis (the parts are
+// drawn upright on the mast: a camera's fraction of a degree of tilt does not show on them).
+std::pair<float, float> LocalZRange(const CameraHardware& c, double z0, double z1) {
+  const double h = c.focal_height_cm;
+  const bool upright = c.mount == camera::Mount::kUpright;
   const double a = upright ? h + z0 : h - z0, b = upright ? h + z1 : h - z1;
   return {static_cast<float>(std::min(a, b)), static_cast<float>(std::max(a, b))};
 }
@@ -398,26 +399,26 @@ struct CameraParts {
   std::pair<float, float> housing, mirror;
 };
 
-CameraParts PartsOf(const camera::Rig& rig, CameraId id, const RobotAppearance& robot) {
-  const camera::MirrorOptions& m = rig.mirror_options(id);
+CameraParts PartsOf(const CameraHardware& c, const RobotAppearance& robot) {
+  const camera::MirrorOptions& m = c.mirror;
   const double apex = m.b_cm - m.c_cm;
   const double rim = -m.c_cm + m.b_cm * std::sqrt(1.0 + m.rim_radius_cm * m.rim_radius_cm / (m.a_cm * m.a_cm));
   // The housing's mirror-facing end lies where the steepest ray the mirror passes grazes it.
   const double near_end = robot.housing_radius_cm * std::tan(m.min_elevation_deg * std::numbers::pi / 180.0);
   const double far_end = -2.0 * m.c_cm - robot.housing_depth_cm;
-  return {LocalZRange(rig, id, far_end, near_end), LocalZRange(rig, id, apex, rim)};
+  return {LocalZRange(c, far_end, near_end), LocalZRange(c, apex, rim)};
 }
 
 // The robot's parts as camera `id` sees them (its own mirror left out: its rays start there).
-std::vector<std::unique_ptr<Primitive>> RobotParts(const camera::Rig& rig, CameraId id, const RobotAppearance& r) {
+std::vector<std::unique_ptr<Primitive>> RobotParts(const Hardware& hw_unit, CameraId id, const RobotAppearance& r) {
   std::vector<std::unique_ptr<Primitive>> parts;
   if (!r.visible) return parts;
-  const float l_bias = static_cast<float>(rig.options().l_bias_cm);
+  const float l_bias = static_cast<float>(hw_unit.l_bias_cm);
   const float hw = static_cast<float>(r.body_width_cm / 2), hl = static_cast<float>(r.body_length_cm / 2);
   const float top = static_cast<float>(r.body_height_cm);
   parts.push_back(std::make_unique<AxisAlignedBox>(Vector3f(-hw, -hl - l_bias, 0.0f), Vector3f(hw, hl - l_bias, top),
                                                    static_cast<float>(r.body_albedo)));
-  const CameraParts lower = PartsOf(rig, CameraId::kLower, r), upper = PartsOf(rig, CameraId::kUpper, r);
+  const CameraParts lower = PartsOf(hw_unit.lower, r), upper = PartsOf(hw_unit.upper, r);
   const Vector2f axis(0.0f, 0.0f);
   const float housing_r = static_cast<float>(r.housing_radius_cm), mast_r = static_cast<float>(r.mast_radius_cm);
   for (const CameraParts* c : {&lower, &upper})
@@ -425,7 +426,7 @@ std::vector<std::unique_ptr<Primitive>> RobotParts(const camera::Rig& rig, Camer
                                                        static_cast<float>(r.housing_albedo)));
   const CameraParts& other = id == CameraId::kLower ? upper : lower;
   parts.push_back(std::make_unique<VerticalCylinder>(
-      axis, static_cast<float>(rig.mirror_options(id == CameraId::kLower ? CameraId::kUpper : CameraId::kLower).rim_radius_cm),
+      axis, static_cast<float>(hw_unit.camera(id == CameraId::kLower ? CameraId::kUpper : CameraId::kLower).mirror.rim_radius_cm),
       other.mirror.first, other.mirror.second, static_cast<float>(r.mirror_albedo)));
   // The mast: from the body's top to the lower camera, and on between the two cameras.
   const float lower_bottom = std::min(lower.housing.first, lower.mirror.first);
@@ -439,14 +440,15 @@ std::vector<std::unique_ptr<Primitive>> RobotParts(const camera::Rig& rig, Camer
   return parts;
 }
 
-Bundle BuildBundle(const camera::Rig& rig, CameraId id, const RenderOptions& options, int threads) {
-  const camera::HyperboloidalMirror mirror(rig.mirror_options(id));
+Bundle BuildBundle(const Hardware& hw_unit, CameraId id, const RenderOptions& options, int threads) {
+  const camera::HyperboloidalMirror mirror(hw_unit.camera(id).TrueMirror());
   const camera::MirrorOptions& m = mirror.options();
+  const Eigen::Isometry3d local_from_ccs = hw_unit.LocalFromCcs(id);
   Bundle b;
   b.width = m.width_px;
   b.height = m.height_px;
   b.spp = options.samples_per_pixel;
-  b.origin_local = rig.LocalFromCcs(id, Vector3d::Zero()).cast<float>();
+  b.origin_local = local_from_ccs.translation().cast<float>();
   b.mask = cv::Mat::zeros(b.height, b.width, CV_8UC1);
   // Rows cover the rim circle, padded by the pixel footprint.
   const double reach = mirror.rim_radius_px() + 1.5;
@@ -465,10 +467,10 @@ Bundle BuildBundle(const camera::Rig& rig, CameraId id, const RenderOptions& opt
   b.samples.resize(b.row_offset[b.height]);
   b.ref.assign(b.row_offset[b.height], kMissesMirror);
 
-  const auto parts = RobotParts(rig, id, options.robot);
-  const Vector3d turn_x = rig.LocalFromCcs(id, Vector3d::UnitX()) - b.origin_local.cast<double>();
-  const Vector3d turn_y = rig.LocalFromCcs(id, Vector3d::UnitY()) - b.origin_local.cast<double>();
-  const Vector3d turn_z = rig.LocalFromCcs(id, Vector3d::UnitZ()) - b.origin_local.cast<double>();
+  const auto parts = RobotParts(hw_unit, id, options.robot);
+  const Vector3d turn_x = local_from_ccs.linear().col(0);
+  const Vector3d turn_y = local_from_ccs.linear().col(1);
+  const Vector3d turn_z = local_from_ccs.linear().col(2);
   const Vector3d pinhole(0.0, 0.0, -2.0 * m.c_cm);
   const auto [strata_rows, strata_cols] = Strata(b.spp);
   std::vector<std::vector<RobotSurface>> robot_rows(b.height);
@@ -890,15 +892,15 @@ std::vector<PointLight> DefaultLights(const Room& room, const RenderOptions& opt
 // ---- Renderer ------------------------------------------------------------------------------------
 
 struct Renderer::Impl {
-  camera::Rig rig;
+  Hardware hardware;
   RenderOptions options;
   int threads;
   std::array<Bundle, 2> bundles;
   std::vector<std::uint8_t> gamma_lut;  // indexed by sqrt(x) * (size - 1)
 
-  Impl(const camera::Rig& r, const RenderOptions& o) : rig(r), options(o), threads(ThreadCount(o.threads)) {
-    bundles[0] = BuildBundle(rig, CameraId::kLower, options, threads);
-    bundles[1] = BuildBundle(rig, CameraId::kUpper, options, threads);
+  Impl(const Hardware& h, const RenderOptions& o) : hardware(h), options(o), threads(ThreadCount(o.threads)) {
+    bundles[0] = BuildBundle(hardware, CameraId::kLower, options, threads);
+    bundles[1] = BuildBundle(hardware, CameraId::kUpper, options, threads);
     gamma_lut.resize(kGammaLutSize);
     for (int i = 0; i < kGammaLutSize; ++i) {
       const double y = static_cast<double>(i) / (kGammaLutSize - 1);  // sqrt of the linear value
@@ -912,7 +914,7 @@ struct Renderer::Impl {
   // through the sensor as soon as it is traced (one pass over memory), otherwise after the blur.
   void Run(const Room& room, const geometry::Pose2& room_from_vcs, std::span<const Primitive* const> objects,
            std::array<cv::Mat, 2>* linear, std::array<cv::Mat, 2>* sensor, std::uint64_t seed) const {
-    const Scene scene = BuildScene(room, room_from_vcs, options, rig.options().l_bias_cm, objects);
+    const Scene scene = BuildScene(room, room_from_vcs, options, hardware.l_bias_cm, objects);
     const bool fused = sensor && !blurs();  // then rows go through a scratch row, no float image
     for (int c = 0; c < 2; ++c) {
       if (!fused) (*linear)[c] = cv::Mat::zeros(bundles[c].height, bundles[c].width, CV_32FC1);
@@ -984,8 +986,8 @@ struct Renderer::Impl {
   }
 };
 
-Renderer::Renderer(const camera::Rig& rig, const RenderOptions& options)
-    : impl_(std::make_unique<Impl>(rig, options)) {}
+Renderer::Renderer(const Hardware& hardware, const RenderOptions& options)
+    : impl_(std::make_unique<Impl>(hardware, options)) {}
 Renderer::~Renderer() = default;
 Renderer::Renderer(Renderer&&) noexcept = default;
 Renderer& Renderer::operator=(Renderer&&) noexcept = default;

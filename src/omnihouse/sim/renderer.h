@@ -19,6 +19,7 @@
 #include <opencv2/core/mat.hpp>
 
 #include "omnihouse/camera/rig.h"
+#include "omnihouse/sim/hardware.h"
 #include "omnihouse/geometry/pose2.h"
 #include "omnihouse/sim/room.h"
 
@@ -158,13 +159,14 @@ struct RenderedPair {
   const cv::Mat& image(camera::CameraId id) const { return id == camera::CameraId::kLower ? lower : upper; }
 };
 
-// Renders the rig's two images in a room. The ray bundles (pixel -> mirror -> CCS_local ray, and
-// what of the robot each ray hits) depend only on the rig and options and are computed once here;
-// Render then only traces them through the room. Render is const and may run concurrently.
+// Renders the unit's two images in a room, through its true mirrors from its true camera poses
+// (Hardware). The ray bundles (pixel -> mirror -> CCS_local ray, and what of the robot each ray
+// hits) depend only on the hardware and options and are computed once here; Render then only
+// traces them through the room. Render is const and may run concurrently.
 class Renderer {
  public:
-  // Preconditions: rig.options().Check() and options.Check() are empty.
-  Renderer(const camera::Rig& rig, const RenderOptions& options);
+  // Preconditions: hardware.Check() and options.Check() are empty.
+  Renderer(const Hardware& hardware, const RenderOptions& options);
   ~Renderer();
   Renderer(Renderer&&) noexcept;
   Renderer& operator=(Renderer&&) noexcept;

@@ -57,14 +57,14 @@ double LinearAt(const cv::Mat& image, const Vector2d& p, double gamma) {
 // (1) Emissive spheres (radius 1 % of their distance) in a black room, the robot hidden: each is
 // found, by the intensity centroid, where HyperboloidalMirror::Project puts its centre.
 TEST(Renderer, MarkersAppearWhereTheExactModelProjectsThem) {
-  const camera::Rig rig{camera::RigOptions{}};
+  const camera::Rig rig{camera::RigOptions{}};  // the ideal unit's geometry
   RenderOptions options;
   options.samples_per_pixel = 9;
   options.noise = false;
   options.gamma = 1.0;
   options.exposure = 1.0;
   options.robot.visible = false;
-  const Renderer renderer(rig, options);
+  const Renderer renderer(IdealHardware(), options);
   Room room = RectangleRoom(1200, 1200);
   for (Eigen::Vector3d* m : {&room.materials.floor, &room.materials.wall, &room.materials.ceiling,
                              &room.materials.mopboard})
@@ -101,7 +101,7 @@ TEST(Renderer, MarkersAppearWhereTheExactModelProjectsThem) {
     for (const Sphere& s : spheres) objects.push_back(&s);
     const RenderedPair pair = renderer.Render(room, pose, 1, objects);
     for (const CameraId id : {CameraId::kLower, CameraId::kUpper}) {
-      const camera::HyperboloidalMirror mirror(rig.mirror_options(id));
+      const camera::HyperboloidalMirror mirror(IdealHardware().camera(id).TrueMirror());
       const cv::Mat& image = pair.image(id);
       for (const Vector3d& p_local : centres_local) {
         const Vector3d p_ccs = rig.CcsFromLocal(id, p_local);
@@ -160,16 +160,16 @@ TEST(Renderer, ReflectedRaysPassThroughTheFocus) {
 // (2) Off the mirror every pixel is black; the blind centre shows the camera's housing and the
 // ring around it the robot's body (the vehicle mask), which a hidden robot would not.
 TEST(Renderer, OffMirrorIsBlackAndTheCentreShowsTheRobot) {
-  const camera::Rig rig{camera::RigOptions{}};
+  const camera::Rig rig{camera::RigOptions{}};  // the ideal unit's geometry
   RenderOptions options;
-  const Renderer with_robot(rig, options);
+  const Renderer with_robot(IdealHardware(), options);
   options.robot.visible = false;
-  const Renderer without_robot(rig, options);
+  const Renderer without_robot(IdealHardware(), options);
   const Room room = SharedBox();
   const RenderedPair a = with_robot.Render(room, StartPose(room));
   const RenderedPair b = without_robot.Render(room, StartPose(room));
   for (const CameraId id : {CameraId::kLower, CameraId::kUpper}) {
-    const camera::HyperboloidalMirror mirror(rig.mirror_options(id));
+    const camera::HyperboloidalMirror mirror(IdealHardware().camera(id).TrueMirror());
     const cv::Mat& image = a.image(id);
     ASSERT_EQ(image.type(), CV_8UC1);
     ASSERT_EQ(image.cols, 640);
@@ -207,7 +207,7 @@ TEST(Renderer, OffMirrorIsBlackAndTheCentreShowsTheRobot) {
     }
   }
   // The housing (black) replaces what the centre would otherwise see.
-  const camera::HyperboloidalMirror lower(rig.mirror_options(CameraId::kLower));
+  const camera::HyperboloidalMirror lower(IdealHardware().camera(CameraId::kLower).TrueMirror());
   const cv::Point c(static_cast<int>(lower.options().center_px.x()), static_cast<int>(lower.options().center_px.y()));
   EXPECT_LT(a.lower.at<std::uint8_t>(c), b.lower.at<std::uint8_t>(c) / 2);
 }
@@ -215,15 +215,15 @@ TEST(Renderer, OffMirrorIsBlackAndTheCentreShowsTheRobot) {
 // (3) Facing a wall 100 cm from the mast, the lower image's floor/mopboard and mopboard/wall edges
 // lie at the radii the exact model gives for the wall's foot and the mopboard's top.
 TEST(Renderer, MopboardEdgesLieAtThePredictedRadii) {
-  const camera::Rig rig{camera::RigOptions{}};
+  const camera::Rig rig{camera::RigOptions{}};  // the ideal unit's geometry
   RenderOptions options;
   options.noise = false;
-  const Renderer sharp(rig, options);
+  const Renderer sharp(IdealHardware(), options);
   // Symmetric blur softens the edges but must not move them.
   options.defocus_sigma_px = 1.0;
   options.motion_blur_sigma_px = 1.0;
   options.motion_blur_angle_rad = 30 * kDeg;
-  const Renderer blurred(rig, options);
+  const Renderer blurred(IdealHardware(), options);
   const Room room = RectangleRoom(400, 300);  // wall 2 at y = 300
   for (const auto& [heading_deg, renderer] : {std::pair<double, const Renderer*>{90.0, &sharp},
                                              {63.0, &sharp}, {90.0, &blurred}}) {
@@ -231,7 +231,7 @@ TEST(Renderer, MopboardEdgesLieAtThePredictedRadii) {
     // The mast 100 cm from wall 2 (y = 300), looking straight at it or obliquely.
     const geometry::Pose2 pose = PoseWithMastAt(rig, {200, 200}, heading);
     const cv::Mat lower = renderer->Render(room, pose).lower;
-    const camera::HyperboloidalMirror mirror(rig.mirror_options(CameraId::kLower));
+    const camera::HyperboloidalMirror mirror(IdealHardware().camera(CameraId::kLower).TrueMirror());
     const double mh = rig.focal_height_cm(CameraId::kLower);
     // The room's +y direction in CCS_local, and the wall's distance along it: 100 cm.
     const double toward_wall = std::numbers::pi - heading;  // room +y in CCS_local (theta = heading - 90 deg)
@@ -273,7 +273,7 @@ TEST(Renderer, MopboardEdgesLieAtThePredictedRadii) {
 // Shading: a floor point lit by one light has albedo * (ambient + I cos / d^2); one that a wall
 // of the L hides from it only the ambient term.
 TEST(Renderer, LambertShadingAndHardShadows) {
-  const camera::Rig rig{camera::RigOptions{}};
+  const camera::Rig rig{camera::RigOptions{}};  // the ideal unit's geometry
   RenderOptions options;
   options.noise = false;
   options.ambient = 0.2;
@@ -281,14 +281,14 @@ TEST(Renderer, LambertShadingAndHardShadows) {
   options.robot.visible = false;
   const Vector3d light(400, 60, 249);
   options.lights = {PointLight{light, 3.0}};
-  const Renderer renderer(rig, options);
+  const Renderer renderer(IdealHardware(), options);
   const Room room = SharedLRoom();  // the notch x > 240, y > 250 is outside
   const Vector2d mast(200, 240);
   const geometry::Pose2 pose = PoseWithMastAt(rig, mast, 0.0);
   const geometry::Pose2 local_from_room =
       geometry::GcsFromCcsLocalTransform(pose, rig.options().l_bias_cm).Inverse();
   const std::array<cv::Mat, 2> linear = renderer.RenderLinear(room, pose);
-  const camera::HyperboloidalMirror mirror(rig.mirror_options(CameraId::kLower));
+  const camera::HyperboloidalMirror mirror(IdealHardware().camera(CameraId::kLower).TrueMirror());
   const double albedo = 0.2126 * 0.8 + 0.7152 * 0.8 + 0.0722 * 0.8;
   struct Case {
     Vector2d floor;
@@ -311,14 +311,14 @@ TEST(Renderer, LambertShadingAndHardShadows) {
 
 // (4) The same seed gives the same bytes (whatever the thread count); another seed other noise.
 TEST(Renderer, DeterministicPerSeed) {
-  const camera::Rig rig{camera::RigOptions{}};
+  const camera::Rig rig{camera::RigOptions{}};  // the ideal unit's geometry
   RenderOptions options;
   options.threads = 2;
-  const Renderer a(rig, options);
+  const Renderer a(IdealHardware(), options);
   options.threads = 1;
-  const Renderer b(rig, options);
+  const Renderer b(IdealHardware(), options);
   options.seed = 2;
-  const Renderer c(rig, options);
+  const Renderer c(IdealHardware(), options);
   const Room room = SharedLRoom();
   const geometry::Pose2 pose = StartPose(room);
   auto same = [](const cv::Mat& x, const cv::Mat& y) {
@@ -388,8 +388,8 @@ TEST(DefaultLights, TwoToFourInsideTheRoomBelowTheCeiling) {
 // Not a check: writes the shared rooms' images to /tmp for a look
 // (--gtest_also_run_disabled_tests --gtest_filter=*WritesPngs*).
 TEST(Renderer, DISABLED_WritesPngs) {
-  const camera::Rig rig{camera::RigOptions{}};
-  const Renderer renderer(rig, RenderOptions{});
+  const camera::Rig rig{camera::RigOptions{}};  // the ideal unit's geometry
+  const Renderer renderer(IdealHardware(), RenderOptions{});
   for (const Room& room : {SharedBox(), SharedLRoom(), SharedThesisLab()}) {
     const RenderedPair pair = renderer.Render(room, StartPose(room));
     cv::imwrite("/tmp/render_" + room.name + "_lower.png", pair.lower);

@@ -21,7 +21,7 @@ TEST(SimulatedCameraPair, CapturesWhereTheVehicleTrulyIs) {
   const Room room = Box();
   RenderOptions render;
   render.samples_per_pixel = 1;
-  const Renderer renderer(camera::Rig{camera::RigOptions{}}, render);
+  const Renderer renderer(IdealHardware(), render);
   SimulatedVehicle vehicle(room, SimulatedVehicleOptions{});
   SimulatedCameraPair cameras(renderer, room, vehicle);
 
@@ -49,7 +49,7 @@ TEST(SimulatedCameraPair, DroppedFramesAreNullopt) {
   const Room room = Box();
   RenderOptions render;
   render.samples_per_pixel = 1;
-  const Renderer renderer(camera::Rig{camera::RigOptions{}}, render);
+  const Renderer renderer(IdealHardware(), render);
   const SimulatedVehicle vehicle(room, SimulatedVehicleOptions{});
   SimulatedCameraPairOptions options;
   options.drop_probability = 1.0;

@@ -12,21 +12,11 @@ namespace {
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 
-// d_y'(D): the slope of the drift curve, so the heading at the end of a bent move.
-double DriftSlope(const odometry::DriftCurve& c, double d) {
-  return c.coeffs[1] + 2 * c.coeffs[2] * d + 3 * c.coeffs[3] * d * d;
-}
-
 }  // namespace
 
 std::string SimulatedVehicleOptions::Check() const {
-  if (!(distance_slip_fraction >= 0 && heading_slip_deg_per_sqrt_m >= 0 && turn_slip_fraction >= 0 &&
-        turn_slip_deg >= 0))
-    return "slip sigmas must be >= 0";
+  if (std::string e = hardware.Check(); !e.empty()) return e;
   if (!(collision_step_cm > 0)) return "collision_step_cm must be positive";
-  if (!(footprint.length_cm > 0 && footprint.width_cm > 0)) return "footprint length and width must be positive";
-  for (double c : drift.coeffs)
-    if (!std::isfinite(c)) return "drift coefficients must be finite";
   return {};
 }
 
@@ -34,7 +24,11 @@ SimulatedVehicle::SimulatedVehicle(const Room& room, const SimulatedVehicleOptio
     : room_(room), options_(options), rng_(options.seed) {
   room_from_vcs_ = geometry::GcsFromVehicle(room.start.x_cm, room.start.y_cm, room.start.heading_rad);
   room_from_gcs_ = room_from_vcs_;
-  odometry_ = geometry::Pose2::Identity();
+}
+
+robot::WheelTicks SimulatedVehicle::Odometry() const {
+  return {static_cast<std::int64_t>(std::floor(left_rotation_ticks_)),
+          static_cast<std::int64_t>(std::floor(right_rotation_ticks_))};
 }
 
 double SimulatedVehicle::Gaussian(double sigma) {
@@ -46,53 +40,82 @@ double SimulatedVehicle::Gaussian(double sigma) {
 }
 
 bool SimulatedVehicle::Touches(const geometry::Pose2& room_from_vcs, int* wall) const {
+  const VehicleHardware& v = options_.hardware;
   const auto shape = geometry::OrientedRectangle(room_from_vcs.translation, geometry::HeadingRad(room_from_vcs),
-                                                 options_.footprint.length_cm, options_.footprint.width_cm);
+                                                 v.body_length_cm, v.body_width_cm);
   const geometry::Clearance c = geometry::ShapeClearance(shape, room_.corners);
   *wall = c.nearest_edge;
   return !c.inside || c.distance <= 0.0;
 }
 
+std::pair<double, double> SimulatedVehicle::Rotations(std::int64_t left_target, std::int64_t right_target) {
+  const VehicleHardware& v = options_.hardware;
+  const double ticks_per_cm = v.encoder_ticks_per_rev / (std::numbers::pi * v.wheel_diameter_cm);
+  const double left = static_cast<double>(left_target) + Gaussian(v.stop_error_cm) * ticks_per_cm;
+  const double right = static_cast<double>(right_target) + Gaussian(v.stop_error_cm) * ticks_per_cm;
+  return {left, right};
+}
+
 robot::MotionStatus SimulatedVehicle::MoveForward(double distance_cm) {
   const int command = commands_++;
-  distance_cm = std::max(0.0, distance_cm);
-  odometry_ = geometry::AdvanceVehicle(odometry_, distance_cm, 0.0, 0.0);  // the odometer knows the command only
-
-  // The true move (3.34): longer or shorter by slip, bent leftward along d_y, ending along its slope.
-  const double travelled = distance_cm * (1.0 + Gaussian(options_.distance_slip_fraction));
+  const VehicleHardware& v = options_.hardware;
+  const double cm_per_tick = std::numbers::pi * v.wheel_diameter_cm / v.encoder_ticks_per_rev;
+  const auto target = static_cast<std::int64_t>(std::llround(std::max(0.0, distance_cm) / cm_per_tick));
+  const auto [left, right] = Rotations(target, target);
+  // What the wheels really roll, and the body with them: the true radii, then the floor's slip.
+  const double left_cm = left * cm_per_tick * (1.0 + v.left_wheel_radius_error);
+  const double right_cm = right * cm_per_tick * (1.0 + v.right_wheel_radius_error);
+  const double travelled = 0.5 * (left_cm + right_cm) * (1.0 + Gaussian(v.slip.distance_fraction));
+  const double curvature =
+      travelled > 0 ? (right_cm - left_cm) / (v.wheel_base_cm * (1.0 + v.wheel_base_error)) / travelled : 0.0;
   const double heading_slip =
-      Gaussian(options_.heading_slip_deg_per_sqrt_m * kDegToRad * std::sqrt(distance_cm / 100.0));
+      Gaussian(v.slip.heading_deg_per_sqrt_m * kDegToRad * std::sqrt(std::max(travelled, 0.0) / 100.0));
   const geometry::Pose2 from = room_from_vcs_;
-  const int steps = std::max(1, static_cast<int>(std::ceil(travelled / options_.collision_step_cm)));
-  return Follow(command, steps, [&](double t) {
+  const int steps = std::max(1, static_cast<int>(std::ceil(std::abs(travelled) / options_.collision_step_cm)));
+  const double done = Follow(command, steps, [&](double t) {
     const double s = travelled * t;
-    const double dtheta = std::atan(DriftSlope(options_.drift, s)) + heading_slip * t;
-    return geometry::AdvanceVehicle(from, s, options_.drift.DeviationCm(s), dtheta);
+    // The arc of the wheels' difference, bent further by the unit's drift (3.34) along its slope.
+    const double dtheta = curvature * s + std::atan(v.drift.Slope(s)) + heading_slip * t;
+    return geometry::AdvanceVehicle(from, s, 0.5 * curvature * s * s + v.drift.DeviationCm(s), dtheta);
   });
+  left_rotation_ticks_ += done * left;
+  right_rotation_ticks_ += done * right;
+  return {done < 1.0};
 }
 
 robot::MotionStatus SimulatedVehicle::Turn(double angle_rad) {
   const int command = commands_++;
-  odometry_ = geometry::AdvanceVehicle(odometry_, 0.0, 0.0, angle_rad);
-  const double turned =
-      angle_rad * (1.0 + Gaussian(options_.turn_slip_fraction)) + Gaussian(options_.turn_slip_deg * kDegToRad);
+  const VehicleHardware& v = options_.hardware;
+  const double cm_per_tick = std::numbers::pi * v.wheel_diameter_cm / v.encoder_ticks_per_rev;
+  // Each wheel rolls the arc of half the nominal wheel base, opposite ways.
+  const auto arc = static_cast<std::int64_t>(std::llround(0.5 * angle_rad * v.wheel_base_cm / cm_per_tick));
+  const auto [left, right] = Rotations(-arc, arc);
+  const double left_cm = left * cm_per_tick * (1.0 + v.left_wheel_radius_error);
+  const double right_cm = right * cm_per_tick * (1.0 + v.right_wheel_radius_error);
+  const double turned = (right_cm - left_cm) / (v.wheel_base_cm * (1.0 + v.wheel_base_error)) *
+                            (1.0 + Gaussian(v.slip.turn_fraction)) +
+                        Gaussian(v.slip.turn_deg * kDegToRad);
+  const double shift = 0.5 * (left_cm + right_cm);
   const geometry::Pose2 from = room_from_vcs_;
   const int steps = std::max(1, static_cast<int>(std::ceil(std::abs(turned) / (2.0 * kDegToRad))));
-  return Follow(command, steps, [&](double t) { return geometry::AdvanceVehicle(from, 0.0, 0.0, turned * t); });
+  const double done =
+      Follow(command, steps, [&](double t) { return geometry::AdvanceVehicle(from, shift * t, 0.0, turned * t); });
+  left_rotation_ticks_ += done * left;
+  right_rotation_ticks_ += done * right;
+  return {done < 1.0};
 }
 
-robot::MotionStatus SimulatedVehicle::Follow(int command, int steps,
-                                             const std::function<geometry::Pose2(double)>& pose_at) {
+double SimulatedVehicle::Follow(int command, int steps, const std::function<geometry::Pose2(double)>& pose_at) {
   for (int k = 1; k <= steps; ++k) {
     const geometry::Pose2 next = pose_at(static_cast<double>(k) / steps);
     int wall = -1;
     if (Touches(next, &wall)) {
       collisions_.push_back({command, room_from_vcs_, wall});
-      return {true};
+      return static_cast<double>(k - 1) / steps;
     }
     room_from_vcs_ = next;
   }
-  return {false};
+  return 1.0;
 }
 
 }  // namespace omnihouse::sim

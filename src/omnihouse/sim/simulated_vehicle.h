@@ -8,25 +8,17 @@
 #include <vector>
 
 #include "omnihouse/geometry/pose2.h"
-#include "omnihouse/odometry/drift.h"
 #include "omnihouse/robot/vehicle.h"
+#include "omnihouse/sim/hardware.h"
 #include "omnihouse/sim/room.h"
 
 namespace omnihouse::sim {
 
-// How the simulated base moves against what it was told (§3.3). The thesis measured only the
-// leftward drift (Table 3.2); the slip magnitudes are assumptions, documented as such.
+// How the simulated base moves: its hardware (wheels, drift, slip, body) and the run's seed.
 struct SimulatedVehicleOptions {
-  // Leftward deviation d_y(D) of a straight move of D cm (3.34); the true path bends along it and
-  // ends heading along its slope. Default: the thesis' curve (3.32).
-  odometry::DriftCurve drift = odometry::ThesisDriftCurve();
-  bool slip = true;                      // add the random slips below
-  double distance_slip_fraction = 0.005; // sigma of the relative error of a move's length, >= 0
-  double heading_slip_deg_per_sqrt_m = 0.3;  // sigma of a move's heading error per sqrt(metre), >= 0
-  double turn_slip_fraction = 0.005;     // sigma of the relative error of a turn, >= 0
-  double turn_slip_deg = 0.1;            // sigma of a turn's absolute error, degrees, >= 0
-  double collision_step_cm = 1.0;        // the path is checked for contact at least this often, > 0
-  Footprint footprint;
+  VehicleHardware hardware;          // the unit's truth (Hardware::vehicle)
+  bool slip = true;                  // the random slips and controller stop errors of the hardware
+  double collision_step_cm = 1.0;    // the path is checked for contact at least this often, > 0
   std::uint32_t seed = 1;
 
   std::string Check() const;
@@ -39,10 +31,13 @@ struct CollisionEvent {
   int wall = -1;             // the wall touched
 };
 
-// The simulated Pioneer 3-DX: differential drive in the room, the drift of (3.32) plus seeded slip
-// in the true motion, an odometer that reports the commanded motion only (GCS = the VCS at the
-// start, so the odometer starts at the identity), and the footprint checked against every wall
-// along every command. A command that would touch a wall stops at the last free position and is
+// The simulated Pioneer 3-DX, a differential drive. A command sets each wheel's encoder target
+// from the nominal wheel geometry; the controller stops each wheel near it (stop error). The
+// wheels then roll their true radii (the unit's errors), the body turns by their difference over
+// the true wheel base, the unit's drift curve bends a straight move and the floor adds slip:
+// none of which the encoders see. The encoders count each wheel's rotation, quantised to ticks,
+// including the part of a motion cut short by a bump. The footprint is checked against every wall
+// along every command; a command that would touch a wall stops at the last free position and is
 // recorded, never silently passed through.
 class SimulatedVehicle : public robot::Vehicle {
  public:
@@ -51,7 +46,7 @@ class SimulatedVehicle : public robot::Vehicle {
 
   robot::MotionStatus MoveForward(double distance_cm) override;
   robot::MotionStatus Turn(double angle_rad) override;
-  geometry::Pose2 Odometry() const override { return odometry_; }
+  robot::WheelTicks Odometry() const override;
 
   // Ground truth, for the simulator and eval/ only.
   const geometry::Pose2& TruePose() const { return room_from_vcs_; }
@@ -64,15 +59,17 @@ class SimulatedVehicle : public robot::Vehicle {
   bool Touches(const geometry::Pose2& room_from_vcs, int* wall) const;
   double Gaussian(double sigma);
   // Moves through pose_at(k / steps), k = 1..steps, stopping before the first pose that touches a
-  // wall and recording the contact.
-  robot::MotionStatus Follow(int command, int steps, const std::function<geometry::Pose2(double)>& pose_at);
+  // wall and recording the contact. Returns the fraction of the motion done.
+  double Follow(int command, int steps, const std::function<geometry::Pose2(double)>& pose_at);
+  // The wheels' rotations (ticks, not quantised) for encoder targets, with the stop errors.
+  std::pair<double, double> Rotations(std::int64_t left_target, std::int64_t right_target);
 
   Room room_;
   SimulatedVehicleOptions options_;
   std::mt19937 rng_;
   geometry::Pose2 room_from_vcs_;
   geometry::Pose2 room_from_gcs_;
-  geometry::Pose2 odometry_;
+  double left_rotation_ticks_ = 0.0, right_rotation_ticks_ = 0.0;  // each wheel's rotation so far
   std::vector<CollisionEvent> collisions_;
   int commands_ = 0;
 };

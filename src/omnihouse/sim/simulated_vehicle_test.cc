@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "omnihouse/geometry/polygon.h"
+#include "omnihouse/odometry/wheel_odometry.h"
 
 namespace omnihouse::sim {
 namespace {
@@ -30,36 +31,85 @@ Eigen::Vector2d ForwardLeft(const SimulatedVehicle& v) {
   return {d.dot(Eigen::Vector2d(std::cos(h), std::sin(h))), d.dot(Eigen::Vector2d(-std::sin(h), std::cos(h)))};
 }
 
-TEST(SimulatedVehicle, DriftWithoutSlipReproducesTable32) {
+// The ideal unit without slip: the thesis' drift curve (3.32), exact wheels.
+SimulatedVehicleOptions IdealNoSlip() {
   SimulatedVehicleOptions options;
+  options.hardware = IdealHardware().vehicle;
   options.slip = false;
+  return options;
+}
+
+TEST(SimulatedVehicle, DriftWithoutSlipReproducesTable32) {
+  const SimulatedVehicleOptions options = IdealNoSlip();
+  const odometry::WheelModel wheels;  // the nominal design, as the ideal unit's
+  const double tick = wheels.DistanceCm(1);
   SimulatedVehicle v(Hall(), options);
   EXPECT_FALSE(v.MoveForward(150).bumped);
   const Eigen::Vector2d fl = ForwardLeft(v);
   // Table 3.2: 3.32 cm leftward after 150 cm.
   EXPECT_NEAR(fl.y(), 3.32, 0.05);
-  EXPECT_NEAR(fl.x(), 150.0, 1e-9);
-  // Every distance follows (3.32) exactly; the odometer saw none of it.
+  EXPECT_NEAR(fl.x(), 150.0, tick);
+  // Every distance follows (3.32); the encoders saw a straight move of that length, to a tick.
   for (double d : {30.0, 70.0, 110.0}) {
     SimulatedVehicle w(Hall(), options);
     w.MoveForward(d);
-    EXPECT_NEAR(ForwardLeft(w).y(), odometry::ThesisDriftCurve().DeviationCm(d), 1e-9) << d;
-    EXPECT_NEAR(w.Odometry().translation.norm(), d, 1e-9);
+    EXPECT_NEAR(ForwardLeft(w).y(), odometry::ThesisDriftCurve().DeviationCm(d), 1e-3) << d;
+    const robot::WheelTicks t = w.Odometry();
+    EXPECT_EQ(t.left, t.right);
+    EXPECT_NEAR(wheels.DistanceCm(t.left), d, 1.5 * tick);
   }
-  EXPECT_NEAR(geometry::HeadingRad(v.Odometry()), kPi / 2, 1e-12);  // the odometer: straight ahead
 }
 
-TEST(SimulatedVehicle, OdometerReportsTheCommandsOnly) {
-  SimulatedVehicle v(Hall(), SimulatedVehicleOptions{});
+TEST(SimulatedVehicle, EncodersCountTheWheelsNotTheBody) {
+  // A unit whose right wheel is 1 % larger: it curves left, the encoders count equal ticks.
+  SimulatedVehicleOptions options = IdealNoSlip();
+  options.hardware.drift = {};
+  options.hardware.right_wheel_radius_error = 0.01;
+  SimulatedVehicle v(Hall(), options);
+  v.MoveForward(100);
+  const robot::WheelTicks t = v.Odometry();
+  EXPECT_EQ(t.left, t.right);
+  const double turned = geometry::NormalizeAngle(geometry::HeadingRad(v.TruePose()) - geometry::HeadingRad(v.RoomFromGcs()));
+  // The body turned by the wheels' difference over the wheel base: 1 cm / 33 cm.
+  EXPECT_NEAR(turned, 1.0 / 33.0, 1e-3);
+  EXPECT_NEAR(ForwardLeft(v).y(), 0.5 * 100 * 1.0 / 33.0, 0.05);
+}
+
+TEST(SimulatedVehicle, EncodersSeeTheControllersStopErrorButNotSlip) {
+  SimulatedVehicleOptions options;
+  options.hardware = DrawHardware(3).vehicle;
+  options.hardware.stop_error_cm = 0.5;
+  SimulatedVehicle v(Hall(), options);
+  const odometry::WheelModel wheels;
+  std::int64_t differences = 0;
+  for (int k = 0; k < 15; ++k) {  // 7.5 m of the hall's 10 m ahead
+    const robot::WheelTicks before = v.Odometry();
+    v.MoveForward(50);
+    const robot::WheelTicks moved = v.Odometry() - before;
+    differences += std::abs(moved.left - moved.right);
+    // Each wheel within a few stop-error sigmas of the commanded roll.
+    EXPECT_NEAR(wheels.DistanceCm(moved.left), 50.0, 2.5);
+    EXPECT_NEAR(wheels.DistanceCm(moved.right), 50.0, 2.5);
+  }
+  EXPECT_GT(differences, 0);  // the controller's stop errors do show in the counts
+}
+
+TEST(SimulatedVehicle, OdometerMeasuresTheWheelsNotTheCommand) {
+  SimulatedVehicleOptions options;
+  options.hardware = IdealHardware().vehicle;
+  SimulatedVehicle v(Hall(), options);
+  const odometry::WheelModel wheels;
   v.MoveForward(120);
   v.Turn(kPi / 2);
   v.MoveForward(80);
-  // Commanded: 120 forward (+y of the GCS = the VCS at the start), a left turn, 80 forward (-x).
-  EXPECT_NEAR(v.Odometry().translation.x(), -80, 1e-9);
-  EXPECT_NEAR(v.Odometry().translation.y(), 120, 1e-9);
-  EXPECT_NEAR(geometry::HeadingRad(v.Odometry()), kPi, 1e-12);
+  // Integrated with the nominal wheel model: 120 forward (+y of the GCS), a left turn, 80 along -x.
+  const robot::WheelTicks t = v.Odometry();
+  EXPECT_NEAR(wheels.DistanceCm(t.left + t.right) / 2, 200.0, 0.5);
+  EXPECT_NEAR(wheels.DistanceCm(t.right - t.left) / wheels.wheel_base_cm, kPi / 2, 0.02);
   // The truth differs by drift and slip, by centimetres.
-  const geometry::Pose2 odo_in_room = v.RoomFromGcs() * v.Odometry();
+  const geometry::Pose2 commanded = geometry::AdvanceVehicle(
+      geometry::AdvanceVehicle(geometry::Pose2::Identity(), 120, 0, kPi / 2), 80, 0, 0);
+  const geometry::Pose2 odo_in_room = v.RoomFromGcs() * commanded;
   const double error = (odo_in_room.translation - v.TruePose().translation).norm();
   EXPECT_GT(error, 0.5);
   EXPECT_LT(error, 15.0);
@@ -83,8 +133,12 @@ TEST(SimulatedVehicle, DrivingIntoAWallIsRecorded) {
   EXPECT_TRUE(c.inside);
   EXPECT_LT(c.distance, 2.0);
   EXPECT_EQ(e.room_from_vcs.translation, v.TruePose().translation);
-  // The odometer still believes the whole command.
-  EXPECT_NEAR(v.Odometry().translation.y(), 300, 1e-9);
+  // The encoders counted what the wheels rolled: the first move and the second up to the wall.
+  const odometry::WheelModel wheels;
+  const double counted = wheels.DistanceCm(v.Odometry().left);
+  const double driven = (v.TruePose().translation - v.RoomFromGcs().translation).norm();
+  EXPECT_NEAR(counted, driven, 2.0);
+  EXPECT_LT(counted, 290.0);
 }
 
 TEST(SimulatedVehicle, SameSeedSameMotion) {
@@ -108,7 +162,7 @@ TEST(SimulatedVehicle, SameSeedSameMotion) {
 
 TEST(SimulatedVehicleOptions, CheckNamesTheProblem) {
   SimulatedVehicleOptions o;
-  o.turn_slip_deg = -1;
+  o.hardware.slip.turn_deg = -1;
   EXPECT_NE(o.Check().find("slip"), std::string::npos);
   o = {};
   o.collision_step_cm = 0;

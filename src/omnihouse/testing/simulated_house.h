@@ -26,27 +26,28 @@ struct SimulatedHouse {
   layout::FloorLayout layout;                 // the joint layout with Stage 3's results
 };
 
-// The calibrated rig as Stage 3 sees it.
-inline layout::RigViews SceneRigViews() {
-  const CalibratedRig& cal = SceneCalibratedRig();
+// The ideal unit's calibrated rig as Stage 3 sees it.
+inline layout::RigViews IdealUnitRigViews() {
+  const CalibratedRig& cal = IdealUnitCalibratedRig();
   const navigation::Perception perception(cal.lower_table, cal.rig, navigation::BodyBox{}, navigation::PerceptionOptions{});
   return layout::RigViews{cal.lower_table, cal.upper_table, cal.rig, perception.vehicle_mask()};
 }
 
 // A failed stage leaves the later fields empty (the caller asserts on them).
-inline SimulatedHouse RunSimulatedHouse(const sim::Room& room, std::uint32_t seed,
+// Stages 1-3 of a survey of the ideal unit (RunIdealUnitSurvey).
+inline SimulatedHouse RunIdealUnitHouse(const sim::Room& room, std::uint32_t seed,
                                         const layout::HouseLayoutOptions& options = {},
                                         const navigation::SurveyOptions& survey_options = {}) {
   SimulatedHouse out;
   std::vector<navigation::CycleRecord> cycles;
   std::vector<robot::ImagePair> images;
-  out.survey = RunSimulatedSurvey(
+  out.survey = RunIdealUnitSurvey(
       room, seed, survey_options,
       [&](const navigation::CycleRecord& r, const geometry::Pose2&, const sim::SimulatedVehicle&) { cycles.push_back(r); },
       {}, &images);
   Result<layout::SurveyHouse> built =
-      layout::BuildSurveyHouse(out.survey.summary.wall_data, cycles, std::move(images), odometry::ThesisDriftCurve(),
-                               camera::RigOptions{}.l_bias_cm, /*refine_jointly=*/true, SceneRigViews(), options);
+      layout::BuildSurveyHouse(out.survey.summary.wall_data, cycles, std::move(images), odometry::Odometer{},
+                               camera::RigOptions{}.l_bias_cm, /*refine_jointly=*/true, IdealUnitRigViews(), options);
   if (!built) return out;
   out.thesis = std::move(built->thesis);
   out.joint = std::move(built->joint);

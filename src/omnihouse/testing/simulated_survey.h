@@ -24,8 +24,9 @@
 
 namespace omnihouse::testing {
 
-inline const CalibratedRig& SceneCalibratedRig() {
-  static const CalibratedRig rig = *CalibrateRigFromScene();
+// The ideal unit calibrated in the scene with an exact tape (ExactTapeScene), once per process.
+inline const CalibratedRig& IdealUnitCalibratedRig() {
+  static const CalibratedRig rig = *CalibrateRigFromScene(sim::IdealHardware(), ExactTapeScene());
   return rig;
 }
 
@@ -58,19 +59,22 @@ struct SimulatedSurvey {
 using CycleObserver = std::function<void(const navigation::CycleRecord&, const geometry::Pose2& true_at_capture,
                                          const sim::SimulatedVehicle&)>;
 
-// The survey's walls run clockwise from wall 0 (the wall on the left at the start), so survey
-// wall i lies along the room's wall (n - i) mod n.
-inline SimulatedSurvey RunSimulatedSurvey(const sim::Room& room, std::uint32_t seed,
+// A survey of the ideal unit (IdealUnitCalibratedRig) in `room`. The survey's walls run clockwise
+// from wall 0 (the wall on the left at the start), so survey wall i lies along the room's wall
+// (n - i) mod n.
+inline SimulatedSurvey RunIdealUnitSurvey(const sim::Room& room, std::uint32_t seed,
                                           const navigation::SurveyOptions& options = {},
                                           const CycleObserver& observe = nullptr,
                                           const navigation::PerceptionOptions& perception_options = {},
                                           std::vector<robot::ImagePair>* images = nullptr) {
-  const CalibratedRig& cal = SceneCalibratedRig();
+  const CalibratedRig& cal = IdealUnitCalibratedRig();
   const navigation::Perception perception(cal.lower_table, cal.rig, navigation::BodyBox{}, perception_options);
+  const sim::Hardware unit = sim::IdealHardware();
   sim::SimulatedVehicleOptions vehicle_options;
+  vehicle_options.hardware = unit.vehicle;
   vehicle_options.seed = seed;
   sim::SimulatedVehicle vehicle(room, vehicle_options);
-  const sim::Renderer renderer(camera::Rig(camera::RigOptions{}), sim::RenderOptions{});
+  const sim::Renderer renderer(unit, sim::RenderOptions{});
   sim::SimulatedCameraPairOptions camera_options;
   camera_options.seed = seed;
   sim::SimulatedCameraPair cameras(renderer, room, vehicle, camera_options);

@@ -48,7 +48,7 @@ geometry::Pose2 PoseWithMastAt(const camera::Rig& rig, const Vector2d& mast, dou
 class Truth {
  public:
   Truth(const camera::Rig& rig, const sim::Room& room, const geometry::Pose2& pose)
-      : rig_(rig), room_(room), mirror_(rig.mirror_options(CameraId::kLower)),
+      : rig_(rig), room_(room), mirror_(sim::IdealHardware().lower.TrueMirror()),
         room_from_local_(geometry::GcsFromCcsLocalTransform(pose, rig.options().l_bias_cm)) {}
 
   const Vector2d& center() const { return mirror_.options().center_px; }
@@ -143,12 +143,12 @@ class MopboardDetectorTest : public ::testing::Test {
   void CompareOnPoses(const sim::Room& room, const sim::Renderer& renderer,
                       const std::vector<std::pair<MopboardDetectorOptions, ErrorStats*>>& detectors) const;
   void SetUp() override {
-    const camera::HyperboloidalMirror mirror(rig_.mirror_options(CameraId::kLower));
+    const camera::HyperboloidalMirror mirror(sim::IdealHardware().lower.TrueMirror());
     sim::RenderOptions ro;
     ro.noise = false;
-    const sim::Renderer with_robot(rig_, ro);
+    const sim::Renderer with_robot(sim::IdealHardware(), ro);
     ro.robot.visible = false;
-    const sim::Renderer without_robot(rig_, ro);
+    const sim::Renderer without_robot(sim::IdealHardware(), ro);
     sim::Room hall;
     hall.corners = {{0, 0}, {3000, 0}, {3000, 3000}, {0, 3000}};
     const geometry::Pose2 pose = PoseWithMastAt(rig_, {1500, 1500}, 0.0);
@@ -177,7 +177,7 @@ class MopboardDetectorTest : public ::testing::Test {
     return o;
   }
 
-  const camera::Rig rig_{camera::RigOptions{}};
+  const camera::Rig rig_{camera::RigOptions{}};  // the ideal unit's geometry (sim::IdealHardware)
   cv::Mat mask_;
   double inner_radius_px_ = 0, outer_radius_px_ = 0;
 };
@@ -207,7 +207,7 @@ void MopboardDetectorTest::CompareOnPoses(
 // Alg. 4.1 against the improved detector on the same rendered images of the box room.
 TEST_F(MopboardDetectorTest, ImprovedBeatsThesisOnTheBoxRoom) {
   const sim::Room room = SharedBox();
-  const sim::Renderer renderer(rig_, sim::RenderOptions{});
+  const sim::Renderer renderer(sim::IdealHardware(), sim::RenderOptions{});
   ErrorStats thesis, improved, improved_integer;
   MopboardDetectorOptions integer = Improved();
   integer.subpixel = false;
@@ -235,7 +235,7 @@ TEST_F(MopboardDetectorTest, OtsuSurvivesDarkLightingWhereAFixedThresholdFails) 
   room.materials.floor = Vector3d(0.5, 0.5, 0.5);
   sim::RenderOptions ro;
   ro.exposure = 0.25;
-  const sim::Renderer renderer(rig_, ro);
+  const sim::Renderer renderer(sim::IdealHardware(), ro);
   ErrorStats thesis, improved;
   ASSERT_NO_FATAL_FAILURE(CompareOnPoses(room, renderer, {{Thesis(), &thesis}, {Improved(), &improved}}));
   std::printf("dark: thesis (T = %d) %d/%d lines within 3 px; Otsu sub-pixel %d/%d, mean %+.3f, RMS %.3f, max %.3f px\n",

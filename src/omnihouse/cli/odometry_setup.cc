@@ -1,0 +1,49 @@
+// SPDX-License-Identifier: MIT
+#include "omnihouse/cli/odometry_setup.h"
+
+#include <optional>
+
+#include "omnihouse/cli/rig_setup.h"
+#include "omnihouse/sim/calibration_scene.h"
+#include "omnihouse/sim/renderer.h"
+#include "omnihouse/sim/simulated_camera_pair.h"
+#include "omnihouse/sim/simulated_vehicle.h"
+
+namespace omnihouse::cli {
+namespace {
+
+// The vehicle the person puts back at the start: each placement a new simulated vehicle.
+class PlacedVehicle : public robot::Vehicle {
+ public:
+  explicit PlacedVehicle(std::optional<sim::SimulatedVehicle>& v) : v_(v) {}
+  robot::MotionStatus MoveForward(double d) override { return v_->MoveForward(d); }
+  robot::MotionStatus Turn(double a) override { return v_->Turn(a); }
+  robot::WheelTicks Odometry() const override { return v_->Odometry(); }
+
+ private:
+  std::optional<sim::SimulatedVehicle>& v_;
+};
+
+}  // namespace
+
+Result<navigation::DriftCalibration> CalibrateDriftInScene(const sim::Hardware& hardware, const io::RigFile& rig,
+                                                           unsigned seed) {
+  const sim::Room room = sim::DriftCalibrationRoom();
+  sim::SimulatedVehicleOptions options;
+  options.hardware = hardware.vehicle;
+  options.seed = seed;
+  std::optional<sim::SimulatedVehicle> vehicle(std::in_place, room, options);
+  const sim::Renderer renderer(hardware, sim::RenderOptions{});
+  sim::SimulatedCameraPairOptions camera_options;
+  camera_options.seed = seed;
+  sim::SimulatedCameraPair cameras(renderer, room, *vehicle, camera_options);
+  PlacedVehicle placed(vehicle);
+  unsigned trial = 0;
+  const auto reset = [&] {
+    options.seed = seed * 1000 + trial++;
+    vehicle.emplace(room, options);  // in place: the cameras keep following it
+  };
+  return navigation::CalibrateDrift(placed, cameras, SurveyPerception(rig), reset);
+}
+
+}  // namespace omnihouse::cli

@@ -1,0 +1,21 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// The drift calibration run in the simulator (`omnihouse calibrate-odometry --scene wall`, and the
+// commands that calibrate first): the unit drives straight beside the hall's long wall
+// (sim::DriftCalibrationRoom) and measures its deviation with its own calibrated lower camera
+// (navigation::CalibrateDrift).
+
+#include "omnihouse/geometry/result.h"
+#include "omnihouse/io/rig_file.h"
+#include "omnihouse/navigation/drift_calibration.h"
+#include "omnihouse/sim/hardware.h"
+
+namespace omnihouse::cli {
+
+// The run of the simulated unit `hardware` with the perception of `rig` (its lower table), each
+// trial a fresh placement at the start with its own slip (seeded from `seed`).
+Result<navigation::DriftCalibration> CalibrateDriftInScene(const sim::Hardware& hardware, const io::RigFile& rig,
+                                                           unsigned seed = 1);
+
+}  // namespace omnihouse::cli

@@ -1,0 +1,58 @@
+// SPDX-License-Identifier: MIT
+#include "omnihouse/io/drift_table_file.h"
+
+#include <set>
+
+#include "omnihouse/io/json_fields.h"
+
+namespace omnihouse::io {
+namespace {
+
+using Samples = std::vector<odometry::DriftSample>;
+
+Result<Samples> ParseDocument(const Json& doc, const std::string& source) {
+  JsonReader reader(source);
+  ObjectFields root(reader, doc, "");
+  if (!root.Tag("format", kDriftTableFormat)) return Result<Samples>::Error(reader.error());
+  root.Tag("units", "cm");
+  Samples samples;
+  std::set<double> distances;
+  if (const Json* rows = root.Array("rows", "rows of {\"distance\", \"deviations\"}")) {
+    for (size_t k = 0; k < rows->size() && reader.ok(); ++k) {
+      ObjectFields row(reader, (*rows)[k], ElementPath("rows", k));
+      odometry::DriftSample s;
+      std::vector<double> trials;
+      row.Number("distance", &s.distance_cm);
+      row.NumberList("deviations", &trials);
+      if (!row.Finish()) break;
+      if (!(s.distance_cm > 0)) row.Fail("distance", "expected a distance > 0 in cm, got " + FormatNumber(s.distance_cm));
+      else if (!distances.insert(s.distance_cm).second)
+        row.Fail("distance", FormatNumber(s.distance_cm) + " cm is given twice; put every trial of a distance in one row");
+      else if (trials.empty()) row.Fail("deviations", "expected at least one measured deviation in cm");
+      if (!reader.ok()) break;
+      double sum = 0;
+      for (const double t : trials) sum += t;
+      s.deviation_cm = sum / static_cast<double>(trials.size());
+      samples.push_back(s);
+    }
+  }
+  root.Finish();
+  if (reader.ok() && samples.size() < 3)
+    root.Fail("rows", "expected at least 3 distances to fit the drift curve, got " + std::to_string(samples.size()));
+  if (!reader.ok()) return Result<Samples>::Error(reader.error());
+  return samples;
+}
+
+}  // namespace
+
+Result<Samples> ParseDriftTableFile(std::string_view text, std::string_view source) {
+  return ParseAndRead<Samples>(text, source, "drift table", ParseDocument);
+}
+
+Result<Samples> ReadDriftTableFile(const std::string& path) {
+  Result<std::string> text = ReadTextFile(path);
+  if (!text) return Result<Samples>::Error(text.error());
+  return ParseDriftTableFile(*text, path);
+}
+
+}  // namespace omnihouse::io

@@ -1,0 +1,157 @@
+// SPDX-License-Identifier: MIT
+#include "omnihouse/sim/hardware.h"
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+namespace omnihouse::sim {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+// A rotation by angle_rad about the horizontal axis perpendicular to the direction azimuth_rad, so
+// that the vertical leans toward that direction.
+Eigen::Matrix3d Lean(double angle_rad, double azimuth_rad) {
+  const Eigen::Vector3d axis(-std::sin(azimuth_rad), std::cos(azimuth_rad), 0.0);
+  return Eigen::AngleAxisd(angle_rad, axis).toRotationMatrix();
+}
+
+std::string CheckCamera(const CameraHardware& c, const char* name) {
+  const std::string where = std::string(name) + " camera: ";
+  if (const std::string e = c.TrueMirror().Check(); !e.empty()) return where + "mirror: " + e;
+  if (!(std::isfinite(c.focal_height_cm) && c.focal_height_cm > 0)) return where + "focal_height must be positive";
+  if (!(c.tilt_deg >= 0 && c.tilt_deg <= 5)) return where + "tilt must be in [0, 5] degrees";
+  if (!std::isfinite(c.tilt_azimuth_deg)) return where + "tilt azimuth must be finite";
+  if (!(c.yaw_deg >= -10 && c.yaw_deg <= 10)) return where + "yaw must be in [-10, 10] degrees";
+  if (!c.decentring_px.allFinite() || c.decentring_px.norm() > 20) return where + "decentring must be within 20 px";
+  return {};
+}
+
+// A uniform draw in [-1, 1] from mt19937_64's raw output (the same on every library).
+class Draw {
+ public:
+  explicit Draw(std::uint64_t seed) : rng_(seed) {}
+  double Symmetric() { return 2.0 * Unit() - 1.0; }
+  double Unit() { return static_cast<double>(rng_() >> 11) * 0x1.0p-53; }
+
+ private:
+  std::mt19937_64 rng_;
+};
+
+}  // namespace
+
+camera::MirrorOptions CameraHardware::TrueMirror() const {
+  camera::MirrorOptions m = mirror;
+  m.center_px = Eigen::Vector2d((m.width_px - 1) / 2.0, (m.height_px - 1) / 2.0) + decentring_px;
+  return m;
+}
+
+Eigen::Isometry3d Hardware::LocalFromCcs(camera::CameraId id) const {
+  const CameraHardware& c = camera(id);
+  Eigen::Matrix3d mount = Eigen::Matrix3d::Identity();
+  if (c.mount == camera::Mount::kInverted) mount.diagonal() << -1, 1, -1;
+  const Eigen::Matrix3d yaw = Eigen::AngleAxisd(c.yaw_deg * kDeg, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Matrix3d tilt = Lean(c.tilt_deg * kDeg, c.tilt_azimuth_deg * kDeg);
+  const Eigen::Matrix3d mast = Lean(mast_tilt_deg * kDeg, mast_tilt_azimuth_deg * kDeg);
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = mast * yaw * tilt * mount;
+  t.translation() = mast * Eigen::Vector3d(0, 0, c.focal_height_cm);
+  return t;
+}
+
+std::string Hardware::Check() const {
+  if (std::string e = CheckCamera(lower, "lower"); !e.empty()) return e;
+  if (std::string e = CheckCamera(upper, "upper"); !e.empty()) return e;
+  if (!(upper.focal_height_cm > lower.focal_height_cm)) return "upper camera focal_height must be above the lower one";
+  if (!(mast_tilt_deg >= 0 && mast_tilt_deg <= 5)) return "mast tilt must be in [0, 5] degrees";
+  if (!std::isfinite(mast_tilt_azimuth_deg)) return "mast tilt azimuth must be finite";
+  if (!std::isfinite(l_bias_cm)) return "l_bias must be finite";
+  return vehicle.Check();
+}
+
+std::string VehicleHardware::Check() const {
+  const VehicleHardware& v = *this;
+  for (const double c : v.drift.coeffs)
+    if (!std::isfinite(c)) return "vehicle drift coefficients must be finite";
+  if (!(v.wheel_diameter_cm > 0 && v.wheel_base_cm > 0 && std::isfinite(v.wheel_diameter_cm) &&
+        std::isfinite(v.wheel_base_cm)))
+    return "vehicle wheel diameter and wheel base must be positive";
+  for (const double e : {v.left_wheel_radius_error, v.right_wheel_radius_error, v.wheel_base_error})
+    if (!(e >= -0.05 && e <= 0.05)) return "vehicle wheel errors must be in [-0.05, 0.05]";
+  if (v.encoder_ticks_per_rev < 100) return "vehicle encoder_ticks_per_rev must be >= 100";
+  if (!(v.stop_error_cm >= 0 && v.stop_error_cm < 10)) return "vehicle stop_error must be in [0, 10) cm";
+  const SlipModel& s = v.slip;
+  for (const double x : {s.distance_fraction, s.heading_deg_per_sqrt_m, s.turn_fraction, s.turn_deg})
+    if (!(x >= 0 && x < 100)) return "vehicle slip sigmas must be >= 0 (and finite)";
+  if (!(v.body_length_cm > 0 && v.body_width_cm > 0 && v.body_length_cm < 1000 && v.body_width_cm < 1000))
+    return "vehicle body length and width must be positive";
+  return {};
+}
+
+Hardware IdealHardware() {
+  Hardware h;
+  h.name = "ideal";
+  h.lower.focal_height_cm = 35.0;
+  h.lower.mount = camera::Mount::kUpright;
+  h.upper.focal_height_cm = 55.0;
+  h.upper.mount = camera::Mount::kInverted;
+  h.vehicle.drift = odometry::ThesisDriftCurve();
+  h.vehicle.stop_error_cm = 0.0;
+  return h;
+}
+
+std::string HardwareDrawOptions::Check() const {
+  for (const double x : {mirror_ab_fraction, lens_focal_fraction, focal_height_cm, l_bias_cm, tilt_deg, decentring_px, yaw_deg,
+                         mast_tilt_deg, drift_cm_at_150, wheel_radius_fraction, wheel_base_fraction})
+    if (!(x >= 0 && std::isfinite(x))) return "every spread must be a finite number >= 0";
+  if (!(slip_scale_min >= 0 && slip_scale_max >= slip_scale_min && std::isfinite(slip_scale_max)))
+    return "need 0 <= slip_scale_min <= slip_scale_max";
+  return {};
+}
+
+Hardware DrawHardware(std::uint64_t seed, const HardwareDrawOptions& o) {
+  Draw draw(seed * 0x9E3779B97F4A7C15ull + 0x5EED);
+  Hardware h = IdealHardware();
+  h.name = "unit-" + std::to_string(seed);
+  for (CameraHardware* c : {&h.lower, &h.upper}) {
+    camera::MirrorOptions& m = c->mirror;
+    m.a_cm *= 1.0 + o.mirror_ab_fraction * draw.Symmetric();
+    m.b_cm *= 1.0 + o.mirror_ab_fraction * draw.Symmetric();
+    m.c_cm = std::hypot(m.a_cm, m.b_cm);
+    m.focal_px *= 1.0 + o.lens_focal_fraction * draw.Symmetric();
+    c->focal_height_cm += o.focal_height_cm * draw.Symmetric();
+    c->tilt_deg = o.tilt_deg * draw.Unit();
+    c->tilt_azimuth_deg = 360.0 * draw.Unit();
+    const double r = o.decentring_px * draw.Unit(), phi = 2 * std::numbers::pi * draw.Unit();
+    c->decentring_px = Eigen::Vector2d(r * std::cos(phi), r * std::sin(phi));
+    c->yaw_deg = o.yaw_deg * draw.Symmetric();
+  }
+  h.l_bias_cm += o.l_bias_cm * draw.Symmetric();
+  h.mast_tilt_deg = o.mast_tilt_deg * draw.Unit();
+  h.mast_tilt_azimuth_deg = 360.0 * draw.Unit();
+  VehicleHardware& v = h.vehicle;
+  // d_y(D) = d150 (alpha u + beta u^2 + gamma u^3), u = D / 150 cm, alpha + beta + gamma = 1: a
+  // smooth curve through the origin of either sign, not (3.32).
+  const double d150 = o.drift_cm_at_150 * draw.Symmetric();
+  const double alpha = 0.3 * draw.Symmetric(), gamma = 0.8 * draw.Symmetric(), beta = 1.0 - alpha - gamma;
+  v.drift.coeffs = {0.0, d150 * alpha / 150.0, d150 * beta / (150.0 * 150.0), d150 * gamma / (150.0 * 150.0 * 150.0)};
+  v.left_wheel_radius_error = o.wheel_radius_fraction * draw.Symmetric();
+  v.right_wheel_radius_error = o.wheel_radius_fraction * draw.Symmetric();
+  v.wheel_base_error = o.wheel_base_fraction * draw.Symmetric();
+  v.stop_error_cm = 0.05;
+  const double scale = o.slip_scale_min + (o.slip_scale_max - o.slip_scale_min) * draw.Unit();
+  v.slip.distance_fraction *= scale;
+  v.slip.heading_deg_per_sqrt_m *= scale;
+  v.slip.turn_fraction *= scale;
+  v.slip.turn_deg *= scale;
+  return h;
+}
+
+Hardware DefaultHardware() {
+  Hardware h = DrawHardware(1);
+  h.name = "default";
+  return h;
+}
+
+}  // namespace omnihouse::sim
