@@ -44,6 +44,10 @@ void PrintFit(const std::vector<odometry::DriftSample>& rows, const odometry::Dr
 namespace {
 
 int Run(const CalibrateOdometryArgs& args) {
+  if (const std::filesystem::path parent = std::filesystem::path(args.out).parent_path(); !parent.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(parent, ec);  // as calibrate --scene does
+  }
   if (const auto problem = OutputFileProblem(args.out)) return Fail(kExitBadInput, *problem);
   auto rig = io::ReadRigFile(args.rig);
   if (!rig) return Fail(kExitBadInput, rig.error());

@@ -205,9 +205,34 @@ fi
 check "evaluate with a missing layout exits 2 and names it" bash -c "[ $code -eq 2 ] && grep -q 'no-such-layout.json' '$tmp/evalmiss.log'"
 
 # survey: the default room (calibrating first), the session it records, --resume, bad input.
+# calibrate-odometry: the thesis' Table 3.2 (one trial per row) fitted as (3.32); the unit's own run.
+cat >"$tmp/table32.json" <<'JSON'
+{"format": "omnihouse.drift_table/1", "units": "cm", "rows": [
+  {"distance": 30, "deviations": [0.31]}, {"distance": 40, "deviations": [0.41]}, {"distance": 50, "deviations": [0.83]},
+  {"distance": 60, "deviations": [0.88]}, {"distance": 70, "deviations": [0.93]}, {"distance": 80, "deviations": [1.38]},
+  {"distance": 90, "deviations": [1.93]}, {"distance": 100, "deviations": [2.14]}, {"distance": 110, "deviations": [2.55]},
+  {"distance": 120, "deviations": [2.70]}, {"distance": 130, "deviations": [2.90]}, {"distance": 140, "deviations": [3.2]},
+  {"distance": 150, "deviations": [3.32]}]}
+JSON
+"$bin" calibrate-odometry --rig "$tmp/unit/rig-calibrated.json" --table "$tmp/table32.json" --out "$tmp/odo/rig.json" \
+  >"$tmp/odo.log" 2>&1; code=$?
+check "calibrate-odometry --table exits 0 and writes the rig" bash -c "[ $code -eq 0 ] && [ -s '$tmp/odo/rig.json' ] && [ -s '$tmp/odo/rig.lower.table.json' ]"
+check "calibrate-odometry --table reproduces (3.32)" \
+  json "$tmp/odo/rig.json" 'Math.abs(j.odometer.drift_coefficients[2] - 0.000379467) < 2e-5 && Math.abs(j.odometer.drift_coefficients[3] + 1.4478e-06) < 1e-7'
+"$bin" calibrate-odometry --rig "$tmp/unit/rig-calibrated.json" --scene wall --out "$tmp/odo/run.json" >"$tmp/odorun.log" 2>&1; code=$?
+check "calibrate-odometry --scene wall: the unit measures its own drift" \
+  bash -c "[ $code -eq 0 ] && grep -q 'drove straight beside a wall 21 times' '$tmp/odorun.log' && grep -q 'Drift curve (3.34)' '$tmp/odorun.log'"
+sed 's/"deviations": \[0.31\]/"deviations": []/' "$tmp/table32.json" >"$tmp/table-bad.json"
+"$bin" calibrate-odometry --rig "$tmp/unit/rig-calibrated.json" --table "$tmp/table-bad.json" --out "$tmp/odo/bad.json" \
+  >"$tmp/odobad.log" 2>&1; code=$?
+check "calibrate-odometry with a row without trials exits 2 and names it" \
+  bash -c "[ $code -eq 2 ] && grep -q 'table-bad.json: rows\[0\].deviations: expected at least one' '$tmp/odobad.log'"
+
 "$bin" survey --hardware ideal --out "$tmp/survey" >"$tmp/survey.log" 2>&1; code=$?
 check "survey exits 0" [ "$code" -eq 0 ]
 check "survey calibrates first" [ -s "$tmp/survey/rig-calibrated.json" ]
+check "survey calibrates the odometer too, by the unit's own run (not the thesis' curve)" \
+  bash -c "grep -q 'Calibrating the odometer' '$tmp/survey.log' && ! grep -q '0.000379467' '$tmp/survey/rig-calibrated.json'"
 check "survey summary: back at the start with the thesis lab's 8 walls" contains "$tmp/survey.log" "thesis-lab: back at the start after [0-9]* cycles; 8 walls found"
 check "survey summary names the session" contains "$tmp/survey.log" "survey/session"
 check "survey prints no progress lines into a pipe" bash -c "! grep -q \$'\\r' '$tmp/survey.log' && ! grep -q '^cycle ' '$tmp/survey.log'"

@@ -11,6 +11,7 @@ omnihouse_add_library(navigation
 )
 omnihouse_add_test(navigation corner_classifier_test)
 omnihouse_add_test(navigation survey_test DEPS omnihouse_sim)
+omnihouse_add_test(navigation drift_calibration_test DEPS omnihouse_sim)
 omnihouse_add_test(navigation generated_rooms_test DEPS omnihouse_sim LABELS slow TIMEOUT 900)
 omnihouse_add_test(navigation perception_test DEPS omnihouse_sim)
 omnihouse_add_test(navigation survey_safety_test DEPS omnihouse_sim)
