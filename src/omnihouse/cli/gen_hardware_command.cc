@@ -5,6 +5,7 @@
 #include <iostream>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <spdlog/fmt/fmt.h>
 
@@ -18,6 +19,7 @@ namespace {
 
 struct GenHardwareArgs {
   std::uint64_t seed = 1;
+  std::vector<std::string> perfect;
   std::string out;
 };
 
@@ -26,7 +28,16 @@ int Run(const GenHardwareArgs& args) {
     std::cerr << "omnihouse gen-hardware: " << *problem << "\n";
     return kExitBadInput;
   }
-  const sim::Hardware h = sim::DrawHardware(args.seed);
+  sim::Hardware h = sim::DrawHardware(args.seed);
+  for (const std::string& part : args.perfect) {
+    if (!sim::MakePerfect(part, &h)) {
+      std::string known;
+      for (const char* p : sim::kHardwareParts) known += std::string(known.empty() ? "" : ", ") + p;
+      std::cerr << "omnihouse gen-hardware: --perfect " << part << ": unknown part, expected one of " << known << "\n";
+      return kExitBadInput;
+    }
+    h.name += "-perfect-" + part;
+  }
   if (const auto written = io::WriteHardwareFile(args.out, h); !written) {
     std::cerr << "omnihouse gen-hardware: " << written.error() << "\n";
     return kExitJobFailed;
@@ -52,6 +63,10 @@ void AddGenHardwareCommand(CLI::App& app, int& exit_code) {
   CLI::App* cmd = app.add_subcommand(
       "gen-hardware", "Draw a simulated robot unit (mirrors, camera poses, wheels, drift) within its tolerances");
   cmd->add_option("--seed", args->seed, "Which unit: the same seed gives the same unit")->capture_default_str();
+  cmd->add_option("--perfect", args->perfect,
+                  "Parts made as designed (an error budget's switches): mirrors, heights, tilt, mast, yaw, decentring, "
+                  "l_bias, wheels, drift, slip")
+      ->delimiter(',');
   cmd->add_option("--out", args->out, "Output hardware file (omnihouse.hardware/1)")->required();
   cmd->footer("Example:\n  omnihouse gen-hardware --seed 7 --out unit-7.json\n  omnihouse survey --hardware unit-7.json");
   cmd->callback([args, &exit_code] { exit_code = Run(*args); });

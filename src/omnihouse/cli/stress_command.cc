@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -22,8 +23,10 @@
 #include "omnihouse/cli/simulated_run.h"
 #include "omnihouse/cli/summary_json.h"
 #include "omnihouse/eval/accuracy.h"
+#include "omnihouse/io/hardware_file.h"
 #include "omnihouse/io/json_fields.h"
 #include "omnihouse/io/room_file.h"
+#include "omnihouse/sim/hardware.h"
 #include "omnihouse/sim/room_generator.h"
 
 namespace omnihouse::cli {
@@ -56,6 +59,7 @@ struct RoomRun {
   std::vector<std::string> missed;  // empty: every target met
   double seconds = 0.0;
   std::string not_generated;        // why the generator found no such room (then nothing else is set)
+  std::string unit;                 // with --hardware per-room: the room's unit's folder
 };
 
 bool MetEveryTarget(const RoomRun& r) { return r.run.closed && r.missed.empty(); }
@@ -76,6 +80,55 @@ std::string Outcome(const RoomRun& r) {
 
 std::string Percent(const std::optional<double>& x, const char* format = "{:.3f}") {
   return x ? fmt::format(fmt::runtime(format), *x) : "—";
+}
+
+// The q-quantile (0..1) of `values` by linear interpolation between order statistics; 0 if empty.
+double Quantile(std::vector<double> values, double q) {
+  if (values.empty()) return 0.0;
+  std::sort(values.begin(), values.end());
+  const double at = q * static_cast<double>(values.size() - 1);
+  const size_t k = static_cast<size_t>(at);
+  return k + 1 < values.size() ? values[k] + (at - k) * (values[k + 1] - values[k]) : values[k];
+}
+
+// How the rooms ended, counted, and the distribution of the closed ones' errors.
+std::string Outcomes(const std::vector<RoomRun>& rooms) {
+  std::map<std::string, int> stopped;
+  int closed = 0, wrong_walls = 0, no_layout = 0, met = 0;
+  std::vector<double> mean, worst, perimeter;
+  for (const RoomRun& r : rooms) {
+    if (!r.not_generated.empty()) continue;
+    if (r.run.stop != navigation::StopReason::kBackAtStart) {
+      ++stopped[navigation::StopReasonName(r.run.stop)];
+      continue;
+    }
+    if (!r.run.closed) {
+      ++no_layout;
+      continue;
+    }
+    ++closed;
+    met += MetEveryTarget(r);
+    if (!r.run.joint.walls_matched) {
+      ++wrong_walls;
+      continue;
+    }
+    mean.push_back(*r.run.joint.mean_abs_error_percent);
+    worst.push_back(*r.run.joint.max_abs_error_percent);
+    perimeter.push_back(std::abs(r.run.joint.perimeter_error_percent));
+  }
+  std::ostringstream md;
+  md << "| outcome | rooms |\n|---|---|\n";
+  md << fmt::format("| closed its loop, layout built | {} |\n", closed);
+  md << fmt::format("| … every target met | {} |\n", met);
+  md << fmt::format("| … a wrong wall count (a confident wrong answer) | {} |\n", wrong_walls);
+  md << fmt::format("| back at the start, but no layout | {} |\n", no_layout);
+  for (const auto& [reason, n] : stopped) md << fmt::format("| stopped: {} | {} |\n", reason, n);
+  if (!mean.empty())
+    md << fmt::format("\nOver the {} rooms with every wall matched: mean wall error median {:.3f} %, 95th percentile "
+                      "{:.3f} %; worst wall median {:.3f} %, max {:.3f} %; |perimeter| median {:.3f} %, max {:.3f} %.\n",
+                      mean.size(), Quantile(mean, 0.5), Quantile(mean, 0.95), Quantile(worst, 0.5), Quantile(worst, 1.0),
+                      Quantile(perimeter, 0.5), Quantile(perimeter, 1.0));
+  return md.str();
 }
 
 std::string Table(const StressArgs& args, const std::vector<RoomRun>& rooms) {
@@ -106,6 +159,7 @@ std::string Table(const StressArgs& args, const std::vector<RoomRun>& rooms) {
     worst.Add(a);
   }
   const auto surveyed = std::count_if(rooms.begin(), rooms.end(), [](const RoomRun& r) { return r.not_generated.empty(); });
+  md << "\n" << Outcomes(rooms);
   md << fmt::format("\nEvery target met in {} of {} rooms surveyed ({} skipped: no such room for the seed). Worst over the "
                     "rooms: mean wall {:.3f} %, wall {:.3f} %, perimeter {:.3f} %, opening edge {:.2f} cm, ceiling {:.2f} %.\n",
                     met, surveyed, rooms.size() - surveyed, worst.mean_wall_percent, worst.wall_percent,
@@ -152,14 +206,36 @@ int Execute(const StressArgs& args, std::vector<RoomRun>* rooms, std::string* ta
   std::error_code ec;
   fs::create_directories(fs::path(args.out) / "rooms", ec);
   if (ec) return Fail(kExitBadInput, fmt::format("--out {}: cannot create the folder ({})", args.out, ec.message()));
-  io::RigFile rig;
-  std::string error;
-  const Result<sim::Hardware> hardware = LoadHardware(args.hardware);
-  if (!hardware) return Fail(kExitBadInput, hardware.error());
-  if (const int code = CalibratedRig(args.rig, args.out, *hardware, TapeErrorFor(args.hardware), &rig, &error); code != kExitOk) return Fail(code, error);
-  const navigation::Perception perception = SurveyPerception(rig);
-  const std::optional<layout::RigViews> views = HouseRigViews(rig);
-  const sim::Renderer renderer(*hardware, sim::RenderOptions{});
+  // The unit: one for every room, or each room a unit of its own (gen-hardware --seed S), each
+  // calibrated as a survey calibrates it (cameras in the scene, then the odometer beside a wall).
+  struct Unit {
+    sim::Hardware hardware;
+    io::RigFile rig;
+    std::optional<navigation::Perception> perception;
+    std::optional<layout::RigViews> views;
+    std::optional<sim::Renderer> renderer;
+  };
+  const auto calibrate = [&](const sim::Hardware& hardware, const std::string& rig_path, const std::string& dir,
+                             double tape_error_cm, Unit* unit) -> int {
+    unit->hardware = hardware;
+    std::string error;
+    if (const int code = CalibratedRig(rig_path, dir, hardware, tape_error_cm, &unit->rig, &error); code != kExitOk)
+      return Fail(code, error);
+    unit->perception.emplace(SurveyPerception(unit->rig));
+    unit->views = HouseRigViews(unit->rig);
+    unit->renderer.emplace(hardware, sim::RenderOptions{});
+    return kExitOk;
+  };
+  const bool per_room = args.hardware == "per-room";
+  if (per_room && !args.rig.empty())
+    return Fail(kExitBadInput, "--rig with --hardware per-room: each room's unit is calibrated on its own");
+  Unit shared;
+  if (!per_room) {
+    const Result<sim::Hardware> hardware = LoadHardware(args.hardware);
+    if (!hardware) return Fail(kExitBadInput, hardware.error());
+    if (const int code = calibrate(*hardware, args.rig, args.out, TapeErrorFor(args.hardware), &shared); code != kExitOk)
+      return code;
+  }
   ProgressBar bar(!args.quiet && !args.json);
   for (int i = 0; i < args.rooms; ++i) {
     RoomRun r;
@@ -180,7 +256,20 @@ int Execute(const StressArgs& args, std::vector<RoomRun>* rooms, std::string* ta
     r.file = (fs::path(args.out) / "rooms" / (room->name + ".json")).string();
     if (const auto written = io::WriteRoomFile(r.file, *room); !written) return Fail(kExitJobFailed, written.error());
     const auto started = std::chrono::steady_clock::now();
-    r.run = SurveyOnce(*room, seed, *hardware, rig, perception, views, renderer);  // as `omnihouse survey` does
+    Unit own;
+    if (per_room) {
+      const std::string dir = (fs::path(args.out) / "units" / fmt::format("unit-{}", seed)).string();
+      fs::create_directories(dir, ec);
+      sim::Hardware hardware = sim::DrawHardware(seed);
+      if (const auto w = io::WriteHardwareFile((fs::path(dir) / "hardware.json").string(), hardware); !w)
+        return Fail(kExitJobFailed, w.error());
+      r.unit = dir;
+      if (const int code = RunQuietly(true, [&] { return calibrate(hardware, "", dir, TapeErrorFor(""), &own); });
+          code != kExitOk)
+        return code;
+    }
+    const Unit& unit = per_room ? own : shared;
+    r.run = SurveyOnce(*room, seed, unit.hardware, unit.rig, *unit.perception, unit.views, *unit.renderer);  // as `omnihouse survey` does
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     if (r.run.closed) r.missed = eval::MissedTargets(r.run.joint);
     bar.Finish();
@@ -199,8 +288,12 @@ int Execute(const StressArgs& args, std::vector<RoomRun>* rooms, std::string* ta
   *table_path = (fs::path(args.out) / "stress.md").string();
   if (const std::string e = io::WriteTextFile(*table_path, md); !e.empty()) return Fail(kExitJobFailed, e);
   std::cout << "Written to " << *table_path << "; each room's file is in " << (fs::path(args.out) / "rooms").string()
-            << fmt::format(" (survey one again with omnihouse survey --room FILE --seed S --rig {}).\n",
-                           args.rig.empty() ? (fs::path(args.out) / "rig-calibrated.json").string() : args.rig);
+            << (per_room ? fmt::format(" (survey one again with omnihouse survey --room FILE --seed S --hardware "
+                                       "{0}/unit-S/hardware.json --rig {0}/unit-S/rig-calibrated.json).\n",
+                                       (fs::path(args.out) / "units").string())
+                         : fmt::format(" (survey one again with omnihouse survey --room FILE --seed S{} --rig {}).\n",
+                                       args.hardware.empty() ? "" : " --hardware " + args.hardware,
+                                       args.rig.empty() ? (fs::path(args.out) / "rig-calibrated.json").string() : args.rig));
   const bool all = std::all_of(rooms->begin(), rooms->end(),
                                [](const RoomRun& r) { return !r.not_generated.empty() || MetEveryTarget(r); });
   if (!all) return Fail(kExitJobFailed, "not every room met every target (see the table)");
@@ -217,7 +310,9 @@ void AddStressCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--max-walls", args->max_walls, "Most walls, even (room i has min + 2 i walls, round and round)")
       ->capture_default_str()
       ->check(CLI::Range(4, 16));
-  AddHardwareOption(cmd, args->hardware);
+  AddHardwareOption(cmd, args->hardware)
+      ->description("The simulated unit: a hardware file, \"default\", \"ideal\", or \"per-room\" (room i a unit of its own, "
+                    "gen-hardware --seed S, calibrated as a survey calibrates it, in OUT/units/)");
   cmd->add_option("--seed", args->seed, "Seed of the first room (room i uses seed + i, for the room and its survey)")
       ->capture_default_str();
   cmd->add_option("--rig", args->rig, "Calibrated rig file; default: calibrate from the rendered scene first")

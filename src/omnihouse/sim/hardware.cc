@@ -148,6 +148,29 @@ Hardware DrawHardware(std::uint64_t seed, const HardwareDrawOptions& o) {
   return h;
 }
 
+bool MakePerfect(std::string_view part, Hardware* h) {
+  const Hardware ideal = IdealHardware();
+  VehicleHardware& v = h->vehicle;
+  for (const auto& [c, i] : {std::pair{&h->lower, &ideal.lower}, std::pair{&h->upper, &ideal.upper}}) {
+    if (part == "mirrors") c->mirror = i->mirror;
+    else if (part == "heights") c->focal_height_cm = i->focal_height_cm;
+    else if (part == "tilt") c->tilt_deg = 0.0;
+    else if (part == "yaw") c->yaw_deg = 0.0;
+    else if (part == "decentring") c->decentring_px = Eigen::Vector2d::Zero();
+  }
+  if (part == "mast") h->mast_tilt_deg = 0.0;
+  else if (part == "l_bias") h->l_bias_cm = ideal.l_bias_cm;
+  else if (part == "wheels") v.left_wheel_radius_error = v.right_wheel_radius_error = v.wheel_base_error = 0.0;
+  else if (part == "drift") v.drift = odometry::DriftCurve{};
+  else if (part == "slip") {
+    v.slip = SlipModel{0, 0, 0, 0};
+    v.stop_error_cm = 0.0;
+  } else if (part != "mirrors" && part != "heights" && part != "tilt" && part != "yaw" && part != "decentring") {
+    return false;
+  }
+  return true;
+}
+
 Hardware DefaultHardware() {
   Hardware h = DrawHardware(1);
   h.name = "default";

@@ -15,6 +15,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 
 #include <Eigen/Geometry>
 
@@ -123,5 +124,15 @@ struct HardwareDrawOptions {
 
 // One unit drawn from the design and the spreads above; the same seed gives the same unit.
 Hardware DrawHardware(std::uint64_t seed, const HardwareDrawOptions& options = {});
+
+// The parts of a unit that can be made as designed, one imperfection at a time (for an error
+// budget: each source measured by switching it off alone).
+inline constexpr const char* kHardwareParts[] = {"mirrors", "heights", "tilt", "mast", "yaw", "decentring",
+                                                 "l_bias", "wheels", "drift", "slip"};
+// `hardware` with `part` as designed (IdealHardware's): "mirrors" a, b and the lens; "heights" the
+// focal points; "tilt" the cameras against the mast; "mast" the mast's tilt; "yaw", "decentring";
+// "l_bias"; "wheels" the radius and base errors; "drift" no drift curve at all; "slip" no slip and
+// no stop error. False (hardware untouched) for an unknown part.
+bool MakePerfect(std::string_view part, Hardware* hardware);
 
 }  // namespace omnihouse::sim

@@ -18,7 +18,7 @@ TEST(Hardware, IdealUnitIsTheRobotsNominalGeometry) {
   const camera::Rig nominal{camera::RigOptions{}};
   for (const CameraId id : {CameraId::kLower, CameraId::kUpper}) {
     const Eigen::Isometry3d t = ideal.LocalFromCcs(id);
-    for (const Eigen::Vector3d p : {Eigen::Vector3d(10, -3, 4), Eigen::Vector3d(-50, 20, -7), Eigen::Vector3d(0, 0, 1)})
+    for (const Eigen::Vector3d& p : {Eigen::Vector3d(10, -3, 4), Eigen::Vector3d(-50, 20, -7), Eigen::Vector3d(0, 0, 1)})
       EXPECT_LT((t * p - nominal.LocalFromCcs(id, p)).norm(), 1e-12);
     EXPECT_EQ(ideal.camera(id).TrueMirror().center_px, Eigen::Vector2d(319.5, 239.5));
   }
@@ -79,6 +79,32 @@ TEST(Hardware, DefaultUnitIsNotTheIdealOne) {
   EXPECT_NE(d.vehicle.drift.coeffs, ideal.vehicle.drift.coeffs);
   EXPECT_NE(d.vehicle.left_wheel_radius_error, 0.0);
   EXPECT_NE(d.l_bias_cm, ideal.l_bias_cm);
+}
+
+TEST(Hardware, MakePerfectSwitchesOffOnePartAlone) {
+  const Hardware unit = DrawHardware(5);
+  Hardware h = unit;
+  ASSERT_TRUE(MakePerfect("tilt", &h));
+  EXPECT_EQ(h.lower.tilt_deg, 0.0);
+  EXPECT_EQ(h.upper.tilt_deg, 0.0);
+  EXPECT_EQ(h.lower.yaw_deg, unit.lower.yaw_deg);
+  EXPECT_EQ(h.mast_tilt_deg, unit.mast_tilt_deg);
+  ASSERT_TRUE(MakePerfect("slip", &h));
+  EXPECT_EQ(h.vehicle.slip.turn_deg, 0.0);
+  EXPECT_EQ(h.vehicle.left_wheel_radius_error, unit.vehicle.left_wheel_radius_error);
+  for (const char* part : kHardwareParts) {
+    Hardware p = unit;
+    EXPECT_TRUE(MakePerfect(part, &p)) << part;
+    EXPECT_EQ(p.Check(), "") << part;
+  }
+  // Every part made perfect but the drift (the ideal unit has the thesis' curve) is the ideal unit.
+  Hardware all = unit;
+  for (const char* part : kHardwareParts) MakePerfect(part, &all);
+  const Hardware ideal = IdealHardware();
+  EXPECT_EQ(all.lower.focal_height_cm, ideal.lower.focal_height_cm);
+  EXPECT_EQ(all.upper.mirror.a_cm, ideal.upper.mirror.a_cm);
+  EXPECT_EQ(all.l_bias_cm, ideal.l_bias_cm);
+  EXPECT_FALSE(MakePerfect("paint", &all));
 }
 
 TEST(Hardware, CheckNamesThePart) {
