@@ -18,6 +18,7 @@
 #include "omnihouse/camera/mirror.h"
 #include "omnihouse/camera/pano_table.h"
 #include "omnihouse/camera/rig.h"
+#include "omnihouse/camera/rig_calibration.h"
 #include "omnihouse/cli/exit_codes.h"
 #include "omnihouse/cli/hardware_option.h"
 #include "omnihouse/cli/output_paths.h"
@@ -56,15 +57,12 @@ int Fail(int code, const std::string& message) {
   return code;
 }
 
+camera::TableCoverage CoverageOf(const CalibrateArgs& args) {
+  return {args.azimuth_samples, args.elevation_samples, args.table_margin_deg};
+}
+
 camera::PanoTableOptions TableOptionsFor(const camera::RadialCamera& cam, const CalibrateArgs& args) {
-  camera::PanoTableOptions options;
-  options.azimuth_samples = args.azimuth_samples;
-  options.elevation_samples = args.elevation_samples;
-  // The calibration's range, widened by the margin (f_r extrapolated there) within (-90, 90) degrees.
-  const double margin = args.table_margin_deg * std::numbers::pi / 180.0, limit = std::numbers::pi / 2 - 1e-3;
-  options.min_elevation_rad = std::max(cam.min_elevation_rad - margin, -limit);
-  options.max_elevation_rad = std::min(cam.max_elevation_rad + margin, limit);
-  return options;
+  return camera::CoveringTableOptions(cam, CoverageOf(args));
 }
 
 // A table file's free-form "calibration" record.
@@ -216,13 +214,9 @@ int RunScene(const CalibrateArgs& args, const sim::Hardware& hardware) {
   std::cout << "Calibration scene: the calibration object rendered through both simulated cameras of the unit\n"
                "\"" << hardware.name << "\", its marks detected and identified in the images (OpenCV), placed and\n"
                "measured as a person does (tape-measure error), nothing taken from the hardware.\n";
-  camera::TableCoverage coverage;
-  coverage.azimuth_samples = args.azimuth_samples;
-  coverage.elevation_samples = args.elevation_samples;
-  coverage.margin_deg = args.table_margin_deg;
   sim::CalibrationSceneOptions scene;
   scene.tape_error_cm = args.tape_error_cm;
-  const auto calibrated = sim::CalibrateInScene(hardware, scene, coverage);
+  const auto calibrated = sim::CalibrateInScene(hardware, scene, CoverageOf(args));
   if (!calibrated) return Fail(kExitJobFailed, calibrated.error());
   io::RigFile rig_file;
   rig_file.rig = calibrated->rig;
