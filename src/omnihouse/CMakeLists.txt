@@ -10,6 +10,7 @@ add_subdirectory(navigation)
 add_subdirectory(layout)
 add_subdirectory(io)
 add_subdirectory(eval)
+add_subdirectory(report)
 add_subdirectory(cli)
 
 # The robot's modules never link the simulator (cmake/module_boundaries.cmake), nor include it.

@@ -88,7 +88,7 @@ function insetLoop(corners, d) {
 }
 
 // The turn that puts wall 0 square to the screen: its direction modulo 90 degrees, in [-45, 45)
-// (as io::FloorplanTurnRad turns floorplan.svg).
+// (as report::FloorplanTurnRad turns floorplan.svg).
 function planTurn(corners) {
   if (corners.length < 2) return 0;
   const quarter = Math.PI / 2;

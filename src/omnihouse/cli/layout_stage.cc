@@ -9,10 +9,10 @@
 #include "omnihouse/cli/exit_codes.h"
 #include "omnihouse/cli/report_stage.h"
 #include "omnihouse/cli/rig_setup.h"
-#include "omnihouse/io/floorplan_svg.h"
-#include "omnihouse/io/house_model.h"
 #include "omnihouse/io/layout_file.h"
 #include "omnihouse/layout/survey_house.h"
+#include "omnihouse/report/floorplan_svg.h"
+#include "omnihouse/report/house_model.h"
 
 namespace omnihouse::cli {
 
@@ -48,8 +48,8 @@ int BuildFloorLayout(const navigation::SurveySummary& summary, const std::vector
   const std::string layout_path = (std::filesystem::path(out_dir) / "layout.json").string();
   if (const auto w = io::WriteLayoutFile(layout_path, floor); !w) return fail(w.error());
   const std::string plan_path = (std::filesystem::path(out_dir) / "floorplan.svg").string();
-  if (const auto w = io::WriteFloorplanSvg(plan_path, floor); !w) return fail(w.error());
-  if (const auto w = io::WriteHouseModel(out_dir, floor); !w) return fail(w.error());
+  if (const auto w = report::WriteFloorplanSvg(plan_path, floor); !w) return fail(w.error());
+  if (const auto w = report::WriteHouseModel(out_dir, floor); !w) return fail(w.error());
   if (const std::string e = WriteReport(report, floor, cycles, stops, views, rig.rig.l_bias_cm, out_dir); !e.empty())
     return fail(e);
   std::cout << "Floor layout (" << how << "), wall lengths in cm:";

@@ -7,16 +7,16 @@
 
 #include "omnihouse/eval/accuracy.h"
 #include "omnihouse/geometry/frames.h"
-#include "omnihouse/io/floorplan_svg.h"
 #include "omnihouse/io/json_fields.h"
-#include "omnihouse/io/report_html.h"
+#include "omnihouse/report/floorplan_svg.h"
+#include "omnihouse/report/report_html.h"
 #include "omnihouse/viewer/viewer_bundle.h"
 
 namespace omnihouse::cli {
 namespace {
 
-io::ReportTable AccuracyTable(const sim::Room& room, const eval::AccuracyReport& a) {
-  io::ReportTable t{fmt::format("Against the room \"{}\" it surveyed (simulation)", room.name), {"", "real", "estimated", "error"}, {}};
+report::ReportTable AccuracyTable(const sim::Room& room, const eval::AccuracyReport& a) {
+  report::ReportTable t{fmt::format("Against the room \"{}\" it surveyed (simulation)", room.name), {"", "real", "estimated", "error"}, {}};
   for (const eval::WallAccuracy& w : a.walls)
     t.rows.push_back({fmt::format("wall {}", w.room_wall + 1), fmt::format("{:.1f} cm", w.real_cm), fmt::format("{:.1f} cm", w.estimated_cm),
                       fmt::format("{:+.2f} cm ({:+.2f} %)", w.error_cm, w.error_percent)});
@@ -80,7 +80,7 @@ std::string WriteReport(const ReportContext& context, const layout::FloorLayout&
                         const std::vector<navigation::CycleRecord>& cycles, const std::vector<layout::StopImages>& stops,
                         const std::optional<layout::RigViews>& views, double l_bias_cm, const std::string& out_dir) {
   namespace fs = std::filesystem;
-  io::ReportInput in;
+  report::ReportInput in;
   in.title = context.title;
   in.subtitle = context.subtitle;
   in.layout = floor;
@@ -111,11 +111,11 @@ std::string WriteReport(const ReportContext& context, const layout::FloorLayout&
     if (score > best_score) best_score = score, best = static_cast<int>(i);
   }
   if (best >= 0) {
-    io::ReportImage lower{fmt::format("Lower omni-image of cycle {}: the mopboard's edge as detected (red), doors and windows "
+    report::ReportImage lower{fmt::format("Lower omni-image of cycle {}: the mopboard's edge as detected (red), doors and windows "
                                       "found (yellow)", best),
                           stops[best].lower, {}, {}};
     for (const navigation::FloorPoint& p : cycles[best].points) lower.edge_px.push_back(p.edge.pixel);
-    io::ReportImage upper{fmt::format("Upper omni-image of cycle {}: doors and windows found (yellow)", best), stops[best].upper, {}, {}};
+    report::ReportImage upper{fmt::format("Upper omni-image of cycle {}: doors and windows found (yellow)", best), stops[best].upper, {}, {}};
     if (views) {
       for (const layout::OpeningEstimate& o : floor.openings) {
         for (auto& piece : OpeningOutline(floor, o, stops[best], *views, camera::CameraId::kLower)) lower.outlines_px.push_back(piece);
@@ -125,21 +125,21 @@ std::string WriteReport(const ReportContext& context, const layout::FloorLayout&
     in.images = {lower, upper};
   }
   // The plan, with the room's true outline over it when it is known.
-  io::FloorplanOptions plan;
+  report::FloorplanOptions plan;
   if (context.truth) {
     const eval::AccuracyReport accuracy = eval::Evaluate(*context.truth, floor);
     in.accuracy = AccuracyTable(*context.truth, accuracy);
     const geometry::Pose2 gcs_from_room = accuracy.room_from_gcs.Inverse();
     for (const Eigen::Vector2d& c : context.truth->corners) plan.truth_outline.push_back(gcs_from_room(c));
   }
-  in.floorplan_svg = io::FloorplanSvg(floor, plan);
+  in.floorplan_svg = report::FloorplanSvg(floor, plan);
   for (const auto& [name, what] : {std::pair{"layout.json", "walls, doors, windows, ceiling and mopboard with their σ (docs/formats.md)"},
                                    std::pair{"floorplan.svg", "the plan to scale, for printing or a drawing program"},
                                    std::pair{"house.glb", "the 3-D model (glTF 2.0, metres, +Y up)"},
                                    std::pair{"house.obj", "the same model for CAD tools (with house.mtl)"},
                                    std::pair{"session/", "what the robot saw and did at every stop: enough to rebuild everything"}})
     if (fs::exists(fs::path(out_dir) / name)) in.files.emplace_back(name, what);
-  const auto written = io::WriteReportHtml((fs::path(out_dir) / "report.html").string(), in);
+  const auto written = report::WriteReportHtml((fs::path(out_dir) / "report.html").string(), in);
   return written ? "" : written.error();
 }
 

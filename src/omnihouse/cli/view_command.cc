@@ -11,7 +11,7 @@
 
 #include "omnihouse/cli/exit_codes.h"
 #include "omnihouse/io/json_fields.h"
-#include "omnihouse/io/served_files.h"
+#include "omnihouse/report/served_files.h"
 
 namespace omnihouse::cli {
 namespace {
@@ -34,9 +34,9 @@ int Run(const ViewArgs& args) {
   const fs::path root = fs::absolute(args.out);
   httplib::Server server;
   server.Get(".*", [root](const httplib::Request& request, httplib::Response& response) {
-    const io::ServedFile file = io::ResolveServedFile(root, request.path);
-    if (file.status != io::ServedFile::Status::kOk) {
-      response.status = file.status == io::ServedFile::Status::kForbidden ? 403 : 404;
+    const report::ServedFile file = report::ResolveServedFile(root, request.path);
+    if (file.status != report::ServedFile::Status::kOk) {
+      response.status = file.status == report::ServedFile::Status::kForbidden ? 403 : 404;
       response.set_content(response.status == 403 ? "403 forbidden: outside the served folder\n" : "404 not found\n", "text/plain");
       return;
     }
@@ -46,7 +46,7 @@ int Run(const ViewArgs& args) {
       response.set_content("404 not found\n", "text/plain");
       return;
     }
-    response.set_content(*bytes, io::ContentTypeOf(file.path));
+    response.set_content(*bytes, report::ContentTypeOf(file.path));
   });
   if (!server.bind_to_port("127.0.0.1", args.port)) {
     std::cerr << "omnihouse view: cannot listen on 127.0.0.1:" << args.port << " (in use? choose another with --port)\n";

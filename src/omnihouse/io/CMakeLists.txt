@@ -13,12 +13,8 @@ omnihouse_add_library(io
     session_file.cc
     recorded_session.cc
     layout_file.cc
-    floorplan_svg.cc
-    house_model.cc
-    report_html.cc
-    served_files.cc
   PUBLIC_DEPS omnihouse_camera omnihouse_odometry omnihouse_sim omnihouse_robot omnihouse_navigation omnihouse_layout
-  PRIVATE_DEPS nlohmann_json::nlohmann_json opencv_imgcodecs opencv_imgproc spdlog::spdlog TinyGLTF::TinyGLTF
+  PRIVATE_DEPS nlohmann_json::nlohmann_json opencv_imgcodecs
 )
 omnihouse_add_test(io corners_file_test DEPS nlohmann_json::nlohmann_json)
 omnihouse_add_test(io json_fields_test DEPS nlohmann_json::nlohmann_json)
@@ -31,7 +27,3 @@ omnihouse_add_test(io room_file_test DEPS nlohmann_json::nlohmann_json)
 omnihouse_add_test(io layout_file_test DEPS nlohmann_json::nlohmann_json)
 omnihouse_add_test(io session_file_test DEPS nlohmann_json::nlohmann_json opencv_imgcodecs)
 omnihouse_add_test(io session_replay_test DEPS nlohmann_json::nlohmann_json)
-omnihouse_add_test(io floorplan_svg_test DEPS nlohmann_json::nlohmann_json)
-omnihouse_add_test(io house_model_test DEPS nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF)
-omnihouse_add_test(io report_html_test)
-omnihouse_add_test(io served_files_test)

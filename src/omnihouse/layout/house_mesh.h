@@ -3,7 +3,7 @@
 
 // Stage 3's 3-D house model (thesis §5.3, Fig. 6.7) as triangle meshes: the floor, the ceiling,
 // every wall with its doors and windows cut out, the mopboards, and door and window panels, from a
-// FloorLayout. Pure geometry in the survey's GCS (x, y on the floor, z up, cm); io/house_model.h
+// FloorLayout. Pure geometry in the survey's GCS (x, y on the floor, z up, cm); report/house_model.h
 // writes it as glTF 2.0 and OBJ (and maps it to their frames there).
 
 #include <array>

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // house.glb read back with TinyGLTF's own loader, house.obj and house.mtl parsed back by line.
 
-#include "omnihouse/io/house_model.h"
+#include "omnihouse/report/house_model.h"
 
 #include <cstring>
 #include <filesystem>
@@ -15,14 +15,14 @@
 
 #include "omnihouse/io/io_test_support.h"
 
-namespace omnihouse::io {
+namespace omnihouse::report {
 namespace {
 
 using Eigen::Vector3d;
 using layout::HouseMesh;
 using layout::OpeningEstimate;
-using testing::Slurp;
-using testing::TempDir;
+using io::testing::Slurp;
+using io::testing::TempDir;
 
 // A 400 x 300 cm room, 250 cm high, a window on wall 1 (opening 0) and a door on wall 2 (opening 1).
 layout::FloorLayout Room() {
@@ -240,7 +240,7 @@ TEST(HouseModel, ObjAndMtlReadBack) {
 
 TEST(HouseModel, WritesTheThreeFilesOrNamesTheProblem) {
   TempDir dir;
-  testing::Spit(dir.File("house.glb"), "stale");
+  io::testing::Spit(dir.File("house.glb"), "stale");
   Result<bool> w = WriteHouseModel(dir.path().string(), Room());
   ASSERT_TRUE(w.ok()) << w.error();
   EXPECT_EQ(Slurp(dir.File("house.glb")).substr(0, 4), "glTF");
@@ -271,4 +271,4 @@ TEST(HouseModel, WritesTheThreeFilesOrNamesTheProblem) {
 }
 
 }  // namespace
-}  // namespace omnihouse::io
+}  // namespace omnihouse::report

@@ -19,7 +19,7 @@
 #include "omnihouse/geometry/result.h"
 #include "omnihouse/layout/floor_layout.h"
 
-namespace omnihouse::io {
+namespace omnihouse::report {
 
 struct FloorplanOptions {
   double margin_cm = 80.0;           // around the plan, room for the dimensions (grown where labels reach farther)
@@ -94,4 +94,4 @@ std::string FloorplanSvg(const layout::FloorLayout& layout, const FloorplanOptio
 Result<bool> WriteFloorplanSvg(const std::string& path, const layout::FloorLayout& layout,
                                const FloorplanOptions& options = {});
 
-}  // namespace omnihouse::io
+}  // namespace omnihouse::report

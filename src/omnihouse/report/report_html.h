@@ -21,7 +21,7 @@
 #include "omnihouse/geometry/result.h"
 #include "omnihouse/layout/floor_layout.h"
 
-namespace omnihouse::io {
+namespace omnihouse::report {
 
 // A table as text: a header row and rows of cells (already formatted).
 struct ReportTable {
@@ -70,4 +70,4 @@ std::string ReportHtml(const ReportInput& in);
 // Writes ReportHtml to `path` (replaced atomically). Returns true or "cannot write <path>: ...".
 Result<bool> WriteReportHtml(const std::string& path, const ReportInput& in);
 
-}  // namespace omnihouse::io
+}  // namespace omnihouse::report

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "omnihouse/io/served_files.h"
+#include "omnihouse/report/served_files.h"
 
 #include <fstream>
 
@@ -7,14 +7,14 @@
 
 #include "omnihouse/io/io_test_support.h"
 
-namespace omnihouse::io {
+namespace omnihouse::report {
 namespace {
 
 namespace fs = std::filesystem;
 using Status = ServedFile::Status;
 
 TEST(ResolveServedFile, ServesOnlyRegularFilesInsideTheRoot) {
-  const testing::TempDir tmp;
+  const io::testing::TempDir tmp;
   const fs::path& base = tmp.path();
   fs::create_directories(base / "out" / "session");
   std::ofstream(base / "out" / "report.html") << "<html></html>";
@@ -41,4 +41,4 @@ TEST(ResolveServedFile, ServesOnlyRegularFilesInsideTheRoot) {
 }
 
 }  // namespace
-}  // namespace omnihouse::io
+}  // namespace omnihouse::report

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "omnihouse/io/report_html.h"
+#include "omnihouse/report/report_html.h"
 
 #include <algorithm>
 #include <array>
@@ -12,8 +12,8 @@
 #include <spdlog/fmt/fmt.h>
 
 #include "omnihouse/geometry/polygon.h"
-#include "omnihouse/io/floorplan_svg.h"
 #include "omnihouse/io/json_fields.h"
+#include "omnihouse/report/floorplan_svg.h"
 
 // TinyGLTF's base64 encoder (exported by Debian's libtinygltf; its header declares it only in the
 // implementation part).
@@ -21,7 +21,7 @@ namespace tinygltf {
 std::string base64_encode(unsigned char const* bytes, unsigned int len);
 }
 
-namespace omnihouse::io {
+namespace omnihouse::report {
 namespace {
 
 using Eigen::Vector2d;
@@ -339,8 +339,8 @@ std::string ReportHtml(const ReportInput& in) {
 }
 
 Result<bool> WriteReportHtml(const std::string& path, const ReportInput& in) {
-  if (const std::string e = WriteTextFile(path, ReportHtml(in)); !e.empty()) return Result<bool>::Error(e);
+  if (const std::string e = io::WriteTextFile(path, ReportHtml(in)); !e.empty()) return Result<bool>::Error(e);
   return true;
 }
 
-}  // namespace omnihouse::io
+}  // namespace omnihouse::report

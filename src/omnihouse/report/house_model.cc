@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "omnihouse/io/house_model.h"
+#include "omnihouse/report/house_model.h"
 
 #include <algorithm>
 #include <cmath>
@@ -18,7 +18,7 @@
 
 #include "omnihouse/io/json_fields.h"
 
-namespace omnihouse::io {
+namespace omnihouse::report {
 namespace {
 
 using Eigen::Vector3d;
@@ -212,7 +212,7 @@ Result<bool> WriteHouseGlb(const std::string& path, const HouseMesh& mesh) {
     if (!writer.WriteGltfSceneToStream(&model, glb, false, true) || !glb) {
       return Result<bool>::Error("cannot write " + path + ": the glTF writer failed");
     }
-    if (const std::string e = WriteTextFile(path, glb.str()); !e.empty()) return Result<bool>::Error(e);
+    if (const std::string e = io::WriteTextFile(path, glb.str()); !e.empty()) return Result<bool>::Error(e);
     return true;
   } catch (const std::exception& e) {
     return Result<bool>::Error("cannot write " + path + ": " + e.what());
@@ -225,8 +225,8 @@ Result<bool> WriteHouseObj(const std::string& obj_path, const HouseMesh& mesh) {
       return Result<bool>::Error("cannot write " + obj_path + ": " + *problem);
     }
     const std::filesystem::path mtl_path = std::filesystem::path(obj_path).replace_extension(".mtl");
-    if (const std::string e = WriteTextFile(mtl_path.string(), MtlText(mesh)); !e.empty()) return Result<bool>::Error(e);
-    if (const std::string e = WriteTextFile(obj_path, ObjText(mesh, mtl_path.filename().string())); !e.empty()) {
+    if (const std::string e = io::WriteTextFile(mtl_path.string(), MtlText(mesh)); !e.empty()) return Result<bool>::Error(e);
+    if (const std::string e = io::WriteTextFile(obj_path, ObjText(mesh, mtl_path.filename().string())); !e.empty()) {
       return Result<bool>::Error(e);
     }
     return true;
@@ -245,4 +245,4 @@ Result<bool> WriteHouseModel(const std::string& out_dir, const layout::FloorLayo
   return WriteHouseObj((dir / "house.obj").string(), *mesh);
 }
 
-}  // namespace omnihouse::io
+}  // namespace omnihouse::report

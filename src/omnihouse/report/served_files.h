@@ -10,7 +10,7 @@
 #include <string>
 #include <string_view>
 
-namespace omnihouse::io {
+namespace omnihouse::report {
 
 struct ServedFile {
   enum class Status { kOk, kForbidden, kNotFound };
@@ -23,4 +23,4 @@ ServedFile ResolveServedFile(const std::filesystem::path& root, std::string_view
 // The Content-Type for a served file, by its extension.
 std::string ContentTypeOf(const std::filesystem::path& path);
 
-}  // namespace omnihouse::io
+}  // namespace omnihouse::report

@@ -19,7 +19,7 @@
 #include "omnihouse/layout/floor_layout.h"
 #include "omnihouse/layout/house_mesh.h"
 
-namespace omnihouse::io {
+namespace omnihouse::report {
 
 // GCS (cm, z up) to the files' frame (m, +Y up): (x / 100, z / 100, -y / 100). For directions
 // (normals) use GltfDirectionFromGcs, which does not scale.
@@ -46,4 +46,4 @@ Result<bool> WriteHouseObj(const std::string& obj_path, const layout::HouseMesh&
 Result<bool> WriteHouseModel(const std::string& out_dir, const layout::FloorLayout& layout,
                              const layout::HouseMeshOptions& options = {});
 
-}  // namespace omnihouse::io
+}  // namespace omnihouse::report

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
-#include "omnihouse/io/served_files.h"
+#include "omnihouse/report/served_files.h"
 
 #include <system_error>
 
-namespace omnihouse::io {
+namespace omnihouse::report {
 
 namespace fs = std::filesystem;
 
@@ -44,4 +44,4 @@ std::string ContentTypeOf(const fs::path& path) {
   return "application/octet-stream";
 }
 
-}  // namespace omnihouse::io
+}  // namespace omnihouse::report

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "omnihouse/io/floorplan_svg.h"
+#include "omnihouse/report/floorplan_svg.h"
 
 #include <algorithm>
 #include <cmath>
@@ -15,7 +15,7 @@
 #include "omnihouse/geometry/polygon.h"
 #include "omnihouse/io/json_fields.h"
 
-namespace omnihouse::io {
+namespace omnihouse::report {
 namespace {
 
 using Eigen::Vector2d;
@@ -423,8 +423,8 @@ Result<bool> WriteFloorplanSvg(const std::string& path, const layout::FloorLayou
   for (size_t k = 0; k < layout.corners.size(); ++k)
     if (!layout.corners[k].allFinite())
       return Result<bool>::Error(fmt::format("cannot write {}: corners[{}]: expected finite coordinates", path, k));
-  if (const std::string e = WriteTextFile(path, FloorplanSvg(layout, options)); !e.empty()) return Result<bool>::Error(e);
+  if (const std::string e = io::WriteTextFile(path, FloorplanSvg(layout, options)); !e.empty()) return Result<bool>::Error(e);
   return true;
 }
 
-}  // namespace omnihouse::io
+}  // namespace omnihouse::report

@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: MIT
-#include "omnihouse/io/report_html.h"
+#include "omnihouse/report/report_html.h"
 
 #include <string>
 
 #include <gtest/gtest.h>
 
-namespace omnihouse::io {
+namespace omnihouse::report {
 namespace {
 
 layout::FloorLayout Box() {
@@ -95,4 +95,4 @@ TEST(AssignToWalls, NearestWallWithinTheGateAndTheSignedResidual) {
 }
 
 }  // namespace
-}  // namespace omnihouse::io
+}  // namespace omnihouse::report

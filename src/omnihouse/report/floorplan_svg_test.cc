@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "omnihouse/io/floorplan_svg.h"
+#include "omnihouse/report/floorplan_svg.h"
 
 #include <algorithm>
 #include <array>
@@ -16,7 +16,7 @@
 #include "omnihouse/io/io_test_support.h"
 #include "omnihouse/sim/room_generator.h"
 
-namespace omnihouse::io {
+namespace omnihouse::report {
 namespace {
 
 layout::FloorLayout Box() {
@@ -278,10 +278,10 @@ TEST(FloorplanSvg, DrawsTheThesisLabsLabelsApartOnThePage) {
 }
 
 TEST(FloorplanSvg, WritesAndRefusesBrokenLayouts) {
-  testing::TempDir tmp;
+  io::testing::TempDir tmp;
   const std::string path = (tmp.path() / "plan.svg").string();
   ASSERT_TRUE(WriteFloorplanSvg(path, Box()));
-  const auto text = ReadTextFile(path);
+  const auto text = io::ReadTextFile(path);
   ASSERT_TRUE(text);
   EXPECT_EQ(*text, FloorplanSvg(Box()));
   layout::FloorLayout bad = Box();
@@ -292,4 +292,4 @@ TEST(FloorplanSvg, WritesAndRefusesBrokenLayouts) {
 }
 
 }  // namespace
-}  // namespace omnihouse::io
+}  // namespace omnihouse::report
