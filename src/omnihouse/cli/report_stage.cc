@@ -8,6 +8,7 @@
 #include "omnihouse/eval/accuracy.h"
 #include "omnihouse/geometry/frames.h"
 #include "omnihouse/io/json_fields.h"
+#include "omnihouse/report/evidence.h"
 #include "omnihouse/report/floorplan_svg.h"
 #include "omnihouse/report/report_html.h"
 #include "omnihouse/viewer/viewer_bundle.h"
@@ -41,39 +42,6 @@ report::ReportTable AccuracyTable(const sim::Room& room, const eval::AccuracyRep
   return t;
 }
 
-// The outline of an opening as stop `stop` sees it through `camera`: the pieces in view.
-std::vector<std::vector<Eigen::Vector2d>> OpeningOutline(const layout::FloorLayout& floor, const layout::OpeningEstimate& o,
-                                            const layout::StopImages& stop, const layout::RigViews& views, camera::CameraId camera) {
-  const int n = static_cast<int>(floor.corners.size());
-  const Eigen::Vector2d a = floor.corners[o.wall], b = floor.corners[(o.wall + 1) % n];
-  const Eigen::Vector2d dir = (b - a).normalized();
-  std::vector<std::vector<Eigen::Vector2d>> out(1);
-  const double s0 = o.offset_cm, s1 = o.offset_cm + o.width_cm;
-  const double z0 = std::max(o.bottom_cm, camera == camera::CameraId::kLower ? 0.0 : 50.0), z1 = o.top_cm;
-  const int steps = 20;
-  for (int side = 0; side < 4; ++side) {
-    for (int i = 0; i < steps; ++i) {
-      const double t = static_cast<double>(i) / steps;
-      double s = 0, z = 0;
-      switch (side) {
-        case 0: s = s0 + t * (s1 - s0), z = z0; break;
-        case 1: s = s1, z = z0 + t * (z1 - z0); break;
-        case 2: s = s1 - t * (s1 - s0), z = z1; break;
-        default: s = s0, z = z1 - t * (z1 - z0);
-      }
-      const Eigen::Vector2d xy = a + s * dir;
-      const auto px = layout::PixelOf({xy.x(), xy.y(), z}, stop.pose, views, camera);
-      if (px) {
-        out.back().push_back(*px);
-      } else if (!out.back().empty()) {
-        out.emplace_back();
-      }
-    }
-  }
-  std::erase_if(out, [](const auto& piece) { return piece.size() < 2; });
-  return out;
-}
-
 }  // namespace
 
 std::string WriteReport(const ReportContext& context, const layout::FloorLayout& floor,
@@ -96,21 +64,9 @@ std::string WriteReport(const ReportContext& context, const layout::FloorLayout&
     for (const navigation::FloorPoint& p : cycles[i].points)
       in.points.push_back(geometry::GcsFromCcsLocal(p.p_in_local, stops[i].pose, l_bias_cm));
   }
-  // One image pair: the stop that sees the most of the doors' and windows' outlines, the two
-  // cameras' samples added up (else, in a room without any, the one with the most floor points).
-  int best = -1;
-  double best_score = -1;
-  for (size_t i = 0; i < stops.size(); ++i) {
-    if (stops[i].lower.empty() || stops[i].upper.empty()) continue;
-    double score = static_cast<double>(cycles[i].points.size()) / 1e6;
-    if (views) {
-      for (const layout::OpeningEstimate& o : floor.openings)
-        for (camera::CameraId camera : {camera::CameraId::kLower, camera::CameraId::kUpper})
-          for (const auto& piece : OpeningOutline(floor, o, stops[i], *views, camera)) score += static_cast<double>(piece.size());
-    }
-    if (score > best_score) best_score = score, best = static_cast<int>(i);
-  }
-  if (best >= 0) {
+  // One image pair: the stop that shows the most of the doors and windows.
+  if (const std::optional<int> found = report::BestEvidenceStop(floor, cycles, stops, views)) {
+    const int best = *found;
     report::ReportImage lower{fmt::format("Lower omni-image of cycle {}: the mopboard's edge as detected (red), doors and windows "
                                       "found (yellow)", best),
                           stops[best].lower, {}, {}};
@@ -118,8 +74,8 @@ std::string WriteReport(const ReportContext& context, const layout::FloorLayout&
     report::ReportImage upper{fmt::format("Upper omni-image of cycle {}: doors and windows found (yellow)", best), stops[best].upper, {}, {}};
     if (views) {
       for (const layout::OpeningEstimate& o : floor.openings) {
-        for (auto& piece : OpeningOutline(floor, o, stops[best], *views, camera::CameraId::kLower)) lower.outlines_px.push_back(piece);
-        for (auto& piece : OpeningOutline(floor, o, stops[best], *views, camera::CameraId::kUpper)) upper.outlines_px.push_back(piece);
+        for (auto& piece : report::OpeningOutline(floor, o, stops[best], *views, camera::CameraId::kLower)) lower.outlines_px.push_back(piece);
+        for (auto& piece : report::OpeningOutline(floor, o, stops[best], *views, camera::CameraId::kUpper)) upper.outlines_px.push_back(piece);
       }
     }
     in.images = {lower, upper};
