@@ -30,11 +30,11 @@ function(omnihouse_linked_modules target out_var)
 endfunction()
 
 function(omnihouse_check_robot_never_links_sim)
-  foreach(module camera vision navigation layout)
+  foreach(module camera odometry robot vision navigation layout)
     omnihouse_linked_modules(omnihouse_${module} linked)
     if("omnihouse_sim" IN_LIST linked)
       message(FATAL_ERROR "omnihouse_${module} links omnihouse_sim (through: ${linked}): the robot's modules "
-                          "(camera, vision, navigation, layout) never see the simulated world (DESIGN.md, Honesty rules)")
+                          "(camera, odometry, robot, vision, navigation, layout) never see the simulated world (DESIGN.md, Honesty rules)")
     endif()
   endforeach()
 endfunction()

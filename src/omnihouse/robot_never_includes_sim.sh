@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
-# The robot's modules (camera, vision, navigation, layout) never include the simulator: their
+# The robot's modules (camera, odometry, robot, vision, navigation, layout) never include the simulator: their
 # sources and headers, tests aside (a test may build a world to check the robot against), name no
 # omnihouse/sim/ header. Usage: robot_never_includes_sim.sh SRC_DIR (src/omnihouse).
 set -u
 src=${1:?usage: robot_never_includes_sim.sh src/omnihouse}
 found=$(grep -nE '#include[[:space:]]*["<]omnihouse/sim/' \
-  "$src"/camera/*.{h,cc} "$src"/vision/*.{h,cc} "$src"/navigation/*.{h,cc} "$src"/layout/*.{h,cc} 2>/dev/null |
+  "$src"/camera/*.{h,cc} "$src"/odometry/*.{h,cc} "$src"/robot/*.h "$src"/vision/*.{h,cc} "$src"/navigation/*.{h,cc} \
+  "$src"/layout/*.{h,cc} 2>/dev/null |
   grep -v '_test\.cc:')
 if [ -n "$found" ]; then
   echo "The robot's modules include the simulator (DESIGN.md, Honesty rules):"
@@ -19,4 +20,4 @@ if [ "$n" -lt 10 ]; then
   echo "robot_never_includes_sim.sh: only $n headers found under $src: wrong folder?"
   exit 1
 fi
-echo "ok: no sim/ include in camera/, vision/, navigation/, layout/ ($n headers checked, and their sources)"
+echo "ok: no sim/ include in camera/, odometry/, robot/, vision/, navigation/, layout/ ($n headers checked, and their sources)"

@@ -21,6 +21,7 @@
 #include "omnihouse/camera/rig_calibration.h"
 #include "omnihouse/cli/exit_codes.h"
 #include "omnihouse/cli/hardware_option.h"
+#include "omnihouse/cli/odometry_setup.h"
 #include "omnihouse/cli/output_paths.h"
 #include "omnihouse/io/corners_file.h"
 #include "omnihouse/io/image_file.h"
@@ -201,8 +202,9 @@ int RunCorners(const CalibrateArgs& args) {
 
 // The calibration scene (§3.2.2, Fig. 3.5) for both cameras of the unit: the calibration object
 // rendered through the simulated cameras, its marks detected and identified in the images alone,
-// each camera calibrated from them (sim::CalibrateInScene); written as the calibrated rig with its
-// tables, and each camera's landmarks file and rendered scene beside it.
+// each camera calibrated from them (sim::CalibrateInScene); then the odometer's drift run beside a
+// wall; written as the calibrated rig with its tables, and each camera's landmarks file and
+// rendered scene beside it.
 int RunScene(const CalibrateArgs& args, const sim::Hardware& hardware) {
   if (args.scene != "default")
     return Fail(kExitBadInput, "--scene " + args.scene + ": unknown scene, expected \"default\"");
@@ -250,6 +252,14 @@ int RunScene(const CalibrateArgs& args, const sim::Hardware& hardware) {
     (id == camera::CameraId::kLower ? rig_file.lower_table : rig_file.upper_table) = cal.table;
     written += fmt::format("  {} and {}\n", landmarks_path, image_path);
   }
+  // Then the odometer, as the thesis does before a survey (§3.3): the unit measures its own drift
+  // beside a wall with the lower camera just calibrated (omnihouse calibrate-odometry --scene wall).
+  const auto drift = CalibrateDriftInScene(hardware, rig_file);
+  if (!drift) return Fail(kExitJobFailed, "the drift calibration run failed: " + drift.error());
+  rig_file.odometer.drift = drift->fit.curve;
+  std::cout << fmt::format("odometer: {} straight moves beside a wall: {:+.2f} cm to the left after 150 cm "
+                           "(fit RMS {:.3f} cm)\n",
+                           drift->trials.size(), drift->fit.curve.DeviationCm(150.0), drift->fit.rms_residual_cm);
   if (const auto w = io::WriteRigFile(args.out, rig_file, io::TableStorage::kSiblingFiles); !w)
     return Fail(kExitJobFailed, w.error());
   std::cout << "Output written to " << fs::absolute(args.out).lexically_normal().string()

@@ -70,7 +70,9 @@ check "calibrate --scene default (the default unit) exits 0" [ "$code" -eq 0 ]
 focal=$(sed -n 's/.*focal point (3.13): \([0-9.]*\) cm.*/\1/p' "$tmp/unit.log" | tr '\n' ' ')
 check "the default unit's focal points are its own, not the design's ($focal)" awk -v f="$focal" \
   'BEGIN { split(f, v, " "); exit !(v[1] > 34.0 && v[1] < 34.9 && v[2] > 54.0 && v[2] < 54.9) }'
-check "the default unit's calibration estimates the cameras' yaw" contains "$tmp/unit.log" "yaw -0.[0-9]* deg"
+check "the default unit's calibration estimates the cameras' yaw (true -0.947 and -0.189 deg)" \
+  bash -c "grep -q 'yaw -0.95 deg' '$tmp/unit.log' && grep -q 'yaw -0.19 deg' '$tmp/unit.log'"
+check "calibrate --scene also calibrates the odometer beside a wall" contains "$tmp/unit.log" "odometer: 21 straight moves beside a wall"
 check "a calibrated rig holds no mirror" bash -c "! grep -q '\"mirror\"' '$tmp/unit/rig-calibrated.json'"
 "$bin" gen-hardware --seed 7 --out "$tmp/unit-7.json" >"$tmp/genhw.log" 2>&1; code=$?
 check "gen-hardware writes a unit" bash -c "[ $code -eq 0 ] && grep -q '\"format\": \"omnihouse.hardware/1\"' '$tmp/unit-7.json'"
@@ -232,7 +234,7 @@ check "calibrate-odometry with a row without trials exits 2 and names it" \
 check "survey exits 0" [ "$code" -eq 0 ]
 check "survey calibrates first" [ -s "$tmp/survey/rig-calibrated.json" ]
 check "survey calibrates the odometer too, by the unit's own run (not the thesis' curve)" \
-  bash -c "grep -q 'Calibrating the odometer' '$tmp/survey.log' && ! grep -q '0.000379467' '$tmp/survey/rig-calibrated.json'"
+  bash -c "grep -q 'odometer: 21 straight moves beside a wall' '$tmp/survey.log' && ! grep -q '0.000379467' '$tmp/survey/rig-calibrated.json'"
 check "survey summary: back at the start with the thesis lab's 8 walls" contains "$tmp/survey.log" "thesis-lab: back at the start after [0-9]* cycles; 8 walls found"
 check "survey summary names the session" contains "$tmp/survey.log" "survey/session"
 check "survey prints no progress lines into a pipe" bash -c "! grep -q \$'\\r' '$tmp/survey.log' && ! grep -q '^cycle ' '$tmp/survey.log'"

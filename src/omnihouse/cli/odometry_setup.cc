@@ -43,7 +43,9 @@ Result<navigation::DriftCalibration> CalibrateDriftInScene(const sim::Hardware& 
     options.seed = seed * 1000 + trial++;
     vehicle.emplace(room, options);  // in place: the cameras keep following it
   };
-  return navigation::CalibrateDrift(placed, cameras, SurveyPerception(rig), reset);
+  navigation::DriftCalibrationOptions drift_options;
+  drift_options.wheels = rig.odometer.wheels;
+  return navigation::CalibrateDrift(placed, cameras, SurveyPerception(rig), reset, drift_options);
 }
 
 }  // namespace omnihouse::cli

@@ -4,11 +4,8 @@
 #include <filesystem>
 #include <iostream>
 
-#include <spdlog/fmt/fmt.h>
-
 #include "omnihouse/cli/calibrate_command.h"
 #include "omnihouse/cli/exit_codes.h"
-#include "omnihouse/cli/odometry_setup.h"
 
 namespace omnihouse::cli {
 
@@ -31,23 +28,6 @@ int CalibratedRig(const std::string& rig_path, const std::string& out_dir, const
   if (!read->lower_table) {
     *error = path + ": the rig has no lower camera table: calibrate it first";
     return kExitBadInput;
-  }
-  if (rig_path.empty()) {
-    // Then the odometer, as the thesis does before a survey (§3.3): the unit measures its own drift.
-    std::cout << "Calibrating the odometer's drift (omnihouse calibrate-odometry --scene wall --rig " << path
-              << " --out " << path << ")\n";
-    const auto drift = CalibrateDriftInScene(hardware, *read);
-    if (!drift) {
-      *error = "the drift calibration run failed: " + drift.error();
-      return kExitJobFailed;
-    }
-    read->odometer.drift = drift->fit.curve;
-    if (const auto w = io::WriteRigFile(path, *read, io::TableStorage::kSiblingFiles); !w) {
-      *error = w.error();
-      return kExitJobFailed;
-    }
-    std::cout << fmt::format("  {} straight moves beside a wall: {:+.2f} cm to the left after 150 cm (fit RMS {:.3f} cm)\n",
-                             drift->trials.size(), drift->fit.curve.DeviationCm(150.0), drift->fit.rms_residual_cm);
   }
   *rig = std::move(*read);
   return kExitOk;

@@ -15,8 +15,9 @@
 namespace omnihouse::cli {
 
 // The calibrated rig: read from rig_path, or, when it is empty, the simulated unit `hardware`
-// (measured with a tape `tape_error_cm` off) calibrated first from the rendered scene into out_dir/rig-calibrated.json (`omnihouse calibrate
-// --scene default --hardware ...`) and read back. Returns the exit code; *error says what went
+// (measured with a tape `tape_error_cm` off) calibrated first — cameras in the rendered scene, then
+// the odometer beside a wall — into out_dir/rig-calibrated.json (`omnihouse calibrate --scene
+// default --hardware ...`) and read back. Returns the exit code; *error says what went
 // wrong (the calibration prints its own messages).
 int CalibratedRig(const std::string& rig_path, const std::string& out_dir, const sim::Hardware& hardware,
                   double tape_error_cm, io::RigFile* rig, std::string* error);

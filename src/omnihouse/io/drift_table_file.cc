@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "omnihouse/io/drift_table_file.h"
 
+#include <cmath>
 #include <set>
 
 #include "omnihouse/io/json_fields.h"
@@ -25,13 +26,22 @@ Result<Samples> ParseDocument(const Json& doc, const std::string& source) {
       row.Number("distance", &s.distance_cm);
       row.NumberList("deviations", &trials);
       if (!row.Finish()) break;
-      if (!(s.distance_cm > 0)) row.Fail("distance", "expected a distance > 0 in cm, got " + FormatNumber(s.distance_cm));
+      if (!(s.distance_cm > 0 && s.distance_cm <= 1000))
+        row.Fail("distance", "expected a distance in (0, 1000] cm, got " + FormatNumber(s.distance_cm));
       else if (!distances.insert(s.distance_cm).second)
         row.Fail("distance", FormatNumber(s.distance_cm) + " cm is given twice; put every trial of a distance in one row");
       else if (trials.empty()) row.Fail("deviations", "expected at least one measured deviation in cm");
       if (!reader.ok()) break;
       double sum = 0;
-      for (const double t : trials) sum += t;
+      for (const double t : trials) {
+        if (!(std::abs(t) <= 0.5 * s.distance_cm)) {
+          row.Fail("deviations", "expected deviations within half the distance (" + FormatNumber(0.5 * s.distance_cm) +
+                                     " cm), got " + FormatNumber(t));
+          break;
+        }
+        sum += t;
+      }
+      if (!reader.ok()) break;
       s.deviation_cm = sum / static_cast<double>(trials.size());
       samples.push_back(s);
     }

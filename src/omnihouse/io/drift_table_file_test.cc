@@ -27,11 +27,14 @@ TEST(DriftTableFile, ErrorsNameTheField) {
     return r ? std::string("accepted") : r.error();
   };
   EXPECT_CONTAINS(error_of(R"([{"distance": 30, "deviations": [0.1]}])"), "t.json: rows: expected at least 3 distances");
-  EXPECT_CONTAINS(error_of(R"([{"distance": -3, "deviations": [0.1]}])"), "t.json: rows[0].distance: expected a distance > 0");
+  EXPECT_CONTAINS(error_of(R"([{"distance": -3, "deviations": [0.1]}])"), "t.json: rows[0].distance: expected a distance in (0, 1000] cm, got -3");
   EXPECT_CONTAINS(error_of(R"([{"distance": 30, "deviations": []}])"), "rows[0].deviations: expected at least one");
   EXPECT_CONTAINS(error_of(R"([{"distance": 30, "deviations": [1]}, {"distance": 30, "deviations": [1]}])"),
                   "rows[1].distance: 30 cm is given twice");
   EXPECT_CONTAINS(error_of(R"([{"distance": 30, "deviation": [1]}])"), "rows[0]");
+  EXPECT_CONTAINS(error_of(R"([{"distance": 30, "deviations": [1e300]}])"),
+                  "rows[0].deviations: expected deviations within half the distance (15 cm), got 1e+300");
+  EXPECT_CONTAINS(error_of(R"([{"distance": 1e200, "deviations": [1]}])"), "rows[0].distance: expected a distance in (0, 1000] cm");
 }
 
 }  // namespace

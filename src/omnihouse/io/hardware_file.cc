@@ -97,10 +97,33 @@ Result<sim::Hardware> ParseHardwareDocument(const Json& doc, const std::string& 
   slip.Number("turn_fraction", &w.slip.turn_fraction);
   slip.Number("turn_deg", &w.slip.turn_deg);
   slip.Finish();
+  if (reader.ok()) {
+    // Each number against its range, named where it was read (the checks of VehicleHardware).
+    const auto range = [&](ObjectFields& f, std::string_view key, double x, double lo, double hi) {
+      if (reader.ok() && !(x >= lo && x <= hi))
+        f.Fail(key, "expected a value in [" + FormatNumber(lo) + ", " + FormatNumber(hi) + "], got " + FormatNumber(x));
+    };
+    range(v, "wheel_diameter", w.wheel_diameter_cm, 5, 100);
+    range(v, "wheel_base", w.wheel_base_cm, 10, 200);
+    range(v, "left_wheel_radius_error", w.left_wheel_radius_error, -0.05, 0.05);
+    range(v, "right_wheel_radius_error", w.right_wheel_radius_error, -0.05, 0.05);
+    range(v, "wheel_base_error", w.wheel_base_error, -0.05, 0.05);
+    range(v, "encoder_ticks_per_rev", w.encoder_ticks_per_rev, 100, 10'000'000);
+    range(v, "stop_error", w.stop_error_cm, 0, 9.99);
+    range(v, "body_length", w.body_length_cm, 1, 999);
+    range(v, "body_width", w.body_width_cm, 1, 999);
+    range(slip, "distance_fraction", w.slip.distance_fraction, 0, 99);
+    range(slip, "heading_deg_per_sqrt_m", w.slip.heading_deg_per_sqrt_m, 0, 99);
+    range(slip, "turn_fraction", w.slip.turn_fraction, 0, 99);
+    range(slip, "turn_deg", w.slip.turn_deg, 0, 99);
+    range(lower, "focal_height", h.lower.focal_height_cm, 1e-9, 300);
+    range(upper, "focal_height", h.upper.focal_height_cm, 1e-9, 300);
+    range(mast, "l_bias", h.l_bias_cm, -50, 50);
+  }
   v.Finish();
   root.Finish();
   if (reader.ok()) {
-    if (const std::string e = h.Check(); !e.empty()) reader.Fail("", e);
+    if (const std::string e = h.Check(); !e.empty()) reader.Fail("", e);  // cross-field: MH2 > MH1, the drift's size
   }
   if (!reader.ok()) return R::Error(reader.error());
   return h;

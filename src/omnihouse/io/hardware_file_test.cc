@@ -66,7 +66,15 @@ TEST(HardwareFile, ErrorsNameTheFieldAndWhatWasExpected) {
   EXPECT_NE(error_of(replaced("\"encoder_ticks_per_rev\": 19150", "\"encoder_ticks_per_rev\": 1.5"))
                 .find("vehicle.encoder_ticks_per_rev"),
             std::string::npos);
-  EXPECT_NE(error_of(replaced("\"wheel_base_error\": ", "\"wheel_base_error\": 9, \"x\": ")).find("vehicle"),
+  EXPECT_NE(error_of(replaced("\"wheel_base_error\": ", "\"wheel_base_error\": 0, \"x\": ")).find("vehicle.x: unknown key"),
+            std::string::npos);
+  EXPECT_NE(error_of(replaced("\"wheel_diameter\": 19", "\"wheel_diameter\": 1e-300"))
+                .find("vehicle.wheel_diameter: expected a value in [5, 100], got 1e-300"),
+            std::string::npos);
+  EXPECT_NE(error_of(replaced("\"encoder_ticks_per_rev\": 19150", "\"encoder_ticks_per_rev\": 2000000000"))
+                .find("vehicle.encoder_ticks_per_rev: expected a value in [100, 1e+07], got 2e+09"),
+            std::string::npos);
+  EXPECT_NE(error_of(replaced("\"focal_height\": ", "\"focal_height\": 1e9, \"y\": ")).find("cameras.lower"),
             std::string::npos);
 }
 

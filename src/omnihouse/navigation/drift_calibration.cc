@@ -26,6 +26,8 @@ std::string DriftCalibrationOptions::Check() const {
   if (min_wall_points < 2) return "min_wall_points must be >= 2";
   if (std::string e = following.Check(); !e.empty()) return "following: " + e;
   if (std::string e = fit.Check(); !e.empty()) return "fit: " + e;
+  if (std::string e = wheels.Check(); !e.empty()) return "wheels: " + e;
+  if (!(max_count_error > 0 && max_count_error < 1)) return "max_count_error must be in (0, 1)";
   return {};
 }
 
@@ -68,7 +70,13 @@ Result<DriftCalibration> CalibrateDrift(robot::Vehicle& vehicle, robot::OmniCame
       trial.distance_cm = d;
       Result<double> before = measure("before", d);
       if (!before) return R::Error(before.error());
+      const robot::WheelTicks start = vehicle.Odometry();
       if (vehicle.MoveForward(d).bumped) return R::Error("the " + Cm(d) + " move touched something");
+      const robot::WheelTicks moved = vehicle.Odometry() - start;
+      const double counted = 0.5 * (options.wheels.DistanceCm(moved.left) + options.wheels.DistanceCm(moved.right));
+      if (!(std::abs(counted - d) <= options.max_count_error * d))
+        return R::Error("the encoders counted " + Cm(counted) + " for the " + Cm(d) +
+                        " move: check the rig's wheel model (wheel_diameter, encoder_ticks_per_rev)");
       Result<double> after = measure("after", d);
       if (!after) return R::Error(after.error());
       trial.before_cm = *before;

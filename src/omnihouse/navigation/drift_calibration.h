@@ -17,6 +17,7 @@
 #include "omnihouse/navigation/perception.h"
 #include "omnihouse/navigation/wall_following.h"
 #include "omnihouse/odometry/drift.h"
+#include "omnihouse/odometry/wheel_odometry.h"
 #include "omnihouse/robot/omni_camera_pair.h"
 #include "omnihouse/robot/vehicle.h"
 
@@ -28,6 +29,10 @@ struct DriftCalibrationOptions {
   int min_wall_points = 30;       // a measurement needs this many points on the left wall, >= 2
   WallFollowingOptions following; // how the left wall is found (the survey's own classifier)
   odometry::DriftFitOptions fit;  // degree 3 through the origin, as (3.32)
+  // The robot's wheel model: a move whose counted length is off the command by more than
+  // max_count_error (a fraction) means the encoders or the model are wrong, not a drift.
+  odometry::WheelModel wheels;
+  double max_count_error = 0.1;   // in (0, 1)
 
   std::string Check() const;
 };
@@ -51,7 +56,8 @@ Result<double> LeftWallDistanceCm(const robot::ImagePair& pair, const Perception
                                   const DriftCalibrationOptions& options);
 
 // Runs every trial (reset, measure, MoveForward(D), measure) and fits the curve. Errors: a capture
-// that fails, a wall not seen, a bump, a fit that fails.
+// that fails, a wall not seen, a bump, encoders that counted another distance than commanded, a
+// fit that fails.
 Result<DriftCalibration> CalibrateDrift(robot::Vehicle& vehicle, robot::OmniCameraPair& cameras,
                                         const Perception& perception, const std::function<void()>& reset,
                                         const DriftCalibrationOptions& options = {});

@@ -89,6 +89,9 @@ TEST(DriftCalibrationOptions, CheckNamesTheProblem) {
   o = {};
   o.distances_cm = {30, -1};
   EXPECT_NE(o.Check().find("distances_cm"), std::string::npos);
+  o = {};
+  o.max_count_error = 0;
+  EXPECT_NE(o.Check().find("max_count_error"), std::string::npos);
 }
 
 }  // namespace

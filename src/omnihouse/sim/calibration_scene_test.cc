@@ -175,8 +175,8 @@ TEST(CalibrationScene, AnImperfectUnitCalibratesWithRealisticErrors) {
                 CameraName(id), yaws[Index(id)] / kDeg, c.yaw_deg, heights[Index(id)], c.focal_height_cm,
                 cal.fit.camera.center_px.x(), cal.fit.camera.center_px.y(), c.TrueMirror().center_px.x(),
                 c.TrueMirror().center_px.y(), cal.fit.summary.BriefReport().c_str());
-    // The tilts of the camera and the mast turn its view too: the yaw comes out within them.
-    EXPECT_NEAR(yaws[Index(id)] / kDeg, c.yaw_deg, 0.1 + c.tilt_deg + unit.mast_tilt_deg);
+    // Measured: within 0.006 deg of the truth (a wrong sign would be off by twice the yaw).
+    EXPECT_NEAR(yaws[Index(id)] / kDeg, c.yaw_deg, 0.05);
     EXPECT_NEAR(heights[Index(id)], c.focal_height_cm, 2.0);
     EXPECT_GT(std::abs(heights[Index(id)] - c.focal_height_cm), 1e-3);  // the tape's error enters
     EXPECT_LT((cal.fit.camera.center_px - c.TrueMirror().center_px).norm(), 1.5 + 20 * c.tilt_deg * kDeg * 230);

@@ -20,7 +20,7 @@ Eigen::Matrix3d Lean(double angle_rad, double azimuth_rad) {
 std::string CheckCamera(const CameraHardware& c, const char* name) {
   const std::string where = std::string(name) + " camera: ";
   if (const std::string e = c.TrueMirror().Check(); !e.empty()) return where + "mirror: " + e;
-  if (!(std::isfinite(c.focal_height_cm) && c.focal_height_cm > 0)) return where + "focal_height must be positive";
+  if (!(c.focal_height_cm > 0 && c.focal_height_cm <= 300)) return where + "focal_height must be in (0, 300] cm";
   if (!(c.tilt_deg >= 0 && c.tilt_deg <= 5)) return where + "tilt must be in [0, 5] degrees";
   if (!std::isfinite(c.tilt_azimuth_deg)) return where + "tilt azimuth must be finite";
   if (!(c.yaw_deg >= -10 && c.yaw_deg <= 10)) return where + "yaw must be in [-10, 10] degrees";
@@ -66,7 +66,7 @@ std::string Hardware::Check() const {
   if (!(upper.focal_height_cm > lower.focal_height_cm)) return "upper camera focal_height must be above the lower one";
   if (!(mast_tilt_deg >= 0 && mast_tilt_deg <= 5)) return "mast tilt must be in [0, 5] degrees";
   if (!std::isfinite(mast_tilt_azimuth_deg)) return "mast tilt azimuth must be finite";
-  if (!std::isfinite(l_bias_cm)) return "l_bias must be finite";
+  if (!(l_bias_cm >= -50 && l_bias_cm <= 50)) return "l_bias must be in [-50, 50] cm";
   return vehicle.Check();
 }
 
@@ -74,12 +74,14 @@ std::string VehicleHardware::Check() const {
   const VehicleHardware& v = *this;
   for (const double c : v.drift.coeffs)
     if (!std::isfinite(c)) return "vehicle drift coefficients must be finite";
-  if (!(v.wheel_diameter_cm > 0 && v.wheel_base_cm > 0 && std::isfinite(v.wheel_diameter_cm) &&
-        std::isfinite(v.wheel_base_cm)))
-    return "vehicle wheel diameter and wheel base must be positive";
+  for (const double d : {30.0, 90.0, 150.0})
+    if (!(std::abs(v.drift.DeviationCm(d)) <= 0.5 * d)) return "vehicle drift must stay within half the distance driven";
+  if (!(v.wheel_diameter_cm >= 5 && v.wheel_diameter_cm <= 100)) return "vehicle wheel_diameter must be in [5, 100] cm";
+  if (!(v.wheel_base_cm >= 10 && v.wheel_base_cm <= 200)) return "vehicle wheel_base must be in [10, 200] cm";
   for (const double e : {v.left_wheel_radius_error, v.right_wheel_radius_error, v.wheel_base_error})
     if (!(e >= -0.05 && e <= 0.05)) return "vehicle wheel errors must be in [-0.05, 0.05]";
-  if (v.encoder_ticks_per_rev < 100) return "vehicle encoder_ticks_per_rev must be >= 100";
+  if (!(v.encoder_ticks_per_rev >= 100 && v.encoder_ticks_per_rev <= 10'000'000))
+    return "vehicle encoder_ticks_per_rev must be in [100, 10000000]";
   if (!(v.stop_error_cm >= 0 && v.stop_error_cm < 10)) return "vehicle stop_error must be in [0, 10) cm";
   const SlipModel& s = v.slip;
   for (const double x : {s.distance_fraction, s.heading_deg_per_sqrt_m, s.turn_fraction, s.turn_deg})

@@ -31,10 +31,10 @@ namespace omnihouse::sim {
 struct CameraHardware {
   camera::MirrorOptions mirror;        // true a, b, c, lens focal length, rim, blind disc, image size
   Eigen::Vector2d decentring_px = Eigen::Vector2d::Zero();  // the axis' offset from the sensor centre
-  double focal_height_cm = 35.0;       // the focal point O_m above the mast's foot, along the mast, > 0
+  double focal_height_cm = 35.0;       // the focal point O_m above the mast's foot, along the mast, (0, 300]
   camera::Mount mount = camera::Mount::kUpright;
   double tilt_deg = 0.0;               // the camera's axis against the mast, in [0, 5]
-  double tilt_azimuth_deg = 0.0;       // the direction (in CCS_local, from X_local) it leans to
+  double tilt_azimuth_deg = 0.0;       // the direction it leans to, from X of the mount's frame before the yaw
   double yaw_deg = 0.0;                // its turn about the mast after the mount, in [-10, 10]
 
   // The mirror with the decentring applied, as the renderer traces it.
@@ -55,12 +55,12 @@ struct VehicleHardware {
   // The unit's systematic leftward deviation of a commanded straight move (3.34), from what the
   // encoders cannot see (caster, tyre pressure, a floor's camber); drawn per unit.
   odometry::DriftCurve drift;
-  double wheel_diameter_cm = 19.0;         // nominal, > 0
-  double wheel_base_cm = 33.0;             // nominal distance between the wheels' contact points, > 0
+  double wheel_diameter_cm = 19.0;         // nominal, [5, 100]
+  double wheel_base_cm = 33.0;             // nominal distance between the wheels' contact points, [10, 200]
   double left_wheel_radius_error = 0.0;    // true / nominal radius - 1, in [-0.05, 0.05]
   double right_wheel_radius_error = 0.0;
   double wheel_base_error = 0.0;           // true / nominal wheel base - 1, in [-0.05, 0.05]
-  int encoder_ticks_per_rev = 19150;       // per wheel revolution (500-line encoder, 38.3:1 gear), >= 100
+  int encoder_ticks_per_rev = 19150;       // per wheel revolution (500-line encoder, 38.3:1 gear), [100, 1e7]
   double stop_error_cm = 0.05;             // sigma of where each wheel's controller stops, >= 0
   SlipModel slip;
   double body_length_cm = 44.0;            // the footprint for collisions, centred on V, > 0
@@ -79,7 +79,7 @@ struct Hardware {
   CameraHardware upper;
   double mast_tilt_deg = 0.0;              // the mast against the vehicle's vertical, in [0, 5]
   double mast_tilt_azimuth_deg = 0.0;      // the direction it leans to, in CCS_local
-  double l_bias_cm = 5.0;                  // the mast's foot ahead of V (4.2)
+  double l_bias_cm = 5.0;                  // the mast's foot ahead of V (4.2), [-50, 50]
   VehicleHardware vehicle;
 
   const CameraHardware& camera(camera::CameraId id) const {

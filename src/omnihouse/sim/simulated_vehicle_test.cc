@@ -92,6 +92,18 @@ TEST(SimulatedVehicle, EncodersSeeTheControllersStopErrorButNotSlip) {
     EXPECT_NEAR(wheels.DistanceCm(moved.right), 50.0, 2.5);
   }
   EXPECT_GT(differences, 0);  // the controller's stop errors do show in the counts
+  // Without stop errors the counts are the command's exactly, however much the wheels slip.
+  options.hardware.stop_error_cm = 0.0;
+  options.hardware.slip.distance_fraction = 0.05;
+  options.hardware.slip.heading_deg_per_sqrt_m = 3.0;
+  SimulatedVehicle slipping(Hall(), options);
+  const robot::WheelTicks before = slipping.Odometry();
+  slipping.MoveForward(50);
+  const robot::WheelTicks moved = slipping.Odometry() - before;
+  EXPECT_EQ(moved.left, wheels.Ticks(50.0));
+  EXPECT_EQ(moved.right, wheels.Ticks(50.0));
+  const double driven = (slipping.TruePose().translation - slipping.RoomFromGcs().translation).norm();
+  EXPECT_GT(std::abs(driven - 50.0), 0.01);  // the body did not go where the counts say
 }
 
 TEST(SimulatedVehicle, OdometerMeasuresTheWheelsNotTheCommand) {
