@@ -25,8 +25,9 @@ struct Stop {
   std::vector<Eigen::Vector2d> points_in_vcs;
 };
 
-// The odometry between stop k and k + 1: the relative pose the commanded motion predicts (drift
-// corrected, VCS_k from VCS_k+1) and the amounts that set its uncertainty.
+// The odometry between stop k and k + 1: the relative pose the encoders measured (drift
+// corrected, VCS_k from VCS_k+1; odometry::CorrectedCycleMotion) and the amounts that set its
+// uncertainty.
 struct Motion {
   geometry::Pose2 relative;
   double distance_cm = 0.0;   // driven straight
