@@ -138,7 +138,7 @@ check "gen-room --help exits 0 and shows an example" [ "$code" -eq 0 ]
 check "gen-room --help example" contains "$tmp/ghelp" "omnihouse gen-room --seed"
 "$bin" gen-room --seed 7 --walls 12 --out "$tmp/room7.json" >"$tmp/gen.log" 2>&1; code=$?
 check "gen-room exits 0" [ "$code" -eq 0 ]
-check "gen-room writes a room file" contains "$tmp/room7.json" '"format": *"omnihouse.room/1"'
+check "gen-room writes a room file" contains "$tmp/room7.json" '"format": *"omnihouse.room/2"'
 check "gen-room names the room by seed and walls" contains "$tmp/room7.json" '"name": *"generated-7-12"'
 check "gen-room reports walls, perimeter, area, openings and path" \
   bash -c "grep -q 'walls: *12' '$tmp/gen.log' && grep -q 'perimeter:' '$tmp/gen.log' && grep -q 'area:' '$tmp/gen.log' \

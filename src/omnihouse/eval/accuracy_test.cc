@@ -344,7 +344,7 @@ TEST(AccuracyOpenings, GreedyByLargestOverlapIsOneToOne) {
   // them by 10 and 80, estimate 1 [200, 310] by 90 and 10. Largest first: 1 to the first window,
   // then 0 to the second (taking the estimates in order would give 0 to the first).
   sim::Room room = SharedLRoom();
-  room.openings = {{sim::Opening::Type::kWindow, 0, 150, 140, 95, 185}, {sim::Opening::Type::kWindow, 0, 300, 100, 95, 185}};
+  room.openings = {{sim::Opening::Type::kWindow, 0, 150, 140, 95, 185, {}, 0.0, {}}, {sim::Opening::Type::kWindow, 0, 300, 100, 95, 185, {}, 0.0, {}}};
   layout::FloorLayout layout = LayoutOf(room, SomeMotion(), kShift);
   layout.openings = {OnLayoutWall(room, {kWindow, 0, 280, 100, 95, 185, std::nullopt}),
                      OnLayoutWall(room, {kWindow, 0, 200, 110, 95, 185, std::nullopt})};
@@ -366,7 +366,7 @@ TEST(AccuracyOpenings, SameIntervalOnAnotherWallIsNotAMatch) {
   // The window's numbers on the wrong wall: layout wall 0 is room wall 4 under the shift, and
   // unshifted numbering (room wall 0 as layout wall 0) must not be mistaken for it.
   sim::Room room = SharedLRoom();
-  room.openings = {{sim::Opening::Type::kWindow, 0, 150, 140, 95, 185}};
+  room.openings = {{sim::Opening::Type::kWindow, 0, 150, 140, 95, 185, {}, 0.0, {}}};
   layout::FloorLayout layout = LayoutOf(room, SomeMotion(), kShift);
   layout.openings = {{kWindow, 0, 150, 140, 95, 185, std::nullopt}};
   const AccuracyReport r = Evaluate(room, layout);
@@ -401,7 +401,7 @@ TEST(AccuracyOpenings, NothingToFindReadsAsFoundAndNoneClaimed) {
 
 TEST(AccuracyOpenings, EdgeTargetIsInclusive) {
   sim::Room room = SharedLRoom();
-  room.openings = {{sim::Opening::Type::kDoor, 5, 300, 90, 0, 200}};
+  room.openings = {{sim::Opening::Type::kDoor, 5, 300, 90, 0, 200, {}, 0.0, {}}};
   layout::FloorLayout layout = LayoutOf(room, SomeMotion(), kShift);
   layout.openings = {OnLayoutWall(room, {kDoor, 5, 303, 87, 0, 200, std::nullopt})};  // left +3, right 0
   AccuracyReport r = Evaluate(room, layout);

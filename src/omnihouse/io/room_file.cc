@@ -12,17 +12,57 @@ namespace omnihouse::io {
 namespace {
 
 // The keys of `materials` and the members they fill.
-std::array<std::pair<const char*, Eigen::Vector3d sim::Materials::*>, 6> MaterialKeys() {
+std::array<std::pair<const char*, Eigen::Vector3d sim::Materials::*>, 7> MaterialKeys() {
   return {{{"floor", &sim::Materials::floor},
            {"wall", &sim::Materials::wall},
            {"ceiling", &sim::Materials::ceiling},
            {"mopboard", &sim::Materials::mopboard},
            {"door", &sim::Materials::door},
-           {"window", &sim::Materials::window}}};
+           {"window", &sim::Materials::window},
+           {"frame", &sim::Materials::frame}}};
 }
 
-void ReadOpening(ObjectFields& f, sim::Opening* o) {
+constexpr const char* kRgbWhat = "a linear RGB albedo [r, g, b], each in [0, 1]";
+
+// A material: [r, g, b], or (room/2) {"albedo": [r, g, b], "texture", "scale", "contrast", "gloss"}.
+// Only plain, matte materials are rendered so far: a texture other than "plain" or any gloss is
+// refused by name rather than drawn as something it is not.
+void ReadMaterial(ObjectFields& parent, std::string_view key, bool room2, Eigen::Vector3d* out) {
+  double rgb[3] = {0, 0, 0};
+  const Json* v = parent.GetOptional(key);
+  if (v == nullptr) return;
+  if (v->is_object() && room2) {
+    ObjectFields m = parent.Object(key);
+    if (m.Numbers("albedo", rgb, kRgbWhat)) *out = Eigen::Vector3d(rgb[0], rgb[1], rgb[2]);
+    std::string texture = "plain";
+    if (m.OptionalString("texture", &texture) && texture != "plain")
+      m.Fail("texture", "\"" + texture + "\" is not rendered yet (only \"plain\"; planks, tiles, carpet and plaster come with "
+                        "the textured renderer)");
+    double x = 0;
+    m.OptionalNumber("scale", &x);
+    m.OptionalNumber("contrast", &x);
+    double gloss = 0;
+    if (m.OptionalNumber("gloss", &gloss) && gloss != 0.0) m.Fail("gloss", "a glossy surface is not rendered yet (only 0)");
+    m.Finish();
+    return;
+  }
+  if (parent.Numbers(key, rgb, room2 ? "a linear RGB albedo [r, g, b] or a material object {\"albedo\", ...}" : kRgbWhat))
+    *out = Eigen::Vector3d(rgb[0], rgb[1], rgb[2]);
+}
+
+void ReadOpening(ObjectFields& f, bool room2, sim::Opening* o) {
   ReadOpeningFields(f, o);  // the wall index is checked by ValidateRoom
+  if (room2) {
+    if (std::optional<ObjectFields> frame = f.OptionalObject("frame")) {
+      sim::OpeningFrame fr;
+      frame->Number("width", &fr.width_cm);
+      frame->Number("depth", &fr.depth_cm);
+      if (frame->Finish()) o->frame = fr;
+    }
+    f.OptionalNumber("open_deg", &o->open_deg);
+    double daylight = 0;
+    if (f.OptionalNumber("daylight", &daylight)) o->daylight = daylight;
+  }
   f.Finish();
 }
 
@@ -30,7 +70,9 @@ Result<sim::Room> ParseRoomDocument(const Json& doc, const std::string& source, 
   JsonReader reader(source);
   ObjectFields root(reader, doc, "");
   sim::Room room;
-  if (!root.Tag("format", kRoomFormat)) return Result<sim::Room>::Error(reader.error());
+  int version = 0;
+  if (!root.Choice("format", {kRoomFormat1, kRoomFormat}, &version)) return Result<sim::Room>::Error(reader.error());
+  const bool room2 = version == 1;
   root.Tag("units", "cm");
   root.String("name", &room.name);
   root.OptionalString("description", &room.description);
@@ -47,18 +89,13 @@ Result<sim::Room> ParseRoomDocument(const Json& doc, const std::string& source, 
   {
     ObjectFields mopboard = root.Object("mopboard");
     mopboard.Number("height", &room.mopboard_height_cm);
+    if (room2) mopboard.OptionalNumber("depth", &room.mopboard_depth_cm);
     mopboard.Finish();
   }
   if (std::optional<ObjectFields> materials = root.OptionalObject("materials")) {
     for (const auto& [key, member] : MaterialKeys()) {
-      if (!materials->Has(key)) {
-        materials->GetOptional(key);  // known, absent: the default stays
-        continue;
-      }
-      double rgb[3] = {0, 0, 0};
-      if (materials->Numbers(key, rgb, "a linear RGB albedo [r, g, b], each in [0, 1]")) {
-        room.materials.*member = Eigen::Vector3d(rgb[0], rgb[1], rgb[2]);
-      }
+      if (!room2 && std::string_view(key) == "frame") continue;
+      ReadMaterial(*materials, key, room2, &(room.materials.*member));  // absent: the default stays
     }
     materials->Finish();
   }
@@ -67,7 +104,7 @@ Result<sim::Room> ParseRoomDocument(const Json& doc, const std::string& source, 
       for (size_t k = 0; k < list->size() && reader.ok(); ++k) {
         ObjectFields f(reader, (*list)[k], ElementPath(root.PathOf("openings"), k));
         sim::Opening opening;
-        ReadOpening(f, &opening);
+        ReadOpening(f, room2, &opening);
         room.openings.push_back(opening);
       }
     }
@@ -79,6 +116,45 @@ Result<sim::Room> ParseRoomDocument(const Json& doc, const std::string& source, 
     double heading_deg = 0.0;
     if (start.Number("heading_deg", &heading_deg)) room.start.heading_rad = RadiansFromFileDegrees(heading_deg);
     start.Finish();
+  }
+  if (room2 && root.Has("lights")) {
+    if (const Json* list = root.Array("lights", "an array of lamps {\"x\", \"y\", \"z\", \"intensity\"}")) {
+      for (size_t k = 0; k < list->size() && reader.ok(); ++k) {
+        ObjectFields f(reader, (*list)[k], ElementPath(root.PathOf("lights"), k));
+        sim::RoomLight l;
+        f.Number("x", &l.position_cm.x());
+        f.Number("y", &l.position_cm.y());
+        f.Number("z", &l.position_cm.z());
+        f.Number("intensity", &l.intensity);
+        f.Finish();
+        room.lights.push_back(l);
+      }
+    }
+  }
+  if (room2 && root.Has("sun")) root.Fail("sun", "a sun is not rendered yet (lamps and daylight windows are)");
+  if (room2 && root.Has("furniture")) {
+    if (const Json* list = root.Array("furniture", "an array of boxes {\"x\", \"y\", \"width\", \"depth\", \"height\", ...}")) {
+      for (size_t k = 0; k < list->size() && reader.ok(); ++k) {
+        ObjectFields f(reader, (*list)[k], ElementPath(root.PathOf("furniture"), k));
+        sim::Furniture piece;
+        f.Number("x", &piece.x_cm);
+        f.Number("y", &piece.y_cm);
+        f.Number("width", &piece.width_cm);
+        f.Number("depth", &piece.depth_cm);
+        f.Number("height", &piece.height_cm);
+        double heading_deg = 0;
+        if (f.OptionalNumber("heading_deg", &heading_deg)) piece.heading_rad = RadiansFromFileDegrees(heading_deg);
+        ReadMaterial(f, "material", true, &piece.albedo);
+        if (std::optional<ObjectFields> legs = f.OptionalObject("legs")) {
+          sim::Furniture::Legs l;
+          legs->Number("clearance", &l.clearance_cm);
+          legs->Number("size", &l.size_cm);
+          if (legs->Finish()) piece.legs = l;
+        }
+        f.Finish();
+        room.furniture.push_back(piece);
+      }
+    }
   }
   root.Finish();
   if (reader.ok()) {
@@ -101,6 +177,7 @@ Json RoomJson(const sim::Room& room) {
   j["corners"] = std::move(corners);
   j["ceiling_height"] = room.ceiling_height_cm;
   j["mopboard"] = {{"height", room.mopboard_height_cm}};
+  if (room.mopboard_depth_cm != 0.0) j["mopboard"]["depth"] = room.mopboard_depth_cm;
   Json materials = Json::object();
   for (const auto& [key, member] : MaterialKeys()) {
     const Eigen::Vector3d& c = room.materials.*member;
@@ -109,9 +186,29 @@ Json RoomJson(const sim::Room& room) {
   j["materials"] = std::move(materials);
   Json openings = Json::array();
   for (const sim::Opening& o : room.openings) {
-    openings.push_back(OpeningJson(o));
+    Json oj = OpeningJson(o);
+    if (o.frame) oj["frame"] = {{"width", o.frame->width_cm}, {"depth", o.frame->depth_cm}};
+    if (o.open_deg != 0.0) oj["open_deg"] = o.open_deg;
+    if (o.daylight) oj["daylight"] = *o.daylight;
+    openings.push_back(std::move(oj));
   }
   j["openings"] = std::move(openings);
+  if (!room.lights.empty()) {
+    Json lights = Json::array();
+    for (const sim::RoomLight& l : room.lights)
+      lights.push_back({{"x", l.position_cm.x()}, {"y", l.position_cm.y()}, {"z", l.position_cm.z()}, {"intensity", l.intensity}});
+    j["lights"] = std::move(lights);
+  }
+  if (!room.furniture.empty()) {
+    Json list = Json::array();
+    for (const sim::Furniture& f : room.furniture) {
+      Json p = {{"x", f.x_cm}, {"y", f.y_cm}, {"width", f.width_cm}, {"depth", f.depth_cm}, {"height", f.height_cm},
+                {"heading_deg", FileDegreesFromRadians(f.heading_rad)}, {"material", {f.albedo[0], f.albedo[1], f.albedo[2]}}};
+      if (f.legs) p["legs"] = {{"clearance", f.legs->clearance_cm}, {"size", f.legs->size_cm}};
+      list.push_back(std::move(p));
+    }
+    j["furniture"] = std::move(list);
+  }
   j["start"] = {{"x", room.start.x_cm}, {"y", room.start.y_cm}, {"heading_deg", FileDegreesFromRadians(room.start.heading_rad)}};
   return j;
 }

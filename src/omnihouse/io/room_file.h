@@ -9,10 +9,13 @@
 
 namespace omnihouse::io {
 
-// The format tag of room files.
-inline constexpr std::string_view kRoomFormat = "omnihouse.room/1";
+// The format tags of room files: the one written, and the first version, still read.
+inline constexpr std::string_view kRoomFormat = "omnihouse.room/2";
+inline constexpr std::string_view kRoomFormat1 = "omnihouse.room/1";
 
-// Reads a room, `omnihouse.room/1` (docs/formats.md; DESIGN.md, "File formats"): lengths in cm,
+// Reads a room, `omnihouse.room/2` or `omnihouse.room/1` (docs/formats.md; DESIGN.md, "File
+// formats"; room/2 adds the mopboard's depth, material objects, frames, open doors, daylight
+// windows, lamps and furniture, which room/1 refuses as unknown keys): lengths in cm,
 // the start heading in degrees in the file (radians in sim::Room). `materials` (each key in it),
 // `openings` and `description` are optional; every other field is required. Never throws.
 // Errors are "<file>: <field>: <what was expected>", the field a JSON path: a wrong format tag or

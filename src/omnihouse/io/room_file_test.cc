@@ -27,10 +27,66 @@ sim::Room BoxRoom() {
   room.name = "box";
   room.description = "A plain 4-wall rectangular room, 400 x 300 cm.";
   room.corners = {{0, 0}, {400, 0}, {400, 300}, {0, 300}};
-  room.openings = {{sim::Opening::Type::kDoor, 2, 60, 85, 0, 205}, {sim::Opening::Type::kWindow, 1, 80, 120, 100, 180}};
+  room.openings = {{sim::Opening::Type::kDoor, 2, 60, 85, 0, 205, {}, 0.0, {}}, {sim::Opening::Type::kWindow, 1, 80, 120, 100, 180, {}, 0.0, {}}};
   room.start = {300, 50, 178 * kDeg};
   room.materials.floor = {0.7, 0.6, 0.5};
   return room;
+}
+
+TEST(RoomFile, Room2RoundTripsAndRefusesWhatIsNotRenderedYet) {
+  TempDir dir;
+  sim::Room room = BoxRoom();
+  room.mopboard_depth_cm = 1.5;
+  room.materials.frame = {0.4, 0.3, 0.2};
+  room.openings[0].frame = sim::OpeningFrame{8, 2};
+  room.openings[0].open_deg = 40;
+  room.openings[1].daylight = 3;
+  room.lights = {sim::RoomLight{{200, 150, 240}, 2.5}};
+  sim::Furniture sofa;
+  sofa.x_cm = 150, sofa.y_cm = 200, sofa.width_cm = 160, sofa.depth_cm = 80, sofa.height_cm = 80;
+  sofa.heading_rad = 0.5;
+  sofa.legs = sim::Furniture::Legs{10, 5};
+  room.furniture = {sofa};
+  ASSERT_FALSE(sim::ValidateRoom(room)) << sim::ValidateRoom(room)->message;
+  const std::string path = dir.File("room2.json");
+  ASSERT_TRUE(WriteRoomFile(path, room).ok());
+  EXPECT_CONTAINS(Slurp(path), "\"format\": \"omnihouse.room/2\"");
+  const Result<sim::Room> back = ReadRoomFile(path);
+  ASSERT_TRUE(back.ok()) << back.error();
+  EXPECT_EQ(back->mopboard_depth_cm, 1.5);
+  EXPECT_EQ(back->materials.frame, room.materials.frame);
+  ASSERT_TRUE(back->openings[0].frame);
+  EXPECT_EQ(back->openings[0].frame->width_cm, 8);
+  EXPECT_EQ(back->openings[0].open_deg, 40);
+  EXPECT_EQ(back->openings[1].daylight, 3);
+  ASSERT_EQ(back->lights.size(), 1u);
+  EXPECT_EQ(back->lights[0].position_cm, room.lights[0].position_cm);
+  ASSERT_EQ(back->furniture.size(), 1u);
+  EXPECT_EQ(back->furniture[0].width_cm, 160);
+  EXPECT_NEAR(back->furniture[0].heading_rad, 0.5, 1e-15);
+  ASSERT_TRUE(back->furniture[0].legs);
+  EXPECT_EQ(back->furniture[0].legs->clearance_cm, 10);
+  // A material object with albedo only is read; what the renderer cannot draw yet is named.
+  Json doc = *ReadStrictJsonFile(path);
+  doc["materials"]["floor"] = {{"albedo", {0.3, 0.2, 0.1}}, {"texture", "plain"}, {"gloss", 0}};
+  Result<sim::Room> object = ParseRoomFile(FormatJson(doc), "r.json");
+  ASSERT_TRUE(object.ok()) << object.error();
+  EXPECT_EQ(object->materials.floor, Eigen::Vector3d(0.3, 0.2, 0.1));
+  doc["materials"]["floor"]["texture"] = "planks";
+  EXPECT_CONTAINS(ParseRoomFile(FormatJson(doc), "r.json").error(), "r.json: materials.floor.texture: \"planks\" is not rendered yet");
+  doc["materials"]["floor"]["texture"] = "plain";
+  doc["sun"] = {{"azimuth_deg", 30}, {"elevation_deg", 40}, {"intensity", 5}};
+  EXPECT_CONTAINS(ParseRoomFile(FormatJson(doc), "r.json").error(), "r.json: sun: a sun is not rendered yet");
+  doc.erase("sun");
+  doc["openings"][1]["open_deg"] = 30;
+  EXPECT_CONTAINS(ParseRoomFile(FormatJson(doc), "r.json").error(), "openings[1].open_deg: only a door opens");
+  doc["openings"][1].erase("open_deg");
+  doc["furniture"][0]["x"] = 390;
+  EXPECT_CONTAINS(ParseRoomFile(FormatJson(doc), "r.json").error(), "r.json: furniture[0]: expected the piece inside the room");
+  // room/1 keeps its old schema: the new keys are unknown there.
+  doc["furniture"][0]["x"] = 150;
+  doc["format"] = "omnihouse.room/1";
+  EXPECT_CONTAINS(ParseRoomFile(FormatJson(doc), "r.json").error(), "unknown key");
 }
 
 TEST(RoomFile, SharedRoomsReadAndValidate) {
@@ -150,8 +206,8 @@ TEST(RoomFile, BrokenFilesNameTheFileAndTheField) {
   ASSERT_TRUE(WriteRoomFile(dir.File("valid.json"), BoxRoom()).ok());
   const Json valid = *ReadStrictJsonFile(dir.File("valid.json"));
   const std::vector<BrokenCase> cases = {
-      {"format", [](Json& j) { j["format"] = "omnihouse.room/2"; }, nullptr,
-       {": format: expected \"omnihouse.room/1\", got a string \"omnihouse.room/2\""}},
+      {"format", [](Json& j) { j["format"] = "omnihouse.room/3"; }, nullptr,
+       {": format: expected one of \"omnihouse.room/1\", \"omnihouse.room/2\", got a string \"omnihouse.room/3\""}},
       {"units", [](Json& j) { j["units"] = "mm"; }, nullptr, {": units: expected \"cm\""}},
       {"no_units", [](Json& j) { j.erase("units"); }, nullptr, {": units: ", "the key is missing"}},
       {"unknown_key", [](Json& j) { j["colour"] = "red"; }, nullptr, {": colour: unknown key"}},

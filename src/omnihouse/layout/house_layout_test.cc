@@ -106,7 +106,7 @@ TEST(HouseLayout, DoorUnderALampLitWallBelowABlurredCeilingEdge) {
   room.corners = {{723, 0},   {723, 180}, {496, 180}, {496, 504}, {334, 504}, {334, 674},
                   {183, 674}, {183, 430}, {0, 430},   {0, 260},   {338, 260}, {338, 0}};
   room.ceiling_height_cm = 297;
-  room.openings = {{sim::Opening::Type::kDoor, 3, 20, 92, 0, 209}};
+  room.openings = {{sim::Opening::Type::kDoor, 3, 20, 92, 0, 209, {}, 0.0, {}}};
   room.start = {678, 105, 270 * kDeg};
   const testing::SimulatedHouse h = testing::RunIdealUnitHouse(room, 246);
   ASSERT_TRUE(h.joint);

@@ -106,6 +106,7 @@ Vector2d DiamondDirection(double p) {
 
 struct Patch {  // a door or window on a wall: along-wall range and height range, cm
   float s0, s1, z0, z1, albedo;
+  float emission = 0.0f;  // a daylight window's outside
 };
 
 struct Wall {
@@ -232,9 +233,12 @@ struct Scene {
   PolarIndex primary;  // around the mast
   float height;        // ceiling, cm
   float mopboard;      // cm
+  float mopboard_depth;  // cm its face stands proud of the wall
   float floor_albedo, ceiling_albedo, wall_albedo, mopboard_albedo;
   float ambient;
-  std::span<const Primitive* const> objects;
+  std::vector<std::unique_ptr<Primitive>> solids;  // the room's own (RoomSolids)
+  std::vector<const Primitive*> object_list;       // the solids and the caller's objects
+  std::span<const Primitive* const> objects;       // object_list
   // Pose: CCS_local -> room.
   float cos_t, sin_t, theta;  // theta in [0, 2 pi)
   float mast_x, mast_y;
@@ -546,14 +550,19 @@ Scene BuildScene(const Room& room, const geometry::Pose2& room_from_vcs, const R
     w.ny = w.dir_x;
     w.c_origin = static_cast<float>(Cross(w.a - mast, e));
   }
+  // An open door shows the unlit room beyond; a daylight window is an emitter (set below, once
+  // the lights are known), its albedo 0.
+  constexpr float kRoomBeyondAlbedo = 0.03f;
   for (const Opening& o : room.openings) {
     if (o.wall < 0 || o.wall >= n) continue;
-    const float albedo = Luminance(o.type == Opening::Type::kDoor ? room.materials.door : room.materials.window);
+    float albedo = Luminance(o.type == Opening::Type::kDoor ? room.materials.door : room.materials.window);
+    if (o.type == Opening::Type::kDoor && o.open_deg > 0) albedo = kRoomBeyondAlbedo;
+    if (o.daylight) albedo = 0.0f;
     sc.walls[o.wall].patches.push_back(Patch{static_cast<float>(o.offset_cm), static_cast<float>(o.offset_cm + o.width_cm),
                                              static_cast<float>(o.bottom_cm), static_cast<float>(o.top_cm), albedo});
   }
   sc.primary.Build(sc.walls, mast, /*diamond=*/false, kPrimaryBuckets);
-  const std::vector<PointLight> lights = options.lights.empty() ? DefaultLights(room, options) : options.lights;
+  const std::vector<PointLight> lights = RoomLights(room, options);
   sc.lights.resize(lights.size());
   for (size_t j = 0; j < lights.size(); ++j) {
     Light& l = sc.lights[j];
@@ -586,8 +595,24 @@ Scene BuildScene(const Room& room, const geometry::Pose2& room_from_vcs, const R
   sc.ceiling_albedo = Luminance(room.materials.ceiling);
   sc.wall_albedo = Luminance(room.materials.wall);
   sc.mopboard_albedo = Luminance(room.materials.mopboard);
+  sc.mopboard_depth = static_cast<float>(room.mopboard_depth_cm);
   sc.ambient = static_cast<float>(options.ambient);
-  sc.objects = objects;
+  sc.solids = RoomSolids(room);
+  for (const auto& s : sc.solids) sc.object_list.push_back(s.get());
+  sc.object_list.insert(sc.object_list.end(), objects.begin(), objects.end());
+  sc.objects = sc.object_list;
+  // Daylight: L times the radiance of a white (albedo 1) wall at the window's centre.
+  for (const Opening& o : room.openings) {
+    if (!o.daylight || o.wall < 0 || o.wall >= n) continue;
+    Wall& w = sc.walls[o.wall];
+    const double s_mid = o.offset_cm + 0.5 * o.width_cm, z_mid = 0.5 * (o.bottom_cm + o.top_cm);
+    const Vector3f p(static_cast<float>(w.a.x() + s_mid * w.dir_x) + 0.01f * w.nx,
+                     static_cast<float>(w.a.y() + s_mid * w.dir_y) + 0.01f * w.ny, static_cast<float>(z_mid));
+    const float white = Irradiance(sc, p, Vector3f(w.nx, w.ny, 0.0f), o.wall);
+    for (Patch& patch : w.patches)
+      if (patch.s0 == static_cast<float>(o.offset_cm) && patch.z0 == static_cast<float>(o.bottom_cm))
+        patch.emission = static_cast<float>(*o.daylight) * white;
+  }
   double theta = room_from_local.rotation_rad;
   theta -= kTwoPi * std::floor(theta / kTwoPi);
   sc.theta = static_cast<float>(theta);
@@ -631,6 +656,7 @@ inline float TraceRoom(const Scene& sc, const Vector3f& o, const Sample& s) {
   }
   Vector3f p, n;
   float albedo;
+  float wall_emission = 0.0f;
   int on_wall = -1;
   const float z = o.z() + t * uz;
   if (!(z >= 0.0f)) {  // below the wall's foot: the floor
@@ -648,10 +674,31 @@ inline float TraceRoom(const Scene& sc, const Vector3f& o, const Sample& s) {
     const float along = (o.x() + t * ux - w.ax) * w.dir_x + (o.y() + t * uy - w.ay) * w.dir_y;
     albedo = z < sc.mopboard ? sc.mopboard_albedo : sc.wall_albedo;
     for (const Patch& patch : w.patches)
-      if (along >= patch.s0 && along <= patch.s1 && z >= patch.z0 && z <= patch.z1) albedo = patch.albedo;
+      if (along >= patch.s0 && along <= patch.s1 && z >= patch.z0 && z <= patch.z1) albedo = patch.albedo, wall_emission = patch.emission;
+  }
+  // A mopboard proud of the wall (room/2): its face, `depth` in front of the wall's plane, and its
+  // top between the two (the wall the ray meets; at a corner the neighbour's face is not drawn).
+  if (sc.mopboard_depth > 0.0f && wall >= 0 && uz < 0.0f && std::isfinite(t)) {
+    const Wall& w = sc.walls[wall];
+    const float den = ux * w.ey - uy * w.ex;
+    const float t_face = (w.c_origin - sc.mopboard_depth * w.length) / den;
+    const float z_face = o.z() + t_face * uz;
+    if (z_face >= 0.0f && z_face < sc.mopboard) {
+      t = t_face;
+      n = Vector3f(w.nx, w.ny, 0.0f);
+      albedo = sc.mopboard_albedo;
+      wall_emission = 0.0f;
+      on_wall = -1;
+    } else if (z_face >= sc.mopboard && o.z() + t * uz < sc.mopboard) {
+      t = (sc.mopboard - o.z()) / uz;
+      n = Vector3f::UnitZ();
+      albedo = sc.mopboard_albedo;
+      wall_emission = 0.0f;
+      on_wall = -1;
+    }
   }
   const Vector3f u(ux, uy, uz);
-  float emission = 0.0f;
+  float emission = wall_emission;
   if (!sc.objects.empty()) {
     PrimitiveHit hit;
     hit.t = t;
@@ -722,6 +769,28 @@ constexpr int kGammaLutSize = 65536;
 
 AxisAlignedBox::AxisAlignedBox(const Vector3f& min, const Vector3f& max, float albedo, float emission)
     : min_(min), max_(max), albedo_(albedo), emission_(emission) {}
+
+OrientedBox::OrientedBox(const Vector2f& center_xy, const Vector2f& half_extents, float heading_rad, float z0, float z1,
+                         float albedo, float emission)
+    : center_(center_xy),
+      half_(half_extents),
+      cos_(std::cos(heading_rad)),
+      sin_(std::sin(heading_rad)),
+      local_(Vector3f(-half_extents.x(), -half_extents.y(), z0), Vector3f(half_extents.x(), half_extents.y(), z1), albedo,
+             emission) {}
+
+bool OrientedBox::Intersect(const Vector3f& o, const Vector3f& d, float t_max, PrimitiveHit* hit) const {
+  // Into the box's frame: translate to its centre, turn by -heading; a rigid map keeps t.
+  const float px = o.x() - center_.x(), py = o.y() - center_.y();
+  const Vector3f ol(cos_ * px + sin_ * py, -sin_ * px + cos_ * py, o.z());
+  const Vector3f dl(cos_ * d.x() + sin_ * d.y(), -sin_ * d.x() + cos_ * d.y(), d.z());
+  PrimitiveHit local = *hit;
+  if (!local_.Intersect(ol, dl, t_max, &local)) return false;
+  *hit = local;
+  const Vector3f& n = local.normal;
+  hit->normal = Vector3f(cos_ * n.x() - sin_ * n.y(), sin_ * n.x() + cos_ * n.y(), n.z());
+  return true;
+}
 
 bool AxisAlignedBox::Intersect(const Vector3f& o, const Vector3f& d, float t_max, PrimitiveHit* hit) const {
   float t0 = -kInf, t1 = t_max;
@@ -850,6 +919,68 @@ std::string RenderOptions::Check() const {
   for (const PointLight& l : lights) lit |= l.intensity > 0.0;
   if (!lit) return "no light reaches the scene: ambient and every light intensity are 0";
   return {};
+}
+
+std::vector<PointLight> RoomLights(const Room& room, const RenderOptions& options) {
+  if (!options.lights.empty()) return options.lights;
+  if (room.lights.empty()) return DefaultLights(room, options);
+  std::vector<PointLight> lights;
+  for (const RoomLight& l : room.lights) lights.push_back(PointLight{l.position_cm, l.intensity});
+  return lights;
+}
+
+std::vector<std::unique_ptr<Primitive>> RoomSolids(const Room& room) {
+  std::vector<std::unique_ptr<Primitive>> solids;
+  const auto box = [&](const Vector2d& center, double half_along, double half_across, double heading, double z0, double z1,
+                       float albedo) {
+    if (!(z1 > z0 && half_along > 0 && half_across > 0)) return;
+    solids.push_back(std::make_unique<OrientedBox>(center.cast<float>(),
+                                                   Vector2f(static_cast<float>(half_along), static_cast<float>(half_across)),
+                                                   static_cast<float>(heading), static_cast<float>(z0),
+                                                   static_cast<float>(z1), albedo));
+  };
+  for (const Furniture& f : room.furniture) {
+    const float albedo = Luminance(f.albedo);
+    const Vector2d c(f.x_cm, f.y_cm), u(std::cos(f.heading_rad), std::sin(f.heading_rad)), v(-u.y(), u.x());
+    if (!f.legs) {
+      box(c, 0.5 * f.width_cm, 0.5 * f.depth_cm, f.heading_rad, 0.0, f.height_cm, albedo);
+      continue;
+    }
+    box(c, 0.5 * f.width_cm, 0.5 * f.depth_cm, f.heading_rad, f.legs->clearance_cm, f.height_cm, albedo);
+    const double s = f.legs->size_cm;
+    for (const double a : {-1.0, 1.0})
+      for (const double b : {-1.0, 1.0})
+        box(c + a * 0.5 * (f.width_cm - s) * u + b * 0.5 * (f.depth_cm - s) * v, 0.5 * s, 0.5 * s, f.heading_rad, 0.0,
+            f.legs->clearance_cm, albedo);
+  }
+  const float frame_albedo = Luminance(room.materials.frame);
+  for (const Opening& o : room.openings) {
+    if (o.wall < 0 || o.wall >= room.wall_count()) continue;
+    const Vector2d a = room.WallStart(o.wall), e = room.WallEnd(o.wall) - a;
+    const Vector2d dir = e.normalized(), inward(-dir.y(), dir.x());
+    const double heading = std::atan2(dir.y(), dir.x());
+    // A box on the wall from along s0..s1, height z0..z1, depth d into the room.
+    const auto on_wall = [&](double s0, double s1, double z0, double z1, double d, float albedo) {
+      box(a + 0.5 * (s0 + s1) * dir + 0.5 * d * inward, 0.5 * (s1 - s0), 0.5 * d, heading, z0, z1, albedo);
+    };
+    if (o.frame && o.frame->depth_cm > 0) {
+      const double w = o.frame->width_cm, d = o.frame->depth_cm;
+      const double bottom = o.type == Opening::Type::kDoor ? 0.0 : o.bottom_cm - w;
+      on_wall(o.offset_cm - w, o.offset_cm, bottom, o.top_cm + w, d, frame_albedo);                  // near jamb
+      on_wall(o.offset_cm + o.width_cm, o.offset_cm + o.width_cm + w, bottom, o.top_cm + w, d, frame_albedo);  // far jamb
+      on_wall(o.offset_cm, o.offset_cm + o.width_cm, o.top_cm, o.top_cm + w, d, frame_albedo);       // head
+      if (o.type == Opening::Type::kWindow) on_wall(o.offset_cm, o.offset_cm + o.width_cm, bottom, o.bottom_cm, d, frame_albedo);
+    }
+    if (o.type == Opening::Type::kDoor && o.open_deg > 0) {
+      constexpr double kLeafCm = 4.0;
+      const double swing = o.open_deg * std::numbers::pi / 180.0;
+      const Vector2d hinge = a + o.offset_cm * dir, leaf = std::cos(swing) * dir + std::sin(swing) * inward;
+      const Vector2d across(-leaf.y(), leaf.x());
+      box(hinge + 0.5 * o.width_cm * leaf + 0.5 * kLeafCm * across, 0.5 * o.width_cm, 0.5 * kLeafCm,
+          std::atan2(leaf.y(), leaf.x()), 0.0, o.top_cm, Luminance(room.materials.door));
+    }
+  }
+  return solids;
 }
 
 std::vector<PointLight> DefaultLights(const Room& room, const RenderOptions& options) {

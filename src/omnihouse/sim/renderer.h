@@ -59,6 +59,22 @@ class AxisAlignedBox final : public Primitive {
   float albedo_, emission_;
 };
 
+// A box standing upright, turned about the vertical: `half_extents` (x along `heading_rad` from
+// the frame's x axis, y across), from z0 to z1 > z0 (cm), centred on (x, y). Furniture, door
+// frames and open door leaves are these.
+class OrientedBox final : public Primitive {
+ public:
+  OrientedBox(const Eigen::Vector2f& center_xy, const Eigen::Vector2f& half_extents, float heading_rad, float z0, float z1,
+              float albedo, float emission = 0.0f);
+  bool Intersect(const Eigen::Vector3f& origin, const Eigen::Vector3f& direction, float t_max,
+                 PrimitiveHit* hit) const override;
+
+ private:
+  Eigen::Vector2f center_, half_;
+  float cos_, sin_;
+  AxisAlignedBox local_;  // the box in its own frame
+};
+
 // A closed cylinder with a vertical axis through (x, y), from z0 to z1 > z0 (cm).
 class VerticalCylinder final : public Primitive {
  public:
@@ -144,6 +160,15 @@ struct RenderOptions {
   // reach the scene; the robot's parts must fit the rig).
   std::string Check() const;
 };
+
+// The lights a room is rendered with: options.lights if given, else the room's own lamps
+// (room/2), else DefaultLights.
+std::vector<PointLight> RoomLights(const Room& room, const RenderOptions& options);
+
+// The solids of a room/2 (room frame): furniture (a box, or a top on four legs), each opening's
+// frame (jambs, head, a window's sill, `depth` proud of the wall) and each open door's leaf (4 cm
+// thick, hinged at its near edge, swung into the room by open_deg).
+std::vector<std::unique_ptr<Primitive>> RoomSolids(const Room& room);
 
 // 2 to 4 ceiling lights for a room: a 2 x 2, 2 x 1 or 1 x 2 grid at the cell centres of the
 // room's bounding box (2 along a side of at least 250 cm), 1 cm below the ceiling, keeping those

@@ -15,6 +15,7 @@
 
 #include "omnihouse/camera/mirror.h"
 #include "omnihouse/geometry/frames.h"
+#include "omnihouse/sim/simulated_vehicle.h"
 
 namespace omnihouse::sim {
 namespace {
@@ -395,6 +396,209 @@ TEST(Renderer, DISABLED_WritesPngs) {
     cv::imwrite("/tmp/render_" + room.name + "_lower.png", pair.lower);
     cv::imwrite("/tmp/render_" + room.name + "_upper.png", pair.upper);
   }
+}
+
+}  // namespace
+}  // namespace omnihouse::sim
+
+// ---- room/2: what each feature changes in the images ---------------------------------------------
+
+namespace omnihouse::sim {
+namespace {
+
+// Rec. 709 luminance of a linear RGB albedo, as the grey renderer takes it.
+double Luminance(const Eigen::Vector3d& c) { return 0.2126 * c.x() + 0.7152 * c.y() + 0.0722 * c.z(); }
+
+// The ideal unit standing with its mast at (200, 150) of a 400 x 300 box, facing +x; ambient light
+// only (no lamps, so no shadows: a change is the feature itself), no noise, one centred sample.
+struct Room2Fixture {
+  Hardware unit = IdealHardware();
+  RenderOptions options;
+  geometry::Pose2 pose;
+  Room2Fixture() {
+    options.noise = false;
+    options.jitter = false;
+    options.samples_per_pixel = 1;
+    options.default_light_intensity = 0.0;
+    options.robot.visible = false;
+    pose = PoseWithMastAt(camera::Rig(camera::RigOptions{}), {200, 150}, 0.0);
+  }
+  static Room Box() {
+    Room room = RectangleRoom(400, 300);
+    room.start = {200, 150, 0.0};
+    room.openings = {{Opening::Type::kDoor, 1, 60, 90, 0, 205, {}, 0.0, {}}, {Opening::Type::kWindow, 2, 150, 100, 100, 180, {}, 0.0, {}}};
+    return room;
+  }
+  // The pixel of a room point in camera id's image, if it is in view.
+  std::optional<Vector2d> Pixel(CameraId id, const Vector3d& p_room) const {
+    const geometry::Pose2 local_from_room = geometry::GcsFromCcsLocalTransform(pose, unit.l_bias_cm).Inverse();
+    const Vector2d xy = local_from_room(p_room.head<2>());
+    const camera::HyperboloidalMirror mirror(unit.camera(id).TrueMirror());
+    return mirror.Project(unit.LocalFromCcs(id).inverse() * Vector3d(xy.x(), xy.y(), p_room.z()));
+  }
+};
+
+// The pixels that differ by more than 2 grey levels, and how many of them lie outside `box` (the
+// feature's projected points' bounding box, grown by `margin` px).
+struct Difference {
+  int changed = 0, outside = 0;
+};
+Difference Compare(const cv::Mat& a, const cv::Mat& b, const cv::Rect& box, int margin) {
+  Difference d;
+  const cv::Rect grown(box.x - margin, box.y - margin, box.width + 2 * margin, box.height + 2 * margin);
+  for (int y = 0; y < a.rows; ++y)
+    for (int x = 0; x < a.cols; ++x)
+      if (std::abs(int(a.at<std::uint8_t>(y, x)) - int(b.at<std::uint8_t>(y, x))) > 2) {
+        ++d.changed;
+        d.outside += grown.contains({x, y}) ? 0 : 1;
+      }
+  return d;
+}
+
+// The bounding box of the points' pixels in camera id (those in view).
+cv::Rect Box(const Room2Fixture& f, CameraId id, const std::vector<Vector3d>& points) {
+  double x0 = 1e9, y0 = 1e9, x1 = -1e9, y1 = -1e9;
+  for (const Vector3d& p : points)
+    if (const auto px = f.Pixel(id, p)) {
+      x0 = std::min(x0, px->x()), y0 = std::min(y0, px->y()), x1 = std::max(x1, px->x()), y1 = std::max(y1, px->y());
+    }
+  if (x1 < x0) return {};
+  return cv::Rect(static_cast<int>(std::floor(x0)), static_cast<int>(std::floor(y0)), static_cast<int>(x1 - x0) + 2,
+                  static_cast<int>(y1 - y0) + 2);
+}
+
+// Points filling a box's surface (the corners and a grid on each face), room frame.
+std::vector<Vector3d> BoxPoints(const std::vector<Vector2d>& footprint, double z0, double z1) {
+  std::vector<Vector3d> out;
+  constexpr int kSteps = 60;  // fine enough that the part in view reaches the edge of the view
+  for (size_t i = 0; i < footprint.size(); ++i)
+    for (int s = 0; s <= kSteps; ++s)
+      for (int t = 0; t <= kSteps; ++t) {
+        const Vector2d p = footprint[i] + (1.0 * s / kSteps) * (footprint[(i + 1) % footprint.size()] - footprint[i]);
+        out.emplace_back(p.x(), p.y(), z0 + (1.0 * t / kSteps) * (z1 - z0));
+      }
+  return out;
+}
+
+void ExpectChangedWhereExpected(const char* what, const Room2Fixture& f, const Room& base, const Room& with,
+                                const std::vector<Vector3d>& feature) {
+  const Renderer renderer(f.unit, f.options);
+  const RenderedPair a = renderer.Render(base, f.pose), b = renderer.Render(with, f.pose);
+  int changed = 0;
+  for (const CameraId id : {CameraId::kLower, CameraId::kUpper}) {
+    const cv::Rect box = Box(f, id, feature);
+    const Difference d = Compare(a.image(id), b.image(id), box, 3);
+    std::printf("%s, %s camera: %d pixels changed, %d outside the feature's projection\n", what, CameraName(id), d.changed,
+                d.outside);
+    EXPECT_EQ(d.outside, 0) << what << " " << CameraName(id);
+    changed += d.changed;
+  }
+  EXPECT_GT(changed, 50) << what;
+}
+
+TEST(RendererRoom2, FurnitureShowsWhereItStands) {
+  const Room2Fixture f;
+  Room with = Room2Fixture::Box();
+  Furniture sofa;
+  sofa.x_cm = 300, sofa.y_cm = 70, sofa.width_cm = 80, sofa.depth_cm = 50, sofa.height_cm = 45, sofa.heading_rad = 0.3;
+  sofa.albedo = {0.6, 0.2, 0.1};
+  with.furniture = {sofa};
+  ASSERT_FALSE(ValidateRoom(with));
+  ExpectChangedWhereExpected("a sofa", f, Room2Fixture::Box(), with,
+                             BoxPoints(OrientedRectangleCorners({300, 70}, 80, 50, 0.3), 0, 45));
+  // On legs: the floor under the table top stays visible between them.
+  Furniture table = sofa;
+  table.legs = Furniture::Legs{40.0, 5.0};
+  with.furniture = {table};
+  ASSERT_FALSE(ValidateRoom(with));
+  ExpectChangedWhereExpected("a table on legs", f, Room2Fixture::Box(), with,
+                             BoxPoints(OrientedRectangleCorners({300, 70}, 80, 50, 0.3), 0, 45));
+}
+
+TEST(RendererRoom2, FramesAndAnOpenDoorShowAroundTheirOpening) {
+  const Room2Fixture f;
+  const Room base = Room2Fixture::Box();
+  Room framed = base;
+  framed.openings[0].frame = OpeningFrame{8.0, 2.0};
+  framed.materials.frame = {0.3, 0.25, 0.2};  // a dark wooden architrave on the light wall
+  ASSERT_FALSE(ValidateRoom(framed));
+  // Wall 1 runs along x = 400 from y = 0 to 300: the door from y = 60 to 150.
+  const auto slab = [](double y0, double y1, double z0, double z1, double depth) {
+    return BoxPoints({{400 - depth, y0}, {400, y0}, {400, y1}, {400 - depth, y1}}, z0, z1);
+  };
+  ExpectChangedWhereExpected("a door frame", f, base, framed, slab(52, 158, 0, 213, 2));
+  Room open = base;
+  open.openings[0].open_deg = 60;
+  ASSERT_FALSE(ValidateRoom(open));
+  // The leaf swings into the room from its hinge at y = 60; the doorway goes dark.
+  std::vector<Vector3d> swept = slab(60, 150, 0, 205, 90);
+  ExpectChangedWhereExpected("a door open by 60 degrees", f, base, open, swept);
+}
+
+TEST(RendererRoom2, ADaylightWindowGlowsOnlyInItsOpening) {
+  const Room2Fixture f;
+  const Room base = Room2Fixture::Box();
+  Room day = base;
+  day.openings[1].daylight = 3.0;
+  ASSERT_FALSE(ValidateRoom(day));
+  // Wall 2 runs along y = 300 from x = 400 to 0: the window from x = 250 to 150, 100 to 180 cm up.
+  ExpectChangedWhereExpected("a daylight window", f, base, day,
+                             BoxPoints({{150, 300}, {250, 300}, {250, 300}, {150, 300}}, 100, 180));
+  // Its radiance is three times a white wall's there: with a grey window under ambient light only,
+  // the upper camera sees it 3 / albedo times brighter than the window was.
+  const Renderer renderer(f.unit, f.options);
+  const auto linear = renderer.RenderLinear(day, f.pose);
+  const auto px = f.Pixel(CameraId::kUpper, {200, 300, 140});
+  ASSERT_TRUE(px);
+  const float v = linear[1].at<float>(static_cast<int>(std::lround(px->y())), static_cast<int>(std::lround(px->x())));
+  EXPECT_NEAR(v, 3.0 * f.options.ambient * f.options.exposure, 0.02);
+}
+
+TEST(RendererRoom2, AMopboardProudOfTheWallCoversTheFloorInFrontOfIt) {
+  const Room2Fixture f;
+  const Room base = Room2Fixture::Box();
+  Room deep = base;
+  deep.mopboard_depth_cm = 2.5;
+  ASSERT_FALSE(ValidateRoom(deep));
+  const Renderer renderer(f.unit, f.options);
+  const auto a = renderer.RenderLinear(base, f.pose), b = renderer.RenderLinear(deep, f.pose);
+  // Toward wall 0 (y = 0): the floor 1.2 cm in front of the wall is the mopboard's top now, the
+  // floor 5 cm in front is still floor.
+  const auto covered = f.Pixel(CameraId::kLower, {260, 1.2, 0}), clear = f.Pixel(CameraId::kLower, {260, 5, 0});
+  ASSERT_TRUE(covered && clear);
+  const auto at = [](const cv::Mat& m, const Vector2d& p) {
+    return m.at<float>(static_cast<int>(std::lround(p.y())), static_cast<int>(std::lround(p.x())));
+  };
+  const double floor = Luminance(base.materials.floor), mopboard = Luminance(base.materials.mopboard);
+  const double unit = f.options.ambient * f.options.exposure;
+  EXPECT_NEAR(at(a[0], *covered), floor * unit, 0.01);
+  EXPECT_NEAR(at(b[0], *covered), mopboard * unit, 0.01);
+  EXPECT_NEAR(at(b[0], *clear), floor * unit, 0.01);
+  // And the robot stops at the mopboard's face, not at the plaster.
+  SimulatedVehicleOptions drive;
+  drive.hardware = f.unit.vehicle;
+  drive.slip = false;
+  Room toward = deep;
+  toward.start = {200, 150, -std::numbers::pi / 2};  // facing wall 0
+  SimulatedVehicle v(toward, drive);
+  EXPECT_TRUE(v.MoveForward(200).bumped);
+  const double front = v.TruePose().translation.y() - 0.5 * drive.hardware.body_length_cm;
+  EXPECT_GT(front, 2.5 - 1e-9);
+  EXPECT_LT(front, 2.5 + 1.5);
+}
+
+TEST(RendererRoom2, TheRoomsOwnLampsLightIt) {
+  Room room = Room2Fixture::Box();
+  RenderOptions options;
+  EXPECT_EQ(RoomLights(room, options).size(), DefaultLights(room, options).size());
+  room.lights = {RoomLight{{100, 100, 240}, 3.0}};
+  ASSERT_FALSE(ValidateRoom(room));
+  const std::vector<PointLight> lights = RoomLights(room, options);
+  ASSERT_EQ(lights.size(), 1u);
+  EXPECT_EQ(lights[0].position_cm, Vector3d(100, 100, 240));
+  EXPECT_EQ(lights[0].intensity, 3.0);
+  options.lights = {PointLight{{50, 50, 200}, 1.0}};  // the options' own still win
+  EXPECT_EQ(RoomLights(room, options)[0].position_cm, Vector3d(50, 50, 200));
 }
 
 }  // namespace

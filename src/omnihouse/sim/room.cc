@@ -226,7 +226,7 @@ std::optional<RoomProblem> CheckStart(const Room& room, const Footprint& footpri
       worst_wall = k;
     }
   }
-  if (worst <= 0.0) {
+  if (worst <= room.mopboard_depth_cm) {  // the mopboard's face stands this far proud of the wall
     const std::string how = worst < 0.0 ? "crosses wall " + std::to_string(worst_wall) + ", which reaches " +
                                               Num(Tidy(-worst)) + " cm into it"
                                         : "touches wall " + std::to_string(worst_wall);
@@ -237,7 +237,99 @@ std::optional<RoomProblem> CheckStart(const Room& room, const Footprint& footpri
   return std::nullopt;
 }
 
+// room/2: the mopboard's depth, frames, open doors, daylight, lights, furniture.
+std::optional<RoomProblem> CheckRoom2(const Room& room, const Footprint& footprint) {
+  if (!(room.mopboard_depth_cm >= 0.0 && room.mopboard_depth_cm <= 5.0))
+    return Problem("mopboard.depth", "expected a depth in [0, 5] cm, got " + Num(room.mopboard_depth_cm));
+  if (!(room.materials.frame.minCoeff() >= 0.0 && room.materials.frame.maxCoeff() <= 1.0))
+    return Problem("materials.frame", "expected a linear RGB albedo with each channel in [0, 1], got " + Rgb(room.materials.frame));
+  for (int k = 0; k < static_cast<int>(room.openings.size()); ++k) {
+    const Opening& o = room.openings[k];
+    const std::string path = Index("openings", k);
+    if (o.frame) {
+      if (!(o.frame->width_cm > 0.0 && o.frame->width_cm <= 50.0))
+        return Problem(path + ".frame.width", "expected a width in (0, 50] cm, got " + Num(o.frame->width_cm));
+      if (!(o.frame->depth_cm >= 0.0 && o.frame->depth_cm <= 10.0))
+        return Problem(path + ".frame.depth", "expected a depth in [0, 10] cm, got " + Num(o.frame->depth_cm));
+      const double length = room.WallLength(o.wall);
+      if (!(o.offset_cm - o.frame->width_cm >= 0.0 && o.offset_cm + o.width_cm + o.frame->width_cm <= length))
+        return Problem(path + ".frame.width", "expected the frame inside wall " + std::to_string(o.wall) + " (" +
+                                                  Num(length) + " cm long)");
+      if (!(o.top_cm + o.frame->width_cm <= room.ceiling_height_cm))
+        return Problem(path + ".frame.width", "expected the frame's head below the ceiling");
+    }
+    if (!(o.open_deg >= 0.0 && o.open_deg <= 90.0))
+      return Problem(path + ".open_deg", "expected an angle in [0, 90] degrees, got " + Num(o.open_deg));
+    if (o.open_deg > 0.0 && o.type != Opening::Type::kDoor)
+      return Problem(path + ".open_deg", "only a door opens (a window's is always 0)");
+    if (o.daylight && o.type != Opening::Type::kWindow) return Problem(path + ".daylight", "only a window has daylight");
+    if (o.daylight && !(*o.daylight >= 0.0 && *o.daylight <= 100.0))
+      return Problem(path + ".daylight", "expected a multiple in [0, 100] of a white wall's radiance, got " + Num(*o.daylight));
+  }
+  for (int k = 0; k < static_cast<int>(room.lights.size()); ++k) {
+    const RoomLight& l = room.lights[k];
+    const std::string path = Index("lights", k);
+    if (!(l.position_cm.allFinite() && geometry::EvenOddInside(l.position_cm.head<2>(), room.corners) &&
+          l.position_cm.z() > 0.0 && l.position_cm.z() < room.ceiling_height_cm))
+      return Problem(path, "expected a lamp inside the room, between the floor and the ceiling, got " + Rgb(l.position_cm));
+    if (!(l.intensity >= 0.0 && l.intensity <= 1000.0))
+      return Problem(path + ".intensity", "expected an intensity in [0, 1000], got " + Num(l.intensity));
+  }
+  if (room.furniture.size() > 200) return Problem("furniture", "expected at most 200 pieces");
+  const geometry::Pose2 vcs_from_room =
+      geometry::GcsFromVehicle(room.start.x_cm, room.start.y_cm, room.start.heading_rad).Inverse();
+  const Eigen::Vector2d half_body(0.5 * footprint.width_cm, 0.5 * footprint.length_cm);
+  for (int k = 0; k < static_cast<int>(room.furniture.size()); ++k) {
+    const Furniture& f = room.furniture[k];
+    const std::string path = Index("furniture", k);
+    if (!(std::isfinite(f.x_cm) && std::isfinite(f.y_cm) && std::isfinite(f.heading_rad)))
+      return Problem(path, "expected finite x, y and heading_deg");
+    if (!(f.width_cm > 0.0 && f.depth_cm > 0.0 && f.width_cm <= 2000.0 && f.depth_cm <= 2000.0))
+      return Problem(path + ".width", "expected a width and depth in (0, 2000] cm");
+    if (!(f.height_cm > 0.0 && f.height_cm <= room.ceiling_height_cm))
+      return Problem(path + ".height", "expected a height above 0 and at most the ceiling's, got " + Num(f.height_cm));
+    if (!(f.albedo.allFinite() && f.albedo.minCoeff() >= 0.0 && f.albedo.maxCoeff() <= 1.0))
+      return Problem(path + ".material", "expected a linear RGB albedo with each channel in [0, 1], got " + Rgb(f.albedo));
+    if (f.legs) {
+      if (!(f.legs->clearance_cm > 0.0 && f.legs->clearance_cm < f.height_cm))
+        return Problem(path + ".legs.clearance", "expected a clearance in (0, height), got " + Num(f.legs->clearance_cm));
+      if (!(f.legs->size_cm > 0.0 && 2.0 * f.legs->size_cm <= std::min(f.width_cm, f.depth_cm)))
+        return Problem(path + ".legs.size", "expected a leg in (0, half the width and depth], got " + Num(f.legs->size_cm));
+    }
+    for (const Eigen::Vector2d& c : OrientedRectangleCorners({f.x_cm, f.y_cm}, f.width_cm, f.depth_cm, f.heading_rad))
+      if (!geometry::EvenOddInside(c, room.corners))
+        return Problem(path, "expected the piece inside the room, but its corner " + Point(c) + " is outside");
+    for (const auto& obstacle : FurnitureObstacles(f, kRobotHeightCm))
+      for (size_t i = 0; i < obstacle.size(); ++i)
+        if (geometry::RectangleSegmentClearance(half_body, vcs_from_room(obstacle[i]),
+                                                vcs_from_room(obstacle[(i + 1) % obstacle.size()])) <= 0.0)
+          return Problem("start", "expected the robot's footprint clear of furniture[" + std::to_string(k) + "]");
+  }
+  return std::nullopt;
+}
+
 }  // namespace
+
+std::vector<Eigen::Vector2d> OrientedRectangleCorners(const Eigen::Vector2d& center, double width_cm, double depth_cm,
+                                                      double heading_rad) {
+  const Eigen::Vector2d u(std::cos(heading_rad), std::sin(heading_rad)), v(-u.y(), u.x());
+  const Eigen::Vector2d a = 0.5 * width_cm * u, b = 0.5 * depth_cm * v;
+  return {center - a - b, center + a - b, center + a + b, center - a + b};
+}
+
+std::vector<std::vector<Eigen::Vector2d>> FurnitureObstacles(const Furniture& f, double robot_height_cm) {
+  const Eigen::Vector2d c(f.x_cm, f.y_cm);
+  if (!f.legs || f.legs->clearance_cm < robot_height_cm)
+    return {OrientedRectangleCorners(c, f.width_cm, f.depth_cm, f.heading_rad)};
+  std::vector<std::vector<Eigen::Vector2d>> legs;
+  const Eigen::Vector2d u(std::cos(f.heading_rad), std::sin(f.heading_rad)), v(-u.y(), u.x());
+  const double s = f.legs->size_cm;
+  for (const double a : {-1.0, 1.0})
+    for (const double b : {-1.0, 1.0})
+      legs.push_back(OrientedRectangleCorners(c + a * 0.5 * (f.width_cm - s) * u + b * 0.5 * (f.depth_cm - s) * v, s, s,
+                                              f.heading_rad));
+  return legs;
+}
 
 std::optional<RoomProblem> ValidateRoom(const Room& room, const Footprint& footprint) {
   if (!(footprint.length_cm > 0.0 && footprint.width_cm > 0.0 && std::isfinite(footprint.length_cm) &&
@@ -250,6 +342,7 @@ std::optional<RoomProblem> ValidateRoom(const Room& room, const Footprint& footp
   if (auto p = CheckHeightsAndMaterials(room)) return p;
   if (auto p = CheckOpenings(room)) return p;
   if (auto p = CheckStart(room, footprint)) return p;
+  if (auto p = CheckRoom2(room, footprint)) return p;
   return std::nullopt;
 }
 

@@ -9,6 +9,13 @@
 
 namespace omnihouse::sim {
 
+// The architrave around a door or a window (room/2): a band `width` wide round its sides and top
+// (and below a window), standing `depth` proud of the wall, in the material `frame`.
+struct OpeningFrame {
+  double width_cm = 0.0;   // > 0
+  double depth_cm = 0.0;   // >= 0
+};
+
 // A door or a window: a flat object on one wall (DESIGN.md, room.json).
 struct Opening {
   enum class Type { kDoor, kWindow };
@@ -18,6 +25,33 @@ struct Opening {
   double width_cm = 0.0;
   double bottom_cm = 0.0;  // heights above the floor; a door has bottom 0
   double top_cm = 0.0;
+  std::optional<OpeningFrame> frame;  // room/2
+  double open_deg = 0.0;   // a door's leaf, hinged at the near edge, swung into the room, [0, 90]
+  // A window's view outside as an emitter: this many times the radiance of a white wall at the
+  // window under the room's light; 0 a dark night window. Unset: the window's albedo (room/1).
+  std::optional<double> daylight;
+};
+
+// A lamp of the room (room/2), in the room frame (cm); `intensity` is the irradiance at 1 m
+// facing it, as sim::PointLight's.
+struct RoomLight {
+  Eigen::Vector3d position_cm = Eigen::Vector3d::Zero();
+  double intensity = 2.0;
+};
+
+// A piece of furniture (room/2): a box standing on the floor, or raised on four legs at its corners.
+struct Furniture {
+  double x_cm = 0.0, y_cm = 0.0;    // its centre on the floor, room frame
+  double width_cm = 0.0;            // along its heading, > 0
+  double depth_cm = 0.0;            // across it, > 0
+  double height_cm = 0.0;           // its top above the floor, > 0
+  double heading_rad = 0.0;         // direction of its width, counter-clockwise from +x
+  Eigen::Vector3d albedo{0.45, 0.35, 0.25};
+  struct Legs {
+    double clearance_cm = 0.0;      // the box's underside above the floor, in (0, height)
+    double size_cm = 0.0;           // each leg's square section, > 0, at most half the width and depth
+  };
+  std::optional<Legs> legs;
 };
 
 // Linear RGB albedo in [0, 1] of each surface; the defaults are DESIGN.md's.
@@ -28,6 +62,7 @@ struct Materials {
   Eigen::Vector3d mopboard{0.12, 0.12, 0.12};
   Eigen::Vector3d door{0.2, 0.2, 0.2};
   Eigen::Vector3d window{0.08, 0.08, 0.08};
+  Eigen::Vector3d frame{0.85, 0.85, 0.82};
 };
 
 // The robot's start pose in the room's frame: position of the vehicle origin V and the forward
@@ -47,8 +82,11 @@ struct Room {
   std::vector<Eigen::Vector2d> corners;  // cm
   double ceiling_height_cm = 250.0;
   double mopboard_height_cm = 8.0;
+  double mopboard_depth_cm = 0.0;   // how far its face stands proud of the wall (room/2), [0, 5]
   Materials materials;
   std::vector<Opening> openings;
+  std::vector<RoomLight> lights;    // room/2; empty: the renderer's default ceiling lights
+  std::vector<Furniture> furniture; // room/2
   StartPose start;
 
   int wall_count() const { return static_cast<int>(corners.size()); }
@@ -65,6 +103,16 @@ struct Footprint {
   double width_cm = 38.0;   // along V_x
 };
 
+// What of a piece of furniture stops the robot on the floor, room frame: its footprint's corners
+// (counter-clockwise), or, raised on legs high enough for the robot with its mast to pass under
+// (clearance >= robot_height_cm), each leg's.
+std::vector<std::vector<Eigen::Vector2d>> FurnitureObstacles(const Furniture& f, double robot_height_cm);
+// The rectangle of `width` along `heading_rad` and `depth` across it centred on `center`, counter-clockwise.
+std::vector<Eigen::Vector2d> OrientedRectangleCorners(const Eigen::Vector2d& center, double width_cm, double depth_cm,
+                                                      double heading_rad);
+// How tall the robot is with its mast and cameras (the highest part the collision check knows), cm.
+inline constexpr double kRobotHeightCm = 70.0;
+
 // Where a room breaks a rule of omnihouse.room/1: `field` is the JSON path of the offending value
 // (e.g. "corners[3]", "openings[1].offset", "start") and `message` says what was expected.
 struct RoomProblem {
@@ -76,7 +124,9 @@ struct RoomProblem {
 // counter-clockwise polygon, no zero-length walls, adjacent walls perpendicular, openings inside
 // their wall and not overlapping (a door reaches the floor; bottom < top <= ceiling), a start
 // pose inside the room whose footprint touches no wall, positive heights, finite numbers, albedos
-// in [0, 1]. Returns the first problem found, or nullopt for a valid room. Pure geometry, no
+// in [0, 1]; and of room/2: the mopboard's depth, frames on their wall, open doors, daylight
+// windows, lamps inside the room, furniture inside it and clear of the start (docs/formats.md).
+// Returns the first problem found, or nullopt for a valid room. Pure geometry, no
 // tolerance beyond the stated ones (walls >= 1 cm, |cos| <= 1e-6 between adjacent walls); a
 // footprint that is not positive and finite is reported at the field "footprint".
 std::optional<RoomProblem> ValidateRoom(const Room& room, const Footprint& footprint = {});

@@ -29,7 +29,7 @@ Room LRoom() {
   Room room;
   room.name = "l-room";
   room.corners = {{0, 0}, {500, 0}, {500, 250}, {240, 250}, {240, 480}, {0, 480}};
-  room.openings = {{Opening::Type::kDoor, 5, 300, 90, 0, 200}};
+  room.openings = {{Opening::Type::kDoor, 5, 300, 90, 0, 200, {}, 0.0, {}}};
   room.start = {380, 50, 181 * kDeg};
   return room;
 }
@@ -225,12 +225,12 @@ TEST(ValidateRoom, RejectsWindowsReachingIntoTheMopboard) {
 
 TEST(ValidateRoom, RejectsOverlappingOpeningsOnOneWall) {
   Room room = BoxRoom();
-  room.openings.push_back({Opening::Type::kWindow, 2, 140, 100, 100, 200});  // [140, 240) over the door's [60, 145)
+  room.openings.push_back({Opening::Type::kWindow, 2, 140, 100, 100, 200, {}, 0.0, {}});  // [140, 240) over the door's [60, 145)
   ExpectProblem(room, "openings[2].offset", {"overlaps openings[0] on wall 2", "[140, 240) and [60, 145)"});
   // Edge to edge is fine ([60, 145) and [145, 245)), and so is the same span on another wall.
   room.openings[2].offset_cm = 145;
   EXPECT_EQ(Verdict(room), "valid");
-  room.openings[2] = {Opening::Type::kWindow, 0, 60, 85, 100, 200};
+  room.openings[2] = {Opening::Type::kWindow, 0, 60, 85, 100, 200, {}, 0.0, {}};
   EXPECT_EQ(Verdict(room), "valid");
 }
 

@@ -45,7 +45,20 @@ bool SimulatedVehicle::Touches(const geometry::Pose2& room_from_vcs, int* wall) 
                                                  v.body_length_cm, v.body_width_cm);
   const geometry::Clearance c = geometry::ShapeClearance(shape, room_.corners);
   *wall = c.nearest_edge;
-  return !c.inside || c.distance <= 0.0;
+  // The mopboard's face stands proud of the wall: the body touches it first.
+  if (!c.inside || c.distance <= room_.mopboard_depth_cm) return true;
+  // Furniture (room/2): its footprint, or its legs when the robot fits under it.
+  const geometry::Pose2 vcs_from_room = room_from_vcs.Inverse();
+  const Eigen::Vector2d half_body(0.5 * v.body_width_cm, 0.5 * v.body_length_cm);
+  for (const Furniture& f : room_.furniture)
+    for (const auto& obstacle : FurnitureObstacles(f, kRobotHeightCm))
+      for (size_t i = 0; i < obstacle.size(); ++i)
+        if (geometry::RectangleSegmentClearance(half_body, vcs_from_room(obstacle[i]),
+                                                vcs_from_room(obstacle[(i + 1) % obstacle.size()])) <= 0.0) {
+          *wall = -1;  // a piece of furniture, not a wall
+          return true;
+        }
+  return false;
 }
 
 std::pair<double, double> SimulatedVehicle::Rotations(std::int64_t left_target, std::int64_t right_target) {

@@ -28,7 +28,7 @@ struct SimulatedVehicleOptions {
 struct CollisionEvent {
   int command_index = 0;     // 0-based count of commands issued
   geometry::Pose2 room_from_vcs;
-  int wall = -1;             // the wall touched
+  int wall = -1;             // the wall touched; -1 a piece of furniture (room/2)
 };
 
 // The simulated Pioneer 3-DX, a differential drive. A command sets each wheel's encoder target

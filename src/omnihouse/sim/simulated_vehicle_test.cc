@@ -153,6 +153,33 @@ TEST(SimulatedVehicle, DrivingIntoAWallIsRecorded) {
   EXPECT_LT(counted, 290.0);
 }
 
+TEST(SimulatedVehicle, FurnitureStopsItButATableOnHighLegsLetsItPass) {
+  Room room = Hall();
+  Furniture cabinet;
+  cabinet.x_cm = 1150, cabinet.y_cm = 1000, cabinet.width_cm = 40, cabinet.depth_cm = 120, cabinet.height_cm = 90;
+  room.furniture = {cabinet};
+  ASSERT_FALSE(ValidateRoom(room));
+  SimulatedVehicleOptions options;
+  options.slip = false;
+  options.hardware = IdealHardware().vehicle;
+  options.hardware.drift = {};
+  SimulatedVehicle v(room, options);
+  EXPECT_TRUE(v.MoveForward(300).bumped);  // facing +x: its front reaches the cabinet at x = 1130
+  ASSERT_EQ(v.collisions().size(), 1u);
+  EXPECT_EQ(v.collisions()[0].wall, -1);
+  EXPECT_NEAR(v.TruePose().translation.x() + 22.0, 1130.0, 1.5);
+  // A table top 80 cm up on four 5 cm legs at its corners: the robot (70 cm with its mast) passes
+  // between them.
+  Furniture table = cabinet;
+  table.width_cm = 120;
+  table.legs = Furniture::Legs{80.0, 5.0};
+  table.height_cm = 85;
+  room.furniture = {table};
+  ASSERT_FALSE(ValidateRoom(room));
+  SimulatedVehicle w(room, options);
+  EXPECT_FALSE(w.MoveForward(300).bumped);
+}
+
 TEST(SimulatedVehicle, SameSeedSameMotion) {
   auto run = [](std::uint32_t seed) {
     SimulatedVehicleOptions options;

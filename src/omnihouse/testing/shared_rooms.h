@@ -17,8 +17,8 @@ inline sim::Room SharedBox() {
   sim::Room room;
   room.name = "box";
   room.corners = {{0, 0}, {400, 0}, {400, 300}, {0, 300}};
-  room.openings = {{sim::Opening::Type::kDoor, 2, 60, 85, 0, 205},
-                   {sim::Opening::Type::kWindow, 1, 80, 120, 100, 180}};
+  room.openings = {{sim::Opening::Type::kDoor, 2, 60, 85, 0, 205, {}, 0.0, {}},
+                   {sim::Opening::Type::kWindow, 1, 80, 120, 100, 180, {}, 0.0, {}}};
   room.start = {300, 50, 178 * kDeg};
   return room;
 }
@@ -29,9 +29,9 @@ inline sim::Room SharedLRoom() {
   sim::Room room;
   room.name = "l-room";
   room.corners = {{0, 0}, {500, 0}, {500, 250}, {240, 250}, {240, 480}, {0, 480}};
-  room.openings = {{sim::Opening::Type::kDoor, 5, 300, 90, 0, 200},
-                   {sim::Opening::Type::kWindow, 0, 150, 140, 95, 185},
-                   {sim::Opening::Type::kWindow, 3, 60, 100, 110, 190}};
+  room.openings = {{sim::Opening::Type::kDoor, 5, 300, 90, 0, 200, {}, 0.0, {}},
+                   {sim::Opening::Type::kWindow, 0, 150, 140, 95, 185, {}, 0.0, {}},
+                   {sim::Opening::Type::kWindow, 3, 60, 100, 110, 190, {}, 0.0, {}}};
   room.start = {380, 50, 181 * kDeg};
   return room;
 }
@@ -42,7 +42,7 @@ inline sim::Room SharedThesisLab() {
   sim::Room room;
   room.name = "thesis-lab";
   room.corners = {{0, 0}, {323, 0}, {323, 229.4}, {173, 229.4}, {173, 290.6}, {252.6, 290.6}, {252.6, 459.6}, {0, 459.6}};
-  room.openings = {{sim::Opening::Type::kDoor, 7, 120, 90, 0, 200}, {sim::Opening::Type::kWindow, 0, 110, 100, 120, 190}};
+  room.openings = {{sim::Opening::Type::kDoor, 7, 120, 90, 0, 200, {}, 0.0, {}}, {sim::Opening::Type::kWindow, 0, 110, 100, 120, 190, {}, 0.0, {}}};
   room.start = {250, 45, 184 * kDeg};
   return room;
 }
