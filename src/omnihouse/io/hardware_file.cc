@@ -47,9 +47,9 @@ void ReadCamera(ObjectFields& f, sim::CameraHardware* c) {
   double d[2] = {0, 0};
   if (f.Numbers("decentring_px", d, "the mirror axis' offset from the sensor centre [dx, dy] in px"))
     c->decentring_px = {d[0], d[1]};
-  if (f.reader().ok() && !(c->tilt_deg >= 0 && c->tilt_deg <= 5))
+  if (f.reader().ok() && !sim::kTiltRangeDeg.Contains(c->tilt_deg))
     f.Fail("tilt_deg", "expected a tilt in [0, 5] degrees, got " + FormatNumber(c->tilt_deg));
-  if (f.reader().ok() && !(c->yaw_deg >= -10 && c->yaw_deg <= 10))
+  if (f.reader().ok() && !sim::kYawRangeDeg.Contains(c->yaw_deg))
     f.Fail("yaw_deg", "expected a yaw in [-10, 10] degrees, got " + FormatNumber(c->yaw_deg));
   if (f.reader().ok() && !(c->decentring_px.norm() <= 20))
     f.Fail("decentring_px", "expected an offset of at most 20 px");
@@ -76,7 +76,7 @@ Result<sim::Hardware> ParseHardwareDocument(const Json& doc, const std::string& 
   mast.Number("tilt_deg", &h.mast_tilt_deg);
   mast.Number("tilt_azimuth_deg", &h.mast_tilt_azimuth_deg);
   mast.Number("l_bias", &h.l_bias_cm);
-  if (reader.ok() && !(h.mast_tilt_deg >= 0 && h.mast_tilt_deg <= 5))
+  if (reader.ok() && !sim::kTiltRangeDeg.Contains(h.mast_tilt_deg))
     mast.Fail("tilt_deg", "expected a tilt in [0, 5] degrees, got " + FormatNumber(h.mast_tilt_deg));
   mast.Finish();
   ObjectFields v = root.Object("vehicle");
@@ -99,26 +99,26 @@ Result<sim::Hardware> ParseHardwareDocument(const Json& doc, const std::string& 
   slip.Finish();
   if (reader.ok()) {
     // Each number against its range, named where it was read (the checks of VehicleHardware).
-    const auto range = [&](ObjectFields& f, std::string_view key, double x, double lo, double hi) {
-      if (reader.ok() && !(x >= lo && x <= hi))
-        f.Fail(key, "expected a value in [" + FormatNumber(lo) + ", " + FormatNumber(hi) + "], got " + FormatNumber(x));
+    const auto range = [&](ObjectFields& f, std::string_view key, double x, const sim::HardwareRange& r) {
+      if (reader.ok() && !r.Contains(x))
+        f.Fail(key, "expected a value in [" + FormatNumber(r.lo) + ", " + FormatNumber(r.hi) + "], got " + FormatNumber(x));
     };
-    range(v, "wheel_diameter", w.wheel_diameter_cm, 5, 100);
-    range(v, "wheel_base", w.wheel_base_cm, 10, 200);
-    range(v, "left_wheel_radius_error", w.left_wheel_radius_error, -0.05, 0.05);
-    range(v, "right_wheel_radius_error", w.right_wheel_radius_error, -0.05, 0.05);
-    range(v, "wheel_base_error", w.wheel_base_error, -0.05, 0.05);
-    range(v, "encoder_ticks_per_rev", w.encoder_ticks_per_rev, 100, 10'000'000);
-    range(v, "stop_error", w.stop_error_cm, 0, 9.99);
-    range(v, "body_length", w.body_length_cm, 1, 999);
-    range(v, "body_width", w.body_width_cm, 1, 999);
-    range(slip, "distance_fraction", w.slip.distance_fraction, 0, 99);
-    range(slip, "heading_deg_per_sqrt_m", w.slip.heading_deg_per_sqrt_m, 0, 99);
-    range(slip, "turn_fraction", w.slip.turn_fraction, 0, 99);
-    range(slip, "turn_deg", w.slip.turn_deg, 0, 99);
-    range(lower, "focal_height", h.lower.focal_height_cm, 1e-9, 300);
-    range(upper, "focal_height", h.upper.focal_height_cm, 1e-9, 300);
-    range(mast, "l_bias", h.l_bias_cm, -50, 50);
+    range(v, "wheel_diameter", w.wheel_diameter_cm, sim::kWheelDiameterRangeCm);
+    range(v, "wheel_base", w.wheel_base_cm, sim::kWheelBaseRangeCm);
+    range(v, "left_wheel_radius_error", w.left_wheel_radius_error, sim::kWheelErrorRange);
+    range(v, "right_wheel_radius_error", w.right_wheel_radius_error, sim::kWheelErrorRange);
+    range(v, "wheel_base_error", w.wheel_base_error, sim::kWheelErrorRange);
+    range(v, "encoder_ticks_per_rev", w.encoder_ticks_per_rev, sim::kEncoderTicksRange);
+    range(v, "stop_error", w.stop_error_cm, sim::kStopErrorRangeCm);
+    range(v, "body_length", w.body_length_cm, sim::kBodyRangeCm);
+    range(v, "body_width", w.body_width_cm, sim::kBodyRangeCm);
+    range(slip, "distance_fraction", w.slip.distance_fraction, sim::kSlipSigmaRange);
+    range(slip, "heading_deg_per_sqrt_m", w.slip.heading_deg_per_sqrt_m, sim::kSlipSigmaRange);
+    range(slip, "turn_fraction", w.slip.turn_fraction, sim::kSlipSigmaRange);
+    range(slip, "turn_deg", w.slip.turn_deg, sim::kSlipSigmaRange);
+    range(lower, "focal_height", h.lower.focal_height_cm, sim::kFocalHeightRangeCm);
+    range(upper, "focal_height", h.upper.focal_height_cm, sim::kFocalHeightRangeCm);
+    range(mast, "l_bias", h.l_bias_cm, sim::kLBiasRangeCm);
   }
   v.Finish();
   root.Finish();

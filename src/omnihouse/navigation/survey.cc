@@ -161,11 +161,9 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
     state_.control.after_left_turn = c.turn_rad > 0;
   }
   // The corrected pose (3.35)-(3.36) from the measured motion, as Stage 2 computes it.
-  state_.pose = state_.pose * odometry::CorrectedCycleMotion(t, options_.odometer).relative;
-  const odometry::WheelModel& wheels = options_.odometer.wheels;
-  state_.odometry = state_.odometry * odometry::MeasuredMotion(t.adjust_left, t.adjust_right, wheels) *
-                    odometry::MeasuredMotion(t.forward_left, t.forward_right, wheels) *
-                    odometry::MeasuredMotion(t.turn_left, t.turn_right, wheels);
+  const odometry::CycleMotion motion = odometry::CorrectedCycleMotion(t, options_.odometer);
+  state_.pose = state_.pose * motion.relative;
+  state_.odometry = state_.odometry * motion.measured;
 
   if (r.bumped) state_.stop = StopReason::kCollision;
   else if (near_start) state_.stop = StopReason::kBackAtStart;

@@ -51,6 +51,7 @@ CycleMotion CorrectedCycleMotion(const CycleTicks& t, const Odometer& odometer) 
     straight = forward * (plain.Inverse() * bend);
   }
   out.relative = adjust * straight * turn;
+  out.measured = adjust * forward * turn;
   out.turned_rad = std::abs(adjust.rotation_rad) + std::abs(turn.rotation_rad);
   return out;
 }

@@ -52,6 +52,7 @@ struct CycleTicks {
 // added for its measured length, the turn), and the amounts that set its uncertainty.
 struct CycleMotion {
   geometry::Pose2 relative;
+  geometry::Pose2 measured;   // the encoders' motion alone, uncorrected (the raw odometer's increment)
   double forward_cm = 0.0;    // the straight move's measured length
   double turned_rad = 0.0;    // |adjustment| + |turn|, as measured
 };

@@ -62,6 +62,9 @@ TEST(WheelOdometry, CycleMotionAddsTheDriftForTheMeasuredLength) {
   const geometry::Pose2 composed = adjust * expected * turn;
   EXPECT_NEAR((c.relative.translation - composed.translation).norm(), 0.0, 1e-9);
   EXPECT_NEAR(c.turned_rad, std::abs(adjust.rotation_rad) + std::abs(turn.rotation_rad), 1e-12);
+  const geometry::Pose2 raw = adjust * MeasuredMotion(t.forward_left, t.forward_right, o.wheels) * turn;
+  EXPECT_NEAR((c.measured.translation - raw.translation).norm(), 0.0, 1e-12);
+  EXPECT_NEAR(c.measured.rotation_rad, raw.rotation_rad, 1e-15);
 }
 
 TEST(WheelModel, CheckNamesTheField) {

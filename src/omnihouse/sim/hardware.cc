@@ -20,10 +20,10 @@ Eigen::Matrix3d Lean(double angle_rad, double azimuth_rad) {
 std::string CheckCamera(const CameraHardware& c, const char* name) {
   const std::string where = std::string(name) + " camera: ";
   if (const std::string e = c.TrueMirror().Check(); !e.empty()) return where + "mirror: " + e;
-  if (!(c.focal_height_cm > 0 && c.focal_height_cm <= 300)) return where + "focal_height must be in (0, 300] cm";
-  if (!(c.tilt_deg >= 0 && c.tilt_deg <= 5)) return where + "tilt must be in [0, 5] degrees";
+  if (!kFocalHeightRangeCm.Contains(c.focal_height_cm)) return where + "focal_height must be in (0, 300] cm";
+  if (!kTiltRangeDeg.Contains(c.tilt_deg)) return where + "tilt must be in [0, 5] degrees";
   if (!std::isfinite(c.tilt_azimuth_deg)) return where + "tilt azimuth must be finite";
-  if (!(c.yaw_deg >= -10 && c.yaw_deg <= 10)) return where + "yaw must be in [-10, 10] degrees";
+  if (!kYawRangeDeg.Contains(c.yaw_deg)) return where + "yaw must be in [-10, 10] degrees";
   if (!c.decentring_px.allFinite() || c.decentring_px.norm() > 20) return where + "decentring must be within 20 px";
   return {};
 }
@@ -64,9 +64,9 @@ std::string Hardware::Check() const {
   if (std::string e = CheckCamera(lower, "lower"); !e.empty()) return e;
   if (std::string e = CheckCamera(upper, "upper"); !e.empty()) return e;
   if (!(upper.focal_height_cm > lower.focal_height_cm)) return "upper camera focal_height must be above the lower one";
-  if (!(mast_tilt_deg >= 0 && mast_tilt_deg <= 5)) return "mast tilt must be in [0, 5] degrees";
+  if (!kTiltRangeDeg.Contains(mast_tilt_deg)) return "mast tilt must be in [0, 5] degrees";
   if (!std::isfinite(mast_tilt_azimuth_deg)) return "mast tilt azimuth must be finite";
-  if (!(l_bias_cm >= -50 && l_bias_cm <= 50)) return "l_bias must be in [-50, 50] cm";
+  if (!kLBiasRangeCm.Contains(l_bias_cm)) return "l_bias must be in [-50, 50] cm";
   return vehicle.Check();
 }
 
@@ -76,18 +76,17 @@ std::string VehicleHardware::Check() const {
     if (!std::isfinite(c)) return "vehicle drift coefficients must be finite";
   for (const double d : {30.0, 90.0, 150.0})
     if (!(std::abs(v.drift.DeviationCm(d)) <= 0.5 * d)) return "vehicle drift must stay within half the distance driven";
-  if (!(v.wheel_diameter_cm >= 5 && v.wheel_diameter_cm <= 100)) return "vehicle wheel_diameter must be in [5, 100] cm";
-  if (!(v.wheel_base_cm >= 10 && v.wheel_base_cm <= 200)) return "vehicle wheel_base must be in [10, 200] cm";
+  if (!kWheelDiameterRangeCm.Contains(v.wheel_diameter_cm)) return "vehicle wheel_diameter must be in [5, 100] cm";
+  if (!kWheelBaseRangeCm.Contains(v.wheel_base_cm)) return "vehicle wheel_base must be in [10, 200] cm";
   for (const double e : {v.left_wheel_radius_error, v.right_wheel_radius_error, v.wheel_base_error})
-    if (!(e >= -0.05 && e <= 0.05)) return "vehicle wheel errors must be in [-0.05, 0.05]";
-  if (!(v.encoder_ticks_per_rev >= 100 && v.encoder_ticks_per_rev <= 10'000'000))
-    return "vehicle encoder_ticks_per_rev must be in [100, 10000000]";
-  if (!(v.stop_error_cm >= 0 && v.stop_error_cm < 10)) return "vehicle stop_error must be in [0, 10) cm";
+    if (!kWheelErrorRange.Contains(e)) return "vehicle wheel errors must be in [-0.05, 0.05]";
+  if (!kEncoderTicksRange.Contains(v.encoder_ticks_per_rev)) return "vehicle encoder_ticks_per_rev must be in [100, 10000000]";
+  if (!kStopErrorRangeCm.Contains(v.stop_error_cm)) return "vehicle stop_error must be in [0, 9.99] cm";
   const SlipModel& s = v.slip;
   for (const double x : {s.distance_fraction, s.heading_deg_per_sqrt_m, s.turn_fraction, s.turn_deg})
-    if (!(x >= 0 && x < 100)) return "vehicle slip sigmas must be >= 0 (and finite)";
-  if (!(v.body_length_cm > 0 && v.body_width_cm > 0 && v.body_length_cm < 1000 && v.body_width_cm < 1000))
-    return "vehicle body length and width must be positive";
+    if (!kSlipSigmaRange.Contains(x)) return "vehicle slip sigmas must be in [0, 99]";
+  if (!(kBodyRangeCm.Contains(v.body_length_cm) && kBodyRangeCm.Contains(v.body_width_cm)))
+    return "vehicle body length and width must be in [1, 999] cm";
   return {};
 }
 

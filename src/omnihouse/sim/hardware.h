@@ -26,6 +26,24 @@
 
 namespace omnihouse::sim {
 
+// The physical range of a hardware number, closed: [lo, hi]. One place for each bound, used by
+// Hardware::Check and the hardware file's reader alike.
+struct HardwareRange {
+  double lo, hi;
+  bool Contains(double x) const { return x >= lo && x <= hi; }  // false for NaN
+};
+inline constexpr HardwareRange kFocalHeightRangeCm{1e-9, 300};
+inline constexpr HardwareRange kTiltRangeDeg{0, 5};
+inline constexpr HardwareRange kYawRangeDeg{-10, 10};
+inline constexpr HardwareRange kLBiasRangeCm{-50, 50};
+inline constexpr HardwareRange kWheelDiameterRangeCm{5, 100};
+inline constexpr HardwareRange kWheelBaseRangeCm{10, 200};
+inline constexpr HardwareRange kWheelErrorRange{-0.05, 0.05};
+inline constexpr HardwareRange kEncoderTicksRange{100, 10'000'000};
+inline constexpr HardwareRange kStopErrorRangeCm{0, 9.99};
+inline constexpr HardwareRange kSlipSigmaRange{0, 99};
+inline constexpr HardwareRange kBodyRangeCm{1, 999};
+
 // One catadioptric camera as built. The mirror block's centre is the nominal image centre plus
 // the decentring: where the mirror axis really meets the sensor.
 struct CameraHardware {
