@@ -155,6 +155,33 @@ check "gen-room with an odd wall count writes nothing" [ ! -e "$tmp/odd.json" ]
 check "gen-room without --seed exits 2" [ "$code" -eq 2 ]
 "$bin" gen-room --seed 1 --out "$tmp/no/such/folder/r.json" >"$tmp/nodir.log" 2>&1; code=$?
 check "gen-room into a missing folder exits 2" [ "$code" -eq 2 ]
+# --realism: plain is the rooms so far, byte for byte; varied keeps the shape and draws the look.
+"$bin" gen-room --seed 7 --walls 12 --realism plain --out "$tmp/room7p.json" >/dev/null 2>&1
+check "gen-room --realism plain: the same bytes as without it" cmp -s "$tmp/room7.json" "$tmp/room7p.json"
+"$bin" gen-room --seed 7 --walls 12 --realism varied --out "$tmp/room7v.json" >"$tmp/genv.log" 2>&1; code=$?
+check "gen-room --realism varied exits 0 and says how the room looks" \
+  bash -c "[ $code -eq 0 ] && grep -q 'look: .* floor, .* walls; mopboard' '$tmp/genv.log'"
+"$bin" gen-room --seed 7 --walls 12 --realism varied --out "$tmp/room7v2.json" >/dev/null 2>&1
+check "gen-room --realism varied: the same seed, the same bytes" cmp -s "$tmp/room7v.json" "$tmp/room7v2.json"
+check "gen-room --realism varied: the plain room's corners and start, another look" \
+  node -e 'const fs = require("fs"); const p = JSON.parse(fs.readFileSync(process.argv[1])), v = JSON.parse(fs.readFileSync(process.argv[2]));
+    process.exit(JSON.stringify(p.corners) === JSON.stringify(v.corners) && JSON.stringify(p.start) === JSON.stringify(v.start) &&
+      JSON.stringify(p.materials) !== JSON.stringify(v.materials) ? 0 : 1)' "$tmp/room7.json" "$tmp/room7v.json"
+"$bin" gen-room --seed 7 --realism fancy --out "$tmp/fancy.json" >"$tmp/fancy.log" 2>&1; code=$?
+check "gen-room --realism fancy exits 2 and names the option" bash -c "[ $code -eq 2 ] && grep -q -- '--realism' '$tmp/fancy.log'"
+"$bin" gen-room --seed 5 --walls 6 --realism varied --chimney-breasts 1 --niches 1 --jogs 1 --pillars 1 --corridor \
+  --out "$tmp/room5f.json" >"$tmp/genf.log" 2>&1; code=$?
+check "gen-room with every short-wall feature exits 0 with 6 + 14 walls and a pillar" \
+  bash -c "[ $code -eq 0 ] && grep -q 'walls: *20 ' '$tmp/genf.log' && grep -q 'pillars: *1' '$tmp/genf.log' \
+    && grep -q '\"name\": *\"generated-5-6-breasts1-niches1-jogs1-pillars1-corridor\"' '$tmp/room5f.json'"
+# What render accepts of them: both, rendered from their start.
+for r in room7v room5f; do
+  pose=$(node -e 'const s = JSON.parse(require("fs").readFileSync(process.argv[1])).start; console.log(s.x, s.y, s.heading_deg)' "$tmp/$r.json")
+  read -r x y heading <<<"$pose"
+  "$bin" render --room "$tmp/$r.json" --x "$x" --y "$y" --heading "$heading" --samples 1 --out "$tmp/render-$r" >"$tmp/render-$r.log" 2>&1; code=$?
+  check "render accepts the generated $r and writes both images" \
+    bash -c "[ $code -eq 0 ] && [ -s '$tmp/render-$r/lower.png' ] && [ -s '$tmp/render-$r/upper.png' ]"
+done
 
 # evaluate: a layout of the box 1 % long in x against box.json (when the shared data is there),
 # then the same with doors, windows, the ceiling's sigma and the mopboard, and bad input.
@@ -301,6 +328,13 @@ check "stress --json: a 4- and a 6-wall room, each closed and meeting every targ
 check "stress writes its table" contains "$tmp/stress/stress.md" "Every target met in 2 of 2 rooms surveyed"
 "$bin" gen-room --seed 101 --walls 6 --out "$tmp/gen101.json" >/dev/null 2>&1
 check "stress's room file is gen-room's for the same seed and walls" cmp -s "$tmp/gen101.json" "$tmp/stress/rooms/generated-101-6.json"
+# --realism varied: each room's look from its own seed, as gen-room draws it (the survey's outcome aside).
+"$bin" stress --hardware ideal --rig "$tmp/survey/rig-calibrated.json" --rooms 1 --min-walls 4 --max-walls 4 --seed 100 \
+  --realism varied --out "$tmp/stress-varied" --quiet >/dev/null 2>&1
+"$bin" gen-room --seed 100 --walls 4 --realism varied --out "$tmp/gen100v.json" >/dev/null 2>&1
+check "stress --realism varied surveys gen-room --realism varied's room" \
+  cmp -s "$tmp/gen100v.json" "$tmp/stress-varied/rooms/generated-100-4.json"
+check "stress --realism varied says so in its table" contains "$tmp/stress-varied/stress.md" "--realism varied"
 # On a terminal (a pty from util-linux's script, Debian-essential) the same run shows a progress bar
 # with an ETA, rewritten in place.
 script -qec "'$bin' stress --hardware ideal --rig '$tmp/survey/rig-calibrated.json' --rooms 2 --min-walls 4 --max-walls 4 --seed 100 --out '$tmp/stress-tty'" \

@@ -75,7 +75,7 @@ int Run(const RenderArgs& args) {
 void AddRenderCommand(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<RenderArgs>();
   CLI::App* cmd = app.add_subcommand("render", "Render the rig's two omni-images at one pose in a room");
-  cmd->add_option("--room", args->room, "Room file (omnihouse.room/1)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--room", args->room, "Room file (omnihouse.room/1 or /2)")->required()->check(CLI::ExistingFile);
   AddHardwareOption(cmd, args->hardware);
   cmd->add_option("--x", args->x_cm, "Vehicle origin V, room frame, cm")->required();
   cmd->add_option("--y", args->y_cm, "Vehicle origin V, room frame, cm")->required();

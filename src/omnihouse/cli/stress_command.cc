@@ -28,6 +28,7 @@
 #include "omnihouse/io/room_file.h"
 #include "omnihouse/sim/hardware.h"
 #include "omnihouse/sim/room_generator.h"
+#include "omnihouse/sim/room_realism.h"
 
 namespace omnihouse::cli {
 namespace {
@@ -42,6 +43,7 @@ struct StressArgs {
   std::string hardware;
   std::string rig;
   std::string out = "out/stress";
+  std::string realism = "plain";  // each room's look, drawn from its own seed (sim::DrawRealism)
   bool quiet = false;
   bool json = false;
 };
@@ -135,7 +137,8 @@ std::string Table(const StressArgs& args, const std::vector<RoomRun>& rooms) {
   std::ostringstream md;
   md << fmt::format("# Stress run: {} generated rooms of {} to {} walls, seeds {} to {}\n\n", rooms.size(), args.min_walls,
                     args.max_walls, args.seed, args.seed + rooms.size() - 1);
-  md << "Each room from `omnihouse gen-room --seed S --walls N` (the surveyable defaults), surveyed once with noise, "
+  md << "Each room from `omnihouse gen-room --seed S --walls N" << (args.realism == "plain" ? "" : " --realism " + args.realism)
+     << "` (the surveyable defaults), surveyed once with noise, "
         "drift and slip drawn from the same seed, Stages 1-3 with the joint optimizer, scored against the room. "
         "Targets (DESIGN.md): mean wall <= 0.5 %, worst wall <= 2 %, perimeter <= 0.1 %, every door and window "
         "found and typed right with edges within 3 cm and nothing extra, ceiling within 1 %. Alg. 5.1's mean and worst "
@@ -242,7 +245,8 @@ int Execute(const StressArgs& args, std::vector<RoomRun>* rooms, std::string* ta
     r.walls = WallsOf(args, i);
     const unsigned seed = args.seed + static_cast<unsigned>(i);
     bar.Update(static_cast<double>(i) / args.rooms, fmt::format("room {} of {} ({} walls, seed {})", i + 1, args.rooms, r.walls, seed));
-    const Result<sim::Room> room = sim::GenerateRoom(seed, sim::SurveyableRoomOptions(r.walls));
+    Result<sim::Room> room = sim::GenerateRoom(seed, sim::SurveyableRoomOptions(r.walls));
+    if (room) room = sim::DrawRealism(*sim::RoomRealismFromName(args.realism), seed, *room);  // as gen-room does
     if (!room) {  // rare with many walls: the seed has no such room; the run goes on without it
       bar.Finish();
       r.name = fmt::format("generated-{}-{}", seed, r.walls);
@@ -317,6 +321,10 @@ void AddStressCommand(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--rig", args->rig, "Calibrated rig file; default: calibrate from the rendered scene first")
       ->check(CLI::ExistingFile);
+  cmd->add_option("--realism", args->realism,
+                  "Each room's look as gen-room --realism draws it from the room's seed: plain or varied")
+      ->check(CLI::IsMember({"plain", "varied"}))
+      ->capture_default_str();
   cmd->add_option("--out", args->out, "Output folder: stress.md and rooms/")->capture_default_str();
   cmd->add_flag("--quiet", args->quiet, "Print nothing but errors (the table is still written)");
   cmd->add_flag("--json", args->json, "Print one JSON summary on stdout instead of the table");

@@ -53,6 +53,19 @@ void ReadCamera(ObjectFields& f, sim::CameraHardware* c) {
     f.Fail("yaw_deg", "expected a yaw in [-10, 10] degrees, got " + FormatNumber(c->yaw_deg));
   if (f.reader().ok() && !(c->decentring_px.norm() <= 20))
     f.Fail("decentring_px", "expected an offset of at most 20 px");
+  // The sensor model came after the first hardware files: absent, the camera has none.
+  f.OptionalNumber("vignetting", &c->vignetting);
+  if (f.reader().ok() && !sim::kVignettingRange.Contains(c->vignetting))
+    f.Fail("vignetting", "expected a share of light lost at the rim in [0, 0.8], got " + FormatNumber(c->vignetting));
+  if (f.GetOptional("channel_gain") != nullptr) {
+    double g[3] = {1, 1, 1};
+    if (f.Numbers("channel_gain", g, "the colour channels' gains [r, g, b], each in [0.5, 2]")) {
+      c->channel_gain = {g[0], g[1], g[2]};
+      for (int i = 0; i < 3 && f.reader().ok(); ++i)
+        if (!sim::kChannelGainRange.Contains(g[i]))
+          f.Fail("channel_gain", "expected each gain in [0.5, 2], got " + FormatNumber(g[i]));
+    }
+  }
   ObjectFields mirror = f.Object("mirror");
   if (f.reader().ok()) ReadMirror(mirror, &c->mirror);
   f.Finish();
@@ -146,6 +159,8 @@ Json CameraToJson(const sim::CameraHardware& c) {
   j["tilt_azimuth_deg"] = c.tilt_azimuth_deg;
   j["yaw_deg"] = c.yaw_deg;
   j["decentring_px"] = {c.decentring_px.x(), c.decentring_px.y()};
+  j["vignetting"] = c.vignetting;
+  j["channel_gain"] = {c.channel_gain.x(), c.channel_gain.y(), c.channel_gain.z()};
   j["mirror"] = mirror;
   return j;
 }

@@ -12,7 +12,7 @@ namespace omnihouse::io {
 namespace {
 
 // The keys of `materials` and the members they fill.
-std::array<std::pair<const char*, Eigen::Vector3d sim::Materials::*>, 7> MaterialKeys() {
+std::array<std::pair<const char*, sim::Material sim::Materials::*>, 7> MaterialKeys() {
   return {{{"floor", &sim::Materials::floor},
            {"wall", &sim::Materials::wall},
            {"ceiling", &sim::Materials::ceiling},
@@ -24,30 +24,41 @@ std::array<std::pair<const char*, Eigen::Vector3d sim::Materials::*>, 7> Materia
 
 constexpr const char* kRgbWhat = "a linear RGB albedo [r, g, b], each in [0, 1]";
 
-// A material: [r, g, b], or (room/2) {"albedo": [r, g, b], "texture", "scale", "contrast", "gloss"}.
-// Only plain, matte materials are rendered so far: a texture other than "plain" or any gloss is
-// refused by name rather than drawn as something it is not.
-void ReadMaterial(ObjectFields& parent, std::string_view key, bool room2, Eigen::Vector3d* out) {
+// A material: [r, g, b], or (room/2) {"albedo": [r, g, b], "texture", "scale", "contrast", "gloss"};
+// the fields an object leaves out keep sim::Material's defaults (plain, matte, the texture's own scale).
+void ReadMaterial(ObjectFields& parent, std::string_view key, bool room2, sim::Material* out) {
   double rgb[3] = {0, 0, 0};
   const Json* v = parent.GetOptional(key);
   if (v == nullptr) return;
   if (v->is_object() && room2) {
     ObjectFields m = parent.Object(key);
-    if (m.Numbers("albedo", rgb, kRgbWhat)) *out = Eigen::Vector3d(rgb[0], rgb[1], rgb[2]);
+    sim::Material material;
+    if (m.Numbers("albedo", rgb, kRgbWhat)) material.albedo = Eigen::Vector3d(rgb[0], rgb[1], rgb[2]);
     std::string texture = "plain";
-    if (m.OptionalString("texture", &texture) && texture != "plain")
-      m.Fail("texture", "\"" + texture + "\" is not rendered yet (only \"plain\"; planks, tiles, carpet and plaster come with "
-                        "the textured renderer)");
-    double x = 0;
-    m.OptionalNumber("scale", &x);
-    m.OptionalNumber("contrast", &x);
-    double gloss = 0;
-    if (m.OptionalNumber("gloss", &gloss) && gloss != 0.0) m.Fail("gloss", "a glossy surface is not rendered yet (only 0)");
-    m.Finish();
+    if (m.OptionalString("texture", &texture)) {
+      if (const std::optional<sim::Texture> t = sim::TextureFromName(texture)) {
+        material.texture = *t;
+      } else {
+        m.Fail("texture", "expected \"plain\", \"planks\", \"tiles\", \"carpet\" or \"plaster\", got \"" + texture + "\"");
+      }
+    }
+    m.OptionalNumber("scale", &material.scale_cm);
+    m.OptionalNumber("contrast", &material.contrast);
+    m.OptionalNumber("gloss", &material.gloss);
+    if (m.Finish()) *out = material;
     return;
   }
   if (parent.Numbers(key, rgb, room2 ? "a linear RGB albedo [r, g, b] or a material object {\"albedo\", ...}" : kRgbWhat))
-    *out = Eigen::Vector3d(rgb[0], rgb[1], rgb[2]);
+    *out = sim::Material(Eigen::Vector3d(rgb[0], rgb[1], rgb[2]));
+}
+
+// [r, g, b] for a plain matte material (as room/1 wrote it), else the object.
+Json MaterialJson(const sim::Material& m) {
+  const Json rgb = {m.albedo[0], m.albedo[1], m.albedo[2]};
+  if (m.IsPlainMatte()) return rgb;
+  Json j = {{"albedo", rgb}, {"texture", std::string(sim::TextureName(m.texture))}, {"contrast", m.contrast}, {"gloss", m.gloss}};
+  if (m.scale_cm > 0.0) j["scale"] = m.scale_cm;
+  return j;
 }
 
 void ReadOpening(ObjectFields& f, bool room2, sim::Opening* o) {
@@ -131,7 +142,16 @@ Result<sim::Room> ParseRoomDocument(const Json& doc, const std::string& source, 
       }
     }
   }
-  if (room2 && root.Has("sun")) root.Fail("sun", "a sun is not rendered yet (lamps and daylight windows are)");
+  if (room2) {
+    if (std::optional<ObjectFields> sun = root.OptionalObject("sun")) {
+      sim::Sun sn;
+      double azimuth_deg = 0, elevation_deg = 0;
+      if (sun->Number("azimuth_deg", &azimuth_deg)) sn.azimuth_rad = RadiansFromFileDegrees(azimuth_deg);
+      if (sun->Number("elevation_deg", &elevation_deg)) sn.elevation_rad = RadiansFromFileDegrees(elevation_deg);
+      sun->Number("intensity", &sn.intensity);
+      if (sun->Finish()) room.sun = sn;
+    }
+  }
   if (room2 && root.Has("furniture")) {
     if (const Json* list = root.Array("furniture", "an array of boxes {\"x\", \"y\", \"width\", \"depth\", \"height\", ...}")) {
       for (size_t k = 0; k < list->size() && reader.ok(); ++k) {
@@ -144,7 +164,7 @@ Result<sim::Room> ParseRoomDocument(const Json& doc, const std::string& source, 
         f.Number("height", &piece.height_cm);
         double heading_deg = 0;
         if (f.OptionalNumber("heading_deg", &heading_deg)) piece.heading_rad = RadiansFromFileDegrees(heading_deg);
-        ReadMaterial(f, "material", true, &piece.albedo);
+        ReadMaterial(f, "material", true, &piece.material);
         if (std::optional<ObjectFields> legs = f.OptionalObject("legs")) {
           sim::Furniture::Legs l;
           legs->Number("clearance", &l.clearance_cm);
@@ -179,10 +199,7 @@ Json RoomJson(const sim::Room& room) {
   j["mopboard"] = {{"height", room.mopboard_height_cm}};
   if (room.mopboard_depth_cm != 0.0) j["mopboard"]["depth"] = room.mopboard_depth_cm;
   Json materials = Json::object();
-  for (const auto& [key, member] : MaterialKeys()) {
-    const Eigen::Vector3d& c = room.materials.*member;
-    materials[key] = {c[0], c[1], c[2]};
-  }
+  for (const auto& [key, member] : MaterialKeys()) materials[key] = MaterialJson(room.materials.*member);
   j["materials"] = std::move(materials);
   Json openings = Json::array();
   for (const sim::Opening& o : room.openings) {
@@ -203,11 +220,16 @@ Json RoomJson(const sim::Room& room) {
     Json list = Json::array();
     for (const sim::Furniture& f : room.furniture) {
       Json p = {{"x", f.x_cm}, {"y", f.y_cm}, {"width", f.width_cm}, {"depth", f.depth_cm}, {"height", f.height_cm},
-                {"heading_deg", FileDegreesFromRadians(f.heading_rad)}, {"material", {f.albedo[0], f.albedo[1], f.albedo[2]}}};
+                {"heading_deg", FileDegreesFromRadians(f.heading_rad)}, {"material", MaterialJson(f.material)}};
       if (f.legs) p["legs"] = {{"clearance", f.legs->clearance_cm}, {"size", f.legs->size_cm}};
       list.push_back(std::move(p));
     }
     j["furniture"] = std::move(list);
+  }
+  if (room.sun) {
+    j["sun"] = {{"azimuth_deg", FileDegreesFromRadians(room.sun->azimuth_rad)},
+                {"elevation_deg", FileDegreesFromRadians(room.sun->elevation_rad)},
+                {"intensity", room.sun->intensity}};
   }
   j["start"] = {{"x", room.start.x_cm}, {"y", room.start.y_cm}, {"heading_deg", FileDegreesFromRadians(room.start.heading_rad)}};
   return j;

@@ -66,17 +66,38 @@ TEST(RoomFile, Room2RoundTripsAndRefusesWhatIsNotRenderedYet) {
   EXPECT_NEAR(back->furniture[0].heading_rad, 0.5, 1e-15);
   ASSERT_TRUE(back->furniture[0].legs);
   EXPECT_EQ(back->furniture[0].legs->clearance_cm, 10);
-  // A material object with albedo only is read; what the renderer cannot draw yet is named.
+  // A material object is read with every field; what it leaves out keeps its default.
   Json doc = *ReadStrictJsonFile(path);
   doc["materials"]["floor"] = {{"albedo", {0.3, 0.2, 0.1}}, {"texture", "plain"}, {"gloss", 0}};
   Result<sim::Room> object = ParseRoomFile(FormatJson(doc), "r.json");
   ASSERT_TRUE(object.ok()) << object.error();
-  EXPECT_EQ(object->materials.floor, Eigen::Vector3d(0.3, 0.2, 0.1));
-  doc["materials"]["floor"]["texture"] = "planks";
-  EXPECT_CONTAINS(ParseRoomFile(FormatJson(doc), "r.json").error(), "r.json: materials.floor.texture: \"planks\" is not rendered yet");
-  doc["materials"]["floor"]["texture"] = "plain";
+  EXPECT_EQ(object->materials.floor, sim::Material(Eigen::Vector3d(0.3, 0.2, 0.1)));
+  doc["materials"]["floor"] = {{"albedo", {0.3, 0.2, 0.1}}, {"texture", "planks"}, {"scale", 12}, {"contrast", 0.5}, {"gloss", 0.4}};
   doc["sun"] = {{"azimuth_deg", 30}, {"elevation_deg", 40}, {"intensity", 5}};
-  EXPECT_CONTAINS(ParseRoomFile(FormatJson(doc), "r.json").error(), "r.json: sun: a sun is not rendered yet");
+  object = ParseRoomFile(FormatJson(doc), "r.json");
+  ASSERT_TRUE(object.ok()) << object.error();
+  EXPECT_EQ(object->materials.floor.texture, sim::Texture::kPlanks);
+  EXPECT_EQ(object->materials.floor.scale_cm, 12);
+  EXPECT_EQ(object->materials.floor.contrast, 0.5);
+  EXPECT_EQ(object->materials.floor.gloss, 0.4);
+  ASSERT_TRUE(object->sun);
+  EXPECT_NEAR(object->sun->elevation_rad, 40 * std::numbers::pi / 180, 1e-15);
+  // ... and written back as it was read.
+  const std::string textured = ::testing::TempDir() + "/textured.room.json";
+  ASSERT_TRUE(WriteRoomFile(textured, *object).ok());
+  Result<sim::Room> again = ReadRoomFile(textured);
+  ASSERT_TRUE(again.ok()) << again.error();
+  EXPECT_EQ(again->materials.floor, object->materials.floor);
+  EXPECT_EQ(again->sun, object->sun);
+  doc["materials"]["floor"]["texture"] = "marble";
+  EXPECT_CONTAINS(ParseRoomFile(FormatJson(doc), "r.json").error(),
+                  "r.json: materials.floor.texture: expected \"plain\", \"planks\", \"tiles\", \"carpet\" or \"plaster\", got \"marble\"");
+  doc["materials"]["floor"]["texture"] = "plain";
+  doc["materials"]["floor"]["gloss"] = 2;
+  EXPECT_CONTAINS(ParseRoomFile(FormatJson(doc), "r.json").error(), "r.json: materials.floor.gloss: expected a gloss in [0, 1]");
+  doc["materials"]["floor"]["gloss"] = 0;
+  doc["sun"]["elevation_deg"] = 95;
+  EXPECT_CONTAINS(ParseRoomFile(FormatJson(doc), "r.json").error(), "r.json: sun.elevation_deg: expected an elevation in (0, 90)");
   doc.erase("sun");
   doc["openings"][1]["open_deg"] = 30;
   EXPECT_CONTAINS(ParseRoomFile(FormatJson(doc), "r.json").error(), "openings[1].open_deg: only a door opens");
@@ -169,7 +190,7 @@ TEST(RoomFile, OptionalFieldsMayBeOmitted) {
   ASSERT_TRUE(r.ok()) << r.error();
   EXPECT_TRUE(r->description.empty());
   EXPECT_TRUE(r->openings.empty());
-  EXPECT_EQ(r->materials.door, Eigen::Vector3d(0.3, 0.2, 0.1));
+  EXPECT_EQ(r->materials.door.albedo, Eigen::Vector3d(0.3, 0.2, 0.1));
   EXPECT_EQ(r->materials.floor, sim::Materials{}.floor);
   EXPECT_EQ(r->mopboard_height_cm, 10.0);
   EXPECT_DOUBLE_EQ(r->start.heading_rad, std::numbers::pi);

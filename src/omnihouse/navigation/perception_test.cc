@@ -17,6 +17,7 @@
 
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "omnihouse/camera/pano_table.h"
 #include "omnihouse/camera/rig.h"
@@ -172,6 +173,7 @@ TEST(BodyMask, CoversTheRenderedBody) {
   const camera::Rig true_rig{camera::RigOptions{}};
   sim::RenderOptions ro;
   ro.noise = false;
+  ro.auto_exposure = false;  // with and without the robot at one exposure: only the robot differs
   const sim::Renderer with_robot(sim::IdealHardware(), ro);
   ro.robot.visible = false;
   const sim::Renderer without_robot(sim::IdealHardware(), ro);
@@ -179,8 +181,10 @@ TEST(BodyMask, CoversTheRenderedBody) {
   for (const SurveyPose& sp : {kPoses[0], kPoses[5]}) {
     sim::Room room = sp.room();
     const geometry::Pose2 pose = PoseWithMastAt(true_rig.options().l_bias_cm, sp.mast, sp.heading_deg * kDeg);
-    cv::Mat diff;
-    cv::absdiff(with_robot.Render(room, pose).lower, without_robot.Render(room, pose).lower, diff);
+    cv::Mat with, without, diff;
+    cv::cvtColor(with_robot.Render(room, pose).lower, with, cv::COLOR_BGR2GRAY);
+    cv::cvtColor(without_robot.Render(room, pose).lower, without, cv::COLOR_BGR2GRAY);
+    cv::absdiff(with, without, diff);
     const cv::Mat differs = (diff > 2) & disc;
     const cv::Mat outside = differs & (mask == 0);
     const int differing = cv::countNonZero(differs), uncovered = cv::countNonZero(outside);

@@ -62,17 +62,20 @@ TEST(SurveyTest, LRoomReturnsToStartWithEveryWall) { ExpectCompleteSurvey(testin
 TEST(SurveyTest, ThesisLabReturnsToStartWithEveryWall) { ExpectCompleteSurvey(testing::SharedThesisLab()); }
 
 // The thesis' perception (Alg. 4.1 as written with T = 120, between the default floor's and
-// mopboard's grey levels; the nearest-entry look-up (4.18)) in the same loop, same seed: it closes
-// the loop too, with less accurate WallData. Measured (all points of all walls): RMS 1.64 / 1.63 /
-// 1.64 cm (box, l-room, thesis-lab; max 6.2 / 6.0 / 5.8 cm) against 0.71 / 0.69 / 0.83 cm improved.
+// mopboard's grey levels at a fixed exposure of 0.9; the nearest-entry look-up (4.18)) in the same
+// loop, same seed, both at that fixed exposure (the thesis' threshold is one for its camera's
+// setting; with auto-exposure its grey levels move, and in the thesis lab it happens to do better:
+// 1.36 cm): it closes the loop too, with less accurate WallData.
 TEST(SurveyTest, ThesisPerceptionClosesTheLoopWithLessAccurateWallData) {
   PerceptionOptions thesis;
   thesis.detector.thesis_mode = true;
   thesis.detector.threshold = 120;
   thesis.lookup = camera::LookupMethod::kNearestEntry;
+  sim::RenderOptions fixed;
+  fixed.auto_exposure = false;
   for (const sim::Room& room : {testing::SharedBox(), testing::SharedLRoom(), testing::SharedThesisLab()}) {
-    const testing::SimulatedSurvey t = testing::RunIdealUnitSurvey(room, 1, SurveyOptions{}, nullptr, thesis);
-    const testing::SimulatedSurvey i = testing::RunIdealUnitSurvey(room, 1);
+    const testing::SimulatedSurvey t = testing::RunIdealUnitSurvey(room, 1, SurveyOptions{}, nullptr, thesis, nullptr, fixed);
+    const testing::SimulatedSurvey i = testing::RunIdealUnitSurvey(room, 1, SurveyOptions{}, nullptr, {}, nullptr, fixed);
     const double rms_t = testing::OverallRmsCm(t.walls), rms_i = testing::OverallRmsCm(i.walls);
     std::printf("%s: WallData RMS %.2f cm with the thesis' perception, %.2f cm improved\n", room.name.c_str(), rms_t, rms_i);
     EXPECT_EQ(t.summary.stop, StopReason::kBackAtStart) << room.name;

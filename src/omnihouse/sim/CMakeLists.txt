@@ -5,6 +5,7 @@ omnihouse_add_library(sim
     calibration_object.cc
     room.cc
     room_generator.cc
+    room_realism.cc
     simulated_vehicle.cc
     simulated_camera_pair.cc
     renderer.cc
@@ -17,6 +18,7 @@ omnihouse_add_test(sim calibration_object_test)
 omnihouse_add_test(sim simulated_vehicle_test)
 omnihouse_add_test(sim room_test)
 omnihouse_add_test(sim room_generator_test)
+omnihouse_add_test(sim room_realism_test)
 omnihouse_add_test(sim renderer_test DEPS ${OpenCV_LIBS})
 omnihouse_add_test(sim calibration_scene_test DEPS ${OpenCV_LIBS})
 omnihouse_add_test(sim simulated_camera_pair_test DEPS ${OpenCV_LIBS})

@@ -83,6 +83,9 @@ CalibrationSceneOptions::CalibrationSceneOptions() {
   render.robot.visible = false;
   render.default_light_intensity = 0.0;
   render.samples_per_pixel = 9;
+  // Shot at a locked exposure, as one calibrates a camera: metering a dark room with a few bright
+  // marks would open the exposure until the marks saturate.
+  render.auto_exposure = false;
 }
 
 std::vector<SceneMark> CalibrationSceneLayout(const Hardware& hardware, camera::CameraId id,
@@ -145,8 +148,20 @@ std::vector<SceneMark> CalibrationSceneLayout(const Hardware& hardware, camera::
   return marks;
 }
 
-std::optional<MirrorDisc> DetectMirrorDisc(const cv::Mat& image8) {
-  if (image8.empty() || image8.type() != CV_8UC1) return std::nullopt;
+// An 8-bit image as grey: colour (BGR, as the cameras deliver) converted, grey as it is; empty for
+// any other type.
+namespace {
+cv::Mat GreyOf(const cv::Mat& image8) {
+  if (image8.type() == CV_8UC1) return image8;
+  cv::Mat grey;
+  if (image8.type() == CV_8UC3) cv::cvtColor(image8, grey, cv::COLOR_BGR2GRAY);
+  return grey;
+}
+}  // namespace
+
+std::optional<MirrorDisc> DetectMirrorDisc(const cv::Mat& colour_or_grey) {
+  const cv::Mat image8 = GreyOf(colour_or_grey);
+  if (image8.empty()) return std::nullopt;
   cv::Mat mask = image8 > 0;
   cv::morphologyEx(mask, mask, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_ELLIPSE, {7, 7}));
   std::vector<std::vector<cv::Point>> contours;
@@ -182,9 +197,10 @@ std::optional<MirrorDisc> DetectMirrorDisc(const cv::Mat& image8) {
   return disc;
 }
 
-std::vector<DetectedBlob> DetectMarks(const cv::Mat& image8, double gamma, double relative_threshold) {
+std::vector<DetectedBlob> DetectMarks(const cv::Mat& colour_or_grey, double gamma, double relative_threshold) {
   std::vector<DetectedBlob> blobs;
-  if (image8.empty() || image8.type() != CV_8UC1) return blobs;
+  const cv::Mat image8 = GreyOf(colour_or_grey);
+  if (image8.empty()) return blobs;
   cv::Mat lut(1, 256, CV_32FC1);
   for (int v = 0; v < 256; ++v) lut.at<float>(v) = static_cast<float>(std::pow(v / 255.0, gamma));
   cv::Mat linear;
@@ -393,7 +409,9 @@ Room DriftCalibrationRoom() {
   room.name = "drift-calibration-hall";
   room.description = "A long straight wall for the odometer's drift calibration run (§3.3).";
   room.corners = {{0, 0}, {800, 0}, {800, 300}, {0, 300}};
-  room.start = {100.0, 300.0 - 75.0, 0.0};
+  // 250 cm from the hall's end: with the end wall's corner in view (100 cm, as it was) the left
+  // wall's line took in points of the corner and the 30 cm run measured 0.41 cm instead of 0.24.
+  room.start = {250.0, 300.0 - 75.0, 0.0};
   return room;
 }
 

@@ -77,7 +77,7 @@ struct MirrorDisc {
   double radius_px = 0.0;
   double fit_rms_px = 0.0;
 };
-std::optional<MirrorDisc> DetectMirrorDisc(const cv::Mat& image8);
+std::optional<MirrorDisc> DetectMirrorDisc(const cv::Mat& image8);  // 8-bit grey or BGR
 
 // A bright blob: the intensity-weighted centroid (linearized by gamma, local background removed)
 // over its connected component grown by 2 px.
@@ -86,7 +86,7 @@ struct DetectedBlob {
   int area_px = 0;      // pixels above threshold
   double flux = 0.0;    // sum of background-subtracted linear values
 };
-std::vector<DetectedBlob> DetectMarks(const cv::Mat& image8, double gamma, double relative_threshold);
+std::vector<DetectedBlob> DetectMarks(const cv::Mat& image8, double gamma, double relative_threshold);  // 8-bit grey or BGR
 
 // Identification from the layout only: each blob goes to the ray whose azimuth (the marks'
 // common azimuth in the CCS) is nearest to its image angle around `center` (rotational invariance),

@@ -25,6 +25,9 @@ std::string CheckCamera(const CameraHardware& c, const char* name) {
   if (!std::isfinite(c.tilt_azimuth_deg)) return where + "tilt azimuth must be finite";
   if (!kYawRangeDeg.Contains(c.yaw_deg)) return where + "yaw must be in [-10, 10] degrees";
   if (!c.decentring_px.allFinite() || c.decentring_px.norm() > 20) return where + "decentring must be within 20 px";
+  if (!kVignettingRange.Contains(c.vignetting)) return where + "vignetting must be in [0, 0.8]";
+  for (int i = 0; i < 3; ++i)
+    if (!kChannelGainRange.Contains(c.channel_gain[i])) return where + "channel gains must be in [0.5, 2]";
   return {};
 }
 
@@ -104,10 +107,13 @@ Hardware IdealHardware() {
 
 std::string HardwareDrawOptions::Check() const {
   for (const double x : {mirror_ab_fraction, lens_focal_fraction, focal_height_cm, l_bias_cm, tilt_deg, decentring_px, yaw_deg,
-                         mast_tilt_deg, drift_cm_at_150, wheel_radius_fraction, wheel_base_fraction})
+                         mast_tilt_deg, drift_cm_at_150, wheel_radius_fraction, wheel_base_fraction, channel_gain_fraction})
     if (!(x >= 0 && std::isfinite(x))) return "every spread must be a finite number >= 0";
   if (!(slip_scale_min >= 0 && slip_scale_max >= slip_scale_min && std::isfinite(slip_scale_max)))
     return "need 0 <= slip_scale_min <= slip_scale_max";
+  if (!(vignetting_min >= 0 && vignetting_max >= vignetting_min && vignetting_max <= kVignettingRange.hi))
+    return "need 0 <= vignetting_min <= vignetting_max <= 0.8";
+  if (!(channel_gain_fraction < 0.5)) return "channel_gain_fraction must be below 0.5";
   return {};
 }
 
@@ -146,6 +152,11 @@ Hardware DrawHardware(std::uint64_t seed, const HardwareDrawOptions& o) {
   v.slip.heading_deg_per_sqrt_m *= scale;
   v.slip.turn_fraction *= scale;
   v.slip.turn_deg *= scale;
+  // Drawn last, so that the units drawn before the sensor model existed stay as they were.
+  for (CameraHardware* c : {&h.lower, &h.upper}) {
+    c->vignetting = o.vignetting_min + (o.vignetting_max - o.vignetting_min) * draw.Unit();
+    for (int i = 0; i < 3; ++i) c->channel_gain[i] = 1.0 + o.channel_gain_fraction * draw.Symmetric();
+  }
   return h;
 }
 
@@ -158,6 +169,10 @@ bool MakePerfect(std::string_view part, Hardware* h) {
     else if (part == "tilt") c->tilt_deg = 0.0;
     else if (part == "yaw") c->yaw_deg = 0.0;
     else if (part == "decentring") c->decentring_px = Eigen::Vector2d::Zero();
+    else if (part == "sensor") {
+      c->vignetting = i->vignetting;
+      c->channel_gain = i->channel_gain;
+    }
   }
   if (part == "mast") h->mast_tilt_deg = 0.0;
   else if (part == "l_bias") h->l_bias_cm = ideal.l_bias_cm;
@@ -166,7 +181,8 @@ bool MakePerfect(std::string_view part, Hardware* h) {
   else if (part == "slip") {
     v.slip = SlipModel{0, 0, 0, 0};
     v.stop_error_cm = 0.0;
-  } else if (part != "mirrors" && part != "heights" && part != "tilt" && part != "yaw" && part != "decentring") {
+  } else if (part != "mirrors" && part != "heights" && part != "tilt" && part != "yaw" && part != "decentring" &&
+             part != "sensor") {
     return false;
   }
   return true;

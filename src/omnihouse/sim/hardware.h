@@ -43,6 +43,8 @@ inline constexpr HardwareRange kEncoderTicksRange{100, 10'000'000};
 inline constexpr HardwareRange kStopErrorRangeCm{0, 9.99};
 inline constexpr HardwareRange kSlipSigmaRange{0, 99};
 inline constexpr HardwareRange kBodyRangeCm{1, 999};
+inline constexpr HardwareRange kVignettingRange{0, 0.8};
+inline constexpr HardwareRange kChannelGainRange{0.5, 2};
 
 // One catadioptric camera as built. The mirror block's centre is the nominal image centre plus
 // the decentring: where the mirror axis really meets the sensor.
@@ -54,6 +56,11 @@ struct CameraHardware {
   double tilt_deg = 0.0;               // the camera's axis against the mast, in [0, 5]
   double tilt_azimuth_deg = 0.0;       // the direction it leans to, from X of the mount's frame before the yaw
   double yaw_deg = 0.0;                // its turn about the mast after the mount, in [-10, 10]
+  // The lens and sensor as built: the share of light lost towards the mirror's rim (the image's
+  // irradiance falls as 1 - vignetting (r / r_rim)^2 from the mirror's centre), and each colour
+  // channel's response against the nominal white balance (linear gains r, g, b).
+  double vignetting = 0.0;                                  // [0, 0.8]
+  Eigen::Vector3d channel_gain = Eigen::Vector3d::Ones();   // each in [0.5, 2]
 
   // The mirror with the decentring applied, as the renderer traces it.
   camera::MirrorOptions TrueMirror() const;
@@ -136,6 +143,9 @@ struct HardwareDrawOptions {
   double wheel_base_fraction = 0.01;       // +-
   double slip_scale_min = 0.5;             // the slip model's sigmas times a factor in [min, max]
   double slip_scale_max = 1.5;
+  double vignetting_min = 0.15;            // each camera's vignetting in [min, max]
+  double vignetting_max = 0.45;
+  double channel_gain_fraction = 0.04;     // each channel's gain within +-
 
   std::string Check() const;
 };
@@ -146,11 +156,11 @@ Hardware DrawHardware(std::uint64_t seed, const HardwareDrawOptions& options = {
 // The parts of a unit that can be made as designed, one imperfection at a time (for an error
 // budget: each source measured by switching it off alone).
 inline constexpr const char* kHardwareParts[] = {"mirrors", "heights", "tilt", "mast", "yaw", "decentring",
-                                                 "l_bias", "wheels", "drift", "slip"};
+                                                 "l_bias", "wheels", "drift", "slip", "sensor"};
 // `hardware` with `part` as designed (IdealHardware's): "mirrors" a, b and the lens; "heights" the
 // focal points; "tilt" the cameras against the mast; "mast" the mast's tilt; "yaw", "decentring";
 // "l_bias"; "wheels" the radius and base errors; "drift" no drift curve at all; "slip" no slip and
-// no stop error. False (hardware untouched) for an unknown part.
+// no stop error; "sensor" no vignetting and the nominal white balance. False (hardware untouched) for an unknown part.
 bool MakePerfect(std::string_view part, Hardware* hardware);
 
 }  // namespace omnihouse::sim

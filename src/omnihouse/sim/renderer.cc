@@ -31,9 +31,42 @@ constexpr float kInf = std::numeric_limits<float>::infinity();
 constexpr float kEps = 1e-4f;
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
-// Rec. 709 luminance of a linear RGB albedo.
-float Luminance(const Eigen::Vector3d& rgb) {
-  return static_cast<float>(0.2126 * rgb.x() + 0.7152 * rgb.y() + 0.0722 * rgb.z());
+using Rgb = Eigen::Array3f;
+
+// Colours of light, linear RGB of luminance 1: the sun's (warm, about 5500 K) and a sky seen
+// through a window (cool, about 8000 K). The room's lamps are white: the cameras' white balance is
+// set for them.
+const Rgb kSunColour(1.067f, 0.992f, 0.875f);
+const Rgb kSkyColour(0.851f, 1.011f, 1.330f);
+
+// A lamp as the cameras see it: a bulb of this radius whose radiance gives the lamp's intensity
+// at 1 m (E = L pi r^2 / d^2).
+constexpr float kBulbRadiusCm = 4.0f;
+
+// Integer lattice hash (a 32-bit finaliser in the style of MurmurHash3's fmix32): well mixed, fast.
+inline std::uint32_t LatticeHash(std::int32_t a, std::int32_t b, std::uint32_t seed) {
+  std::uint32_t h = static_cast<std::uint32_t>(a) * 0x8DA6B343u ^ static_cast<std::uint32_t>(b) * 0xD8163841u ^
+                    seed * 0xCB1AB31Fu;
+  h ^= h >> 16;
+  h *= 0x7FEB352Du;
+  h ^= h >> 15;
+  h *= 0x846CA68Bu;
+  h ^= h >> 16;
+  return h;
+}
+inline float Hash01(std::int32_t a, std::int32_t b, std::uint32_t seed) {
+  return static_cast<float>(LatticeHash(a, b, seed) >> 8) * (1.0f / 16777216.0f);
+}
+// Value noise in [0, 1] with unit lattice spacing, smoothly interpolated.
+inline float ValueNoise(float x, float y, std::uint32_t seed) {
+  const float fx0 = std::floor(x), fy0 = std::floor(y);
+  const auto ix = static_cast<std::int32_t>(fx0), iy = static_cast<std::int32_t>(fy0);
+  float fx = x - fx0, fy = y - fy0;
+  fx = fx * fx * (3.0f - 2.0f * fx);
+  fy = fy * fy * (3.0f - 2.0f * fy);
+  const float a = Hash01(ix, iy, seed), b = Hash01(ix + 1, iy, seed);
+  const float c = Hash01(ix, iy + 1, seed), d = Hash01(ix + 1, iy + 1, seed);
+  return (a + (b - a) * fx) + ((c + (d - c) * fx) - (a + (b - a) * fx)) * fy;
 }
 
 double Cross(const Vector2d& a, const Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
@@ -105,8 +138,10 @@ Vector2d DiamondDirection(double p) {
 // ---- The room's shell, per render --------------------------------------------------------------
 
 struct Patch {  // a door or window on a wall: along-wall range and height range, cm
-  float s0, s1, z0, z1, albedo;
-  float emission = 0.0f;  // a daylight window's outside
+  float s0, s1, z0, z1;
+  Look look;
+  Rgb emission = Rgb::Zero();  // a daylight window's outside
+  int opening = -1;            // its index in room.openings
 };
 
 struct Wall {
@@ -116,6 +151,7 @@ struct Wall {
   float nx, ny;              // inward unit normal (left of a counter-clockwise edge)
   float length;              // cm
   float c_origin = 0.0f;     // cross(A - O, B - A) for the cameras' mast O: > 0 when facing O
+  float s_start = 0.0f;      // the walls' run before this one, cm: textures continue round corners
   std::vector<Patch> patches;
 };
 
@@ -211,10 +247,78 @@ class PolarIndex {
   std::vector<Bucket> buckets_;
 };
 
+// For a point O on the floor plan: angular buckets, each with the objects whose footprint circle
+// (Primitive::FootprintCircle, grown by `widen`) some direction in it passes through; objects
+// with no circle, or whose circle holds O, are in every bucket. A ray from above or below O (or
+// within `widen` of it) can hit only its bucket's objects. Compressed rows: first[b] .. first[b+1].
+class ObjectIndex {
+ public:
+  // diamond: buckets over DiamondAngle (period 4), else over the true angle in [0, 2 pi).
+  void Build(std::span<const Primitive* const> objects, const Vector2f& origin, bool diamond, int buckets, float widen) {
+    diamond_ = diamond;
+    scale_ = static_cast<float>(buckets / (diamond ? 4.0 : kTwoPi));
+    std::vector<std::vector<std::uint16_t>> lists(buckets);
+    const double period = diamond ? 4.0 : kTwoPi;
+    for (size_t k = 0; k < objects.size(); ++k) {
+      Vector2f c;
+      float r = 0.0f;
+      const auto add_all = [&] {
+        for (auto& l : lists) l.push_back(static_cast<std::uint16_t>(k));
+      };
+      if (!objects[k]->FootprintCircle(&c, &r)) {
+        add_all();
+        continue;
+      }
+      r += widen;
+      const Vector2f rel = c - origin;
+      const double d = rel.norm();
+      if (!(d > r + 1e-3)) {
+        add_all();
+        continue;
+      }
+      const double mid = std::atan2(rel.y(), rel.x()), half = std::asin(r / d) + 1e-4;
+      auto position = [&](double angle) {
+        if (diamond) return DiamondAngle(std::cos(angle), std::sin(angle));
+        angle -= kTwoPi * std::floor(angle / kTwoPi);
+        return angle;
+      };
+      const double a0 = position(mid - half), a1 = position(mid + half);
+      const int b0 = std::min(static_cast<int>(a0 * scale_), buckets - 1), b1 = std::min(static_cast<int>(a1 * scale_), buckets - 1);
+      // From b0 counter-clockwise to b1 (wrapping past the period when a1 < a0).
+      const int span = (b1 - b0 + buckets) % buckets;
+      if (a1 < a0 && span == 0 && a0 - a1 > 0.5 * period) {
+        add_all();
+        continue;
+      }
+      for (int i = 0; i <= span; ++i) lists[(b0 + i) % buckets].push_back(static_cast<std::uint16_t>(k));
+    }
+    first_.assign(buckets + 1, 0);
+    items_.clear();
+    for (int b = 0; b < buckets; ++b) {
+      items_.insert(items_.end(), lists[b].begin(), lists[b].end());
+      first_[b + 1] = static_cast<std::uint32_t>(items_.size());
+    }
+  }
+  bool empty() const { return items_.empty(); }
+  // The candidates along a direction: its true angle in [0, 2 pi), or its diamond angle in [0, 4).
+  std::span<const std::uint16_t> At(float angle) const {
+    const int last = static_cast<int>(first_.size()) - 2;
+    const int b = std::clamp(static_cast<int>(angle * scale_), 0, last);
+    return {items_.data() + first_[b], items_.data() + first_[b + 1]};
+  }
+
+ private:
+  bool diamond_ = false;
+  float scale_ = 1.0f;
+  std::vector<std::uint32_t> first_{0, 0};
+  std::vector<std::uint16_t> items_;
+};
+
 struct Light {
   float x, y, z;
   bool sees_everything;   // in the polygon's kernel: no wall can shadow it
   PolarIndex index;       // otherwise: the walls nearest to it, by direction
+  ObjectIndex objects;    // the objects that may stand between it and a point, by diamond angle
 };
 
 constexpr int kMaxLights = 64;  // RenderOptions::Check() enforces it
@@ -234,11 +338,23 @@ struct Scene {
   float height;        // ceiling, cm
   float mopboard;      // cm
   float mopboard_depth;  // cm its face stands proud of the wall
-  float floor_albedo, ceiling_albedo, wall_albedo, mopboard_albedo;
+  Look floor, ceiling, wall, mopboard_look;
   float ambient;
+  // The sun through the daylight windows (room/2).
+  struct SunWindow {
+    int wall;
+    float s0, s1, z0, z1;
+  };
+  bool has_sun = false;
+  Vector3f sun_dir = Vector3f::UnitZ();  // towards the sun
+  float sun_intensity = 0.0f;
+  std::vector<SunWindow> sun_windows;
+  std::vector<Sphere> bulbs;  // the room's lamps as seen; they cast no shadow
   std::vector<std::unique_ptr<Primitive>> solids;  // the room's own (RoomSolids)
-  std::vector<const Primitive*> object_list;       // the solids and the caller's objects
+  std::vector<const Primitive*> object_list;       // the solids and the caller's objects: seen, and cast shadows
   std::span<const Primitive* const> objects;       // object_list
+  std::vector<const Primitive*> seen;              // object_list and the bulbs
+  ObjectIndex primary_objects;                     // `seen` by the true angle round the mast
   // Pose: CCS_local -> room.
   float cos_t, sin_t, theta;  // theta in [0, 2 pi)
   float mast_x, mast_y;
@@ -338,13 +454,18 @@ inline float Irradiance(const Scene& sc, const Vector3f& p, const Vector3f& n, i
   }
   if (!sc.objects.empty()) {
     const Vector3f origin = p + 1e-3f * n;
-    for (int j = 0; j < m; ++j) {
+    for (int j = 0; j < static_cast<int>(sc.lights.size()); ++j) {
       if (!(c[j] > 0.0f)) continue;
+      const Light& l = sc.lights[j];
+      const float wx = p.x() - l.x, wy = p.y() - l.y;  // light -> point
+      const std::span<const std::uint16_t> candidates =
+          l.objects.At(std::abs(wx) + std::abs(wy) > 1e-6f ? DiamondAngle(wx, wy) : 0.0f);
+      if (candidates.empty()) continue;
       const Vector3f v(lx[j] - origin.x(), ly[j] - origin.y(), lz[j] - origin.z());
       const float d = v.norm();
       PrimitiveHit unused;
-      for (const Primitive* o : sc.objects) {
-        if (o->Intersect(origin, v / d, d, &unused)) {
+      for (const std::uint16_t k : candidates) {
+        if (sc.objects[k]->Intersect(origin, v / d, d, &unused)) {
           c[j] = 0.0f;
           break;
         }
@@ -365,7 +486,7 @@ struct Sample {
 
 struct RobotSurface {  // what of the robot a sample sees, CCS_local
   Vector3f p, n;
-  float albedo, emission;
+  Rgb albedo, emission;
 };
 
 constexpr std::int32_t kMissesMirror = -2;
@@ -380,6 +501,9 @@ struct Bundle {
   std::vector<std::int32_t> ref;             // kMissesMirror, kSeesRoom, or an index into robot
   std::vector<RobotSurface> robot;
   cv::Mat mask;
+  // The lens and sensor (CameraHardware): vignetting about the mirror's centre, channel gains.
+  float center_x = 0.0f, center_y = 0.0f, rim_px = 1.0f, vignetting = 0.0f;
+  Rgb channel_gain = Rgb::Ones();
 };
 
 // Strata rows x cols with rows the largest divisor of n not above sqrt(n).
@@ -454,6 +578,11 @@ Bundle BuildBundle(const Hardware& hw_unit, CameraId id, const RenderOptions& op
   b.spp = options.samples_per_pixel;
   b.origin_local = local_from_ccs.translation().cast<float>();
   b.mask = cv::Mat::zeros(b.height, b.width, CV_8UC1);
+  b.center_x = static_cast<float>(m.center_px.x());
+  b.center_y = static_cast<float>(m.center_px.y());
+  b.rim_px = static_cast<float>(mirror.rim_radius_px());
+  b.vignetting = static_cast<float>(hw_unit.camera(id).vignetting);
+  b.channel_gain = hw_unit.camera(id).channel_gain.cast<float>().array();
   // Rows cover the rim circle, padded by the pixel footprint.
   const double reach = mirror.rim_radius_px() + 1.5;
   b.row_x0.assign(b.height, 0);
@@ -507,7 +636,7 @@ Bundle BuildBundle(const Hardware& hw_unit, CameraId id, const RenderOptions& op
           if (best.t < kInf) {
             b.ref[index] = static_cast<std::int32_t>(robot_rows[y].size());  // row-local for now
             robot_rows[y].push_back(
-                RobotSurface{b.origin_local + best.t * df, best.normal, best.albedo, best.emission});
+                RobotSurface{b.origin_local + best.t * df, best.normal, best.look->albedo, best.emission});
           }
         }
       }
@@ -549,17 +678,30 @@ Scene BuildScene(const Room& room, const geometry::Pose2& room_from_vcs, const R
     w.nx = -w.dir_y;
     w.ny = w.dir_x;
     w.c_origin = static_cast<float>(Cross(w.a - mast, e));
+    w.s_start = k == 0 ? 0.0f : sc.walls[k - 1].s_start + sc.walls[k - 1].length;
   }
   // An open door shows the unlit room beyond; a daylight window is an emitter (set below, once
   // the lights are known), its albedo 0.
   constexpr float kRoomBeyondAlbedo = 0.03f;
-  for (const Opening& o : room.openings) {
+  for (int k = 0; k < static_cast<int>(room.openings.size()); ++k) {
+    const Opening& o = room.openings[k];
     if (o.wall < 0 || o.wall >= n) continue;
-    float albedo = Luminance(o.type == Opening::Type::kDoor ? room.materials.door : room.materials.window);
-    if (o.type == Opening::Type::kDoor && o.open_deg > 0) albedo = kRoomBeyondAlbedo;
-    if (o.daylight) albedo = 0.0f;
+    Look look = Look::Of(o.type == Opening::Type::kDoor ? room.materials.door : room.materials.window, 100 + k);
+    if (o.type == Opening::Type::kDoor && o.open_deg > 0) look = Look::Grey(kRoomBeyondAlbedo);
+    if (o.daylight) look = Look::Grey(0.0f);
     sc.walls[o.wall].patches.push_back(Patch{static_cast<float>(o.offset_cm), static_cast<float>(o.offset_cm + o.width_cm),
-                                             static_cast<float>(o.bottom_cm), static_cast<float>(o.top_cm), albedo});
+                                             static_cast<float>(o.bottom_cm), static_cast<float>(o.top_cm), look,
+                                             Rgb::Zero(), k});
+    if (o.daylight && room.sun)
+      sc.sun_windows.push_back(Scene::SunWindow{o.wall, static_cast<float>(o.offset_cm),
+                                                static_cast<float>(o.offset_cm + o.width_cm),
+                                                static_cast<float>(o.bottom_cm), static_cast<float>(o.top_cm)});
+  }
+  if (room.sun && !sc.sun_windows.empty()) {
+    const double az = room.sun->azimuth_rad, el = room.sun->elevation_rad;
+    sc.has_sun = room.sun->intensity > 0.0;
+    sc.sun_dir = Vector3d(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el)).cast<float>();
+    sc.sun_intensity = static_cast<float>(room.sun->intensity);
   }
   sc.primary.Build(sc.walls, mast, /*diamond=*/false, kPrimaryBuckets);
   const std::vector<PointLight> lights = RoomLights(room, options);
@@ -591,16 +733,30 @@ Scene BuildScene(const Room& room, const geometry::Pose2& room_from_vcs, const R
   }
   sc.height = static_cast<float>(room.ceiling_height_cm);
   sc.mopboard = static_cast<float>(room.mopboard_height_cm);
-  sc.floor_albedo = Luminance(room.materials.floor);
-  sc.ceiling_albedo = Luminance(room.materials.ceiling);
-  sc.wall_albedo = Luminance(room.materials.wall);
-  sc.mopboard_albedo = Luminance(room.materials.mopboard);
+  sc.floor = Look::Of(room.materials.floor, 1);
+  sc.ceiling = Look::Of(room.materials.ceiling, 2);
+  sc.wall = Look::Of(room.materials.wall, 3);
+  sc.mopboard_look = Look::Of(room.materials.mopboard, 4);
+  // The room's own lamps are seen, as bulbs; the default lights stand for a ceiling's lighting and
+  // are not drawn.
+  for (const RoomLight& l : room.lights) {
+    const float radiance = static_cast<float>(l.intensity * 1e4 / (std::numbers::pi * kBulbRadiusCm * kBulbRadiusCm));
+    sc.bulbs.emplace_back(l.position_cm.cast<float>(), kBulbRadiusCm, Look::Grey(0.0f), Rgb::Constant(radiance));
+  }
   sc.mopboard_depth = static_cast<float>(room.mopboard_depth_cm);
   sc.ambient = static_cast<float>(options.ambient);
   sc.solids = RoomSolids(room);
   for (const auto& s : sc.solids) sc.object_list.push_back(s.get());
   sc.object_list.insert(sc.object_list.end(), objects.begin(), objects.end());
   sc.objects = sc.object_list;
+  sc.seen = sc.object_list;
+  for (const Sphere& b : sc.bulbs) sc.seen.push_back(&b);
+  // Culling by direction: the cameras sit within a few mm of the mast's line (its tilt, their
+  // decentring), so 2 cm of widening keeps every object a camera ray can meet in its bucket.
+  constexpr int kObjectBuckets = 1024;
+  if (!sc.seen.empty()) sc.primary_objects.Build(sc.seen, mast.cast<float>(), /*diamond=*/false, kObjectBuckets, 2.0f);
+  if (!sc.objects.empty())
+    for (Light& l : sc.lights) l.objects.Build(sc.objects, Vector2f(l.x, l.y), /*diamond=*/true, kObjectBuckets, 0.01f);
   // Daylight: L times the radiance of a white (albedo 1) wall at the window's centre.
   for (const Opening& o : room.openings) {
     if (!o.daylight || o.wall < 0 || o.wall >= n) continue;
@@ -609,9 +765,9 @@ Scene BuildScene(const Room& room, const geometry::Pose2& room_from_vcs, const R
     const Vector3f p(static_cast<float>(w.a.x() + s_mid * w.dir_x) + 0.01f * w.nx,
                      static_cast<float>(w.a.y() + s_mid * w.dir_y) + 0.01f * w.ny, static_cast<float>(z_mid));
     const float white = Irradiance(sc, p, Vector3f(w.nx, w.ny, 0.0f), o.wall);
+    const int index = static_cast<int>(&o - room.openings.data());
     for (Patch& patch : w.patches)
-      if (patch.s0 == static_cast<float>(o.offset_cm) && patch.z0 == static_cast<float>(o.bottom_cm))
-        patch.emission = static_cast<float>(*o.daylight) * white;
+      if (patch.opening == index) patch.emission = static_cast<float>(*o.daylight) * white * kSkyColour;
   }
   double theta = room_from_local.rotation_rad;
   theta -= kTwoPi * std::floor(theta / kTwoPi);
@@ -624,19 +780,73 @@ Scene BuildScene(const Room& room, const geometry::Pose2& room_from_vcs, const R
   return sc;
 }
 
-// Radiance along one bundle ray that reaches the room.
-inline float TraceRoom(const Scene& sc, const Vector3f& o, const Sample& s) {
-  const float ux = sc.cos_t * s.dx - sc.sin_t * s.dy, uy = sc.sin_t * s.dx + sc.cos_t * s.dy, uz = s.dz;
-  float az = s.azimuth + sc.theta;
-  if (az >= static_cast<float>(kTwoPi)) az -= static_cast<float>(kTwoPi);
+// The sun's irradiance at p (normal n) through the daylight windows: where the ray towards the
+// sun leaves the room through a window's opening, with no other wall and no object in between.
+inline float SunIrradiance(const Scene& sc, const Vector3f& p, const Vector3f& n) {
+  if (!sc.has_sun) return 0.0f;
+  const Vector3f& s = sc.sun_dir;
+  const float cos_in = n.dot(s);
+  if (!(cos_in > 0.0f)) return 0.0f;
+  float e = 0.0f;
+  for (const Scene::SunWindow& win : sc.sun_windows) {
+    const Wall& w = sc.walls[win.wall];
+    const float den = s.x() * w.nx + s.y() * w.ny;
+    if (!(den < -1e-6f)) continue;  // the sun is on the room's side of this wall
+    const float inside = (p.x() - w.ax) * w.nx + (p.y() - w.ay) * w.ny;
+    if (!(inside >= -0.5f)) continue;
+    const float lambda = -inside / den;
+    const float qx = p.x() + lambda * s.x(), qy = p.y() + lambda * s.y(), qz = p.z() + lambda * s.z();
+    const float along = (qx - w.ax) * w.dir_x + (qy - w.ay) * w.dir_y;
+    if (along < win.s0 || along > win.s1 || qz < win.z0 || qz > win.z1) continue;
+    bool blocked = false;
+    for (size_t k = 0; k < sc.walls.size() && !blocked; ++k)
+      blocked = static_cast<int>(k) != win.wall && SegmentCrossesWall(p.x(), p.y(), qx, qy, sc.walls[k]);
+    if (!blocked && !sc.objects.empty()) {
+      const Vector3f origin = p + 1e-3f * n;
+      PrimitiveHit unused;
+      for (const Primitive* o : sc.objects) {
+        if (o->Intersect(origin, s, lambda, &unused)) {
+          blocked = true;
+          break;
+        }
+      }
+    }
+    if (!blocked) e += sc.sun_intensity * cos_in;
+  }
+  return e;
+}
+
+// The albedo of `look` at room point p on a surface with normal n, with the surface coordinates
+// derived from the surface (floor and ceiling x, y; anything upright: its run and its height).
+inline Rgb AlbedoAt(const Look& look, const Vector3f& p, const Vector3f& n) {
+  if (look.plain()) return look.albedo;
+  if (std::abs(n.z()) > 0.5f) return TexturedAlbedo(look, p.x(), p.y());
+  return TexturedAlbedo(look, -n.y() * p.x() + n.x() * p.y(), p.z());
+}
+
+// Schlick's approximation of a dielectric finish's Fresnel reflectance (F0 = 0.04, n ~ 1.5).
+inline float Fresnel(float cos_incidence) {
+  const float m = 1.0f - std::clamp(cos_incidence, 0.0f, 1.0f);
+  const float m2 = m * m;
+  return 0.04f + 0.96f * m2 * m2 * m;
+}
+
+// Radiance along a ray from o in the room's direction (ux, uy, uz), unit, whose horizontal
+// direction has azimuth az in [0, 2 pi) (the primary index is around the mast; every ray traced
+// here starts above or below the cameras' mast position to within their offset on it). `jitter`
+// in [-1, 1] spreads a glossy floor's reflection; `reflect` false traces no further reflection.
+Rgb TraceRoom(const Scene& sc, const Vector3f& o, float ux, float uy, float uz, float az, float jitter, bool reflect) {
   const PolarIndex::Bucket& bucket = sc.primary.ForTrueAngle(az);
+  // cross(A - o, E) from the mast's cross(A - O, E): the ray starts at o, not at the mast O.
+  const float dx = sc.mast_x - o.x(), dy = sc.mast_y - o.y();
+  const auto c_of = [&](const Wall& w) { return w.c_origin + dx * w.ey - dy * w.ex; };
   int wall = -1;
   float t = kInf;
   if (bucket.count == 1) {
     const Wall& w = sc.walls[bucket.wall[0]];
     const float den = ux * w.ey - uy * w.ex;
     if (den > 0.0f) {
-      t = w.c_origin / den;
+      t = c_of(w) / den;
       wall = bucket.wall[0];
     }
   } else {
@@ -647,99 +857,143 @@ inline float TraceRoom(const Scene& sc, const Vector3f& o, const Sample& s) {
       const float den = ux * w.ey - uy * w.ex;
       if (!(den > 0.0f)) continue;
       const float rx = w.ax - o.x(), ry = w.ay - o.y();
-      const float tk = w.c_origin / den, sk = (rx * uy - ry * ux) / den;
+      const float tk = c_of(w) / den, sk = (rx * uy - ry * ux) / den;
       if (sk >= -1e-4f && sk <= 1.0f + 1e-4f && tk < t) {
         t = tk;
         wall = index;
       }
     }
   }
-  Vector3f p, n;
-  float albedo;
-  float wall_emission = 0.0f;
+  enum class Surface { kFloor, kCeiling, kWall, kMopboard, kPatch, kObject };
+  Surface surface;
+  Vector3f n;
+  const Look* look = nullptr;
+  Rgb emission = Rgb::Zero();
   int on_wall = -1;
+  float along = 0.0f;
   const float z = o.z() + t * uz;
   if (!(z >= 0.0f)) {  // below the wall's foot: the floor
     t = -o.z() / uz;
     n = Vector3f::UnitZ();
-    albedo = sc.floor_albedo;
+    look = &sc.floor;
+    surface = Surface::kFloor;
   } else if (z > sc.height) {
     t = (sc.height - o.z()) / uz;
     n = -Vector3f::UnitZ();
-    albedo = sc.ceiling_albedo;
+    look = &sc.ceiling;
+    surface = Surface::kCeiling;
   } else {
     const Wall& w = sc.walls[wall];
     n = Vector3f(w.nx, w.ny, 0.0f);
     on_wall = wall;
-    const float along = (o.x() + t * ux - w.ax) * w.dir_x + (o.y() + t * uy - w.ay) * w.dir_y;
-    albedo = z < sc.mopboard ? sc.mopboard_albedo : sc.wall_albedo;
-    for (const Patch& patch : w.patches)
-      if (along >= patch.s0 && along <= patch.s1 && z >= patch.z0 && z <= patch.z1) albedo = patch.albedo, wall_emission = patch.emission;
+    along = (o.x() + t * ux - w.ax) * w.dir_x + (o.y() + t * uy - w.ay) * w.dir_y;
+    surface = z < sc.mopboard ? Surface::kMopboard : Surface::kWall;
+    look = z < sc.mopboard ? &sc.mopboard_look : &sc.wall;
+    for (const Patch& patch : w.patches) {
+      if (along >= patch.s0 && along <= patch.s1 && z >= patch.z0 && z <= patch.z1) {
+        look = &patch.look;
+        emission = patch.emission;
+        surface = Surface::kPatch;
+      }
+    }
   }
   // A mopboard proud of the wall (room/2): its face, `depth` in front of the wall's plane, and its
   // top between the two (the wall the ray meets; at a corner the neighbour's face is not drawn).
   if (sc.mopboard_depth > 0.0f && wall >= 0 && uz < 0.0f && std::isfinite(t)) {
     const Wall& w = sc.walls[wall];
     const float den = ux * w.ey - uy * w.ex;
-    const float t_face = (w.c_origin - sc.mopboard_depth * w.length) / den;
+    const float t_face = (c_of(w) - sc.mopboard_depth * w.length) / den;
     const float z_face = o.z() + t_face * uz;
     if (z_face >= 0.0f && z_face < sc.mopboard) {
       t = t_face;
       n = Vector3f(w.nx, w.ny, 0.0f);
-      albedo = sc.mopboard_albedo;
-      wall_emission = 0.0f;
+      surface = Surface::kMopboard;
+      look = &sc.mopboard_look;
+      emission = Rgb::Zero();
       on_wall = -1;
     } else if (z_face >= sc.mopboard && o.z() + t * uz < sc.mopboard) {
       t = (sc.mopboard - o.z()) / uz;
       n = Vector3f::UnitZ();
-      albedo = sc.mopboard_albedo;
-      wall_emission = 0.0f;
+      surface = Surface::kMopboard;
+      look = &sc.mopboard_look;
+      emission = Rgb::Zero();
       on_wall = -1;
     }
   }
   const Vector3f u(ux, uy, uz);
-  float emission = wall_emission;
-  if (!sc.objects.empty()) {
+  if (!sc.seen.empty()) {
     PrimitiveHit hit;
     hit.t = t;
     bool any = false;
-    for (const Primitive* obj : sc.objects) any |= obj->Intersect(o, u, hit.t, &hit);
+    for (const std::uint16_t k : sc.primary_objects.At(az)) any |= sc.seen[k]->Intersect(o, u, hit.t, &hit);
     if (any) {
       t = hit.t;
       n = hit.normal;
-      albedo = hit.albedo;
+      look = hit.look;
       emission = hit.emission;
+      surface = Surface::kObject;
       on_wall = -1;
     }
   }
-  if (!std::isfinite(t)) return sc.ambient * albedo;  // a horizontal ray with no wall: cannot happen inside
-  if (albedo == 0.0f) return emission;
-  p = o + t * u;
-  return albedo * Irradiance(sc, p, n, on_wall) + emission;
+  if (!std::isfinite(t)) return sc.ambient * look->albedo;  // a horizontal ray with no wall: cannot happen inside
+  if ((look->albedo == 0.0f).all()) return emission;
+  const Vector3f p = o + t * u;
+  Rgb albedo;
+  if (look->plain()) {
+    albedo = look->albedo;
+  } else if (surface == Surface::kWall || surface == Surface::kMopboard || surface == Surface::kPatch) {
+    const Wall& w = sc.walls[wall];
+    albedo = TexturedAlbedo(*look, w.s_start + (p.x() - w.ax) * w.dir_x + (p.y() - w.ay) * w.dir_y, p.z());
+  } else {
+    albedo = AlbedoAt(*look, p, n);
+  }
+  const float lamps = Irradiance(sc, p, n, on_wall);
+  const float sun = SunIrradiance(sc, p, n);
+  Rgb radiance = albedo * (lamps + sun * kSunColour) + emission;
+  // A glossy floor mirrors the room (the image method: the reflected ray is the ray from the
+  // cameras' mirror image below the floor), its sharpness spread in elevation by the roughness.
+  if (reflect && surface == Surface::kFloor && look->gloss > 0.0f) {
+    const float f = look->gloss * Fresnel(-uz);
+    const float spread = 0.002f + 0.12f * (1.0f - look->gloss);
+    const float rz = std::clamp(-uz + spread * jitter, 0.002f, 0.999f);
+    const float k = std::sqrt((1.0f - rz * rz) / std::max(ux * ux + uy * uy, 1e-12f));
+    const Rgb mirrored = TraceRoom(sc, Vector3f(o.x(), o.y(), -o.z()), k * ux, k * uy, rz, az, 0.0f, false);
+    radiance = (1.0f - f) * radiance + f * mirrored;
+  }
+  return radiance;
 }
 
-// Traces one row of one camera into linear pixel values (exposure applied).
-void TraceRow(const Bundle& b, const Scene& sc, int y, float exposure, float* out) {
+// Traces one row of one camera into linear RGB pixel values (interleaved, exposure not applied).
+void TraceRow(const Bundle& b, const Scene& sc, int y, float* out) {
   const Vector3f o(sc.cos_t * b.origin_local.x() - sc.sin_t * b.origin_local.y() + sc.mast_x,
                    sc.sin_t * b.origin_local.x() + sc.cos_t * b.origin_local.y() + sc.mast_y, b.origin_local.z());
-  const float scale = exposure / static_cast<float>(b.spp);
+  const float scale = 1.0f / static_cast<float>(b.spp);
   std::int64_t index = b.row_offset[y];
   for (int x = b.row_x0[y]; x < b.row_x1[y]; ++x) {
-    float sum = 0.0f;
+    Rgb sum = Rgb::Zero();
     for (int k = 0; k < b.spp; ++k, ++index) {
       const std::int32_t ref = b.ref[index];
       if (ref == kMissesMirror) continue;
       if (ref == kSeesRoom) {
-        sum += TraceRoom(sc, o, b.samples[index]);
+        const Sample& s = b.samples[index];
+        const float ux = sc.cos_t * s.dx - sc.sin_t * s.dy, uy = sc.sin_t * s.dx + sc.cos_t * s.dy;
+        float az = s.azimuth + sc.theta;
+        if (az >= static_cast<float>(kTwoPi)) az -= static_cast<float>(kTwoPi);
+        // A fixed pattern per sample (like its jitter) spreads a glossy reflection.
+        const float jitter = 2.0f * Hash01(static_cast<std::int32_t>(index), 977, 0x61055) - 1.0f;
+        sum += TraceRoom(sc, o, ux, uy, s.dz, az, jitter, true);
       } else {
         const RobotSurface& r = b.robot[ref];
         const Vector3f p(sc.cos_t * r.p.x() - sc.sin_t * r.p.y() + sc.mast_x,
                          sc.sin_t * r.p.x() + sc.cos_t * r.p.y() + sc.mast_y, r.p.z());
         const Vector3f n(sc.cos_t * r.n.x() - sc.sin_t * r.n.y(), sc.sin_t * r.n.x() + sc.cos_t * r.n.y(), r.n.z());
-        sum += r.albedo * Irradiance(sc, p, n, -1) + r.emission;
+        sum += r.albedo * (Irradiance(sc, p, n, -1) + SunIrradiance(sc, p, n) * kSunColour) + r.emission;
       }
     }
-    out[x] = sum * scale;
+    sum *= scale;
+    out[3 * x] = sum.x();
+    out[3 * x + 1] = sum.y();
+    out[3 * x + 2] = sum.z();
   }
 }
 
@@ -763,21 +1017,143 @@ cv::Mat MotionKernel(double sigma_px, double angle_rad) {
 
 constexpr int kGammaLutSize = 65536;
 
+// The standard normal's quantile at p in (0, 1): Newton's method on the CDF from 0, which on the
+// convex lower half never overshoots (the upper half by symmetry).
+double NormalQuantile(double p) {
+  if (p > 0.5) return -NormalQuantile(1.0 - p);
+  double x = 0.0;
+  for (int i = 0; i < 200; ++i) {
+    const double cdf = 0.5 * std::erfc(-x / std::numbers::sqrt2);
+    const double pdf = std::exp(-0.5 * x * x) / std::sqrt(2.0 * std::numbers::pi);
+    const double step = (cdf - p) / pdf;
+    x -= step;
+    if (std::abs(step) < 1e-12) break;
+  }
+  return x;
+}
+
+// normal_table[i]: the standard normal's quantile at (i + 0.5) / 65536, built once per process.
+const std::vector<float>& NormalTable() {
+  static const std::vector<float> table = [] {
+    std::vector<float> t(65536);
+    for (int i = 0; i < 65536; ++i) t[i] = static_cast<float>(NormalQuantile((i + 0.5) / 65536.0));
+    return t;
+  }();
+  return table;
+}
+
 }  // namespace
 
 // ---- Primitives ----------------------------------------------------------------------------------
 
+Look Look::Of(const Material& m, std::uint32_t seed) {
+  Look look;
+  look.albedo = m.albedo.cast<float>().array();
+  look.texture = m.texture;
+  look.scale_cm = static_cast<float>(m.ScaleCm());
+  look.contrast = static_cast<float>(m.contrast);
+  look.gloss = static_cast<float>(m.gloss);
+  look.seed = seed;
+  return look;
+}
+
+Look Look::Grey(float albedo) {
+  Look look;
+  look.albedo = Rgb::Constant(albedo);
+  return look;
+}
+
+Rgb TexturedAlbedo(const Look& look, float u, float v) {
+  if (look.plain()) return look.albedo;
+  const float s = look.scale_cm, c = look.contrast;
+  const std::uint32_t seed = look.seed * 0x9E3779B9u + static_cast<std::uint32_t>(look.texture);
+  float factor = 1.0f;
+  Rgb albedo = look.albedo;
+  switch (look.texture) {
+    case Texture::kPlanks: {
+      // Boards `s` wide and 8 s long, each row's joints staggered; a tone per board, a grain of
+      // streaks along it, dark seams 2 mm wide between boards.
+      const float length = 8.0f * s;
+      const float rv = v / s, row_f = std::floor(rv);
+      const auto row = static_cast<std::int32_t>(row_f);
+      const float shifted = u / length + Hash01(row, 7, seed);
+      const float col_f = std::floor(shifted);
+      const auto col = static_cast<std::int32_t>(col_f);
+      const float fv = rv - row_f, fu = shifted - col_f;
+      const float tone = 1.0f + 0.8f * c * (Hash01(row, col, seed) - 0.5f);
+      const float grain = 1.0f + 0.5f * c * (ValueNoise(u / 25.0f, v / 0.35f + 31.0f * col, seed + 1) - 0.5f) +
+                          0.2f * c * (ValueNoise(u / 4.0f, v / 0.12f, seed + 2) - 0.5f);
+      factor = tone * grain;
+      const float seam = 0.1f;  // half a seam, cm
+      if (std::min(fv, 1.0f - fv) * s < seam || std::min(fu, 1.0f - fu) * length < seam) factor *= 1.0f - 0.6f * std::min(1.0f, 2.0f * c);
+      break;
+    }
+    case Texture::kTiles: {
+      // Square tiles of side s with grout lines between, a tone per tile and a faint mottle.
+      const float half_grout = std::max(0.15f, 0.006f * s);
+      const float ru = u / s, rv = v / s;
+      const float iu = std::floor(ru), iv = std::floor(rv);
+      const float fu = ru - iu, fv = rv - iv;
+      if (std::min(fu, 1.0f - fu) * s < half_grout || std::min(fv, 1.0f - fv) * s < half_grout) {
+        const float grout = 0.45f;  // a mid-grey cement
+        return (albedo + std::min(1.0f, 1.5f * c) * (Rgb::Constant(grout) - albedo)).min(1.0f).max(0.0f);
+      }
+      factor = 1.0f + 0.25f * c * (Hash01(static_cast<std::int32_t>(iu), static_cast<std::int32_t>(iv), seed) - 0.5f) +
+               0.12f * c * (ValueNoise(u / 3.0f, v / 3.0f, seed + 1) - 0.5f);
+      break;
+    }
+    case Texture::kCarpet: {
+      // Tufts of size s and a mottle 12 times larger.
+      factor = 1.0f + c * (0.8f * (ValueNoise(u / s, v / s, seed) - 0.5f) + 0.5f * (ValueNoise(u / (12.0f * s), v / (12.0f * s), seed + 1) - 0.5f));
+      break;
+    }
+    case Texture::kPlaster: {
+      // A trowelled surface: undulations of size s and a finer grain.
+      factor = 1.0f + c * (0.6f * (ValueNoise(u / s, v / s, seed) - 0.5f) + 0.3f * (ValueNoise(4.0f * u / s, 4.0f * v / s, seed + 1) - 0.5f));
+      break;
+    }
+    case Texture::kPlain: break;
+  }
+  return (albedo * factor).min(1.0f).max(0.0f);
+}
+
 AxisAlignedBox::AxisAlignedBox(const Vector3f& min, const Vector3f& max, float albedo, float emission)
-    : min_(min), max_(max), albedo_(albedo), emission_(emission) {}
+    : min_(min), max_(max), look_(Look::Grey(albedo)), emission_(Rgb::Constant(emission)) {}
+AxisAlignedBox::AxisAlignedBox(const Vector3f& min, const Vector3f& max, const Look& look, const Rgb& emission)
+    : min_(min), max_(max), look_(look), emission_(emission) {}
 
 OrientedBox::OrientedBox(const Vector2f& center_xy, const Vector2f& half_extents, float heading_rad, float z0, float z1,
-                         float albedo, float emission)
+                         const Look& albedo, const Rgb& emission)
     : center_(center_xy),
       half_(half_extents),
       cos_(std::cos(heading_rad)),
       sin_(std::sin(heading_rad)),
       local_(Vector3f(-half_extents.x(), -half_extents.y(), z0), Vector3f(half_extents.x(), half_extents.y(), z1), albedo,
              emission) {}
+
+bool AxisAlignedBox::FootprintCircle(Vector2f* center, float* radius) const {
+  *center = 0.5f * (min_ + max_).head<2>();
+  *radius = 0.5f * (max_ - min_).head<2>().norm();
+  return true;
+}
+
+bool OrientedBox::FootprintCircle(Vector2f* center, float* radius) const {
+  *center = center_;
+  *radius = half_.norm();
+  return true;
+}
+
+bool VerticalCylinder::FootprintCircle(Vector2f* center, float* radius) const {
+  *center = axis_;
+  *radius = radius_;
+  return true;
+}
+
+bool Sphere::FootprintCircle(Vector2f* center, float* radius) const {
+  *center = center_.head<2>();
+  *radius = radius_;
+  return true;
+}
 
 bool OrientedBox::Intersect(const Vector3f& o, const Vector3f& d, float t_max, PrimitiveHit* hit) const {
   // Into the box's frame: translate to its centre, turn by -heading; a rigid map keeps t.
@@ -814,14 +1190,14 @@ bool AxisAlignedBox::Intersect(const Vector3f& o, const Vector3f& d, float t_max
   hit->t = t0;
   hit->normal = Vector3f::Zero();
   hit->normal[axis] = d[axis] > 0.0f ? -1.0f : 1.0f;
-  hit->albedo = albedo_;
+  hit->look = &look_;
   hit->emission = emission_;
   return true;
 }
 
 VerticalCylinder::VerticalCylinder(const Vector2f& axis_xy, float radius, float z0, float z1, float albedo,
                                    float emission)
-    : axis_(axis_xy), radius_(radius), z0_(z0), z1_(z1), albedo_(albedo), emission_(emission) {}
+    : axis_(axis_xy), radius_(radius), z0_(z0), z1_(z1), look_(Look::Grey(albedo)), emission_(Rgb::Constant(emission)) {}
 
 bool VerticalCylinder::Intersect(const Vector3f& o, const Vector3f& d, float t_max, PrimitiveHit* hit) const {
   float best = t_max;
@@ -852,13 +1228,15 @@ bool VerticalCylinder::Intersect(const Vector3f& o, const Vector3f& d, float t_m
   if (!(best < t_max)) return false;
   hit->t = best;
   hit->normal = normal;
-  hit->albedo = albedo_;
+  hit->look = &look_;
   hit->emission = emission_;
   return true;
 }
 
 Sphere::Sphere(const Vector3f& center, float radius, float albedo, float emission)
-    : center_(center), radius_(radius), albedo_(albedo), emission_(emission) {}
+    : center_(center), radius_(radius), look_(Look::Grey(albedo)), emission_(Rgb::Constant(emission)) {}
+Sphere::Sphere(const Vector3f& center, float radius, const Look& look, const Rgb& emission)
+    : center_(center), radius_(radius), look_(look), emission_(emission) {}
 
 bool Sphere::Intersect(const Vector3f& o, const Vector3f& d, float t_max, PrimitiveHit* hit) const {
   const Vector3f r = o - center_;
@@ -871,7 +1249,7 @@ bool Sphere::Intersect(const Vector3f& o, const Vector3f& d, float t_max, Primit
   if (!(t > kEps) || !(t < t_max)) return false;
   hit->t = t;
   hit->normal = (r + t * d) / radius_;
-  hit->albedo = albedo_;
+  hit->look = &look_;
   hit->emission = emission_;
   return true;
 }
@@ -893,6 +1271,13 @@ std::string RenderOptions::Check() const {
     return "default_light_intensity must be a finite number >= 0";
   if (!(finite(exposure) && exposure > 0.0)) return "exposure must be a finite number > 0";
   if (!(finite(gamma) && gamma > 0.0)) return "gamma must be a finite number > 0";
+  if (!(finite(metering_target) && metering_target > 0.0 && metering_target < 1.0))
+    return "metering_target must be in (0, 1)";
+  if (!(finite(exposure_min) && finite(exposure_max) && exposure_min > 0.0 && exposure_max >= exposure_min))
+    return "exposure_min and exposure_max must be finite with 0 < min <= max";
+  if (!(finite(glare) && glare >= 0.0 && glare <= 1.0)) return "glare must be in [0, 1]";
+  if (!(finite(glare_radius_px) && glare_radius_px > 0.0 && glare_radius_px <= 50.0))
+    return "glare_radius_px must be in (0, 50]";
   if (!(finite(full_well_e) && full_well_e > 0.0)) return "full_well_e must be a finite number > 0";
   if (!(finite(read_noise_e) && read_noise_e >= 0.0)) return "read_noise_e must be a finite number >= 0";
   if (!(finite(defocus_sigma_px) && defocus_sigma_px >= 0.0 && defocus_sigma_px <= 20.0))
@@ -932,7 +1317,7 @@ std::vector<PointLight> RoomLights(const Room& room, const RenderOptions& option
 std::vector<std::unique_ptr<Primitive>> RoomSolids(const Room& room) {
   std::vector<std::unique_ptr<Primitive>> solids;
   const auto box = [&](const Vector2d& center, double half_along, double half_across, double heading, double z0, double z1,
-                       float albedo) {
+                       const Look& albedo) {
     if (!(z1 > z0 && half_along > 0 && half_across > 0)) return;
     solids.push_back(std::make_unique<OrientedBox>(center.cast<float>(),
                                                    Vector2f(static_cast<float>(half_along), static_cast<float>(half_across)),
@@ -940,7 +1325,7 @@ std::vector<std::unique_ptr<Primitive>> RoomSolids(const Room& room) {
                                                    static_cast<float>(z1), albedo));
   };
   for (const Furniture& f : room.furniture) {
-    const float albedo = Luminance(f.albedo);
+    const Look albedo = Look::Of(f.material, 200 + static_cast<std::uint32_t>(&f - room.furniture.data()));
     const Vector2d c(f.x_cm, f.y_cm), u(std::cos(f.heading_rad), std::sin(f.heading_rad)), v(-u.y(), u.x());
     if (!f.legs) {
       box(c, 0.5 * f.width_cm, 0.5 * f.depth_cm, f.heading_rad, 0.0, f.height_cm, albedo);
@@ -953,14 +1338,14 @@ std::vector<std::unique_ptr<Primitive>> RoomSolids(const Room& room) {
         box(c + a * 0.5 * (f.width_cm - s) * u + b * 0.5 * (f.depth_cm - s) * v, 0.5 * s, 0.5 * s, f.heading_rad, 0.0,
             f.legs->clearance_cm, albedo);
   }
-  const float frame_albedo = Luminance(room.materials.frame);
+  const Look frame_albedo = Look::Of(room.materials.frame, 5);
   for (const Opening& o : room.openings) {
     if (o.wall < 0 || o.wall >= room.wall_count()) continue;
     const Vector2d a = room.WallStart(o.wall), e = room.WallEnd(o.wall) - a;
     const Vector2d dir = e.normalized(), inward(-dir.y(), dir.x());
     const double heading = std::atan2(dir.y(), dir.x());
     // A box on the wall from along s0..s1, height z0..z1, depth d into the room.
-    const auto on_wall = [&](double s0, double s1, double z0, double z1, double d, float albedo) {
+    const auto on_wall = [&](double s0, double s1, double z0, double z1, double d, const Look& albedo) {
       box(a + 0.5 * (s0 + s1) * dir + 0.5 * d * inward, 0.5 * (s1 - s0), 0.5 * d, heading, z0, z1, albedo);
     };
     if (o.frame && o.frame->depth_cm > 0) {
@@ -977,7 +1362,7 @@ std::vector<std::unique_ptr<Primitive>> RoomSolids(const Room& room) {
       const Vector2d hinge = a + o.offset_cm * dir, leaf = std::cos(swing) * dir + std::sin(swing) * inward;
       const Vector2d across(-leaf.y(), leaf.x());
       box(hinge + 0.5 * o.width_cm * leaf + 0.5 * kLeafCm * across, 0.5 * o.width_cm, 0.5 * kLeafCm,
-          std::atan2(leaf.y(), leaf.x()), 0.0, o.top_cm, Luminance(room.materials.door));
+          std::atan2(leaf.y(), leaf.x()), 0.0, o.top_cm, Look::Of(room.materials.door, 6));
     }
   }
   return solids;
@@ -1028,6 +1413,7 @@ struct Renderer::Impl {
   int threads;
   std::array<Bundle, 2> bundles;
   std::vector<std::uint8_t> gamma_lut;  // indexed by sqrt(x) * (size - 1)
+  const std::vector<float>& normal_lut = NormalTable();
 
   Impl(const Hardware& h, const RenderOptions& o) : hardware(h), options(o), threads(ThreadCount(o.threads)) {
     bundles[0] = BuildBundle(hardware, CameraId::kLower, options, threads);
@@ -1037,82 +1423,145 @@ struct Renderer::Impl {
       const double y = static_cast<double>(i) / (kGammaLutSize - 1);  // sqrt of the linear value
       gamma_lut[i] = static_cast<std::uint8_t>(std::lround(255.0 * std::pow(y * y, 1.0 / options.gamma)));
     }
+
   }
 
-  bool blurs() const { return options.defocus_sigma_px > 0.0 || options.motion_blur_sigma_px > 0.0; }
-
-  // Traces both cameras into linear images; when `sensor` is given and nothing blurs, each row goes
-  // through the sensor as soon as it is traced (one pass over memory), otherwise after the blur.
+  // Traces both cameras into linear RGB images on the sensor (CV_32FC3): the scene's radiance
+  // through the lens (vignetting, channel gains), blur, the exposure (metered per camera when
+  // auto_exposure is on) and glare; then, when `sensor` is given, each row through the sensor into
+  // 8-bit BGR. The exposure is applied as the sensor reads a row (blur commutes with it), so
+  // `linear` holds the radiance unexposed unless `expose_linear`.
   void Run(const Room& room, const geometry::Pose2& room_from_vcs, std::span<const Primitive* const> objects,
-           std::array<cv::Mat, 2>* linear, std::array<cv::Mat, 2>* sensor, std::uint64_t seed) const {
+           std::array<cv::Mat, 2>* linear, std::array<cv::Mat, 2>* sensor, std::uint64_t seed, bool expose_linear) const {
     const Scene scene = BuildScene(room, room_from_vcs, options, hardware.l_bias_cm, objects);
-    const bool fused = sensor && !blurs();  // then rows go through a scratch row, no float image
+    std::array<std::vector<float>, 2> row_max;
     for (int c = 0; c < 2; ++c) {
-      if (!fused) (*linear)[c] = cv::Mat::zeros(bundles[c].height, bundles[c].width, CV_32FC1);
-      if (sensor) (*sensor)[c] = cv::Mat::zeros(bundles[c].height, bundles[c].width, CV_8UC1);
+      (*linear)[c].create(bundles[c].height, bundles[c].width, CV_32FC3);
+      row_max[c].assign(bundles[c].height, 0.0f);
+      if (sensor) (*sensor)[c] = cv::Mat::zeros(bundles[c].height, bundles[c].width, CV_8UC3);
     }
     // Work items: blocks of 4 rows of either camera.
     constexpr int kRowsPerItem = 4;
     const int items0 = (bundles[0].height + kRowsPerItem - 1) / kRowsPerItem;
     const int items1 = (bundles[1].height + kRowsPerItem - 1) / kRowsPerItem;
-    const float exposure = static_cast<float>(options.exposure);
     ParallelFor(items0 + items1, threads, [&](int item) {
       const int c = item < items0 ? 0 : 1;
       const int first = (item < items0 ? item : item - items0) * kRowsPerItem;
-      std::vector<float> scratch(fused ? bundles[c].width : 0);
       for (int y = first; y < std::min(first + kRowsPerItem, bundles[c].height); ++y) {
-        float* row = fused ? scratch.data() : (*linear)[c].ptr<float>(y);
-        TraceRow(bundles[c], scene, y, exposure, row);
-        if (fused) SensorRow(bundles[c], c, y, seed, row, (*sensor)[c].ptr<std::uint8_t>(y));
+        float* row = (*linear)[c].ptr<float>(y);
+        const Bundle& b = bundles[c];
+        std::fill(row, row + 3 * b.row_x0[y], 0.0f);
+        std::fill(row + 3 * b.row_x1[y], row + 3 * b.width, 0.0f);
+        TraceRow(b, scene, y, row);
+        row_max[c][y] = Lens(b, y, row);
       }
     });
-    if (!blurs()) return;
-    for (cv::Mat& image : *linear) {
+    std::array<float, 2> exposure{};
+    for (int c = 0; c < 2; ++c) {
+      cv::Mat& image = (*linear)[c];
       if (options.defocus_sigma_px > 0.0)
         cv::GaussianBlur(image, image, cv::Size(), options.defocus_sigma_px, options.defocus_sigma_px);
       if (options.motion_blur_sigma_px > 0.0)
         cv::filter2D(image, image, -1, MotionKernel(options.motion_blur_sigma_px, options.motion_blur_angle_rad));
+      exposure[c] = static_cast<float>(options.auto_exposure ? MeteredExposure(bundles[c], image) : options.exposure);
+      // Glare only where something saturates (blur only spreads the maximum, never raises it).
+      const float peak = *std::max_element(row_max[c].begin(), row_max[c].end());
+      if (options.glare > 0.0 && exposure[c] * peak > 1.0f) Glare(exposure[c], &image);
+      if (expose_linear) image *= exposure[c];
     }
     if (!sensor) return;
     ParallelFor(bundles[0].height + bundles[1].height, threads, [&](int item) {
       const int c = item < bundles[0].height ? 0 : 1;
       const int y = c == 0 ? item : item - bundles[0].height;
-      SensorRow(bundles[c], c, y, seed, (*linear)[c].ptr<float>(y), (*sensor)[c].ptr<std::uint8_t>(y));
+      SensorRow(bundles[c], c, y, seed, expose_linear ? 1.0f : exposure[c], (*linear)[c].ptr<float>(y),
+                (*sensor)[c].ptr<std::uint8_t>(y));
     });
   }
 
-  // The sensor on one row: shot and read noise in electrons, clipping, gamma, 8 bits; black off
-  // the mirror. Its noise stream depends on (seed, camera, row) only.
-  void SensorRow(const Bundle& b, int camera, int y, std::uint64_t seed, const float* in, std::uint8_t* row) const {
+  // The lens on one traced row: the vignetting's fall-off from the mirror's centre and the
+  // channels' gains. Returns the row's largest value.
+  static float Lens(const Bundle& b, int y, float* row) {
+    const float dy = static_cast<float>(y) - b.center_y, inv_rim2 = 1.0f / (b.rim_px * b.rim_px);
+    float peak = 0.0f;
+    for (int x = b.row_x0[y]; x < b.row_x1[y]; ++x) {
+      const float dx = static_cast<float>(x) - b.center_x;
+      const float fall = std::max(0.0f, 1.0f - b.vignetting * (dx * dx + dy * dy) * inv_rim2);
+      for (int k = 0; k < 3; ++k) {
+        row[3 * x + k] *= fall * b.channel_gain[k];
+        peak = std::max(peak, row[3 * x + k]);
+      }
+    }
+    return peak;
+  }
+
+  // The exposure a camera's auto-exposure settles on: a few rounds of its metering loop, each
+  // scaling the exposure by target / (the mean luminance over the mirror, clipped at full well as
+  // the sensor records it), then rounded to 1/6 stop within [exposure_min, exposure_max]. Meters
+  // every other pixel of every other row.
+  double MeteredExposure(const Bundle& b, const cv::Mat& image) const {
+    std::vector<float> luminance;
+    luminance.reserve(static_cast<size_t>(b.width) * b.height / 4);
+    for (int y = 0; y < b.height; y += 2) {
+      const float* row = image.ptr<float>(y);
+      const std::uint8_t* mask = b.mask.ptr<std::uint8_t>(y);
+      for (int x = b.row_x0[y] + (y / 2) % 2; x < b.row_x1[y]; x += 2)
+        if (mask[x]) luminance.push_back(0.2126f * row[3 * x] + 0.7152f * row[3 * x + 1] + 0.0722f * row[3 * x + 2]);
+    }
+    if (luminance.empty()) return options.exposure;
+    double exposure = options.exposure;
+    for (int round = 0; round < 6; ++round) {
+      double sum = 0.0;
+      for (const float l : luminance) sum += std::min(1.0, exposure * l);
+      const double mean = sum / static_cast<double>(luminance.size());
+      if (!(mean > 0.0)) break;
+      exposure = std::clamp(exposure * options.metering_target / mean, options.exposure_min, options.exposure_max);
+    }
+    const double stops = std::round(6.0 * std::log2(exposure)) / 6.0;
+    return std::clamp(std::exp2(stops), options.exposure_min, options.exposure_max);
+  }
+
+  // Glare: the light above full well at this exposure, blurred by glare_radius_px, glare times
+  // added back (at a quarter of the resolution: a halo is smooth), in the unexposed image's units.
+  void Glare(float exposure, cv::Mat* image) const {
+    cv::Mat small;
+    cv::resize(cv::max(*image * exposure - cv::Scalar::all(1.0), 0.0), small, cv::Size(), 0.25, 0.25, cv::INTER_AREA);
+    const double sigma = std::max(0.5, options.glare_radius_px / 4.0);
+    cv::GaussianBlur(small, small, cv::Size(), sigma, sigma);
+    cv::Mat halo;
+    cv::resize(small, halo, image->size(), 0, 0, cv::INTER_LINEAR);
+    cv::scaleAdd(halo, options.glare / exposure, *image, *image);
+  }
+
+  // The sensor on one row: shot and read noise in electrons per channel, clipping, gamma, 8 bits
+  // BGR; black off the mirror. Its noise stream depends on (seed, camera, row) only.
+  void SensorRow(const Bundle& b, int camera, int y, std::uint64_t seed, float exposure, const float* in,
+                 std::uint8_t* row) const {
     if (b.row_x0[y] == b.row_x1[y]) return;
     const float full_well = static_cast<float>(options.full_well_e);
     const float read2 = static_cast<float>(options.read_noise_e * options.read_noise_e);
     const float lut_scale = static_cast<float>(kGammaLutSize - 1);
     SplitMix64 rng(StreamSeed(seed, 2, camera, y));
     const std::uint8_t* mask = b.mask.ptr<std::uint8_t>(y);
-    float spare = 0.0f;
-    bool have_spare = false;
+    std::uint64_t bits = 0;
+    int left = 0;
     for (int x = b.row_x0[y]; x < b.row_x1[y]; ++x) {
       if (!mask[x]) continue;
-      float v = std::max(in[x], 0.0f);
-      if (options.noise) {
-        float g;
-        if (have_spare) {
-          g = spare;
-          have_spare = false;
-        } else {  // Box-Muller: two standard normals from two uniforms
-          const float u1 = 1.0f - rng.Uniform(), u2 = rng.Uniform();
-          const float r = std::sqrt(-2.0f * std::log(u1));
-          const float a = static_cast<float>(kTwoPi) * u2;
-          g = r * std::cos(a);
-          spare = r * std::sin(a);
-          have_spare = true;
+      for (int k = 0; k < 3; ++k) {
+        float v = std::max(exposure * in[3 * x + k], 0.0f);
+        if (options.noise) {
+          if (left == 0) {
+            bits = rng.Next();
+            left = 4;
+          }
+          const float g = normal_lut[bits & 0xFFFF];  // a standard normal, 16 bits at a time
+          bits >>= 16;
+          --left;
+          const float electrons = std::min(v, 1.0f) * full_well;
+          v = (electrons + std::sqrt(electrons + read2) * g) / full_well;
         }
-        const float electrons = std::min(v, 1.0f) * full_well;
-        v = (electrons + std::sqrt(electrons + read2) * g) / full_well;
+        v = std::clamp(v, 0.0f, 1.0f);
+        row[3 * x + 2 - k] = gamma_lut[static_cast<int>(std::sqrt(v) * lut_scale + 0.5f)];  // RGB -> BGR
       }
-      v = std::clamp(v, 0.0f, 1.0f);
-      row[x] = gamma_lut[static_cast<int>(std::sqrt(v) * lut_scale + 0.5f)];
     }
   }
 };
@@ -1129,15 +1578,17 @@ RenderedPair Renderer::Render(const Room& room, const geometry::Pose2& room_from
 
 RenderedPair Renderer::Render(const Room& room, const geometry::Pose2& room_from_vcs, std::uint64_t noise_seed,
                               std::span<const Primitive* const> objects) const {
-  std::array<cv::Mat, 2> linear, sensor;
-  impl_->Run(room, room_from_vcs, objects, &linear, &sensor, noise_seed);
+  // The linear images are scratch: kept per thread, so that a survey's renders reuse their memory.
+  thread_local std::array<cv::Mat, 2> linear;
+  std::array<cv::Mat, 2> sensor;
+  impl_->Run(room, room_from_vcs, objects, &linear, &sensor, noise_seed, false);
   return RenderedPair{sensor[0], sensor[1]};
 }
 
 std::array<cv::Mat, 2> Renderer::RenderLinear(const Room& room, const geometry::Pose2& room_from_vcs,
                                               std::span<const Primitive* const> objects) const {
   std::array<cv::Mat, 2> linear;
-  impl_->Run(room, room_from_vcs, objects, &linear, nullptr, 0);
+  impl_->Run(room, room_from_vcs, objects, &linear, nullptr, 0, true);
   return linear;
 }
 

@@ -25,14 +25,34 @@
 
 namespace omnihouse::sim {
 
-// What a ray hits on a primitive: distance along the (unit) ray, outward unit normal, the grey
-// Lambertian albedo and an emitted radiance that is added unlit (markers, lamps). Radiance and
+// How a surface looks: its mean linear RGB albedo, a procedural texture (room/2) that varies it
+// across the surface, and its gloss (drawn on the floor). Grey(a) is a plain matte grey.
+struct Look {
+  Eigen::Array3f albedo = Eigen::Array3f::Constant(0.5f);
+  Texture texture = Texture::kPlain;
+  float scale_cm = 1.0f;   // the texture's feature size, > 0
+  float contrast = 0.0f;   // [0, 1]
+  float gloss = 0.0f;      // [0, 1]
+  std::uint32_t seed = 0;  // which pattern of the texture (planks' tones, tiles', carpet's)
+
+  static Look Of(const Material& material, std::uint32_t seed = 0);
+  static Look Grey(float albedo);
+  bool plain() const { return texture == Texture::kPlain || contrast == 0.0f; }
+};
+
+// The albedo of `look` at surface coordinates (u, v) in cm: u along the surface (a plank's
+// length, a wall's run), v across it (x, y on the floor and ceiling; along, height on walls). Pure:
+// the same look and point give the same albedo. Each channel in [0, 1].
+Eigen::Array3f TexturedAlbedo(const Look& look, float u, float v);
+
+// What a ray hits on a primitive: distance along the (unit) ray, outward unit normal, the
+// surface's look and an emitted linear RGB radiance added unlit (markers, lamps). Radiance and
 // irradiance share one unit: an albedo-1 surface under irradiance 1 gives pixel value `exposure`.
 struct PrimitiveHit {
   float t = 0.0f;
   Eigen::Vector3f normal = Eigen::Vector3f::UnitZ();
-  float albedo = 0.0f;
-  float emission = 0.0f;
+  const Look* look = nullptr;
+  Eigen::Array3f emission = Eigen::Array3f::Zero();
 };
 
 // A solid in the scene, for the robot's body and rig and for objects in the room (markers now,
@@ -45,18 +65,25 @@ class Primitive {
   // false (hit untouched) if there is none.
   virtual bool Intersect(const Eigen::Vector3f& origin, const Eigen::Vector3f& direction, float t_max,
                          PrimitiveHit* hit) const = 0;
+  // A circle in the frame's x, y plane that holds the solid's footprint, for the renderer's
+  // culling by direction; false when the solid gives none (it is then tested against every ray).
+  virtual bool FootprintCircle(Eigen::Vector2f* /*center*/, float* /*radius*/) const { return false; }
 };
 
 // A box with faces parallel to the frame's axes, from corner `min` to corner `max` (cm).
 class AxisAlignedBox final : public Primitive {
  public:
   AxisAlignedBox(const Eigen::Vector3f& min, const Eigen::Vector3f& max, float albedo, float emission = 0.0f);
+  AxisAlignedBox(const Eigen::Vector3f& min, const Eigen::Vector3f& max, const Look& look,
+                 const Eigen::Array3f& emission = Eigen::Array3f::Zero());
   bool Intersect(const Eigen::Vector3f& origin, const Eigen::Vector3f& direction, float t_max,
                  PrimitiveHit* hit) const override;
+  bool FootprintCircle(Eigen::Vector2f* center, float* radius) const override;
 
  private:
   Eigen::Vector3f min_, max_;
-  float albedo_, emission_;
+  Look look_;
+  Eigen::Array3f emission_;
 };
 
 // A box standing upright, turned about the vertical: `half_extents` (x along `heading_rad` from
@@ -65,9 +92,10 @@ class AxisAlignedBox final : public Primitive {
 class OrientedBox final : public Primitive {
  public:
   OrientedBox(const Eigen::Vector2f& center_xy, const Eigen::Vector2f& half_extents, float heading_rad, float z0, float z1,
-              float albedo, float emission = 0.0f);
+              const Look& look, const Eigen::Array3f& emission = Eigen::Array3f::Zero());
   bool Intersect(const Eigen::Vector3f& origin, const Eigen::Vector3f& direction, float t_max,
                  PrimitiveHit* hit) const override;
+  bool FootprintCircle(Eigen::Vector2f* center, float* radius) const override;
 
  private:
   Eigen::Vector2f center_, half_;
@@ -82,22 +110,29 @@ class VerticalCylinder final : public Primitive {
                    float emission = 0.0f);
   bool Intersect(const Eigen::Vector3f& origin, const Eigen::Vector3f& direction, float t_max,
                  PrimitiveHit* hit) const override;
+  bool FootprintCircle(Eigen::Vector2f* center, float* radius) const override;
 
  private:
   Eigen::Vector2f axis_;
-  float radius_, z0_, z1_, albedo_, emission_;
+  float radius_, z0_, z1_;
+  Look look_;
+  Eigen::Array3f emission_;
 };
 
 // A sphere, e.g. a marker of known position for tests and calibration scenes.
 class Sphere final : public Primitive {
  public:
   Sphere(const Eigen::Vector3f& center, float radius, float albedo, float emission = 0.0f);
+  Sphere(const Eigen::Vector3f& center, float radius, const Look& look, const Eigen::Array3f& emission);
   bool Intersect(const Eigen::Vector3f& origin, const Eigen::Vector3f& direction, float t_max,
                  PrimitiveHit* hit) const override;
+  bool FootprintCircle(Eigen::Vector2f* center, float* radius) const override;
 
  private:
   Eigen::Vector3f center_;
-  float radius_, albedo_, emission_;
+  float radius_;
+  Look look_;
+  Eigen::Array3f emission_;
 };
 
 // A point light in the room frame (cm). It gives irradiance intensity * cos(incidence) / d^2 with
@@ -136,12 +171,23 @@ struct RenderOptions {
   std::vector<PointLight> lights;
   // Intensity of the default lights, >= 0.
   double default_light_intensity = 2.0;
-  // Pixel value (1 = full well) per unit radiance, > 0.
+  // Pixel value (1 = full well) per unit radiance, > 0, when auto_exposure is off.
   double exposure = 0.9;
+  // Auto-exposure, per camera and capture, as a camera's metering does: the exposure that brings
+  // the mean luminance over the mirror to metering_target, within [exposure_min, exposure_max]
+  // and in steps of 1/6 stop. Bright windows and lamps pull it down; the rest goes darker.
+  bool auto_exposure = true;
+  double metering_target = 0.3;   // linear, in (0, 1)
+  double exposure_min = 0.05, exposure_max = 20.0;  // 0 < min <= max
+  // Glare: light above full well spreads into a halo (the lens' veiling glare and the sensor's
+  // blooming): glare times the excess, blurred by glare_radius_px, is added around it. [0, 1], px.
+  double glare = 0.05;
+  double glare_radius_px = 6.0;   // (0, 50]
   // The camera's gamma: 8-bit value = 255 * x^(1 / gamma) of the linear value x in [0, 1]; > 0.
   double gamma = 2.2;
-  // Sensor noise: shot noise of the collected electrons (Gaussian with variance = mean, the
-  // Poisson limit) and Gaussian read noise, then clipping at 0 and the full well.
+  // Sensor noise per colour channel (so it is colour noise): shot noise of the collected electrons
+  // (Gaussian with variance = mean, the Poisson limit) and Gaussian read noise, then clipping at 0
+  // and the full well.
   bool noise = true;
   double full_well_e = 10000.0;     // electrons at pixel value 1, > 0
   double read_noise_e = 10.0;       // sigma of the read noise, electrons, >= 0
@@ -176,8 +222,9 @@ std::vector<std::unique_ptr<Primitive>> RoomSolids(const Room& room);
 // every wall. Intensity options.default_light_intensity. Precondition: room has >= 3 corners.
 std::vector<PointLight> DefaultLights(const Room& room, const RenderOptions& options);
 
-// The two images of one capture: 8-bit grey (CV_8UC1; the materials' linear RGB albedos enter
-// as Rec. 709 luminance), each of its mirror's image size.
+// The two images of one capture: 8-bit colour as the cameras deliver it (CV_8UC3, OpenCV's BGR
+// order; the materials' linear RGB albedos through each camera's channel gains), each of its
+// mirror's image size.
 struct RenderedPair {
   cv::Mat lower;
   cv::Mat upper;
@@ -206,8 +253,8 @@ class Renderer {
   RenderedPair Render(const Room& room, const geometry::Pose2& room_from_vcs, std::uint64_t noise_seed,
                       std::span<const Primitive* const> objects = {}) const;
 
-  // The linear images on the sensor before noise, clipping and gamma (exposure and blur applied),
-  // CV_32FC1: for tests and for exposure control.
+  // The linear images on the sensor before noise, clipping and gamma (vignetting, channel gains,
+  // exposure, blur and glare applied), CV_32FC3 in RGB order: for tests and exposure control.
   std::array<cv::Mat, 2> RenderLinear(const Room& room, const geometry::Pose2& room_from_vcs,
                                       std::span<const Primitive* const> objects = {}) const;
 

@@ -12,6 +12,7 @@
 
 #include "omnihouse/testing/shared_rooms.h"
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "omnihouse/camera/mirror.h"
 #include "omnihouse/geometry/frames.h"
@@ -47,7 +48,20 @@ geometry::Pose2 PoseWithMastAt(const camera::Rig& rig, const Vector2d& mast, dou
   return geometry::GcsFromVehicle(v.x(), v.y(), heading_rad);
 }
 
-// Bilinear sample of an 8-bit image, linearized by the camera's gamma.
+// The grey of a rendered 8-bit BGR image (in the grey scenes here every channel is the same).
+cv::Mat Grey(const cv::Mat& bgr) {
+  cv::Mat grey;
+  cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
+  return grey;
+}
+// The Rec. 709 luminance of a linear RGB image (CV_32FC3 -> CV_32FC1).
+cv::Mat LinearLuminance(const cv::Mat& rgb) {
+  cv::Mat out;
+  cv::transform(rgb, out, cv::Matx13f(0.2126f, 0.7152f, 0.0722f));
+  return out;
+}
+
+// Bilinear sample of an 8-bit grey image, linearized by the camera's gamma.
 double LinearAt(const cv::Mat& image, const Vector2d& p, double gamma) {
   const int x0 = static_cast<int>(std::floor(p.x())), y0 = static_cast<int>(std::floor(p.y()));
   const double fx = p.x() - x0, fy = p.y() - y0;
@@ -63,13 +77,13 @@ TEST(Renderer, MarkersAppearWhereTheExactModelProjectsThem) {
   options.samples_per_pixel = 9;
   options.noise = false;
   options.gamma = 1.0;
+  options.auto_exposure = false;
   options.exposure = 1.0;
   options.robot.visible = false;
   const Renderer renderer(IdealHardware(), options);
   Room room = RectangleRoom(1200, 1200);
-  for (Eigen::Vector3d* m : {&room.materials.floor, &room.materials.wall, &room.materials.ceiling,
-                             &room.materials.mopboard})
-    *m = Vector3d::Zero();
+  for (Material* m : {&room.materials.floor, &room.materials.wall, &room.materials.ceiling, &room.materials.mopboard})
+    m->albedo = Vector3d::Zero();
   const Vector2d mast(600, 600);
   const geometry::Pose2 pose = PoseWithMastAt(rig, mast, 30 * kDeg);
   const geometry::Pose2 room_from_local = geometry::GcsFromCcsLocalTransform(pose, rig.options().l_bias_cm);
@@ -103,7 +117,7 @@ TEST(Renderer, MarkersAppearWhereTheExactModelProjectsThem) {
     const RenderedPair pair = renderer.Render(room, pose, 1, objects);
     for (const CameraId id : {CameraId::kLower, CameraId::kUpper}) {
       const camera::HyperboloidalMirror mirror(IdealHardware().camera(id).TrueMirror());
-      const cv::Mat& image = pair.image(id);
+      const cv::Mat image = Grey(pair.image(id));
       for (const Vector3d& p_local : centres_local) {
         const Vector3d p_ccs = rig.CcsFromLocal(id, p_local);
         const double rho = std::atan2(p_ccs.z(), p_ccs.head<2>().norm());
@@ -171,8 +185,8 @@ TEST(Renderer, OffMirrorIsBlackAndTheCentreShowsTheRobot) {
   const RenderedPair b = without_robot.Render(room, StartPose(room));
   for (const CameraId id : {CameraId::kLower, CameraId::kUpper}) {
     const camera::HyperboloidalMirror mirror(IdealHardware().camera(id).TrueMirror());
-    const cv::Mat& image = a.image(id);
-    ASSERT_EQ(image.type(), CV_8UC1);
+    ASSERT_EQ(a.image(id).type(), CV_8UC3);
+    const cv::Mat image = Grey(a.image(id)), image_without = Grey(b.image(id));
     ASSERT_EQ(image.cols, 640);
     ASSERT_EQ(image.rows, 480);
     int outside = 0, centre = 0;
@@ -193,7 +207,7 @@ TEST(Renderer, OffMirrorIsBlackAndTheCentreShowsTheRobot) {
           EXPECT_GT(v, 0) << CameraName(id) << " blind centre " << x << "," << y;
         } else if (id == CameraId::kLower && r > r0 && r < r1) {
           body_with += v;
-          body_without += b.image(id).at<std::uint8_t>(y, x);
+          body_without += image_without.at<std::uint8_t>(y, x);
           ++body_n;
         }
       }
@@ -210,7 +224,7 @@ TEST(Renderer, OffMirrorIsBlackAndTheCentreShowsTheRobot) {
   // The housing (black) replaces what the centre would otherwise see.
   const camera::HyperboloidalMirror lower(IdealHardware().camera(CameraId::kLower).TrueMirror());
   const cv::Point c(static_cast<int>(lower.options().center_px.x()), static_cast<int>(lower.options().center_px.y()));
-  EXPECT_LT(a.lower.at<std::uint8_t>(c), b.lower.at<std::uint8_t>(c) / 2);
+  EXPECT_LT(Grey(a.lower).at<std::uint8_t>(c), Grey(b.lower).at<std::uint8_t>(c) / 2);
 }
 
 // (3) Facing a wall 100 cm from the mast, the lower image's floor/mopboard and mopboard/wall edges
@@ -231,7 +245,7 @@ TEST(Renderer, MopboardEdgesLieAtThePredictedRadii) {
     const double heading = heading_deg * kDeg;
     // The mast 100 cm from wall 2 (y = 300), looking straight at it or obliquely.
     const geometry::Pose2 pose = PoseWithMastAt(rig, {200, 200}, heading);
-    const cv::Mat lower = renderer->Render(room, pose).lower;
+    const cv::Mat lower = Grey(renderer->Render(room, pose).lower);
     const camera::HyperboloidalMirror mirror(IdealHardware().camera(CameraId::kLower).TrueMirror());
     const double mh = rig.focal_height_cm(CameraId::kLower);
     // The room's +y direction in CCS_local, and the wall's distance along it: 100 cm.
@@ -278,6 +292,7 @@ TEST(Renderer, LambertShadingAndHardShadows) {
   RenderOptions options;
   options.noise = false;
   options.ambient = 0.2;
+  options.auto_exposure = false;
   options.exposure = 1.0;
   options.robot.visible = false;
   const Vector3d light(400, 60, 249);
@@ -288,7 +303,7 @@ TEST(Renderer, LambertShadingAndHardShadows) {
   const geometry::Pose2 pose = PoseWithMastAt(rig, mast, 0.0);
   const geometry::Pose2 local_from_room =
       geometry::GcsFromCcsLocalTransform(pose, rig.options().l_bias_cm).Inverse();
-  const std::array<cv::Mat, 2> linear = renderer.RenderLinear(room, pose);
+  const cv::Mat lower_linear = LinearLuminance(renderer.RenderLinear(room, pose)[0]);
   const camera::HyperboloidalMirror mirror(IdealHardware().camera(CameraId::kLower).TrueMirror());
   const double albedo = 0.2126 * 0.8 + 0.7152 * 0.8 + 0.0722 * 0.8;
   struct Case {
@@ -305,7 +320,7 @@ TEST(Renderer, LambertShadingAndHardShadows) {
     const Vector3d v = light - Vector3d(k.floor.x(), k.floor.y(), 0.0);
     const double direct = 3.0 * 1e4 * v.z() / std::pow(v.norm(), 3);
     const double expected = albedo * (options.ambient + (k.lit ? direct : 0.0));
-    const float got = linear[0].at<float>(static_cast<int>(std::lround(pixel->y())), static_cast<int>(std::lround(pixel->x())));
+    const float got = lower_linear.at<float>(static_cast<int>(std::lround(pixel->y())), static_cast<int>(std::lround(pixel->x())));
     EXPECT_NEAR(got, expected, 0.02 * expected) << "floor point " << k.floor.transpose();
   }
 }
@@ -331,8 +346,8 @@ TEST(Renderer, DeterministicPerSeed) {
   const RenderedPair pc = c.Render(room, pose), pn = a.Render(room, pose, 99);
   EXPECT_FALSE(same(pa.lower, pc.lower));
   EXPECT_FALSE(same(pa.upper, pn.upper));
-  // Noise only: the images differ by a few grey levels, not in content.
-  EXPECT_LT(cv::norm(pa.lower, pn.lower, cv::NORM_L1) / cv::countNonZero(a.MirrorMask(CameraId::kLower)), 4.0);
+  // Noise only: each channel's values differ by a few levels, not in content.
+  EXPECT_LT(cv::norm(pa.lower, pn.lower, cv::NORM_L1) / (3.0 * cv::countNonZero(a.MirrorMask(CameraId::kLower))), 4.0);
 }
 
 // (5) Check() names the first violated rule.
@@ -419,6 +434,7 @@ struct Room2Fixture {
     options.noise = false;
     options.jitter = false;
     options.samples_per_pixel = 1;
+    options.auto_exposure = false;  // a feature must not move the rest of the image
     options.default_light_intensity = 0.0;
     options.robot.visible = false;
     pose = PoseWithMastAt(camera::Rig(camera::RigOptions{}), {200, 150}, 0.0);
@@ -443,8 +459,9 @@ struct Room2Fixture {
 struct Difference {
   int changed = 0, outside = 0;
 };
-Difference Compare(const cv::Mat& a, const cv::Mat& b, const cv::Rect& box, int margin) {
+Difference Compare(const cv::Mat& a_bgr, const cv::Mat& b_bgr, const cv::Rect& box, int margin) {
   Difference d;
+  const cv::Mat a = Grey(a_bgr), b = Grey(b_bgr);
   const cv::Rect grown(box.x - margin, box.y - margin, box.width + 2 * margin, box.height + 2 * margin);
   for (int y = 0; y < a.rows; ++y)
     for (int x = 0; x < a.cols; ++x)
@@ -501,7 +518,7 @@ TEST(RendererRoom2, FurnitureShowsWhereItStands) {
   Room with = Room2Fixture::Box();
   Furniture sofa;
   sofa.x_cm = 300, sofa.y_cm = 70, sofa.width_cm = 80, sofa.depth_cm = 50, sofa.height_cm = 45, sofa.heading_rad = 0.3;
-  sofa.albedo = {0.6, 0.2, 0.1};
+  sofa.material = Material(Vector3d(0.6, 0.2, 0.1));
   with.furniture = {sofa};
   ASSERT_FALSE(ValidateRoom(with));
   ExpectChangedWhereExpected("a sofa", f, Room2Fixture::Box(), with,
@@ -547,10 +564,10 @@ TEST(RendererRoom2, ADaylightWindowGlowsOnlyInItsOpening) {
   // Its radiance is three times a white wall's there: with a grey window under ambient light only,
   // the upper camera sees it 3 / albedo times brighter than the window was.
   const Renderer renderer(f.unit, f.options);
-  const auto linear = renderer.RenderLinear(day, f.pose);
+  const cv::Mat upper = LinearLuminance(renderer.RenderLinear(day, f.pose)[1]);
   const auto px = f.Pixel(CameraId::kUpper, {200, 300, 140});
   ASSERT_TRUE(px);
-  const float v = linear[1].at<float>(static_cast<int>(std::lround(px->y())), static_cast<int>(std::lround(px->x())));
+  const float v = upper.at<float>(static_cast<int>(std::lround(px->y())), static_cast<int>(std::lround(px->x())));
   EXPECT_NEAR(v, 3.0 * f.options.ambient * f.options.exposure, 0.02);
 }
 
@@ -561,7 +578,8 @@ TEST(RendererRoom2, AMopboardProudOfTheWallCoversTheFloorInFrontOfIt) {
   deep.mopboard_depth_cm = 2.5;
   ASSERT_FALSE(ValidateRoom(deep));
   const Renderer renderer(f.unit, f.options);
-  const auto a = renderer.RenderLinear(base, f.pose), b = renderer.RenderLinear(deep, f.pose);
+  const std::array<cv::Mat, 1> a{LinearLuminance(renderer.RenderLinear(base, f.pose)[0])};
+  const std::array<cv::Mat, 1> b{LinearLuminance(renderer.RenderLinear(deep, f.pose)[0])};
   // Toward wall 0 (y = 0): the floor 1.2 cm in front of the wall is the mopboard's top now, the
   // floor 5 cm in front is still floor.
   const auto covered = f.Pixel(CameraId::kLower, {260, 1.2, 0}), clear = f.Pixel(CameraId::kLower, {260, 5, 0});
@@ -569,7 +587,7 @@ TEST(RendererRoom2, AMopboardProudOfTheWallCoversTheFloorInFrontOfIt) {
   const auto at = [](const cv::Mat& m, const Vector2d& p) {
     return m.at<float>(static_cast<int>(std::lround(p.y())), static_cast<int>(std::lround(p.x())));
   };
-  const double floor = Luminance(base.materials.floor), mopboard = Luminance(base.materials.mopboard);
+  const double floor = Luminance(base.materials.floor.albedo), mopboard = Luminance(base.materials.mopboard.albedo);
   const double unit = f.options.ambient * f.options.exposure;
   EXPECT_NEAR(at(a[0], *covered), floor * unit, 0.01);
   EXPECT_NEAR(at(b[0], *covered), mopboard * unit, 0.01);
@@ -599,6 +617,279 @@ TEST(RendererRoom2, TheRoomsOwnLampsLightIt) {
   EXPECT_EQ(lights[0].intensity, 3.0);
   options.lights = {PointLight{{50, 50, 200}, 1.0}};  // the options' own still win
   EXPECT_EQ(RoomLights(room, options)[0].position_cm, Vector3d(50, 50, 200));
+}
+
+// ---- Colour, textures, gloss, sun, lamps, the sensor -------------------------------------------
+
+// The linear luminance at a room point's pixel in camera id (nearest pixel).
+double LinearAtPoint(const Room2Fixture& f, const cv::Mat& linear_rgb, CameraId id, const Vector3d& p) {
+  const auto px = f.Pixel(id, p);
+  EXPECT_TRUE(px) << p.transpose();
+  if (!px) return -1.0;
+  const cv::Vec3f v = linear_rgb.at<cv::Vec3f>(static_cast<int>(std::lround(px->y())), static_cast<int>(std::lround(px->x())));
+  return 0.2126 * v[0] + 0.7152 * v[1] + 0.0722 * v[2];
+}
+
+TEST(RendererColour, AColouredFloorComesOutInItsColourInBgrOrder) {
+  const Room2Fixture f;
+  Room room = Room2Fixture::Box();
+  room.materials.floor = Material(Vector3d(0.7, 0.2, 0.1));  // terracotta
+  const RenderedPair pair = Renderer(f.unit, f.options).Render(room, f.pose);
+  ASSERT_EQ(pair.lower.type(), CV_8UC3);
+  const auto px = f.Pixel(CameraId::kLower, {250, 100, 0});
+  ASSERT_TRUE(px);
+  const cv::Vec3b bgr = pair.lower.at<cv::Vec3b>(static_cast<int>(std::lround(px->y())), static_cast<int>(std::lround(px->x())));
+  EXPECT_GT(bgr[2], bgr[1] + 40);  // red above green above blue
+  EXPECT_GT(bgr[1], bgr[0]);
+}
+
+// Tiles: the grout lines lie where the exact mirror projects the floor's lines x = 30 k; planks:
+// the seams between boards where it projects y = 14 k.
+TEST(RendererColour, TilesAndPlanksShowTheirLinesWhereTheMirrorProjectsThem) {
+  Room2Fixture f;
+  f.options.samples_per_pixel = 16;  // a 0.3 cm line covers part of a pixel: average it in
+  f.options.jitter = true;
+  const Renderer renderer(f.unit, f.options);
+  Room tiles = Room2Fixture::Box();
+  tiles.materials.floor.texture = Texture::kTiles;
+  tiles.materials.floor.scale_cm = 30.0;
+  tiles.materials.floor.contrast = 1.0;
+  ASSERT_FALSE(ValidateRoom(tiles));
+  // Near the mast (mast at (200, 150)), where a pixel is smaller than a grout line: the darkest of
+  // the 3 x 3 pixels round a line point's projection against its tile's centre.
+  const auto darkest = [&](const cv::Mat& linear, const Vector3d& p) {
+    const auto px = f.Pixel(CameraId::kLower, p);
+    EXPECT_TRUE(px);
+    if (!px) return 1e9;
+    const cv::Mat lum = LinearLuminance(linear);
+    const int x = static_cast<int>(std::lround(px->x())), y = static_cast<int>(std::lround(px->y()));
+    double lo = 1e9;
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) lo = std::min(lo, static_cast<double>(lum.at<float>(y + dy, x + dx)));
+    return lo;
+  };
+  const cv::Mat lower = renderer.RenderLinear(tiles, f.pose)[0];
+  int darker = 0, n = 0;
+  for (const double along : {125.0, 135.0, 165.0, 175.0}) {
+    // On x = 240 (tile centres at x = 255) and on y = 180 (centres at y = 195).
+    darker += darkest(lower, {240, along, 0}) < 0.9 * LinearAtPoint(f, lower, CameraId::kLower, {255, along, 0});
+    darker += darkest(lower, {along + 90, 180, 0}) < 0.9 * LinearAtPoint(f, lower, CameraId::kLower, {along + 90, 195, 0});
+    n += 2;
+  }
+  std::printf("tiles: %d of %d grout-line points darker than their tile's centre\n", darker, n);
+  EXPECT_EQ(darker, n);
+  Room planks = Room2Fixture::Box();
+  planks.materials.floor.texture = Texture::kPlanks;
+  planks.materials.floor.scale_cm = 14.0;
+  planks.materials.floor.contrast = 0.5;
+  const cv::Mat lower2 = renderer.RenderLinear(planks, f.pose)[0];
+  darker = n = 0;
+  for (const double y : {140.0, 168.0}) {  // seams between boards at y = 14 k
+    for (const double x : {225.0, 235.0, 245.0, 255.0}) {
+      darker += darkest(lower2, {x, y, 0}) < 0.9 * LinearAtPoint(f, lower2, CameraId::kLower, {x, y + 7, 0});
+      ++n;
+    }
+  }
+  std::printf("planks: %d of %d seam points darker than their board's middle\n", darker, n);
+  EXPECT_EQ(darker, n);
+}
+
+// Every texture on the floor changes floor pixels only (the pixels that a floor of another albedo
+// changes), and the same room renders to the same bytes.
+TEST(RendererColour, EachTextureChangesTheSurfaceItIsOnAndNothingElse) {
+  const Room2Fixture f;
+  const Renderer renderer(f.unit, f.options);
+  const Room base = Room2Fixture::Box();
+  Room other = base;
+  other.materials.floor.albedo = Vector3d(0.3, 0.3, 0.3);
+  const RenderedPair a = renderer.Render(base, f.pose), b = renderer.Render(other, f.pose);
+  cv::Mat floor_pixels;
+  cv::absdiff(Grey(a.lower), Grey(b.lower), floor_pixels);
+  floor_pixels = floor_pixels > 2;
+  cv::dilate(floor_pixels, floor_pixels, cv::Mat::ones(3, 3, CV_8U));
+  for (const Texture t : {Texture::kPlanks, Texture::kTiles, Texture::kCarpet, Texture::kPlaster}) {
+    Room textured = base;
+    textured.materials.floor.texture = t;
+    textured.materials.floor.contrast = 0.6;
+    const RenderedPair c = renderer.Render(textured, f.pose);
+    cv::Mat changed;
+    cv::absdiff(Grey(a.lower), Grey(c.lower), changed);
+    changed = changed > 2;
+    const int all = cv::countNonZero(changed);
+    cv::Mat outside = changed & ~floor_pixels;
+    std::printf("%s floor: %d lower pixels changed, %d off the floor\n", std::string(TextureName(t)).c_str(), all,
+                cv::countNonZero(outside));
+    EXPECT_GT(all, 2000) << TextureName(t);
+    EXPECT_EQ(cv::countNonZero(outside), 0) << TextureName(t);
+    EXPECT_EQ(cv::norm(Grey(a.upper), Grey(c.upper), cv::NORM_INF), 0.0) << "the upper camera sees no floor";
+    const RenderedPair again = renderer.Render(textured, f.pose);
+    EXPECT_EQ(cv::norm(c.lower, again.lower, cv::NORM_INF), 0.0);
+  }
+}
+
+// A glossy floor mirrors the dark mopboard in front of the wall's foot: darker where the exact
+// mirror projects the mopboard's mirror image below the floor, and changed on the floor only.
+TEST(RendererColour, AGlossyFloorReflectsTheMopboardWhereTheImageMethodPutsIt) {
+  const Room2Fixture f;
+  const Renderer renderer(f.unit, f.options);
+  const Room base = Room2Fixture::Box();
+  Room glossy = base;
+  glossy.materials.floor.gloss = 0.9;
+  ASSERT_FALSE(ValidateRoom(glossy));
+  const cv::Mat matte = renderer.RenderLinear(base, f.pose)[0], shiny = renderer.RenderLinear(glossy, f.pose)[0];
+  // Wall 0 is y = 0; the mopboard's image (z = -4) and the white wall's image (z = -40) below it.
+  int mopboard_darker = 0, wall_brighter = 0, n = 0;
+  for (const double x : {120.0, 200.0, 280.0}) {
+    const double m0 = LinearAtPoint(f, matte, CameraId::kLower, {x, 0, -4}), m1 = LinearAtPoint(f, shiny, CameraId::kLower, {x, 0, -4});
+    const double w0 = LinearAtPoint(f, matte, CameraId::kLower, {x, 0, -40}), w1 = LinearAtPoint(f, shiny, CameraId::kLower, {x, 0, -40});
+    std::printf("x = %.0f: floor at the mopboard's image %.4f -> %.4f, at the wall's image %.4f -> %.4f\n", x, m0, m1, w0, w1);
+    mopboard_darker += m1 < m0 - 0.005;
+    wall_brighter += w1 > w0;
+    ++n;
+  }
+  EXPECT_EQ(mopboard_darker, n);
+  EXPECT_EQ(wall_brighter, n);
+  ExpectChangedWhereExpected("a glossy floor", f, base, glossy, BoxPoints({{1, 1}, {399, 1}, {399, 299}, {1, 299}}, 0, 0));
+}
+
+// The sun through a daylight window lights the patch of floor the window's outline casts along
+// the sun's direction, and nothing else (no glare here: the rest of the image must not move).
+TEST(RendererColour, TheSunLightsThePatchTheWindowCasts) {
+  Room2Fixture f;
+  f.options.glare = 0.0;
+  const Renderer renderer(f.unit, f.options);
+  Room base = Room2Fixture::Box();
+  base.openings[1].daylight = 3.0;  // wall 2 (y = 300), x 150..250, 100..180 cm up
+  Room sunny = base;
+  const double elevation = 40 * kDeg;
+  sunny.sun = Sun{90 * kDeg, elevation, 20.0};  // from +y, beyond wall 2
+  ASSERT_FALSE(ValidateRoom(sunny));
+  // The window's outline cast onto the floor: y = 300 - z / tan(elevation).
+  std::vector<Vector3d> patch;
+  for (const double x : {150.0, 250.0})
+    for (const double z : {100.0, 180.0}) patch.emplace_back(x, 300 - z / std::tan(elevation), 0);
+  const cv::Mat a = renderer.RenderLinear(base, f.pose)[0], b = renderer.RenderLinear(sunny, f.pose)[0];
+  const double y_mid = 300 - 140 / std::tan(elevation);
+  const double in0 = LinearAtPoint(f, a, CameraId::kLower, {200, y_mid, 0}), in1 = LinearAtPoint(f, b, CameraId::kLower, {200, y_mid, 0});
+  const double out0 = LinearAtPoint(f, a, CameraId::kLower, {200, 60, 0}), out1 = LinearAtPoint(f, b, CameraId::kLower, {200, 60, 0});
+  std::printf("sun patch centre %.3f -> %.3f; floor outside it %.3f -> %.3f\n", in0, in1, out0, out1);
+  EXPECT_GT(in1, 10 * in0);
+  EXPECT_EQ(out1, out0);
+  std::vector<Vector3d> filled;
+  for (int i = 0; i <= 20; ++i)
+    for (int j = 0; j <= 20; ++j)
+      filled.emplace_back(150 + 5.0 * i, 300 - (100 + 4.0 * j) / std::tan(elevation), 0);
+  ExpectChangedWhereExpected("the sun through a window", f, base, sunny, filled);
+}
+
+// A room's lamp is seen as a bulb where the mirror projects it, and saturates; its glare lifts the
+// pixels around it, not the far ones.
+TEST(RendererColour, ALampIsSeenWhereItHangsAndGlaresAroundIt) {
+  Room2Fixture f;
+  f.options.glare = 0.0;
+  Room room = Room2Fixture::Box();
+  room.lights = {RoomLight{{330, 150, 180}, 0.5}};  // dim enough to leave the walls round it unsaturated
+  const Renderer no_glare(f.unit, f.options);
+  f.options.glare = 0.2;
+  const Renderer glare(f.unit, f.options);
+  const auto px = f.Pixel(CameraId::kUpper, {330, 150, 180});
+  ASSERT_TRUE(px);
+  const cv::Mat a = Grey(no_glare.Render(room, f.pose).upper), b = Grey(glare.Render(room, f.pose).upper);
+  const cv::Point c(static_cast<int>(std::lround(px->x())), static_cast<int>(std::lround(px->y())));
+  EXPECT_EQ(a.at<std::uint8_t>(c), 255) << "the bulb saturates";
+  // 6 to 10 px from the bulb's centre: brighter with glare; 150 px away: the same.
+  int lifted = 0, ring = 0;
+  for (int dy = -10; dy <= 10; ++dy)
+    for (int dx = -10; dx <= 10; ++dx) {
+      const double r = std::hypot(dx, dy);
+      if (r < 7 || r > 10) continue;
+      ++ring;
+      lifted += b.at<std::uint8_t>(c.y + dy, c.x + dx) > a.at<std::uint8_t>(c.y + dy, c.x + dx);
+    }
+  std::printf("glare: %d of %d pixels 7..10 px from the bulb brighter\n", lifted, ring);
+  EXPECT_GT(lifted, ring / 2);
+  const cv::Point far(c.x > 320 ? c.x - 150 : c.x + 150, c.y);
+  EXPECT_EQ(a.at<std::uint8_t>(far), b.at<std::uint8_t>(far));
+}
+
+// Auto-exposure meters the image: a room of half the albedo gets twice the exposure (six 1/6
+// stops) and so the same linear image; a bright daylight window pulls the exposure down.
+TEST(RendererColour, AutoExposureMetersTheScene) {
+  Room2Fixture f;
+  f.options.auto_exposure = true;
+  f.options.default_light_intensity = 2.0;
+  const Renderer renderer(f.unit, f.options);
+  const Room base = Room2Fixture::Box();
+  Room dark = base;
+  for (Material* m : {&dark.materials.floor, &dark.materials.wall, &dark.materials.ceiling, &dark.materials.mopboard,
+                      &dark.materials.door, &dark.materials.window})
+    m->albedo *= 0.5;
+  const auto a = renderer.RenderLinear(base, f.pose), b = renderer.RenderLinear(dark, f.pose);
+  for (int c = 0; c < 2; ++c) {
+    const double diff = cv::norm(a[c], b[c], cv::NORM_INF), scale = cv::norm(a[c], cv::NORM_INF);
+    std::printf("camera %d: half the albedo, max linear difference %.2g of %.3f\n", c, diff, scale);
+    EXPECT_LT(diff, 1e-4 * scale);
+  }
+  Room day = base;
+  day.openings[1].daylight = 30.0;
+  const auto d = renderer.RenderLinear(day, f.pose);
+  const double wall_before = LinearAtPoint(f, a[1], CameraId::kUpper, {200, 0, 140});
+  const double wall_after = LinearAtPoint(f, d[1], CameraId::kUpper, {200, 0, 140});
+  std::printf("the wall opposite a bright window: %.3f -> %.3f\n", wall_before, wall_after);
+  EXPECT_LT(wall_after, 0.9 * wall_before);
+}
+
+// The unit's lens and sensor: vignetting darkens towards the rim as 1 - v (r / r_rim)^2, and each
+// channel's gain scales that channel.
+TEST(RendererColour, VignettingAndChannelGainsAreTheUnitsOwn) {
+  const Room2Fixture f;
+  Hardware imperfect = f.unit;
+  imperfect.lower.vignetting = 0.4;
+  imperfect.lower.channel_gain = Vector3d(1.05, 1.0, 0.95);
+  const Room room = Room2Fixture::Box();
+  const cv::Mat a = Renderer(f.unit, f.options).RenderLinear(room, f.pose)[0];
+  const cv::Mat b = Renderer(imperfect, f.options).RenderLinear(room, f.pose)[0];
+  const camera::HyperboloidalMirror mirror(f.unit.lower.TrueMirror());
+  int checked = 0;
+  for (const double r_frac : {0.4, 0.6, 0.8, 0.95}) {
+    const Vector2d p = mirror.options().center_px + r_frac * mirror.rim_radius_px() * Vector2d(0.6, 0.8);
+    const int x = static_cast<int>(std::lround(p.x())), y = static_cast<int>(std::lround(p.y()));
+    const double r = (Vector2d(x, y) - mirror.options().center_px).norm() / mirror.rim_radius_px();
+    const cv::Vec3f va = a.at<cv::Vec3f>(y, x), vb = b.at<cv::Vec3f>(y, x);
+    if (!(va[1] > 0)) continue;
+    const double fall = 1 - 0.4 * r * r;
+    EXPECT_NEAR(vb[0] / va[0], 1.05 * fall, 1e-4);
+    EXPECT_NEAR(vb[1] / va[1], fall, 1e-4);
+    EXPECT_NEAR(vb[2] / va[2], 0.95 * fall, 1e-4);
+    ++checked;
+  }
+  EXPECT_EQ(checked, 4);
+}
+
+// Everything at once renders to the same bytes for the same seed, whatever the thread count.
+TEST(RendererColour, AFurnishedTexturedSunnyRoomIsDeterministic) {
+  Room room = Room2Fixture::Box();
+  room.materials.floor = Material(Vector3d(0.45, 0.3, 0.18));
+  room.materials.floor.texture = Texture::kPlanks;
+  room.materials.floor.gloss = 0.4;
+  room.materials.wall.texture = Texture::kPlaster;
+  room.openings[1].daylight = 3.0;
+  room.sun = Sun{90 * kDeg, 35 * kDeg, 15.0};
+  room.lights = {RoomLight{{100, 100, 230}, 2.0}};
+  Furniture table;
+  table.x_cm = 300, table.y_cm = 220, table.width_cm = 80, table.depth_cm = 60, table.height_cm = 75;
+  table.legs = Furniture::Legs{70.0, 5.0};
+  room.furniture = {table};
+  ASSERT_FALSE(ValidateRoom(room));
+  RenderOptions options;
+  options.threads = 2;
+  const Renderer two(DefaultHardware(), options);
+  options.threads = 1;
+  const Renderer one(DefaultHardware(), options);
+  const geometry::Pose2 pose = StartPose(room);
+  const RenderedPair a = two.Render(room, pose, 5), b = one.Render(room, pose, 5);
+  EXPECT_EQ(cv::norm(a.lower, b.lower, cv::NORM_INF), 0.0);
+  EXPECT_EQ(cv::norm(a.upper, b.upper, cv::NORM_INF), 0.0);
 }
 
 }  // namespace

@@ -70,7 +70,7 @@ std::optional<RoomProblem> CheckFinite(const Room& room) {
   for (const auto& [name, c] : {std::pair{"materials.floor", &m.floor}, std::pair{"materials.wall", &m.wall},
                                 std::pair{"materials.ceiling", &m.ceiling}, std::pair{"materials.mopboard", &m.mopboard},
                                 std::pair{"materials.door", &m.door}, std::pair{"materials.window", &m.window}}) {
-    if (!c->allFinite()) return Problem(name, "expected a finite linear RGB albedo, got " + Rgb(*c));
+    if (!c->albedo.allFinite()) return Problem(name, "expected a finite linear RGB albedo, got " + Rgb(c->albedo));
   }
   for (int k = 0; k < static_cast<int>(room.openings.size()); ++k) {
     const Opening& o = room.openings[k];
@@ -134,6 +134,17 @@ std::optional<RoomProblem> CheckPolygon(const Room& room) {
   return std::nullopt;
 }
 
+std::optional<RoomProblem> CheckMaterial(const std::string& name, const Material& m) {
+  if (!(m.albedo.allFinite() && m.albedo.minCoeff() >= 0.0 && m.albedo.maxCoeff() <= 1.0))
+    return Problem(name, "expected a linear RGB albedo with each channel in [0, 1], got " + Rgb(m.albedo));
+  if (!(m.scale_cm == 0.0 || (m.scale_cm >= 0.1 && m.scale_cm <= 1000.0)))
+    return Problem(name + ".scale", "expected a texture scale in [0.1, 1000] cm, got " + Num(m.scale_cm));
+  if (!(m.contrast >= 0.0 && m.contrast <= 1.0))
+    return Problem(name + ".contrast", "expected a contrast in [0, 1], got " + Num(m.contrast));
+  if (!(m.gloss >= 0.0 && m.gloss <= 1.0)) return Problem(name + ".gloss", "expected a gloss in [0, 1], got " + Num(m.gloss));
+  return std::nullopt;
+}
+
 std::optional<RoomProblem> CheckHeightsAndMaterials(const Room& room) {
   if (!(room.ceiling_height_cm > 0.0)) {
     return Problem("ceiling_height", "expected a positive height in cm, got " + Num(room.ceiling_height_cm));
@@ -149,9 +160,7 @@ std::optional<RoomProblem> CheckHeightsAndMaterials(const Room& room) {
   for (const auto& [name, c] : {std::pair{"materials.floor", &m.floor}, std::pair{"materials.wall", &m.wall},
                                 std::pair{"materials.ceiling", &m.ceiling}, std::pair{"materials.mopboard", &m.mopboard},
                                 std::pair{"materials.door", &m.door}, std::pair{"materials.window", &m.window}}) {
-    if (!(c->minCoeff() >= 0.0 && c->maxCoeff() <= 1.0)) {
-      return Problem(name, "expected a linear RGB albedo with each channel in [0, 1], got " + Rgb(*c));
-    }
+    if (auto p = CheckMaterial(name, *c)) return p;
   }
   return std::nullopt;
 }
@@ -241,8 +250,16 @@ std::optional<RoomProblem> CheckStart(const Room& room, const Footprint& footpri
 std::optional<RoomProblem> CheckRoom2(const Room& room, const Footprint& footprint) {
   if (!(room.mopboard_depth_cm >= 0.0 && room.mopboard_depth_cm <= 5.0))
     return Problem("mopboard.depth", "expected a depth in [0, 5] cm, got " + Num(room.mopboard_depth_cm));
-  if (!(room.materials.frame.minCoeff() >= 0.0 && room.materials.frame.maxCoeff() <= 1.0))
-    return Problem("materials.frame", "expected a linear RGB albedo with each channel in [0, 1], got " + Rgb(room.materials.frame));
+  if (auto p = CheckMaterial("materials.frame", room.materials.frame)) return p;
+  if (room.sun) {
+    const Sun& sun = *room.sun;
+    if (!std::isfinite(sun.azimuth_rad)) return Problem("sun.azimuth_deg", "expected a finite angle");
+    if (!(sun.elevation_rad > 0.0 && sun.elevation_rad < 0.5 * std::numbers::pi))
+      return Problem("sun.elevation_deg", "expected an elevation in (0, 90) degrees, got " +
+                                              Num(sun.elevation_rad * 180.0 / std::numbers::pi));
+    if (!(sun.intensity >= 0.0 && sun.intensity <= 10000.0))
+      return Problem("sun.intensity", "expected an intensity in [0, 10000], got " + Num(sun.intensity));
+  }
   for (int k = 0; k < static_cast<int>(room.openings.size()); ++k) {
     const Opening& o = room.openings[k];
     const std::string path = Index("openings", k);
@@ -288,8 +305,7 @@ std::optional<RoomProblem> CheckRoom2(const Room& room, const Footprint& footpri
       return Problem(path + ".width", "expected a width and depth in (0, 2000] cm");
     if (!(f.height_cm > 0.0 && f.height_cm <= room.ceiling_height_cm))
       return Problem(path + ".height", "expected a height above 0 and at most the ceiling's, got " + Num(f.height_cm));
-    if (!(f.albedo.allFinite() && f.albedo.minCoeff() >= 0.0 && f.albedo.maxCoeff() <= 1.0))
-      return Problem(path + ".material", "expected a linear RGB albedo with each channel in [0, 1], got " + Rgb(f.albedo));
+    if (auto p = CheckMaterial(path + ".material", f.material)) return p;
     if (f.legs) {
       if (!(f.legs->clearance_cm > 0.0 && f.legs->clearance_cm < f.height_cm))
         return Problem(path + ".legs.clearance", "expected a clearance in (0, height), got " + Num(f.legs->clearance_cm));
@@ -331,6 +347,24 @@ std::vector<std::vector<Eigen::Vector2d>> FurnitureObstacles(const Furniture& f,
   return legs;
 }
 
+std::vector<Eigen::Vector2d> OpenLeafCorners(const Room& room, const Opening& o) {
+  if (o.type != Opening::Type::kDoor || !(o.open_deg > 0.0) || o.wall < 0 || o.wall >= room.wall_count()) return {};
+  const Eigen::Vector2d a = room.WallStart(o.wall), dir = (room.WallEnd(o.wall) - a).normalized(), inward(-dir.y(), dir.x());
+  const double swing = o.open_deg * std::numbers::pi / 180.0;
+  const Eigen::Vector2d leaf = std::cos(swing) * dir + std::sin(swing) * inward, across(-leaf.y(), leaf.x());
+  const Eigen::Vector2d center = a + o.offset_cm * dir + 0.5 * o.width_cm * leaf + 0.5 * kDoorLeafThicknessCm * across;
+  return OrientedRectangleCorners(center, o.width_cm, kDoorLeafThicknessCm, std::atan2(leaf.y(), leaf.x()));
+}
+
+std::vector<std::vector<Eigen::Vector2d>> RoomObstacles(const Room& room, double robot_height_cm) {
+  std::vector<std::vector<Eigen::Vector2d>> out;
+  for (const Furniture& f : room.furniture)
+    for (auto& obstacle : FurnitureObstacles(f, robot_height_cm)) out.push_back(std::move(obstacle));
+  for (const Opening& o : room.openings)
+    if (auto leaf = OpenLeafCorners(room, o); !leaf.empty()) out.push_back(std::move(leaf));
+  return out;
+}
+
 std::optional<RoomProblem> ValidateRoom(const Room& room, const Footprint& footprint) {
   if (!(footprint.length_cm > 0.0 && footprint.width_cm > 0.0 && std::isfinite(footprint.length_cm) &&
         std::isfinite(footprint.width_cm))) {
@@ -344,6 +378,34 @@ std::optional<RoomProblem> ValidateRoom(const Room& room, const Footprint& footp
   if (auto p = CheckStart(room, footprint)) return p;
   if (auto p = CheckRoom2(room, footprint)) return p;
   return std::nullopt;
+}
+
+std::string_view TextureName(Texture texture) {
+  switch (texture) {
+    case Texture::kPlain: return "plain";
+    case Texture::kPlanks: return "planks";
+    case Texture::kTiles: return "tiles";
+    case Texture::kCarpet: return "carpet";
+    case Texture::kPlaster: return "plaster";
+  }
+  return "plain";
+}
+
+std::optional<Texture> TextureFromName(std::string_view name) {
+  for (const Texture t : {Texture::kPlain, Texture::kPlanks, Texture::kTiles, Texture::kCarpet, Texture::kPlaster})
+    if (TextureName(t) == name) return t;
+  return std::nullopt;
+}
+
+double DefaultTextureScaleCm(Texture texture) {
+  switch (texture) {
+    case Texture::kPlanks: return 14.0;
+    case Texture::kTiles: return 30.0;
+    case Texture::kCarpet: return 0.6;
+    case Texture::kPlaster: return 6.0;
+    case Texture::kPlain: break;
+  }
+  return 1.0;
 }
 
 }  // namespace omnihouse::sim

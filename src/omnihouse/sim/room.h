@@ -3,6 +3,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Core>
@@ -39,6 +40,46 @@ struct RoomLight {
   double intensity = 2.0;
 };
 
+// A procedural texture (room/2) that varies a material's albedo across its surface (DESIGN.md,
+// room.json; docs/formats.md says how each looks).
+enum class Texture { kPlain, kPlanks, kTiles, kCarpet, kPlaster };
+// "plain", "planks", "tiles", "carpet", "plaster" and back; nullopt for any other name.
+std::string_view TextureName(Texture texture);
+std::optional<Texture> TextureFromName(std::string_view name);
+// The feature size a texture has when the room gives none, cm: a plank's width (its length is 8
+// widths), a tile's side, a carpet's tuft, plaster's undulation.
+double DefaultTextureScaleCm(Texture texture);
+
+// What a surface is made of: its mean linear RGB albedo, a texture and a gloss. An albedo alone
+// converts implicitly (room/1: a plain, matte surface).
+struct Material {
+  Eigen::Vector3d albedo{0.5, 0.5, 0.5};  // each channel in [0, 1]
+  Texture texture = Texture::kPlain;
+  double scale_cm = 0.0;  // the texture's feature size, > 0; 0: DefaultTextureScaleCm
+  double contrast = 0.3;  // how far the texture moves the albedo from its mean, [0, 1]
+  // [0, 1]: the share of a polished surface's Fresnel reflection it has (0 matte; 1 polished tile
+  // or lacquered wood), its sharpness likewise (the reflection's blur shrinks as gloss grows). The
+  // renderer draws reflections in the floor; on other surfaces gloss is accepted and drawn matte.
+  double gloss = 0.0;
+
+  Material() = default;
+  Material(const Eigen::Vector3d& rgb) : albedo(rgb) {}  // NOLINT(google-explicit-constructor): room/1's albedos
+  Material(double r, double g, double b) : albedo(r, g, b) {}
+  double ScaleCm() const { return scale_cm > 0.0 ? scale_cm : DefaultTextureScaleCm(texture); }
+  bool IsPlainMatte() const { return texture == Texture::kPlain && gloss == 0.0; }
+  bool operator==(const Material&) const = default;
+};
+
+// The sun (room/2): a distant light from azimuth (counter-clockwise from the room's +x) and
+// elevation above the horizon, shining in through every window with daylight. `intensity` is the
+// irradiance on a surface facing it, in the unit of sim::PointLight's (a lamp's at 1 m).
+struct Sun {
+  double azimuth_rad = 0.0;
+  double elevation_rad = 0.5;  // (0, pi / 2)
+  double intensity = 20.0;     // >= 0
+  bool operator==(const Sun&) const = default;
+};
+
 // A piece of furniture (room/2): a box standing on the floor, or raised on four legs at its corners.
 struct Furniture {
   double x_cm = 0.0, y_cm = 0.0;    // its centre on the floor, room frame
@@ -46,7 +87,7 @@ struct Furniture {
   double depth_cm = 0.0;            // across it, > 0
   double height_cm = 0.0;           // its top above the floor, > 0
   double heading_rad = 0.0;         // direction of its width, counter-clockwise from +x
-  Eigen::Vector3d albedo{0.45, 0.35, 0.25};
+  Material material{Eigen::Vector3d(0.45, 0.35, 0.25)};
   struct Legs {
     double clearance_cm = 0.0;      // the box's underside above the floor, in (0, height)
     double size_cm = 0.0;           // each leg's square section, > 0, at most half the width and depth
@@ -54,15 +95,15 @@ struct Furniture {
   std::optional<Legs> legs;
 };
 
-// Linear RGB albedo in [0, 1] of each surface; the defaults are DESIGN.md's.
+// The material of each surface; the defaults (plain, matte) are DESIGN.md's albedos.
 struct Materials {
-  Eigen::Vector3d floor{0.8, 0.8, 0.8};
-  Eigen::Vector3d wall{0.85, 0.85, 0.85};
-  Eigen::Vector3d ceiling{0.9, 0.9, 0.9};
-  Eigen::Vector3d mopboard{0.12, 0.12, 0.12};
-  Eigen::Vector3d door{0.2, 0.2, 0.2};
-  Eigen::Vector3d window{0.08, 0.08, 0.08};
-  Eigen::Vector3d frame{0.85, 0.85, 0.82};
+  Material floor{Eigen::Vector3d(0.8, 0.8, 0.8)};
+  Material wall{Eigen::Vector3d(0.85, 0.85, 0.85)};
+  Material ceiling{Eigen::Vector3d(0.9, 0.9, 0.9)};
+  Material mopboard{Eigen::Vector3d(0.12, 0.12, 0.12)};
+  Material door{Eigen::Vector3d(0.2, 0.2, 0.2)};
+  Material window{Eigen::Vector3d(0.08, 0.08, 0.08)};
+  Material frame{Eigen::Vector3d(0.85, 0.85, 0.82)};
 };
 
 // The robot's start pose in the room's frame: position of the vehicle origin V and the forward
@@ -87,6 +128,7 @@ struct Room {
   std::vector<Opening> openings;
   std::vector<RoomLight> lights;    // room/2; empty: the renderer's default ceiling lights
   std::vector<Furniture> furniture; // room/2
+  std::optional<Sun> sun;           // room/2; through the windows with daylight
   StartPose start;
 
   int wall_count() const { return static_cast<int>(corners.size()); }
@@ -107,6 +149,14 @@ struct Footprint {
 // (counter-clockwise), or, raised on legs high enough for the robot with its mast to pass under
 // (clearance >= robot_height_cm), each leg's.
 std::vector<std::vector<Eigen::Vector2d>> FurnitureObstacles(const Furniture& f, double robot_height_cm);
+// An open door's leaf on the floor plan, room frame: the 4 cm thick slab hinged at the door's near
+// edge, swung open_deg into the room, counter-clockwise corners (as the renderer draws it); empty
+// for a closed door, a window or an opening on no wall.
+inline constexpr double kDoorLeafThicknessCm = 4.0;
+std::vector<Eigen::Vector2d> OpenLeafCorners(const Room& room, const Opening& opening);
+// What stops the robot on the floor besides the walls: each piece of furniture's obstacles and
+// each open door's leaf.
+std::vector<std::vector<Eigen::Vector2d>> RoomObstacles(const Room& room, double robot_height_cm);
 // The rectangle of `width` along `heading_rad` and `depth` across it centred on `center`, counter-clockwise.
 std::vector<Eigen::Vector2d> OrientedRectangleCorners(const Eigen::Vector2d& center, double width_cm, double depth_cm,
                                                       double heading_rad);

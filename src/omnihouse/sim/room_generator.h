@@ -59,6 +59,51 @@ struct RoomGeneratorOptions {
   double start_clearance_cm = 10;
   Footprint footprint;
 
+  // Short walls (issue 12 §4, docs/simulator.md "Short walls"), all off by default. Each count
+  // 0..8; every one asked for is made, or the whole room is drawn again. They are cut into the
+  // polygon after the start pose is chosen and before the ceiling and the openings are drawn (so
+  // doors and windows may sit on their walls), pillars after the openings. With none asked for,
+  // the generator draws exactly what it drew before they existed.
+  // A chimney breast: a rectangular protrusion into the room from a wall (4 walls more), its
+  // depth in [feature_depth_min_cm, feature_depth_max_cm], its face breast_width_*.
+  int chimney_breasts = 0;
+  // A niche: a rectangular recess into a wall (4 walls more), as deep, niche_width_* wide.
+  int niches = 0;
+  // A jog: a step of feature_depth_* in a wall, in or out (2 walls more; the next or the
+  // previous wall grows or shrinks by the step).
+  int jogs = 0;
+  // Pillars: free-standing columns, square boxes (room/2 furniture) of the wall's material from the
+  // floor to the ceiling, pillar_size_* on a side, at least pillar_clearance_cm from every wall,
+  // every other pillar, the start footprint and the square each door's leaf sweeps.
+  int pillars = 0;
+  // A corridor: an arm out of a wall, corridor_width_* wide and corridor_length_* long (4 walls more).
+  bool corridor = false;
+  double feature_depth_min_cm = 20;  // >= feature_min_wall_cm, <= max
+  double feature_depth_max_cm = 60;
+  double breast_width_min_cm = 80;   // >= feature_min_wall_cm, <= max
+  double breast_width_max_cm = 160;
+  double niche_width_min_cm = 40;    // >= feature_min_wall_cm, <= max
+  double niche_width_max_cm = 120;
+  double corridor_width_min_cm = 80;  // >= feature_min_wall_cm, <= max
+  double corridor_width_max_cm = 120;
+  double corridor_length_min_cm = 200;  // >= feature_min_wall_cm, <= max
+  double corridor_length_max_cm = 400;
+  double pillar_size_min_cm = 30;    // > 0, <= max
+  double pillar_size_max_cm = 50;
+  double pillar_clearance_cm = 60;   // > 0
+  // The walls a feature makes or changes ("feature walls": its own, the two parts of the wall it
+  // splits, a jog's changed neighbour) are at least feature_min_wall_cm long (>= 1) and at
+  // most max_wall_cm. min_clearance_cm is relaxed to feature_clearance_cm (in (0,
+  // feature_min_wall_cm]) between a feature wall and the walls that come from the same wall of
+  // the room before the features or from its two neighbours; every other pair keeps
+  // min_clearance_cm, so a feature never pinches the rest of the room. The start pose keeps its
+  // wall 0 (straight for start_from_corner_cm + half the footprint + 50 cm before corner 1) and
+  // start_clearance_cm from every wall; the bounding box stays within max_wall_cm.
+  double feature_min_wall_cm = 20;
+  double feature_clearance_cm = 20;
+  // Draws per feature (and per pillar) before the room is drawn again, >= 1.
+  int feature_attempts = 60;
+
   // Whole rooms drawn before giving up, >= 1; each notch gets notch_attempts draws, >= 1.
   int max_attempts = 200;
   int notch_attempts = 40;
@@ -75,8 +120,12 @@ struct RoomGeneratorOptions {
 // random wall long enough for the start pose is wall 0; then the ceiling, doors and windows
 // (placed on random walls long enough, best effort: an opening that does not fit after a few
 // draws is left out) and the start pose. The room is named "generated-<seed>-<walls>" and
-// passes ValidateRoom(room, options.footprint). Fails (with the reason) when options.Check()
-// does, or when no room was found in max_attempts draws (e.g. too many walls for the lengths).
+// passes ValidateRoom(room, options.footprint). Short-wall features follow the start pose (the
+// corridor first, then chimney breasts, niches and jogs; pillars after the openings); the name
+// then ends in what was asked for ("-breasts2-niches1-jogs1-pillars1-corridor") and the wall
+// count is `walls` plus 4 per breast, niche and corridor and 2 per jog. Fails (with the reason)
+// when options.Check() does, or when no room was found in max_attempts draws (e.g. too many
+// walls for the lengths, or features that find no place).
 Result<Room> GenerateRoom(unsigned seed, const RoomGeneratorOptions& options = {});
 
 // The generator's options for rooms the survey can drive round with `walls` walls (docs/

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "omnihouse/sim/room_generator.h"
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -10,6 +11,8 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+
+#include "omnihouse/geometry/polygon.h"
 
 namespace omnihouse::sim {
 namespace {
@@ -189,6 +192,148 @@ TEST(RoomGenerator, ImpossibleRequestFailsWithAReason) {
   EXPECT_NE(room.error().find("no valid room with 24 walls found in 20 attempts"), std::string::npos) << room.error();
 }
 
+// ---- Short walls ----------------------------------------------------------------------------
+
+// What every room with features keeps of the generator's promises: valid, the start beside wall 0
+// (45 cm from it, V 75 cm before corner 1), the walls the features add, no wall shorter than 20 cm.
+void ExpectFeatureRoomAsPromised(const Room& room, unsigned seed, const RoomGeneratorOptions& o, int added_walls) {
+  SCOPED_TRACE("seed " + std::to_string(seed) + ", " + std::to_string(o.walls) + " walls");
+  const auto problem = ValidateRoom(room, o.footprint);
+  ASSERT_FALSE(problem) << problem->field << ": " << problem->message;
+  EXPECT_EQ(room.wall_count(), o.walls + added_walls);
+  EXPECT_EQ(room.name.rfind("generated-" + std::to_string(seed) + "-" + std::to_string(o.walls) + "-", 0), 0u) << room.name;
+  for (int k = 0; k < room.wall_count(); ++k) EXPECT_GE(room.WallLength(k), o.feature_min_wall_cm) << "wall " << k;
+  const Eigen::Vector2d d0 = (room.WallEnd(0) - room.WallStart(0)).normalized();
+  const Eigen::Vector2d forward(std::cos(room.start.heading_rad), std::sin(room.start.heading_rad));
+  EXPECT_NEAR(forward.dot(-d0), 1.0, 1e-12);
+  const Eigen::Vector2d v(room.start.x_cm, room.start.y_cm), left(-forward.y(), forward.x());
+  EXPECT_NEAR((room.WallStart(0) - v).dot(left), o.start_distance_cm, 1e-9);
+  EXPECT_NEAR((room.WallEnd(0) - v).dot(d0), o.start_from_corner_cm, 1e-9);
+  EXPECT_GT((v - room.WallStart(0)).dot(d0), o.footprint.length_cm / 2);
+}
+
+// Walls whose length lies in [lo, hi].
+int WallsWithin(const Room& room, double lo, double hi) {
+  int n = 0;
+  for (int k = 0; k < room.wall_count(); ++k) n += room.WallLength(k) >= lo && room.WallLength(k) <= hi;
+  return n;
+}
+
+// The surveyable rooms with features asked for by `set`, over several wall counts and seeds.
+template <typename Set, typename Expect>
+void ForFeatureRooms(Set set, int added_walls, Expect expect) {
+  for (const int walls : {4, 6, 8, 12}) {
+    RoomGeneratorOptions o = SurveyableRoomOptions(walls);
+    set(o);
+    ASSERT_EQ(o.Check(), "");
+    for (unsigned seed = 0; seed < 25; ++seed) {
+      const Result<Room> room = GenerateRoom(seed, o);
+      ASSERT_TRUE(room.ok()) << "seed " << seed << ", " << walls << " walls: " << room.error();
+      ExpectFeatureRoomAsPromised(*room, seed, o, added_walls);
+      expect(*room, o);
+    }
+  }
+}
+
+// The two walls next to wall k, measured along wall k's normal (positive: into the room).
+std::pair<double, double> SideSteps(const Room& room, int k) {
+  const int n = room.wall_count();
+  const Eigen::Vector2d d = (room.WallEnd(k) - room.WallStart(k)).normalized(), in(-d.y(), d.x());
+  return {(room.WallStart(k) - room.WallStart((k + n - 1) % n)).dot(in),
+          (room.WallEnd((k + 1) % n) - room.WallEnd(k)).dot(in)};
+}
+
+// A wall whose neighbours both step by [lo, hi] towards the interior (positive) or away (negative):
+// a breast's face, a niche's or corridor's back.
+bool HasBox(const Room& room, double lo, double hi, double width_lo, double width_hi, bool into_room) {
+  for (int k = 0; k < room.wall_count(); ++k) {
+    const auto [before, after] = SideSteps(room, k);
+    // A breast's face: the side before it comes into the room by the depth, the side after goes back.
+    const double first = into_room ? before : -before, second = into_room ? -after : after;
+    if (first >= lo && first <= hi && second >= lo && second <= hi && room.WallLength(k) >= width_lo &&
+        room.WallLength(k) <= width_hi)
+      return true;
+  }
+  return false;
+}
+
+TEST(RoomGeneratorShortWalls, ChimneyBreastsStandIntoTheRoom) {
+  ForFeatureRooms([](RoomGeneratorOptions& o) { o.chimney_breasts = 2; }, 8, [](const Room& room, const RoomGeneratorOptions&) {
+    EXPECT_GE(WallsWithin(room, 20, 60), 4);
+    EXPECT_TRUE(HasBox(room, 20, 60, 80, 160, true)) << room.name;
+    EXPECT_NE(room.name.find("-breasts2"), std::string::npos);
+  });
+}
+
+TEST(RoomGeneratorShortWalls, NichesGoIntoTheWall) {
+  ForFeatureRooms([](RoomGeneratorOptions& o) { o.niches = 2; }, 8, [](const Room& room, const RoomGeneratorOptions&) {
+    EXPECT_GE(WallsWithin(room, 20, 60), 4);
+    EXPECT_TRUE(HasBox(room, 20, 60, 40, 120, false)) << room.name;
+  });
+}
+
+TEST(RoomGeneratorShortWalls, JogsStepAWall) {
+  ForFeatureRooms([](RoomGeneratorOptions& o) { o.jogs = 1; }, 2, [](const Room& room, const RoomGeneratorOptions&) {
+    // The step: a wall of 20..60 cm between two parallel walls that continue the same way.
+    bool step = false;
+    const int n = room.wall_count();
+    for (int k = 0; k < n; ++k) {
+      const Eigen::Vector2d before = room.WallEnd((k + n - 1) % n) - room.WallStart((k + n - 1) % n);
+      const Eigen::Vector2d after = room.WallEnd((k + 1) % n) - room.WallStart((k + 1) % n);
+      step |= room.WallLength(k) >= 20 && room.WallLength(k) <= 60 && before.normalized().dot(after.normalized()) > 0.5;
+    }
+    EXPECT_TRUE(step) << room.name;
+  });
+}
+
+TEST(RoomGeneratorShortWalls, CorridorIsAnArm80To120Wide) {
+  ForFeatureRooms([](RoomGeneratorOptions& o) { o.corridor = true; }, 4, [](const Room& room, const RoomGeneratorOptions&) {
+    EXPECT_TRUE(HasBox(room, 200, 400, 80, 120, false)) << room.name;
+    EXPECT_NE(room.name.find("-corridor"), std::string::npos);
+  });
+}
+
+TEST(RoomGeneratorShortWalls, PillarsStandFreeFromFloorToCeiling) {
+  ForFeatureRooms([](RoomGeneratorOptions& o) { o.pillars = 2; }, 0, [](const Room& room, const RoomGeneratorOptions& o) {
+    ASSERT_EQ(room.furniture.size(), 2u);
+    for (const Furniture& f : room.furniture) {
+      EXPECT_EQ(f.width_cm, f.depth_cm);
+      EXPECT_GE(f.width_cm, 30.0);
+      EXPECT_LE(f.width_cm, 50.0);
+      EXPECT_EQ(f.height_cm, room.ceiling_height_cm);
+      EXPECT_FALSE(f.legs);
+      const auto corners = OrientedRectangleCorners({f.x_cm, f.y_cm}, f.width_cm, f.depth_cm, f.heading_rad);
+      std::array<Eigen::Vector2d, 4> shape;
+      std::copy(corners.begin(), corners.end(), shape.begin());
+      const geometry::Clearance c = geometry::ShapeClearance(shape, room.corners);
+      EXPECT_TRUE(c.inside);
+      EXPECT_GE(c.distance, o.pillar_clearance_cm - 1e-9);
+    }
+  });
+}
+
+TEST(RoomGeneratorShortWalls, AllTogether) {
+  ForFeatureRooms(
+      [](RoomGeneratorOptions& o) {
+        o.chimney_breasts = o.niches = o.jogs = o.pillars = 1;
+        o.corridor = true;
+      },
+      14, [](const Room& room, const RoomGeneratorOptions&) {
+        EXPECT_EQ(room.furniture.size(), 1u);
+        EXPECT_NE(room.description.find("1 chimney breast, 1 niche, 1 jog, 1 pillar and a corridor"), std::string::npos)
+            << room.description;
+      });
+}
+
+TEST(RoomGeneratorShortWalls, FeaturesOffDrawTheSameRoomsAsBefore) {
+  // Zeroed counts draw nothing extra: the same room as the options without the feature fields set.
+  RoomGeneratorOptions o = SurveyableRoomOptions(8), zeroed = o;
+  zeroed.chimney_breasts = zeroed.niches = zeroed.jogs = zeroed.pillars = 0;
+  zeroed.feature_depth_max_cm = 50;  // ranges of features not asked for change nothing
+  for (unsigned seed = 0; seed < 20; ++seed)
+    EXPECT_EQ(Fingerprint(*GenerateRoom(seed, o)), Fingerprint(*GenerateRoom(seed, zeroed))) << "seed " << seed;
+}
+
 TEST(RoomGeneratorOptions, CheckNamesTheFirstViolatedConstraint) {
   EXPECT_EQ(RoomGeneratorOptions{}.Check(), "");
   const auto check = [](auto change) {
@@ -212,6 +357,12 @@ TEST(RoomGeneratorOptions, CheckNamesTheFirstViolatedConstraint) {
   EXPECT_NE(check([](auto& o) { o.start_distance_cm = 25; }).find("start_distance_cm"), std::string::npos);
   EXPECT_NE(check([](auto& o) { o.start_from_corner_cm = 30; }).find("start_from_corner_cm"), std::string::npos);
   EXPECT_NE(check([](auto& o) { o.max_attempts = 0; }).find("max_attempts"), std::string::npos);
+  EXPECT_NE(check([](auto& o) { o.niches = 9; }).find("niches: 9 is outside 0..8"), std::string::npos);
+  EXPECT_NE(check([](auto& o) { o.feature_min_wall_cm = 0.5; }).find("feature_min_wall_cm"), std::string::npos);
+  EXPECT_NE(check([](auto& o) { o.feature_clearance_cm = 0; }).find("feature_clearance_cm"), std::string::npos);
+  EXPECT_NE(check([](auto& o) { o.feature_depth_min_cm = 10; }).find("feature_depth_min_cm"), std::string::npos);
+  EXPECT_NE(check([](auto& o) { o.corridor_width_max_cm = 70; }).find("corridor_width"), std::string::npos);
+  EXPECT_NE(check([](auto& o) { o.pillar_size_min_cm = 0; }).find("pillar_size"), std::string::npos);
 
   RoomGeneratorOptions odd;
   odd.walls = 7;

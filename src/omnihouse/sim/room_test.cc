@@ -96,7 +96,7 @@ TEST(ValidateRoom, RejectsNonFiniteNumbers) {
   ExpectProblem(Edited([](Room& r) { r.corners[2].y() = kNaN; }), "corners[2]", {"finite", "(400, nan)"});
   ExpectProblem(Edited([](Room& r) { r.ceiling_height_cm = kInf; }), "ceiling_height", {"finite", "inf"});
   ExpectProblem(Edited([](Room& r) { r.mopboard_height_cm = kNaN; }), "mopboard.height", {"finite"});
-  ExpectProblem(Edited([](Room& r) { r.materials.door[1] = -kInf; }), "materials.door", {"finite", "-inf"});
+  ExpectProblem(Edited([](Room& r) { r.materials.door.albedo[1] = -kInf; }), "materials.door", {"finite", "-inf"});
   ExpectProblem(Edited([](Room& r) { r.openings[1].top_cm = kNaN; }), "openings[1].top", {"finite", "nan"});
   ExpectProblem(Edited([](Room& r) { r.openings[0].offset_cm = kInf; }), "openings[0].offset", {"finite"});
   ExpectProblem(Edited([](Room& r) { r.start.x_cm = kNaN; }), "start.x", {"finite"});
@@ -173,8 +173,25 @@ TEST(ValidateRoom, RejectsNonPositiveHeights) {
 TEST(ValidateRoom, RejectsAlbedosOutsideTheUnitInterval) {
   ExpectProblem(Edited([](Room& r) { r.materials.floor = {0.5, 1.2, 0.5}; }), "materials.floor",
                 {"[0, 1]", "[0.5, 1.2, 0.5]"});
-  ExpectProblem(Edited([](Room& r) { r.materials.window[2] = -0.01; }), "materials.window", {"-0.01"});
+  ExpectProblem(Edited([](Room& r) { r.materials.window.albedo[2] = -0.01; }), "materials.window", {"-0.01"});
   EXPECT_EQ(Verdict(Edited([](Room& r) { r.materials.wall = {0, 1, 1}; })), "valid");
+}
+
+TEST(ValidateRoom, RejectsTextureAndGlossOutOfRangeAndAStrangeSun) {
+  ExpectProblem(Edited([](Room& r) { r.materials.floor.contrast = 1.5; }), "materials.floor.contrast", {"[0, 1]", "1.5"});
+  ExpectProblem(Edited([](Room& r) { r.materials.floor.gloss = -0.1; }), "materials.floor.gloss", {"[0, 1]"});
+  ExpectProblem(Edited([](Room& r) { r.materials.wall.scale_cm = 0.01; }), "materials.wall.scale", {"[0.1, 1000]"});
+  ExpectProblem(Edited([](Room& r) { r.sun = Sun{0.0, 0.0, 10.0}; }), "sun.elevation_deg", {"(0, 90)"});
+  ExpectProblem(Edited([](Room& r) { r.sun = Sun{0.0, 0.5, -1.0}; }), "sun.intensity", {"[0, 10000]"});
+  EXPECT_EQ(Verdict(Edited([](Room& r) {
+              r.materials.floor.texture = Texture::kTiles;
+              r.materials.floor.gloss = 0.7;
+              r.sun = Sun{1.0, 0.6, 20.0};
+            })),
+            "valid");
+  for (const Texture t : {Texture::kPlain, Texture::kPlanks, Texture::kTiles, Texture::kCarpet, Texture::kPlaster})
+    EXPECT_EQ(TextureFromName(TextureName(t)), t);
+  EXPECT_FALSE(TextureFromName("marble"));
 }
 
 TEST(ValidateRoom, RejectsOpeningsOnAWallThatDoesNotExist) {

@@ -28,7 +28,7 @@ TEST(SimulatedCameraPair, CapturesWhereTheVehicleTrulyIs) {
   const auto first = cameras.Capture();
   ASSERT_TRUE(first);
   EXPECT_EQ(first->lower.size(), cv::Size(640, 480));
-  EXPECT_EQ(first->upper.type(), CV_8UC1);
+  EXPECT_EQ(first->upper.type(), CV_8UC3);  // colour, as the cameras deliver
   EXPECT_EQ(first->timestamp_s, 0.0);
   // Same pose, new noise: the images differ a little; after a move they differ a lot.
   const auto again = cameras.Capture();

@@ -21,7 +21,7 @@ std::string SimulatedVehicleOptions::Check() const {
 }
 
 SimulatedVehicle::SimulatedVehicle(const Room& room, const SimulatedVehicleOptions& options)
-    : room_(room), options_(options), rng_(options.seed) {
+    : room_(room), obstacles_(RoomObstacles(room, kRobotHeightCm)), options_(options), rng_(options.seed) {
   room_from_vcs_ = geometry::GcsFromVehicle(room.start.x_cm, room.start.y_cm, room.start.heading_rad);
   room_from_gcs_ = room_from_vcs_;
 }
@@ -47,17 +47,16 @@ bool SimulatedVehicle::Touches(const geometry::Pose2& room_from_vcs, int* wall) 
   *wall = c.nearest_edge;
   // The mopboard's face stands proud of the wall: the body touches it first.
   if (!c.inside || c.distance <= room_.mopboard_depth_cm) return true;
-  // Furniture (room/2): its footprint, or its legs when the robot fits under it.
+  // Furniture (room/2): its footprint, or its legs when the robot fits under it; open door leaves.
   const geometry::Pose2 vcs_from_room = room_from_vcs.Inverse();
   const Eigen::Vector2d half_body(0.5 * v.body_width_cm, 0.5 * v.body_length_cm);
-  for (const Furniture& f : room_.furniture)
-    for (const auto& obstacle : FurnitureObstacles(f, kRobotHeightCm))
-      for (size_t i = 0; i < obstacle.size(); ++i)
-        if (geometry::RectangleSegmentClearance(half_body, vcs_from_room(obstacle[i]),
-                                                vcs_from_room(obstacle[(i + 1) % obstacle.size()])) <= 0.0) {
-          *wall = -1;  // a piece of furniture, not a wall
-          return true;
-        }
+  for (const auto& obstacle : obstacles_)
+    for (size_t i = 0; i < obstacle.size(); ++i)
+      if (geometry::RectangleSegmentClearance(half_body, vcs_from_room(obstacle[i]),
+                                              vcs_from_room(obstacle[(i + 1) % obstacle.size()])) <= 0.0) {
+        *wall = -1;  // furniture or a door's leaf, not a wall
+        return true;
+      }
   return false;
 }
 

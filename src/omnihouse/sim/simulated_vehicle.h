@@ -65,6 +65,7 @@ class SimulatedVehicle : public robot::Vehicle {
   std::pair<double, double> Rotations(std::int64_t left_target, std::int64_t right_target);
 
   Room room_;
+  std::vector<std::vector<Eigen::Vector2d>> obstacles_;  // RoomObstacles(room_): furniture, open leaves
   SimulatedVehicleOptions options_;
   std::mt19937 rng_;
   geometry::Pose2 room_from_vcs_;

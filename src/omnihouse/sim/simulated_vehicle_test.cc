@@ -180,6 +180,28 @@ TEST(SimulatedVehicle, FurnitureStopsItButATableOnHighLegsLetsItPass) {
   EXPECT_FALSE(w.MoveForward(300).bumped);
 }
 
+TEST(SimulatedVehicle, AnOpenDoorsLeafStopsIt) {
+  Room room = Hall();
+  room.start = {1000, 50, 0.0};  // along wall 0 (y = 0), facing +x
+  room.openings = {{Opening::Type::kDoor, 0, 1100, 90, 0, 205, {}, 90.0, {}}};  // the leaf along x = 1096..1100
+  ASSERT_FALSE(ValidateRoom(room));
+  const std::vector<Eigen::Vector2d> leaf = OpenLeafCorners(room, room.openings[0]);
+  ASSERT_EQ(leaf.size(), 4u);
+  EXPECT_NEAR(std::min({leaf[0].x(), leaf[1].x(), leaf[2].x(), leaf[3].x()}), 1096.0, 1e-9);
+  SimulatedVehicleOptions options;
+  options.slip = false;
+  options.hardware = IdealHardware().vehicle;
+  options.hardware.drift = {};
+  SimulatedVehicle v(room, options);
+  EXPECT_TRUE(v.MoveForward(300).bumped);
+  ASSERT_EQ(v.collisions().size(), 1u);
+  EXPECT_EQ(v.collisions()[0].wall, -1);
+  EXPECT_NEAR(v.TruePose().translation.x() + 22.0, 1096.0, 1.5);
+  room.openings[0].open_deg = 0.0;  // closed, it is part of the wall
+  SimulatedVehicle w(room, options);
+  EXPECT_FALSE(w.MoveForward(300).bumped);
+}
+
 TEST(SimulatedVehicle, SameSeedSameMotion) {
   auto run = [](std::uint32_t seed) {
     SimulatedVehicleOptions options;

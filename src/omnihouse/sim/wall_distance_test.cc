@@ -18,6 +18,7 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
 
 #include "omnihouse/camera/landmark_calibration.h"
 #include "omnihouse/camera/mirror.h"
@@ -134,7 +135,8 @@ TEST(WallDistance, FloorMopboardBoundaryGivesTheWallDistanceWithinOnePercentAtOn
     const geometry::Pose2 pose = PoseWithMastAt(true_rig.options().l_bias_cm, mast, heading);
     room.start = {pose.translation.x(), pose.translation.y(), heading};
     ASSERT_FALSE(ValidateRoom(room)) << "robot placement";
-    const cv::Mat lower = renderer.Render(room, pose).lower;
+    cv::Mat lower;
+    cv::cvtColor(renderer.Render(room, pose).lower, lower, cv::COLOR_BGR2GRAY);  // the edge scan reads grey
 
     const auto disc = DetectMirrorDisc(lower);
     ASSERT_TRUE(disc);

@@ -66,7 +66,8 @@ inline SimulatedSurvey RunIdealUnitSurvey(const sim::Room& room, std::uint32_t s
                                           const navigation::SurveyOptions& options = {},
                                           const CycleObserver& observe = nullptr,
                                           const navigation::PerceptionOptions& perception_options = {},
-                                          std::vector<robot::ImagePair>* images = nullptr) {
+                                          std::vector<robot::ImagePair>* images = nullptr,
+                                          const sim::RenderOptions& render_options = {}) {
   const CalibratedRig& cal = IdealUnitCalibratedRig();
   const navigation::Perception perception(cal.lower_table, cal.rig, navigation::BodyBox{}, perception_options);
   const sim::Hardware unit = sim::IdealHardware();
@@ -74,7 +75,7 @@ inline SimulatedSurvey RunIdealUnitSurvey(const sim::Room& room, std::uint32_t s
   vehicle_options.hardware = unit.vehicle;
   vehicle_options.seed = seed;
   sim::SimulatedVehicle vehicle(room, vehicle_options);
-  const sim::Renderer renderer(unit, sim::RenderOptions{});
+  const sim::Renderer renderer(unit, render_options);
   sim::SimulatedCameraPairOptions camera_options;
   camera_options.seed = seed;
   sim::SimulatedCameraPair cameras(renderer, room, vehicle, camera_options);

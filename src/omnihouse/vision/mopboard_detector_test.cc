@@ -146,14 +146,17 @@ class MopboardDetectorTest : public ::testing::Test {
     const camera::HyperboloidalMirror mirror(sim::IdealHardware().lower.TrueMirror());
     sim::RenderOptions ro;
     ro.noise = false;
+    ro.auto_exposure = false;  // with and without the robot at one exposure: only the robot differs
     const sim::Renderer with_robot(sim::IdealHardware(), ro);
     ro.robot.visible = false;
     const sim::Renderer without_robot(sim::IdealHardware(), ro);
     sim::Room hall;
     hall.corners = {{0, 0}, {3000, 0}, {3000, 3000}, {0, 3000}};
     const geometry::Pose2 pose = PoseWithMastAt(rig_, {1500, 1500}, 0.0);
-    cv::Mat diff;
-    cv::absdiff(with_robot.Render(hall, pose).lower, without_robot.Render(hall, pose).lower, diff);
+    cv::Mat with, without, diff;
+    cv::cvtColor(with_robot.Render(hall, pose).lower, with, cv::COLOR_BGR2GRAY);
+    cv::cvtColor(without_robot.Render(hall, pose).lower, without, cv::COLOR_BGR2GRAY);
+    cv::absdiff(with, without, diff);
     mask_ = diff > 6;
     cv::circle(mask_, cv::Point(cvRound(mirror.options().center_px.x()), cvRound(mirror.options().center_px.y())),
                static_cast<int>(std::ceil(mirror.inner_radius_px())) + 2, cv::Scalar(255), cv::FILLED);
@@ -229,11 +232,13 @@ TEST_F(MopboardDetectorTest, ImprovedBeatsThesisOnTheBoxRoom) {
 }
 
 // Darker light and a darker floor: the fixed T sees the whole floor black (the first "edge" is
-// the annulus' start, garbage); Otsu's T inside the annulus still finds the mopboard.
+// the annulus' start, garbage); Otsu's T inside the annulus still finds the mopboard. The exposure
+// is locked low, as a room too dim for the auto-exposure's range leaves it.
 TEST_F(MopboardDetectorTest, OtsuSurvivesDarkLightingWhereAFixedThresholdFails) {
   sim::Room room = SharedBox();
   room.materials.floor = Vector3d(0.5, 0.5, 0.5);
   sim::RenderOptions ro;
+  ro.auto_exposure = false;
   ro.exposure = 0.25;
   const sim::Renderer renderer(sim::IdealHardware(), ro);
   ErrorStats thesis, improved;
