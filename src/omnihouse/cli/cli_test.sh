@@ -324,7 +324,7 @@ check "experiment writes Table 6.1 for both optimizers" \
   --json >"$tmp/stress.json" 2>"$tmp/stress.err"; code=$?
 check "stress over 2 generated rooms exits 0 (every target met)" [ "$code" -eq 0 ]
 check "stress --json: a 4- and a 6-wall room, each closed and meeting every target" \
-  json "$tmp/stress.json" 'j.format === "omnihouse.stress_summary/1" && j.rooms.length === 2 && j.rooms[0].walls === 4 && j.rooms[1].walls === 6 && j.rooms.every((r) => r.closed && r.targets_met && r.joint.mean_abs_error_percent < 0.5) && j.rooms_surveyed === 2 && j.rooms_skipped === 0 && j.rooms_meeting_every_target === 2'
+  json "$tmp/stress.json" 'j.format === "omnihouse.stress_summary/1" && j.realism === "plain" && j.rooms.length === 2 && j.rooms[0].walls === 4 && j.rooms[1].walls === 6 && j.rooms.every((r) => r.closed && r.targets_met && r.joint.mean_abs_error_percent < 0.5) && j.rooms_surveyed === 2 && j.rooms_skipped === 0 && j.rooms_meeting_every_target === 2'
 check "stress writes its table" contains "$tmp/stress/stress.md" "Every target met in 2 of 2 rooms surveyed"
 "$bin" gen-room --seed 101 --walls 6 --out "$tmp/gen101.json" >/dev/null 2>&1
 check "stress's room file is gen-room's for the same seed and walls" cmp -s "$tmp/gen101.json" "$tmp/stress/rooms/generated-101-6.json"

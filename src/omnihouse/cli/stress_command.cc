@@ -197,7 +197,8 @@ io::Json SummaryJson(const StressArgs& args, const std::vector<RoomRun>& rooms, 
     list.push_back(std::move(j));
   }
   return {{"format", "omnihouse.stress_summary/1"}, {"exit_code", exit_code}, {"rooms_requested", args.rooms},
-          {"min_walls", args.min_walls}, {"max_walls", args.max_walls}, {"first_seed", args.seed}, {"table", table},
+          {"min_walls", args.min_walls}, {"max_walls", args.max_walls}, {"first_seed", args.seed},
+          {"realism", args.realism}, {"table", table},
           {"rooms_surveyed", static_cast<int>(rooms.size()) - skipped}, {"rooms_skipped", skipped},
           {"rooms_meeting_every_target", met}, {"rooms", std::move(list)}};
 }

@@ -57,9 +57,16 @@ inline std::uint32_t LatticeHash(std::int32_t a, std::int32_t b, std::uint32_t s
 inline float Hash01(std::int32_t a, std::int32_t b, std::uint32_t seed) {
   return static_cast<float>(LatticeHash(a, b, seed) >> 8) * (1.0f / 16777216.0f);
 }
+// floor(x) for |x| < 2^31 without a library call (the textures' hot path; baseline x86-64 has no
+// rounding instruction).
+inline float FastFloor(float x) {
+  const float t = static_cast<float>(static_cast<std::int32_t>(x));
+  return t > x ? t - 1.0f : t;
+}
+
 // Value noise in [0, 1] with unit lattice spacing, smoothly interpolated.
 inline float ValueNoise(float x, float y, std::uint32_t seed) {
-  const float fx0 = std::floor(x), fy0 = std::floor(y);
+  const float fx0 = FastFloor(x), fy0 = FastFloor(y);
   const auto ix = static_cast<std::int32_t>(fx0), iy = static_cast<std::int32_t>(fy0);
   float fx = x - fx0, fy = y - fy0;
   fx = fx * fx * (3.0f - 2.0f * fx);
@@ -1074,10 +1081,10 @@ Rgb TexturedAlbedo(const Look& look, float u, float v) {
       // Boards `s` wide and 8 s long, each row's joints staggered; a tone per board, a grain of
       // streaks along it, dark seams 2 mm wide between boards.
       const float length = 8.0f * s;
-      const float rv = v / s, row_f = std::floor(rv);
+      const float rv = v / s, row_f = FastFloor(rv);
       const auto row = static_cast<std::int32_t>(row_f);
       const float shifted = u / length + Hash01(row, 7, seed);
-      const float col_f = std::floor(shifted);
+      const float col_f = FastFloor(shifted);
       const auto col = static_cast<std::int32_t>(col_f);
       const float fv = rv - row_f, fu = shifted - col_f;
       const float tone = 1.0f + 0.8f * c * (Hash01(row, col, seed) - 0.5f);
@@ -1092,7 +1099,7 @@ Rgb TexturedAlbedo(const Look& look, float u, float v) {
       // Square tiles of side s with grout lines between, a tone per tile and a faint mottle.
       const float half_grout = std::max(0.15f, 0.006f * s);
       const float ru = u / s, rv = v / s;
-      const float iu = std::floor(ru), iv = std::floor(rv);
+      const float iu = FastFloor(ru), iv = FastFloor(rv);
       const float fu = ru - iu, fv = rv - iv;
       if (std::min(fu, 1.0f - fu) * s < half_grout || std::min(fv, 1.0f - fv) * s < half_grout) {
         const float grout = 0.45f;  // a mid-grey cement
@@ -1165,6 +1172,59 @@ bool OrientedBox::Intersect(const Vector3f& o, const Vector3f& d, float t_max, P
   *hit = local;
   const Vector3f& n = local.normal;
   hit->normal = Vector3f(cos_ * n.x() - sin_ * n.y(), sin_ * n.x() + cos_ * n.y(), n.z());
+  return true;
+}
+
+OrientedBoxGroup::OrientedBoxGroup(const Vector2f& origin_xy, float heading_rad,
+                                   const std::vector<std::pair<Vector3f, Vector3f>>& parts, const Look& look)
+    : origin_(origin_xy), cos_(std::cos(heading_rad)), sin_(std::sin(heading_rad)) {
+  min_ = Vector3f::Constant(kInf);
+  max_ = Vector3f::Constant(-kInf);
+  for (const auto& [lo, hi] : parts) {
+    parts_.emplace_back(lo, hi, look);
+    min_ = min_.cwiseMin(lo);
+    max_ = max_.cwiseMax(hi);
+  }
+}
+
+bool OrientedBoxGroup::Intersect(const Vector3f& o, const Vector3f& d, float t_max, PrimitiveHit* hit) const {
+  const float px = o.x() - origin_.x(), py = o.y() - origin_.y();
+  const Vector3f ol(cos_ * px + sin_ * py, -sin_ * px + cos_ * py, o.z());
+  const Vector3f dl(cos_ * d.x() + sin_ * d.y(), -sin_ * d.x() + cos_ * d.y(), d.z());
+  // Does the segment o + t d, 0 < t < t_max, pass through the bounds at all (from inside counts)?
+  float t0 = 0.0f, t1 = t_max;
+  for (int i = 0; i < 3; ++i) {
+    if (dl[i] == 0.0f) {
+      if (ol[i] < min_[i] || ol[i] > max_[i]) return false;
+      continue;
+    }
+    const float inv = 1.0f / dl[i];
+    float tn = (min_[i] - ol[i]) * inv, tf = (max_[i] - ol[i]) * inv;
+    if (tn > tf) std::swap(tn, tf);
+    t0 = std::max(t0, tn);
+    t1 = std::min(t1, tf);
+    if (t0 > t1) return false;
+  }
+  PrimitiveHit local = *hit;
+  bool any = false;
+  float best = t_max;
+  for (const AxisAlignedBox& part : parts_) {
+    if (part.Intersect(ol, dl, best, &local)) {
+      any = true;
+      best = local.t;
+    }
+  }
+  if (!any) return false;
+  *hit = local;
+  const Vector3f& n = local.normal;
+  hit->normal = Vector3f(cos_ * n.x() - sin_ * n.y(), sin_ * n.x() + cos_ * n.y(), n.z());
+  return true;
+}
+
+bool OrientedBoxGroup::FootprintCircle(Vector2f* center, float* radius) const {
+  const Vector2f c = 0.5f * (min_ + max_).head<2>();
+  *center = origin_ + Vector2f(cos_ * c.x() - sin_ * c.y(), sin_ * c.x() + cos_ * c.y());
+  *radius = 0.5f * (max_ - min_).head<2>().norm();
   return true;
 }
 
@@ -1326,17 +1386,21 @@ std::vector<std::unique_ptr<Primitive>> RoomSolids(const Room& room) {
   };
   for (const Furniture& f : room.furniture) {
     const Look albedo = Look::Of(f.material, 200 + static_cast<std::uint32_t>(&f - room.furniture.data()));
-    const Vector2d c(f.x_cm, f.y_cm), u(std::cos(f.heading_rad), std::sin(f.heading_rad)), v(-u.y(), u.x());
+    const Vector2d c(f.x_cm, f.y_cm);
     if (!f.legs) {
       box(c, 0.5 * f.width_cm, 0.5 * f.depth_cm, f.heading_rad, 0.0, f.height_cm, albedo);
       continue;
     }
-    box(c, 0.5 * f.width_cm, 0.5 * f.depth_cm, f.heading_rad, f.legs->clearance_cm, f.height_cm, albedo);
-    const double s = f.legs->size_cm;
-    for (const double a : {-1.0, 1.0})
-      for (const double b : {-1.0, 1.0})
-        box(c + a * 0.5 * (f.width_cm - s) * u + b * 0.5 * (f.depth_cm - s) * v, 0.5 * s, 0.5 * s, f.heading_rad, 0.0,
-            f.legs->clearance_cm, albedo);
+    // The top and its four legs, in the piece's own frame.
+    const auto w = static_cast<float>(0.5 * f.width_cm), d = static_cast<float>(0.5 * f.depth_cm);
+    const auto s = static_cast<float>(f.legs->size_cm), clear = static_cast<float>(f.legs->clearance_cm);
+    std::vector<std::pair<Vector3f, Vector3f>> parts{{Vector3f(-w, -d, clear), Vector3f(w, d, static_cast<float>(f.height_cm))}};
+    for (const float a : {-1.0f, 1.0f})
+      for (const float b : {-1.0f, 1.0f}) {
+        const Vector2f leg(a * (w - 0.5f * s), b * (d - 0.5f * s));
+        parts.emplace_back(Vector3f(leg.x() - 0.5f * s, leg.y() - 0.5f * s, 0.0f), Vector3f(leg.x() + 0.5f * s, leg.y() + 0.5f * s, clear));
+      }
+    solids.push_back(std::make_unique<OrientedBoxGroup>(c.cast<float>(), static_cast<float>(f.heading_rad), parts, albedo));
   }
   const Look frame_albedo = Look::Of(room.materials.frame, 5);
   for (const Opening& o : room.openings) {
@@ -1344,17 +1408,20 @@ std::vector<std::unique_ptr<Primitive>> RoomSolids(const Room& room) {
     const Vector2d a = room.WallStart(o.wall), e = room.WallEnd(o.wall) - a;
     const Vector2d dir = e.normalized(), inward(-dir.y(), dir.x());
     const double heading = std::atan2(dir.y(), dir.x());
-    // A box on the wall from along s0..s1, height z0..z1, depth d into the room.
-    const auto on_wall = [&](double s0, double s1, double z0, double z1, double d, const Look& albedo) {
-      box(a + 0.5 * (s0 + s1) * dir + 0.5 * d * inward, 0.5 * (s1 - s0), 0.5 * d, heading, z0, z1, albedo);
-    };
     if (o.frame && o.frame->depth_cm > 0) {
+      // The jambs, the head (and a window's sill) in the wall's frame: x along it from corner k,
+      // y into the room, `depth` proud.
       const double w = o.frame->width_cm, d = o.frame->depth_cm;
       const double bottom = o.type == Opening::Type::kDoor ? 0.0 : o.bottom_cm - w;
-      on_wall(o.offset_cm - w, o.offset_cm, bottom, o.top_cm + w, d, frame_albedo);                  // near jamb
-      on_wall(o.offset_cm + o.width_cm, o.offset_cm + o.width_cm + w, bottom, o.top_cm + w, d, frame_albedo);  // far jamb
-      on_wall(o.offset_cm, o.offset_cm + o.width_cm, o.top_cm, o.top_cm + w, d, frame_albedo);       // head
-      if (o.type == Opening::Type::kWindow) on_wall(o.offset_cm, o.offset_cm + o.width_cm, bottom, o.bottom_cm, d, frame_albedo);
+      std::vector<std::pair<Vector3f, Vector3f>> parts;
+      const auto on_wall = [&](double s0, double s1, double z0, double z1) {
+        parts.emplace_back(Vector3d(s0, 0.0, z0).cast<float>(), Vector3d(s1, d, z1).cast<float>());
+      };
+      on_wall(o.offset_cm - w, o.offset_cm, bottom, o.top_cm + w);                                // near jamb
+      on_wall(o.offset_cm + o.width_cm, o.offset_cm + o.width_cm + w, bottom, o.top_cm + w);      // far jamb
+      on_wall(o.offset_cm, o.offset_cm + o.width_cm, o.top_cm, o.top_cm + w);                     // head
+      if (o.type == Opening::Type::kWindow) on_wall(o.offset_cm, o.offset_cm + o.width_cm, bottom, o.bottom_cm);  // sill
+      solids.push_back(std::make_unique<OrientedBoxGroup>(a.cast<float>(), static_cast<float>(heading), parts, frame_albedo));
     }
     if (o.type == Opening::Type::kDoor && o.open_deg > 0) {
       constexpr double kLeafCm = 4.0;

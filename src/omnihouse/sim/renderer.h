@@ -103,6 +103,25 @@ class OrientedBox final : public Primitive {
   AxisAlignedBox local_;  // the box in its own frame
 };
 
+// Boxes that share one upright frame turned by `heading_rad` about (x, y) (a table's top and legs,
+// an opening's jambs, head and sill): each ray is turned into the frame once and tested against the
+// boxes only when it passes through their bounds. Parts are [min, max] corners in that frame (x
+// along the heading, y across, z up), at least one.
+class OrientedBoxGroup final : public Primitive {
+ public:
+  OrientedBoxGroup(const Eigen::Vector2f& origin_xy, float heading_rad,
+                   const std::vector<std::pair<Eigen::Vector3f, Eigen::Vector3f>>& parts, const Look& look);
+  bool Intersect(const Eigen::Vector3f& origin, const Eigen::Vector3f& direction, float t_max,
+                 PrimitiveHit* hit) const override;
+  bool FootprintCircle(Eigen::Vector2f* center, float* radius) const override;
+
+ private:
+  Eigen::Vector2f origin_;
+  float cos_, sin_;
+  Eigen::Vector3f min_, max_;  // the parts' bounds, in the frame
+  std::vector<AxisAlignedBox> parts_;
+};
+
 // A closed cylinder with a vertical axis through (x, y), from z0 to z1 > z0 (cm).
 class VerticalCylinder final : public Primitive {
  public:
