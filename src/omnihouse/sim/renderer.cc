@@ -838,11 +838,18 @@ inline float Fresnel(float cos_incidence) {
   return 0.04f + 0.96f * m2 * m2 * m;
 }
 
+// What a glossy floor mirrors, traced once per pixel: the samples of one pixel meet the floor
+// within a fraction of it, and the reflection is blurred far wider than that.
+struct MirrorCache {
+  bool valid = false;
+  Rgb value = Rgb::Zero();
+};
+
 // Radiance along a ray from o in the room's direction (ux, uy, uz), unit, whose horizontal
 // direction has azimuth az in [0, 2 pi) (the primary index is around the mast; every ray traced
 // here starts above or below the cameras' mast position to within their offset on it). `jitter`
-// in [-1, 1] spreads a glossy floor's reflection; `reflect` false traces no further reflection.
-Rgb TraceRoom(const Scene& sc, const Vector3f& o, float ux, float uy, float uz, float az, float jitter, bool reflect) {
+// in [-1, 1] spreads a glossy floor's reflection; with no `mirror` no reflection is traced.
+Rgb TraceRoom(const Scene& sc, const Vector3f& o, float ux, float uy, float uz, float az, float jitter, MirrorCache* mirror) {
   const PolarIndex::Bucket& bucket = sc.primary.ForTrueAngle(az);
   // cross(A - o, E) from the mast's cross(A - O, E): the ray starts at o, not at the mast O.
   const float dx = sc.mast_x - o.x(), dy = sc.mast_y - o.y();
@@ -959,13 +966,16 @@ Rgb TraceRoom(const Scene& sc, const Vector3f& o, float ux, float uy, float uz, 
   Rgb radiance = albedo * (lamps + sun * kSunColour) + emission;
   // A glossy floor mirrors the room (the image method: the reflected ray is the ray from the
   // cameras' mirror image below the floor), its sharpness spread in elevation by the roughness.
-  if (reflect && surface == Surface::kFloor && look->gloss > 0.0f) {
+  if (mirror != nullptr && surface == Surface::kFloor && look->gloss > 0.0f) {
     const float f = look->gloss * Fresnel(-uz);
-    const float spread = 0.002f + 0.12f * (1.0f - look->gloss);
-    const float rz = std::clamp(-uz + spread * jitter, 0.002f, 0.999f);
-    const float k = std::sqrt((1.0f - rz * rz) / std::max(ux * ux + uy * uy, 1e-12f));
-    const Rgb mirrored = TraceRoom(sc, Vector3f(o.x(), o.y(), -o.z()), k * ux, k * uy, rz, az, 0.0f, false);
-    radiance = (1.0f - f) * radiance + f * mirrored;
+    if (!mirror->valid) {
+      const float spread = 0.002f + 0.12f * (1.0f - look->gloss);
+      const float rz = std::clamp(-uz + spread * jitter, 0.002f, 0.999f);
+      const float k = std::sqrt((1.0f - rz * rz) / std::max(ux * ux + uy * uy, 1e-12f));
+      mirror->value = TraceRoom(sc, Vector3f(o.x(), o.y(), -o.z()), k * ux, k * uy, rz, az, 0.0f, nullptr);
+      mirror->valid = true;
+    }
+    radiance = (1.0f - f) * radiance + f * mirror->value;
   }
   return radiance;
 }
@@ -978,6 +988,7 @@ void TraceRow(const Bundle& b, const Scene& sc, int y, float* out) {
   std::int64_t index = b.row_offset[y];
   for (int x = b.row_x0[y]; x < b.row_x1[y]; ++x) {
     Rgb sum = Rgb::Zero();
+    MirrorCache mirror;
     for (int k = 0; k < b.spp; ++k, ++index) {
       const std::int32_t ref = b.ref[index];
       if (ref == kMissesMirror) continue;
@@ -988,7 +999,7 @@ void TraceRow(const Bundle& b, const Scene& sc, int y, float* out) {
         if (az >= static_cast<float>(kTwoPi)) az -= static_cast<float>(kTwoPi);
         // A fixed pattern per sample (like its jitter) spreads a glossy reflection.
         const float jitter = 2.0f * Hash01(static_cast<std::int32_t>(index), 977, 0x61055) - 1.0f;
-        sum += TraceRoom(sc, o, ux, uy, s.dz, az, jitter, true);
+        sum += TraceRoom(sc, o, ux, uy, s.dz, az, jitter, &mirror);
       } else {
         const RobotSurface& r = b.robot[ref];
         const Vector3f p(sc.cos_t * r.p.x() - sc.sin_t * r.p.y() + sc.mast_x,
