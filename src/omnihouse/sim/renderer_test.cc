@@ -605,6 +605,40 @@ TEST(RendererRoom2, AMopboardProudOfTheWallCoversTheFloorInFrontOfIt) {
   EXPECT_LT(front, 2.5 + 1.5);
 }
 
+// A leaning mast puts the cameras a few cm beside the mast's line: walls must be met from the
+// camera, not from the mast (regression: a ray grazing a wall was cut off delta / sin(angle) away,
+// sliding a window seen at 20 degrees by 14 cm along its wall).
+TEST(RendererRoom2, ALeaningMastSeesAWindowWhereTheExactModelPutsIt) {
+  Room2Fixture f;
+  f.unit.mast_tilt_deg = 5.0;
+  f.unit.mast_tilt_azimuth_deg = 0.0;  // toward CCS_local +x, the robot's right: toward wall 0
+  f.pose = PoseWithMastAt(camera::Rig(camera::RigOptions{}), {200, 60}, 0.0);
+  const Room base = Room2Fixture::Box();
+  Room with = base;
+  with.openings.push_back({Opening::Type::kWindow, 0, 330, 60, 100, 180, {}, 0.0, 3.0});  // wall 0 (y = 0), x 330..390
+  ASSERT_FALSE(ValidateRoom(with));
+  ExpectChangedWhereExpected("a window seen at a grazing angle from a leaning mast", f, base, with,
+                             BoxPoints({{330, 0}, {390, 0}, {390, 0}, {330, 0}}, 100, 180));
+  // Its edges where the exact model puts them: 3 cm inside the near edge the window shows, 3 cm
+  // outside the wall does (the fault put both on the wrong side); at the far edge, seen more
+  // obliquely, 3 cm is below a pixel: 9 cm inside and 6 cm outside.
+  const Renderer renderer(f.unit, f.options);
+  const cv::Mat a = Grey(renderer.Render(base, f.pose).upper), b = Grey(renderer.Render(with, f.pose).upper);
+  const auto changed = [&](double x, double z) {
+    const auto px = f.Pixel(CameraId::kUpper, {x, 0, z});
+    EXPECT_TRUE(px);
+    if (!px) return false;
+    const cv::Point p(static_cast<int>(std::lround(px->x())), static_cast<int>(std::lround(px->y())));
+    return std::abs(int(a.at<std::uint8_t>(p)) - int(b.at<std::uint8_t>(p))) > 2;
+  };
+  for (const double z : {110.0, 140.0, 170.0}) {
+    EXPECT_FALSE(changed(327, z)) << "z " << z;
+    EXPECT_TRUE(changed(333, z)) << "z " << z;
+    EXPECT_TRUE(changed(381, z)) << "z " << z;
+    EXPECT_FALSE(changed(396, z)) << "z " << z;
+  }
+}
+
 TEST(RendererRoom2, TheRoomsOwnLampsLightIt) {
   Room room = Room2Fixture::Box();
   RenderOptions options;
