@@ -67,8 +67,8 @@ Room FurnishedRoom() {
   for (Opening& o : room.openings)
     if (o.type == Opening::Type::kWindow) o.daylight = 3.0;
   room.sun = Sun{0.7, 0.6, 15.0};
-  Eigen::Vector2d lo = room.corners[0], hi = room.corners[0];
-  for (const Eigen::Vector2d& c : room.corners) lo = lo.cwiseMin(c), hi = hi.cwiseMax(c);
+  const Eigen::AlignedBox2d bounds = geometry::BoundingBox(room.corners);
+  const Eigen::Vector2d lo = bounds.min(), hi = bounds.max();
   const Eigen::Vector2d start(room.start.x_cm, room.start.y_cm);
   int placed = 0;
   for (int j = 1; j < 8 && placed < 6; ++j)

@@ -55,6 +55,12 @@ bool SegmentsProperlyCross(const Eigen::Vector2d& a, const Eigen::Vector2d& b, c
   return ProperlyCross(Orient(a, b, c, d));
 }
 
+Eigen::AlignedBox2d BoundingBox(const std::vector<Eigen::Vector2d>& points) {
+  Eigen::AlignedBox2d box;  // empty
+  for (const Eigen::Vector2d& p : points) box.extend(p);
+  return box;
+}
+
 double SignedArea(const std::vector<Eigen::Vector2d>& polygon) {
   double twice = 0.0;
   for (size_t k = 0; k < polygon.size(); ++k) twice += Cross(polygon[k], polygon[(k + 1) % polygon.size()]);

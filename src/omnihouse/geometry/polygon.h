@@ -6,11 +6,15 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 namespace omnihouse::geometry {
 
 // Polygons are vertex lists in any planar frame (cm in this project); edge k runs from vertex k to
 // vertex k + 1 (mod n). Nothing here checks that a polygon is simple; the room validator does.
+
+// The smallest axis-aligned box holding the points (empty for none).
+Eigen::AlignedBox2d BoundingBox(const std::vector<Eigen::Vector2d>& points);
 
 // Signed area of a polygon (shoelace): positive when counter-clockwise. cm^2 for cm input.
 double SignedArea(const std::vector<Eigen::Vector2d>& polygon);

@@ -155,5 +155,12 @@ TEST(Polygon, DistanceToBoundary) {
   EXPECT_DOUBLE_EQ(DistanceToBoundary({403, 304}, kBox), 5.0);  // outside, nearest the corner
 }
 
+TEST(Polygon, BoundingBoxHoldsEveryPoint) {
+  const Eigen::AlignedBox2d box = BoundingBox({{3, -2}, {-1, 5}, {2, 2}});
+  EXPECT_EQ(box.min(), Eigen::Vector2d(-1, -2));
+  EXPECT_EQ(box.max(), Eigen::Vector2d(3, 5));
+  EXPECT_TRUE(BoundingBox({}).isEmpty());
+}
+
 }  // namespace
 }  // namespace omnihouse::geometry

@@ -78,6 +78,15 @@ inline float ValueNoise(float x, float y, std::uint32_t seed) {
 
 double Cross(const Vector2d& a, const Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
+// An upright frame turned by a heading (cos c, sin s) about the vertical: a vector into it and
+// back (rigid, so a ray's t is kept). OrientedBox and OrientedBoxGroup trace in their own frames.
+inline Vector3f IntoUprightFrame(const Vector3f& v, float c, float s) {
+  return {c * v.x() + s * v.y(), -s * v.x() + c * v.y(), v.z()};
+}
+inline Vector3f OutOfUprightFrame(const Vector3f& v, float c, float s) {
+  return {c * v.x() - s * v.y(), s * v.x() + c * v.y(), v.z()};
+}
+
 // SplitMix64 (Steele, Lea, Flood, OOPSLA 2014): a seedable, fast, well-mixed stream.
 struct SplitMix64 {
   std::uint64_t state;
@@ -262,10 +271,8 @@ class ObjectIndex {
  public:
   // diamond: buckets over DiamondAngle (period 4), else over the true angle in [0, 2 pi).
   void Build(std::span<const Primitive* const> objects, const Vector2f& origin, bool diamond, int buckets, float widen) {
-    diamond_ = diamond;
     scale_ = static_cast<float>(buckets / (diamond ? 4.0 : kTwoPi));
     std::vector<std::vector<std::uint16_t>> lists(buckets);
-    const double period = diamond ? 4.0 : kTwoPi;
     for (size_t k = 0; k < objects.size(); ++k) {
       Vector2f c;
       float r = 0.0f;
@@ -291,12 +298,9 @@ class ObjectIndex {
       };
       const double a0 = position(mid - half), a1 = position(mid + half);
       const int b0 = std::min(static_cast<int>(a0 * scale_), buckets - 1), b1 = std::min(static_cast<int>(a1 * scale_), buckets - 1);
-      // From b0 counter-clockwise to b1 (wrapping past the period when a1 < a0).
+      // From b0 counter-clockwise to b1 (wrapping past the period when a1 < a0; the interval is
+      // under half a turn, as asin(r / d) < pi / 2).
       const int span = (b1 - b0 + buckets) % buckets;
-      if (a1 < a0 && span == 0 && a0 - a1 > 0.5 * period) {
-        add_all();
-        continue;
-      }
       for (int i = 0; i <= span; ++i) lists[(b0 + i) % buckets].push_back(static_cast<std::uint16_t>(k));
     }
     first_.assign(buckets + 1, 0);
@@ -306,7 +310,6 @@ class ObjectIndex {
       first_[b + 1] = static_cast<std::uint32_t>(items_.size());
     }
   }
-  bool empty() const { return items_.empty(); }
   // The candidates along a direction: its true angle in [0, 2 pi), or its diamond angle in [0, 4).
   std::span<const std::uint16_t> At(float angle) const {
     const int last = static_cast<int>(first_.size()) - 2;
@@ -315,7 +318,6 @@ class ObjectIndex {
   }
 
  private:
-  bool diamond_ = false;
   float scale_ = 1.0f;
   std::vector<std::uint32_t> first_{0, 0};
   std::vector<std::uint16_t> items_;
@@ -884,7 +886,6 @@ Rgb TraceRoom(const Scene& sc, const Vector3f& o, float ux, float uy, float uz, 
   const Look* look = nullptr;
   Rgb emission = Rgb::Zero();
   int on_wall = -1;
-  float along = 0.0f;
   const float z = o.z() + t * uz;
   if (!(z >= 0.0f)) {  // below the wall's foot: the floor
     t = -o.z() / uz;
@@ -900,7 +901,7 @@ Rgb TraceRoom(const Scene& sc, const Vector3f& o, float ux, float uy, float uz, 
     const Wall& w = sc.walls[wall];
     n = Vector3f(w.nx, w.ny, 0.0f);
     on_wall = wall;
-    along = (o.x() + t * ux - w.ax) * w.dir_x + (o.y() + t * uy - w.ay) * w.dir_y;
+    const float along = (o.x() + t * ux - w.ax) * w.dir_x + (o.y() + t * uy - w.ay) * w.dir_y;
     surface = z < sc.mopboard ? Surface::kMopboard : Surface::kWall;
     look = z < sc.mopboard ? &sc.mopboard_look : &sc.wall;
     for (const Patch& patch : w.patches) {
@@ -1174,15 +1175,12 @@ bool Sphere::FootprintCircle(Vector2f* center, float* radius) const {
 }
 
 bool OrientedBox::Intersect(const Vector3f& o, const Vector3f& d, float t_max, PrimitiveHit* hit) const {
-  // Into the box's frame: translate to its centre, turn by -heading; a rigid map keeps t.
-  const float px = o.x() - center_.x(), py = o.y() - center_.y();
-  const Vector3f ol(cos_ * px + sin_ * py, -sin_ * px + cos_ * py, o.z());
-  const Vector3f dl(cos_ * d.x() + sin_ * d.y(), -sin_ * d.x() + cos_ * d.y(), d.z());
+  // Into the box's frame: translate to its centre, turn by -heading.
+  const Vector3f ol = IntoUprightFrame(Vector3f(o.x() - center_.x(), o.y() - center_.y(), o.z()), cos_, sin_);
   PrimitiveHit local = *hit;
-  if (!local_.Intersect(ol, dl, t_max, &local)) return false;
+  if (!local_.Intersect(ol, IntoUprightFrame(d, cos_, sin_), t_max, &local)) return false;
   *hit = local;
-  const Vector3f& n = local.normal;
-  hit->normal = Vector3f(cos_ * n.x() - sin_ * n.y(), sin_ * n.x() + cos_ * n.y(), n.z());
+  hit->normal = OutOfUprightFrame(local.normal, cos_, sin_);
   return true;
 }
 
@@ -1199,9 +1197,8 @@ OrientedBoxGroup::OrientedBoxGroup(const Vector2f& origin_xy, float heading_rad,
 }
 
 bool OrientedBoxGroup::Intersect(const Vector3f& o, const Vector3f& d, float t_max, PrimitiveHit* hit) const {
-  const float px = o.x() - origin_.x(), py = o.y() - origin_.y();
-  const Vector3f ol(cos_ * px + sin_ * py, -sin_ * px + cos_ * py, o.z());
-  const Vector3f dl(cos_ * d.x() + sin_ * d.y(), -sin_ * d.x() + cos_ * d.y(), d.z());
+  const Vector3f ol = IntoUprightFrame(Vector3f(o.x() - origin_.x(), o.y() - origin_.y(), o.z()), cos_, sin_);
+  const Vector3f dl = IntoUprightFrame(d, cos_, sin_);
   // Does the segment o + t d, 0 < t < t_max, pass through the bounds at all (from inside counts)?
   float t0 = 0.0f, t1 = t_max;
   for (int i = 0; i < 3; ++i) {
@@ -1227,14 +1224,13 @@ bool OrientedBoxGroup::Intersect(const Vector3f& o, const Vector3f& d, float t_m
   }
   if (!any) return false;
   *hit = local;
-  const Vector3f& n = local.normal;
-  hit->normal = Vector3f(cos_ * n.x() - sin_ * n.y(), sin_ * n.x() + cos_ * n.y(), n.z());
+  hit->normal = OutOfUprightFrame(local.normal, cos_, sin_);
   return true;
 }
 
 bool OrientedBoxGroup::FootprintCircle(Vector2f* center, float* radius) const {
-  const Vector2f c = 0.5f * (min_ + max_).head<2>();
-  *center = origin_ + Vector2f(cos_ * c.x() - sin_ * c.y(), sin_ * c.x() + cos_ * c.y());
+  const Vector3f c = OutOfUprightFrame(0.5f * (min_ + max_), cos_, sin_);
+  *center = origin_ + c.head<2>();
   *radius = 0.5f * (max_ - min_).head<2>().norm();
   return true;
 }
@@ -1417,7 +1413,7 @@ std::vector<std::unique_ptr<Primitive>> RoomSolids(const Room& room) {
   for (const Opening& o : room.openings) {
     if (o.wall < 0 || o.wall >= room.wall_count()) continue;
     const Vector2d a = room.WallStart(o.wall), e = room.WallEnd(o.wall) - a;
-    const Vector2d dir = e.normalized(), inward(-dir.y(), dir.x());
+    const Vector2d dir = e.normalized();
     const double heading = std::atan2(dir.y(), dir.x());
     if (o.frame && o.frame->depth_cm > 0) {
       // The jambs, the head (and a window's sill) in the wall's frame: x along it from corner k,
@@ -1434,25 +1430,19 @@ std::vector<std::unique_ptr<Primitive>> RoomSolids(const Room& room) {
       if (o.type == Opening::Type::kWindow) on_wall(o.offset_cm, o.offset_cm + o.width_cm, bottom, o.bottom_cm);  // sill
       solids.push_back(std::make_unique<OrientedBoxGroup>(a.cast<float>(), static_cast<float>(heading), parts, frame_albedo));
     }
-    if (o.type == Opening::Type::kDoor && o.open_deg > 0) {
-      constexpr double kLeafCm = 4.0;
-      const double swing = o.open_deg * std::numbers::pi / 180.0;
-      const Vector2d hinge = a + o.offset_cm * dir, leaf = std::cos(swing) * dir + std::sin(swing) * inward;
-      const Vector2d across(-leaf.y(), leaf.x());
-      box(hinge + 0.5 * o.width_cm * leaf + 0.5 * kLeafCm * across, 0.5 * o.width_cm, 0.5 * kLeafCm,
-          std::atan2(leaf.y(), leaf.x()), 0.0, o.top_cm, Look::Of(room.materials.door, 6));
+    // An open door's leaf: the slab OpenLeafCorners gives (hinge, far edge, far face, hinge face).
+    if (const std::vector<Vector2d> leaf = OpenLeafCorners(room, o); !leaf.empty()) {
+      const Vector2d along = leaf[1] - leaf[0];
+      box(0.5 * (leaf[0] + leaf[2]), 0.5 * along.norm(), 0.5 * kDoorLeafThicknessCm, std::atan2(along.y(), along.x()), 0.0,
+          o.top_cm, Look::Of(room.materials.door, 6));
     }
   }
   return solids;
 }
 
 std::vector<PointLight> DefaultLights(const Room& room, const RenderOptions& options) {
-  Vector2d lo = room.corners.front(), hi = room.corners.front();
-  for (const Vector2d& c : room.corners) {
-    lo = lo.cwiseMin(c);
-    hi = hi.cwiseMax(c);
-  }
-  const Vector2d size = hi - lo;
+  const Eigen::AlignedBox2d bounds = geometry::BoundingBox(room.corners);
+  const Vector2d lo = bounds.min(), size = bounds.sizes();
   int nx = size.x() >= 250.0 ? 2 : 1, ny = size.y() >= 250.0 ? 2 : 1;
   if (nx * ny == 1) (size.x() >= size.y() ? nx : ny) = 2;
   const double z = room.ceiling_height_cm - 1.0;
@@ -1465,7 +1455,7 @@ std::vector<PointLight> DefaultLights(const Room& room, const RenderOptions& opt
     }
   }
   if (lights.empty()) {
-    Vector2d best = 0.5 * (lo + hi);
+    Vector2d best = bounds.center();
     double best_clearance = -1.0;
     for (int j = 0; j < 16; ++j) {
       for (int i = 0; i < 16; ++i) {
@@ -1501,7 +1491,6 @@ struct Renderer::Impl {
       const double y = static_cast<double>(i) / (kGammaLutSize - 1);  // sqrt of the linear value
       gamma_lut[i] = static_cast<std::uint8_t>(std::lround(255.0 * std::pow(y * y, 1.0 / options.gamma)));
     }
-
   }
 
   // Traces both cameras into linear RGB images on the sensor (CV_32FC3): the scene's radiance

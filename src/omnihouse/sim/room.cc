@@ -347,13 +347,14 @@ std::vector<std::vector<Eigen::Vector2d>> FurnitureObstacles(const Furniture& f,
   return legs;
 }
 
-std::vector<Eigen::Vector2d> OpenLeafCorners(const Room& room, const Opening& o) {
+std::vector<Eigen::Vector2d> OpenLeafCorners(const Room& room, const Opening& o, double from_hinge_cm) {
   if (o.type != Opening::Type::kDoor || !(o.open_deg > 0.0) || o.wall < 0 || o.wall >= room.wall_count()) return {};
   const Eigen::Vector2d a = room.WallStart(o.wall), dir = (room.WallEnd(o.wall) - a).normalized(), inward(-dir.y(), dir.x());
-  const double swing = o.open_deg * std::numbers::pi / 180.0;
+  const double swing = o.open_deg * (std::numbers::pi / 180.0);
   const Eigen::Vector2d leaf = std::cos(swing) * dir + std::sin(swing) * inward, across(-leaf.y(), leaf.x());
-  const Eigen::Vector2d center = a + o.offset_cm * dir + 0.5 * o.width_cm * leaf + 0.5 * kDoorLeafThicknessCm * across;
-  return OrientedRectangleCorners(center, o.width_cm, kDoorLeafThicknessCm, std::atan2(leaf.y(), leaf.x()));
+  const Eigen::Vector2d h = a + o.offset_cm * dir + from_hinge_cm * leaf;
+  const double length = o.width_cm - from_hinge_cm;
+  return {h, h + length * leaf, h + length * leaf + kDoorLeafThicknessCm * across, h + kDoorLeafThicknessCm * across};
 }
 
 std::vector<std::vector<Eigen::Vector2d>> RoomObstacles(const Room& room, double robot_height_cm) {

@@ -150,10 +150,12 @@ struct Footprint {
 // (clearance >= robot_height_cm), each leg's.
 std::vector<std::vector<Eigen::Vector2d>> FurnitureObstacles(const Furniture& f, double robot_height_cm);
 // An open door's leaf on the floor plan, room frame: the 4 cm thick slab hinged at the door's near
-// edge, swung open_deg into the room, counter-clockwise corners (as the renderer draws it); empty
-// for a closed door, a window or an opening on no wall.
+// edge, swung open_deg into the room, counter-clockwise corners from the hinge (the hinge, the far
+// edge, then the leaf's other face); the renderer draws it, the vehicle collides with it. With
+// from_hinge_cm > 0 the slab starts that far along the leaf (a check that the leaf clears its own
+// wall). Empty for a closed door, a window or an opening on no wall.
 inline constexpr double kDoorLeafThicknessCm = 4.0;
-std::vector<Eigen::Vector2d> OpenLeafCorners(const Room& room, const Opening& opening);
+std::vector<Eigen::Vector2d> OpenLeafCorners(const Room& room, const Opening& opening, double from_hinge_cm = 0.0);
 // What stops the robot on the floor besides the walls: each piece of furniture's obstacles and
 // each open door's leaf.
 std::vector<std::vector<Eigen::Vector2d>> RoomObstacles(const Room& room, double robot_height_cm);

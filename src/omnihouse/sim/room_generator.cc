@@ -352,11 +352,8 @@ bool AddWallFeatures(Draws& draws, const RoomGeneratorOptions& o, Room* room) {
 // The pillars asked for (RoomGeneratorOptions::pillars), after the openings; false when one found
 // no place.
 bool AddPillars(Draws& draws, const RoomGeneratorOptions& o, Room* room) {
-  Eigen::Vector2d lo = room->corners[0], hi = room->corners[0];
-  for (const Eigen::Vector2d& c : room->corners) {
-    lo = lo.cwiseMin(c);
-    hi = hi.cwiseMax(c);
-  }
+  const Eigen::AlignedBox2d bounds = geometry::BoundingBox(room->corners);
+  const Eigen::Vector2d lo = bounds.min(), hi = bounds.max();
   // Boxes a pillar keeps pillar_clearance_cm from: the start footprint, each door's leaf's sweep
   // (the square of its width on the room's side), the pillars placed.
   std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> keep_clear = {StartBox(room->start, o.footprint)};

@@ -19,14 +19,12 @@ namespace omnihouse::sim {
 namespace {
 
 using Rgb = Eigen::Vector3d;
-using Quad = std::array<Eigen::Vector2d, 4>;
+using Quad = std::vector<Eigen::Vector2d>;  // an open leaf, OpenLeafCorners
 
 // The realism's random stream is seeded with seed ^ this, so that it is not the geometry's
 // (GenerateRoom draws from `seed` itself) and a varied room keeps the plain room's shape.
 constexpr unsigned kRealismStream = 0x9E3779B9u;
 constexpr double kRadPerDeg = std::numbers::pi / 180.0;
-// An open door's leaf as the renderer builds it (RoomSolids): 4 cm thick, hinged at the near edge.
-constexpr double kLeafThicknessCm = 4.0;
 // What an open leaf keeps from the other walls' mopboard faces, the start footprint, the
 // furniture and the other leaves, cm.
 constexpr double kLeafToWallCm = 2.0;
@@ -158,18 +156,6 @@ Material DrawDoor(Draws& d) {
 
 // ---- Geometry checks --------------------------------------------------------------------------
 
-// The leaf of door `o` open by o.open_deg (as RoomSolids builds it), starting `inset` cm from the
-// hinge along the leaf.
-Quad LeafQuad(const Room& room, const Opening& o, double inset) {
-  const Eigen::Vector2d a = room.WallStart(o.wall), dir = (room.WallEnd(o.wall) - a).normalized();
-  const Eigen::Vector2d inward(-dir.y(), dir.x());
-  const double swing = o.open_deg * kRadPerDeg;
-  const Eigen::Vector2d leaf = std::cos(swing) * dir + std::sin(swing) * inward, across(-leaf.y(), leaf.x());
-  const Eigen::Vector2d h = a + o.offset_cm * dir + inset * leaf;
-  const double length = o.width_cm - inset;
-  return {h, h + length * leaf, h + length * leaf + kLeafThicknessCm * across, h + kLeafThicknessCm * across};
-}
-
 template <typename A, typename B>
 double PolygonsDistance(const A& a, const B& b) {
   const std::vector<Eigen::Vector2d> pa(a.begin(), a.end()), pb(b.begin(), b.end());
@@ -198,7 +184,7 @@ double StartClearance(const Room& room, const Footprint& footprint, const Eigen:
 bool LeafFits(const Room& room, int k, const std::vector<Quad>& open_leaves, const Footprint& footprint) {
   const Opening& o = room.openings[k];
   // 1 cm off the hinge, so that the leaf does not touch its own wall.
-  const Quad inner = LeafQuad(room, o, 1.0);
+  const Quad inner = OpenLeafCorners(room, o, 1.0);
   for (const Eigen::Vector2d& p : inner)
     if (!geometry::PointInPolygon(p, room.corners)) return false;
   for (int w = 0; w < room.wall_count(); ++w) {
@@ -208,7 +194,7 @@ bool LeafFits(const Room& room, int k, const std::vector<Quad>& open_leaves, con
           room.mopboard_depth_cm + kLeafToWallCm)
         return false;
   }
-  const Quad leaf = LeafQuad(room, o, 0.0);
+  const Quad leaf = OpenLeafCorners(room, o);
   for (size_t e = 0; e < leaf.size(); ++e)
     if (StartClearance(room, footprint, leaf[e], leaf[(e + 1) % 4]) < kLeafToStartCm) return false;
   for (const Furniture& f : room.furniture)
@@ -240,11 +226,8 @@ double FrameRoom(const Room& room, int k) {
 // A lamp's place: a pendant at least 60 cm from the walls, a floor lamp 30 to 60 cm from one,
 // clear of the furniture and the open leaves; nullopt when kLampAttempts draws found none.
 std::optional<Eigen::Vector2d> LampPlace(Draws& d, const Room& room, bool pendant, const std::vector<Quad>& leaves) {
-  Eigen::Vector2d lo = room.corners[0], hi = room.corners[0];
-  for (const Eigen::Vector2d& c : room.corners) {
-    lo = lo.cwiseMin(c);
-    hi = hi.cwiseMax(c);
-  }
+  const Eigen::AlignedBox2d bounds = geometry::BoundingBox(room.corners);
+  const Eigen::Vector2d lo = bounds.min(), hi = bounds.max();
   for (int attempt = 0; attempt < kLampAttempts; ++attempt) {
     const double x = *d.Cm(lo.x(), hi.x());  // two statements: the order of the draws is fixed
     const Eigen::Vector2d p(x, *d.Cm(lo.y(), hi.y()));
@@ -256,7 +239,7 @@ std::optional<Eigen::Vector2d> LampPlace(Draws& d, const Room& room, bool pendan
       clear = clear && PointToPolygonDistance(p, OrientedRectangleCorners({f.x_cm, f.y_cm}, f.width_cm, f.depth_cm,
                                                                           f.heading_rad)) >= kLampToObjectCm;
     for (const Quad& leaf : leaves)
-      clear = clear && PointToPolygonDistance(p, std::vector<Eigen::Vector2d>(leaf.begin(), leaf.end())) >= kLampToObjectCm;
+      clear = clear && PointToPolygonDistance(p, leaf) >= kLampToObjectCm;
     if (clear) return p;
   }
   return std::nullopt;
@@ -363,7 +346,7 @@ Result<Room> DrawRealism(RoomRealism realism, unsigned seed, Room room, const Ro
         if (LeafFits(room, k, open_leaves, o.footprint)) break;
         op.open_deg = 0.0;
       }
-      if (op.open_deg > 0.0) open_leaves.push_back(LeafQuad(room, op, 0.0));
+      if (op.open_deg > 0.0) open_leaves.push_back(OpenLeafCorners(room, op));
     } else {
       op.daylight = night ? 0.0 : d.Step(o.daylight_min, o.daylight_max, 10);
     }
