@@ -39,6 +39,7 @@ struct ExperimentArgs {
   int runs = 9;
   unsigned seed = 1;
   std::string hardware;
+  std::string detector = "otsu";
   std::string out = "out";
   bool quiet = false;
   bool json = false;  // one JSON summary on stdout, nothing else there
@@ -187,7 +188,7 @@ int Execute(const ExperimentArgs& args, ExperimentOutcome* outcome) {
   if (const auto problem = sim::ValidateRoom(*room, sim::FootprintOf(hardware->vehicle)))
     return Fail(kExitBadInput, (args.room.empty() ? "the built-in room" : args.room) + ": " + problem->field + ": " + problem->message);
 
-  const navigation::Perception perception = SurveyPerception(rig);
+  const navigation::Perception perception = SurveyPerception(rig, args.detector);
   const std::optional<layout::RigViews> views = HouseRigViews(rig);
   const sim::Renderer renderer(*hardware, sim::RenderOptions{});
   std::vector<SimulatedRun> runs;
@@ -222,6 +223,7 @@ void AddExperimentCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--runs", args->runs, "Number of surveys")->capture_default_str()->check(CLI::Range(1, 1000));
   cmd->add_option("--seed", args->seed, "Seed of the first run (run i uses seed + i)")->capture_default_str();
   AddHardwareOption(cmd, args->hardware);
+  AddDetectorOption(cmd, args->detector);
   cmd->add_option("--out", args->out, "Output folder for the Markdown table")->capture_default_str();
   cmd->footer("Example:\n  omnihouse experiment --room ../shared/rooms/thesis-lab.json --runs 9");
   cmd->add_flag("--quiet", args->quiet, "Print nothing but errors (the Markdown table is still written)");

@@ -26,6 +26,7 @@ struct RebuildArgs {
   std::string session;
   std::string out = "out";
   std::string optimizer = "joint";
+  std::string detector = "otsu";
   bool quiet = false;
   bool json = false;  // one JSON summary on stdout, nothing else there
 };
@@ -57,7 +58,7 @@ int Run(const RebuildArgs& args, RebuildOutcome* outcome) {
   if (!session) return Fail(kExitBadInput, session.error());
   const io::RigFile& rig = session->rig;
   if (!rig.lower_table) return Fail(kExitBadInput, args.session + "/rig.json: the rig has no lower camera table");
-  const navigation::Perception perception = SurveyPerception(rig);
+  const navigation::Perception perception = SurveyPerception(rig, args.detector);
   navigation::SurveyOptions options;
   options.odometer = rig.odometer;
   navigation::SurveyLoop loop(perception, options);
@@ -103,6 +104,7 @@ void AddRebuildCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--optimizer", args->optimizer, "Floor-layout optimizer: joint (default) or thesis (Alg. 5.1)")
       ->capture_default_str()
       ->check(CLI::IsMember({"joint", "thesis"}));
+  AddDetectorOption(cmd, args->detector);
   cmd->footer("Example:\n  omnihouse rebuild --session out/session --out out/rebuilt");
   cmd->add_flag("--quiet", args->quiet, "Print nothing but errors");
   cmd->add_flag("--json", args->json, "Print one JSON summary on stdout instead of the report lines");

@@ -8,6 +8,13 @@
 #include "omnihouse/cli/exit_codes.h"
 
 namespace omnihouse::cli {
+namespace {
+
+// Alg. 4.1 Step 2's fixed grey threshold T for --detector thesis: midway between the floor (~175)
+// and a dark mopboard (~70) under the default lighting, as the thesis chose its T for its lab.
+constexpr int kThesisThreshold = 120;
+
+}  // namespace
 
 int CalibratedRig(const std::string& rig_path, const std::string& out_dir, const sim::Hardware& hardware,
                   double tape_error_cm, io::RigFile* rig, std::string* error) {
@@ -33,9 +40,25 @@ int CalibratedRig(const std::string& rig_path, const std::string& out_dir, const
   return kExitOk;
 }
 
-navigation::Perception SurveyPerception(const io::RigFile& rig) {
+CLI::Option* AddDetectorOption(CLI::App* cmd, std::string& detector) {
+  return cmd
+      ->add_option("--detector", detector,
+                   "Stage 1's edge detector: otsu (a dark mopboard on a light floor; default), floor (the floor's "
+                   "appearance, any colours) or thesis (Alg. 4.1 as written, fixed threshold 120)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"floor", "otsu", "thesis"}));
+}
+
+navigation::Perception SurveyPerception(const io::RigFile& rig, const std::string& detector) {
   const navigation::BodyBox body{rig.vehicle.length_cm, rig.vehicle.width_cm, rig.vehicle.height_cm};
-  return navigation::Perception(*rig.lower_table, rig.rig, body, navigation::PerceptionOptions{});
+  navigation::PerceptionOptions options;
+  if (detector == "floor") {
+    options.edge_detector = navigation::EdgeDetector::kFloor;
+  } else if (detector == "thesis") {
+    options.edge_detector = navigation::EdgeDetector::kThesis;
+    options.detector.threshold = kThesisThreshold;
+  }
+  return navigation::Perception(*rig.lower_table, rig.rig, body, options);
 }
 
 std::optional<layout::RigViews> HouseRigViews(const io::RigFile& rig) {

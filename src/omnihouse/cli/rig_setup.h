@@ -7,6 +7,8 @@
 #include <optional>
 #include <string>
 
+#include <CLI/CLI.hpp>
+
 #include "omnihouse/io/rig_file.h"
 #include "omnihouse/layout/wall_images.h"
 #include "omnihouse/navigation/perception.h"
@@ -22,9 +24,14 @@ namespace omnihouse::cli {
 int CalibratedRig(const std::string& rig_path, const std::string& out_dir, const sim::Hardware& hardware,
                   double tape_error_cm, io::RigFile* rig, std::string* error);
 
-// Stage 1's perception from the rig file: its lower table, the rig, the body's box; default
-// options. Precondition: rig.lower_table is set.
-navigation::Perception SurveyPerception(const io::RigFile& rig);
+// --detector: which edge detector Stage 1 uses ("otsu", the default; "floor", the floor-appearance
+// model; "thesis", Alg. 4.1 as written with the thesis' fixed threshold). Adds the option to cmd.
+CLI::Option* AddDetectorOption(CLI::App* cmd, std::string& detector);
+
+// Stage 1's perception from the rig file: its lower table, the rig, the body's box; the named
+// detector (as --detector takes it), otherwise default options. Precondition: rig.lower_table is
+// set and detector one of --detector's names.
+navigation::Perception SurveyPerception(const io::RigFile& rig, const std::string& detector = "otsu");
 
 // Stage 3's view of the rig file: both tables, the rig and the lower image's vehicle mask;
 // nullopt when the rig has no upper camera table.

@@ -43,6 +43,7 @@ struct StressArgs {
   std::string hardware;
   std::string rig;
   std::string out = "out/stress";
+  std::string detector = "otsu";
   std::string realism = "plain";  // each room's look, drawn from its own seed (sim::DrawRealism)
   bool quiet = false;
   bool json = false;
@@ -198,7 +199,7 @@ io::Json SummaryJson(const StressArgs& args, const std::vector<RoomRun>& rooms, 
   }
   return {{"format", "omnihouse.stress_summary/1"}, {"exit_code", exit_code}, {"rooms_requested", args.rooms},
           {"min_walls", args.min_walls}, {"max_walls", args.max_walls}, {"first_seed", args.seed},
-          {"realism", args.realism}, {"table", table},
+          {"realism", args.realism}, {"detector", args.detector}, {"table", table},
           {"rooms_surveyed", static_cast<int>(rooms.size()) - skipped}, {"rooms_skipped", skipped},
           {"rooms_meeting_every_target", met}, {"rooms", std::move(list)}};
 }
@@ -225,7 +226,7 @@ int Execute(const StressArgs& args, std::vector<RoomRun>* rooms, std::string* ta
     std::string error;
     if (const int code = CalibratedRig(rig_path, dir, hardware, tape_error_cm, &unit->rig, &error); code != kExitOk)
       return Fail(code, error);
-    unit->perception.emplace(SurveyPerception(unit->rig));
+    unit->perception.emplace(SurveyPerception(unit->rig, args.detector));
     unit->views = HouseRigViews(unit->rig);
     unit->renderer.emplace(hardware, sim::RenderOptions{});
     return kExitOk;
@@ -326,6 +327,7 @@ void AddStressCommand(CLI::App& app, int& exit_code) {
                   "Each room's look as gen-room --realism draws it from the room's seed: plain or varied")
       ->check(CLI::IsMember({"plain", "varied"}))
       ->capture_default_str();
+  AddDetectorOption(cmd, args->detector);
   cmd->add_option("--out", args->out, "Output folder: stress.md and rooms/")->capture_default_str();
   cmd->add_flag("--quiet", args->quiet, "Print nothing but errors (the table is still written)");
   cmd->add_flag("--json", args->json, "Print one JSON summary on stdout instead of the table");

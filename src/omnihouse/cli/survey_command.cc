@@ -49,6 +49,7 @@ struct SurveyArgs {
   std::string out = "out";
   std::string resume;
   std::string optimizer = "joint";
+  std::string detector = "otsu";
   bool quiet = false;  // no progress bar and no report lines, only errors
   bool json = false;   // one JSON summary on stdout, nothing else there
 };
@@ -195,7 +196,7 @@ int Run(const SurveyArgs& args, SurveyOutcome* outcome) {
   sim::SimulatedCameraPairOptions camera_options;
   camera_options.seed = seed;
 
-  const navigation::Perception perception = SurveyPerception(rig);
+  const navigation::Perception perception = SurveyPerception(rig, args.detector);
   navigation::SurveyOptions options;
   options.odometer = rig.odometer;
   navigation::SurveyLoop loop(perception, options);
@@ -308,6 +309,7 @@ void AddSurveyCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--optimizer", args->optimizer, "Floor-layout optimizer: joint (default) or thesis (Alg. 5.1)")
       ->capture_default_str()
       ->check(CLI::IsMember({"joint", "thesis"}));
+  AddDetectorOption(cmd, args->detector);
   resume->excludes(room)->excludes(rig)->excludes(seed)->excludes(out)->excludes(hardware);
   cmd->footer("Example:\n  omnihouse survey --room ../shared/rooms/box.json --out out/box");
   cmd->add_flag("--quiet", args->quiet, "Print nothing but errors (no progress bar, no summary)");

@@ -69,12 +69,43 @@ cv::Mat BodyMask(const camera::PanoTable& table, const camera::Rig& rig, const B
 
 Perception::Perception(camera::PanoTable lower_table, const camera::RigOptions& rig, const BodyBox& body,
                        const PerceptionOptions& options)
-    : table_(std::move(lower_table)), rig_(rig), options_(options), detector_(options.detector) {
+    : table_(std::move(lower_table)), rig_(rig), options_(options), detector_(options.detector), floor_(options.floor) {
   detector_.vehicle_mask = BodyMask(table_, rig_, body, options.mask_margin_deg);
+  if (options.edge_detector == EdgeDetector::kThesis) detector_.thesis_mode = true;
   const camera::Ray outer_local{0.0, options.outer_elevation_deg * kDeg};
   const double outer_rho = rig_.CcsRayFromLocal(camera::CameraId::kLower, outer_local).elevation_rad;
   detector_.inner_radius_px = RingRadius(table_, table_.options().min_elevation_rad, /*largest=*/false);
   detector_.outer_radius_px = RingRadius(table_, outer_rho, /*largest=*/true);
+  // The floor ahead (Y_local) is sure: the robot never drives nearer than its safe range to a wall there.
+  const camera::Ray ahead = rig_.CcsRayFromLocal(camera::CameraId::kLower, camera::Ray{std::numbers::pi / 2, -0.5});
+  if (const auto p = table_.Forward(ahead)) {
+    const Eigen::Vector2d d = *p - table_.center_px();
+    floor_.sure_floor_azimuth_rad = std::atan2(d.y(), d.x());
+  }
+  floor_.vehicle_mask = detector_.vehicle_mask;
+  floor_.inner_radius_px = detector_.inner_radius_px;
+  floor_.outer_radius_px = detector_.outer_radius_px;
+}
+
+std::vector<vision::EdgePoint> Perception::DetectEdges(const cv::Mat& lower_image) const {
+  if (options_.edge_detector == EdgeDetector::kFloor) {
+    // The height of a band's top above its foot, on a wall standing at the foot's floor point:
+    // (4.7) for the foot's distance, (4.8) for the top's height, through the calibrated table.
+    vision::FloorBoundaryOptions o = floor_;
+    o.band_height_cm = [this](double azimuth_rad, double foot_px, double top_px) -> std::optional<double> {
+      const Eigen::Vector2d dir(std::cos(azimuth_rad), std::sin(azimuth_rad));
+      const auto foot_ray = table_.Inverse(table_.center_px() + foot_px * dir, options_.lookup);
+      const auto top_ray = table_.Inverse(table_.center_px() + top_px * dir, options_.lookup);
+      if (!foot_ray || !top_ray) return std::nullopt;
+      const auto foot = rig_.FloorPoint(*foot_ray);
+      if (!foot) return std::nullopt;
+      const auto top = rig_.PointAtDistance(camera::CameraId::kLower, *top_ray, foot->head<2>().norm());
+      if (!top) return std::nullopt;
+      return top->z();
+    };
+    return vision::DetectFloorBoundary(lower_image, table_.center_px(), o);
+  }
+  return vision::DetectMopboardEdges(lower_image, table_.center_px(), detector_);
 }
 
 std::vector<FloorPoint> Perception::LocateEdges(const std::vector<vision::EdgePoint>& edges,
@@ -108,7 +139,7 @@ void Perception::PlaceInGcs(std::vector<FloorPoint>& points, const geometry::Pos
 }
 
 std::vector<FloorPoint> Perception::LocateLocal(const cv::Mat& lower_image) const {
-  return LocalPoints(vision::DetectMopboardEdges(lower_image, table_.center_px(), detector_));
+  return LocalPoints(DetectEdges(lower_image));
 }
 
 std::vector<FloorPoint> Perception::Locate(const cv::Mat& lower_image, const geometry::Pose2& gcs_from_vcs) const {

@@ -16,6 +16,7 @@
 #include "omnihouse/camera/rig.h"
 #include "omnihouse/geometry/pose2.h"
 #include "omnihouse/navigation/survey_record.h"
+#include "omnihouse/vision/floor_boundary.h"
 #include "omnihouse/vision/mopboard_detector.h"
 
 namespace omnihouse::navigation {
@@ -27,10 +28,20 @@ struct BodyBox {
   double height_cm = 22.0;  // its top above the floor, below the lower camera's focal point
 };
 
+// Which detector finds the floor's boundary in the lower image.
+enum class EdgeDetector {
+  kOtsu,    // dark mopboard over a light floor: Otsu in the annulus, sub-pixel (issue 4's improved Alg. 4.1); the default
+  kFloor,   // the floor's appearance, either polarity, any colour (vision/floor_boundary.h); not yet the default:
+            // docs/perception.md says where it still loses the wall that Otsu's rule keeps
+  kThesis,  // Alg. 4.1 as written: a fixed threshold, morphology, from the image centre
+};
+
 struct PerceptionOptions {
-  // The edge detector. Its vehicle_mask, inner and outer radius are set by Perception from the
-  // calibration (any given here are replaced); the rest is used as given. Default: the improved
-  // detector (Otsu threshold, annulus, sub-pixel).
+  EdgeDetector edge_detector = EdgeDetector::kOtsu;
+  // The detectors' options. Their vehicle_mask, inner and outer radius are set by Perception from
+  // the calibration (any given here are replaced); the rest is used as given. kThesis sets
+  // `detector.thesis_mode` (and needs `detector.threshold`).
+  vision::FloorBoundaryOptions floor;
   vision::MopboardDetectorOptions detector;
   camera::LookupMethod lookup = camera::LookupMethod::kInterpolating;
   // The body in the mask is grown by this much elevation, degrees (the body's edge blurs in the image).
@@ -60,8 +71,12 @@ class Perception {
   // Alg. 4.2 Step 4, (4.3)-(4.6): every point's p_in_gcs from its p_in_local.
   void PlaceInGcs(std::vector<FloorPoint>& points, const geometry::Pose2& gcs_from_vcs) const;
 
-  // The detector options with the mask and annulus filled in, as Locate uses them.
+  // Alg. 4.1 (or the chosen detector) alone: the edge pixels of one lower image.
+  std::vector<vision::EdgePoint> DetectEdges(const cv::Mat& lower_image) const;
+  // The threshold detectors' options with the mask and annulus filled in, as Locate uses them for
+  // kOtsu and kThesis.
   const vision::MopboardDetectorOptions& detector_options() const { return detector_; }
+  const vision::FloorBoundaryOptions& floor_options() const { return floor_; }
   const cv::Mat& vehicle_mask() const { return detector_.vehicle_mask; }
   const Eigen::Vector2d& center_px() const { return table_.center_px(); }
   const camera::Rig& rig() const { return rig_; }
@@ -73,6 +88,7 @@ class Perception {
   camera::Rig rig_;
   PerceptionOptions options_;
   vision::MopboardDetectorOptions detector_;
+  vision::FloorBoundaryOptions floor_;
 };
 
 // The vehicle mask of the lower image: the pixels whose rays, by the calibrated table, meet the

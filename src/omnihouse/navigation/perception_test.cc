@@ -106,7 +106,10 @@ void Score(const std::vector<FloorPoint>& points, const sim::Room& room, const g
 
 TEST(Perception, ImprovedBeatsThesisAlg41And42OnFloorPointsAgainstTheTrueWalls) {
   const testing::CalibratedRig& cal = Calibrated();
-  const Perception improved(cal.lower_table, cal.rig, BodyBox{}, PerceptionOptions{});
+  const Perception improved(cal.lower_table, cal.rig, BodyBox{}, PerceptionOptions{});  // Otsu, the default
+  PerceptionOptions floor_options;
+  floor_options.edge_detector = EdgeDetector::kFloor;
+  const Perception floor(cal.lower_table, cal.rig, BodyBox{}, floor_options);
   // The thesis: Alg. 4.1 with the fixed T, whole-image erosion/dilation, scanning from the centre
   // (over the same scan lines, out to the same outer radius, with the same vehicle mask), then
   // Alg. 4.2 with the nearest-entry look-up (4.18).
@@ -120,7 +123,7 @@ TEST(Perception, ImprovedBeatsThesisAlg41And42OnFloorPointsAgainstTheTrueWalls) 
   const camera::Rig true_rig{camera::RigOptions{}};  // the ideal unit's geometry
   const sim::Renderer renderer(sim::IdealHardware(), sim::RenderOptions{});  // default: noise on
   const double l_bias = cal.rig.l_bias_cm;
-  Stats thesis, better;
+  Stats thesis, better, floor_model;
   std::uint64_t seed = 1;
   for (const SurveyPose& sp : kPoses) {
     sim::Room room = sp.room();
@@ -132,9 +135,12 @@ TEST(Perception, ImprovedBeatsThesisAlg41And42OnFloorPointsAgainstTheTrueWalls) 
     const std::vector<FloorPoint> t = thesis_locate.LocateEdges(
         vision::DetectMopboardEdges(lower, thesis_locate.center_px(), thesis_detector), pose);
     const std::vector<FloorPoint> i = improved.Locate(lower, pose);
-    Stats pt, pi;
+    const std::vector<FloorPoint> f = floor.Locate(lower, pose);
+    Stats pt, pi, pf;
     Score(t, room, pose, l_bias, &pt);
     Score(i, room, pose, l_bias, &pi);
+    Score(f, room, pose, l_bias, &pf);
+    floor_model.d.insert(floor_model.d.end(), pf.d.begin(), pf.d.end());
     std::printf("%s mast (%.0f, %.0f) heading %.0f: thesis %zu points (RMS %.2f cm), improved %zu (RMS %.2f cm)\n",
                 room.name.c_str(), sp.mast.x(), sp.mast.y(), sp.heading_deg, pt.d.size(),
                 pt.d.empty() ? 0.0 : pt.Rms(), pi.d.size(), pi.d.empty() ? 0.0 : pi.Rms());
@@ -144,7 +150,8 @@ TEST(Perception, ImprovedBeatsThesisAlg41And42OnFloorPointsAgainstTheTrueWalls) 
   ASSERT_GE(thesis.d.size(), 1000u);
   ASSERT_GE(better.d.size(), 1000u);
   thesis.Print("thesis Alg. 4.1 (T = 120) + 4.2 (4.18)");
-  better.Print("improved Perception (defaults)");
+  better.Print("improved Perception (Otsu, default)");
+  floor_model.Print("floor model");
   // Measured (13 poses, noise seeds 1..13):
   //   thesis:   1652 points, median 1.27 cm, RMS 2.52 cm, p95 4.55 cm, max 15.79 cm, 0.91 % > 10 cm
   //   improved: 1646 points, median 0.18 cm, RMS 0.34 cm, p95 0.64 cm, max 2.44 cm, 0 % > 10 cm
@@ -163,6 +170,15 @@ TEST(Perception, ImprovedBeatsThesisAlg41And42OnFloorPointsAgainstTheTrueWalls) 
   EXPECT_EQ(better.OutlierFraction(), 0.0);
   EXPECT_LT(better.Rms(), thesis.Rms());
   EXPECT_LT(better.Quantile(0.95), thesis.Quantile(0.95));
+  // The floor model (issue 13 §1), on the same images: as accurate as Otsu's rule where that works
+  // (a dark mopboard), without an outlier at the lamps' shadows on the floor.
+  // Measured: 2003 points, median 0.21 cm, RMS 0.37 cm, p95 0.72 cm, max 2.60 cm, 0 % > 10 cm.
+  ASSERT_GE(floor_model.d.size(), 1500u);
+  EXPECT_LT(floor_model.Quantile(0.5), 0.25);
+  EXPECT_LT(floor_model.Rms(), 0.45);
+  EXPECT_LT(floor_model.Quantile(0.95), 0.85);
+  EXPECT_LT(floor_model.Max(), 3.5);
+  EXPECT_EQ(floor_model.OutlierFraction(), 0.0);
 }
 
 // BodyMask covers every pixel the rendered robot changes inside the mirror disc, and not much more.

@@ -68,7 +68,7 @@ TEST(SurveyTest, ThesisLabReturnsToStartWithEveryWall) { ExpectCompleteSurvey(te
 // 1.36 cm): it closes the loop too, with less accurate WallData.
 TEST(SurveyTest, ThesisPerceptionClosesTheLoopWithLessAccurateWallData) {
   PerceptionOptions thesis;
-  thesis.detector.thesis_mode = true;
+  thesis.edge_detector = EdgeDetector::kThesis;
   thesis.detector.threshold = 120;
   thesis.lookup = camera::LookupMethod::kNearestEntry;
   sim::RenderOptions fixed;
@@ -83,6 +83,51 @@ TEST(SurveyTest, ThesisPerceptionClosesTheLoopWithLessAccurateWallData) {
     EXPECT_EQ(t.collisions, 0) << room.name;
     EXPECT_LT(rms_t, 2.0) << room.name;
     EXPECT_LT(rms_i, 0.6 * rms_t) << room.name;
+  }
+}
+
+// Issue 13 §1: a dark mopboard on glossy light tiles, and a white one on dark glossy planks. The
+// floor model drives round the first as Otsu's rule does. In the second Otsu's rule (a dark
+// mopboard on a light floor) loses the wall at the first cycle; the floor model follows three
+// walls with WallData on the true walls, and then (measured: cycle 15, after the third corner) a
+// glint where two planks meet near the body reads as a wall ahead: work left for issue 13.
+TEST(SurveyTest, TheFloorModelFollowsMopboardsOfEitherPolarity) {
+  PerceptionOptions floor_model;
+  floor_model.edge_detector = EdgeDetector::kFloor;
+  sim::Material planks(Eigen::Vector3d(0.12, 0.06, 0.03));
+  planks.texture = sim::Texture::kPlanks;
+  planks.scale_cm = 15;
+  planks.contrast = 0.3;
+  planks.gloss = 0.3;
+  sim::Material tiles(Eigen::Vector3d(0.70, 0.67, 0.60));
+  tiles.texture = sim::Texture::kTiles;
+  tiles.scale_cm = 30;
+  tiles.contrast = 0.1;
+  tiles.gloss = 0.6;
+  struct Look {
+    const char* name;
+    sim::Material floor, mopboard;
+  };
+  for (const Look& look : {Look{"dark mopboard on glossy tiles", tiles, sim::Material(0.08, 0.08, 0.08)},
+                           Look{"white mopboard on dark planks", planks, sim::Material(0.84, 0.84, 0.84)}}) {
+    sim::Room room = testing::SharedBox();
+    room.materials.floor = look.floor;
+    room.materials.mopboard = look.mopboard;
+    const testing::SimulatedSurvey f = testing::RunIdealUnitSurvey(room, 1, SurveyOptions{}, nullptr, floor_model);
+    const testing::SimulatedSurvey o = testing::RunIdealUnitSurvey(room, 1, SurveyOptions{}, nullptr, {});
+    std::printf("%s: floor model %s after %d cycles, %d walls, WallData RMS %.2f cm; Otsu %s after %d cycles\n", look.name,
+                StopReasonName(f.summary.stop), f.summary.cycles, f.summary.walls, testing::OverallRmsCm(f.walls),
+                StopReasonName(o.summary.stop), o.summary.cycles);
+    EXPECT_EQ(f.collisions, 0) << look.name;
+    for (size_t i = 0; i < f.walls.size(); ++i) EXPECT_LE(f.walls[i].max_cm, kMaxPointErrorCm) << look.name << " wall " << i;
+    if (look.floor == tiles) {
+      EXPECT_EQ(f.summary.stop, StopReason::kBackAtStart) << look.name;
+      EXPECT_EQ(f.summary.walls, room.wall_count()) << look.name;
+    } else {
+      EXPECT_LE(o.summary.cycles, 2) << look.name;
+      EXPECT_GE(f.summary.cycles, 12) << look.name;
+      EXPECT_GE(f.summary.walls, 3) << look.name;
+    }
   }
 }
 

@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: MIT
 omnihouse_add_library(vision
   SOURCES
+    floor_boundary.cc
     mopboard_detector.cc
     wall_objects.cc
   PUBLIC_DEPS omnihouse_geometry omnihouse_camera ${OpenCV_LIBS}

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "omnihouse/vision/mopboard_detector.h"
+#include "omnihouse/vision/scan_checks.h"
 
 #include <algorithm>
 #include <array>
@@ -14,11 +15,6 @@ namespace omnihouse::vision {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
-
-// Broken preconditions are the caller's bug, not bad external input: fail loudly with the rule.
-void Require(bool ok, const std::string& what) {
-  if (!ok) throw std::invalid_argument("DetectMopboardEdges: " + what);
-}
 
 // The Alg. 4.1 scan of one line over the binary image (0 = black): the first black pixel p at
 // radius >= r_begin followed by >= min_run black pixels, stopping at r_end. Pixels are visited
@@ -125,15 +121,11 @@ std::string MopboardDetectorOptions::Check() const {
   if (threshold && (*threshold < 0 || *threshold > 255)) return "threshold must be in [0, 255]";
   if (morphology_kernel_px < 1 || morphology_kernel_px > 15 || morphology_kernel_px % 2 == 0)
     return "morphology_kernel_px must be odd and in [1, 15]";
-  if (!std::isfinite(scan_start_deg) || !std::isfinite(scan_end_deg)) return "scan_start_deg and scan_end_deg must be finite";
-  if (!(scan_end_deg > scan_start_deg)) return "scan_end_deg must be greater than scan_start_deg";
-  if (scan_end_deg - scan_start_deg > 360.0) return "scan range (scan_end_deg - scan_start_deg) must be at most 360";
-  if (!(angular_step_deg > 0.0 && angular_step_deg <= 90.0)) return "angular_step_deg must be in (0, 90]";
+  if (std::string p = internal::ScanOptionsProblem(scan_start_deg, scan_end_deg, angular_step_deg, inner_radius_px,
+                                                   outer_radius_px, vehicle_mask, gamma);
+      !p.empty())
+    return p;
   if (min_black_run_px < 1 || min_black_run_px > 1000) return "min_black_run_px must be in [1, 1000]";
-  if (!std::isfinite(inner_radius_px) || inner_radius_px < 0.0) return "inner_radius_px must be finite and >= 0";
-  if (!(outer_radius_px > inner_radius_px)) return "outer_radius_px must be greater than inner_radius_px";
-  if (!vehicle_mask.empty() && vehicle_mask.type() != CV_8UC1) return "vehicle_mask must be empty or CV_8UC1";
-  if (!(gamma > 0.0 && gamma <= 10.0)) return "gamma must be in (0, 10]";
   if (thesis_mode && !threshold) return "thesis_mode needs a fixed threshold (Alg. 4.1 Step 2's T)";
   return "";
 }
@@ -168,12 +160,7 @@ std::optional<int> OtsuThreshold(const cv::Mat& image, const cv::Mat& mask) {
 
 std::vector<EdgePoint> DetectMopboardEdges(const cv::Mat& image, const Eigen::Vector2d& center_px,
                                            const MopboardDetectorOptions& options) {
-  const std::string problem = options.Check();
-  Require(problem.empty(), "invalid options: " + problem);
-  Require(!image.empty() && (image.type() == CV_8UC1 || image.type() == CV_8UC3), "image must be non-empty CV_8UC1 or CV_8UC3");
-  Require(options.vehicle_mask.empty() || options.vehicle_mask.size() == image.size(),
-          "vehicle_mask must be empty or of the image's size");
-  Require(center_px.allFinite(), "center_px must be finite");
+  internal::RequireScanInput("DetectMopboardEdges", options.Check(), image, options.vehicle_mask, center_px);
 
   // Alg. 4.1 Step 1: transform I_k into a gray version I_G.
   cv::Mat gray;
@@ -183,8 +170,7 @@ std::vector<EdgePoint> DetectMopboardEdges(const cv::Mat& image, const Eigen::Ve
   const bool thesis = options.thesis_mode;
   const double r_inner = thesis ? 0.0 : options.inner_radius_px;
   // Farthest image corner: no scan line gets beyond it.
-  const double r_image = std::hypot(std::max(center_px.x(), gray.cols - 1 - center_px.x()),
-                                    std::max(center_px.y(), gray.rows - 1 - center_px.y())) + 1.0;
+  const double r_image = internal::FarthestCornerRadius(gray.size(), center_px);
   const double r_outer = std::min(options.outer_radius_px, r_image);
 
   // The region processed: the whole image (thesis) or the annulus' bounding box (improved).

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <numbers>
 #include <optional>
 #include <string>
@@ -22,6 +23,7 @@
 #include "omnihouse/sim/calibration_scene.h"
 #include "omnihouse/sim/renderer.h"
 #include "omnihouse/sim/room.h"
+#include "omnihouse/vision/floor_boundary.h"
 
 namespace omnihouse::vision {
 namespace {
@@ -98,6 +100,7 @@ class Truth {
 struct ErrorStats {
   int compared = 0;   // scan lines facing a plain mopboard
   int inliers = 0;    // detections within 3 px of the truth
+  int wrong = 0;      // detections farther off: a wall where there is none
   double sum = 0, sum2 = 0, max_abs = 0;
   void Add(double e) {
     ++inliers;
@@ -114,15 +117,21 @@ struct ErrorStats {
 // point's true azimuth) of the detections on lines facing a plain mopboard.
 // Lines whose true wall foot the robot's own body hides (the vehicle mask) are not compared: the
 // foot cannot be seen there.
-void Accumulate(const std::vector<EdgePoint>& edges, const Truth& truth, const MopboardDetectorOptions& options,
-                const cv::Mat& vehicle_mask, ErrorStats* stats) {
-  const int lines = static_cast<int>(std::lround((options.scan_end_deg - options.scan_start_deg) / options.angular_step_deg));
+// Every test scans the full circle at this step.
+constexpr double kStepDeg = 2.0;
+void Accumulate(const std::vector<EdgePoint>& edges, const Truth& truth, const cv::Mat& vehicle_mask, ErrorStats* stats) {
+  const int lines = static_cast<int>(std::lround(360.0 / kStepDeg));
   for (int k = 0; k < lines; ++k) {
-    const double theta = (options.scan_start_deg + k * options.angular_step_deg) * kDeg;
+    const double theta = k * kStepDeg * kDeg;
     const std::optional<double> foot = truth.FootRadius(theta);
     if (!foot) continue;
     const Vector2d foot_px = truth.center() + *foot * Vector2d(std::cos(theta), std::sin(theta));
-    if (vehicle_mask.at<uchar>(cvRound(foot_px.y()), cvRound(foot_px.x())) != 0) continue;
+    // The foot and the floor just before it must be in view (the floor model needs a few pixels of
+    // floor to know it is on floor: FloorBoundaryOptions::reference_px).
+    const Vector2d before_px = truth.center() + (*foot - 6.0) * Vector2d(std::cos(theta), std::sin(theta));
+    if (vehicle_mask.at<uchar>(cvRound(foot_px.y()), cvRound(foot_px.x())) != 0 ||
+        vehicle_mask.at<uchar>(cvRound(before_px.y()), cvRound(before_px.x())) != 0)
+      continue;
     ++stats->compared;
     const auto it = std::find_if(edges.begin(), edges.end(), [&](const EdgePoint& e) { return std::abs(e.azimuth_rad - theta) < 1e-9; });
     if (it == edges.end()) continue;
@@ -131,6 +140,7 @@ void Accumulate(const std::vector<EdgePoint>& edges, const Truth& truth, const M
     if (!r_true) continue;
     const double error = rel.norm() - *r_true;
     if (std::abs(error) < 3.0) stats->Add(error);
+    else ++stats->wrong;
   }
 }
 
@@ -140,8 +150,17 @@ void Accumulate(const std::vector<EdgePoint>& edges, const Truth& truth, const M
 class MopboardDetectorTest : public ::testing::Test {
  protected:
   // Renders the room at every test pose and accumulates each detector's errors on the same images.
+  // A detector: the edges of one lower image around its centre.
+  using Detector = std::function<std::vector<EdgePoint>(const cv::Mat&, const Vector2d&)>;
   void CompareOnPoses(const sim::Room& room, const sim::Renderer& renderer,
-                      const std::vector<std::pair<MopboardDetectorOptions, ErrorStats*>>& detectors) const;
+                      const std::vector<std::pair<Detector, ErrorStats*>>& detectors) const;
+  void CompareOnPoses(const sim::Room& room, const sim::Renderer& renderer,
+                      const std::vector<std::pair<MopboardDetectorOptions, ErrorStats*>>& detectors) const {
+    std::vector<std::pair<Detector, ErrorStats*>> wrapped;
+    for (const auto& [options, stats] : detectors)
+      wrapped.emplace_back([options](const cv::Mat& im, const Vector2d& c) { return DetectMopboardEdges(im, c, options); }, stats);
+    CompareOnPoses(room, renderer, wrapped);
+  }
   void SetUp() override {
     const camera::HyperboloidalMirror mirror(sim::IdealHardware().lower.TrueMirror());
     sim::RenderOptions ro;
@@ -170,8 +189,16 @@ class MopboardDetectorTest : public ::testing::Test {
     o.vehicle_mask = mask_;
     o.inner_radius_px = inner_radius_px_;
     o.outer_radius_px = outer_radius_px_;
-    o.angular_step_deg = 2.0;
+    o.angular_step_deg = kStepDeg;
     return o;
+  }
+  Detector Floor() const {
+    FloorBoundaryOptions o;
+    o.vehicle_mask = mask_;
+    o.inner_radius_px = inner_radius_px_;
+    o.outer_radius_px = outer_radius_px_;
+    o.angular_step_deg = kStepDeg;
+    return [o](const cv::Mat& im, const Vector2d& c) { return DetectFloorBoundary(im, c, o); };
   }
   MopboardDetectorOptions Thesis() const {
     MopboardDetectorOptions o = Improved();
@@ -195,15 +222,14 @@ const Pose kPoses[] = {{{200, 50}, 0}, {{350, 150}, 90}, {{60, 240}, 135}, {{120
 
 void MopboardDetectorTest::CompareOnPoses(
     const sim::Room& room, const sim::Renderer& renderer,
-    const std::vector<std::pair<MopboardDetectorOptions, ErrorStats*>>& detectors) const {
+    const std::vector<std::pair<Detector, ErrorStats*>>& detectors) const {
   for (const Pose& p : kPoses) {
     const geometry::Pose2 pose = PoseWithMastAt(rig_, p.mast, p.heading_deg * kDeg);
     const cv::Mat lower = renderer.Render(room, pose).lower;
     const auto disc = sim::DetectMirrorDisc(lower);
     ASSERT_TRUE(disc);
     const Truth truth(rig_, room, pose);
-    for (const auto& [options, stats] : detectors)
-      Accumulate(DetectMopboardEdges(lower, disc->center_px, options), truth, options, mask_, stats);
+    for (const auto& [detect, stats] : detectors) Accumulate(detect(lower, disc->center_px), truth, mask_, stats);
   }
 }
 
@@ -251,6 +277,67 @@ TEST_F(MopboardDetectorTest, OtsuSurvivesDarkLightingWhereAFixedThresholdFails) 
   EXPECT_GE(improved.InlierRate(), 0.95);
   EXPECT_GT(improved.inliers, 4 * thesis.inliers);
   EXPECT_LT(improved.Rms(), 0.5);
+}
+
+// The floor-appearance detector finds the dark-on-light mopboard of the box room as well as Otsu's.
+TEST_F(MopboardDetectorTest, FloorBoundaryMatchesOtsuOnTheBoxRoom) {
+  const sim::Room room = SharedBox();
+  const sim::Renderer renderer(sim::IdealHardware(), sim::RenderOptions{});
+  ErrorStats otsu, floor;
+  ASSERT_NO_FATAL_FAILURE(CompareOnPoses(room, renderer, {{Improved(), &otsu}}));
+  ASSERT_NO_FATAL_FAILURE(CompareOnPoses(room, renderer, {{Floor(), &floor}}));
+  std::printf("box: Otsu %d/%d RMS %.3f max %.3f px; floor model %d/%d mean %+.3f RMS %.3f max %.3f px\n", otsu.inliers,
+              otsu.compared, otsu.Rms(), otsu.max_abs, floor.inliers, floor.compared, floor.Mean(), floor.Rms(), floor.max_abs);
+  ASSERT_GE(floor.compared, 60);
+  EXPECT_GE(floor.InlierRate(), 0.95);
+  EXPECT_LT(floor.Rms(), 0.3);
+  EXPECT_LT(floor.max_abs, 1.0);
+}
+
+// Issue 13 §1: the boundary whatever the colours. Each case a box room in materials a home has;
+// the floor model finds the mopboard in every one, Otsu's dark-on-light rule not in the inverted ones.
+struct Look {
+  const char* name;
+  sim::Material floor, mopboard;
+  bool otsu_fails;  // the mopboard is lighter than the floor
+};
+sim::Material Textured(Vector3d albedo, sim::Texture texture, double scale_cm, double contrast, double gloss) {
+  sim::Material m(albedo);
+  m.texture = texture;
+  m.scale_cm = scale_cm;
+  m.contrast = contrast;
+  m.gloss = gloss;
+  return m;
+}
+const Look kLooks[] = {
+    {"white mopboard, dark glossy planks", Textured({0.12, 0.06, 0.03}, sim::Texture::kPlanks, 15, 0.3, 0.3), {0.84, 0.84, 0.84}, true},
+    {"white mopboard, light wood planks", Textured({0.50, 0.32, 0.16}, sim::Texture::kPlanks, 12, 0.25, 0.1), {0.84, 0.84, 0.84}, true},
+    {"dark mopboard, light glossy tiles", Textured({0.70, 0.67, 0.60}, sim::Texture::kTiles, 30, 0.1, 0.6), {0.08, 0.08, 0.08}, false},
+    {"white mopboard, dark glossy tiles", Textured({0.06, 0.06, 0.07}, sim::Texture::kTiles, 40, 0.1, 0.6), {0.84, 0.84, 0.84}, true},
+    {"wall-coloured mopboard, beige carpet", Textured({0.55, 0.48, 0.38}, sim::Texture::kCarpet, 0.6, 0.2, 0.0), {0.85, 0.80, 0.68}, true},
+    {"dark wood mopboard, grey vinyl", Textured({0.40, 0.40, 0.40}, sim::Texture::kPlain, 0, 0.3, 0.15), {0.12, 0.06, 0.03}, false},
+};
+
+TEST_F(MopboardDetectorTest, FloorBoundaryFindsTheMopboardInEveryLook) {
+  const sim::Renderer renderer(sim::IdealHardware(), sim::RenderOptions{});
+  for (const Look& look : kLooks) {
+    sim::Room room = SharedBox();
+    room.materials.floor = look.floor;
+    room.materials.mopboard = look.mopboard;
+    ErrorStats otsu, floor;
+    ASSERT_NO_FATAL_FAILURE(CompareOnPoses(room, renderer, {{Improved(), &otsu}}));
+    ASSERT_NO_FATAL_FAILURE(CompareOnPoses(room, renderer, {{Floor(), &floor}}));
+    std::printf("%-38s: Otsu %3d/%d; floor model %3d/%d (%d off by 3 px or more) mean %+.3f RMS %.3f max %.3f px\n",
+                look.name, otsu.inliers, otsu.compared, floor.inliers, floor.compared, floor.wrong, floor.Mean(), floor.Rms(),
+                floor.max_abs);
+    ASSERT_GE(floor.compared, 60) << look.name;
+    EXPECT_GE(floor.InlierRate(), 0.95) << look.name;
+    EXPECT_LE(floor.wrong, 2) << look.name;  // a wall where there is none: the carpet's mopboard top, twice
+    EXPECT_LT(floor.Rms(), 0.3) << look.name;
+    if (look.otsu_fails) {
+      EXPECT_LT(otsu.InlierRate(), 0.5) << look.name;
+    }
+  }
 }
 
 // A synthetic radial step (bright floor to r = 100.3 px, dark band to 130, bright beyond):
@@ -304,6 +391,91 @@ TEST(DetectMopboardEdges, SyntheticRingEdge) {
   o.min_black_run_px = 40;
   o.outer_radius_px = 1e6;
   EXPECT_TRUE(DetectMopboardEdges(image, c, o).empty());
+}
+
+// The floor model on synthetic radial steps of either polarity and in colour: a floor to
+// r = 100.3 px, a band to 130, then a third colour; every line finds the step within 0.15 px.
+cv::Mat RingImage(const Vector2d& c, const cv::Vec3d& floor, const cv::Vec3d& band, const cv::Vec3d& beyond) {
+  cv::Mat image(240, 320, CV_8UC3);
+  constexpr int kSub = 8;  // area-sampled so that edge pixels carry their coverage
+  for (int y = 0; y < image.rows; ++y) {
+    for (int x = 0; x < image.cols; ++x) {
+      cv::Vec3d s(0, 0, 0);
+      for (int i = 0; i < kSub; ++i)
+        for (int j = 0; j < kSub; ++j) {
+          const double r = (Vector2d(x - 0.5 + (i + 0.5) / kSub, y - 0.5 + (j + 0.5) / kSub) - c).norm();
+          s += r < 100.3 ? floor : (r < 130 ? band : beyond);
+        }
+      for (int ch = 0; ch < 3; ++ch)  // BGR from linear RGB
+        image.at<cv::Vec3b>(y, x)[2 - ch] = cv::saturate_cast<std::uint8_t>(255 * std::pow(s[ch] / (kSub * kSub), 1 / 2.2));
+    }
+  }
+  return image;
+}
+
+TEST(DetectFloorBoundary, FindsStepsOfEitherPolarityAndAnyColour) {
+  const Vector2d c(160.0, 120.0);
+  struct Case {
+    const char* name;
+    cv::Vec3d floor, band, beyond;
+  } const cases[] = {
+      {"dark band on a light floor", {0.5, 0.5, 0.5}, {0.02, 0.02, 0.02}, {0.5, 0.5, 0.5}},
+      {"white band on a dark floor", {0.05, 0.03, 0.02}, {0.7, 0.7, 0.7}, {0.6, 0.6, 0.6}},
+      {"hue only: cream on beige", {0.40, 0.33, 0.25}, {0.40, 0.38, 0.33}, {0.5, 0.5, 0.5}},
+  };
+  FloorBoundaryOptions o;
+  o.inner_radius_px = 50;
+  o.outer_radius_px = 150;
+  o.angular_step_deg = 5;
+  for (const Case& k : cases) {
+    const std::vector<EdgePoint> edges = DetectFloorBoundary(RingImage(c, k.floor, k.band, k.beyond), c, o);
+    EXPECT_EQ(edges.size(), 72u) << k.name;
+    double worst = 0;
+    for (const EdgePoint& e : edges) worst = std::max(worst, std::abs((e.pixel - c).norm() - 100.3));
+    EXPECT_LT(worst, 0.15) << k.name;
+  }
+  // A uniform image has no boundary.
+  EXPECT_TRUE(DetectFloorBoundary(cv::Mat(240, 320, CV_8UC3, cv::Scalar::all(128)), c, o).empty());
+  // Lines that start on the band (the body hides the floor there) give nothing, not the band's
+  // top: the mask reaches r = 104 except in a wedge round azimuth 180 degrees, the sure floor.
+  FloorBoundaryOptions hidden = o;
+  hidden.vehicle_mask = cv::Mat::zeros(240, 320, CV_8UC1);
+  cv::circle(hidden.vehicle_mask, cv::Point(160, 120), 104, cv::Scalar(255), cv::FILLED);
+  const std::vector<cv::Point> wedge = {{160, 120}, {0, 0}, {0, 239}};  // |azimuth - 180| < ~37 degrees
+  cv::fillPoly(hidden.vehicle_mask, std::vector<std::vector<cv::Point>>{wedge}, cv::Scalar(0));
+  cv::circle(hidden.vehicle_mask, cv::Point(160, 120), 60, cv::Scalar(255), cv::FILLED);
+  hidden.sure_floor_azimuth_rad = std::numbers::pi;
+  const cv::Mat image = RingImage(c, {0.5, 0.5, 0.5}, {0.02, 0.02, 0.02}, {0.5, 0.5, 0.5});
+  const std::vector<EdgePoint> seen = DetectFloorBoundary(image, c, hidden);
+  EXPECT_GE(seen.size(), 10u);
+  for (const EdgePoint& e : seen) {
+    EXPECT_NEAR((e.pixel - c).norm(), 100.3, 0.3) << "at azimuth " << e.azimuth_rad / kDeg;
+    EXPECT_LT(std::abs(std::remainder(e.azimuth_rad - std::numbers::pi, 2 * std::numbers::pi)), 40 * kDeg);
+  }
+}
+
+TEST(FloorBoundaryOptions, CheckNamesTheViolatedRule) {
+  EXPECT_EQ(FloorBoundaryOptions{}.Check(), "");
+  auto message = [](auto edit) {
+    FloorBoundaryOptions o;
+    edit(o);
+    return o.Check();
+  };
+  auto names = [](const std::string& m, const char* field) { return m.find(field) != std::string::npos; };
+  EXPECT_TRUE(names(message([](auto& o) { o.reference_px = 1; }), "reference_px"));
+  EXPECT_TRUE(names(message([](auto& o) { o.median_px = 4; }), "median_px"));
+  EXPECT_TRUE(names(message([](auto& o) { o.min_run_px = 0; }), "min_run_px"));
+  EXPECT_TRUE(names(message([](auto& o) { o.min_band_px = 0; }), "min_band_px"));
+  EXPECT_TRUE(names(message([](auto& o) { o.light_ratio = 1.0; }), "light_ratio"));
+  EXPECT_TRUE(names(message([](auto& o) { o.start_ratio = 0.5; }), "start_ratio"));
+  EXPECT_TRUE(names(message([](auto& o) { o.k_sigma = 0; }), "k_sigma"));
+  EXPECT_TRUE(names(message([](auto& o) { o.max_mopboard_cm = -1; }), "max_mopboard_cm"));
+  EXPECT_TRUE(names(message([](auto& o) { o.sure_floor_azimuth_rad = NAN; }), "sure_floor_azimuth_rad"));
+  EXPECT_TRUE(names(message([](auto& o) { o.outer_radius_px = 0; }), "outer_radius_px"));
+  FloorBoundaryOptions bad;
+  bad.gamma = 0;
+  EXPECT_THROW(DetectFloorBoundary(cv::Mat(4, 4, CV_8UC3, cv::Scalar::all(0)), Vector2d(2, 2), bad), std::invalid_argument);
+  EXPECT_THROW(DetectFloorBoundary(cv::Mat(), Vector2d(2, 2), FloorBoundaryOptions{}), std::invalid_argument);
 }
 
 TEST(OtsuThreshold, SplitsTwoLevelsAndRespectsTheMask) {

@@ -1,0 +1,465 @@
+// SPDX-License-Identifier: MIT
+#include "omnihouse/vision/floor_boundary.h"
+#include "omnihouse/vision/scan_checks.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <numbers>
+#include <optional>
+#include <stdexcept>
+
+#include <opencv2/imgproc.hpp>
+
+namespace omnihouse::vision {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+using Rgb = Eigen::Vector3f;
+
+
+// The first steps along a scan line (sample indices), and whether each changed only the light.
+constexpr int kChainSteps = 8;
+struct Chain {
+  std::array<int, kChainSteps> step{};
+  std::array<bool, kChainSteps> light_only{};
+  int size = 0;
+};
+
+// One scan line's samples: linear RGB, median-filtered, over [start, end) of the strip's row.
+struct Line {
+  std::vector<Rgb> filtered;  // indexed by sample (all N; only [start, end) meaningful)
+  int start = 0, end = 0;     // the floor-side scan: after the mask, before the mask or border again
+  bool usable() const { return end > start; }
+};
+
+// The q-quantile (q in [0, 1]) of a non-empty buffer (partially reorders it).
+float Quantile(std::vector<float>& v, double q) {
+  const auto at = v.begin() + static_cast<std::ptrdiff_t>(std::min(v.size() - 1, static_cast<size_t>(q * v.size())));
+  std::nth_element(v.begin(), at, v.end());
+  return *at;
+}
+float Median(std::vector<float>& v) { return Quantile(v, 0.5); }
+
+// Bilinear sample of the linear colour at (u, v), clamped to the image.
+Rgb BilinearLinear(const cv::Mat& bgr, const std::array<float, 256>& lut, double u, double v) {
+  u = std::clamp(u, 0.0, bgr.cols - 1.000001);
+  v = std::clamp(v, 0.0, bgr.rows - 1.000001);
+  const int x0 = static_cast<int>(u), y0 = static_cast<int>(v);
+  const int x1 = std::min(x0 + 1, bgr.cols - 1), y1 = std::min(y0 + 1, bgr.rows - 1);
+  const float fx = static_cast<float>(u - x0), fy = static_cast<float>(v - y0);
+  const auto* r0 = bgr.ptr<cv::Vec3b>(y0);
+  const auto* r1 = bgr.ptr<cv::Vec3b>(y1);
+  Rgb out;
+  for (int c = 0; c < 3; ++c)  // BGR in, RGB out
+    out[2 - c] = (1 - fy) * ((1 - fx) * lut[r0[x0][c]] + fx * lut[r0[x1][c]]) +
+                 fy * ((1 - fx) * lut[r1[x0][c]] + fx * lut[r1[x1][c]]);
+  return out;
+}
+
+// The sub-pixel radius of the step near r_edge: where the raw colour, projected on the step from
+// `floor` to `band`, crosses half-way, searched over [r_edge - 3, r_edge + 2] at 0.25 px; the
+// crossing nearest r_edge - 0.5 (the filtered profile flags the first sample past the step).
+std::optional<double> SubpixelRadius(const cv::Mat& bgr, const std::array<float, 256>& lut, const Eigen::Vector2d& center,
+                                     const Eigen::Vector2d& dir, double r_edge, const Rgb& floor, const Rgb& band) {
+  const Rgb step = band - floor;
+  const float step2 = step.squaredNorm();
+  if (!(step2 > 1e-10f)) return std::nullopt;
+  auto t_at = [&](double r) {
+    const Eigen::Vector2d q = center + r * dir;
+    return (BilinearLinear(bgr, lut, q.x(), q.y()) - floor).dot(step) / step2;
+  };
+  constexpr double kStep = 0.25;
+  double prev_r = r_edge - 3.0;
+  float prev = t_at(prev_r);
+  std::optional<double> best;
+  for (double r = prev_r + kStep; r <= r_edge + 2.0 + 1e-9; r += kStep) {
+    const float cur = t_at(r);
+    if (prev < 0.5f && cur >= 0.5f) {
+      const double x = prev_r + kStep * (0.5 - prev) / (cur - prev);
+      if (!best || std::abs(x - (r_edge - 0.5)) < std::abs(*best - (r_edge - 0.5))) best = x;
+    }
+    prev = cur;
+    prev_r = r;
+  }
+  return best;
+}
+
+}  // namespace
+
+std::string FloorBoundaryOptions::Check() const {
+  if (std::string p = internal::ScanOptionsProblem(scan_start_deg, scan_end_deg, angular_step_deg, inner_radius_px,
+                                                   outer_radius_px, vehicle_mask, gamma);
+      !p.empty())
+    return p;
+  if (reference_px < 2 || reference_px > 100) return "reference_px must be in [2, 100]";
+  if (pool_lines < 0 || pool_lines > 30) return "pool_lines must be in [0, 30]";
+  if (median_px < 1 || median_px > 15 || median_px % 2 == 0) return "median_px must be odd and in [1, 15]";
+  if (!(start_ratio > 1.0 && start_ratio <= 100.0)) return "start_ratio must be in (1, 100]";
+  if (!(light_ratio > 1.0 && light_ratio <= 100.0)) return "light_ratio must be in (1, 100]";
+  if (!(floor_chroma > 0.0 && std::isfinite(floor_chroma))) return "floor_chroma must be finite and > 0";
+  if (!(log_offset > 0.0 && log_offset <= 1.0)) return "log_offset must be in (0, 1]";
+  if (!(min_chroma > 0.0 && min_chroma <= 10.0)) return "min_chroma must be in (0, 10]";
+  if (!(step_share > 0.0 && step_share <= 1.0)) return "step_share must be in (0, 1]";
+  if (!(max_mopboard_cm > 0.0 && std::isfinite(max_mopboard_cm))) return "max_mopboard_cm must be finite and > 0";
+  if (sure_floor_azimuth_rad && !std::isfinite(*sure_floor_azimuth_rad)) return "sure_floor_azimuth_rad must be finite";
+  if (!(sure_floor_half_width_deg > 0.0 && sure_floor_half_width_deg <= 180.0)) return "sure_floor_half_width_deg must be in (0, 180]";
+  if (min_mopboard_lines < 1) return "min_mopboard_lines must be >= 1";
+  if (!(mopboard_tolerance_cm > 0.0 && std::isfinite(mopboard_tolerance_cm))) return "mopboard_tolerance_cm must be finite and > 0";
+  if (min_band_px < 1 || min_band_px > 200) return "min_band_px must be in [1, 200]";
+  if (neighbour_lines < 0 || neighbour_lines > 10) return "neighbour_lines must be in [0, 10]";
+  if (!(neighbour_px_per_deg > 0.0 && std::isfinite(neighbour_px_per_deg))) return "neighbour_px_per_deg must be finite and > 0";
+  if (min_run_px < 1 || min_run_px > 200) return "min_run_px must be in [1, 200]";
+  if (!(k_brightness >= 1.0 && k_brightness <= 50.0)) return "k_brightness must be in [1, 50]";
+  if (!(k_sigma >= 1.0 && k_sigma <= 50.0)) return "k_sigma must be in [1, 50]";
+  if (!(min_contrast > 0.0 && min_contrast <= 10.0)) return "min_contrast must be in (0, 10]";
+  return "";
+}
+
+std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Vector2d& center_px,
+                                           const FloorBoundaryOptions& options) {
+  internal::RequireScanInput("DetectFloorBoundary", options.Check(), image, options.vehicle_mask, center_px);
+
+  cv::Mat bgr;
+  if (image.channels() == 1) cv::cvtColor(image, bgr, cv::COLOR_GRAY2BGR);
+  else bgr = image;
+
+  const double r_image = internal::FarthestCornerRadius(bgr.size(), center_px);
+  const double r_in = options.inner_radius_px;
+  const double r_out = std::min(options.outer_radius_px, r_image);
+  if (!(r_out > r_in)) return {};
+  const int n = static_cast<int>(std::floor(r_out - r_in)) + 1;
+  const int lines = static_cast<int>(
+      std::ceil((options.scan_end_deg - options.scan_start_deg) / options.angular_step_deg - 1e-9));
+  const bool closed = options.scan_end_deg - options.scan_start_deg > 360.0 - 0.5 * options.angular_step_deg;
+
+  // The polar strip: row = scan line, column = sample at r_in + column px.
+  cv::Mat map_u(lines, n, CV_32F), map_v(lines, n, CV_32F);
+  std::vector<Eigen::Vector2d> dirs(static_cast<size_t>(lines));
+  for (int l = 0; l < lines; ++l) {
+    const double theta = (options.scan_start_deg + l * options.angular_step_deg) * kDeg;
+    dirs[static_cast<size_t>(l)] = Eigen::Vector2d(std::cos(theta), std::sin(theta));
+    float* mu = map_u.ptr<float>(l);
+    float* mv = map_v.ptr<float>(l);
+    for (int k = 0; k < n; ++k) {
+      mu[k] = static_cast<float>(center_px.x() + (r_in + k) * dirs[static_cast<size_t>(l)].x());
+      mv[k] = static_cast<float>(center_px.y() + (r_in + k) * dirs[static_cast<size_t>(l)].y());
+    }
+  }
+  cv::Mat strip, strip_mask;
+  cv::remap(bgr, strip, map_u, map_v, cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar::all(0));
+  // Outside the image counts as masked, as the body does.
+  const cv::Mat mask = options.vehicle_mask.empty() ? cv::Mat::zeros(bgr.size(), CV_8UC1) : options.vehicle_mask;
+  cv::remap(mask, strip_mask, map_u, map_v, cv::INTER_NEAREST, cv::BORDER_CONSTANT, cv::Scalar(255));
+
+  std::array<float, 256> lut{};
+  for (int g = 0; g < 256; ++g) lut[static_cast<size_t>(g)] = static_cast<float>(std::pow(g / 255.0, options.gamma));
+
+  // 1. Each line's linear, median-filtered profile over its floor-side stretch.
+  std::vector<Line> profile(static_cast<size_t>(lines));
+  const int half = options.median_px / 2;
+  std::vector<float> window(static_cast<size_t>(options.median_px));
+  for (int l = 0; l < lines; ++l) {
+    Line& line = profile[static_cast<size_t>(l)];
+    const std::uint8_t* m = strip_mask.ptr<std::uint8_t>(l);
+    int s = 0;
+    while (s < n && m[s]) ++s;
+    int e = s;
+    while (e < n && !m[e]) ++e;
+    line.start = s;
+    line.end = e;
+    if (e - s < options.reference_px + options.min_run_px + 2) {
+      line.end = line.start;  // too short to hold floor and a band
+      continue;
+    }
+    const auto* px = strip.ptr<cv::Vec3b>(l);
+    std::vector<Rgb> raw(static_cast<size_t>(n));
+    for (int k = s; k < e; ++k)
+      raw[static_cast<size_t>(k)] = Rgb(lut[px[k][2]], lut[px[k][1]], lut[px[k][0]]);
+    line.filtered.assign(static_cast<size_t>(n), Rgb::Zero());
+    for (int k = s; k < e; ++k) {
+      const int a = std::max(s, k - half), b = std::min(e - 1, k + half);
+      for (int c = 0; c < 3; ++c) {
+        window.clear();
+        for (int j = a; j <= b; ++j) window.push_back(raw[static_cast<size_t>(j)][c]);
+        line.filtered[static_cast<size_t>(k)][c] = Median(window);
+      }
+    }
+  }
+
+  // 2. The floor's colour per line, pooled over its neighbours' reference samples. A line whose own
+  // start does not look like the floor the image's lines start on mostly (the robot's sure floor)
+  // starts on something else — a wall foot the body hides — and is not scanned.
+  std::vector<float> pool[3];
+  std::vector<Rgb> own(static_cast<size_t>(lines), Rgb::Zero());
+  for (int l = 0; l < lines; ++l) {
+    const Line& line = profile[static_cast<size_t>(l)];
+    if (!line.usable()) continue;
+    for (auto& p : pool) p.clear();
+    for (int k = line.start; k < line.start + options.reference_px; ++k)
+      for (int c = 0; c < 3; ++c) pool[c].push_back(line.filtered[static_cast<size_t>(k)][c]);
+    for (int c = 0; c < 3; ++c) own[static_cast<size_t>(l)][c] = Median(pool[c]);
+  }
+  {
+    for (auto& p : pool) p.clear();
+    for (int l = 0; l < lines; ++l)
+      if (profile[static_cast<size_t>(l)].usable())
+        for (int c = 0; c < 3; ++c) pool[c].push_back(own[static_cast<size_t>(l)][c]);
+    if (pool[0].empty()) return {};
+    // Only the sure floor's lines, when it is given (ahead of the robot).
+    if (options.sure_floor_azimuth_rad) {
+      std::array<std::vector<float>, 3> sure;
+      for (int l = 0; l < lines; ++l) {
+        if (!profile[static_cast<size_t>(l)].usable()) continue;
+        const double theta = (options.scan_start_deg + l * options.angular_step_deg) * kDeg;
+        const double off = std::remainder(theta - *options.sure_floor_azimuth_rad, 2.0 * std::numbers::pi);
+        if (std::abs(off) > options.sure_floor_half_width_deg * kDeg) continue;
+        for (int c = 0; c < 3; ++c) sure[static_cast<size_t>(c)].push_back(own[static_cast<size_t>(l)][c]);
+      }
+      if (!sure[0].empty())
+        for (int c = 0; c < 3; ++c) pool[c] = std::move(sure[static_cast<size_t>(c)]);
+    }
+    Rgb global;
+    for (int c = 0; c < 3; ++c) global[c] = Median(pool[c]);
+    const float global_mean = std::max(1e-4f, global.mean());
+    for (int l = 0; l < lines; ++l) {
+      Line& line = profile[static_cast<size_t>(l)];
+      if (!line.usable()) continue;
+      const Rgb& o = own[static_cast<size_t>(l)];
+      const float mean = std::max(1e-4f, o.mean());
+      const double ratio = mean / global_mean;
+      const double chroma = (o / mean - global / global_mean).norm();
+      if (ratio > options.start_ratio || ratio < 1.0 / options.start_ratio || chroma > options.floor_chroma)
+        line.end = line.start;
+    }
+  }
+  std::vector<std::optional<Rgb>> floor(static_cast<size_t>(lines));
+  for (int l = 0; l < lines; ++l) {
+    if (!profile[static_cast<size_t>(l)].usable()) continue;
+    for (auto& p : pool) p.clear();
+    for (int d = -options.pool_lines; d <= options.pool_lines; ++d) {
+      int j = l + d;
+      if (closed) j = ((j % lines) + lines) % lines;
+      if (j < 0 || j >= lines) continue;
+      const Line& o = profile[static_cast<size_t>(j)];
+      if (!o.usable()) continue;
+      for (int k = o.start; k < o.start + options.reference_px; ++k)
+        for (int c = 0; c < 3; ++c) pool[c].push_back(o.filtered[static_cast<size_t>(k)][c]);
+    }
+    Rgb f;
+    for (int c = 0; c < 3; ++c) f[c] = Median(pool[c]);
+    floor[static_cast<size_t>(l)] = f;
+  }
+  // Brightness and chromaticity apart: a textured floor varies in brightness plank to plank far
+  // more than in hue, while a white mopboard on wood differs in hue and a dark one in brightness.
+  const float eps = static_cast<float>(options.log_offset);
+  auto log_brightness = [&](const Rgb& x) { return std::log(x.mean() + eps); };
+  auto chroma = [&](const Rgb& x) -> Rgb { return (x.array() + eps).matrix() / (x.mean() + eps); };
+  // The floor's spread in each: the median difference of every reference sample from its pooled floor.
+  std::vector<float> spread_b, spread_c;
+  for (int l = 0; l < lines; ++l) {
+    const Line& line = profile[static_cast<size_t>(l)];
+    if (!floor[static_cast<size_t>(l)]) continue;
+    const Rgb& f = *floor[static_cast<size_t>(l)];
+    // Only where the line's own start agrees with its neighbours' floor: a line at the edge of a
+    // lamp's shadow, or starting on a plank unlike its neighbours, would measure the light or the
+    // texture's steps, which the band test below deals with, not the floor's noise.
+    const Rgb& o = own[static_cast<size_t>(l)];
+    if (std::abs(log_brightness(o) - log_brightness(f)) > options.min_contrast) continue;
+    for (int k = line.start; k < line.start + options.reference_px; ++k) {
+      const Rgb& x = line.filtered[static_cast<size_t>(k)];
+      spread_b.push_back(std::abs(log_brightness(x) - log_brightness(f)));
+      spread_c.push_back((chroma(x) - chroma(f)).norm());
+    }
+  }
+  if (spread_b.empty()) return {};
+  const float t_b = static_cast<float>(std::max(options.k_brightness * Quantile(spread_b, 0.9), options.min_contrast));
+  const float t_c = static_cast<float>(std::max(options.k_sigma * Median(spread_c), options.min_chroma));
+  // A sample's departure from a colour, in thresholds: above 1 it is not that colour.
+  auto departure = [&](const Rgb& x, const Rgb& f) {
+    return std::max(std::abs(log_brightness(x) - log_brightness(f)) / t_b, (chroma(x) - chroma(f)).norm() / t_c);
+  };
+  constexpr float tau = 1.0f;
+
+  // 3-5. The steps along each line, the boundary among them, refined.
+  std::vector<Chain> chains(static_cast<size_t>(lines));
+  for (int l = 0; l < lines; ++l) {
+    const Line& line = profile[static_cast<size_t>(l)];
+    if (!floor[static_cast<size_t>(l)]) continue;
+    const Rgb& f = *floor[static_cast<size_t>(l)];
+    auto at = [&](int k) -> const Rgb& { return line.filtered[static_cast<size_t>(k)]; };
+    auto mean_of = [&](int a, int b) {  // mean over [a, b) clamped to the line; a < b after clamping
+      a = std::max(a, line.start);
+      b = std::min(b, line.end);
+      Rgb m = Rgb::Zero();
+      for (int j = a; j < b; ++j) m += at(j);
+      return Rgb(m / static_cast<float>(std::max(1, b - a)));
+    };
+    // A boundary must follow floor: a line that does not start on it (a wall foot the body hides,
+    // its mopboard seen first) gives nothing, whatever lies beyond.
+    if (departure(at(line.start), f) > tau && departure(at(line.start + 1), f) > tau) continue;
+    // The next step at or after `from` away from the colour `ref` (the floor, or the floor in
+    // another light): the first sample that departs from ref, with the run after it, and where the
+    // colour steps against the samples just before it.
+    auto next_step = [&](int from, const Rgb& ref) -> std::optional<int> {
+      for (int k = std::max(from, line.start); k + options.min_run_px <= line.end; ++k) {
+        if (departure(at(k), ref) <= tau) continue;
+        int run = 1;
+        while (run < options.min_run_px && departure(at(k + run), ref) > tau) ++run;
+        if (run < options.min_run_px) {
+          k += run - 1;  // the departure was short (a seam, a speck): floor again after it
+          continue;
+        }
+        // The change happens here, as a step: the colour just after k departs from the colour just
+        // before it, not only from the floor far behind (the floor's own shading drifts with
+        // distance, a glossy floor darkens towards a dark mopboard's reflection).
+        if (k - 4 >= line.start && departure(mean_of(k, k + 3), mean_of(k - 4, k)) <= tau) continue;
+        // Where exactly: the first sample near k whose local step is comparable to the largest
+        // there (a gradual darkening crosses the threshold a few samples before the mopboard's
+        // sharp edge; the mopboard's own top edge, the next step out, is not taken unless it is
+        // far stronger).
+        auto local_step = [&](int j) { return departure(0.5f * (at(j) + at(j + 1)), 0.5f * (at(j - 2) + at(j - 1))); };
+        const int w0 = std::max(line.start + 2, k - 1), w1 = std::min(line.end - 2, k + options.min_run_px);
+        float largest = 0.0f;
+        for (int j = w0; j <= w1; ++j) largest = std::max(largest, local_step(j));
+        for (int j = w0; j <= w1; ++j)
+          if (local_step(j) >= options.step_share * largest) return j;
+        return k;
+      }
+      return std::nullopt;
+    };
+    // Is the colour a surface other than the floor, or only the floor in another light (a lamp's
+    // shadow, its bright pool): the floor's chromaticity, its brightness within light_ratio?
+    auto floor_in_other_light = [&](const Rgb& x) {
+      const double ratio = std::exp(log_brightness(x) - log_brightness(f));
+      return (chroma(x) - chroma(f)).norm() <= t_c && ratio <= options.light_ratio && ratio >= 1.0 / options.light_ratio;
+    };
+    // The line's first steps out from the floor, each marked whether only the light changed.
+    Chain& chain = chains[static_cast<size_t>(l)];
+    std::optional<int> step = next_step(line.start, f);
+    while (step && chain.size < kChainSteps) {
+      // The colour after the step, once the (optically blurred) transition has settled; the next
+      // step is searched from there.
+      const Rgb after = mean_of(*step + 2, *step + 5);
+      chain.step[chain.size] = *step;
+      chain.light_only[chain.size] = floor_in_other_light(after);
+      ++chain.size;
+      step = next_step(*step + 3, after);
+    }
+  }
+
+  // The mopboard's height in this image, where it shows plainly: lines whose first step is to
+  // another colour and whose next step, a mopboard's height up at most, is its top.
+  auto azimuth_of = [&](int l) { return (options.scan_start_deg + l * options.angular_step_deg) * kDeg; };
+  auto band_of = [&](int l, int foot, int top) -> std::optional<double> {
+    if (!options.band_height_cm) return std::nullopt;
+    return options.band_height_cm(azimuth_of(l), r_in + foot, r_in + top);
+  };
+  std::optional<double> mopboard_cm;
+  {
+    std::vector<float> heights;
+    for (int l = 0; l < lines; ++l) {
+      const Chain& c = chains[static_cast<size_t>(l)];
+      if (c.size < 2 || c.light_only[0]) continue;
+      const std::optional<double> b = band_of(l, c.step[0], c.step[1]);
+      if (b && *b > 0.0 && *b <= options.max_mopboard_cm) heights.push_back(static_cast<float>(*b));
+    }
+    if (static_cast<int>(heights.size()) >= options.min_mopboard_lines) mopboard_cm = Median(heights);
+  }
+
+  std::vector<EdgePoint> edges;
+  std::vector<int> line_of;  // each edge's line
+  for (int l = 0; l < lines; ++l) {
+    const Line& line = profile[static_cast<size_t>(l)];
+    const Chain& chain = chains[static_cast<size_t>(l)];
+    // Which step is the floor's boundary. A step to another colour is. A step of the light only is
+    // either a mopboard much like the floor, whose top is the next step a mopboard's height up, or
+    // a change of light on the floor (a lamp's shadow cast by a corner, a bright pool), with the
+    // mopboard farther out.
+    std::optional<int> hit;
+    for (int i = 0; i < chain.size; ++i) {
+      if (!chain.light_only[i] || !options.band_height_cm) {
+        hit = chain.step[i];
+        break;
+      }
+      if (i + 1 == chain.size) {
+        // Nothing beyond to tell a mopboard like the floor from a change of light: where the image
+        // shows its mopboard plainly elsewhere, this is not it.
+        if (!mopboard_cm) hit = chain.step[i];
+        break;
+      }
+      // A mopboard-sized band (as tall as the image's mopboard, when it shows plainly elsewhere) is
+      // the mopboard, unless the next step is itself the foot of one: this step was then a change
+      // of light just before the mopboard.
+      auto mopboard_sized = [&](int foot, int top) {
+        const std::optional<double> band = band_of(l, foot, top);
+        if (!band) return false;
+        if (mopboard_cm) return std::abs(*band - *mopboard_cm) <= std::max(options.mopboard_tolerance_cm, 0.2 * *mopboard_cm);
+        return *band <= options.max_mopboard_cm;
+      };
+      const bool next_is_foot = i + 2 < chain.size && mopboard_sized(chain.step[i + 1], chain.step[i + 2]);
+      if (mopboard_sized(chain.step[i], chain.step[i + 1]) && !next_is_foot) {
+        hit = chain.step[i];
+        break;
+      }
+    }
+    if (!hit) continue;
+    // The band beyond the edge (up to the next step) must be wide enough to locate the edge in.
+    int band_end = line.end;
+    for (int i = 0; i < chain.size; ++i)
+      if (chain.step[i] > *hit) {
+        band_end = chain.step[i];
+        break;
+      }
+    if (band_end - *hit < options.min_band_px) continue;
+    const Eigen::Vector2d& dir = dirs[static_cast<size_t>(l)];
+    const double r_edge = r_in + *hit;
+    EdgePoint e;
+    e.azimuth_rad = (options.scan_start_deg + l * options.angular_step_deg) * kDeg;
+    const Eigen::Vector2d q = center_px + r_edge * dir;
+    e.integer_pixel = Eigen::Vector2i(static_cast<int>(std::lround(q.x())), static_cast<int>(std::lround(q.y())));
+    e.pixel = q;
+    if (options.subpixel) {
+      // The floor level before the step and the band's after it, from the filtered profile.
+      const int fa = std::max(line.start, *hit - 7), fb = std::max(line.start, *hit - 3);
+      const int ba = *hit + 2, bb = std::min(band_end - 2, *hit + 6);
+      if (fb > fa && bb >= ba) {
+        Rgb fl = Rgb::Zero(), bd = Rgb::Zero();
+        for (int k = fa; k < fb; ++k) fl += line.filtered[static_cast<size_t>(k)];
+        for (int k = ba; k <= bb; ++k) bd += line.filtered[static_cast<size_t>(k)];
+        fl /= static_cast<float>(fb - fa);
+        bd /= static_cast<float>(bb - ba + 1);
+        if (const std::optional<double> r = SubpixelRadius(bgr, lut, center_px, dir, r_edge, fl, bd))
+          e.pixel = center_px + *r * dir;
+      }
+    }
+    edges.push_back(e);
+    line_of.push_back(l);
+  }
+  // A wall's boundary runs on from line to line; a lone point (a speck of noise on a dark floor, a
+  // glint in a glossy one) has no neighbour near its radius and is dropped.
+  if (options.neighbour_lines == 0) return edges;
+  std::vector<double> radius(static_cast<size_t>(lines), -1.0);
+  for (size_t i = 0; i < edges.size(); ++i)
+    radius[static_cast<size_t>(line_of[i])] = (edges[i].pixel - center_px).norm();
+  std::vector<EdgePoint> kept;
+  kept.reserve(edges.size());
+  for (size_t i = 0; i < edges.size(); ++i) {
+    const int l = line_of[i];
+    const double r = radius[static_cast<size_t>(l)];
+    bool supported = false;
+    for (int d = -options.neighbour_lines; d <= options.neighbour_lines && !supported; ++d) {
+      int j = l + d;
+      if (d == 0) continue;
+      if (closed) j = ((j % lines) + lines) % lines;
+      if (j < 0 || j >= lines) continue;
+      const double rj = radius[static_cast<size_t>(j)];
+      supported = rj > 0.0 && std::abs(rj - r) <= options.neighbour_px_per_deg * options.angular_step_deg * std::abs(d);
+    }
+    if (supported) kept.push_back(edges[i]);
+  }
+  return kept;
+}
+
+}  // namespace omnihouse::vision
