@@ -17,7 +17,8 @@ namespace omnihouse::cli {
 // one per cycle; Stage 3 is left out, with a note, when the rig has no upper camera table).
 // Written to out_dir/layout.json, floorplan.svg, house.glb, house.obj, house.mtl and report.html
 // (titled, and with the accuracy when the truth is known, from `report`), and summarized on
-// stdout. Returns the exit code; errors go to stderr prefixed with `command`.
+// stdout. Returns the exit code (kExitUnreliable when everything is written but the layout failed
+// its self-checks, layout/reliability.h); errors go to stderr prefixed with `command`.
 int BuildFloorLayout(const navigation::SurveySummary& summary, const std::vector<navigation::CycleRecord>& cycles,
                      std::vector<robot::ImagePair> images, const io::RigFile& rig, const std::string& optimizer,
                      const std::string& out_dir, const std::string& command, const ReportContext& report);

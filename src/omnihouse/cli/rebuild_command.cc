@@ -88,7 +88,7 @@ io::Json SummaryJson(const RebuildArgs& args, const RebuildOutcome& o, int exit_
   io::Json j = {{"format", "omnihouse.rebuild_summary/1"}, {"exit_code", exit_code}, {"session", args.session},
                 {"optimizer", args.optimizer}, {"back_at_start", o.back}, {"stop", o.stop}, {"cycles", o.cycles},
                 {"walls_found", o.walls}, {"out", args.out}};
-  if (exit_code == kExitOk) AddOutputSummary(args.out, j);
+  if (exit_code == kExitOk || exit_code == kExitUnreliable) AddOutputSummary(args.out, j);
   return j;
 }
 

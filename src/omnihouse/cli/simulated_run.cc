@@ -49,6 +49,7 @@ SimulatedRun SurveyOnce(const sim::Room& room, unsigned seed, const sim::Hardwar
   run.closed = true;
   run.thesis = eval::Evaluate(room, built->thesis);
   run.joint = eval::Evaluate(room, built->layout);
+  run.unreliable = built->layout.problems;
   return run;
 }
 

@@ -26,6 +26,7 @@ struct SimulatedRun {
   eval::AccuracyReport thesis;   // Alg. 5.1's layout (no Stage 3)
   eval::AccuracyReport joint;    // the joint layout with Stage 3's doors, windows and ceiling
   std::string problem;           // why no layout when the loop closed but a stage failed
+  std::vector<std::string> unreliable;  // the layout's failed self-checks (FloorLayout::problems)
 };
 
 // Surveys `room` with the unit `hardware` (its vehicle; `renderer` is built from the same unit),

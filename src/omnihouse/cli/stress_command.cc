@@ -191,6 +191,8 @@ io::Json SummaryJson(const StressArgs& args, const std::vector<RoomRun>& rooms, 
     if (r.run.closed) {
       j["joint"] = HouseFiguresJson(r.run.joint);
       j["thesis"] = WidthFiguresJson(r.run.thesis);
+      j["status"] = r.run.unreliable.empty() ? "reliable" : "unreliable";
+      j["problems"] = r.run.unreliable;
     }
     j["targets_met"] = MetEveryTarget(r);
     j["missed"] = r.run.closed ? io::Json(r.missed) : io::Json::array({Outcome(r)});

@@ -32,7 +32,9 @@ io::Json LayoutSummaryJson(const layout::FloorLayout& layout) {
           {"area_m2", layout.area_cm2 / 1e4},
           {"ceiling_cm", Nullable(layout.ceiling_height_cm)},
           {"doors", doors},
-          {"windows", static_cast<int>(layout.openings.size()) - doors}};
+          {"windows", static_cast<int>(layout.openings.size()) - doors},
+          {"status", layout.problems.empty() ? "reliable" : "unreliable"},
+          {"problems", layout.problems}};
 }
 
 void AddOutputSummary(const std::string& out_dir, io::Json& summary) {

@@ -258,14 +258,16 @@ int Run(const SurveyArgs& args, SurveyOutcome* outcome) {
   *outcome = SurveyOutcome{room->name, navigation::StopReasonName(summary.stop), out, writer->cycles(), summary.walls, bumps,
                            summary.distance_cm / 100.0, seconds_so_far(), back};
   // Stage 2, once the loop is closed.
+  int layout_code = kExitOk;
   if (back) {
-    if (const int code = BuildFloorLayout(summary, cycles, std::move(pairs), rig, args.optimizer, out, "omnihouse survey",
+    if (const int code = (layout_code = BuildFloorLayout(summary, cycles, std::move(pairs), rig, args.optimizer, out, "omnihouse survey",
                                         ReportContext{room->name.empty() ? "The surveyed room" : room->name,
                                                       fmt::format("Simulated survey, seed {}: {} cycles, {:.1f} m driven, "
                                                                   "{} walls; optimizer {}.",
                                                                   seed, cycles.size(), summary.distance_cm / 100.0,
                                                                   summary.walls, args.optimizer),
-                                                      *room}); code != kExitOk)
+                                                      *room}));
+        code != kExitOk && code != kExitUnreliable)
       return code;
   }
   const double seconds = seconds_so_far();
@@ -277,7 +279,7 @@ int Run(const SurveyArgs& args, SurveyOutcome* outcome) {
       back ? "back at the start" : fmt::format("stopped ({})", navigation::StopReasonName(summary.stop)),
       writer->cycles(), summary.walls, summary.distance_cm / 100.0, bumps, seconds, session_dir);
   if (!back) return Fail(kExitJobFailed, "the robot stopped before closing its loop, so there is no layout: " + StopAdvice(summary.stop));
-  return kExitOk;
+  return layout_code;
 }
 
 // The --json summary: the survey's outcome and, once back at the start, the layout's figures.
@@ -285,7 +287,7 @@ io::Json SummaryJson(const SurveyOutcome& o, int exit_code) {
   io::Json j = {{"format", "omnihouse.survey_summary/1"}, {"exit_code", exit_code}, {"room", o.room},
                 {"back_at_start", o.back}, {"stop", o.stop}, {"cycles", o.cycles}, {"walls_found", o.walls},
                 {"distance_m", o.distance_m}, {"collisions", o.collisions}, {"seconds", o.seconds}, {"out", o.out}};
-  if (o.back && exit_code == kExitOk) {
+  if (o.back && (exit_code == kExitOk || exit_code == kExitUnreliable)) {
     AddOutputSummary(o.out, j);
     if (j.contains("files")) j["files"].push_back("session/");
   }

@@ -142,6 +142,20 @@ Result<FloorLayout> ParseLayoutDocument(const Json& doc, const std::string& sour
   NonNegative(root, "area", "area in cm^2", &layout.area_cm2);
   int optimizer = 0;
   if (root.Choice("optimizer", {"thesis", "joint"}, &optimizer)) layout.optimizer = optimizer == 0 ? "thesis" : "joint";
+  // The self-checks' verdict (issue 13 §6; optional: layouts written before it have neither).
+  if (root.Has("status") || root.Has("problems")) {
+    int status = 0;
+    root.Choice("status", {"reliable", "unreliable"}, &status);
+    if (const Json* list = root.Array("problems", "an array of sentences, empty when the status is \"reliable\"")) {
+      for (size_t k = 0; k < list->size() && reader.ok(); ++k) {
+        std::string problem;
+        if (reader.String((*list)[k], ElementPath(root.PathOf("problems"), k), &problem)) layout.problems.push_back(problem);
+      }
+    }
+    if (reader.ok() && (status == 1) != !layout.problems.empty())
+      root.Fail("problems", status == 1 ? "expected at least one problem with \"status\": \"unreliable\", got none"
+                                        : "expected none with \"status\": \"reliable\", got " + std::to_string(layout.problems.size()));
+  }
   root.Finish();
   if (!reader.ok()) return Result<FloorLayout>::Error(reader.error());
   return layout;
@@ -178,6 +192,8 @@ Json LayoutJson(const FloorLayout& layout) {
   j["perimeter"] = layout.perimeter_cm;
   j["area"] = layout.area_cm2;
   j["optimizer"] = layout.optimizer;
+  j["status"] = layout.problems.empty() ? "reliable" : "unreliable";
+  j["problems"] = layout.problems;
   return j;
 }
 

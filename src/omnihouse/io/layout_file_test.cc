@@ -35,6 +35,7 @@ FloorLayout BoxLayout() {
 
 void ExpectSame(const FloorLayout& a, const FloorLayout& b) {
   EXPECT_EQ(a.corners, b.corners);
+  EXPECT_EQ(a.problems, b.problems);
   ASSERT_EQ(a.walls.size(), b.walls.size());
   for (size_t k = 0; k < a.walls.size(); ++k) {
     EXPECT_EQ(a.walls[k].length_cm, b.walls[k].length_cm);
@@ -83,6 +84,27 @@ TEST(LayoutFile, RoundTripIsExact) {
   const std::string again = dir.File("again.json");
   ASSERT_TRUE(WriteLayoutFile(again, *r).ok());
   EXPECT_EQ(Slurp(again), Slurp(path));
+}
+
+// Issue 13 §6: an unreliable layout keeps its problems; a layout written before the self-checks
+// (no status, no problems) still reads, as one without problems.
+TEST(LayoutFile, TheSelfChecksVerdictRoundTrips) {
+  TempDir dir;
+  FloorLayout layout = BoxLayout();
+  layout.problems = {"wall 1: seen along 7 % of its 300 cm (at least 25 %): its length is guessed", "a \"quoted\" one"};
+  const std::string path = dir.File("layout.json");
+  ASSERT_TRUE(WriteLayoutFile(path, layout).ok());
+  EXPECT_CONTAINS(Slurp(path), "\"status\": \"unreliable\"");
+  Result<FloorLayout> r = ReadLayoutFile(path);
+  ASSERT_TRUE(r.ok()) << r.error();
+  ExpectSame(*r, layout);
+  Json old = *ReadStrictJsonFile(path);
+  old.erase("status");
+  old.erase("problems");
+  ASSERT_TRUE(WriteTextFile(dir.File("old.json"), old.dump(2)).empty());
+  Result<FloorLayout> o = ReadLayoutFile(dir.File("old.json"));
+  ASSERT_TRUE(o.ok()) << o.error();
+  EXPECT_TRUE(o->problems.empty());
 }
 
 TEST(LayoutFile, UnknownCeilingAndNoOpenings) {
@@ -180,6 +202,12 @@ TEST(LayoutFile, BrokenFilesNameTheFileAndTheField) {
       {"missing_sigma", [](Json& j) { j["walls"][0].erase("sigma"); }, nullptr, {": walls[0].sigma: expected a finite number or null, the key is missing"}},
       {"missing_ceiling", [](Json& j) { j.erase("ceiling_height"); }, nullptr, {": ceiling_height: expected a finite number or null"}},
       {"missing_optimizer", [](Json& j) { j.erase("optimizer"); }, nullptr, {": optimizer: expected one of", "the key is missing"}},
+      {"status_unknown", [](Json& j) { j["status"] = "fine"; }, nullptr, {": status: expected one of \"reliable\", \"unreliable\""}},
+      {"status_without_problems", [](Json& j) { j["status"] = "unreliable"; }, nullptr,
+       {": problems: expected at least one problem with \"status\": \"unreliable\", got none"}},
+      {"problems_without_status", [](Json& j) { j["problems"] = {"wall 0: odd"}; }, nullptr,
+       {": problems: expected none with \"status\": \"reliable\", got 1"}},
+      {"problem_number", [](Json& j) { j["status"] = "unreliable"; j["problems"] = {3}; }, nullptr, {": problems[0]: expected a string"}},
       {"corner_length", [](Json& j) { j["corners"][2] = {400}; }, nullptr, {": corners[2]: expected a corner [x, y] in cm"}},
       {"corner_string", [](Json& j) { j["corners"][1][0] = "400"; }, nullptr, {": corners[1][0]: expected a finite number"}},
       {"two_corners", [](Json& j) { j["corners"].erase(3); j["corners"].erase(2); }, nullptr, {": corners: expected at least 3 corners, got 2"}},

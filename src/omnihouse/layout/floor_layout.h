@@ -45,6 +45,9 @@ struct FloorLayout {
   double perimeter_cm = 0.0;
   double area_cm2 = 0.0;
   std::string optimizer;                 // "thesis" (Alg. 5.1) or "joint"
+  // What the layout's self-checks found wrong (layout/reliability.h), one sentence each; empty:
+  // every check passed (layout.json "status": "reliable").
+  std::vector<std::string> problems;
 };
 
 // How many of the layout's openings are doors (the rest are windows).

@@ -61,6 +61,8 @@ TEST(GeneratedHouses, MeetIssue5Targets) {
       EXPECT_LE(*a.max_abs_error_percent, 2.0) << what;
       EXPECT_LE(std::abs(a.perimeter_error_percent), 0.1) << what;
       EXPECT_TRUE(a.openings_target_met) << what;
+      // Issue 13 §6: a layout that meets the targets does not cry wolf.
+      for (const std::string& p : h.layout.problems) ADD_FAILURE() << what << ": flagged unreliable: " << p;
       ASSERT_TRUE(a.ceiling_error_percent) << what;
       EXPECT_LE(std::abs(*a.ceiling_error_percent), 1.0) << what;
       ++rooms;

@@ -3,6 +3,7 @@
 
 #include <utility>
 
+#include "omnihouse/layout/reliability.h"
 #include "omnihouse/layout/survey_stops.h"
 
 namespace omnihouse::layout {
@@ -30,6 +31,7 @@ Result<SurveyHouse> BuildSurveyHouse(const std::vector<std::vector<Eigen::Vector
     out.house = DetectHouseLayout(out.layout, out.stops, *views, options);
     out.layout = WithHouseLayout(std::move(out.layout), *out.house);
   }
+  out.layout.problems = ReliabilityProblems(out.thesis, out.layout, wall_data);
   return out;
 }
 

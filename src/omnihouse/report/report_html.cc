@@ -252,6 +252,7 @@ std::string InlineSvg(std::string_view svg) {
 constexpr std::string_view kStyle = R"(
 body { font-family: system-ui, sans-serif; margin: 1.5em auto; max-width: 1100px; color: #222; }
 h1 { margin-bottom: 0.1em; } .subtitle { color: #666; margin-top: 0; }
+.unreliable { background: #fde8e8; border: 2px solid #c0392b; padding: 0.6em 1em; margin: 0.8em 0; }
 section { margin: 2em 0; }
 #view3d { width: 100%; height: 520px; border: 1px solid #ccc; background: #f2f2f2; }
 #view3d-info { min-height: 1.5em; padding: 0.4em 0; color: #333; }
@@ -298,6 +299,13 @@ std::string ReportHtml(const ReportInput& in) {
        "style-src 'unsafe-inline'; script-src 'unsafe-inline'; connect-src data: blob:\"/>"
     << "<title>" << Escape(in.title) << " — omnihouse report</title><style>" << kStyle << "</style></head><body>\n";
   s << "<h1>" << Escape(in.title) << "</h1><p class=\"subtitle\">" << Escape(in.subtitle) << "</p>\n";
+  if (!in.layout.problems.empty()) {
+    // Issue 13 §6: a result that failed its self-checks says so before anything else.
+    s << "<div class=\"unreliable\" id=\"unreliable\" role=\"alert\"><strong>Unreliable result.</strong> The layout "
+         "failed its self-checks; check these measurements with a tape before using them:<ul>";
+    for (const std::string& p : in.layout.problems) s << "<li>" << Escape(p) << "</li>";
+    s << "</ul></div>\n";
+  }
 
   s << "<section id=\"model\"><h2>The room in 3-D</h2><div class=\"buttons\">"
     << "<button id=\"btn-perspective\">Perspective</button><button id=\"btn-top\">Top view</button>"

@@ -1,0 +1,82 @@
+// SPDX-License-Identifier: MIT
+#include "omnihouse/layout/reliability.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <spdlog/fmt/fmt.h>
+
+namespace omnihouse::layout {
+
+std::string ReliabilityOptions::Check() const {
+  if (!(max_wall_rms_cm > 0.0 && std::isfinite(max_wall_rms_cm))) return "max_wall_rms_cm must be finite and > 0";
+  if (!(min_wall_coverage >= 0.0 && min_wall_coverage <= 1.0)) return "min_wall_coverage must be in [0, 1]";
+  if (!(max_far_share >= 0.0 && max_far_share <= 1.0)) return "max_far_share must be in [0, 1]";
+  if (!(coverage_gate_cm > 0.0 && std::isfinite(coverage_gate_cm))) return "coverage_gate_cm must be finite and > 0";
+  if (!(max_optimizer_disagreement_percent > 0.0 && std::isfinite(max_optimizer_disagreement_percent)))
+    return "max_optimizer_disagreement_percent must be finite and > 0";
+  return "";
+}
+
+std::vector<std::string> ReliabilityProblems(const FloorLayout& thesis, const FloorLayout& final_layout,
+                                             const std::vector<std::vector<Eigen::Vector2d>>& wall_data,
+                                             const ReliabilityOptions& options) {
+  if (const std::string p = options.Check(); !p.empty()) throw std::invalid_argument("ReliabilityProblems: " + p);
+  std::vector<std::string> problems;
+  for (size_t k = 0; k < final_layout.walls.size(); ++k)
+    if (final_layout.walls[k].rms_cm > options.max_wall_rms_cm)
+      problems.push_back(fmt::format("wall {}: its points lie {:.1f} cm RMS about its line (at most {:.1f})", k,
+                                     final_layout.walls[k].rms_cm, options.max_wall_rms_cm));
+  const int n = static_cast<int>(thesis.walls.size());
+  // Coverage: every WallData point goes to the nearest wall of Alg. 5.1's layout, within the gate;
+  // a wall's coverage is the span of its points along it over its length.
+  if (static_cast<int>(thesis.corners.size()) == n && n >= 3) {
+    std::vector<double> lo(n, 1e300), hi(n, -1e300);
+    int total = 0, far = 0;
+    for (const auto& wall : wall_data)
+      for (const Eigen::Vector2d& p : wall) {
+        ++total;
+        int best = -1;
+        double best_d = options.coverage_gate_cm, best_t = 0.0;
+        for (int k = 0; k < n; ++k) {
+          const Eigen::Vector2d a = thesis.corners[k], b = thesis.corners[(k + 1) % n];
+          const double len = (b - a).norm();
+          if (len <= 0.0) continue;
+          const Eigen::Vector2d u = (b - a) / len;
+          const double t = std::clamp((p - a).dot(u), 0.0, len);
+          const double d = (p - (a + t * u)).norm();
+          if (d < best_d) best = k, best_d = d, best_t = t;
+        }
+        if (best < 0) {
+          ++far;
+          continue;
+        }
+        lo[best] = std::min(lo[best], best_t);
+        hi[best] = std::max(hi[best], best_t);
+      }
+    if (total > 0 && far > options.max_far_share * total)
+      problems.push_back(fmt::format("{:.0f} % of the wall points lie more than {:.0f} cm from every wall (at most {:.0f} "
+                                     "%): a wall missed, two taken for one?",
+                                     100.0 * far / total, options.coverage_gate_cm, 100.0 * options.max_far_share));
+    for (int k = 0; k < n; ++k) {
+      const double len = (thesis.corners[(k + 1) % n] - thesis.corners[k]).norm();
+      const double coverage = len > 0.0 && hi[k] >= lo[k] ? (hi[k] - lo[k]) / len : 0.0;
+      if (coverage < options.min_wall_coverage)
+        problems.push_back(fmt::format("wall {}: seen along {:.0f} % of its {:.0f} cm (at least {:.0f} %): its length "
+                                       "is guessed",
+                                       k, 100.0 * coverage, len, 100.0 * options.min_wall_coverage));
+    }
+  }
+  if (thesis.perimeter_cm > 0.0) {
+    const double disagreement = 100.0 * std::abs(final_layout.perimeter_cm - thesis.perimeter_cm) / thesis.perimeter_cm;
+    if (disagreement > options.max_optimizer_disagreement_percent)
+      problems.push_back(fmt::format("the optimizers disagree: perimeter {:.1f} cm ({}) against {:.1f} cm (Alg. 5.1), "
+                                     "{:.2f} % apart (at most {:.1f} %)",
+                                     final_layout.perimeter_cm, final_layout.optimizer, thesis.perimeter_cm, disagreement,
+                                     options.max_optimizer_disagreement_percent));
+  }
+  return problems;
+}
+
+}  // namespace omnihouse::layout

@@ -1,0 +1,50 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// Never a confident wrong answer (issue 13 §6): the floor layout checks itself before it is handed
+// over as good. Each check that fails is one problem, a sentence naming the wall and the figure;
+// a layout with any is written all the same, marked "unreliable" (layout.json, the report, the
+// --json summaries) and the command exits 3.
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "omnihouse/layout/floor_layout.h"
+
+namespace omnihouse::layout {
+
+struct ReliabilityOptions {
+  // A wall's points about its line in the layout handed over (cm, RMS, > 0; the optimizer's own
+  // residual, WallEstimate::rms_cm).
+  double max_wall_rms_cm = 3.0;
+  // At most this share of the WallData may lie farther than coverage_gate_cm from every wall of
+  // Alg. 5.1's layout, in [0, 1]: two walls taken for one (a jog missed, a corner not seen) leave
+  // the points of the one left out far from the layout.
+  double max_far_share = 0.1;
+  // The share of each wall's length its WallData span, in [0, 1]: a wall the survey hardly saw
+  // (a corner cut, a wall taken from a few points at range) is guessed, not measured.
+  double min_wall_coverage = 0.25;
+  // WallData points within this of a wall (cm, > 0) count for its coverage.
+  double coverage_gate_cm = 15.0;
+  // Alg. 5.1's and the joint refinement's perimeters may differ by at most this (percent, > 0):
+  // the two optimizers weigh the same points differently, and a layout whose loop does not close
+  // pulls them apart. Alg. 5.1 alone is itself off by up to ~1 % in plain rooms (measured: 1.24 %
+  // apart in generated-1014-4 of `stress --hardware per-room --seed 1000`, whose joint layout is
+  // +0.28 %), hence 3.
+  double max_optimizer_disagreement_percent = 3.0;
+
+  std::string Check() const;
+};
+
+// The problems of a survey's layout: `thesis` is Alg. 5.1's layout (in the frame of WallData, whose
+// points were placed with the survey's own poses) and `final_layout` the one
+// handed over (the joint refinement's, or Alg. 5.1's again); both in the GCS of `wall_data`, the
+// survey's WallData (walls in survey order). Empty: every check passed. Precondition:
+// options.Check() is empty.
+std::vector<std::string> ReliabilityProblems(const FloorLayout& thesis, const FloorLayout& final_layout,
+                                             const std::vector<std::vector<Eigen::Vector2d>>& wall_data,
+                                             const ReliabilityOptions& options = {});
+
+}  // namespace omnihouse::layout

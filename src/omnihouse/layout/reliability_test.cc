@@ -1,0 +1,109 @@
+// SPDX-License-Identifier: MIT
+#include "omnihouse/layout/reliability.h"
+
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+namespace omnihouse::layout {
+namespace {
+
+using Eigen::Vector2d;
+
+// A 400 x 300 cm rectangle, counter-clockwise, walls of the given RMS.
+FloorLayout Rectangle(double rms_cm = 0.5) {
+  FloorLayout l;
+  l.corners = {{0, 0}, {400, 0}, {400, 300}, {0, 300}};
+  for (int k = 0; k < 4; ++k) {
+    WallEstimate w;
+    w.length_cm = (l.corners[(k + 1) % 4] - l.corners[k]).norm();
+    w.points = 50;
+    w.rms_cm = rms_cm;
+    l.walls.push_back(w);
+    l.perimeter_cm += w.length_cm;
+  }
+  l.optimizer = "thesis";
+  return l;
+}
+
+// WallData along each wall of the rectangle, from `from` to `to` of its length, 1 cm inside.
+std::vector<std::vector<Vector2d>> Seen(const FloorLayout& l, double from = 0.1, double to = 0.9) {
+  std::vector<std::vector<Vector2d>> walls;
+  for (int k = 0; k < 4; ++k) {
+    const Vector2d a = l.corners[k], b = l.corners[(k + 1) % 4];
+    const Vector2d inward = Vector2d(-(b - a).y(), (b - a).x()).normalized();
+    std::vector<Vector2d> points;
+    for (double t = from; t <= to + 1e-9; t += 0.02) points.push_back(a + t * (b - a) + inward);
+    walls.push_back(points);
+  }
+  return walls;
+}
+
+bool Mentions(const std::vector<std::string>& problems, const std::string& text) {
+  for (const std::string& p : problems)
+    if (p.find(text) != std::string::npos) return true;
+  return false;
+}
+
+TEST(ReliabilityProblems, AWellSeenLayoutHasNone) {
+  const FloorLayout l = Rectangle();
+  EXPECT_TRUE(ReliabilityProblems(l, l, Seen(l)).empty());
+}
+
+TEST(ReliabilityProblems, AScatteredWallIsFlagged) {
+  FloorLayout l = Rectangle();
+  l.walls[2].rms_cm = 4.2;
+  const std::vector<std::string> p = ReliabilityProblems(l, l, Seen(l));
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_TRUE(Mentions(p, "wall 2: its points lie 4.2 cm RMS")) << p[0];
+}
+
+// A jog of 40 cm in wall 0 that the layout does not have (its last 250 cm recessed): those points lie
+// 40 cm from every wall.
+TEST(ReliabilityProblems, PointsFarFromEveryWallAreTwoWallsTakenForOne) {
+  const FloorLayout l = Rectangle();
+  std::vector<std::vector<Vector2d>> seen = Seen(l);
+  for (Vector2d& p : seen[0])
+    if (p.x() > 150) p.y() -= 40;
+  const std::vector<std::string> p = ReliabilityProblems(l, l, seen);
+  EXPECT_TRUE(Mentions(p, "of the wall points lie more than 15 cm from every wall")) << (p.empty() ? "" : p[0]);
+}
+
+TEST(ReliabilityProblems, AWallHardlySeenHasAGuessedLength) {
+  const FloorLayout l = Rectangle();
+  std::vector<std::vector<Vector2d>> seen = Seen(l);
+  seen[1] = {l.corners[1] + Vector2d(-1, 20), l.corners[1] + Vector2d(-1, 40)};  // 20 cm of wall 1's 300
+  const std::vector<std::string> p = ReliabilityProblems(l, l, seen);
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_TRUE(Mentions(p, "wall 1: seen along 7 % of its 300 cm")) << p[0];
+  // Points far from every wall count for none.
+  seen[1] = {Vector2d(200, 150), Vector2d(210, 150)};
+  EXPECT_TRUE(Mentions(ReliabilityProblems(l, l, seen), "wall 1: seen along 0 %"));
+}
+
+TEST(ReliabilityProblems, OptimizersThatDisagreeFlagTheLoop) {
+  const FloorLayout thesis = Rectangle();
+  FloorLayout joint = thesis;
+  joint.optimizer = "joint";
+  joint.perimeter_cm *= 1.05;
+  const std::vector<std::string> p = ReliabilityProblems(thesis, joint, Seen(thesis));
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_TRUE(Mentions(p, "5.00 % apart")) << p[0];
+  joint.perimeter_cm = thesis.perimeter_cm * 1.02;
+  EXPECT_TRUE(ReliabilityProblems(thesis, joint, Seen(thesis)).empty());
+}
+
+TEST(ReliabilityOptions, CheckNamesTheViolatedRule) {
+  EXPECT_EQ(ReliabilityOptions{}.Check(), "");
+  ReliabilityOptions o;
+  o.min_wall_coverage = 1.5;
+  EXPECT_NE(o.Check().find("min_wall_coverage"), std::string::npos);
+  o = {};
+  o.max_wall_rms_cm = 0;
+  EXPECT_NE(o.Check().find("max_wall_rms_cm"), std::string::npos);
+  EXPECT_THROW(ReliabilityProblems(Rectangle(), Rectangle(), {}, o), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace omnihouse::layout
