@@ -69,6 +69,22 @@ TEST(ReportHtml, NoOpeningsTableWithoutOpeningsAndNoAccuracyWithoutTruth) {
   EXPECT_EQ(html.find("id=\"table-accuracy\""), std::string::npos);
 }
 
+// Issue 13 §6: a layout that failed its self-checks opens with a banner naming each problem; a
+// reliable one has none.
+TEST(ReportHtml, AnUnreliableLayoutOpensWithABanner) {
+  ReportInput in;
+  in.layout = Box();
+  in.floorplan_svg = "<svg></svg>";
+  EXPECT_EQ(ReportHtml(in).find("id=\"unreliable\""), std::string::npos);
+  in.layout.problems = {"wall 1: seen along 7 % of its 300 cm (at least 25 %): its length is guessed", "a <b>"};
+  const std::string html = ReportHtml(in);
+  const size_t banner = html.find("<div class=\"unreliable\" id=\"unreliable\" role=\"alert\">");
+  ASSERT_NE(banner, std::string::npos);
+  EXPECT_LT(banner, html.find("id=\"view3d\""));  // before the model and the tables
+  EXPECT_NE(html.find("<li>wall 1: seen along 7 % of its 300 cm (at least 25 %): its length is guessed</li>"), std::string::npos);
+  EXPECT_NE(html.find("<li>a &lt;b&gt;</li>"), std::string::npos);
+}
+
 TEST(ReportHtml, LinksTheFilesBesideItByRelativePath) {
   ReportInput in;
   in.layout = Box();
