@@ -26,7 +26,7 @@ struct RebuildArgs {
   std::string session;
   std::string out = "out";
   std::string optimizer = "joint";
-  std::string detector = "otsu";
+  std::string detector;  // empty: the session's own
   bool quiet = false;
   bool json = false;  // one JSON summary on stdout, nothing else there
 };
@@ -58,7 +58,9 @@ int Run(const RebuildArgs& args, RebuildOutcome* outcome) {
   if (!session) return Fail(kExitBadInput, session.error());
   const io::RigFile& rig = session->rig;
   if (!rig.lower_table) return Fail(kExitBadInput, args.session + "/rig.json: the rig has no lower camera table");
-  const navigation::Perception perception = SurveyPerception(rig, args.detector);
+  std::string detector, error;
+  if (!SessionDetector(*session, args.detector, &detector, &error)) return Fail(kExitBadInput, error);
+  const navigation::Perception perception = SurveyPerception(rig, detector);
   navigation::SurveyOptions options;
   options.odometer = rig.odometer;
   navigation::SurveyLoop loop(perception, options);

@@ -43,10 +43,21 @@ int CalibratedRig(const std::string& rig_path, const std::string& out_dir, const
 CLI::Option* AddDetectorOption(CLI::App* cmd, std::string& detector) {
   return cmd
       ->add_option("--detector", detector,
-                   "Stage 1's edge detector: otsu (a dark mopboard on a light floor; default), floor (the floor's "
-                   "appearance, any colours) or thesis (Alg. 4.1 as written, fixed threshold 120)")
-      ->capture_default_str()
+                   "Stage 1's edge detector: otsu (a dark mopboard on a light floor; the default, and a replayed "
+                   "session's own), floor (the floor's appearance, any colours) or thesis (Alg. 4.1 as written, "
+                   "fixed threshold 120)")
       ->check(CLI::IsMember({"floor", "otsu", "thesis"}));
+}
+
+bool SessionDetector(const io::Session& session, const std::string& given, std::string* detector, std::string* error) {
+  const std::string recorded = session.detector.value_or("otsu");
+  if (!given.empty() && given != recorded) {
+    *error = session.dir + "/session.json: the survey was recorded with --detector " + recorded + ", not " + given +
+             ": a replay must see what the survey saw (leave --detector out to use the recorded one)";
+    return false;
+  }
+  *detector = recorded;
+  return true;
 }
 
 navigation::Perception SurveyPerception(const io::RigFile& rig, const std::string& detector) {

@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 
 #include "omnihouse/io/rig_file.h"
+#include "omnihouse/io/session_file.h"
 #include "omnihouse/layout/wall_images.h"
 #include "omnihouse/navigation/perception.h"
 #include "omnihouse/sim/hardware.h"
@@ -27,6 +28,12 @@ int CalibratedRig(const std::string& rig_path, const std::string& out_dir, const
 // --detector: which edge detector Stage 1 uses ("otsu", the default; "floor", the floor-appearance
 // model; "thesis", Alg. 4.1 as written with the thesis' fixed threshold). Adds the option to cmd.
 CLI::Option* AddDetectorOption(CLI::App* cmd, std::string& detector);
+
+// The detector a replay of `session` (rebuild, survey --resume) uses: the one it was recorded with
+// ("otsu" for sessions recorded before the session kept it). `given` is --detector's value, empty
+// when not given; given, it must be the recorded one (another would find other walls than the
+// survey did). Returns false with *error set on a mismatch.
+bool SessionDetector(const io::Session& session, const std::string& given, std::string* detector, std::string* error);
 
 // Stage 1's perception from the rig file: its lower table, the rig, the body's box; the named
 // detector (as --detector takes it), otherwise default options. Precondition: rig.lower_table is

@@ -49,7 +49,7 @@ struct SurveyArgs {
   std::string out = "out";
   std::string resume;
   std::string optimizer = "joint";
-  std::string detector = "otsu";
+  std::string detector;  // empty: "otsu", or the resumed session's own
   bool quiet = false;  // no progress bar and no report lines, only errors
   bool json = false;   // one JSON summary on stdout, nothing else there
 };
@@ -196,7 +196,12 @@ int Run(const SurveyArgs& args, SurveyOutcome* outcome) {
   sim::SimulatedCameraPairOptions camera_options;
   camera_options.seed = seed;
 
-  const navigation::Perception perception = SurveyPerception(rig, args.detector);
+  std::string detector = args.detector.empty() ? "otsu" : args.detector;
+  if (previous) {
+    std::string error;
+    if (!SessionDetector(*previous, args.detector, &detector, &error)) return Fail(kExitBadInput, error);
+  }
+  const navigation::Perception perception = SurveyPerception(rig, detector);
   navigation::SurveyOptions options;
   options.odometer = rig.odometer;
   navigation::SurveyLoop loop(perception, options);
@@ -227,7 +232,7 @@ int Run(const SurveyArgs& args, SurveyOutcome* outcome) {
     fs::create_directories(session_dir, ec);
     const std::string room_copy = "simulation-room.json", hardware_copy = "simulation-hardware.json";
     nlohmann::json sim = {{"room", room_copy}, {"seed", seed}, {"hardware", hardware_copy}};
-    auto w = io::SessionWriter::Create(session_dir, rig, sim.dump(), io::ExistingSession::kOverwrite);
+    auto w = io::SessionWriter::Create(session_dir, rig, sim.dump(), io::ExistingSession::kOverwrite, detector);
     if (!w) return Fail(kExitJobFailed, w.error());
     writer.emplace(std::move(*w));
     if (const auto written = io::WriteRoomFile((fs::path(session_dir) / room_copy).string(), *room); !written)

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "omnihouse/io/session_file.h"
 
+#include <algorithm>
 #include <array>
+#include <string_view>
 #include <cerrno>
 #include <cstdio>
 #include <cmath>
@@ -268,7 +270,10 @@ struct Header {
   std::string rig;     // the rig file, relative to the session folder
   std::string cycles;  // the cycles file, relative to the session folder
   std::optional<std::string> simulation_json;
+  std::optional<std::string> detector;
 };
+
+constexpr std::array<std::string_view, 3> kDetectorNames = {"otsu", "floor", "thesis"};
 
 Result<Header> ParseHeader(const Json& doc, const std::string& source) {
   JsonReader reader(source);
@@ -283,6 +288,15 @@ Result<Header> ParseHeader(const Json& doc, const std::string& source) {
       h.simulation_json = simulation->dump();
     } else {
       root.Fail("simulation", "expected an object (the simulation state the CLI stored), got " + DescribeJson(*simulation));
+    }
+  }
+  if (root.Has("detector")) {
+    std::string name;
+    if (root.String("detector", &name)) {
+      if (std::find(kDetectorNames.begin(), kDetectorNames.end(), name) == kDetectorNames.end())
+        root.Fail("detector", "expected one of \"otsu\", \"floor\", \"thesis\", got \"" + name + "\"");
+      else
+        h.detector = name;
     }
   }
   root.Finish();
@@ -303,6 +317,7 @@ Result<Session> ReadSessionFiles(const std::string& dir, Header* header, std::st
   Session session;
   session.dir = dir;
   session.simulation_json = header->simulation_json;
+  session.detector = header->detector;
   Result<RigFile> rig = ReadRigFile(Join(dir, header->rig));
   if (!rig) return R::Error(rig.error());
   session.rig = std::move(*rig);
@@ -497,7 +512,7 @@ std::string SessionWriter::Open() {
 
 Result<SessionWriter> SessionWriter::Create(const std::string& dir, const RigFile& rig,
                                             const std::optional<std::string>& simulation_json,
-                                            ExistingSession existing) {
+                                            ExistingSession existing, const std::optional<std::string>& detector) {
   using R = Result<SessionWriter>;
   try {
     std::error_code ec;
@@ -521,6 +536,12 @@ Result<SessionWriter> SessionWriter::Create(const std::string& dir, const RigFil
                         DescribeJson(*simulation));
       }
       header["simulation"] = std::move(*simulation);
+    }
+    if (detector) {
+      if (std::find(kDetectorNames.begin(), kDetectorNames.end(), *detector) == kDetectorNames.end())
+        return R::Error("cannot create the session " + dir + ": detector: expected one of \"otsu\", \"floor\", \"thesis\", got \"" +
+                        *detector + "\"");
+      header["detector"] = *detector;
     }
     if (fs::create_directories(dir, ec); ec) return R::Error(dir + ": cannot create the folder (" + ec.message() + ")");
     // The rig first: WriteRigFile refuses a bad rig writing nothing, before an old session is touched.

@@ -199,8 +199,24 @@ TEST(SessionFile, WithoutSimulationAndWithoutCycles) {
   Result<Session> session = ReadSession(dir);
   ASSERT_TRUE(session.ok()) << session.error();
   EXPECT_FALSE(session->simulation_json.has_value());
+  EXPECT_FALSE(session->detector.has_value());  // recorded before the session kept it
   EXPECT_TRUE(session->cycles.empty());
   EXPECT_FALSE(session->dropped_partial_line);
+}
+
+// The edge detector the survey used is kept, so that a replay uses the same one.
+TEST(SessionFile, KeepsTheDetector) {
+  TempDir tmp;
+  const std::string dir = tmp.File("s");
+  ASSERT_TRUE(SessionWriter::Create(dir, RigFile{}, std::nullopt, ExistingSession::kRefuse, std::string("floor")).ok());
+  EXPECT_CONTAINS(Slurp(dir + "/session.json"), "\"detector\": \"floor\"");
+  Result<Session> session = ReadSession(dir);
+  ASSERT_TRUE(session.ok()) << session.error();
+  EXPECT_EQ(session->detector, std::optional<std::string>("floor"));
+  Result<SessionWriter> bad = SessionWriter::Create(tmp.File("t"), RigFile{}, std::nullopt, ExistingSession::kRefuse,
+                                                    std::string("canny"));
+  ASSERT_FALSE(bad.ok());
+  EXPECT_CONTAINS(bad.error(), "detector: expected one of \"otsu\", \"floor\", \"thesis\", got \"canny\"");
 }
 
 TEST(SessionFile, FolderLayout) {
@@ -530,6 +546,10 @@ TEST(SessionFile, MissingOrBrokenHeaderAndRig) {
   Replace(text, "\"cycles\": \"cycles.jsonl\"", "\"cycles\": \"cycles.jsonl\", \"simulation\": [1]");
   Spit(dir + "/session.json", text);
   expect_error(dir + "/session.json: simulation: expected an object");
+  text = header;
+  Replace(text, "\"cycles\": \"cycles.jsonl\"", "\"cycles\": \"cycles.jsonl\", \"detector\": \"sobel\"");
+  Spit(dir + "/session.json", text);
+  expect_error(dir + "/session.json: detector: expected one of \"otsu\", \"floor\", \"thesis\", got \"sobel\"");
   Spit(dir + "/session.json", header.substr(0, header.size() / 2));
   expect_error(dir + "/session.json: line ");
   Spit(dir + "/session.json", header);
