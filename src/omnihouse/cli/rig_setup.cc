@@ -46,11 +46,11 @@ CLI::Option* AddDetectorOption(CLI::App* cmd, std::string& detector) {
                    "Stage 1's edge detector: otsu (a dark mopboard on a light floor; the default, and a replayed "
                    "session's own), floor (the floor's appearance, any colours) or thesis (Alg. 4.1 as written, "
                    "fixed threshold 120)")
-      ->check(CLI::IsMember({"floor", "otsu", "thesis"}));
+      ->check(CLI::IsMember(navigation::EdgeDetectorNames()));
 }
 
 bool SessionDetector(const io::Session& session, const std::string& given, std::string* detector, std::string* error) {
-  const std::string recorded = session.detector.value_or("otsu");
+  const std::string recorded = navigation::EdgeDetectorName(session.detector.value_or(navigation::EdgeDetector::kOtsu));
   if (!given.empty() && given != recorded) {
     *error = session.dir + "/session.json: the survey was recorded with --detector " + recorded + ", not " + given +
              ": a replay must see what the survey saw (leave --detector out to use the recorded one)";
@@ -63,12 +63,8 @@ bool SessionDetector(const io::Session& session, const std::string& given, std::
 navigation::Perception SurveyPerception(const io::RigFile& rig, const std::string& detector) {
   const navigation::BodyBox body{rig.vehicle.length_cm, rig.vehicle.width_cm, rig.vehicle.height_cm};
   navigation::PerceptionOptions options;
-  if (detector == "floor") {
-    options.edge_detector = navigation::EdgeDetector::kFloor;
-  } else if (detector == "thesis") {
-    options.edge_detector = navigation::EdgeDetector::kThesis;
-    options.detector.threshold = kThesisThreshold;
-  }
+  options.edge_detector = navigation::EdgeDetectorFromName(detector).value();
+  if (options.edge_detector == navigation::EdgeDetector::kThesis) options.detector.threshold = kThesisThreshold;
   return navigation::Perception(*rig.lower_table, rig.rig, body, options);
 }
 

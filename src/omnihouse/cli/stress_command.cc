@@ -191,7 +191,7 @@ io::Json SummaryJson(const StressArgs& args, const std::vector<RoomRun>& rooms, 
     if (r.run.closed) {
       j["joint"] = HouseFiguresJson(r.run.joint);
       j["thesis"] = WidthFiguresJson(r.run.thesis);
-      j["status"] = r.run.unreliable.empty() ? "reliable" : "unreliable";
+      j["status"] = layout::ReliabilityStatus(r.run.unreliable);
       j["problems"] = r.run.unreliable;
     }
     j["targets_met"] = MetEveryTarget(r);

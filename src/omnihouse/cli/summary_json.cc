@@ -33,7 +33,7 @@ io::Json LayoutSummaryJson(const layout::FloorLayout& layout) {
           {"ceiling_cm", Nullable(layout.ceiling_height_cm)},
           {"doors", doors},
           {"windows", static_cast<int>(layout.openings.size()) - doors},
-          {"status", layout.problems.empty() ? "reliable" : "unreliable"},
+          {"status", layout::ReliabilityStatus(layout.problems)},
           {"problems", layout.problems}};
 }
 

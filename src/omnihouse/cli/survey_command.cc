@@ -232,7 +232,8 @@ int Run(const SurveyArgs& args, SurveyOutcome* outcome) {
     fs::create_directories(session_dir, ec);
     const std::string room_copy = "simulation-room.json", hardware_copy = "simulation-hardware.json";
     nlohmann::json sim = {{"room", room_copy}, {"seed", seed}, {"hardware", hardware_copy}};
-    auto w = io::SessionWriter::Create(session_dir, rig, sim.dump(), io::ExistingSession::kOverwrite, detector);
+    auto w = io::SessionWriter::Create(session_dir, rig, sim.dump(), io::ExistingSession::kOverwrite,
+                                       navigation::EdgeDetectorFromName(detector));
     if (!w) return Fail(kExitJobFailed, w.error());
     writer.emplace(std::move(*w));
     if (const auto written = io::WriteRoomFile((fs::path(session_dir) / room_copy).string(), *room); !written)
@@ -265,15 +266,14 @@ int Run(const SurveyArgs& args, SurveyOutcome* outcome) {
   // Stage 2, once the loop is closed.
   int layout_code = kExitOk;
   if (back) {
-    if (const int code = (layout_code = BuildFloorLayout(summary, cycles, std::move(pairs), rig, args.optimizer, out, "omnihouse survey",
-                                        ReportContext{room->name.empty() ? "The surveyed room" : room->name,
-                                                      fmt::format("Simulated survey, seed {}: {} cycles, {:.1f} m driven, "
-                                                                  "{} walls; optimizer {}.",
-                                                                  seed, cycles.size(), summary.distance_cm / 100.0,
-                                                                  summary.walls, args.optimizer),
-                                                      *room}));
-        code != kExitOk && code != kExitUnreliable)
-      return code;
+    layout_code = BuildFloorLayout(summary, cycles, std::move(pairs), rig, args.optimizer, out, "omnihouse survey",
+                                ReportContext{room->name.empty() ? "The surveyed room" : room->name,
+                                              fmt::format("Simulated survey, seed {}: {} cycles, {:.1f} m driven, "
+                                                          "{} walls; optimizer {}.",
+                                                          seed, cycles.size(), summary.distance_cm / 100.0,
+                                                          summary.walls, args.optimizer),
+                                              *room});
+    if (layout_code != kExitOk && layout_code != kExitUnreliable) return layout_code;
   }
   const double seconds = seconds_so_far();
   outcome->seconds = seconds;

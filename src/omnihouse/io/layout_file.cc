@@ -192,7 +192,7 @@ Json LayoutJson(const FloorLayout& layout) {
   j["perimeter"] = layout.perimeter_cm;
   j["area"] = layout.area_cm2;
   j["optimizer"] = layout.optimizer;
-  j["status"] = layout.problems.empty() ? "reliable" : "unreliable";
+  j["status"] = layout::ReliabilityStatus(layout.problems);
   j["problems"] = layout.problems;
   return j;
 }

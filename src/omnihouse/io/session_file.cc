@@ -1,9 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "omnihouse/io/session_file.h"
 
-#include <algorithm>
 #include <array>
-#include <string_view>
 #include <cerrno>
 #include <cstdio>
 #include <cmath>
@@ -270,10 +268,8 @@ struct Header {
   std::string rig;     // the rig file, relative to the session folder
   std::string cycles;  // the cycles file, relative to the session folder
   std::optional<std::string> simulation_json;
-  std::optional<std::string> detector;
+  std::optional<navigation::EdgeDetector> detector;
 };
-
-constexpr std::array<std::string_view, 3> kDetectorNames = {"otsu", "floor", "thesis"};
 
 Result<Header> ParseHeader(const Json& doc, const std::string& source) {
   JsonReader reader(source);
@@ -293,10 +289,8 @@ Result<Header> ParseHeader(const Json& doc, const std::string& source) {
   if (root.Has("detector")) {
     std::string name;
     if (root.String("detector", &name)) {
-      if (std::find(kDetectorNames.begin(), kDetectorNames.end(), name) == kDetectorNames.end())
-        root.Fail("detector", "expected one of \"otsu\", \"floor\", \"thesis\", got \"" + name + "\"");
-      else
-        h.detector = name;
+      h.detector = navigation::EdgeDetectorFromName(name);
+      if (!h.detector) root.Fail("detector", "expected one of \"otsu\", \"floor\", \"thesis\", got \"" + name + "\"");
     }
   }
   root.Finish();
@@ -512,7 +506,7 @@ std::string SessionWriter::Open() {
 
 Result<SessionWriter> SessionWriter::Create(const std::string& dir, const RigFile& rig,
                                             const std::optional<std::string>& simulation_json,
-                                            ExistingSession existing, const std::optional<std::string>& detector) {
+                                            ExistingSession existing, std::optional<navigation::EdgeDetector> detector) {
   using R = Result<SessionWriter>;
   try {
     std::error_code ec;
@@ -537,12 +531,7 @@ Result<SessionWriter> SessionWriter::Create(const std::string& dir, const RigFil
       }
       header["simulation"] = std::move(*simulation);
     }
-    if (detector) {
-      if (std::find(kDetectorNames.begin(), kDetectorNames.end(), *detector) == kDetectorNames.end())
-        return R::Error("cannot create the session " + dir + ": detector: expected one of \"otsu\", \"floor\", \"thesis\", got \"" +
-                        *detector + "\"");
-      header["detector"] = *detector;
-    }
+    if (detector) header["detector"] = navigation::EdgeDetectorName(*detector);
     if (fs::create_directories(dir, ec); ec) return R::Error(dir + ": cannot create the folder (" + ec.message() + ")");
     // The rig first: WriteRigFile refuses a bad rig writing nothing, before an old session is touched.
     if (Result<bool> w = WriteRigFile(Join(dir, kRigName), rig, TableStorage::kSiblingFiles); !w) return R::Error(w.error());

@@ -19,6 +19,7 @@
 
 #include "omnihouse/geometry/result.h"
 #include "omnihouse/io/rig_file.h"
+#include "omnihouse/navigation/perception.h"
 #include "omnihouse/navigation/survey_record.h"
 #include "omnihouse/robot/omni_camera_pair.h"
 
@@ -34,9 +35,9 @@ struct Session {
   // session.json's "simulation" object as compact JSON text (keys in file order); unset when the
   // session has none. Opaque here: only the CLI that stored it reads it.
   std::optional<std::string> simulation_json;
-  // The edge detector the survey's perception used ("otsu", "floor" or "thesis", as --detector
-  // names them); unset in sessions recorded before it was stored (they used "otsu").
-  std::optional<std::string> detector;
+  // The edge detector the survey's perception used (session.json names it as --detector does);
+  // unset in sessions recorded before it was stored (they used Otsu's).
+  std::optional<navigation::EdgeDetector> detector;
   std::vector<navigation::CycleRecord> cycles;  // the complete cycles, cycle k at index k
   // cycles.jsonl ended in a line without its newline: the cycle in flight when an interrupted
   // survey stopped. It is ignored (not an error); Resume continues after the complete cycles.
@@ -74,14 +75,14 @@ class SessionWriter {
  public:
   // Starts a session in `dir` (created if needed) with the rig calibration `rig` and, optionally,
   // the CLI's simulation state `simulation_json`, which must be the text of a JSON object (it is
-  // stored as given and never read by the survey), and the edge detector's name `detector` (one of
-  // "otsu", "floor", "thesis", or unset). Errors: a folder holding a session with
+  // stored as given and never read by the survey), and the edge detector the survey uses, if given.
+  // Errors: a folder holding a session with
   // kRefuse, a rig WriteRigFile refuses, simulation text that is not a JSON object, a file that
   // cannot be written. session.json is written last, so its presence means a complete header.
   static Result<SessionWriter> Create(const std::string& dir, const RigFile& rig,
                                       const std::optional<std::string>& simulation_json = std::nullopt,
                                       ExistingSession existing = ExistingSession::kRefuse,
-                                      const std::optional<std::string>& detector = std::nullopt);
+                                      std::optional<navigation::EdgeDetector> detector = std::nullopt);
   // Reopens the session in `dir` (ReadSession must accept it), cuts the cycles file to its first
   // keep_cycles lines (in [0, the number of complete cycles]; a dropped partial line goes too) and
   // appends after them: the next Append is cycle keep_cycles. Images of later cycles are left to

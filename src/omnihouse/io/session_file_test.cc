@@ -208,15 +208,12 @@ TEST(SessionFile, WithoutSimulationAndWithoutCycles) {
 TEST(SessionFile, KeepsTheDetector) {
   TempDir tmp;
   const std::string dir = tmp.File("s");
-  ASSERT_TRUE(SessionWriter::Create(dir, RigFile{}, std::nullopt, ExistingSession::kRefuse, std::string("floor")).ok());
+  ASSERT_TRUE(
+      SessionWriter::Create(dir, RigFile{}, std::nullopt, ExistingSession::kRefuse, navigation::EdgeDetector::kFloor).ok());
   EXPECT_CONTAINS(Slurp(dir + "/session.json"), "\"detector\": \"floor\"");
   Result<Session> session = ReadSession(dir);
   ASSERT_TRUE(session.ok()) << session.error();
-  EXPECT_EQ(session->detector, std::optional<std::string>("floor"));
-  Result<SessionWriter> bad = SessionWriter::Create(tmp.File("t"), RigFile{}, std::nullopt, ExistingSession::kRefuse,
-                                                    std::string("canny"));
-  ASSERT_FALSE(bad.ok());
-  EXPECT_CONTAINS(bad.error(), "detector: expected one of \"otsu\", \"floor\", \"thesis\", got \"canny\"");
+  EXPECT_EQ(session->detector, navigation::EdgeDetector::kFloor);
 }
 
 TEST(SessionFile, FolderLayout) {

@@ -50,6 +50,12 @@ struct FloorLayout {
   std::vector<std::string> problems;
 };
 
+// The self-checks' verdict as layout.json and the summaries write it: "reliable" when `problems`
+// (FloorLayout::problems) is empty, else "unreliable".
+inline const char* ReliabilityStatus(const std::vector<std::string>& problems) {
+  return problems.empty() ? "reliable" : "unreliable";
+}
+
 // How many of the layout's openings are doors (the rest are windows).
 inline int DoorCount(const FloorLayout& layout) {
   int doors = 0;

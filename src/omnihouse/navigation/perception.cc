@@ -2,6 +2,7 @@
 #include "omnihouse/navigation/perception.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <utility>
@@ -12,6 +13,9 @@
 
 namespace omnihouse::navigation {
 namespace {
+
+constexpr std::array<std::pair<EdgeDetector, const char*>, 3> kEdgeDetectorNames = {
+    {{EdgeDetector::kOtsu, "otsu"}, {EdgeDetector::kFloor, "floor"}, {EdgeDetector::kThesis, "thesis"}}};
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr int kOutlineSamples = 720;
@@ -41,6 +45,24 @@ double RingRadius(const camera::PanoTable& table, double rho, bool largest) {
 }
 
 }  // namespace
+
+const char* EdgeDetectorName(EdgeDetector detector) {
+  for (const auto& [d, name] : kEdgeDetectorNames)
+    if (d == detector) return name;
+  return "?";
+}
+
+std::optional<EdgeDetector> EdgeDetectorFromName(std::string_view name) {
+  for (const auto& [d, n] : kEdgeDetectorNames)
+    if (name == n) return d;
+  return std::nullopt;
+}
+
+std::vector<std::string> EdgeDetectorNames() {
+  std::vector<std::string> names;
+  for (const auto& entry : kEdgeDetectorNames) names.emplace_back(entry.second);
+  return names;
+}
 
 cv::Mat BodyMask(const camera::PanoTable& table, const camera::Rig& rig, const BodyBox& body, double margin_deg) {
   const camera::RigOptions& o = rig.options();

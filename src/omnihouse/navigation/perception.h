@@ -7,6 +7,9 @@
 // into the GCS with the cycle's corrected pose. It uses only what the calibration gave: the table,
 // the focal height, the mount and yaw of the lower camera, l_bias, and the body's size.
 
+#include <optional>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Core>
@@ -35,6 +38,11 @@ enum class EdgeDetector {
             // docs/perception.md says where it still loses the wall that Otsu's rule keeps
   kThesis,  // Alg. 4.1 as written: a fixed threshold, morphology, from the image centre
 };
+// The names --detector and session.json use: "otsu", "floor", "thesis"; and back (nullopt for any other).
+const char* EdgeDetectorName(EdgeDetector detector);
+std::optional<EdgeDetector> EdgeDetectorFromName(std::string_view name);
+// Every name, in the enum's order.
+std::vector<std::string> EdgeDetectorNames();
 
 struct PerceptionOptions {
   EdgeDetector edge_detector = EdgeDetector::kOtsu;

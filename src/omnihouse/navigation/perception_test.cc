@@ -181,6 +181,16 @@ TEST(Perception, ImprovedBeatsThesisAlg41And42OnFloorPointsAgainstTheTrueWalls) 
   EXPECT_EQ(floor_model.OutlierFraction(), 0.0);
 }
 
+TEST(EdgeDetector, NamesRoundTrip) {
+  for (const std::string& name : EdgeDetectorNames()) {
+    const std::optional<EdgeDetector> d = EdgeDetectorFromName(name);
+    ASSERT_TRUE(d) << name;
+    EXPECT_EQ(EdgeDetectorName(*d), name);
+  }
+  EXPECT_EQ(EdgeDetectorNames(), (std::vector<std::string>{"otsu", "floor", "thesis"}));
+  EXPECT_FALSE(EdgeDetectorFromName("canny"));
+}
+
 // BodyMask covers every pixel the rendered robot changes inside the mirror disc, and not much more.
 TEST(BodyMask, CoversTheRenderedBody) {
   const testing::CalibratedRig& cal = Calibrated();

@@ -1,6 +1,5 @@
 // SPDX-License-Identifier: MIT
 #include "omnihouse/vision/floor_boundary.h"
-#include "omnihouse/vision/scan_checks.h"
 
 #include <algorithm>
 #include <array>
@@ -12,12 +11,13 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "omnihouse/vision/scan_checks.h"
+
 namespace omnihouse::vision {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 using Rgb = Eigen::Vector3f;
-
 
 // The first steps along a scan line (sample indices), and whether each changed only the light.
 constexpr int kChainSteps = 8;
@@ -133,13 +133,13 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
   const int lines = static_cast<int>(
       std::ceil((options.scan_end_deg - options.scan_start_deg) / options.angular_step_deg - 1e-9));
   const bool closed = options.scan_end_deg - options.scan_start_deg > 360.0 - 0.5 * options.angular_step_deg;
+  auto azimuth_of = [&](int l) { return (options.scan_start_deg + l * options.angular_step_deg) * kDeg; };
 
   // The polar strip: row = scan line, column = sample at r_in + column px.
   cv::Mat map_u(lines, n, CV_32F), map_v(lines, n, CV_32F);
   std::vector<Eigen::Vector2d> dirs(static_cast<size_t>(lines));
   for (int l = 0; l < lines; ++l) {
-    const double theta = (options.scan_start_deg + l * options.angular_step_deg) * kDeg;
-    dirs[static_cast<size_t>(l)] = Eigen::Vector2d(std::cos(theta), std::sin(theta));
+    dirs[static_cast<size_t>(l)] = Eigen::Vector2d(std::cos(azimuth_of(l)), std::sin(azimuth_of(l)));
     float* mu = map_u.ptr<float>(l);
     float* mv = map_v.ptr<float>(l);
     for (int k = 0; k < n; ++k) {
@@ -160,6 +160,7 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
   std::vector<Line> profile(static_cast<size_t>(lines));
   const int half = options.median_px / 2;
   std::vector<float> window(static_cast<size_t>(options.median_px));
+  std::vector<Rgb> raw(static_cast<size_t>(n));
   for (int l = 0; l < lines; ++l) {
     Line& line = profile[static_cast<size_t>(l)];
     const std::uint8_t* m = strip_mask.ptr<std::uint8_t>(l);
@@ -174,7 +175,6 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
       continue;
     }
     const auto* px = strip.ptr<cv::Vec3b>(l);
-    std::vector<Rgb> raw(static_cast<size_t>(n));
     for (int k = s; k < e; ++k)
       raw[static_cast<size_t>(k)] = Rgb(lut[px[k][2]], lut[px[k][1]], lut[px[k][0]]);
     line.filtered.assign(static_cast<size_t>(n), Rgb::Zero());
@@ -191,16 +191,26 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
   // 2. The floor's colour per line, pooled over its neighbours' reference samples. A line whose own
   // start does not look like the floor the image's lines start on mostly (the robot's sure floor)
   // starts on something else — a wall foot the body hides — and is not scanned.
+  // The per-channel median of the reference samples of the usable lines within `half` of line l.
   std::vector<float> pool[3];
-  std::vector<Rgb> own(static_cast<size_t>(lines), Rgb::Zero());
-  for (int l = 0; l < lines; ++l) {
-    const Line& line = profile[static_cast<size_t>(l)];
-    if (!line.usable()) continue;
+  auto reference_median = [&](int l, int half) {
     for (auto& p : pool) p.clear();
-    for (int k = line.start; k < line.start + options.reference_px; ++k)
-      for (int c = 0; c < 3; ++c) pool[c].push_back(line.filtered[static_cast<size_t>(k)][c]);
-    for (int c = 0; c < 3; ++c) own[static_cast<size_t>(l)][c] = Median(pool[c]);
-  }
+    for (int d = -half; d <= half; ++d) {
+      int j = l + d;
+      if (closed) j = ((j % lines) + lines) % lines;
+      if (j < 0 || j >= lines) continue;
+      const Line& o = profile[static_cast<size_t>(j)];
+      if (!o.usable()) continue;
+      for (int k = o.start; k < o.start + options.reference_px; ++k)
+        for (int c = 0; c < 3; ++c) pool[c].push_back(o.filtered[static_cast<size_t>(k)][c]);
+    }
+    Rgb m;
+    for (int c = 0; c < 3; ++c) m[c] = Median(pool[c]);
+    return m;
+  };
+  std::vector<Rgb> own(static_cast<size_t>(lines), Rgb::Zero());
+  for (int l = 0; l < lines; ++l)
+    if (profile[static_cast<size_t>(l)].usable()) own[static_cast<size_t>(l)] = reference_median(l, 0);
   {
     for (auto& p : pool) p.clear();
     for (int l = 0; l < lines; ++l)
@@ -212,8 +222,7 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
       std::array<std::vector<float>, 3> sure;
       for (int l = 0; l < lines; ++l) {
         if (!profile[static_cast<size_t>(l)].usable()) continue;
-        const double theta = (options.scan_start_deg + l * options.angular_step_deg) * kDeg;
-        const double off = std::remainder(theta - *options.sure_floor_azimuth_rad, 2.0 * std::numbers::pi);
+        const double off = std::remainder(azimuth_of(l) - *options.sure_floor_azimuth_rad, 2.0 * std::numbers::pi);
         if (std::abs(off) > options.sure_floor_half_width_deg * kDeg) continue;
         for (int c = 0; c < 3; ++c) sure[static_cast<size_t>(c)].push_back(own[static_cast<size_t>(l)][c]);
       }
@@ -234,23 +243,10 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
         line.end = line.start;
     }
   }
-  std::vector<std::optional<Rgb>> floor(static_cast<size_t>(lines));
-  for (int l = 0; l < lines; ++l) {
-    if (!profile[static_cast<size_t>(l)].usable()) continue;
-    for (auto& p : pool) p.clear();
-    for (int d = -options.pool_lines; d <= options.pool_lines; ++d) {
-      int j = l + d;
-      if (closed) j = ((j % lines) + lines) % lines;
-      if (j < 0 || j >= lines) continue;
-      const Line& o = profile[static_cast<size_t>(j)];
-      if (!o.usable()) continue;
-      for (int k = o.start; k < o.start + options.reference_px; ++k)
-        for (int c = 0; c < 3; ++c) pool[c].push_back(o.filtered[static_cast<size_t>(k)][c]);
-    }
-    Rgb f;
-    for (int c = 0; c < 3; ++c) f[c] = Median(pool[c]);
-    floor[static_cast<size_t>(l)] = f;
-  }
+  // The floor of each line still usable: its reference samples pooled with its neighbours'.
+  std::vector<Rgb> floor(static_cast<size_t>(lines), Rgb::Zero());
+  for (int l = 0; l < lines; ++l)
+    if (profile[static_cast<size_t>(l)].usable()) floor[static_cast<size_t>(l)] = reference_median(l, options.pool_lines);
   // Brightness and chromaticity apart: a textured floor varies in brightness plank to plank far
   // more than in hue, while a white mopboard on wood differs in hue and a dark one in brightness.
   const float eps = static_cast<float>(options.log_offset);
@@ -260,8 +256,8 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
   std::vector<float> spread_b, spread_c;
   for (int l = 0; l < lines; ++l) {
     const Line& line = profile[static_cast<size_t>(l)];
-    if (!floor[static_cast<size_t>(l)]) continue;
-    const Rgb& f = *floor[static_cast<size_t>(l)];
+    if (!line.usable()) continue;
+    const Rgb& f = floor[static_cast<size_t>(l)];
     // Only where the line's own start agrees with its neighbours' floor: a line at the edge of a
     // lamp's shadow, or starting on a plank unlike its neighbours, would measure the light or the
     // texture's steps, which the band test below deals with, not the floor's noise.
@@ -284,10 +280,11 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
 
   // 3-5. The steps along each line, the boundary among them, refined.
   std::vector<Chain> chains(static_cast<size_t>(lines));
+  std::vector<float> steps;  // next_step's local steps around a candidate
   for (int l = 0; l < lines; ++l) {
     const Line& line = profile[static_cast<size_t>(l)];
-    if (!floor[static_cast<size_t>(l)]) continue;
-    const Rgb& f = *floor[static_cast<size_t>(l)];
+    if (!line.usable()) continue;
+    const Rgb& f = floor[static_cast<size_t>(l)];
     auto at = [&](int k) -> const Rgb& { return line.filtered[static_cast<size_t>(k)]; };
     auto mean_of = [&](int a, int b) {  // mean over [a, b) clamped to the line; a < b after clamping
       a = std::max(a, line.start);
@@ -321,10 +318,11 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
         // far stronger).
         auto local_step = [&](int j) { return departure(0.5f * (at(j) + at(j + 1)), 0.5f * (at(j - 2) + at(j - 1))); };
         const int w0 = std::max(line.start + 2, k - 1), w1 = std::min(line.end - 2, k + options.min_run_px);
-        float largest = 0.0f;
-        for (int j = w0; j <= w1; ++j) largest = std::max(largest, local_step(j));
-        for (int j = w0; j <= w1; ++j)
-          if (local_step(j) >= options.step_share * largest) return j;
+        steps.clear();
+        for (int j = w0; j <= w1; ++j) steps.push_back(local_step(j));
+        const float largest = steps.empty() ? 0.0f : *std::max_element(steps.begin(), steps.end());
+        for (size_t i = 0; i < steps.size(); ++i)
+          if (steps[i] >= options.step_share * largest) return w0 + static_cast<int>(i);
         return k;
       }
       return std::nullopt;
@@ -351,7 +349,6 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
 
   // The mopboard's height in this image, where it shows plainly: lines whose first step is to
   // another colour and whose next step, a mopboard's height up at most, is its top.
-  auto azimuth_of = [&](int l) { return (options.scan_start_deg + l * options.angular_step_deg) * kDeg; };
   auto band_of = [&](int l, int foot, int top) -> std::optional<double> {
     if (!options.band_height_cm) return std::nullopt;
     return options.band_height_cm(azimuth_of(l), r_in + foot, r_in + top);
@@ -416,7 +413,7 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
     const Eigen::Vector2d& dir = dirs[static_cast<size_t>(l)];
     const double r_edge = r_in + *hit;
     EdgePoint e;
-    e.azimuth_rad = (options.scan_start_deg + l * options.angular_step_deg) * kDeg;
+    e.azimuth_rad = azimuth_of(l);
     const Eigen::Vector2d q = center_px + r_edge * dir;
     e.integer_pixel = Eigen::Vector2i(static_cast<int>(std::lround(q.x())), static_cast<int>(std::lround(q.y())));
     e.pixel = q;
