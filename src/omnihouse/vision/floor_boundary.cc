@@ -102,7 +102,8 @@ std::string FloorBoundaryOptions::Check() const {
   if (!(log_offset > 0.0 && log_offset <= 1.0)) return "log_offset must be in (0, 1]";
   if (!(min_chroma > 0.0 && min_chroma <= 10.0)) return "min_chroma must be in (0, 10]";
   if (!(step_share > 0.0 && step_share <= 1.0)) return "step_share must be in (0, 1]";
-  if (!(max_mopboard_cm > 0.0 && std::isfinite(max_mopboard_cm))) return "max_mopboard_cm must be finite and > 0";
+  if (!(min_mopboard_cm >= 0.0 && max_mopboard_cm > min_mopboard_cm && std::isfinite(max_mopboard_cm)))
+    return "min_mopboard_cm and max_mopboard_cm must be finite and 0 <= min < max";
   if (sure_floor_azimuth_rad && !std::isfinite(*sure_floor_azimuth_rad)) return "sure_floor_azimuth_rad must be finite";
   if (!(sure_floor_half_width_deg > 0.0 && sure_floor_half_width_deg <= 180.0)) return "sure_floor_half_width_deg must be in (0, 180]";
   if (min_mopboard_lines < 1) return "min_mopboard_lines must be >= 1";
@@ -360,7 +361,7 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
       const Chain& c = chains[static_cast<size_t>(l)];
       if (c.size < 2 || c.light_only[0]) continue;
       const std::optional<double> b = band_of(l, c.step[0], c.step[1]);
-      if (b && *b > 0.0 && *b <= options.max_mopboard_cm) heights.push_back(static_cast<float>(*b));
+      if (b && *b >= options.min_mopboard_cm && *b <= options.max_mopboard_cm) heights.push_back(static_cast<float>(*b));
     }
     if (static_cast<int>(heights.size()) >= options.min_mopboard_lines) mopboard_cm = Median(heights);
   }
@@ -370,13 +371,28 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
   for (int l = 0; l < lines; ++l) {
     const Line& line = profile[static_cast<size_t>(l)];
     const Chain& chain = chains[static_cast<size_t>(l)];
-    // Which step is the floor's boundary. A step to another colour is. A step of the light only is
-    // either a mopboard much like the floor, whose top is the next step a mopboard's height up, or
-    // a change of light on the floor (a lamp's shadow cast by a corner, a bright pool), with the
-    // mopboard farther out.
+    // Which step is the floor's boundary. A step to another colour is, unless the band after it
+    // lies on the floor: the line then steps back to the floor's colour, or to a mopboard's foot,
+    // and the band is not as tall as a mopboard (a sun patch, a rug, the light through a door).
+    // A step of the light only is either a mopboard much like the floor, whose top is the next step
+    // a mopboard's height up, or a change of light on the floor (a lamp's shadow cast by a corner,
+    // a bright pool), with the mopboard farther out.
+    auto mopboard_sized = [&](int foot, int top) {
+      const std::optional<double> band = band_of(l, foot, top);
+      if (!band || *band < options.min_mopboard_cm) return false;
+      if (mopboard_cm) return std::abs(*band - *mopboard_cm) <= std::max(options.mopboard_tolerance_cm, 0.2 * *mopboard_cm);
+      return *band <= options.max_mopboard_cm;
+    };
     std::optional<int> hit;
     for (int i = 0; i < chain.size; ++i) {
       if (!chain.light_only[i] || !options.band_height_cm) {
+        if (options.band_height_cm && i + 1 < chain.size && !mopboard_sized(chain.step[i], chain.step[i + 1])) {
+          if (chain.light_only[i + 1]) {
+            ++i;  // a patch on the floor: on from the floor beyond it
+            continue;
+          }
+          if (i + 2 < chain.size && mopboard_sized(chain.step[i + 1], chain.step[i + 2])) continue;  // the foot is next
+        }
         hit = chain.step[i];
         break;
       }
@@ -389,12 +405,6 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
       // A mopboard-sized band (as tall as the image's mopboard, when it shows plainly elsewhere) is
       // the mopboard, unless the next step is itself the foot of one: this step was then a change
       // of light just before the mopboard.
-      auto mopboard_sized = [&](int foot, int top) {
-        const std::optional<double> band = band_of(l, foot, top);
-        if (!band) return false;
-        if (mopboard_cm) return std::abs(*band - *mopboard_cm) <= std::max(options.mopboard_tolerance_cm, 0.2 * *mopboard_cm);
-        return *band <= options.max_mopboard_cm;
-      };
       const bool next_is_foot = i + 2 < chain.size && mopboard_sized(chain.step[i + 1], chain.step[i + 2]);
       if (mopboard_sized(chain.step[i], chain.step[i + 1]) && !next_is_foot) {
         hit = chain.step[i];

@@ -100,6 +100,9 @@ struct FloorBoundaryOptions {
   // otherwise the search goes on past it (a change of light just before the mopboard, whose own
   // foot and top the next two steps are). Without band_height_cm, every step is taken as the foot.
   std::function<std::optional<double>(double azimuth_rad, double foot_radius_px, double top_radius_px)> band_height_cm;
+  // A band lower than min_mopboard_cm is no mopboard (skirting is sold from about 5 cm): a patch of
+  // light far off on the floor, seen thin, is not taken for one.
+  double min_mopboard_cm = 4.0;
   double max_mopboard_cm = 25.0;
   // When at least min_mopboard_lines lines show the mopboard plainly (a step to another colour,
   // then its top at most max_mopboard_cm up), their median band is the image's mopboard height,
