@@ -8,6 +8,7 @@
 #include <numbers>
 #include <optional>
 #include <stdexcept>
+#include <utility>
 
 #include <opencv2/imgproc.hpp>
 
@@ -110,6 +111,7 @@ std::string FloorBoundaryOptions::Check() const {
   if (!(mopboard_tolerance_cm > 0.0 && std::isfinite(mopboard_tolerance_cm))) return "mopboard_tolerance_cm must be finite and > 0";
   if (min_band_px < 1 || min_band_px > 200) return "min_band_px must be in [1, 200]";
   if (neighbour_lines < 0 || neighbour_lines > 10) return "neighbour_lines must be in [0, 10]";
+  if (settle_lines < 0 || settle_lines > 90) return "settle_lines must be in [0, 90]";
   if (!(neighbour_px_per_deg > 0.0 && std::isfinite(neighbour_px_per_deg))) return "neighbour_px_per_deg must be finite and > 0";
   if (min_run_px < 1 || min_run_px > 200) return "min_run_px must be in [1, 200]";
   if (!(k_brightness >= 1.0 && k_brightness <= 50.0)) return "k_brightness must be in [1, 50]";
@@ -366,10 +368,10 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
     if (static_cast<int>(heights.size()) >= options.min_mopboard_lines) mopboard_cm = Median(heights);
   }
 
-  std::vector<EdgePoint> edges;
-  std::vector<int> line_of;  // each edge's line
+  // Which step of each line is the floor's boundary. `hit` the step taken; `other`, when the line
+  // alone cannot tell, the other reading (settled below by the neighbouring lines).
+  std::vector<std::optional<int>> hits(static_cast<size_t>(lines)), others(static_cast<size_t>(lines));
   for (int l = 0; l < lines; ++l) {
-    const Line& line = profile[static_cast<size_t>(l)];
     const Chain& chain = chains[static_cast<size_t>(l)];
     // Which step is the floor's boundary. A step to another colour is, unless the band after it
     // lies on the floor: the line then steps back to the floor's colour, or to a mopboard's foot,
@@ -383,7 +385,7 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
       if (mopboard_cm) return std::abs(*band - *mopboard_cm) <= std::max(options.mopboard_tolerance_cm, 0.2 * *mopboard_cm);
       return *band <= options.max_mopboard_cm;
     };
-    std::optional<int> hit;
+    std::optional<int>& hit = hits[static_cast<size_t>(l)];
     for (int i = 0; i < chain.size; ++i) {
       if (!chain.light_only[i] || !options.band_height_cm) {
         if (options.band_height_cm && i + 1 < chain.size && !mopboard_sized(chain.step[i], chain.step[i + 1])) {
@@ -408,9 +410,47 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
       const bool next_is_foot = i + 2 < chain.size && mopboard_sized(chain.step[i + 1], chain.step[i + 2]);
       if (mopboard_sized(chain.step[i], chain.step[i + 1]) && !next_is_foot) {
         hit = chain.step[i];
+        // When the next step is to another colour and nothing beyond it shows whether its own band
+        // is a mopboard (its top lies past the line's end), the line cannot tell a mopboard like
+        // the floor below another-coloured wall from a lamp's shadow before another-coloured
+        // mopboard: both readings are kept for the neighbouring lines to settle.
+        if (i + 2 == chain.size && !chain.light_only[i + 1]) others[static_cast<size_t>(l)] = chain.step[i + 1];
         break;
       }
     }
+  }
+  // A wall's foot runs on from line to line. An undecided line takes the reading nearer in radius
+  // to the decided lines nearest it on either side (within options.settle_lines), interpolated;
+  // with none near, the line's own first reading.
+  auto wrap = [&](int j) { return closed ? ((j % lines) + lines) % lines : j; };
+  auto nearest_decided = [&](int l, int step) -> std::optional<std::pair<int, int>> {  // (distance, radius)
+    for (int d = 1; d <= options.settle_lines; ++d) {
+      const int j = wrap(l + step * d);
+      if (j < 0 || j >= lines) return std::nullopt;
+      if (hits[static_cast<size_t>(j)] && !others[static_cast<size_t>(j)]) return std::pair{d, *hits[static_cast<size_t>(j)]};
+    }
+    return std::nullopt;
+  };
+  std::vector<std::optional<int>> settled = hits;
+  for (int l = 0; l < lines; ++l) {
+    const std::optional<int>& other = others[static_cast<size_t>(l)];
+    if (!other) continue;
+    const auto before = nearest_decided(l, -1), after = nearest_decided(l, +1);
+    if (!before && !after) continue;
+    double expected;
+    if (before && after)
+      expected = (before->second * after->first + after->second * before->first) / double(before->first + after->first);
+    else
+      expected = (before ? before : after)->second;
+    if (std::abs(*other - expected) < std::abs(*hits[static_cast<size_t>(l)] - expected)) settled[static_cast<size_t>(l)] = *other;
+  }
+
+  std::vector<EdgePoint> edges;
+  std::vector<int> line_of;  // each edge's line
+  for (int l = 0; l < lines; ++l) {
+    const Line& line = profile[static_cast<size_t>(l)];
+    const Chain& chain = chains[static_cast<size_t>(l)];
+    const std::optional<int>& hit = settled[static_cast<size_t>(l)];
     if (!hit) continue;
     // The band beyond the edge (up to the next step) must be wide enough to locate the edge in.
     int band_end = line.end;
