@@ -257,9 +257,11 @@ int RunScene(const CalibrateArgs& args, const sim::Hardware& hardware) {
   const auto drift = CalibrateDriftInScene(hardware, rig_file);
   if (!drift) return Fail(kExitJobFailed, "the drift calibration run failed: " + drift.error());
   rig_file.odometer.drift = drift->fit.curve;
+  rig_file.odometer.noise = navigation::WithMeasuredNoise(*drift, rig_file.odometer.noise);
   std::cout << fmt::format("odometer: {} straight moves beside a wall: {:+.2f} cm to the left after 150 cm "
                            "(fit RMS {:.3f} cm)\n",
-                           drift->trials.size(), drift->fit.curve.DeviationCm(150.0), drift->fit.rms_residual_cm);
+                           drift->trials.size(), drift->fit.curve.DeviationCm(150.0), drift->fit.rms_residual_cm)
+            << "  " << OdometerNoiseLine(*drift, rig_file.odometer.noise) << "\n";
   if (const auto w = io::WriteRigFile(args.out, rig_file, io::TableStorage::kSiblingFiles); !w)
     return Fail(kExitJobFailed, w.error());
   std::cout << "Output written to " << fs::absolute(args.out).lexically_normal().string()

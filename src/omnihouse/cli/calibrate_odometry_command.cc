@@ -53,6 +53,7 @@ int Run(const CalibrateOdometryArgs& args) {
   if (!rig) return Fail(kExitBadInput, rig.error());
   std::vector<odometry::DriftSample> rows;
   odometry::DriftCurveFit fit;
+  std::string noise_line;  // the noise measured in the scene (a tape's table measures none)
   if (!args.table.empty()) {
     auto read = io::ReadDriftTableFile(args.table);
     if (!read) return Fail(kExitBadInput, read.error());
@@ -70,11 +71,14 @@ int Run(const CalibrateOdometryArgs& args) {
     if (!run) return Fail(kExitJobFailed, "the drift calibration run failed: " + run.error());
     rows = run->table;
     fit = run->fit;
+    rig->odometer.noise = navigation::WithMeasuredNoise(*run, rig->odometer.noise);
+    noise_line = OdometerNoiseLine(*run, rig->odometer.noise);
     std::cout << fmt::format("Drift calibration run: the unit \"{}\" drove straight beside a wall {} times and measured "
                              "its distance to it with the lower camera before and after each move:\n",
                              hardware->name, run->trials.size());
   }
   PrintFit(rows, fit);
+  if (!noise_line.empty()) std::cout << noise_line << "\n";
   rig->odometer.drift = fit.curve;
   if (const auto w = io::WriteRigFile(args.out, *rig, io::TableStorage::kSiblingFiles); !w)
     return Fail(kExitJobFailed, w.error());

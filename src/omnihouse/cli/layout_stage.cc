@@ -61,6 +61,7 @@ int BuildFloorLayout(const navigation::SurveySummary& summary, const std::vector
   std::cout << fmt::format("\nPerimeter {:.1f} cm, area {:.2f} m2, written to {}, the plan to {}, the 3-D model to house.glb and house.obj, the report to report.html.\n",
                            floor.perimeter_cm, floor.area_cm2 / 1e4, layout_path, plan_path);
   std::cout << house_note;
+  for (const std::string& note : floor.notes) std::cout << "Note: " << note << ".\n";
   if (!floor.problems.empty()) {
     std::cerr << command << ": the layout is written but UNRELIABLE: it failed " << floor.problems.size()
               << (floor.problems.size() == 1 ? " self-check" : " self-checks") << " (layout.json \"problems\"):\n";

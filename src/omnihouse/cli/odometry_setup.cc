@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: MIT
 #include "omnihouse/cli/odometry_setup.h"
 
+#include <numbers>
 #include <optional>
+
+#include <fmt/format.h>
 
 #include "omnihouse/cli/rig_setup.h"
 #include "omnihouse/sim/calibration_scene.h"
@@ -46,6 +49,16 @@ Result<navigation::DriftCalibration> CalibrateDriftInScene(const sim::Hardware& 
   navigation::DriftCalibrationOptions drift_options;
   drift_options.wheels = rig.odometer.wheels;
   return navigation::CalibrateDrift(placed, cameras, SurveyPerception(rig), reset, drift_options);
+}
+
+std::string OdometerNoiseLine(const navigation::DriftCalibration& run, const odometry::OdometerNoise& noise) {
+  std::string line = fmt::format("odometer noise (rig file odometer.noise): heading {:.3f} deg per sqrt(m) {}, turns {:.2f} % {}",
+                                 noise.heading_deg_per_sqrt_m, run.heading_deg_per_sqrt_m ? "measured" : "as given",
+                                 100.0 * noise.turn_fraction, run.turn_fraction ? "measured" : "as given");
+  if (run.mean_turn_error_rad)
+    line += fmt::format(" (a full turn ends {:+.2f} deg off on average)", *run.mean_turn_error_rad * 180.0 / std::numbers::pi);
+  line += fmt::format("; distance {:.2f} % + {:.2f} cm as given", 100.0 * noise.distance_fraction, noise.distance_floor_cm);
+  return line;
 }
 
 }  // namespace omnihouse::cli

@@ -6,6 +6,8 @@
 // (sim::DriftCalibrationRoom) and measures its deviation with its own calibrated lower camera
 // (navigation::CalibrateDrift).
 
+#include <string>
+
 #include "omnihouse/geometry/result.h"
 #include "omnihouse/io/rig_file.h"
 #include "omnihouse/navigation/drift_calibration.h"
@@ -17,5 +19,8 @@ namespace omnihouse::cli {
 // trial a fresh placement at the start with its own slip (seeded from `seed`).
 Result<navigation::DriftCalibration> CalibrateDriftInScene(const sim::Hardware& hardware, const io::RigFile& rig,
                                                            unsigned seed = 1);
+
+// One line for the user: the odometer noise the run measured, and what is still the rig's own.
+std::string OdometerNoiseLine(const navigation::DriftCalibration& run, const odometry::OdometerNoise& noise);
 
 }  // namespace omnihouse::cli

@@ -50,6 +50,7 @@ SimulatedRun SurveyOnce(const sim::Room& room, unsigned seed, const sim::Hardwar
   run.thesis = eval::Evaluate(room, built->thesis);
   run.joint = eval::Evaluate(room, built->layout);
   run.unreliable = built->layout.problems;
+  run.notes = built->layout.notes;
   return run;
 }
 

@@ -27,6 +27,7 @@ struct SimulatedRun {
   eval::AccuracyReport joint;    // the joint layout with Stage 3's doors, windows and ceiling
   std::string problem;           // why no layout when the loop closed but a stage failed
   std::vector<std::string> unreliable;  // the layout's failed self-checks (FloorLayout::problems)
+  std::vector<std::string> notes;       // where the walls overrode the odometry (FloorLayout::notes)
 };
 
 // Surveys `room` with the unit `hardware` (its vehicle; `renderer` is built from the same unit),

@@ -193,6 +193,7 @@ io::Json SummaryJson(const StressArgs& args, const std::vector<RoomRun>& rooms, 
       j["thesis"] = WidthFiguresJson(r.run.thesis);
       j["status"] = layout::ReliabilityStatus(r.run.unreliable);
       j["problems"] = r.run.unreliable;
+      j["notes"] = r.run.notes;
     }
     j["targets_met"] = MetEveryTarget(r);
     j["missed"] = r.run.closed ? io::Json(r.missed) : io::Json::array({Outcome(r)});

@@ -34,7 +34,8 @@ io::Json LayoutSummaryJson(const layout::FloorLayout& layout) {
           {"doors", doors},
           {"windows", static_cast<int>(layout.openings.size()) - doors},
           {"status", layout::ReliabilityStatus(layout.problems)},
-          {"problems", layout.problems}};
+          {"problems", layout.problems},
+          {"notes", layout.notes}};
 }
 
 void AddOutputSummary(const std::string& out_dir, io::Json& summary) {

@@ -156,6 +156,15 @@ Result<FloorLayout> ParseLayoutDocument(const Json& doc, const std::string& sour
       root.Fail("problems", status == 1 ? "expected at least one problem with \"status\": \"unreliable\", got none"
                                         : "expected none with \"status\": \"reliable\", got " + std::to_string(layout.problems.size()));
   }
+  // Optional: layouts written before issue 13 §4 have none.
+  if (root.Has("notes")) {
+    if (const Json* list = root.Array("notes", "an array of sentences")) {
+      for (size_t k = 0; k < list->size() && reader.ok(); ++k) {
+        std::string note;
+        if (reader.String((*list)[k], ElementPath(root.PathOf("notes"), k), &note)) layout.notes.push_back(note);
+      }
+    }
+  }
   root.Finish();
   if (!reader.ok()) return Result<FloorLayout>::Error(reader.error());
   return layout;
@@ -194,6 +203,7 @@ Json LayoutJson(const FloorLayout& layout) {
   j["optimizer"] = layout.optimizer;
   j["status"] = layout::ReliabilityStatus(layout.problems);
   j["problems"] = layout.problems;
+  j["notes"] = layout.notes;
   return j;
 }
 

@@ -36,6 +36,7 @@ FloorLayout BoxLayout() {
 void ExpectSame(const FloorLayout& a, const FloorLayout& b) {
   EXPECT_EQ(a.corners, b.corners);
   EXPECT_EQ(a.problems, b.problems);
+  EXPECT_EQ(a.notes, b.notes);
   ASSERT_EQ(a.walls.size(), b.walls.size());
   for (size_t k = 0; k < a.walls.size(); ++k) {
     EXPECT_EQ(a.walls[k].length_cm, b.walls[k].length_cm);
@@ -92,6 +93,7 @@ TEST(LayoutFile, TheSelfChecksVerdictRoundTrips) {
   TempDir dir;
   FloorLayout layout = BoxLayout();
   layout.problems = {"wall 1: seen along 7 % of its 300 cm (at least 25 %): its length is guessed", "a \"quoted\" one"};
+  layout.notes = {"cycle 4 to 5: the walls put the robot 15.0 cm from its odometry"};
   const std::string path = dir.File("layout.json");
   ASSERT_TRUE(WriteLayoutFile(path, layout).ok());
   EXPECT_CONTAINS(Slurp(path), "\"status\": \"unreliable\"");
@@ -101,10 +103,12 @@ TEST(LayoutFile, TheSelfChecksVerdictRoundTrips) {
   Json old = *ReadStrictJsonFile(path);
   old.erase("status");
   old.erase("problems");
+  old.erase("notes");
   ASSERT_TRUE(WriteTextFile(dir.File("old.json"), old.dump(2)).empty());
   Result<FloorLayout> o = ReadLayoutFile(dir.File("old.json"));
   ASSERT_TRUE(o.ok()) << o.error();
   EXPECT_TRUE(o->problems.empty());
+  EXPECT_TRUE(o->notes.empty());
 }
 
 TEST(LayoutFile, UnknownCeilingAndNoOpenings) {
@@ -203,6 +207,7 @@ TEST(LayoutFile, BrokenFilesNameTheFileAndTheField) {
       {"missing_ceiling", [](Json& j) { j.erase("ceiling_height"); }, nullptr, {": ceiling_height: expected a finite number or null"}},
       {"missing_optimizer", [](Json& j) { j.erase("optimizer"); }, nullptr, {": optimizer: expected one of", "the key is missing"}},
       {"status_unknown", [](Json& j) { j["status"] = "fine"; }, nullptr, {": status: expected one of \"reliable\", \"unreliable\""}},
+      {"note_not_a_string", [](Json& j) { j["notes"] = Json::array({3}); }, nullptr, {": notes[0]: expected a string"}},
       {"status_without_problems", [](Json& j) { j["status"] = "unreliable"; }, nullptr,
        {": problems: expected at least one problem with \"status\": \"unreliable\", got none"}},
       {"problems_without_status", [](Json& j) { j["problems"] = {"wall 0: odd"}; }, nullptr,

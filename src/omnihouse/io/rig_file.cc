@@ -102,6 +102,19 @@ Result<RigFile> ParseRigDocument(const Json& doc, const std::string& source, con
   if (std::optional<ObjectFields> odometer = root.OptionalObject("odometer")) {
     odometer->Numbers("drift_coefficients", file.odometer.drift.coeffs, "the drift curve's [a0, a1, a2, a3] (3.34)");
     odometer->OptionalNumber("distance_scale", &wheels.distance_scale);
+    // The base's random error between stops, as its calibration or maker gives it; without it the
+    // loose guess of odometry::OdometerNoise.
+    if (std::optional<ObjectFields> noise = odometer->OptionalObject("noise")) {
+      odometry::OdometerNoise& n = file.odometer.noise;
+      noise->Number("distance_fraction", &n.distance_fraction);
+      noise->Number("distance_floor", &n.distance_floor_cm);
+      noise->Number("heading_deg_per_sqrt_m", &n.heading_deg_per_sqrt_m);
+      noise->Number("turn_fraction", &n.turn_fraction);
+      noise->Number("turn_deg", &n.turn_deg);
+      if (noise->Finish()) {
+        if (const std::string e = n.Check(); !e.empty()) noise->FailCheck(e);
+      }
+    }
     if (odometer->Finish()) {
       if (const std::string w = wheels.Check(); !w.empty()) odometer->FailCheck(w);
     }
@@ -138,8 +151,15 @@ Json RigToJson(const RigFile& file) {
                   {"l_bias", rig.l_bias_cm}};
   j["cameras"] = {{"lower", CameraToJson(rig.lower_mount, rig.lower_focal_height_cm, rig.lower_yaw_rad)},
                   {"upper", CameraToJson(rig.upper_mount, rig.upper_focal_height_cm, rig.upper_yaw_rad)}};
+  const odometry::OdometerNoise& n = file.odometer.noise;
   j["odometer"] = {{"drift_coefficients", file.odometer.drift.coeffs},
-                   {"distance_scale", file.odometer.wheels.distance_scale}};
+                   {"distance_scale", file.odometer.wheels.distance_scale},
+                   {"noise",
+                    {{"distance_fraction", n.distance_fraction},
+                     {"distance_floor", n.distance_floor_cm},
+                     {"heading_deg_per_sqrt_m", n.heading_deg_per_sqrt_m},
+                     {"turn_fraction", n.turn_fraction},
+                     {"turn_deg", n.turn_deg}}}};
   return j;
 }
 

@@ -13,6 +13,7 @@ omnihouse_add_library(layout
   PRIVATE_DEPS Ceres::ceres spdlog::spdlog
 )
 omnihouse_add_test(layout floor_layout_test)
+omnihouse_add_test(layout joint_layout_test)
 omnihouse_add_test(layout survey_layout_test DEPS omnihouse_navigation omnihouse_sim)
 omnihouse_add_test(layout house_layout_test DEPS omnihouse_navigation omnihouse_sim omnihouse_eval)
 omnihouse_add_test(layout house_mesh_test)

@@ -48,6 +48,9 @@ struct FloorLayout {
   // What the layout's self-checks found wrong (layout/reliability.h), one sentence each; empty:
   // every check passed (layout.json "status": "reliable").
   std::vector<std::string> problems;
+  // What the layout did that its user should know, one sentence each, the result still reliable:
+  // where the walls overrode the odometry (a slip, a bump; issue 13 §4).
+  std::vector<std::string> notes;
 };
 
 // The self-checks' verdict as layout.json and the summaries write it: "reliable" when `problems`

@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: MIT
 #include "omnihouse/layout/joint_layout.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
 #include <memory>
 #include <numbers>
+#include <utility>
 
 #include <ceres/ceres.h>
 #include <Eigen/Dense>
@@ -19,19 +21,33 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kQuarter = std::numbers::pi / 2;
 
-// A floor point seen from a stop lies on its wall: n_k . (R(phi) p + t) = d_k, wall k running
-// along theta + k pi/2 (neighbouring walls of a rectilinear room are perpendicular).
+// A floor point seen from a stop lies on its wall: n_k . (R(phi) (p + o) + t) = d_k, wall k running
+// along theta + k pi/2 (neighbouring walls of a rectilinear room are perpendicular), o the shift
+// every floor point shares in the VCS.
 struct PointOnWall {
   Eigen::Vector2d p;
   int wall;
   double sigma;
   template <typename T>
-  bool operator()(const T* theta, const T* d, const T* pose, T* r) const {
+  bool operator()(const T* theta, const T* d, const T* pose, const T* o, T* r) const {
     const T a = theta[0] + T(wall * kQuarter);
     const T nx = -ceres::sin(a), ny = ceres::cos(a);
     const T c = ceres::cos(pose[2]), s = ceres::sin(pose[2]);
-    const T x = c * p.x() - s * p.y() + pose[0], y = s * p.x() + c * p.y() + pose[1];
+    const T px = T(p.x()) + o[0], py = T(p.y()) + o[1];
+    const T x = c * px - s * py + pose[0], y = s * px + c * py + pose[1];
     r[0] = (nx * x + ny * y - d[0]) / T(sigma);
+    return true;
+  }
+};
+
+// The shared shift's prior: zero, within sigma (it is observable only where walls are seen both
+// beside and ahead, at the turns).
+struct ShiftPrior {
+  double sigma;
+  template <typename T>
+  bool operator()(const T* o, T* r) const {
+    r[0] = o[0] / T(sigma);
+    r[1] = o[1] / T(sigma);
     return true;
   }
 };
@@ -76,11 +92,12 @@ int Associate(const Eigen::Vector2d& q, const std::vector<Eigen::Vector2d>& corn
 // Jacobian of every residual (robust loss applied) with respect to every free parameter (theta,
 // d, the poses but the fixed first). Empty if J'J cannot be factored.
 std::vector<std::vector<double>> OffsetCovariance(ceres::Problem& problem, double* theta, std::vector<double>& d,
-                                                  std::vector<std::array<double, 3>>& pose) {
+                                                  std::vector<std::array<double, 3>>& pose, double* shift) {
   ceres::Problem::EvaluateOptions eval;
   eval.parameter_blocks.push_back(theta);
   for (double& v : d) eval.parameter_blocks.push_back(&v);
   for (size_t s = 1; s < pose.size(); ++s) eval.parameter_blocks.push_back(pose[s].data());
+  eval.parameter_blocks.push_back(shift);
   ceres::CRSMatrix crs;
   if (!problem.Evaluate(eval, nullptr, nullptr, nullptr, &crs)) return {};
   std::vector<Eigen::Triplet<double>> entries;
@@ -106,10 +123,10 @@ std::vector<std::vector<double>> OffsetCovariance(ceres::Problem& problem, doubl
 }  // namespace
 
 std::string JointOptions::Check() const {
-  if (!(distance_sigma_fraction >= 0 && distance_sigma_floor_cm > 0)) return "need distance sigmas >= 0 and a floor > 0";
-  if (!(heading_sigma_deg_per_sqrt_m >= 0 && turn_sigma_fraction >= 0 && turn_sigma_deg > 0))
-    return "need heading and turn sigmas >= 0 (turn_sigma_deg > 0)";
+  if (const std::string e = odometry.Check(); !e.empty()) return "odometry: " + e;
   if (!(point_sigma_cm > 0 && point_sigma_per_m_cm >= 0)) return "need point_sigma_cm > 0, point_sigma_per_m_cm >= 0";
+  if (!(disagreement_sigmas > 0)) return "need disagreement_sigmas > 0";
+  if (!(shift_prior_cm >= 0)) return "need shift_prior_cm >= 0";
   if (!(association_gate_cm > 0 && max_point_range_cm > 0 && huber_sigmas > 0 && max_iterations > 0))
     return "need a positive association gate, point range, Huber scale and iteration count";
   return "";
@@ -131,6 +148,7 @@ std::optional<JointLayout> JointRefine(const FloorLayout& preliminary, const std
 
   ceres::Problem problem;
   JointLayout out;
+  std::array<double, 2> shift{0.0, 0.0};  // the floor points' shared shift in the VCS
   std::vector<int> per_wall(n, 0);
   std::vector<std::vector<std::pair<int, Eigen::Vector2d>>> used(n);  // (stop, point) per wall
   for (size_t s = 0; s < stops.size(); ++s) {
@@ -139,25 +157,36 @@ std::optional<JointLayout> JointRefine(const FloorLayout& preliminary, const std
       const int k = Associate(stops[s].pose(p), preliminary.corners, o.association_gate_cm);
       if (k < 0) continue;
       const double sigma = o.point_sigma_cm + o.point_sigma_per_m_cm * p.norm() / 100.0;
-      problem.AddResidualBlock(new ceres::AutoDiffCostFunction<PointOnWall, 1, 1, 1, 3>(new PointOnWall{p, k, sigma}),
-                               new ceres::HuberLoss(o.huber_sigmas), &theta, &d[k], pose[s].data());
+      problem.AddResidualBlock(new ceres::AutoDiffCostFunction<PointOnWall, 1, 1, 1, 3, 2>(new PointOnWall{p, k, sigma}),
+                               new ceres::HuberLoss(o.huber_sigmas), &theta, &d[k], pose[s].data(), shift.data());
       ++per_wall[k];
       used[k].push_back({static_cast<int>(s), p});
     }
   }
   for (int k = 0; k < n; ++k)
     if (per_wall[k] < 2) return std::nullopt;  // a wall nothing was associated with
+  // Each motion's sigmas in position and heading, from the odometer's noise.
+  auto sigmas_of = [&](const Motion& m) {
+    const odometry::OdometerNoise& n = o.odometry;
+    const double sigma_t = n.distance_fraction * m.distance_cm + n.distance_floor_cm;
+    const double heading = n.heading_deg_per_sqrt_m * kDeg * std::sqrt(m.distance_cm / 100.0);
+    const double turn = n.turn_fraction * m.turned_rad;
+    return std::pair{sigma_t, std::sqrt(heading * heading + turn * turn + 2.0 * std::pow(n.turn_deg * kDeg, 2))};
+  };
   for (size_t s = 0; s + 1 < stops.size(); ++s) {
     const Motion& m = motions[s];
-    const double sigma_t = o.distance_sigma_fraction * m.distance_cm + o.distance_sigma_floor_cm;
-    const double heading = o.heading_sigma_deg_per_sqrt_m * kDeg * std::sqrt(m.distance_cm / 100.0);
-    const double turn = o.turn_sigma_fraction * m.turned_rad;
-    const double sigma_phi = std::sqrt(heading * heading + turn * turn + 2.0 * std::pow(o.turn_sigma_deg * kDeg, 2));
+    const auto [sigma_t, sigma_phi] = sigmas_of(m);
     problem.AddResidualBlock(new ceres::AutoDiffCostFunction<Odometry, 3, 3, 3>(
                                  new Odometry{m.relative.translation, m.relative.rotation_rad, sigma_t, sigma_phi}),
                              nullptr, pose[s].data(), pose[s + 1].data());
   }
   problem.SetParameterBlockConstant(pose[0].data());  // stop 0 defines the GCS
+  if (o.shift_prior_cm > 0) {
+    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<ShiftPrior, 2, 2>(new ShiftPrior{o.shift_prior_cm}), nullptr,
+                             shift.data());
+  } else {
+    problem.SetParameterBlockConstant(shift.data());
+  }
 
   ceres::Solver::Options options;
   options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
@@ -189,13 +218,14 @@ std::optional<JointLayout> JointRefine(const FloorLayout& preliminary, const std
   // (n_k+1 = -n_k-1): its variance from the offsets' covariance, the inverse of J'J at the
   // solution. Computed here with Eigen's sparse LDL' (single-threaded, so the same bits every run:
   // `rebuild` must reproduce the survey's layout.json byte for byte): one solve per wall offset.
-  const std::vector<std::vector<double>> offset_cov = OffsetCovariance(problem, &theta, d, pose);
+  const std::vector<std::vector<double>> offset_cov = OffsetCovariance(problem, &theta, d, pose, shift.data());
   for (int k = 0; k < n; ++k) {
     WallEstimate w;
     w.length_cm = (l.corners[(k + 1) % n] - l.corners[k]).norm();
     w.points = per_wall[k];
     double sum2 = 0.0;
-    for (const auto& [s, p] : used[k]) {
+    for (const auto& [s, seen] : used[k]) {
+      const Eigen::Vector2d p = seen + Eigen::Vector2d(shift[0], shift[1]);
       const double c = std::cos(pose[s][2]), sn = std::sin(pose[s][2]);
       const Eigen::Vector2d q(c * p.x() - sn * p.y() + pose[s][0], sn * p.x() + c * p.y() + pose[s][1]);
       sum2 += std::pow(Normal(theta, k).dot(q) - d[k], 2);
@@ -212,6 +242,18 @@ std::optional<JointLayout> JointRefine(const FloorLayout& preliminary, const std
   }
   l.area_cm2 = std::abs(geometry::SignedArea(l.corners));
   for (const auto& p : pose) out.poses.push_back(geometry::Pose2{Eigen::Vector2d(p[0], p[1]), p[2]});
+  out.shift_cm = Eigen::Vector2d(shift[0], shift[1]);
+  for (size_t s = 0; s + 1 < stops.size(); ++s) {
+    const geometry::Pose2 refined = out.poses[s].Inverse() * out.poses[s + 1];
+    const auto [sigma_t, sigma_phi] = sigmas_of(motions[s]);
+    OdometryDisagreement g;
+    g.from_stop = static_cast<int>(s);
+    g.position_cm = (refined.translation - motions[s].relative.translation).norm();
+    const double dphi = std::remainder(refined.rotation_rad - motions[s].relative.rotation_rad, 2.0 * std::numbers::pi);
+    g.heading_deg = dphi / kDeg;
+    g.sigmas = std::max(g.position_cm / sigma_t, std::abs(dphi) / sigma_phi);
+    if (g.sigmas > o.disagreement_sigmas) out.disagreements.push_back(g);
+  }
   return out;
 }
 

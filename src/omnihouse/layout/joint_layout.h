@@ -15,6 +15,7 @@
 
 #include "omnihouse/geometry/pose2.h"
 #include "omnihouse/layout/floor_layout.h"
+#include "omnihouse/odometry/wheel_odometry.h"
 
 namespace omnihouse::layout {
 
@@ -35,12 +36,9 @@ struct Motion {
 };
 
 struct JointOptions {
-  // The odometer's noise (1 sigma): the simulated robot's slip model, docs/simulator.md.
-  double distance_sigma_fraction = 0.005;
-  double distance_sigma_floor_cm = 0.2;
-  double heading_sigma_deg_per_sqrt_m = 0.3;
-  double turn_sigma_fraction = 0.005;
-  double turn_sigma_deg = 0.1;
+  // The odometer's noise (1 sigma): the robot's own figure (odometry::Odometer::noise, from the rig
+  // file), never the simulator's slip model.
+  odometry::OdometerNoise odometry;
   // A floor point's noise grows with its range from the mast: sigma = base + per_m * range.
   double point_sigma_cm = 0.3;
   double point_sigma_per_m_cm = 0.5;
@@ -52,14 +50,33 @@ struct JointOptions {
   double association_gate_cm = 12.0;
   double max_point_range_cm = 120.0;
   double huber_sigmas = 2.0;  // the robust loss's scale, in sigmas
+  // Every floor point of the lower camera shares one shift in the VCS, solved for (cm): what a
+  // camera tilted a little, or a mast offset off its design (l_bias), does to the points near the
+  // robot to first order. The turns make it observable (a wall seen ahead, then beside); its prior
+  // is zero within shift_prior_cm (0: held at zero).
+  double shift_prior_cm = 2.0;
+  // A motion whose refined relative pose departs from the odometry by more than this many of the
+  // odometer's sigmas (in position or heading) is reported as a disagreement (a slip, a bump).
+  double disagreement_sigmas = 5.0;
   int max_iterations = 100;
 
   std::string Check() const;
 };
 
+// A motion where the walls put the robot elsewhere than its odometry by more than the odometer's
+// noise allows (a slip, a bump): the layout follows the walls (vision wins), and says so.
+struct OdometryDisagreement {
+  int from_stop = 0;          // the motion from stop from_stop to from_stop + 1
+  double position_cm = 0.0;   // refined relative translation - measured, its length
+  double heading_deg = 0.0;   // refined relative rotation - measured
+  double sigmas = 0.0;        // the larger of the two in the odometer's sigmas
+};
+
 struct JointLayout {
   FloorLayout layout;          // corners, walls (with sigma), perimeter, area; optimizer "joint"
   std::vector<geometry::Pose2> poses;  // the refined stop poses
+  std::vector<OdometryDisagreement> disagreements;  // in motion order
+  Eigen::Vector2d shift_cm = Eigen::Vector2d::Zero();  // the floor points' shared shift (JointOptions)
   int observations = 0;        // floor points used
   double final_cost = 0.0;
   bool converged = false;

@@ -1,12 +1,29 @@
 // SPDX-License-Identifier: MIT
 #include "omnihouse/layout/survey_house.h"
 
+#include <string>
 #include <utility>
+
+#include <spdlog/fmt/fmt.h>
 
 #include "omnihouse/layout/reliability.h"
 #include "omnihouse/layout/survey_stops.h"
 
 namespace omnihouse::layout {
+
+std::vector<std::string> DisagreementNotes(const std::vector<OdometryDisagreement>& disagreements,
+                                           const std::vector<navigation::CycleRecord>& cycles) {
+  std::vector<std::string> notes;
+  for (const OdometryDisagreement& g : disagreements) {
+    const auto cycle = [&](int stop) {
+      return stop >= 0 && stop < static_cast<int>(cycles.size()) ? cycles[static_cast<size_t>(stop)].cycle : stop;
+    };
+    notes.push_back(fmt::format("cycle {} to {}: the walls put the robot {:.1f} cm and {:+.1f} deg away from its odometry "
+                                "({:.0f} sigma: a slip or a bump); the layout follows the walls",
+                                cycle(g.from_stop), cycle(g.from_stop + 1), g.position_cm, g.heading_deg, g.sigmas));
+  }
+  return notes;
+}
 
 Result<SurveyHouse> BuildSurveyHouse(const std::vector<std::vector<Eigen::Vector2d>>& wall_data,
                                      const std::vector<navigation::CycleRecord>& cycles,
@@ -21,7 +38,9 @@ Result<SurveyHouse> BuildSurveyHouse(const std::vector<std::vector<Eigen::Vector
   std::vector<geometry::Pose2> poses;  // empty: the records' own poses (Alg. 5.1)
   if (refine_jointly) {
     const SurveyStops in = StopsFromCycles(cycles, odometer, l_bias_cm);
-    out.joint = JointRefine(out.thesis, in.stops, in.motions);
+    JointOptions joint;
+    joint.odometry = odometer.noise;
+    out.joint = JointRefine(out.thesis, in.stops, in.motions, joint);
     if (!out.joint) return Result<SurveyHouse>::Error("the joint refinement of the floor layout failed");
     out.layout = out.joint->layout;
     poses = out.joint->poses;
@@ -32,6 +51,7 @@ Result<SurveyHouse> BuildSurveyHouse(const std::vector<std::vector<Eigen::Vector
     out.layout = WithHouseLayout(std::move(out.layout), *out.house);
   }
   out.layout.problems = ReliabilityProblems(out.thesis, out.layout, wall_data);
+  if (out.joint) out.layout.notes = DisagreementNotes(out.joint->disagreements, cycles);
   return out;
 }
 

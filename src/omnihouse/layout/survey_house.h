@@ -6,6 +6,7 @@
 // from every cycle's image pair when the rig has both tables.
 
 #include <optional>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -27,6 +28,10 @@ struct SurveyHouse {
   std::optional<HouseLayoutResult> house;  // Stage 3, when the rig's views are given
   FloorLayout layout;                      // the result: the joint (or Alg. 5.1's) layout with Stage 3's
 };
+
+// One note (FloorLayout::notes) per disagreement of the odometry with the walls, naming the cycles.
+std::vector<std::string> DisagreementNotes(const std::vector<OdometryDisagreement>& disagreements,
+                                           const std::vector<navigation::CycleRecord>& cycles);
 
 // `images` holds one pair per cycle. Errors: "the floor layout could not be built from the walls
 // found", "the joint refinement of the floor layout failed".

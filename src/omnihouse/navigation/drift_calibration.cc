@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <sstream>
 
 #include "omnihouse/geometry/frames.h"
@@ -23,6 +24,7 @@ std::string DriftCalibrationOptions::Check() const {
   for (const double d : distances_cm)
     if (!(d > 0 && d < 1000)) return "distances_cm must be in (0, 1000) cm";
   if (trials < 1) return "trials must be >= 1";
+  if (turn_trials < 0) return "turn_trials must be >= 0";
   if (min_wall_points < 2) return "min_wall_points must be >= 2";
   if (std::string e = following.Check(); !e.empty()) return "following: " + e;
   if (std::string e = fit.Check(); !e.empty()) return "fit: " + e;
@@ -31,9 +33,37 @@ std::string DriftCalibrationOptions::Check() const {
   return {};
 }
 
-Result<double> LeftWallDistanceCm(const robot::ImagePair& pair, const Perception& perception,
-                                  const DriftCalibrationOptions& options) {
-  using R = Result<double>;
+double DriftTrial::heading_change_rad() const {
+  // The wall turns right in the VCS by as much as the robot turned left.
+  return std::remainder(before_direction_rad - after_direction_rad, std::numbers::pi);
+}
+
+std::optional<double> HeadingNoiseDegPerSqrtM(const std::vector<DriftTrial>& trials) {
+  std::map<double, std::vector<double>> by_distance;
+  for (const DriftTrial& t : trials) by_distance[t.distance_cm].push_back(t.heading_change_rad());
+  // Pooled least squares of variance = k^2 (D / 100 cm): sum (n - 1) s^2 over sum (n - 1) D / 100.
+  double scatter = 0.0, weight = 0.0;
+  for (const auto& [d, changes] : by_distance) {
+    const double n = static_cast<double>(changes.size());
+    if (n < 2 || !(d > 0)) continue;
+    double mean = 0.0;
+    for (const double x : changes) mean += x / n;
+    for (const double x : changes) scatter += (x - mean) * (x - mean);
+    weight += (n - 1) * d / 100.0;
+  }
+  if (!(weight > 0)) return std::nullopt;
+  return std::sqrt(scatter / weight) * 180.0 / std::numbers::pi;
+}
+
+odometry::OdometerNoise WithMeasuredNoise(const DriftCalibration& run, odometry::OdometerNoise noise) {
+  if (run.heading_deg_per_sqrt_m) noise.heading_deg_per_sqrt_m = *run.heading_deg_per_sqrt_m;
+  if (run.turn_fraction) noise.turn_fraction = *run.turn_fraction;
+  return noise;
+}
+
+Result<LeftWallSighting> SightLeftWall(const robot::ImagePair& pair, const Perception& perception,
+                                       const DriftCalibrationOptions& options) {
+  using R = Result<LeftWallSighting>;
   std::vector<Eigen::Vector2d> local;
   for (const FloorPoint& p : perception.LocateLocal(pair.lower)) local.push_back(p.p_in_local);
   const Surroundings around = Survey(local, options.following);
@@ -46,7 +76,11 @@ Result<double> LeftWallDistanceCm(const robot::ImagePair& pair, const Perception
   // V in CCS_local: l_bias behind the mast's foot.
   const Eigen::Vector2d v_in_local = -geometry::VcsFromCcsLocal(Eigen::Vector2d::Zero(), perception.rig().options().l_bias_cm);
   const geometry::Line2& line = around.left->line;
-  return std::abs(line.SignedDistance(v_in_local)) / std::hypot(line.a, line.b);
+  LeftWallSighting s;
+  s.distance_cm = std::abs(line.SignedDistance(v_in_local)) / std::hypot(line.a, line.b);
+  const Eigen::Vector2d along = line.Direction();  // in CCS_local, whose axes are the VCS's
+  s.direction_rad = std::atan2(along.y(), along.x());
+  return s;
 }
 
 Result<DriftCalibration> CalibrateDrift(robot::Vehicle& vehicle, robot::OmniCameraPair& cameras,
@@ -54,11 +88,12 @@ Result<DriftCalibration> CalibrateDrift(robot::Vehicle& vehicle, robot::OmniCame
                                         const DriftCalibrationOptions& options) {
   using R = Result<DriftCalibration>;
   if (std::string e = options.Check(); !e.empty()) return R::Error("drift calibration options: " + e);
-  auto measure = [&](const char* when, double d) -> Result<double> {
+  auto measure = [&](const std::string& when) -> Result<LeftWallSighting> {
+    using M = Result<LeftWallSighting>;
     const std::optional<robot::ImagePair> pair = cameras.Capture();
-    if (!pair) return Result<double>::Error(std::string(when) + " the " + Cm(d) + " move: the cameras gave no image pair");
-    Result<double> at = LeftWallDistanceCm(*pair, perception, options);
-    if (!at) return Result<double>::Error(std::string(when) + " the " + Cm(d) + " move: " + at.error());
+    if (!pair) return M::Error(when + ": the cameras gave no image pair");
+    M at = SightLeftWall(*pair, perception, options);
+    if (!at) return M::Error(when + ": " + at.error());
     return at;
   };
   DriftCalibration out;
@@ -68,7 +103,7 @@ Result<DriftCalibration> CalibrateDrift(robot::Vehicle& vehicle, robot::OmniCame
       reset();
       DriftTrial trial;
       trial.distance_cm = d;
-      Result<double> before = measure("before", d);
+      Result<LeftWallSighting> before = measure("before the " + Cm(d) + " move");
       if (!before) return R::Error(before.error());
       const robot::WheelTicks start = vehicle.Odometry();
       if (vehicle.MoveForward(d).bumped) return R::Error("the " + Cm(d) + " move touched something");
@@ -77,10 +112,12 @@ Result<DriftCalibration> CalibrateDrift(robot::Vehicle& vehicle, robot::OmniCame
       if (!(std::abs(counted - d) <= options.max_count_error * d))
         return R::Error("the encoders counted " + Cm(counted) + " for the " + Cm(d) +
                         " move: check the rig's wheel model (wheel_diameter, encoder_ticks_per_rev)");
-      Result<double> after = measure("after", d);
+      Result<LeftWallSighting> after = measure("after the " + Cm(d) + " move");
       if (!after) return R::Error(after.error());
-      trial.before_cm = *before;
-      trial.after_cm = *after;
+      trial.before_cm = before->distance_cm;
+      trial.after_cm = after->distance_cm;
+      trial.before_direction_rad = before->direction_rad;
+      trial.after_direction_rad = after->direction_rad;
       out.trials.push_back(trial);
       auto& [sum, count] = sums[d];
       sum += trial.deviation_cm();
@@ -91,6 +128,28 @@ Result<DriftCalibration> CalibrateDrift(robot::Vehicle& vehicle, robot::OmniCame
   const auto fit = odometry::FitDriftCurve(out.table, options.fit);
   if (!fit) return R::Error("the drift curve could not be fitted to the measured deviations");
   out.fit = *fit;
+  out.heading_deg_per_sqrt_m = HeadingNoiseDegPerSqrtM(out.trials);
+  // The full turns: the wall stands where it stood; the robot's heading is off by the turn's error.
+  for (int t = 0; t < options.turn_trials; ++t) {
+    reset();
+    Result<LeftWallSighting> before = measure("before a full turn");
+    if (!before) return R::Error(before.error());
+    if (vehicle.Turn(2.0 * std::numbers::pi).bumped) return R::Error("a full turn touched something");
+    Result<LeftWallSighting> after = measure("after a full turn");
+    if (!after) return R::Error(after.error());
+    DriftTrial turn;
+    turn.before_direction_rad = before->direction_rad;
+    turn.after_direction_rad = after->direction_rad;
+    out.turn_errors_rad.push_back(turn.heading_change_rad());
+  }
+  if (out.turn_errors_rad.size() >= 2) {
+    const double n = static_cast<double>(out.turn_errors_rad.size());
+    double mean = 0.0, scatter = 0.0;
+    for (const double e : out.turn_errors_rad) mean += e / n;
+    for (const double e : out.turn_errors_rad) scatter += (e - mean) * (e - mean);
+    out.mean_turn_error_rad = mean;
+    out.turn_fraction = std::sqrt(scatter / (n - 1)) / (2.0 * std::numbers::pi);
+  }
   return out;
 }
 

@@ -10,6 +10,7 @@
 // `reset` callback: on a real robot a person, in the simulator a fresh vehicle).
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,9 @@ namespace omnihouse::navigation {
 struct DriftCalibrationOptions {
   std::vector<double> distances_cm = {30, 50, 70, 90, 110, 130, 150};  // each > 0, as Table 3.2's range
   int trials = 3;                 // per distance, >= 1
+  // Turns on the spot by a full turn, each from a fresh start: the wall's direction before and
+  // after gives the turn's error (the turn noise); >= 0, at least 2 for an estimate.
+  int turn_trials = 8;
   int min_wall_points = 30;       // a measurement needs this many points on the left wall, >= 2
   WallFollowingOptions following; // how the left wall is found (the survey's own classifier)
   odometry::DriftFitOptions fit;  // degree 3 through the origin, as (3.32)
@@ -37,23 +41,53 @@ struct DriftCalibrationOptions {
   std::string Check() const;
 };
 
-// One trial: the distance from the vehicle origin V to the left wall before and after the move.
+// The left wall as one image pair shows it: the distance from the vehicle origin V to it, and its
+// direction in the VCS (radians, counter-clockwise from V_x; along the path it is near pi / 2).
+struct LeftWallSighting {
+  double distance_cm = 0.0;
+  double direction_rad = 0.0;
+};
+
+// One trial: the left wall before and after the move.
 struct DriftTrial {
   double distance_cm = 0.0;       // commanded
   double before_cm = 0.0, after_cm = 0.0;
+  double before_direction_rad = 0.0, after_direction_rad = 0.0;
   double deviation_cm() const { return before_cm - after_cm; }  // leftward: toward the wall
+  // How far the robot turned left during the move, against the wall that stood still (radians).
+  double heading_change_rad() const;
 };
 
 struct DriftCalibration {
   std::vector<DriftTrial> trials;
   std::vector<odometry::DriftSample> table;  // the mean deviation per distance (Table 3.2's rows)
   odometry::DriftCurveFit fit;
+  // The random heading error of a straight move, sigma per sqrt(metre) (degrees): the scatter of
+  // the trials' heading changes about their mean at each distance, pooled as variance = k^2 D / 1 m
+  // (the odometer's heading noise, odometry::OdometerNoise). It includes the wall direction's own
+  // measurement noise, so it errs high. Unset with fewer than two trials at some distance.
+  std::optional<double> heading_deg_per_sqrt_m;
+  // Each full turn's error (radians, left positive): the robot's turn past the wall's direction.
+  std::vector<double> turn_errors_rad;
+  // The turns' random error as a fraction of the turned angle: their scatter about their mean over
+  // 2 pi (odometry::OdometerNoise::turn_fraction, the per-turn part folded in, so it errs high).
+  // Their mean is the odometer's systematic turn error (a wheel base off), reported, not corrected.
+  // Unset with fewer than two turns.
+  std::optional<double> turn_fraction;
+  std::optional<double> mean_turn_error_rad;
 };
 
-// The distance from V to the left wall seen in one image pair, cm; an error when the left wall is
-// not seen well enough.
-Result<double> LeftWallDistanceCm(const robot::ImagePair& pair, const Perception& perception,
-                                  const DriftCalibrationOptions& options);
+// The left wall seen in one image pair; an error when it is not seen well enough.
+Result<LeftWallSighting> SightLeftWall(const robot::ImagePair& pair, const Perception& perception,
+                                       const DriftCalibrationOptions& options);
+
+// `noise` with the figures the run measured (heading_deg_per_sqrt_m, turn_fraction) in place of
+// its own; the rest (the distance noise, which a wall beside cannot show) as given.
+odometry::OdometerNoise WithMeasuredNoise(const DriftCalibration& run, odometry::OdometerNoise noise);
+
+// The pooled heading noise of trials (DriftCalibration::heading_deg_per_sqrt_m); nullopt unless
+// some distance has two trials or more.
+std::optional<double> HeadingNoiseDegPerSqrtM(const std::vector<DriftTrial>& trials);
 
 // Runs every trial (reset, measure, MoveForward(D), measure) and fits the curve. Errors: a capture
 // that fails, a wall not seen, a bump, encoders that counted another distance than commanded, a

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <optional>
 
 #include <gtest/gtest.h>
@@ -80,6 +81,71 @@ TEST(DriftCalibration, AnImperfectUnitsWheelsAndDriftAreMeasuredTogether) {
     EXPECT_NEAR(run->fit.curve.DeviationCm(d), TrueDeviationCm(unit, d), 0.35) << d;
   }
   EXPECT_GT(std::abs(run->fit.curve.DeviationCm(150) - odometry::ThesisDriftCurve().DeviationCm(150)), 1.0);
+}
+
+// The heading noise comes from the trials' heading changes, each from the left wall's direction
+// before and after the move: it follows the unit's slip, which the robot never reads.
+TEST(DriftCalibration, TheHeadingNoiseIsMeasuredFromTheTrialsScatter) {
+  sim::VehicleHardware unit = sim::DrawHardware(3).vehicle;
+  const auto still = RunInHall(unit, /*slip=*/false);
+  ASSERT_TRUE(still) << still.error();
+  ASSERT_TRUE(still->heading_deg_per_sqrt_m);
+  std::printf("  no slip: %.3f deg per sqrt(m) (the wall direction's own noise)\n", *still->heading_deg_per_sqrt_m);
+  EXPECT_LT(*still->heading_deg_per_sqrt_m, 0.1);
+  for (const double truth : {0.3, 0.9}) {
+    unit.slip.heading_deg_per_sqrt_m = truth;
+    const auto run = RunInHall(unit, /*slip=*/true);
+    ASSERT_TRUE(run) << run.error();
+    ASSERT_TRUE(run->heading_deg_per_sqrt_m);
+    std::printf("  slip %.1f deg per sqrt(m): measured %.3f\n", truth, *run->heading_deg_per_sqrt_m);
+    // 21 trials, 14 degrees of freedom: the estimate's own spread is about 20 %; the wheels'
+    // controllers' stop error adds its own heading error (0.05 cm a wheel over a 33 cm base).
+    EXPECT_GT(*run->heading_deg_per_sqrt_m, 0.6 * truth);
+    EXPECT_LT(*run->heading_deg_per_sqrt_m, 1.5 * truth);
+  }
+}
+
+// The turn noise comes from full turns on the spot: the wall stands still, the robot's heading
+// after the turn is off by the turn's error.
+TEST(DriftCalibration, TheTurnNoiseIsMeasuredFromFullTurns) {
+  sim::VehicleHardware unit = sim::DrawHardware(3).vehicle;
+  for (const double truth : {0.005, 0.015}) {
+    unit.slip.turn_fraction = truth;
+    const auto run = RunInHall(unit, /*slip=*/true);
+    ASSERT_TRUE(run) << run.error();
+    ASSERT_EQ(run->turn_errors_rad.size(), 8u);
+    ASSERT_TRUE(run->turn_fraction && run->mean_turn_error_rad);
+    std::printf("  turn slip %.1f %%: measured %.2f %%, mean error %+.2f deg\n", 100 * truth, 100 * *run->turn_fraction,
+                *run->mean_turn_error_rad * 180 / std::numbers::pi);
+    // 8 turns, 7 degrees of freedom: about 27 % spread; the per-turn 0.1 deg is folded in.
+    EXPECT_GT(*run->turn_fraction, 0.5 * truth);
+    EXPECT_LT(*run->turn_fraction, 1.6 * truth);
+    const odometry::OdometerNoise noise = WithMeasuredNoise(*run, odometry::OdometerNoise{});
+    EXPECT_EQ(noise.turn_fraction, *run->turn_fraction);
+    EXPECT_EQ(noise.heading_deg_per_sqrt_m, *run->heading_deg_per_sqrt_m);
+    EXPECT_EQ(noise.distance_fraction, odometry::OdometerNoise{}.distance_fraction);  // not measured here
+  }
+}
+
+TEST(DriftCalibration, HeadingNoiseIsPooledOverDistances) {
+  // Two trials at 100 cm turning +1 and -1 deg, two at 400 cm turning +2 and -2 deg: each distance
+  // gives k^2 = s^2 / (D / 1 m) = 2 deg^2 and 2 deg^2, pooled k = sqrt(2) deg per sqrt(m).
+  auto trial = [](double d, double turn_deg) {
+    DriftTrial t;
+    t.distance_cm = d;
+    t.before_direction_rad = std::numbers::pi / 2;
+    t.after_direction_rad = std::numbers::pi / 2 - turn_deg * std::numbers::pi / 180;
+    return t;
+  };
+  EXPECT_NEAR(trial(100, 1).heading_change_rad(), std::numbers::pi / 180, 1e-12);
+  const auto k = HeadingNoiseDegPerSqrtM({trial(100, 1), trial(100, -1), trial(400, 2), trial(400, -2)});
+  ASSERT_TRUE(k);
+  EXPECT_NEAR(*k, std::sqrt(2.0), 1e-9);
+  EXPECT_FALSE(HeadingNoiseDegPerSqrtM({trial(100, 1), trial(400, 2)}));  // one trial a distance
+  // A wall direction that flips its sign (the same line, the other way along it) is no turn.
+  DriftTrial flipped = trial(100, 1);
+  flipped.after_direction_rad -= std::numbers::pi;
+  EXPECT_NEAR(flipped.heading_change_rad(), std::numbers::pi / 180, 1e-12);
 }
 
 TEST(DriftCalibrationOptions, CheckNamesTheProblem) {

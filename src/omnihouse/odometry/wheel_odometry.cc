@@ -14,6 +14,16 @@ std::string WheelModel::Check() const {
   return {};
 }
 
+std::string OdometerNoise::Check() const {
+  auto in = [](double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; };
+  if (!in(distance_fraction, 0, 0.5)) return "distance_fraction must be in [0, 0.5]";
+  if (!(in(distance_floor_cm, 0, 100) && distance_floor_cm > 0)) return "distance_floor must be in (0, 100] cm";
+  if (!in(heading_deg_per_sqrt_m, 0, 30)) return "heading_deg_per_sqrt_m must be in [0, 30]";
+  if (!in(turn_fraction, 0, 0.5)) return "turn_fraction must be in [0, 0.5]";
+  if (!(in(turn_deg, 0, 30) && turn_deg > 0)) return "turn_deg must be in (0, 30]";
+  return {};
+}
+
 double WheelModel::DistanceCm(std::int64_t ticks) const {
   return static_cast<double>(ticks) * std::numbers::pi * wheel_diameter_cm * distance_scale / ticks_per_rev;
 }

@@ -27,10 +27,29 @@ struct WheelModel {
   std::int64_t Ticks(double distance_cm) const;
 };
 
-// The robot's whole odometer: its wheel model and its calibrated drift curve (3.34).
+// The odometer's random error (1 sigma) over one cycle, after the drift correction: what the
+// encoders cannot see (slip on the floor, where each wheel's controller stops). Stage 2 weighs the
+// odometry with it against the floor points. It is the base's own figure, from its calibration or
+// its maker (the rig file's odometer.noise). Until then, a deliberately loose guess for a
+// differential drive on a hard floor (1 % of a move, 0.5 deg per sqrt(m) of heading, 1 % and
+// 0.2 deg of a turn): a too confident odometer would bend the walls to fit it, a loose one only
+// lets the floor points decide.
+struct OdometerNoise {
+  double distance_fraction = 0.01;        // of a straight move's length, >= 0
+  double distance_floor_cm = 0.3;         // added to every move's, > 0
+  double heading_deg_per_sqrt_m = 0.5;    // heading error of a straight move per sqrt(metre), >= 0
+  double turn_fraction = 0.01;            // of the turned angle, >= 0
+  double turn_deg = 0.2;                  // of every turn (the adjustment and the turn), > 0
+
+  // Empty when valid; otherwise the first violated constraint.
+  std::string Check() const;
+};
+
+// The robot's whole odometer: its wheel model, its calibrated drift curve (3.34) and its noise.
 struct Odometer {
   WheelModel wheels;
   DriftCurve drift = ThesisDriftCurve();
+  OdometerNoise noise;
 };
 
 // The motion the encoders measured between two readings (ticks of each wheel), as a pose

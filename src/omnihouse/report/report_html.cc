@@ -253,6 +253,7 @@ constexpr std::string_view kStyle = R"(
 body { font-family: system-ui, sans-serif; margin: 1.5em auto; max-width: 1100px; color: #222; }
 h1 { margin-bottom: 0.1em; } .subtitle { color: #666; margin-top: 0; }
 .unreliable { background: #fde8e8; border: 2px solid #c0392b; padding: 0.6em 1em; margin: 0.8em 0; }
+.notes { background: #fdf6e3; border: 1px solid #c9a227; padding: 0.4em 1em; margin: 0.8em 0; }
 section { margin: 2em 0; }
 #view3d { width: 100%; height: 520px; border: 1px solid #ccc; background: #f2f2f2; }
 #view3d-info { min-height: 1.5em; padding: 0.4em 0; color: #333; }
@@ -304,6 +305,11 @@ std::string ReportHtml(const ReportInput& in) {
     s << "<div class=\"unreliable\" id=\"unreliable\" role=\"alert\"><strong>Unreliable result.</strong> The layout "
          "failed its self-checks; check these measurements with a tape before using them:<ul>";
     for (const std::string& p : in.layout.problems) s << "<li>" << Escape(p) << "</li>";
+    s << "</ul></div>\n";
+  }
+  if (!in.layout.notes.empty()) {
+    s << "<div class=\"notes\" id=\"notes\"><strong>Notes.</strong><ul>";
+    for (const std::string& n : in.layout.notes) s << "<li>" << Escape(n) << "</li>";
     s << "</ul></div>\n";
   }
 

@@ -85,6 +85,21 @@ TEST(ReportHtml, AnUnreliableLayoutOpensWithABanner) {
   EXPECT_NE(html.find("<li>a &lt;b&gt;</li>"), std::string::npos);
 }
 
+// Issue 13 §4: where the walls overrode the odometry the report says so, escaped, and the result
+// is not marked unreliable for it.
+TEST(ReportHtml, NotesAreListedWithoutTheBanner) {
+  ReportInput in;
+  in.layout = Box();
+  in.floorplan_svg = "<svg></svg>";
+  EXPECT_EQ(ReportHtml(in).find("id=\"notes\""), std::string::npos);
+  in.layout.notes = {"cycle 4 to 5: the walls put the robot 15.0 cm & +0.1 deg away from its odometry"};
+  const std::string html = ReportHtml(in);
+  EXPECT_NE(html.find("<div class=\"notes\" id=\"notes\">"), std::string::npos);
+  EXPECT_NE(html.find("<li>cycle 4 to 5: the walls put the robot 15.0 cm &amp; +0.1 deg away from its odometry</li>"),
+            std::string::npos);
+  EXPECT_EQ(html.find("id=\"unreliable\""), std::string::npos);
+}
+
 TEST(ReportHtml, LinksTheFilesBesideItByRelativePath) {
   ReportInput in;
   in.layout = Box();

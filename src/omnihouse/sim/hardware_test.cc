@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "omnihouse/camera/rig.h"
+#include "omnihouse/odometry/wheel_odometry.h"
 
 namespace omnihouse::sim {
 namespace {
@@ -79,6 +80,19 @@ TEST(Hardware, DefaultUnitIsNotTheIdealOne) {
   EXPECT_NE(d.vehicle.drift.coeffs, ideal.vehicle.drift.coeffs);
   EXPECT_NE(d.vehicle.left_wheel_radius_error, 0.0);
   EXPECT_NE(d.l_bias_cm, ideal.l_bias_cm);
+}
+
+// The robot's loose guess of its odometer's noise (odometry::OdometerNoise, used until the rig file
+// gives the base's own) is not the simulated floor's slip: Stage 2 must not be weighted with the truth.
+TEST(Hardware, RobotsOdometerNoiseGuessIsNotTheSimulatedSlip) {
+  const odometry::OdometerNoise robot;
+  for (const Hardware& unit : {DefaultHardware(), IdealHardware()}) {
+    const SlipModel& slip = unit.vehicle.slip;
+    EXPECT_NE(robot.distance_fraction, slip.distance_fraction);
+    EXPECT_NE(robot.heading_deg_per_sqrt_m, slip.heading_deg_per_sqrt_m);
+    EXPECT_NE(robot.turn_fraction, slip.turn_fraction);
+    EXPECT_NE(robot.turn_deg, slip.turn_deg);
+  }
 }
 
 TEST(Hardware, MakePerfectSwitchesOffOnePartAlone) {

@@ -7,13 +7,16 @@
 
 #include <cstdint>
 #include <optional>
+#include <stdexcept>
 #include <vector>
 
 #include "omnihouse/layout/floor_layout.h"
 #include "omnihouse/layout/house_layout.h"
 #include "omnihouse/layout/joint_layout.h"
 #include "omnihouse/layout/survey_house.h"
+#include "omnihouse/navigation/drift_calibration.h"
 #include "omnihouse/navigation/perception.h"
+#include "omnihouse/sim/calibration_scene.h"
 #include "omnihouse/testing/simulated_survey.h"
 
 namespace omnihouse::testing {
@@ -33,11 +36,49 @@ inline layout::RigViews IdealUnitRigViews() {
   return layout::RigViews{cal.lower_table, cal.upper_table, cal.rig, perception.vehicle_mask()};
 }
 
+// The ideal unit's odometer as `omnihouse calibrate` leaves it: the drift curve, the heading and
+// the turn noise it measured itself in the drift hall (navigation::CalibrateDrift, the ideal unit's
+// cameras as calibrated), once per process; its distance noise the robot's own guess
+// (odometry::OdometerNoise). Throws when the run fails.
+inline const odometry::Odometer& IdealUnitCalibratedOdometer() {
+  static const odometry::Odometer odometer = [] {
+    const sim::Hardware unit = sim::IdealHardware();
+    const sim::Room room = sim::DriftCalibrationRoom();
+    sim::SimulatedVehicleOptions options;
+    options.hardware = unit.vehicle;
+    std::optional<sim::SimulatedVehicle> vehicle(std::in_place, room, options);
+    const sim::Renderer renderer(unit, sim::RenderOptions{});
+    sim::SimulatedCameraPair cameras(renderer, room, *vehicle);
+    struct Placed : robot::Vehicle {  // the vehicle of the moment: a fresh one at every trial's start
+      std::optional<sim::SimulatedVehicle>* v = nullptr;
+      robot::MotionStatus MoveForward(double d) override { return (*v)->MoveForward(d); }
+      robot::MotionStatus Turn(double a) override { return (*v)->Turn(a); }
+      robot::WheelTicks Odometry() const override { return (*v)->Odometry(); }
+    } placed;
+    placed.v = &vehicle;
+    const CalibratedRig& cal = IdealUnitCalibratedRig();
+    const navigation::Perception perception(cal.lower_table, cal.rig, navigation::BodyBox{}, navigation::PerceptionOptions{});
+    std::uint32_t trial = 0;
+    const auto run = navigation::CalibrateDrift(placed, cameras, perception, [&] {
+      options.seed = 1000 + trial++;
+      vehicle.emplace(room, options);
+    });
+    if (!run) throw std::runtime_error("the ideal unit's drift calibration failed: " + run.error());
+    odometry::Odometer o;
+    o.drift = run->fit.curve;
+    o.noise = navigation::WithMeasuredNoise(*run, o.noise);
+    return o;
+  }();
+  return odometer;
+}
+
 // A failed stage leaves the later fields empty (the caller asserts on them).
-// Stages 1-3 of a survey of the ideal unit (RunIdealUnitSurvey).
+// Stages 1-3 of a survey of the ideal unit (RunIdealUnitSurvey), with its calibrated odometer
+// (IdealUnitCalibratedOdometer) in the survey and in Stage 2, whatever survey_options.odometer says.
 inline SimulatedHouse RunIdealUnitHouse(const sim::Room& room, std::uint32_t seed,
                                         const layout::HouseLayoutOptions& options = {},
-                                        const navigation::SurveyOptions& survey_options = {}) {
+                                        navigation::SurveyOptions survey_options = {}) {
+  survey_options.odometer = IdealUnitCalibratedOdometer();
   SimulatedHouse out;
   std::vector<navigation::CycleRecord> cycles;
   std::vector<robot::ImagePair> images;
@@ -46,7 +87,7 @@ inline SimulatedHouse RunIdealUnitHouse(const sim::Room& room, std::uint32_t see
       [&](const navigation::CycleRecord& r, const geometry::Pose2&, const sim::SimulatedVehicle&) { cycles.push_back(r); },
       {}, &images);
   Result<layout::SurveyHouse> built =
-      layout::BuildSurveyHouse(out.survey.summary.wall_data, cycles, std::move(images), odometry::Odometer{},
+      layout::BuildSurveyHouse(out.survey.summary.wall_data, cycles, std::move(images), survey_options.odometer,
                                camera::RigOptions{}.l_bias_cm, /*refine_jointly=*/true, IdealUnitRigViews(), options);
   if (!built) return out;
   out.thesis = std::move(built->thesis);

@@ -1,0 +1,96 @@
+// SPDX-License-Identifier: MIT
+// The joint refinement on a synthetic survey: a 400 x 300 cm room driven round at 75 cm from its
+// walls, every stop's floor points exact but for a little noise, and the odometry exact but where
+// a test makes it slip. Where the odometry and the walls disagree, the walls win and the
+// disagreement is reported (issue 13 §4).
+
+#include "omnihouse/layout/joint_layout.h"
+
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+namespace omnihouse::layout {
+namespace {
+
+struct Synthetic {
+  FloorLayout preliminary;
+  std::vector<Stop> stops;
+  std::vector<Motion> motions;
+};
+
+Synthetic DriveRound() {
+  const std::vector<Eigen::Vector2d> room = {{0, 0}, {400, 0}, {400, 300}, {0, 300}};  // counter-clockwise
+  const std::vector<Eigen::Vector2d> path = {{75, 75}, {325, 75}, {325, 225}, {75, 225}, {75, 75}};
+  std::vector<geometry::Pose2> poses;
+  for (size_t leg = 0; leg + 1 < path.size(); ++leg) {
+    const Eigen::Vector2d a = path[leg], b = path[leg + 1];
+    const double heading = std::atan2(b.y() - a.y(), b.x() - a.x());
+    const int steps = static_cast<int>(std::round((b - a).norm() / 25.0));
+    for (int k = 0; k < steps; ++k) poses.push_back(geometry::Pose2{a + (b - a) * k / steps, heading});
+  }
+  std::mt19937 rng(7);
+  std::normal_distribution<double> noise(0.0, 0.2);
+  Synthetic s;
+  for (const geometry::Pose2& pose : poses) {
+    Stop stop;
+    stop.pose = pose;
+    const geometry::Pose2 vcs_from_gcs = pose.Inverse();
+    for (size_t w = 0; w < room.size(); ++w) {
+      const Eigen::Vector2d a = room[w], b = room[(w + 1) % room.size()];
+      for (double t = 0; t <= 1.0; t += 2.0 / (b - a).norm()) {
+        const Eigen::Vector2d p = vcs_from_gcs(a + t * (b - a));
+        if (p.norm() < 110.0) stop.points_in_vcs.push_back(p + Eigen::Vector2d(noise(rng), noise(rng)));
+      }
+    }
+    s.stops.push_back(std::move(stop));
+  }
+  for (size_t k = 0; k + 1 < poses.size(); ++k) {
+    Motion m;
+    m.relative = poses[k].Inverse() * poses[k + 1];
+    m.distance_cm = m.relative.translation.norm();
+    m.turned_rad = std::abs(m.relative.rotation_rad);
+    s.motions.push_back(m);
+  }
+  s.preliminary.optimizer = "thesis";
+  for (const Eigen::Vector2d& c : room) s.preliminary.corners.push_back(c + Eigen::Vector2d(1.5, -1.0));
+  return s;
+}
+
+TEST(JointRefine, ExactOdometryAgreesWithTheWalls) {
+  const Synthetic s = DriveRound();
+  const auto joint = JointRefine(s.preliminary, s.stops, s.motions);
+  ASSERT_TRUE(joint);
+  EXPECT_NEAR(joint->layout.perimeter_cm, 1400.0, 0.5);
+  EXPECT_TRUE(joint->disagreements.empty()) << joint->disagreements.size() << " reported";
+}
+
+TEST(JointRefine, ASlipIsOvercomeByTheWallsAndReported) {
+  Synthetic s = DriveRound();
+  // The encoders counted 15 cm more than the robot moved after stop 10, where the wall behind it
+  // is in view before and after (up the right-hand leg, 75 and 100 cm from the bottom wall; in the
+  // middle of a leg, with one wall beside and none ahead or behind within the points' 110 cm, a
+  // slip along the wall cannot be told from a longer room), and 3 degrees less turn after stop 14.
+  s.motions[10].relative.translation.x() += 15.0;
+  s.motions[14].relative.rotation_rad -= 3.0 * std::numbers::pi / 180;
+  const auto joint = JointRefine(s.preliminary, s.stops, s.motions);
+  ASSERT_TRUE(joint);
+  EXPECT_NEAR(joint->layout.perimeter_cm, 1400.0, 0.5);  // the walls won
+  ASSERT_EQ(joint->disagreements.size(), 2u);
+  const OdometryDisagreement& along = joint->disagreements[0];
+  EXPECT_EQ(along.from_stop, 10);
+  EXPECT_NEAR(along.position_cm, 15.0, 1.0);
+  EXPECT_GT(along.sigmas, 5.0);
+  const OdometryDisagreement& turn = joint->disagreements[1];
+  EXPECT_EQ(turn.from_stop, 14);
+  // Measured 2.6 deg: the points' robust loss caps their pull, and the neighbouring motions take
+  // the rest of the 3 degrees within their own sigmas.
+  EXPECT_GT(turn.heading_deg, 2.4);
+  EXPECT_LT(turn.heading_deg, 3.1);
+}
+
+}  // namespace
+}  // namespace omnihouse::layout
