@@ -72,6 +72,7 @@ int Run(const CalibrateOdometryArgs& args) {
     rows = run->table;
     fit = run->fit;
     rig->odometer.noise = navigation::WithMeasuredNoise(*run, rig->odometer.noise);
+    rig->odometer.wheels = navigation::WithMeasuredWheelBase(*run, rig->odometer.wheels);
     noise_line = OdometerNoiseLine(*run, rig->odometer.noise);
     std::cout << fmt::format("Drift calibration run: the unit \"{}\" drove straight beside a wall {} times and measured "
                              "its distance to it with the lower camera before and after each move:\n",

@@ -55,8 +55,9 @@ std::string OdometerNoiseLine(const navigation::DriftCalibration& run, const odo
   std::string line = fmt::format("odometer noise (rig file odometer.noise): heading {:.3f} deg per sqrt(m) {}, turns {:.2f} % {}",
                                  noise.heading_deg_per_sqrt_m, run.heading_deg_per_sqrt_m ? "measured" : "as given",
                                  100.0 * noise.turn_fraction, run.turn_fraction ? "measured" : "as given");
-  if (run.mean_turn_error_rad)
-    line += fmt::format(" (a full turn ends {:+.2f} deg off on average)", *run.mean_turn_error_rad * 180.0 / std::numbers::pi);
+  if (run.mean_turn_error_rad && run.wheel_base_cm)
+    line += fmt::format(" (a full turn ended {:+.2f} deg past the encoders' count on average: wheel base {:.2f} cm)",
+                        *run.mean_turn_error_rad * 180.0 / std::numbers::pi, *run.wheel_base_cm);
   line += fmt::format("; distance {:.2f} % + {:.2f} cm as given", 100.0 * noise.distance_fraction, noise.distance_floor_cm);
   return line;
 }

@@ -90,14 +90,17 @@ int Associate(const Eigen::Vector2d& q, const std::vector<Eigen::Vector2d>& corn
 
 // The covariance of the wall offsets d at the solution: (J'J)^-1 restricted to them, J the
 // Jacobian of every residual (robust loss applied) with respect to every free parameter (theta,
-// d, the poses but the fixed first). Empty if J'J cannot be factored.
+// d, the poses but the fixed first, the shared shift when it is solved for). Empty if J'J cannot
+// be factored.
 std::vector<std::vector<double>> OffsetCovariance(ceres::Problem& problem, double* theta, std::vector<double>& d,
                                                   std::vector<std::array<double, 3>>& pose, double* shift) {
   ceres::Problem::EvaluateOptions eval;
   eval.parameter_blocks.push_back(theta);
   for (double& v : d) eval.parameter_blocks.push_back(&v);
   for (size_t s = 1; s < pose.size(); ++s) eval.parameter_blocks.push_back(pose[s].data());
-  eval.parameter_blocks.push_back(shift);
+  // Held at zero, the shift would give J'J two empty columns (Ceres leaves a constant block's
+  // columns in, empty) and no covariance at all.
+  if (!problem.IsParameterBlockConstant(shift)) eval.parameter_blocks.push_back(shift);
   ceres::CRSMatrix crs;
   if (!problem.Evaluate(eval, nullptr, nullptr, nullptr, &crs)) return {};
   std::vector<Eigen::Triplet<double>> entries;
@@ -167,11 +170,11 @@ std::optional<JointLayout> JointRefine(const FloorLayout& preliminary, const std
     if (per_wall[k] < 2) return std::nullopt;  // a wall nothing was associated with
   // Each motion's sigmas in position and heading, from the odometer's noise.
   auto sigmas_of = [&](const Motion& m) {
-    const odometry::OdometerNoise& n = o.odometry;
-    const double sigma_t = n.distance_fraction * m.distance_cm + n.distance_floor_cm;
-    const double heading = n.heading_deg_per_sqrt_m * kDeg * std::sqrt(m.distance_cm / 100.0);
-    const double turn = n.turn_fraction * m.turned_rad;
-    return std::pair{sigma_t, std::sqrt(heading * heading + turn * turn + 2.0 * std::pow(n.turn_deg * kDeg, 2))};
+    const odometry::OdometerNoise& noise = o.odometry;
+    const double sigma_t = noise.distance_fraction * m.distance_cm + noise.distance_floor_cm;
+    const double heading = noise.heading_deg_per_sqrt_m * kDeg * std::sqrt(m.distance_cm / 100.0);
+    const double turn = noise.turn_fraction * m.turned_rad;
+    return std::pair{sigma_t, std::sqrt(heading * heading + turn * turn + 2.0 * std::pow(noise.turn_deg * kDeg, 2))};
   };
   for (size_t s = 0; s + 1 < stops.size(); ++s) {
     const Motion& m = motions[s];

@@ -74,7 +74,10 @@ struct OdometryDisagreement {
 
 struct JointLayout {
   FloorLayout layout;          // corners, walls (with sigma), perimeter, area; optimizer "joint"
-  std::vector<geometry::Pose2> poses;  // the refined stop poses
+  // The refined stop poses (GCS from VCS). The lower camera's floor points lie on the walls from
+  // them after the shared shift (shift_cm); Stage 3 places both cameras' views from the poses
+  // alone, which is right for a tilt of the lower camera and 1-2 cm off for a mast off its design.
+  std::vector<geometry::Pose2> poses;
   std::vector<OdometryDisagreement> disagreements;  // in motion order
   Eigen::Vector2d shift_cm = Eigen::Vector2d::Zero();  // the floor points' shared shift (JointOptions)
   int observations = 0;        // floor points used

@@ -61,6 +61,11 @@ odometry::OdometerNoise WithMeasuredNoise(const DriftCalibration& run, odometry:
   return noise;
 }
 
+odometry::WheelModel WithMeasuredWheelBase(const DriftCalibration& run, odometry::WheelModel wheels) {
+  if (run.wheel_base_cm) wheels.wheel_base_cm = *run.wheel_base_cm;
+  return wheels;
+}
+
 Result<LeftWallSighting> SightLeftWall(const robot::ImagePair& pair, const Perception& perception,
                                        const DriftCalibrationOptions& options) {
   using R = Result<LeftWallSighting>;
@@ -129,26 +134,44 @@ Result<DriftCalibration> CalibrateDrift(robot::Vehicle& vehicle, robot::OmniCame
   if (!fit) return R::Error("the drift curve could not be fitted to the measured deviations");
   out.fit = *fit;
   out.heading_deg_per_sqrt_m = HeadingNoiseDegPerSqrtM(out.trials);
-  // The full turns: the wall stands where it stood; the robot's heading is off by the turn's error.
+  // The full turns: the wall stands where it stood. The robot really turned a full turn plus the
+  // change of the wall's direction (within a quarter turn of it); its encoders said what the wheel
+  // model makes of their ticks.
+  double encoders_sum = 0.0, truth_sum = 0.0;
   for (int t = 0; t < options.turn_trials; ++t) {
     reset();
     Result<LeftWallSighting> before = measure("before a full turn");
     if (!before) return R::Error(before.error());
+    const robot::WheelTicks start = vehicle.Odometry();
     if (vehicle.Turn(2.0 * std::numbers::pi).bumped) return R::Error("a full turn touched something");
+    const robot::WheelTicks turned = vehicle.Odometry() - start;
     Result<LeftWallSighting> after = measure("after a full turn");
     if (!after) return R::Error(after.error());
     DriftTrial turn;
     turn.before_direction_rad = before->direction_rad;
     turn.after_direction_rad = after->direction_rad;
-    out.turn_errors_rad.push_back(turn.heading_change_rad());
+    const double truth = 2.0 * std::numbers::pi + turn.heading_change_rad();
+    const double encoders =
+        (options.wheels.DistanceCm(turned.right) - options.wheels.DistanceCm(turned.left)) / options.wheels.wheel_base_cm;
+    if (!(std::abs(encoders - 2.0 * std::numbers::pi) <= options.max_count_error * 2.0 * std::numbers::pi)) {
+      std::ostringstream counted;
+      counted << encoders * 180.0 / std::numbers::pi;
+      return R::Error("the encoders counted a turn of " + counted.str() +
+                      " deg for a full one: check the rig's wheel model (wheel_base, wheel_diameter, encoder_ticks_per_rev)");
+    }
+    out.turn_errors_rad.push_back(truth - encoders);
+    encoders_sum += encoders;
+    truth_sum += truth;
   }
-  if (out.turn_errors_rad.size() >= 2) {
+  if (!out.turn_errors_rad.empty()) {
     const double n = static_cast<double>(out.turn_errors_rad.size());
     double mean = 0.0, scatter = 0.0;
     for (const double e : out.turn_errors_rad) mean += e / n;
     for (const double e : out.turn_errors_rad) scatter += (e - mean) * (e - mean);
     out.mean_turn_error_rad = mean;
-    out.turn_fraction = std::sqrt(scatter / (n - 1)) / (2.0 * std::numbers::pi);
+    // The base for which the encoders' turns sum to the wall's: b' = b (sum encoders) / (sum truth).
+    out.wheel_base_cm = options.wheels.wheel_base_cm * encoders_sum / truth_sum;
+    if (n >= 2) out.turn_fraction = std::sqrt(scatter / (n - 1)) / (2.0 * std::numbers::pi);
   }
   return out;
 }

@@ -67,14 +67,17 @@ struct DriftCalibration {
   // (the odometer's heading noise, odometry::OdometerNoise). It includes the wall direction's own
   // measurement noise, so it errs high. Unset with fewer than two trials at some distance.
   std::optional<double> heading_deg_per_sqrt_m;
-  // Each full turn's error (radians, left positive): the robot's turn past the wall's direction.
+  // Each full turn's error (radians, left positive): how much more the robot turned, by the wall,
+  // than its encoders said (with the options' wheel model).
   std::vector<double> turn_errors_rad;
   // The turns' random error as a fraction of the turned angle: their scatter about their mean over
   // 2 pi (odometry::OdometerNoise::turn_fraction, the per-turn part folded in, so it errs high).
-  // Their mean is the odometer's systematic turn error (a wheel base off), reported, not corrected.
   // Unset with fewer than two turns.
   std::optional<double> turn_fraction;
+  // Their mean: the odometer's systematic turn error (wheels and a base unlike the model's), and
+  // the wheel base that removes it (WithMeasuredWheelBase). Unset without turns.
   std::optional<double> mean_turn_error_rad;
+  std::optional<double> wheel_base_cm;
 };
 
 // The left wall seen in one image pair; an error when it is not seen well enough.
@@ -84,6 +87,10 @@ Result<LeftWallSighting> SightLeftWall(const robot::ImagePair& pair, const Perce
 // `noise` with the figures the run measured (heading_deg_per_sqrt_m, turn_fraction) in place of
 // its own; the rest (the distance noise, which a wall beside cannot show) as given.
 odometry::OdometerNoise WithMeasuredNoise(const DriftCalibration& run, odometry::OdometerNoise noise);
+
+// `wheels` with the wheel base the full turns measured (the base for which the encoders' turn is
+// the wall's), when they did.
+odometry::WheelModel WithMeasuredWheelBase(const DriftCalibration& run, odometry::WheelModel wheels);
 
 // The pooled heading noise of trials (DriftCalibration::heading_deg_per_sqrt_m); nullopt unless
 // some distance has two trials or more.

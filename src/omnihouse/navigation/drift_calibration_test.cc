@@ -105,8 +105,8 @@ TEST(DriftCalibration, TheHeadingNoiseIsMeasuredFromTheTrialsScatter) {
   }
 }
 
-// The turn noise comes from full turns on the spot: the wall stands still, the robot's heading
-// after the turn is off by the turn's error.
+// The turn noise and the wheel base come from full turns on the spot: the wall stands still, the
+// robot's heading after the turn is off by the turn's error against its encoders' count.
 TEST(DriftCalibration, TheTurnNoiseIsMeasuredFromFullTurns) {
   sim::VehicleHardware unit = sim::DrawHardware(3).vehicle;
   for (const double truth : {0.005, 0.015}) {
@@ -115,8 +115,15 @@ TEST(DriftCalibration, TheTurnNoiseIsMeasuredFromFullTurns) {
     ASSERT_TRUE(run) << run.error();
     ASSERT_EQ(run->turn_errors_rad.size(), 8u);
     ASSERT_TRUE(run->turn_fraction && run->mean_turn_error_rad);
-    std::printf("  turn slip %.1f %%: measured %.2f %%, mean error %+.2f deg\n", 100 * truth, 100 * *run->turn_fraction,
-                *run->mean_turn_error_rad * 180 / std::numbers::pi);
+    ASSERT_TRUE(run->wheel_base_cm);
+    std::printf("  turn slip %.1f %%: measured %.2f %%, mean error %+.2f deg, wheel base %.3f cm\n", 100 * truth,
+                100 * *run->turn_fraction, *run->mean_turn_error_rad * 180 / std::numbers::pi, *run->wheel_base_cm);
+    // A turn on the spot rolls each wheel its true radius over the true base: the base for which
+    // the encoders (nominal radii) count the true turn is b (1 + e_base) / (1 + mean wheel error).
+    const double effective = unit.wheel_base_cm * (1 + unit.wheel_base_error) /
+                             (1 + 0.5 * (unit.left_wheel_radius_error + unit.right_wheel_radius_error));
+    EXPECT_NEAR(*run->wheel_base_cm, effective, 0.05);
+    EXPECT_NEAR(WithMeasuredWheelBase(*run, odometry::WheelModel{}).wheel_base_cm, *run->wheel_base_cm, 0.0);
     // 8 turns, 7 degrees of freedom: about 27 % spread; the per-turn 0.1 deg is folded in.
     EXPECT_GT(*run->turn_fraction, 0.5 * truth);
     EXPECT_LT(*run->turn_fraction, 1.6 * truth);

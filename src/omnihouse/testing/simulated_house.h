@@ -36,8 +36,8 @@ inline layout::RigViews IdealUnitRigViews() {
   return layout::RigViews{cal.lower_table, cal.upper_table, cal.rig, perception.vehicle_mask()};
 }
 
-// The ideal unit's odometer as `omnihouse calibrate` leaves it: the drift curve, the heading and
-// the turn noise it measured itself in the drift hall (navigation::CalibrateDrift, the ideal unit's
+// The ideal unit's odometer as `omnihouse calibrate` leaves it: the drift curve, the wheel base,
+// the heading and the turn noise it measured itself in the drift hall (navigation::CalibrateDrift, the ideal unit's
 // cameras as calibrated), once per process; its distance noise the robot's own guess
 // (odometry::OdometerNoise). Throws when the run fails.
 inline const odometry::Odometer& IdealUnitCalibratedOdometer() {
@@ -67,6 +67,7 @@ inline const odometry::Odometer& IdealUnitCalibratedOdometer() {
     odometry::Odometer o;
     o.drift = run->fit.curve;
     o.noise = navigation::WithMeasuredNoise(*run, o.noise);
+    o.wheels = navigation::WithMeasuredWheelBase(*run, o.wheels);
     return o;
   }();
   return odometer;

@@ -389,11 +389,12 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
     for (int i = 0; i < chain.size; ++i) {
       if (!chain.light_only[i] || !options.band_height_cm) {
         if (options.band_height_cm && i + 1 < chain.size && !mopboard_sized(chain.step[i], chain.step[i + 1])) {
+          // The foot is next (of a mopboard like the floor, or another-coloured one): judged as a step.
+          if (i + 2 < chain.size && mopboard_sized(chain.step[i + 1], chain.step[i + 2])) continue;
           if (chain.light_only[i + 1]) {
             ++i;  // a patch on the floor: on from the floor beyond it
             continue;
           }
-          if (i + 2 < chain.size && mopboard_sized(chain.step[i + 1], chain.step[i + 2])) continue;  // the foot is next
         }
         hit = chain.step[i];
         break;
@@ -414,35 +415,49 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
         // is a mopboard (its top lies past the line's end), the line cannot tell a mopboard like
         // the floor below another-coloured wall from a lamp's shadow before another-coloured
         // mopboard: both readings are kept for the neighbouring lines to settle.
-        if (i + 2 == chain.size && !chain.light_only[i + 1]) others[static_cast<size_t>(l)] = chain.step[i + 1];
+        if (i + 2 == chain.size && chain.size < kChainSteps && !chain.light_only[i + 1])
+          others[static_cast<size_t>(l)] = chain.step[i + 1];
         break;
       }
     }
   }
   // A wall's foot runs on from line to line. An undecided line takes the reading nearer in radius
-  // to the decided lines nearest it on either side (within options.settle_lines), interpolated;
-  // with none near, the line's own first reading.
+  // to the decided lines nearest it on either side (within options.settle_lines), interpolated,
+  // and counts as decided from then on: a long undecided stretch is settled inwards from its ends.
+  // With no decided line near, the line keeps its first reading.
   auto wrap = [&](int j) { return closed ? ((j % lines) + lines) % lines : j; };
+  std::vector<std::optional<int>> settled = hits;
+  std::vector<bool> decided(static_cast<size_t>(lines));
+  for (int l = 0; l < lines; ++l) decided[static_cast<size_t>(l)] = hits[static_cast<size_t>(l)] && !others[static_cast<size_t>(l)];
   auto nearest_decided = [&](int l, int step) -> std::optional<std::pair<int, int>> {  // (distance, radius)
     for (int d = 1; d <= options.settle_lines; ++d) {
       const int j = wrap(l + step * d);
       if (j < 0 || j >= lines) return std::nullopt;
-      if (hits[static_cast<size_t>(j)] && !others[static_cast<size_t>(j)]) return std::pair{d, *hits[static_cast<size_t>(j)]};
+      if (decided[static_cast<size_t>(j)]) return std::pair{d, *settled[static_cast<size_t>(j)]};
     }
     return std::nullopt;
   };
-  std::vector<std::optional<int>> settled = hits;
-  for (int l = 0; l < lines; ++l) {
-    const std::optional<int>& other = others[static_cast<size_t>(l)];
-    if (!other) continue;
-    const auto before = nearest_decided(l, -1), after = nearest_decided(l, +1);
-    if (!before && !after) continue;
-    double expected;
-    if (before && after)
-      expected = (before->second * after->first + after->second * before->first) / double(before->first + after->first);
-    else
-      expected = (before ? before : after)->second;
-    if (std::abs(*other - expected) < std::abs(*hits[static_cast<size_t>(l)] - expected)) settled[static_cast<size_t>(l)] = *other;
+  for (bool changed = true; changed;) {
+    changed = false;
+    std::vector<std::pair<int, int>> now;  // (line, reading) settled in this pass
+    for (int l = 0; l < lines; ++l) {
+      const std::optional<int>& other = others[static_cast<size_t>(l)];
+      if (!other || decided[static_cast<size_t>(l)]) continue;
+      const auto before = nearest_decided(l, -1), after = nearest_decided(l, +1);
+      if (!before && !after) continue;
+      double expected;
+      if (before && after)
+        expected = (before->second * after->first + after->second * before->first) / double(before->first + after->first);
+      else
+        expected = (before ? before : after)->second;
+      const int first = *hits[static_cast<size_t>(l)];
+      now.emplace_back(l, std::abs(*other - expected) < std::abs(first - expected) ? *other : first);
+    }
+    for (const auto& [l, reading] : now) {
+      settled[static_cast<size_t>(l)] = reading;
+      decided[static_cast<size_t>(l)] = true;
+      changed = true;
+    }
   }
 
   std::vector<EdgePoint> edges;

@@ -113,7 +113,8 @@ struct FloorBoundaryOptions {
   double mopboard_tolerance_cm = 1.5;
   // A line that cannot tell a lamp's shadow before the mopboard from a mopboard like the floor
   // below another-coloured wall (its band's top is past the line's end) takes the reading nearer
-  // to the decided lines within settle_lines each side (in [0, 90]; 0 keeps its first reading).
+  // to the decided lines within settle_lines each side (in [0, 90]; 0 keeps its first reading);
+  // once settled it counts as decided, so a long undecided stretch is settled from its ends inwards.
   int settle_lines = 10;
   // The band beyond the edge, up to the next step (the mopboard's top), must be at least this wide
   // (px, in [1, 200]): a thinner one is too far or too low to locate its edge well (Alg. 4.1's run

@@ -454,6 +454,73 @@ TEST(DetectFloorBoundary, FindsStepsOfEitherPolarityAndAnyColour) {
   }
 }
 
+// An image drawn by colour_at(radius, azimuth) in linear RGB, area-sampled as RingImage.
+template <typename F>
+cv::Mat PolarImage(const Vector2d& c, F colour_at) {
+  cv::Mat image(300, 320, CV_8UC3);
+  constexpr int kSub = 4;
+  for (int y = 0; y < image.rows; ++y) {
+    for (int x = 0; x < image.cols; ++x) {
+      cv::Vec3d s(0, 0, 0);
+      for (int i = 0; i < kSub; ++i)
+        for (int j = 0; j < kSub; ++j) {
+          const Vector2d d = Vector2d(x - 0.5 + (i + 0.5) / kSub, y - 0.5 + (j + 0.5) / kSub) - c;
+          s += colour_at(d.norm(), std::atan2(d.y(), d.x()));
+        }
+      for (int ch = 0; ch < 3; ++ch)
+        image.at<cv::Vec3b>(y, x)[2 - ch] = cv::saturate_cast<std::uint8_t>(255 * std::pow(s[ch] / (kSub * kSub), 1 / 2.2));
+    }
+  }
+  return image;
+}
+
+// Everywhere a floor to r = 110, a dark 7.5 cm mopboard to 125 (the band test's heights here are
+// 0.5 cm per px), a light wall beyond. Across azimuths 20-70 degrees a warm bright patch lies on
+// the floor from r = 70 to 90; across 200-250 degrees a lamp's shadow darkens the floor from
+// r = 95 and the mopboard runs on past the scanned annulus (its top out of view). The patch is
+// passed by, and the shadow's band, as tall as the mopboard, is settled by the lines beside it.
+TEST(DetectFloorBoundary, PassesPatchesOfLightAndShadowsBeforeTheMopboard) {
+  const Vector2d c(160.0, 150.0);
+  const cv::Vec3d floor(0.45, 0.40, 0.33), wall(0.75, 0.75, 0.72), mopboard(0.05, 0.04, 0.03);
+  auto in = [](double az, double from_deg, double to_deg) { return az >= from_deg * kDeg && az <= to_deg * kDeg; };
+  const cv::Mat image = PolarImage(c, [&](double r, double az) -> cv::Vec3d {
+    if (az < 0) az += 2 * std::numbers::pi;
+    const bool patch = in(az, 20, 70), shadow = in(az, 200, 250);
+    if (patch && r >= 70 && r < 90) return cv::Vec3d(0.95, 0.85, 0.60);
+    if (r < 110) return shadow && r >= 95 ? floor * 0.5 : floor;
+    if (r < 125 || shadow) return mopboard;
+    return wall;
+  });
+  FloorBoundaryOptions o;
+  o.inner_radius_px = 40;
+  o.outer_radius_px = 140;
+  o.angular_step_deg = 2;
+  o.band_height_cm = [](double, double foot, double top) { return std::optional<double>(0.5 * (top - foot)); };
+  for (const int settle : {10, 0}) {
+    o.settle_lines = settle;
+    const std::vector<EdgePoint> edges = DetectFloorBoundary(image, c, o);
+    int in_patch = 0, in_shadow = 0, at_shadow_edge = 0;
+    for (const EdgePoint& e : edges) {
+      double az = e.azimuth_rad;
+      if (az < 0) az += 2 * std::numbers::pi;
+      const double r = (e.pixel - c).norm();
+      if (in(az, 24, 66)) {
+        ++in_patch;
+        EXPECT_NEAR(r, 110.0, 0.5) << "patch line at " << az / kDeg;
+      }
+      if (in(az, 204, 246)) {
+        ++in_shadow;
+        if (std::abs(r - 95.0) < 1.0) ++at_shadow_edge;
+        if (settle > 0) EXPECT_NEAR(r, 110.0, 0.5) << "shadow line at " << az / kDeg;
+      }
+    }
+    EXPECT_GE(in_patch, 18);
+    EXPECT_GE(in_shadow, 18);
+    // Without the neighbours, the shadow's edge is the line's first reading.
+    if (settle == 0) EXPECT_GE(at_shadow_edge, 18);
+  }
+}
+
 TEST(FloorBoundaryOptions, CheckNamesTheViolatedRule) {
   EXPECT_EQ(FloorBoundaryOptions{}.Check(), "");
   auto message = [](auto edit) {
@@ -470,6 +537,8 @@ TEST(FloorBoundaryOptions, CheckNamesTheViolatedRule) {
   EXPECT_TRUE(names(message([](auto& o) { o.start_ratio = 0.5; }), "start_ratio"));
   EXPECT_TRUE(names(message([](auto& o) { o.k_sigma = 0; }), "k_sigma"));
   EXPECT_TRUE(names(message([](auto& o) { o.max_mopboard_cm = -1; }), "max_mopboard_cm"));
+  EXPECT_TRUE(names(message([](auto& o) { o.min_mopboard_cm = 30; }), "min_mopboard_cm"));
+  EXPECT_TRUE(names(message([](auto& o) { o.settle_lines = 91; }), "settle_lines"));
   EXPECT_TRUE(names(message([](auto& o) { o.sure_floor_azimuth_rad = NAN; }), "sure_floor_azimuth_rad"));
   EXPECT_TRUE(names(message([](auto& o) { o.outer_radius_px = 0; }), "outer_radius_px"));
   FloorBoundaryOptions bad;
