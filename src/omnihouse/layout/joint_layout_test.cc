@@ -10,9 +10,12 @@
 #include <cstdio>
 #include <numbers>
 #include <random>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
+
+#include "omnihouse/layout/survey_house.h"
 
 namespace omnihouse::layout {
 namespace {
@@ -121,6 +124,19 @@ TEST(JointRefine, ASharedShiftOfTheFloorPointsIsSolvedFor) {
   std::printf("held at zero: perimeter %.2f cm, %zu disagreements\n", fixed->layout.perimeter_cm, fixed->disagreements.size());
   EXPECT_GE(fixed->disagreements.size(), 3u);
   for (const WallEstimate& w : fixed->layout.walls) EXPECT_TRUE(w.sigma_cm);  // the covariance without it
+}
+
+// Each disagreement becomes one sentence naming the cycles (the records' own numbers: a resumed
+// session's may not start at 0) and the figures.
+TEST(DisagreementNotes, NameTheCyclesAndTheFigures) {
+  std::vector<navigation::CycleRecord> cycles(3);
+  for (int k = 0; k < 3; ++k) cycles[static_cast<size_t>(k)].cycle = 40 + k;
+  const std::vector<std::string> notes =
+      DisagreementNotes({OdometryDisagreement{1, 14.84, 0.21, 31.2}}, cycles);
+  ASSERT_EQ(notes.size(), 1u);
+  EXPECT_EQ(notes[0], "cycle 41 to 42: the walls put the robot 14.8 cm and +0.2 deg away from its odometry (31 sigma: a "
+                      "slip or a bump); the layout follows the walls");
+  EXPECT_TRUE(DisagreementNotes({}, cycles).empty());
 }
 
 }  // namespace
