@@ -56,8 +56,9 @@ std::string OdometerNoiseLine(const navigation::DriftCalibration& run, const odo
                                  noise.heading_deg_per_sqrt_m, run.heading_deg_per_sqrt_m ? "measured" : "as given",
                                  100.0 * noise.turn_fraction, run.turn_fraction ? "measured" : "as given");
   if (run.mean_turn_error_rad && run.wheel_base_cm)
-    line += fmt::format(" (a full turn ended {:+.2f} deg past the encoders' count on average: wheel base {:.2f} cm)",
-                        *run.mean_turn_error_rad * 180.0 / std::numbers::pi, *run.wheel_base_cm);
+    line += fmt::format(" (a full turn went {:.2f} deg {} the encoders' count on average: wheel base {:.2f} cm)",
+                        std::abs(*run.mean_turn_error_rad) * 180.0 / std::numbers::pi,
+                        *run.mean_turn_error_rad >= 0 ? "beyond" : "short of", *run.wheel_base_cm);
   line += fmt::format("; distance {:.2f} % + {:.2f} cm as given", 100.0 * noise.distance_fraction, noise.distance_floor_cm);
   return line;
 }
