@@ -13,21 +13,6 @@
 #include "omnihouse/sim/simulated_vehicle.h"
 
 namespace omnihouse::cli {
-namespace {
-
-// The vehicle the person puts back at the start: each placement a new simulated vehicle.
-class PlacedVehicle : public robot::Vehicle {
- public:
-  explicit PlacedVehicle(std::optional<sim::SimulatedVehicle>& v) : v_(v) {}
-  robot::MotionStatus MoveForward(double d) override { return v_->MoveForward(d); }
-  robot::MotionStatus Turn(double a) override { return v_->Turn(a); }
-  robot::WheelTicks Odometry() const override { return v_->Odometry(); }
-
- private:
-  std::optional<sim::SimulatedVehicle>& v_;
-};
-
-}  // namespace
 
 Result<navigation::DriftCalibration> CalibrateDriftInScene(const sim::Hardware& hardware, const io::RigFile& rig,
                                                            unsigned seed) {
@@ -40,7 +25,7 @@ Result<navigation::DriftCalibration> CalibrateDriftInScene(const sim::Hardware& 
   sim::SimulatedCameraPairOptions camera_options;
   camera_options.seed = seed;
   sim::SimulatedCameraPair cameras(renderer, room, *vehicle, camera_options);
-  PlacedVehicle placed(vehicle);
+  sim::PlacedVehicle placed(vehicle);
   unsigned trial = 0;
   const auto reset = [&] {
     options.seed = seed * 1000 + trial++;

@@ -142,29 +142,26 @@ Result<FloorLayout> ParseLayoutDocument(const Json& doc, const std::string& sour
   NonNegative(root, "area", "area in cm^2", &layout.area_cm2);
   int optimizer = 0;
   if (root.Choice("optimizer", {"thesis", "joint"}, &optimizer)) layout.optimizer = optimizer == 0 ? "thesis" : "joint";
+  // An array of strings at `key`, one sentence each.
+  auto read_sentences = [&](const char* key, const char* what, std::vector<std::string>* out) {
+    if (const Json* list = root.Array(key, what)) {
+      for (size_t k = 0; k < list->size() && reader.ok(); ++k) {
+        std::string sentence;
+        if (reader.String((*list)[k], ElementPath(root.PathOf(key), k), &sentence)) out->push_back(sentence);
+      }
+    }
+  };
   // The self-checks' verdict (issue 13 §6; optional: layouts written before it have neither).
   if (root.Has("status") || root.Has("problems")) {
     int status = 0;
     root.Choice("status", {"reliable", "unreliable"}, &status);
-    if (const Json* list = root.Array("problems", "an array of sentences, empty when the status is \"reliable\"")) {
-      for (size_t k = 0; k < list->size() && reader.ok(); ++k) {
-        std::string problem;
-        if (reader.String((*list)[k], ElementPath(root.PathOf("problems"), k), &problem)) layout.problems.push_back(problem);
-      }
-    }
+    read_sentences("problems", "an array of sentences, empty when the status is \"reliable\"", &layout.problems);
     if (reader.ok() && (status == 1) != !layout.problems.empty())
       root.Fail("problems", status == 1 ? "expected at least one problem with \"status\": \"unreliable\", got none"
                                         : "expected none with \"status\": \"reliable\", got " + std::to_string(layout.problems.size()));
   }
   // Optional: layouts written before issue 13 §4 have none.
-  if (root.Has("notes")) {
-    if (const Json* list = root.Array("notes", "an array of sentences")) {
-      for (size_t k = 0; k < list->size() && reader.ok(); ++k) {
-        std::string note;
-        if (reader.String((*list)[k], ElementPath(root.PathOf("notes"), k), &note)) layout.notes.push_back(note);
-      }
-    }
-  }
+  if (root.Has("notes")) read_sentences("notes", "an array of sentences", &layout.notes);
   root.Finish();
   if (!reader.ok()) return Result<FloorLayout>::Error(reader.error());
   return layout;

@@ -5,6 +5,8 @@
 #include <map>
 #include <numbers>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include "omnihouse/geometry/frames.h"
 
@@ -33,10 +35,26 @@ std::string DriftCalibrationOptions::Check() const {
   return {};
 }
 
-double DriftTrial::heading_change_rad() const {
-  // The wall turns right in the VCS by as much as the robot turned left.
+namespace {
+
+// How far the robot turned left, within a quarter turn, between two sightings of a wall that stood
+// still: the wall turns right in the VCS by as much (a line's direction is known up to pi).
+double WallTurnRad(double before_direction_rad, double after_direction_rad) {
   return std::remainder(before_direction_rad - after_direction_rad, std::numbers::pi);
 }
+
+// The mean of x (non-empty) and the sum of the squared deviations from it.
+std::pair<double, double> MeanAndScatter(const std::vector<double>& x) {
+  const double n = static_cast<double>(x.size());
+  double mean = 0.0, scatter = 0.0;
+  for (const double v : x) mean += v / n;
+  for (const double v : x) scatter += (v - mean) * (v - mean);
+  return {mean, scatter};
+}
+
+}  // namespace
+
+double DriftTrial::heading_change_rad() const { return WallTurnRad(before_direction_rad, after_direction_rad); }
 
 std::optional<double> HeadingNoiseDegPerSqrtM(const std::vector<DriftTrial>& trials) {
   std::map<double, std::vector<double>> by_distance;
@@ -44,12 +62,9 @@ std::optional<double> HeadingNoiseDegPerSqrtM(const std::vector<DriftTrial>& tri
   // Pooled least squares of variance = k^2 (D / 100 cm): sum (n - 1) s^2 over sum (n - 1) D / 100.
   double scatter = 0.0, weight = 0.0;
   for (const auto& [d, changes] : by_distance) {
-    const double n = static_cast<double>(changes.size());
-    if (n < 2 || !(d > 0)) continue;
-    double mean = 0.0;
-    for (const double x : changes) mean += x / n;
-    for (const double x : changes) scatter += (x - mean) * (x - mean);
-    weight += (n - 1) * d / 100.0;
+    if (changes.size() < 2 || !(d > 0)) continue;
+    scatter += MeanAndScatter(changes).second;
+    weight += static_cast<double>(changes.size() - 1) * d / 100.0;
   }
   if (!(weight > 0)) return std::nullopt;
   return std::sqrt(scatter / weight) * 180.0 / std::numbers::pi;
@@ -147,10 +162,7 @@ Result<DriftCalibration> CalibrateDrift(robot::Vehicle& vehicle, robot::OmniCame
     const robot::WheelTicks turned = vehicle.Odometry() - start;
     Result<LeftWallSighting> after = measure("after a full turn");
     if (!after) return R::Error(after.error());
-    DriftTrial turn;
-    turn.before_direction_rad = before->direction_rad;
-    turn.after_direction_rad = after->direction_rad;
-    const double truth = 2.0 * std::numbers::pi + turn.heading_change_rad();
+    const double truth = 2.0 * std::numbers::pi + WallTurnRad(before->direction_rad, after->direction_rad);
     const double encoders =
         (options.wheels.DistanceCm(turned.right) - options.wheels.DistanceCm(turned.left)) / options.wheels.wheel_base_cm;
     if (!(std::abs(encoders - 2.0 * std::numbers::pi) <= options.max_count_error * 2.0 * std::numbers::pi)) {
@@ -164,14 +176,12 @@ Result<DriftCalibration> CalibrateDrift(robot::Vehicle& vehicle, robot::OmniCame
     truth_sum += truth;
   }
   if (!out.turn_errors_rad.empty()) {
-    const double n = static_cast<double>(out.turn_errors_rad.size());
-    double mean = 0.0, scatter = 0.0;
-    for (const double e : out.turn_errors_rad) mean += e / n;
-    for (const double e : out.turn_errors_rad) scatter += (e - mean) * (e - mean);
+    const auto [mean, scatter] = MeanAndScatter(out.turn_errors_rad);
     out.mean_turn_error_rad = mean;
     // The base for which the encoders' turns sum to the wall's: b' = b (sum encoders) / (sum truth).
     out.wheel_base_cm = options.wheels.wheel_base_cm * encoders_sum / truth_sum;
-    if (n >= 2) out.turn_fraction = std::sqrt(scatter / (n - 1)) / (2.0 * std::numbers::pi);
+    const size_t n = out.turn_errors_rad.size();
+    if (n >= 2) out.turn_fraction = std::sqrt(scatter / static_cast<double>(n - 1)) / (2.0 * std::numbers::pi);
   }
   return out;
 }

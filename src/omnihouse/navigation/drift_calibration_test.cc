@@ -29,13 +29,7 @@ Result<DriftCalibration> RunInHall(const sim::VehicleHardware& vehicle_hardware,
   unit.vehicle = vehicle_hardware;
   const sim::Renderer renderer(unit, sim::RenderOptions{});
   sim::SimulatedCameraPair cameras(renderer, room, *vehicle);
-  struct Placed : robot::Vehicle {
-    std::optional<sim::SimulatedVehicle>* v;
-    robot::MotionStatus MoveForward(double d) override { return (*v)->MoveForward(d); }
-    robot::MotionStatus Turn(double a) override { return (*v)->Turn(a); }
-    robot::WheelTicks Odometry() const override { return (*v)->Odometry(); }
-  } placed;
-  placed.v = &vehicle;
+  sim::PlacedVehicle placed(vehicle);
   std::uint32_t trial = 0;
   const testing::CalibratedRig& cal = testing::IdealUnitCalibratedRig();
   const Perception perception(cal.lower_table, cal.rig, BodyBox{}, PerceptionOptions{});

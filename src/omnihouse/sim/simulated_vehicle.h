@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -73,6 +74,21 @@ class SimulatedVehicle : public robot::Vehicle {
   double left_rotation_ticks_ = 0.0, right_rotation_ticks_ = 0.0;  // each wheel's rotation so far
   std::vector<CollisionEvent> collisions_;
   int commands_ = 0;
+};
+
+// The vehicle a person puts back at the start between trials (the drift calibration run): each
+// placement a new simulated vehicle, emplaced in `current` (in place, so the cameras that follow
+// it keep following it); this forwards to whichever stands there now. `current` must hold one
+// whenever the robot moves.
+class PlacedVehicle : public robot::Vehicle {
+ public:
+  explicit PlacedVehicle(std::optional<SimulatedVehicle>& current) : current_(current) {}
+  robot::MotionStatus MoveForward(double distance_cm) override { return current_->MoveForward(distance_cm); }
+  robot::MotionStatus Turn(double angle_rad) override { return current_->Turn(angle_rad); }
+  robot::WheelTicks Odometry() const override { return current_->Odometry(); }
+
+ private:
+  std::optional<SimulatedVehicle>& current_;
 };
 
 }  // namespace omnihouse::sim

@@ -49,13 +49,7 @@ inline const odometry::Odometer& IdealUnitCalibratedOdometer() {
     std::optional<sim::SimulatedVehicle> vehicle(std::in_place, room, options);
     const sim::Renderer renderer(unit, sim::RenderOptions{});
     sim::SimulatedCameraPair cameras(renderer, room, *vehicle);
-    struct Placed : robot::Vehicle {  // the vehicle of the moment: a fresh one at every trial's start
-      std::optional<sim::SimulatedVehicle>* v = nullptr;
-      robot::MotionStatus MoveForward(double d) override { return (*v)->MoveForward(d); }
-      robot::MotionStatus Turn(double a) override { return (*v)->Turn(a); }
-      robot::WheelTicks Odometry() const override { return (*v)->Odometry(); }
-    } placed;
-    placed.v = &vehicle;
+    sim::PlacedVehicle placed(vehicle);
     const CalibratedRig& cal = IdealUnitCalibratedRig();
     const navigation::Perception perception(cal.lower_table, cal.rig, navigation::BodyBox{}, navigation::PerceptionOptions{});
     std::uint32_t trial = 0;

@@ -137,6 +137,8 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
       std::ceil((options.scan_end_deg - options.scan_start_deg) / options.angular_step_deg - 1e-9));
   const bool closed = options.scan_end_deg - options.scan_start_deg > 360.0 - 0.5 * options.angular_step_deg;
   auto azimuth_of = [&](int l) { return (options.scan_start_deg + l * options.angular_step_deg) * kDeg; };
+  // Line j's index round a closed scan (may lie outside [0, lines) on an open one).
+  auto wrap = [&](int j) { return closed ? ((j % lines) + lines) % lines : j; };
 
   // The polar strip: row = scan line, column = sample at r_in + column px.
   cv::Mat map_u(lines, n, CV_32F), map_v(lines, n, CV_32F);
@@ -199,8 +201,7 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
   auto reference_median = [&](int l, int half) {
     for (auto& p : pool) p.clear();
     for (int d = -half; d <= half; ++d) {
-      int j = l + d;
-      if (closed) j = ((j % lines) + lines) % lines;
+      const int j = wrap(l + d);
       if (j < 0 || j >= lines) continue;
       const Line& o = profile[static_cast<size_t>(j)];
       if (!o.usable()) continue;
@@ -425,7 +426,6 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
   // to the decided lines nearest it on either side (within options.settle_lines), interpolated,
   // and counts as decided from then on: a long undecided stretch is settled inwards from its ends.
   // With no decided line near, the line keeps its first reading.
-  auto wrap = [&](int j) { return closed ? ((j % lines) + lines) % lines : j; };
   std::vector<std::optional<int>> settled = hits;
   std::vector<bool> decided(static_cast<size_t>(lines));
   for (int l = 0; l < lines; ++l) decided[static_cast<size_t>(l)] = hits[static_cast<size_t>(l)] && !others[static_cast<size_t>(l)];
@@ -512,9 +512,8 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
     const double r = radius[static_cast<size_t>(l)];
     bool supported = false;
     for (int d = -options.neighbour_lines; d <= options.neighbour_lines && !supported; ++d) {
-      int j = l + d;
       if (d == 0) continue;
-      if (closed) j = ((j % lines) + lines) % lines;
+      const int j = wrap(l + d);
       if (j < 0 || j >= lines) continue;
       const double rj = radius[static_cast<size_t>(j)];
       supported = rj > 0.0 && std::abs(rj - r) <= options.neighbour_px_per_deg * options.angular_step_deg * std::abs(d);
