@@ -13,6 +13,6 @@ omnihouse_add_library(camera
 )
 omnihouse_add_test(camera mirror_test)
 omnihouse_add_test(camera pano_table_test)
-omnihouse_add_test(camera checkerboard_calibration_test DEPS omnihouse_io ${OpenCV_LIBS} Ceres::ceres)
+omnihouse_add_test(camera checkerboard_calibration_test DEPS omnihouse_io omnihouse_vision ${OpenCV_LIBS} Ceres::ceres)
 omnihouse_add_test(camera rig_test DEPS omnihouse_geometry)
 omnihouse_add_test(camera landmark_calibration_test DEPS omnihouse_geometry)

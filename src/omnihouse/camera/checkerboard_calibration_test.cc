@@ -14,10 +14,12 @@
 #include <gtest/gtest.h>
 
 #include "omnihouse/testing/shared_dir.h"
+#include "omnihouse/vision/checkerboard_corners.h"
 #include <opencv2/ccalib/omnidir.hpp>
 #include <opencv2/core.hpp>
 
 #include "omnihouse/io/corners_file.h"
+#include "omnihouse/io/image_file.h"
 
 namespace omnihouse::camera {
 namespace {
@@ -515,6 +517,70 @@ void RunRealSet(const std::string& name, const std::filesystem::path& corners, i
   EXPECT_LE(ours.held.summary.rms_px, omni_held.rms_px);
   EXPECT_LE(ours_radial.held.summary.rms_px, 0.5);
   EXPECT_LE(ours_radial.held.summary.rms_px, radial_held.rms_px);
+}
+
+// Five folds of 8 fitted / 2 held out (fold k holds out images 2k and 2k + 1), the corners as the
+// file has them and refined from the images (issue 13 §3): every fold's held-out RMS, radial and
+// with decentering. Returns {as stored, refined} per fold, radial model.
+struct Fold {
+  double stored_px = 0.0, refined_px = 0.0, refined_decentred_px = 0.0;
+};
+std::vector<Fold> RunFolds(const std::string& name, const std::filesystem::path& corners, int width, int height) {
+  std::vector<Fold> folds;
+  const Result<std::vector<CheckerboardView>> file = io::ReadCornersFile(corners);
+  EXPECT_TRUE(file.ok()) << file.error();
+  if (!file.ok()) return folds;
+  std::vector<CheckerboardView> stored = *file, refined;
+  EXPECT_EQ(stored.size(), 10u);
+  for (CheckerboardView& v : stored) {
+    for (Eigen::Vector2d& p : v.image_points_px) p -= Eigen::Vector2d(1, 1);  // both files are 1-based
+    const Result<cv::Mat> image = io::ReadGreyImage(corners.parent_path() / v.name);
+    EXPECT_TRUE(image.ok()) << image.error();
+    if (!image.ok()) return folds;
+    const vision::CornerRefinement r = vision::RefineCorners(*image, v);
+    std::printf("[%s] %s: %zu of %zu corners kept\n", name.c_str(), v.name.c_str(), r.view.image_points_px.size(),
+                v.image_points_px.size());
+    refined.push_back(r.view);
+  }
+  auto held_out = [&](const std::vector<CheckerboardView>& views, int k, bool decentred) {
+    std::vector<CheckerboardView> train, test;
+    for (int i = 0; i < static_cast<int>(views.size()); ++i) (i / 2 == k ? test : train).push_back(views[i]);
+    CheckerboardCalibrationOptions options;
+    options.fit_tangential = decentred;
+    const CheckerboardCalibration c = CalibrateFromCheckerboards(train, width, height, options);
+    EXPECT_TRUE(c.summary.success) << c.summary.BriefReport();
+    const BoardPoseEstimate h = EstimateBoardPoses(c.camera, test, options);
+    EXPECT_TRUE(h.summary.success) << h.summary.BriefReport();
+    return h.summary.rms_px;
+  };
+  for (int k = 0; k < 5; ++k) {
+    Fold f{held_out(stored, k, false), held_out(refined, k, false), held_out(refined, k, true)};
+    std::printf("[%s] fold %d (holding out %s, %s): held-out RMS %.3f px as stored, %.3f refined, %.3f refined "
+                "with decentering\n",
+                name.c_str(), k, stored[2 * k].name.c_str(), stored[2 * k + 1].name.c_str(), f.stored_px, f.refined_px,
+                f.refined_decentred_px);
+    folds.push_back(f);
+  }
+  return folds;
+}
+
+TEST(CheckerboardCalibrationRealData, RefinedCornersHoldEveryFoldUnderHalfAPixel) {
+  const std::filesystem::path mei = SharedDir() / "data/mei_paracatadioptric/corners_img_para.json";
+  const std::filesystem::path vmr = SharedDir() / "data/ocamcalib_omni_samples/vmr/corners_VMRImage.json";
+  if (!std::filesystem::exists(mei) || !std::filesystem::exists(vmr)) GTEST_SKIP() << "skipped: real calibration data not present";
+  const std::vector<Fold> m = RunFolds("Mei", mei, 1280, 1024);
+  const std::vector<Fold> v = RunFolds("VMR", vmr, 1024, 768);
+  ASSERT_EQ(m.size(), 5u);
+  ASSERT_EQ(v.size(), 5u);
+  // As stored, the folds holding out img_para_004 and _008 (corners 2-7 px off their saddles) fail.
+  EXPECT_GT(m[1].stored_px, 1.0);
+  EXPECT_GT(m[3].stored_px, 1.0);
+  for (int k = 0; k < 5; ++k) {
+    EXPECT_LE(m[k].refined_px, 0.5) << "Mei fold " << k;
+    EXPECT_LE(m[k].refined_decentred_px, 0.5) << "Mei fold " << k;
+    EXPECT_LE(v[k].refined_px, 0.5) << "VMR fold " << k;
+    EXPECT_LE(v[k].refined_decentred_px, 0.5) << "VMR fold " << k;
+  }
 }
 
 TEST(CheckerboardCalibrationRealData, VmrHyperbolic) {

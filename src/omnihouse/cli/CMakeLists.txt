@@ -11,7 +11,7 @@ add_executable(omnihouse main.cc calibrate_command.cc evaluate_command.cc gen_ro
                rebuild_command.cc layout_stage.cc report_stage.cc experiment_command.cc rig_setup.cc view_command.cc progress.cc summary_json.cc simulated_run.cc stress_command.cc hardware_option.cc gen_hardware_command.cc odometry_setup.cc calibrate_odometry_command.cc
                ${CMAKE_CURRENT_BINARY_DIR}/default_room.cc)
 target_include_directories(omnihouse PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(omnihouse PRIVATE omnihouse_io omnihouse_sim omnihouse_camera omnihouse_navigation omnihouse_layout omnihouse_eval omnihouse_report omnihouse_viewer_bundle
+target_link_libraries(omnihouse PRIVATE omnihouse_io omnihouse_sim omnihouse_camera omnihouse_navigation omnihouse_layout omnihouse_eval omnihouse_report omnihouse_vision omnihouse_viewer_bundle
                       CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json opencv_imgcodecs PkgConfig::HTTPLIB)
 # The command lives at build/omnihouse, as the README says.
 set_target_properties(omnihouse PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -29,6 +29,7 @@
 #include "omnihouse/io/rig_file.h"
 #include "omnihouse/io/table_file.h"
 #include "omnihouse/sim/calibration_scene.h"
+#include "omnihouse/vision/checkerboard_corners.h"
 
 namespace omnihouse::cli {
 namespace {
@@ -48,6 +49,7 @@ struct CalibrateArgs {
   std::string out;
   std::string camera = "lower";
   bool decentering = false;
+  bool refine_corners = false;
   int azimuth_samples = 360;
   int elevation_samples = 161;
   double table_margin_deg = 1.5;
@@ -138,6 +140,7 @@ int RunCorners(const CalibrateArgs& args) {
   const auto size = io::ReadCommonImageSize(args.images, names);
   if (!size) return Fail(kExitBadInput, size.error());
   const camera::CheckerboardCalibrationOptions defaults;
+  int rejected_corners = 0;
   for (size_t k = 0; k < views.size(); ++k) {
     camera::CheckerboardView& view = views[k];
     const std::string where = fmt::format("{}: images[{}] ({})", args.corners, k, view.name);
@@ -151,6 +154,27 @@ int RunCorners(const CalibrateArgs& args) {
         return Fail(kExitBadInput, fmt::format("{}.image_points_uv[{}]: ({:.2f}, {:.2f}) is outside the {}x{} image",
                                                where, i, p.x() + args.pixel_origin, p.y() + args.pixel_origin,
                                                size->width_px, size->height_px));
+    }
+  }
+  if (args.refine_corners) {
+    // Every corner moved to its image's saddle, or dropped (vision/checkerboard_corners.h).
+    std::cout << "Corners refined from the images:\n";
+    for (size_t k = 0; k < views.size(); ++k) {
+      camera::CheckerboardView& view = views[k];
+      const auto image = io::ReadGreyImage(fs::path(args.images) / view.name);
+      if (!image) return Fail(kExitBadInput, image.error());
+      const vision::CornerRefinement refined = vision::RefineCorners(*image, view);
+      double moved = 0.0;
+      for (const vision::RefinedCorner& c : refined.corners)
+        if (c.kept) moved = std::max(moved, c.moved_px());
+      std::cout << fmt::format("    {:<20} {:>3} kept, {:>2} rejected, moved at most {:.2f} px\n", view.name,
+                               refined.view.image_points_px.size(), refined.rejected, moved);
+      if (static_cast<int>(refined.view.image_points_px.size()) < defaults.min_points_per_view)
+        return Fail(kExitJobFailed, fmt::format("{}: images[{}] ({}): only {} of {} corners found in the image, at least {} needed",
+                                                args.corners, k, view.name, refined.view.image_points_px.size(),
+                                                view.image_points_px.size(), defaults.min_points_per_view));
+      rejected_corners += refined.rejected;
+      view = refined.view;
     }
   }
   if (args.holdout < 0 || args.holdout > static_cast<int>(views.size()) - 3)
@@ -192,6 +216,7 @@ int RunCorners(const CalibrateArgs& args) {
   table.camera = args.camera == "upper" ? camera::CameraId::kUpper : camera::CameraId::kLower;
   table.table = camera::PanoTable::Build(cam, table_options);
   table.model = cam;
+  if (args.refine_corners) heldout_record += fmt::format(R"(, "refined_corners": true, "rejected_corners": {})", rejected_corners);
   table.calibration_json = CalibrationRecord("checkerboard", fs::path(args.corners).filename().string(),
                                              static_cast<int>(train.size()), "images", s.rms_px, s.max_px,
                                              heldout_record);
@@ -306,6 +331,9 @@ void AddCalibrateCommand(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember({0, 1}));
   cmd->add_flag("--decentering", args->decentering,
                 "With --corners: also fit decentering terms (p1, p2) for a slightly tilted mirror");
+  auto* refine = cmd->add_flag("--refine-corners", args->refine_corners,
+                               "With --corners: move every corner to the checkerboard saddle nearest it in its image "
+                               "(sub-pixel), and drop those the image does not show");
   auto* scene = cmd->add_option("--scene", args->scene,
                                 "Calibrate both cameras of the simulated unit from a rendered calibration scene (\"default\")");
   AddHardwareOption(cmd, args->hardware)->needs(scene);
@@ -325,6 +353,7 @@ void AddCalibrateCommand(CLI::App& app, int& exit_code) {
   landmarks->excludes(corners)->excludes(scene);
   corners->excludes(scene)->needs(images);
   images->needs(corners);
+  refine->needs(corners);
   cmd->footer(
       "Examples:\n"
       "  omnihouse calibrate --landmarks lower.landmarks.json --out lower.table.json\n"

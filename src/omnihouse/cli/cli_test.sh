@@ -131,6 +131,28 @@ if [ -f "$vmr/corners_VMRImage.json" ]; then
 else
   echo "skipped: real calibration data not present"
 fi
+mei="${OMNIHOUSE_SHARED_DIR:-}/data/mei_paracatadioptric"
+if [ -f "$mei/corners_img_para.json" ]; then
+  # Mei's fold holding out img_para_007 and _008 (reference corners 2-7 px off their saddles).
+  node -e 'const f = require("fs"); const j = JSON.parse(f.readFileSync(process.argv[1], "utf8"));
+    const i = j.images; j.images = i.slice(0, 6).concat(i.slice(8), i.slice(6, 8));
+    f.writeFileSync(process.argv[2], JSON.stringify(j))' "$mei/corners_img_para.json" "$tmp/mei-fold3.json"
+  "$bin" calibrate --corners "$tmp/mei-fold3.json" --images "$mei" --pixel-origin 1 --holdout 2 \
+    --out "$tmp/mei.table.json" >"$tmp/mei.log" 2>&1
+  heldout=$(sed -n 's/.*held-out images: *2 (RMS \([0-9.]*\) px.*/\1/p' "$tmp/mei.log")
+  check "Mei fold 3 as stored: held-out RMS ($heldout px) above 1 px" awk -v x="${heldout:-0}" 'BEGIN { exit !(x > 1) }'
+  "$bin" calibrate --corners "$tmp/mei-fold3.json" --images "$mei" --pixel-origin 1 --holdout 2 --refine-corners \
+    --out "$tmp/mei.table.json" >"$tmp/mei.log" 2>&1; code=$?
+  check "calibrate --refine-corners on Mei exits 0" [ "$code" -eq 0 ]
+  check "--refine-corners lists each image's kept and rejected corners" contains "$tmp/mei.log" "img_para_008.pgm .* kept, .* rejected"
+  heldout=$(sed -n 's/.*held-out images: *2 (RMS \([0-9.]*\) px.*/\1/p' "$tmp/mei.log")
+  check "Mei fold 3 refined: held-out RMS ($heldout px) at most 0.5 px" awk -v x="${heldout:-9}" 'BEGIN { exit !(x <= 0.5) }'
+  check "the table records the refinement" json "$tmp/mei.table.json" 'j.calibration.refined_corners === true && j.calibration.rejected_corners > 0'
+  "$bin" calibrate --refine-corners --landmarks x.json --out "$tmp/z.json" >"$tmp/refl.log" 2>&1; code=$?
+  check "--refine-corners without --corners exits 2" [ "$code" -eq 2 ]
+else
+  echo "skipped: real calibration data not present"
+fi
 
 # gen-room: a valid room, the same bytes for the same seed, other bytes for another seed.
 "$bin" gen-room --help >"$tmp/ghelp" 2>&1; code=$?

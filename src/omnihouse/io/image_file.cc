@@ -26,4 +26,13 @@ Result<ImageSize> ReadCommonImageSize(const std::filesystem::path& folder, const
   return size;
 }
 
+Result<cv::Mat> ReadGreyImage(const std::filesystem::path& path) {
+  using R = Result<cv::Mat>;
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) return R::Error(path.string() + ": image not found");
+  cv::Mat image = cv::imread(path.string(), cv::IMREAD_GRAYSCALE);
+  if (image.empty()) return R::Error(path.string() + ": not an image OpenCV can read");
+  return image;
+}
+
 }  // namespace omnihouse::io

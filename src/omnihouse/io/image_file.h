@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include <opencv2/core/mat.hpp>
+
 #include "omnihouse/geometry/result.h"
 
 namespace omnihouse::io {
@@ -17,5 +19,9 @@ struct ImageSize {
 // The common size of the named images in `folder` (PNG, JPEG, PGM, ... as OpenCV reads them).
 // Errors name the image that is missing, unreadable, or of a different size than the first.
 Result<ImageSize> ReadCommonImageSize(const std::filesystem::path& folder, const std::vector<std::string>& names);
+
+// The image at `path` as 8-bit grey (CV_8UC1). Errors name the file: missing, or not an image
+// OpenCV can read.
+Result<cv::Mat> ReadGreyImage(const std::filesystem::path& path);
 
 }  // namespace omnihouse::io

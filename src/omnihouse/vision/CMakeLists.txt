@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: MIT
 omnihouse_add_library(vision
   SOURCES
+    checkerboard_corners.cc
     floor_boundary.cc
     mopboard_detector.cc
     wall_objects.cc
@@ -8,3 +9,4 @@ omnihouse_add_library(vision
 )
 omnihouse_add_test(vision mopboard_detector_test DEPS omnihouse_sim ${OpenCV_LIBS})
 omnihouse_add_test(vision wall_objects_test)
+omnihouse_add_test(vision checkerboard_corners_test)
