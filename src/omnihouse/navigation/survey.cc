@@ -81,7 +81,11 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
   local.reserve(r.points.size());
   for (const FloorPoint& p : r.points) local.push_back(p.p_in_local);
   const WallFollowingOptions& f = options_.following;
-  const Surroundings around = Survey(local, f);
+  // The room's axes in CCS_local, once the first wall has set them.
+  std::optional<double> axes_local;
+  if (options_.manhattan_heading && state_.manhattan_reference_rad)
+    axes_local = *state_.manhattan_reference_rad - state_.pose.rotation_rad;
+  const Surroundings around = Survey(local, f, axes_local);
   r.distances = around.distances;
   if (options_.manhattan_heading && around.left && around.distances.left) {
     int n = 0;
@@ -91,8 +95,9 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
   r.pose = state_.pose;
   perception_.PlaceInGcs(r.points, state_.pose);  // Alg. 4.2 Step 4 with the pose as settled
 
-  // Step 3.4.3: S_L' (the left wall's points inside R_L) into WallData_index.
-  if (around.left) {
+  // Step 3.4.3: S_L' (the left wall's points inside R_L) into WallData_index (not those of a far
+  // wall being steered back to: they are measured when it is near).
+  if (around.left && !around.left->far) {
     for (const int k : around.left->segments) {
       const WallSegment& w = around.segments[k];
       for (int j = w.begin; j < w.end; ++j) {
@@ -160,6 +165,7 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
     state_.wall_data.emplace_back();
     state_.control.after_left_turn = c.turn_rad > 0;
   }
+  state_.control.turned_right_in_place = c.turn_rad < 0 && c.forward_cm <= 0.0;
   // The corrected pose (3.35)-(3.36) from the measured motion, as Stage 2 computes it.
   const odometry::CycleMotion motion = odometry::CorrectedCycleMotion(t, options_.odometer);
   state_.pose = state_.pose * motion.relative;

@@ -89,6 +89,9 @@ std::string WallFollowingOptions::Check() const {
   if (!(hold_distance_cm >= 0 && hold_lookahead_cm > 0 && hold_max_deg >= 0 && hold_max_deg < 90))
     return "need hold_distance_cm >= 0, hold_lookahead_cm > 0, hold_max_deg in [0, 90)";
   if (!(segments.min_points >= 4)) return "segments.min_points must be >= 4 (the corner classifier's minimum)";
+  if (!(axis_tolerance_deg > 0 && axis_tolerance_deg < 45)) return "axis_tolerance_deg must be in (0, 45)";
+  if (!(reacquire_far_cm >= pass_length_far_cm && std::isfinite(reacquire_far_cm)))
+    return "reacquire_far_cm must be finite and >= pass_length_far_cm";
   return regions.Check();
 }
 
@@ -105,7 +108,8 @@ std::vector<WallSegment> SegmentWalls(const std::vector<Eigen::Vector2d>& p, con
   return out;
 }
 
-Surroundings Survey(const std::vector<Eigen::Vector2d>& points, const WallFollowingOptions& o) {
+Surroundings Survey(const std::vector<Eigen::Vector2d>& points, const WallFollowingOptions& o,
+                    std::optional<double> axes_local_rad) {
   Surroundings s;
   // Scan order around the mast starting behind the robot (azimuth 270: right, ahead, left, back),
   // so that the walls right, ahead and left of it are each one unbroken run.
@@ -129,14 +133,24 @@ Surroundings Survey(const std::vector<Eigen::Vector2d>& points, const WallFollow
     int segment;
     double distance, y_min, y_max;
   };
-  std::vector<Side> left, right;
+  std::vector<Side> left, right, far_left;
+  // Off the room's axes: no wall (the angle between the segment and the nearest axis).
+  auto off_axes = [&](const WallSegment& w) {
+    if (!axes_local_rad) return false;
+    const double q = 90.0, a = w.direction_deg - *axes_local_rad / kDeg;
+    return std::abs(a - q * std::round(a / q)) > o.axis_tolerance_deg;
+  };
   for (int k = 0; k < static_cast<int>(s.segments.size()); ++k) {
     const WallSegment& w = s.segments[k];
-    if (!IsParallel(w, o.parallel_tolerance_deg)) continue;
+    if (!IsParallel(w, o.parallel_tolerance_deg) || off_axes(w)) continue;
     const double x0 = CrossingX(w.line);
+    if (x0 < 0 && -x0 <= o.reacquire_far_cm && w.y_min <= 0.0 && w.y_max >= 0.0) far_left.push_back({k, -x0, w.y_min, w.y_max});
     if (std::abs(x0) > o.pass_length_far_cm) continue;  // no wall beside within passLength_far
     (x0 < 0 ? left : right).push_back({k, std::abs(x0), w.y_min, w.y_max});
   }
+  // Nothing on the left within passLength_far: the nearest far wall beside, to steer back to.
+  const bool reacquiring = left.empty() && !far_left.empty();
+  if (reacquiring) left = far_left;
   auto merge = [](std::vector<Side>& sides) {
     for (Side& a : sides)
       for (const Side& b : sides)
@@ -169,12 +183,13 @@ Surroundings Survey(const std::vector<Eigen::Vector2d>& points, const WallFollow
     l.y_min = best->y_min;
     l.y_max = best->y_max;
     l.direction_deg = DirectionDeg(l.line);
+    l.far = reacquiring;
     s.left = l;
     if (beside(*best)) s.distances.left = l.distance_cm;
     else if (best->y_max < 0) s.distances.left_back = -best->y_max;  // past the corner (Fig. 4.10(b))
     // The wall ends ahead with open floor beyond: a convex corner to turn left at.
     const double front = s.distances.front.value_or(kInf);
-    s.convex_end_ahead = beside(*best) && l.y_max < front - o.convex_margin_cm && l.y_max < kConvexEndRangeCm;
+    s.convex_end_ahead = !reacquiring && beside(*best) && l.y_max < front - o.convex_margin_cm && l.y_max < kConvexEndRangeCm;
   }
   for (const Side& x : right)
     if (beside(x)) s.distances.right = std::min(s.distances.right.value_or(kInf), x.distance);
@@ -224,7 +239,10 @@ Decision Decide(const Surroundings& s, const ControlState& state, const WallFoll
   }
   // Step 2.1: a wall beside (within the band, or steered back into it by the distance hold).
   if (w.left) return forward_or_turn_right();
-  // Step 3.1: the wall beside ended behind: safeRange_LB past its end, then turn left.
+  // Step 3.1: the wall beside ended behind: safeRange_LB past its end, then turn left. Not just
+  // after turning right on the spot: that wall is the one turned from, and turning back would
+  // repeat the last two cycles for ever. Ahead if there is room, else right again (a dead end).
+  if (w.left_back && state.turned_right_in_place) return forward_or_turn_right();
   if (w.left_back) {
     const double missing = o.safe_range_left_back_cm - *w.left_back;
     if (missing > 1.0) {

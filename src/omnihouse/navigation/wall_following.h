@@ -68,6 +68,14 @@ struct WallFollowingOptions {
   RegionOptions regions;
   // Points nearer than this to a convex end seen ahead are taken as the wall's end (cm).
   double convex_margin_cm = 30.0;
+  // Beyond the thesis, once the room's axes are known (Survey's axes_local_rad): a segment more
+  // than axis_tolerance_deg (in (0, 45)) off both axes is no wall (an open door's leaf, a chair),
+  // only an obstacle in the corridor.
+  double axis_tolerance_deg = 12.0;
+  // With no wall within pass_length_far beside, ahead or behind on the left (after a turn at an
+  // obstacle, a start far from the wall), a parallel wall up to reacquire_far_cm away on the left
+  // (> pass_length_far_cm; equal to it disables this) is steered back to by the distance hold.
+  double reacquire_far_cm = 250.0;
 
   std::string Check() const;
 };
@@ -75,6 +83,7 @@ struct WallFollowingOptions {
 // The left wall as found in one scan.
 struct LeftWall {
   std::vector<int> segments;       // its collinear pieces, into Surroundings::segments
+  bool far = false;                // beyond pass_length_far: being steered back to, not followed
   geometry::Line2 line;
   double distance_cm = 0.0;        // from the mast's foot to the line
   double y_min = 0.0, y_max = 0.0; // its visible extent along Y_local
@@ -90,14 +99,17 @@ struct Surroundings {
   bool convex_end_ahead = false;     // the left wall ends ahead, with open floor beyond it
 };
 
-// Classifies the scan's points (CCS_local) into walls and measures the distances:
+// Classifies the scan's points (CCS_local) into walls and measures the distances. axes_local_rad,
+// when given, is the direction of one of the room's axes in CCS_local (the other is at 90 degrees):
+// segments off both by more than axis_tolerance_deg are not walls.
 // - left wall: the nearest segment left of the mast running within parallel_tolerance of Y_local;
 //   D_L is its distance when it reaches beside the robot (y_min <= 0 <= y_max); D_LB = -y_max when
 //   it ended behind the robot (the vehicle "exceeds the corner", Fig. 4.10(b));
-// - D_F: the nearest point ahead inside the swept corridor, or the nearest perpendicular segment
-//   ahead that crosses the corridor's line;
+// - D_F: the nearest point ahead inside the swept corridor (one is enough: a wall's corner seen
+//   at the corridor's edge may be the only point of what the body would hit);
 // - D_R: the nearest parallel segment right of the mast.
-Surroundings Survey(const std::vector<Eigen::Vector2d>& points_in_local, const WallFollowingOptions& options);
+Surroundings Survey(const std::vector<Eigen::Vector2d>& points_in_local, const WallFollowingOptions& options,
+                    std::optional<double> axes_local_rad = std::nullopt);
 
 // Alg. 4.3 Step 3: the turn (counter-clockwise positive, radians) that makes the vehicle parallel to
 // a wall line whose direction is theta_L0 (degrees from V_x, in [0, 180)): theta_L0 - 90 degrees.
@@ -111,6 +123,9 @@ double AdjustmentRad(const LeftWall& left, const WallFollowingOptions& options);
 // starts safeRange_LB ahead, more than one moveDist_fix away).
 struct ControlState {
   bool after_left_turn = false;
+  // The last cycle turned right without moving forward: a left turn now would undo it on the spot
+  // (a wall behind the robot read as the one it left), and the robot would turn back and forth.
+  bool turned_right_in_place = false;
 };
 struct Decision {
   double forward_cm = 0.0;

@@ -118,6 +118,49 @@ TEST(Decide, NoWallOnTheLeftIsBlocked) {  // never drive blind
   EXPECT_EQ(d.turn_rad, 0.0);
 }
 
+TEST(Survey, ASegmentOffTheRoomsAxesIsNoWall) {
+  const WallFollowingOptions o;
+  // An open door's leaf 25 degrees off the wall it is hinged on, nearer than the wall, beside.
+  const auto points = Scan({{{-95, -300}, {-95, 400}}, {{-95, 400}, {300, 400}}, {{-85, -80}, {-40, 17}}}, 0.5);
+  const Surroundings without = Survey(points, o);
+  ASSERT_TRUE(without.left);
+  EXPECT_LT(without.left->distance_cm, 80.0);  // the leaf, taken for the wall
+  const Surroundings with = Survey(points, o, 0.0);
+  ASSERT_TRUE(with.left);
+  EXPECT_NEAR(with.left->distance_cm, 95.0, 0.5);
+  EXPECT_NEAR(with.left->direction_deg, 90.0, 0.5);
+}
+
+TEST(Survey, AFarWallIsSteeredBackToWhenNothingNearIsOnTheLeft) {
+  const WallFollowingOptions o;
+  const auto points = Scan({{{-180, -300}, {-180, 400}}, {{-180, 400}, {300, 400}}});
+  const Surroundings s = Survey(points, o);
+  ASSERT_TRUE(s.left);
+  EXPECT_TRUE(s.left->far);
+  ASSERT_TRUE(s.distances.left);
+  EXPECT_NEAR(*s.distances.left, 180.0, 0.5);
+  const Decision d = Decide(s, ControlState{}, o);
+  EXPECT_FALSE(d.blocked);
+  EXPECT_GT(AdjustmentRad(*s.left, o), 0.0);  // towards it
+  WallFollowingOptions off = o;
+  off.reacquire_far_cm = off.pass_length_far_cm;
+  EXPECT_TRUE(Decide(Survey(points, off), ControlState{}, off).blocked);
+}
+
+TEST(Decide, DoesNotTurnBackLeftJustAfterTurningRightOnTheSpot) {
+  const WallFollowingOptions o;
+  // A wall on the left that ended 90 cm behind; 200 cm of room ahead.
+  const auto points = Scan({{{-75, -300}, {-75, -90}}, {{-75, -90}, {-400, -90}}, {{-400, 200}, {300, 200}}});
+  const Surroundings s = Survey(points, o);
+  ASSERT_TRUE(s.distances.left_back);
+  EXPECT_GT(Decide(s, ControlState{}, o).turn_rad, 0.0);  // Step 3.1: left
+  ControlState just_turned;
+  just_turned.turned_right_in_place = true;
+  const Decision d = Decide(s, just_turned, o);
+  EXPECT_EQ(d.turn_rad, 0.0);
+  EXPECT_EQ(d.forward_cm, o.move_dist_fix_cm);
+}
+
 TEST(AdjustmentRad, HoldsTheDistanceToTheLeftWall) {
   const WallFollowingOptions o;
   LeftWall far;
