@@ -407,5 +407,20 @@ check "the truncated image is named with its cycle" contains "$tmp/trunc.log" "c
 check "survey with a missing room exits 2" [ "$code" -eq 2 ]
 check "survey names the missing room" contains "$tmp/noroom.log" "no-such-room.json"
 
+# Never a confident wrong answer (issue 13 §6): a varied room whose wall and ceiling are the same
+# white, on its own unit, calibrated as the survey calibrates it. The ceiling's edge found scatters
+# 13 cm between the views, so the result is written but marked unreliable, and the survey exits 3.
+"$bin" gen-room --seed 1003 --walls 10 --realism varied --out "$tmp/r1003.json" >/dev/null 2>&1
+"$bin" gen-hardware --seed 1003 --out "$tmp/u1003.json" >/dev/null 2>&1
+"$bin" survey --room "$tmp/r1003.json" --hardware "$tmp/u1003.json" --seed 1003 --detector floor --out "$tmp/s1003" \
+  --json >"$tmp/s1003.json" 2>"$tmp/s1003.log"; code=$?
+check "an unreliable survey exits 3" [ "$code" -eq 3 ]
+check "its layout.json is written, marked unreliable, naming the ceiling's scatter" json "$tmp/s1003/layout.json" \
+  'j.status === "unreliable" && j.problems.some(p => p.includes("ceiling\u0027s edge scatters"))'
+check "its --json summary says unreliable with the same problem" json "$tmp/s1003.json" \
+  'j.exit_code === 3 && j.layout.status === "unreliable" && j.layout.problems.some(p => p.includes("ceiling"))'
+check "its report carries the banner" contains "$tmp/s1003/report.html" 'class="unreliable"'
+check "stderr says the layout is written but unreliable" contains "$tmp/s1003.log" "written but UNRELIABLE"
+
 echo "$passes passed, $failures failed"
 [ "$failures" -eq 0 ]

@@ -103,6 +103,7 @@ std::optional<Step> StrongestStep(const Column& col, int lo, int hi, int window,
 // [z_lo, z_hi], then again within +-15 cm of the first median; the median and its uncertainty.
 struct EdgeHeight {
   std::optional<double> z_cm, sigma_cm;
+  std::optional<double> spread_cm;  // the columns' robust spread about the median
   int columns = 0;
 };
 EdgeHeight MedianEdge(const std::vector<WallImage>& walls, double z_lo, double z_hi, int window, bool falling,
@@ -125,7 +126,8 @@ EdgeHeight MedianEdge(const std::vector<WallImage>& walls, double z_lo, double z
       out.columns = static_cast<int>(z.size());
       // Neighbouring columns see the edge through the same pixels: about one in ten is independent.
       const double n_independent = std::max(1.0, z.size() / 10.0);
-      out.sigma_cm = std::hypot(RobustSigma(z) / std::sqrt(n_independent), pose_sigma_cm);
+      out.spread_cm = RobustSigma(z);
+      out.sigma_cm = std::hypot(*out.spread_cm / std::sqrt(n_independent), pose_sigma_cm);
     }
   }
   return out;
@@ -539,6 +541,7 @@ HouseLayoutResult DetectHouseLayout(const FloorLayout& floor, const std::vector<
   out.ceiling_cm = ceiling.z_cm;
   out.ceiling_sigma_cm = ceiling.sigma_cm;
   out.ceiling_columns = ceiling.columns;
+  out.ceiling_spread_cm = ceiling.spread_cm;
   double mopboard = o.mopboard_height_cm;
   if (o.measure_mopboard) {
     const EdgeHeight m = MedianEdge(lower, 1.0, 30.0, 3, /*falling=*/false, 0.3, 0.0);

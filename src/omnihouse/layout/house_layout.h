@@ -97,6 +97,11 @@ struct WallObject {
 struct HouseLayoutResult {
   std::optional<double> ceiling_cm, ceiling_sigma_cm;
   int ceiling_columns = 0;       // columns whose ceiling edge was found
+  // The robust spread of those columns' edge heights about the median (cm). At the wall's top the
+  // columns agree within a few cm whichever stop saw them; an edge found on the ceiling itself (a
+  // ceiling the wall's colour, where only the light changes) sits at a height in the wall's plane
+  // that depends on each stop's distance, and the columns scatter.
+  std::optional<double> ceiling_spread_cm;
   std::optional<double> mopboard_cm;
   int mopboard_columns = 0;
   std::vector<WallObject> individual_lower, individual_upper;  // step 4, per image

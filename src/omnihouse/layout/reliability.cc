@@ -16,6 +16,7 @@ std::string ReliabilityOptions::Check() const {
   if (!(coverage_gate_cm > 0.0 && std::isfinite(coverage_gate_cm))) return "coverage_gate_cm must be finite and > 0";
   if (!(max_optimizer_disagreement_percent > 0.0 && std::isfinite(max_optimizer_disagreement_percent)))
     return "max_optimizer_disagreement_percent must be finite and > 0";
+  if (!(max_ceiling_spread_cm > 0.0 && std::isfinite(max_ceiling_spread_cm))) return "max_ceiling_spread_cm must be finite and > 0";
   return "";
 }
 
@@ -76,6 +77,17 @@ std::vector<std::string> ReliabilityProblems(const FloorLayout& thesis, const Fl
                                      final_layout.perimeter_cm, final_layout.optimizer, thesis.perimeter_cm, disagreement,
                                      options.max_optimizer_disagreement_percent));
   }
+  return problems;
+}
+
+std::vector<std::string> HouseProblems(const HouseLayoutResult& house, const ReliabilityOptions& options) {
+  if (const std::string p = options.Check(); !p.empty()) throw std::invalid_argument("HouseProblems: " + p);
+  std::vector<std::string> problems;
+  if (house.ceiling_cm && house.ceiling_spread_cm && *house.ceiling_spread_cm > options.max_ceiling_spread_cm)
+    problems.push_back(fmt::format("the ceiling's edge scatters {:.1f} cm between the {} columns that show it (at most "
+                                   "{:.1f}): its height of {:.1f} cm is not measured",
+                                   *house.ceiling_spread_cm, house.ceiling_columns, options.max_ceiling_spread_cm,
+                                   *house.ceiling_cm));
   return problems;
 }
 

@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 
 #include "omnihouse/layout/floor_layout.h"
+#include "omnihouse/layout/house_layout.h"
 
 namespace omnihouse::layout {
 
@@ -34,6 +35,11 @@ struct ReliabilityOptions {
   // apart in generated-1014-4 of `stress --hardware per-room --seed 1000`, whose joint layout is
   // +0.28 %), hence 3.
   double max_optimizer_disagreement_percent = 3.0;
+  // The ceiling's edge may scatter this much between the columns that show it (cm, robust sigma,
+  // > 0; HouseLayoutResult::ceiling_spread_cm). Measured: 1.4-5.5 cm in 12 plain generated rooms
+  // and 2.0-4.3 cm in 4 varied ones; 13.4 cm in generated-1003-10 (stress --realism varied, seed
+  // 1000), whose wall and ceiling are both 0.86 white and whose ceiling came out 18 cm high.
+  double max_ceiling_spread_cm = 8.0;
 
   std::string Check() const;
 };
@@ -46,5 +52,9 @@ struct ReliabilityOptions {
 std::vector<std::string> ReliabilityProblems(const FloorLayout& thesis, const FloorLayout& final_layout,
                                              const std::vector<std::vector<Eigen::Vector2d>>& wall_data,
                                              const ReliabilityOptions& options = {});
+
+// The problems of Stage 3's result: today, a ceiling edge the columns do not agree on.
+// Precondition: options.Check() is empty.
+std::vector<std::string> HouseProblems(const HouseLayoutResult& house, const ReliabilityOptions& options = {});
 
 }  // namespace omnihouse::layout

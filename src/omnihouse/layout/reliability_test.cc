@@ -94,6 +94,23 @@ TEST(ReliabilityProblems, OptimizersThatDisagreeFlagTheLoop) {
   EXPECT_TRUE(ReliabilityProblems(thesis, joint, Seen(thesis)).empty());
 }
 
+TEST(HouseProblems, ACeilingEdgeTheColumnsDisagreeOnIsFlagged) {
+  HouseLayoutResult house;
+  EXPECT_TRUE(HouseProblems(house).empty());  // no ceiling found: nothing claimed
+  house.ceiling_cm = 274.0;
+  house.ceiling_columns = 570;
+  house.ceiling_spread_cm = 5.5;  // the widest of 16 rooms whose ceiling came out right
+  EXPECT_TRUE(HouseProblems(house).empty());
+  house.ceiling_spread_cm = 13.35;  // generated-1003-10: the ceiling 18 cm high
+  const std::vector<std::string> p = HouseProblems(house);
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_NE(p[0].find("scatters 13.3 cm between the 570 columns"), std::string::npos) << p[0];
+  EXPECT_NE(p[0].find("274.0 cm is not measured"), std::string::npos) << p[0];
+  ReliabilityOptions bad;
+  bad.max_ceiling_spread_cm = 0.0;
+  EXPECT_NE(bad.Check().find("max_ceiling_spread_cm"), std::string::npos);
+}
+
 TEST(ReliabilityOptions, CheckNamesTheViolatedRule) {
   EXPECT_EQ(ReliabilityOptions{}.Check(), "");
   ReliabilityOptions o;

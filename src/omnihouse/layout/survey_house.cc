@@ -51,6 +51,8 @@ Result<SurveyHouse> BuildSurveyHouse(const std::vector<std::vector<Eigen::Vector
     out.layout = WithHouseLayout(std::move(out.layout), *out.house);
   }
   out.layout.problems = ReliabilityProblems(out.thesis, out.layout, wall_data);
+  if (out.house)
+    for (std::string& p : HouseProblems(*out.house)) out.layout.problems.push_back(std::move(p));
   if (out.joint) out.layout.notes = DisagreementNotes(out.joint->disagreements, cycles);
   return out;
 }
