@@ -521,7 +521,9 @@ void RunRealSet(const std::string& name, const std::filesystem::path& corners, i
 
 // Five folds of 8 fitted / 2 held out (fold k holds out images 2k and 2k + 1), the corners as the
 // file has them and refined from the images (issue 13 §3): every fold's held-out RMS, radial and
-// with decentering. Returns {as stored, refined} per fold, radial model.
+// with decentering. Returns per fold the held-out RMS as stored and refined (radial model) and
+// refined with decentering. Rejected corners leave the held-out views too: a fold's refined figure
+// is over the corners the images show as saddles.
 struct Fold {
   double stored_px = 0.0, refined_px = 0.0, refined_decentred_px = 0.0;
 };

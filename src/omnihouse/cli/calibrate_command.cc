@@ -163,6 +163,10 @@ int RunCorners(const CalibrateArgs& args) {
       camera::CheckerboardView& view = views[k];
       const auto image = io::ReadGreyImage(fs::path(args.images) / view.name);
       if (!image) return Fail(kExitBadInput, image.error());
+      if (image->cols != size->width_px || image->rows != size->height_px)
+        return Fail(kExitBadInput, fmt::format("{}: is {}x{} px read as grey, expected {}x{}",
+                                               (fs::path(args.images) / view.name).string(), image->cols, image->rows,
+                                               size->width_px, size->height_px));
       const vision::CornerRefinement refined = vision::RefineCorners(*image, view);
       double moved = 0.0;
       for (const vision::RefinedCorner& c : refined.corners)

@@ -24,6 +24,9 @@ check "--help lists calibrate with its one-line description" contains "$tmp/help
 check "calibrate --help exits 0" [ "$code" -eq 0 ]
 check "calibrate --help shows an example" contains "$tmp/chelp" "omnihouse calibrate --landmarks"
 
+"$bin" calibrate --refine-corners --landmarks x.json --out "$tmp/z.json" >"$tmp/refl.log" 2>&1; code=$?
+check "--refine-corners without --corners exits 2" [ "$code" -eq 2 ]
+
 "$bin" --no-such-flag >"$tmp/unk" 2>&1; code=$?
 check "unknown argument exits 2" [ "$code" -eq 2 ]
 check "unknown argument is named" contains "$tmp/unk" "no-such-flag"
@@ -148,8 +151,6 @@ if [ -f "$mei/corners_img_para.json" ]; then
   heldout=$(sed -n 's/.*held-out images: *2 (RMS \([0-9.]*\) px.*/\1/p' "$tmp/mei.log")
   check "Mei fold 3 refined: held-out RMS ($heldout px) at most 0.5 px" awk -v x="${heldout:-9}" 'BEGIN { exit !(x <= 0.5) }'
   check "the table records the refinement" json "$tmp/mei.table.json" 'j.calibration.refined_corners === true && j.calibration.rejected_corners > 0'
-  "$bin" calibrate --refine-corners --landmarks x.json --out "$tmp/z.json" >"$tmp/refl.log" 2>&1; code=$?
-  check "--refine-corners without --corners exits 2" [ "$code" -eq 2 ]
 else
   echo "skipped: real calibration data not present"
 fi

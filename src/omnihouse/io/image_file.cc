@@ -30,7 +30,9 @@ Result<cv::Mat> ReadGreyImage(const std::filesystem::path& path) {
   using R = Result<cv::Mat>;
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) return R::Error(path.string() + ": image not found");
-  cv::Mat image = cv::imread(path.string(), cv::IMREAD_GRAYSCALE);
+  // As stored, like ReadCommonImageSize: a JPEG's orientation tag would turn the pixels away from
+  // coordinates measured on the file's own grid.
+  cv::Mat image = cv::imread(path.string(), cv::IMREAD_GRAYSCALE | cv::IMREAD_IGNORE_ORIENTATION);
   if (image.empty()) return R::Error(path.string() + ": not an image OpenCV can read");
   return image;
 }

@@ -20,8 +20,8 @@ struct ImageSize {
 // Errors name the image that is missing, unreadable, or of a different size than the first.
 Result<ImageSize> ReadCommonImageSize(const std::filesystem::path& folder, const std::vector<std::string>& names);
 
-// The image at `path` as 8-bit grey (CV_8UC1). Errors name the file: missing, or not an image
-// OpenCV can read.
+// The image at `path` as 8-bit grey (CV_8UC1), its pixels as stored (a JPEG's orientation tag is
+// not applied). Errors name the file: missing, or not an image OpenCV can read.
 Result<cv::Mat> ReadGreyImage(const std::filesystem::path& path);
 
 }  // namespace omnihouse::io

@@ -37,7 +37,7 @@ struct ReliabilityOptions {
   double max_optimizer_disagreement_percent = 3.0;
   // The ceiling's edge may scatter this much between the columns that show it (cm, robust sigma,
   // > 0; HouseLayoutResult::ceiling_spread_cm). Measured: 1.4-5.5 cm in 12 plain generated rooms
-  // and 2.0-4.3 cm in 4 varied ones; 13.4 cm in generated-1003-10 (stress --realism varied, seed
+  // and 2.0-4.3 cm in 4 varied ones; 13.3 cm in generated-1003-10 (stress --realism varied, seed
   // 1000), whose wall and ceiling are both 0.86 white and whose ceiling came out 18 cm high.
   double max_ceiling_spread_cm = 8.0;
 

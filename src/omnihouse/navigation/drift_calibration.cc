@@ -87,7 +87,8 @@ Result<LeftWallSighting> SightLeftWall(const robot::ImagePair& pair, const Perce
   std::vector<Eigen::Vector2d> local;
   for (const FloorPoint& p : perception.LocateLocal(pair.lower)) local.push_back(p.p_in_local);
   const Surroundings around = Survey(local, options.following);
-  if (!around.left || !around.distances.left) return R::Error("no wall seen beside the robot on its left");
+  if (!around.left || !around.distances.left || around.left->far)
+    return R::Error("no wall seen beside the robot on its left");
   int n = 0;
   for (const int k : around.left->segments) n += around.segments[k].size();
   if (n < options.min_wall_points)

@@ -87,7 +87,8 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
     axes_local = *state_.manhattan_reference_rad - state_.pose.rotation_rad;
   const Surroundings around = Survey(local, f, axes_local);
   r.distances = around.distances;
-  if (options_.manhattan_heading && around.left && around.distances.left) {
+  // Not from a far wall: its direction is the least sure, and the first one sets the axes.
+  if (options_.manhattan_heading && around.left && !around.left->far && around.distances.left) {
     int n = 0;
     for (const int k : around.left->segments) n += around.segments[k].size();
     if (n >= options_.manhattan_min_points) CorrectHeading(around.left->direction_deg * kDeg);

@@ -140,14 +140,21 @@ Surroundings Survey(const std::vector<Eigen::Vector2d>& points, const WallFollow
     const double q = 90.0, a = w.direction_deg - *axes_local_rad / kDeg;
     return std::abs(a - q * std::round(a / q)) > o.axis_tolerance_deg;
   };
-  for (int k = 0; k < static_cast<int>(s.segments.size()); ++k) {
-    const WallSegment& w = s.segments[k];
-    if (!IsParallel(w, o.parallel_tolerance_deg) || off_axes(w)) continue;
-    const double x0 = CrossingX(w.line);
-    if (x0 < 0 && -x0 <= o.reacquire_far_cm && w.y_min <= 0.0 && w.y_max >= 0.0) far_left.push_back({k, -x0, w.y_min, w.y_max});
-    if (std::abs(x0) > o.pass_length_far_cm) continue;  // no wall beside within passLength_far
-    (x0 < 0 ? left : right).push_back({k, std::abs(x0), w.y_min, w.y_max});
-  }
+  auto collect = [&](bool on_axes_only) {
+    left.clear(), right.clear(), far_left.clear();
+    for (int k = 0; k < static_cast<int>(s.segments.size()); ++k) {
+      const WallSegment& w = s.segments[k];
+      if (!IsParallel(w, o.parallel_tolerance_deg) || (on_axes_only && off_axes(w))) continue;
+      const double x0 = CrossingX(w.line);
+      if (x0 < 0 && -x0 <= o.reacquire_far_cm && w.y_min <= 0.0 && w.y_max >= 0.0) far_left.push_back({k, -x0, w.y_min, w.y_max});
+      if (std::abs(x0) > o.pass_length_far_cm) continue;  // no wall beside within passLength_far
+      (x0 < 0 ? left : right).push_back({k, std::abs(x0), w.y_min, w.y_max});
+    }
+  };
+  collect(true);
+  // Nothing on the left on the axes at all: the heading may have drifted past the tolerance (it is
+  // reset only within manhattan_max_deg), so every parallel segment counts again.
+  if (axes_local_rad && left.empty() && far_left.empty()) collect(false);
   // Nothing on the left within passLength_far: the nearest far wall beside, to steer back to.
   const bool reacquiring = left.empty() && !far_left.empty();
   if (reacquiring) left = far_left;

@@ -129,6 +129,19 @@ TEST(Survey, ASegmentOffTheRoomsAxesIsNoWall) {
   ASSERT_TRUE(with.left);
   EXPECT_NEAR(with.left->distance_cm, 95.0, 0.5);
   EXPECT_NEAR(with.left->direction_deg, 90.0, 0.5);
+  // The room turned by 20 degrees about the mast, the robot still along its wall: its axes in
+  // CCS_local at 20 degrees, so the wall (now at 110) is on them and the leaf (at 90) is not.
+  std::vector<Vector2d> turned;
+  const double c = std::cos(20 * kDeg), sn = std::sin(20 * kDeg);
+  for (const Vector2d& p : points) turned.emplace_back(c * p.x() - sn * p.y(), sn * p.x() + c * p.y());
+  const Surroundings rotated = Survey(turned, o, 20 * kDeg);
+  ASSERT_TRUE(rotated.left);
+  EXPECT_NEAR(rotated.left->direction_deg, 110.0, 0.5);
+  EXPECT_FALSE(Survey(turned, o, -20 * kDeg).left && Survey(turned, o, -20 * kDeg).left->direction_deg > 105.0)
+      << "axes of the wrong sign kept the wall";
+  // Nothing on the axes at all (a heading drifted past the tolerance): the parallel segments count.
+  const Surroundings drifted = Survey(points, o, 30 * kDeg);
+  ASSERT_TRUE(drifted.left);
 }
 
 TEST(Survey, AFarWallIsSteeredBackToWhenNothingNearIsOnTheLeft) {

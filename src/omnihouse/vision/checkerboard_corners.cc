@@ -62,21 +62,32 @@ CornerRefinement RefineCorners(const cv::Mat& image, const camera::CheckerboardV
   for (size_t i = 0; i < n; ++i) {
     RefinedCorner& c = out.corners[i];
     c.from_px = c.to_px = in[i];
+    const Eigen::Vector2d& p = in[i];
+    if (!p.allFinite()) {
+      c.rejected_because = "not a finite pixel";
+      continue;
+    }
     double nearest = std::numeric_limits<double>::infinity();
     for (size_t j = 0; j < n; ++j)
-      if (j != i) nearest = std::min(nearest, (in[j] - in[i]).norm());
-    const int w = std::clamp(static_cast<int>(std::floor(options.window_share * nearest)), options.min_half_window_px,
-                             options.max_half_window_px);
-    const Eigen::Vector2d& p = in[i];
-    if (!(p.allFinite() && p.x() - 2 * w >= 0 && p.y() - 2 * w >= 0 && p.x() + 2 * w <= grey.cols - 1 &&
-          p.y() + 2 * w <= grey.rows - 1)) {
+      if (j != i && in[j].allFinite()) nearest = std::min(nearest, (in[j] - in[i]).norm());
+    // Clamped in double: a lone corner's nearest neighbour is at infinity.
+    const int w = static_cast<int>(std::floor(std::clamp(options.window_share * nearest,
+                                                         static_cast<double>(options.min_half_window_px),
+                                                         static_cast<double>(options.max_half_window_px))));
+    // The search may wander a window's width: its window must stay inside the image there too.
+    if (!(p.x() - 2 * w >= 0 && p.y() - 2 * w >= 0 && p.x() + 2 * w <= grey.cols - 1 && p.y() + 2 * w <= grey.rows - 1)) {
       c.rejected_because = "too near the image's border for its window";
       continue;
     }
     std::vector<cv::Point2f> pt{cv::Point2f(static_cast<float>(p.x()), static_cast<float>(p.y()))};
-    cv::cornerSubPix(grey, pt, cv::Size(w, w), cv::Size(-1, -1),
-                     cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, options.max_iterations,
-                                      options.epsilon_px));
+    try {
+      cv::cornerSubPix(grey, pt, cv::Size(w, w), cv::Size(-1, -1),
+                       cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, options.max_iterations,
+                                        options.epsilon_px));
+    } catch (const cv::Exception&) {
+      c.rejected_because = "cornerSubPix could not search there";
+      continue;
+    }
     c.to_px = Eigen::Vector2d(pt[0].x, pt[0].y);
     if (!c.to_px.allFinite() || c.moved_px() > options.move_share * w) {
       c.rejected_because = "moved " + Fixed(c.moved_px(), 1) + " px, beyond its " + std::to_string(w) + " px window";
@@ -95,13 +106,17 @@ CornerRefinement RefineCorners(const cv::Mat& image, const camera::CheckerboardV
     }
     c.kept = true;
   }
-  // Two starts that found the same saddle: which corner it is cannot be told.
+  // Two starts that found the same saddle: which corner it is cannot be told. Only corners whose
+  // search stayed in its window and found a saddle compete (one that wandered off onto a
+  // neighbour's saddle is already rejected and must not take the neighbour with it).
+  std::vector<bool> on_saddle(n);
+  for (size_t i = 0; i < n; ++i) on_saddle[i] = out.corners[i].kept;
   for (size_t i = 0; i < n; ++i)
     for (size_t j = i + 1; j < n; ++j) {
       RefinedCorner &a = out.corners[i], &b = out.corners[j];
-      if (!a.to_px.allFinite() || !b.to_px.allFinite() || (a.to_px - b.to_px).norm() > options.merge_px) continue;
-      if (a.rejected_because.empty() || a.kept) a.rejected_because = "found the same saddle as corner " + std::to_string(j);
-      if (b.rejected_because.empty() || b.kept) b.rejected_because = "found the same saddle as corner " + std::to_string(i);
+      if (!on_saddle[i] || !on_saddle[j] || (a.to_px - b.to_px).norm() > options.merge_px) continue;
+      if (a.kept) a.rejected_because = "found the same saddle as corner " + std::to_string(j);
+      if (b.kept) b.rejected_because = "found the same saddle as corner " + std::to_string(i);
       a.kept = b.kept = false;
     }
   out.view.name = view.name;

@@ -106,6 +106,43 @@ TEST(RefineCorners, RejectsWhatIsNoCorner) {
   ASSERT_EQ(r.view.image_points_px.size(), 1u);
 }
 
+TEST(RefineCorners, AStartThatWanderedOffDoesNotTakeItsNeighbourDown) {
+  const Board board = DrawBoard();
+  // Corner 0 true; corner 1 starts 1.8 px off it, and its search is made to count as wandered off
+  // (it moves more than half its window). It ends on corner 0's saddle: corner 0 must stay.
+  camera::CheckerboardView view;
+  const auto& t = board.truth.image_points_px;
+  for (const Eigen::Vector2d& p : {t[0], Eigen::Vector2d(t[0] + Eigen::Vector2d(1.5, -1.0))}) {
+    view.image_points_px.push_back(p);
+    view.board_points_mm.emplace_back(0, 0, 0);
+  }
+  CornerRefinementOptions o;
+  o.move_share = 0.5;  // the second start's search counts as wandered off whatever it finds
+  const CornerRefinement r = RefineCorners(board.image, view, o);
+  ASSERT_EQ(r.corners.size(), 2u);
+  EXPECT_TRUE(r.corners[0].kept) << r.corners[0].rejected_because;
+  EXPECT_FALSE(r.corners[1].kept);
+  // The case the rule is for: the second search did end on corner 0's saddle.
+  EXPECT_LT((r.corners[1].to_px - r.corners[0].to_px).norm(), 1.0) << r.corners[1].to_px.transpose();
+}
+
+TEST(RefineCorners, ALoneOrNonFiniteCornerIsHandled) {
+  const Board board = DrawBoard();
+  camera::CheckerboardView one;
+  one.image_points_px = {board.truth.image_points_px[10]};
+  one.board_points_mm = {board.truth.board_points_mm[10]};
+  const CornerRefinement r = RefineCorners(board.image, one);  // its nearest neighbour is at infinity
+  ASSERT_EQ(r.corners.size(), 1u);
+  EXPECT_TRUE(r.corners[0].kept) << r.corners[0].rejected_because;
+  EXPECT_LT(r.corners[0].moved_px(), 0.2);
+  camera::CheckerboardView nan = one;
+  nan.image_points_px.emplace_back(std::nan(""), 5.0);
+  nan.board_points_mm.emplace_back(0, 0, 0);
+  const CornerRefinement rn = RefineCorners(board.image, nan);
+  EXPECT_FALSE(rn.corners[1].kept);
+  EXPECT_NE(rn.corners[1].rejected_because.find("finite"), std::string::npos);
+}
+
 TEST(RefineCorners, RefusesBadInput) {
   const Board board = DrawBoard();
   CornerRefinementOptions o;
