@@ -14,6 +14,8 @@ std::string ReliabilityOptions::Check() const {
   if (!(min_wall_coverage >= 0.0 && min_wall_coverage <= 1.0)) return "min_wall_coverage must be in [0, 1]";
   if (!(max_far_share >= 0.0 && max_far_share <= 1.0)) return "max_far_share must be in [0, 1]";
   if (!(coverage_gate_cm > 0.0 && std::isfinite(coverage_gate_cm))) return "coverage_gate_cm must be finite and > 0";
+  if (!(max_unseen_cm > 0.0 && std::isfinite(max_unseen_cm))) return "max_unseen_cm must be finite and > 0";
+  if (!(unseen_end_margin_cm >= 0.0 && std::isfinite(unseen_end_margin_cm))) return "unseen_end_margin_cm must be finite and >= 0";
   if (!(max_optimizer_disagreement_percent > 0.0 && std::isfinite(max_optimizer_disagreement_percent)))
     return "max_optimizer_disagreement_percent must be finite and > 0";
   if (!(max_ceiling_spread_cm > 0.0 && std::isfinite(max_ceiling_spread_cm))) return "max_ceiling_spread_cm must be finite and > 0";
@@ -34,6 +36,7 @@ std::vector<std::string> ReliabilityProblems(const FloorLayout& thesis, const Fl
   // a wall's coverage is the span of its points along it over its length.
   if (static_cast<int>(thesis.corners.size()) == n && n >= 3) {
     std::vector<double> lo(n, 1e300), hi(n, -1e300);
+    std::vector<std::vector<double>> along(n);  // each wall's points' positions along it
     int total = 0, far = 0;
     for (const auto& wall : wall_data)
       for (const Eigen::Vector2d& p : wall) {
@@ -55,6 +58,7 @@ std::vector<std::string> ReliabilityProblems(const FloorLayout& thesis, const Fl
         }
         lo[best] = std::min(lo[best], best_t);
         hi[best] = std::max(hi[best], best_t);
+        along[best].push_back(best_t);
       }
     if (total > 0 && far > options.max_far_share * total)
       problems.push_back(fmt::format("{:.0f} % of the wall points lie more than {:.0f} cm from every wall (at most {:.0f} "
@@ -67,6 +71,19 @@ std::vector<std::string> ReliabilityProblems(const FloorLayout& thesis, const Fl
         problems.push_back(fmt::format("wall {}: seen along {:.0f} % of its {:.0f} cm (at least {:.0f} %): its length "
                                        "is guessed",
                                        k, 100.0 * coverage, len, 100.0 * options.min_wall_coverage));
+      // Between points clear of the wall's ends: near a corner the body hides the start's wall, and
+      // the neighbouring wall's points are ambiguous.
+      std::vector<double> t;
+      for (const double x : along[k])
+        if (x >= options.unseen_end_margin_cm && x <= len - options.unseen_end_margin_cm) t.push_back(x);
+      std::sort(t.begin(), t.end());
+      double gap = 0.0, gap_from = 0.0;
+      for (size_t i = 0; i + 1 < t.size(); ++i)
+        if (t[i + 1] - t[i] > gap) gap = t[i + 1] - t[i], gap_from = t[i];
+      if (gap > options.max_unseen_cm)
+        problems.push_back(fmt::format("wall {}: not seen over {:.0f} cm, from {:.0f} cm along it (at most {:.0f}): a "
+                                       "passage or an alcove there is missing from the layout?",
+                                       k, gap, gap_from, options.max_unseen_cm));
     }
   }
   if (thesis.perimeter_cm > 0.0) {

@@ -29,6 +29,17 @@ struct ReliabilityOptions {
   double min_wall_coverage = 0.25;
   // WallData points within this of a wall (cm, > 0) count for its coverage.
   double coverage_gate_cm = 15.0;
+  // No stretch of a wall between two of its points may go unseen for longer than this (cm, > 0):
+  // where the robot passed a passage or an alcove by, the wall is fitted straight across its mouth
+  // and the layout misses it. Measured: at most 11 cm in 23 closed generated rooms (plain and
+  // varied, doors included); 83-120 cm across the skipped corridors of `gen-room --corridor`
+  // seeds 1-6 (8 walls and an 80-120 cm corridor), whose layouts closed with 8 of their 12 walls,
+  // perimeter -15 to -19 %, marked reliable before this check.
+  double max_unseen_cm = 40.0;
+  // Only between points at least this far from the wall's ends (cm, >= 0): the start hides the
+  // first 50 cm of wall 0 beside the robot (layout/generated_houses_test seed 101, 8 walls: 48 cm
+  // unseen from its corner), and points near a corner may be the next wall's.
+  double unseen_end_margin_cm = 30.0;
   // Alg. 5.1's and the joint refinement's perimeters may differ by at most this (percent, > 0):
   // the two optimizers weigh the same points differently, and a layout whose loop does not close
   // pulls them apart. Alg. 5.1 alone is itself off by up to ~1 % in plain rooms (measured: 1.24 %

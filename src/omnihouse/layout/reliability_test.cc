@@ -82,6 +82,23 @@ TEST(ReliabilityProblems, AWallHardlySeenHasAGuessedLength) {
   EXPECT_TRUE(Mentions(ReliabilityProblems(l, l, seen), "wall 1: seen along 0 %"));
 }
 
+TEST(ReliabilityProblems, AStretchOfWallNeverSeenIsAPassageMissed) {
+  const FloorLayout l = Rectangle();
+  std::vector<std::vector<Vector2d>> seen = Seen(l);  // points every 8 cm along wall 0's 400
+  EXPECT_TRUE(ReliabilityProblems(l, l, seen).empty());
+  // A corridor's mouth on wall 0, from 160 to 260 cm, passed by.
+  std::vector<Vector2d> kept;
+  for (const Vector2d& p : seen[0])
+    if (p.x() < 160 || p.x() > 260) kept.push_back(p);
+  seen[0] = kept;
+  const std::vector<std::string> p = ReliabilityProblems(l, l, seen);
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_TRUE(Mentions(p, "wall 0: not seen over 112 cm, from 152 cm along it (at most 40)")) << p[0];
+  ReliabilityOptions o;
+  o.max_unseen_cm = 0.0;
+  EXPECT_NE(o.Check().find("max_unseen_cm"), std::string::npos);
+}
+
 TEST(ReliabilityProblems, OptimizersThatDisagreeFlagTheLoop) {
   const FloorLayout thesis = Rectangle();
   FloorLayout joint = thesis;
