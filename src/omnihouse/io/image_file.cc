@@ -4,6 +4,19 @@
 #include <opencv2/imgcodecs.hpp>
 
 namespace omnihouse::io {
+namespace {
+
+// The image at `path` read with OpenCV's `flags`; errors name the file.
+Result<cv::Mat> ReadImage(const std::filesystem::path& path, int flags) {
+  using R = Result<cv::Mat>;
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) return R::Error(path.string() + ": image not found");
+  cv::Mat image = cv::imread(path.string(), flags);
+  if (image.empty()) return R::Error(path.string() + ": not an image OpenCV can read");
+  return image;
+}
+
+}  // namespace
 
 Result<ImageSize> ReadCommonImageSize(const std::filesystem::path& folder, const std::vector<std::string>& names) {
   using R = Result<ImageSize>;
@@ -11,10 +24,9 @@ Result<ImageSize> ReadCommonImageSize(const std::filesystem::path& folder, const
   ImageSize size;
   for (const std::string& name : names) {
     const std::filesystem::path path = folder / name;
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec)) return R::Error(path.string() + ": image not found");
-    const cv::Mat image = cv::imread(path.string(), cv::IMREAD_UNCHANGED);
-    if (image.empty()) return R::Error(path.string() + ": not an image OpenCV can read");
+    const Result<cv::Mat> read = ReadImage(path, cv::IMREAD_UNCHANGED);
+    if (!read) return R::Error(read.error());
+    const cv::Mat& image = *read;
     if (size.width_px == 0) {
       size = {image.cols, image.rows};
     } else if (image.cols != size.width_px || image.rows != size.height_px) {
@@ -27,14 +39,9 @@ Result<ImageSize> ReadCommonImageSize(const std::filesystem::path& folder, const
 }
 
 Result<cv::Mat> ReadGreyImage(const std::filesystem::path& path) {
-  using R = Result<cv::Mat>;
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) return R::Error(path.string() + ": image not found");
   // As stored, like ReadCommonImageSize: a JPEG's orientation tag would turn the pixels away from
   // coordinates measured on the file's own grid.
-  cv::Mat image = cv::imread(path.string(), cv::IMREAD_GRAYSCALE | cv::IMREAD_IGNORE_ORIENTATION);
-  if (image.empty()) return R::Error(path.string() + ": not an image OpenCV can read");
-  return image;
+  return ReadImage(path, cv::IMREAD_GRAYSCALE | cv::IMREAD_IGNORE_ORIENTATION);
 }
 
 }  // namespace omnihouse::io

@@ -35,7 +35,6 @@ std::vector<std::string> ReliabilityProblems(const FloorLayout& thesis, const Fl
   // Coverage: every WallData point goes to the nearest wall of Alg. 5.1's layout, within the gate;
   // a wall's coverage is the span of its points along it over its length.
   if (static_cast<int>(thesis.corners.size()) == n && n >= 3) {
-    std::vector<double> lo(n, 1e300), hi(n, -1e300);
     std::vector<std::vector<double>> along(n);  // each wall's points' positions along it
     int total = 0, far = 0;
     for (const auto& wall : wall_data)
@@ -56,8 +55,6 @@ std::vector<std::string> ReliabilityProblems(const FloorLayout& thesis, const Fl
           ++far;
           continue;
         }
-        lo[best] = std::min(lo[best], best_t);
-        hi[best] = std::max(hi[best], best_t);
         along[best].push_back(best_t);
       }
     if (total > 0 && far > options.max_far_share * total)
@@ -66,17 +63,18 @@ std::vector<std::string> ReliabilityProblems(const FloorLayout& thesis, const Fl
                                      100.0 * far / total, options.coverage_gate_cm, 100.0 * options.max_far_share));
     for (int k = 0; k < n; ++k) {
       const double len = (thesis.corners[(k + 1) % n] - thesis.corners[k]).norm();
-      const double coverage = len > 0.0 && hi[k] >= lo[k] ? (hi[k] - lo[k]) / len : 0.0;
+      std::vector<double>& seen = along[k];
+      std::sort(seen.begin(), seen.end());
+      const double coverage = len > 0.0 && !seen.empty() ? (seen.back() - seen.front()) / len : 0.0;
       if (coverage < options.min_wall_coverage)
         problems.push_back(fmt::format("wall {}: seen along {:.0f} % of its {:.0f} cm (at least {:.0f} %): its length "
                                        "is guessed",
                                        k, 100.0 * coverage, len, 100.0 * options.min_wall_coverage));
       // Between points clear of the wall's ends: near a corner the body hides the start's wall, and
       // the neighbouring wall's points are ambiguous.
-      std::vector<double> t;
-      for (const double x : along[k])
+      std::vector<double> t;  // sorted, as `seen` is
+      for (const double x : seen)
         if (x >= options.unseen_end_margin_cm && x <= len - options.unseen_end_margin_cm) t.push_back(x);
-      std::sort(t.begin(), t.end());
       double gap = 0.0, gap_from = 0.0;
       for (size_t i = 0; i + 1 < t.size(); ++i)
         if (t[i + 1] - t[i] > gap) gap = t[i + 1] - t[i], gap_from = t[i];
