@@ -81,6 +81,12 @@ std::string StopAdvice(navigation::StopReason reason) {
     case navigation::StopReason::kCycleLimit:
       return "it used up its cycle and turn budget before coming back to the start (a room larger or more jagged "
              "than the survey expects)";
+    case navigation::StopReason::kLooping:
+      return "it came back to where it had been, facing the same way, without closing the room's loop: it was going "
+             "round something other than the room's outline (what it took for walls is in the session's cycles)";
+    case navigation::StopReason::kBlocked:
+      return "its next turn would have swept something it had seen beside it (an open door's leaf, furniture); clear "
+             "the way and survey again";
     default:
       return navigation::StopReasonName(reason);
   }

@@ -33,7 +33,8 @@ constexpr std::string_view kPointWhat = "a point [u, v, u_int, v_int, azimuth_de
 
 // Every stop reason, for the message that lists the names.
 constexpr std::array kStopReasons = {StopReason::kNone,          StopReason::kBackAtStart, StopReason::kCollision,
-                                     StopReason::kCaptureFailed, StopReason::kWallLost,    StopReason::kCycleLimit};
+                                     StopReason::kCaptureFailed, StopReason::kWallLost,    StopReason::kCycleLimit,
+                                     StopReason::kLooping,       StopReason::kBlocked};
 
 // The distances of Alg. 4.4 by their keys in the file.
 constexpr std::array<std::pair<const char*, std::optional<double> navigation::WallDistances::*>, 4> kDistanceKeys = {{

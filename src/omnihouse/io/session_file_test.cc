@@ -30,7 +30,8 @@ using navigation::StopReason;
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr StopReason kAllStops[] = {StopReason::kNone,          StopReason::kBackAtStart, StopReason::kCollision,
-                                    StopReason::kCaptureFailed, StopReason::kWallLost,    StopReason::kCycleLimit};
+                                    StopReason::kCaptureFailed, StopReason::kWallLost,    StopReason::kCycleLimit,
+                                    StopReason::kLooping,       StopReason::kBlocked};
 
 cv::Mat NoiseImage(int width, int height, int type, std::uint64_t seed) {
   cv::Mat image(height, width, type);
@@ -77,7 +78,7 @@ CycleRecord SampleRecord(int cycle) {
   r.command.forward_cm = cycle % 3 == 0 ? 0.0 : 12.5 * cycle + 0.1;
   r.command.turn_rad = cycle % 2 == 1 ? std::numbers::pi / 2 : (cycle == 4 ? -std::numbers::pi / 2 : 0.0);
   r.bumped = cycle == 5;
-  r.stop = kAllStops[cycle % 6];
+  r.stop = kAllStops[static_cast<size_t>(cycle) % std::size(kAllStops)];
   return r;
 }
 
@@ -486,7 +487,7 @@ TEST(SessionFile, BrokenCycleLinesNameFileLineCycleAndField) {
        "", " (cycle 0): odometry.heading_deg: expected a finite number, the key is missing"},
       {"stop", 3, [](Json& j) { j["stop"] = "tired"; },
        "", " (cycle 2): stop: expected one of \"none\", \"back_at_start\", \"collision\", \"capture_failed\", "
-           "\"wall_lost\", \"cycle_limit\", got a string \"tired\""},
+           "\"wall_lost\", \"cycle_limit\", \"looping\", \"blocked\", got a string \"tired\""},
       {"bumped", 1, [](Json& j) { j["bumped"] = 0; }, "", " (cycle 0): bumped: expected true or false, got the number 0"},
       {"one image", 1, [](Json& j) { j.erase("upper_image"); }, "", " (cycle 0): upper_image: expected a file name"},
       {"failures", 1, [](Json& j) { j["capture_failures"] = -2; }, "", " (cycle 0): capture_failures: expected a count >= 0"},

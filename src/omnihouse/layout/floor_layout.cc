@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "omnihouse/layout/floor_layout.h"
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 #include <limits>
 #include <numbers>
 
@@ -119,6 +121,60 @@ std::optional<FloorLayout> LayoutFromLines(const LineLayout& lines, const std::v
     out.perimeter_cm += w.length_cm;
   }
   out.area_cm2 = std::abs(geometry::SignedArea(out.corners));
+  return out;
+}
+
+MergedWalls MergeWallsTurnedRoundNothing(const std::vector<std::vector<Eigen::Vector2d>>& survey_walls, int max_points,
+                                         double max_offset_cm) {
+  MergedWalls out;
+  out.walls = survey_walls;
+  std::vector<std::vector<int>> members;  // the survey walls each current wall holds
+  for (int i = 0; i < static_cast<int>(survey_walls.size()); ++i) members.push_back({i});
+  // Which way the robot ran along a wall: its points were added in the order it drove, each stop's
+  // in scan order (so the first and last alone can mislead): the last quarter's mean from the first's.
+  auto travel = [](const std::vector<Eigen::Vector2d>& w) {
+    const size_t q = std::max<size_t>(1, w.size() / 4);
+    Eigen::Vector2d first = Eigen::Vector2d::Zero(), last = Eigen::Vector2d::Zero();
+    for (size_t i = 0; i < q; ++i) first += w[i], last += w[w.size() - 1 - i];
+    return Eigen::Vector2d((last - first) / static_cast<double>(q));
+  };
+  const double min_cos = std::cos(10.0 * std::numbers::pi / 180.0);
+  for (bool merged = true; merged && out.walls.size() >= 6;) {
+    merged = false;
+    const int n = static_cast<int>(out.walls.size());
+    for (int k = 1; k < n && !merged; ++k) {  // wall 0, the start's, was seen
+      const int a = (k + n - 1) % n, b = (k + 1) % n;
+      if (static_cast<int>(out.walls[k].size()) >= max_points) continue;
+      const auto fa = geometry::FitLine(out.walls[a]), fb = geometry::FitLine(out.walls[b]);
+      if (!fa || !fb) continue;
+      if (std::abs(fa->line.Direction().dot(fb->line.Direction())) < min_cos) continue;
+      if (travel(out.walls[a]).dot(travel(out.walls[b])) <= 0.0) continue;
+      if (std::abs(fa->line.SignedDistance(fb->mean)) > max_offset_cm) continue;
+      // Into a (or into b when b is wall 0), the other two removed.
+      const int keep = b == 0 ? b : a;
+      std::vector<Eigen::Vector2d> joined = out.walls[a];
+      joined.insert(joined.end(), out.walls[k].begin(), out.walls[k].end());
+      joined.insert(joined.end(), out.walls[b].begin(), out.walls[b].end());
+      std::vector<int> who = members[a];
+      who.insert(who.end(), members[k].begin(), members[k].end());
+      who.insert(who.end(), members[b].begin(), members[b].end());
+      out.notes.push_back("survey walls " + std::to_string(members[a].front()) + " to " + std::to_string(members[b].back()) +
+                          " are one wall: the robot turned off it and back onto it without seeing another (a false "
+                          "corner, e.g. behind an open door's leaf)");
+      out.walls[keep] = std::move(joined);
+      members[keep] = std::move(who);
+      std::vector<int> gone = {k, keep == a ? b : a};
+      std::sort(gone.rbegin(), gone.rend());
+      for (const int g : gone) {
+        out.walls.erase(out.walls.begin() + g);
+        members.erase(members.begin() + g);
+      }
+      merged = true;
+    }
+  }
+  out.index.assign(survey_walls.size(), 0);
+  for (int w = 0; w < static_cast<int>(members.size()); ++w)
+    for (const int i : members[w]) out.index[static_cast<size_t>(i)] = w;
   return out;
 }
 

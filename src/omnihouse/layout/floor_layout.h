@@ -102,6 +102,19 @@ std::optional<LineLayout> ThesisOptimize(const std::vector<std::vector<Eigen::Ve
 std::optional<FloorLayout> LayoutFromLines(const LineLayout& lines, const std::vector<std::vector<Eigen::Vector2d>>& walls,
                                            const std::string& optimizer);
 
+// Walls the survey turned round without seeing: a false convex corner (the wall beside hidden by an
+// open door's leaf, or lost in a patch of sun), a left turn, then the same wall ahead and a right
+// turn. A survey wall with fewer than max_points points between two walls that run parallel, the
+// same way, within max_offset_cm of one line, is no wall: the three are one. Repeated until none
+// is left (never below 4 walls); wall 0 stays wall 0.
+struct MergedWalls {
+  std::vector<std::vector<Eigen::Vector2d>> walls;  // WallData after the merges, survey order
+  std::vector<int> index;                           // for each survey wall, its wall after the merges
+  std::vector<std::string> notes;                   // one sentence per merge (FloorLayout::notes)
+};
+MergedWalls MergeWallsTurnedRoundNothing(const std::vector<std::vector<Eigen::Vector2d>>& survey_walls,
+                                         int max_points = 10, double max_offset_cm = 8.0);
+
 // Stage 2 with Alg. 5.1 on the survey's WallData, which runs clockwise (wall 0 the wall on the
 // robot's left at the start, then the next one round the room with the wall on the left): the
 // layout is returned counter-clockwise, its wall 0 the survey's wall 0.

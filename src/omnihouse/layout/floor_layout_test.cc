@@ -1,9 +1,12 @@
 // SPDX-License-Identifier: MIT
 // Alg. 5.1 on synthetic wall points: the rectilinear layout that fits them.
 
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <numbers>
 #include <random>
+#include <string>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -89,6 +92,45 @@ TEST(ThesisFloorLayout, TakesTheSurveysClockwiseOrder) {
   ASSERT_TRUE(layout);
   for (int k = 0; k < n; ++k) EXPECT_LT((layout->corners[k] - corners[k]).norm(), 1.0) << k;
   EXPECT_EQ(layout->optimizer, "thesis");
+}
+
+TEST(MergeWallsTurnedRoundNothing, JoinsAWallTheSurveyLeftAndCameBackTo) {
+  const auto corners = Corners(0.0);
+  const auto ccw = WallPoints(corners, 0.5, 6);
+  // The survey's order and direction of travel (clockwise), with its wall 2 broken by a false
+  // corner: its first half, a wall of 2 points (a left turn, then a right one), its second half.
+  std::vector<std::vector<Vector2d>> survey;
+  const int n = static_cast<int>(ccw.size());
+  for (int i = 0; i < n; ++i) survey.emplace_back(ccw[(n - i) % n].rbegin(), ccw[(n - i) % n].rend());
+  const std::vector<Vector2d> whole = survey[2];
+  const size_t half = whole.size() / 2;
+  std::vector<std::vector<Vector2d>> broken(survey.begin(), survey.begin() + 2);
+  broken.emplace_back(whole.begin(), whole.begin() + static_cast<std::ptrdiff_t>(half));
+  broken.push_back({0.5 * (whole[half - 2] + whole[half - 1]), 0.5 * (whole[half - 1] + whole[half])});
+  broken.emplace_back(whole.begin() + static_cast<std::ptrdiff_t>(half), whole.end());
+  broken.insert(broken.end(), survey.begin() + 3, survey.end());
+  ASSERT_FALSE(ThesisFloorLayout(broken) && ThesisFloorLayout(broken)->walls.size() == corners.size());
+
+  const MergedWalls m = MergeWallsTurnedRoundNothing(broken);
+  ASSERT_EQ(m.walls.size(), survey.size());
+  EXPECT_EQ(m.index, (std::vector<int>{0, 1, 2, 2, 2, 3, 4, 5}));
+  ASSERT_EQ(m.notes.size(), 1u);
+  EXPECT_NE(m.notes[0].find("survey walls 2 to 4 are one wall"), std::string::npos) << m.notes[0];
+  const auto layout = ThesisFloorLayout(m.walls);
+  ASSERT_TRUE(layout);
+  for (int k = 0; k < n; ++k) EXPECT_LT((layout->corners[k] - corners[k]).norm(), 1.0) << k;
+
+  // A real step of 30 cm between the two halves (a chimney breast's face unseen) is no false
+  // corner; nor is a U-turn (the next wall run back the other way).
+  std::vector<std::vector<Vector2d>> stepped = broken;
+  for (Vector2d& p : stepped[4]) p += Vector2d(0, 30);  // the top wall: 30 cm out
+  EXPECT_EQ(MergeWallsTurnedRoundNothing(stepped).walls.size(), broken.size());
+  std::vector<std::vector<Vector2d>> back = broken;
+  std::reverse(back[4].begin(), back[4].end());
+  EXPECT_EQ(MergeWallsTurnedRoundNothing(back).walls.size(), broken.size());
+  // Unchanged where nothing needs merging.
+  EXPECT_EQ(MergeWallsTurnedRoundNothing(survey).walls.size(), survey.size());
+  EXPECT_TRUE(MergeWallsTurnedRoundNothing(survey).notes.empty());
 }
 
 TEST(ThesisOptimize, RefusesTooFewWalls) {

@@ -25,12 +25,19 @@ std::vector<std::string> DisagreementNotes(const std::vector<OdometryDisagreemen
   return notes;
 }
 
-Result<SurveyHouse> BuildSurveyHouse(const std::vector<std::vector<Eigen::Vector2d>>& wall_data,
-                                     const std::vector<navigation::CycleRecord>& cycles,
+Result<SurveyHouse> BuildSurveyHouse(const std::vector<std::vector<Eigen::Vector2d>>& survey_wall_data,
+                                     const std::vector<navigation::CycleRecord>& survey_cycles,
                                      std::vector<robot::ImagePair> images, const odometry::Odometer& odometer,
                                      double l_bias_cm, bool refine_jointly, const std::optional<RigViews>& views,
                                      const HouseLayoutOptions& options) {
   SurveyHouse out;
+  // Turns round nothing undone: the walls, and each cycle's wall, after the merges.
+  const MergedWalls merged = MergeWallsTurnedRoundNothing(survey_wall_data);
+  const std::vector<std::vector<Eigen::Vector2d>>& wall_data = merged.walls;
+  std::vector<navigation::CycleRecord> cycles = survey_cycles;
+  if (!merged.index.empty())
+    for (navigation::CycleRecord& c : cycles)
+      c.wall_index = merged.index[static_cast<size_t>(c.wall_index) % merged.index.size()];
   std::optional<FloorLayout> thesis = ThesisFloorLayout(wall_data);
   if (!thesis) return Result<SurveyHouse>::Error("the floor layout could not be built from the walls found");
   out.thesis = std::move(*thesis);
@@ -53,7 +60,9 @@ Result<SurveyHouse> BuildSurveyHouse(const std::vector<std::vector<Eigen::Vector
   out.layout.problems = ReliabilityProblems(out.thesis, out.layout, wall_data);
   if (out.house)
     for (std::string& p : HouseProblems(*out.house)) out.layout.problems.push_back(std::move(p));
-  if (out.joint) out.layout.notes = DisagreementNotes(out.joint->disagreements, cycles);
+  out.layout.notes = merged.notes;
+  if (out.joint)
+    for (std::string& n : DisagreementNotes(out.joint->disagreements, cycles)) out.layout.notes.push_back(std::move(n));
   return out;
 }
 

@@ -4,6 +4,7 @@ omnihouse_add_library(navigation
     corner_classifier.cc
     perception.cc
     wall_following.cc
+    detour.cc
     survey.cc
     survey_record.cc
     drift_calibration.cc
@@ -16,3 +17,4 @@ omnihouse_add_test(navigation generated_rooms_test DEPS omnihouse_sim LABELS slo
 omnihouse_add_test(navigation perception_test DEPS omnihouse_sim)
 omnihouse_add_test(navigation survey_safety_test DEPS omnihouse_sim)
 omnihouse_add_test(navigation wall_following_test)
+omnihouse_add_test(navigation detour_test)

@@ -27,11 +27,16 @@ double ModQuarter(double a) {
 std::string SurveyOptions::Check() const {
   if (std::string e = following.Check(); !e.empty()) return "following: " + e;
   if (std::string e = odometer.wheels.Check(); !e.empty()) return "odometer: " + e;
+  if (std::string e = detour.Check(); !e.empty()) return "detour: " + e;
   if (capture_retries < 0) return "capture_retries must be >= 0";
   if (max_cycles < 1) return "max_cycles must be >= 1";
   if (manhattan_min_points < 2 || !(manhattan_max_deg > 0))
     return "need manhattan_min_points >= 2 and manhattan_max_deg > 0";
   if (!(return_tolerance_cm > 0)) return "return_tolerance_cm must be > 0";
+  if (!(turn_clearance_cm > 0) || turn_blocking_points < 1 || recent_scans < 1)
+    return "need turn_clearance_cm > 0, turn_blocking_points >= 1, recent_scans >= 1";
+  if (!(looping_radius_cm > 0 && looping_heading_deg > 0 && looping_recent_cycles >= 0 && looping_visits >= 1))
+    return "need looping_radius_cm > 0, looping_heading_deg > 0, looping_recent_cycles >= 0, looping_visits >= 1";
   return "";
 }
 
@@ -85,7 +90,12 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
   std::optional<double> axes_local;
   if (options_.manhattan_heading && state_.manhattan_reference_rad)
     axes_local = *state_.manhattan_reference_rad - state_.pose.rotation_rad;
-  const Surroundings around = Survey(local, f, axes_local);
+  // The last scan's points, placed in this one's CCS_local, confirm what lies ahead.
+  std::vector<Eigen::Vector2d> previous;
+  const double l_bias = perception_.rig().options().l_bias_cm;
+  if (!state_.recent_scans_gcs.empty())
+    for (const Eigen::Vector2d& g : state_.recent_scans_gcs.back()) previous.push_back(geometry::CcsLocalFromGcs(g, state_.pose, l_bias));
+  const Surroundings around = Survey(local, f, axes_local, state_.recent_scans_gcs.empty() ? nullptr : &previous);
   r.distances = around.distances;
   // Not from a far wall: its direction is the least sure, and the first one sets the axes.
   if (options_.manhattan_heading && around.left && !around.left->far && around.distances.left) {
@@ -95,10 +105,31 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
   }
   r.pose = state_.pose;
   perception_.PlaceInGcs(r.points, state_.pose);  // Alg. 4.2 Step 4 with the pose as settled
+  const geometry::Pose2 gcs_from_local = geometry::GcsFromCcsLocalTransform(state_.pose, l_bias);
+  std::vector<Eigen::Vector2d>& scan = state_.recent_scans_gcs.emplace_back();
+  for (const FloorPoint& p : r.points) scan.push_back(p.p_in_gcs);
+  if (static_cast<int>(state_.recent_scans_gcs.size()) > options_.recent_scans)
+    state_.recent_scans_gcs.erase(state_.recent_scans_gcs.begin());
+
+  // A detour under way: its move this cycle. One that cannot get out from the wall was no detour:
+  // the turn that began it was Alg. 4.4's at a corner, and the wall on the left is a new one.
+  std::optional<DetourMove> detour_move;
+  bool on_detour_wall = false;
+  if (state_.detour) {
+    on_detour_wall = SeesDetourWall(*state_.detour, around, gcs_from_local, options_.detour);
+    const Detour::Leg leg = state_.detour->leg;
+    detour_move = StepDetour(*state_.detour, around, local, gcs_from_local, f, options_.detour);
+    if (!detour_move || detour_move->finished) state_.detour.reset();
+    if (!detour_move && leg == Detour::Leg::kOut) {
+      r.wall_index = ++state_.wall_index;
+      state_.wall_data.emplace_back();
+    }
+  }
 
   // Step 3.4.3: S_L' (the left wall's points inside R_L) into WallData_index (not those of a far
-  // wall being steered back to: they are measured when it is near).
-  if (around.left && !around.left->far) {
+  // wall being steered back to: they are measured when it is near; during a detour only those of
+  // the wall it left).
+  if (around.left && !around.left->far && (!state_.detour || on_detour_wall)) {
     for (const int k : around.left->segments) {
       const WallSegment& w = around.segments[k];
       for (int j = w.begin; j < w.end; ++j) {
@@ -121,11 +152,18 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
   const bool near_start = looped && std::abs(to_start.x()) <= options_.return_tolerance_cm &&
                           to_start.y() <= f.move_dist_fix_cm && to_start.y() >= -f.move_dist_fix_cm;
 
-  // Steps 3.5-3.6: Alg. 4.3 then Alg. 4.4.
-  Decision d = Decide(around, state_.control, f);
+  // Steps 3.5-3.6: Alg. 4.3 then Alg. 4.4, or the detour's move while one is under way.
+  Decision d = detour_move ? detour_move->decision : Decide(around, state_.control, f);
+  bool detour_turn = detour_move.has_value();
+  // Alg. 4.4 turns right at an obstacle off the axes: a detour round it instead of a new wall.
+  if (!detour_move && options_.detour.enabled && axes_local && around.obstacle_ahead && d.turn_rad < 0 &&
+      d.forward_cm <= 0.0) {
+    state_.detour = StartDetour(around, local, gcs_from_local, *axes_local, f, options_.detour);
+    detour_turn = state_.detour.has_value();
+  }
   if (near_start) {
     d = Decision{};
-    const double room = around.distances.front.value_or(1e9) - f.safe_range_front_cm;
+    const double room = RoomAhead(around, f);
     d.forward_cm = std::clamp(std::min(to_start.y(), room), 0.0, f.move_dist_fix_cm);
   }
   if (d.blocked) {
@@ -133,13 +171,28 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
     return r;
   }
   Command& c = r.command;
-  if (around.left) {
+  if (detour_move) {
+    c.adjust_rad = detour_move->adjust_rad;
+  } else if (around.left) {
     WallFollowingOptions straight_only = f;
     if (d.forward_cm <= 0.0) straight_only.hold_distance_cm = 0.0;  // the hold steers moves, not turns
     c.adjust_rad = AdjustmentRad(*around.left, straight_only);
   }
   c.forward_cm = d.forward_cm;
   c.turn_rad = d.turn_rad;
+  // Where the body hides the floor, what the recent scans saw there: no turn that would sweep it.
+  auto crowded = [&](const Eigen::Vector2d& axle) {
+    int n = 0;
+    for (const std::vector<Eigen::Vector2d>& scan : state_.recent_scans_gcs)
+      for (const Eigen::Vector2d& p : scan) n += (p - axle).norm() <= options_.turn_clearance_cm;
+    return n >= options_.turn_blocking_points;
+  };
+  if (c.adjust_rad != 0.0 && crowded(state_.pose.translation)) c.adjust_rad = 0.0;
+  if (c.turn_rad != 0.0 && crowded(geometry::AdvanceVehicle(state_.pose, c.forward_cm, 0.0, 0.0).translation)) {
+    r.command = Command{};
+    r.stop = state_.stop = StopReason::kBlocked;
+    return r;
+  }
 
   // Act, counting what the encoders measured in each part of the command.
   auto measure = [&](auto&& motion, std::int64_t* left, std::int64_t* right) {
@@ -162,11 +215,13 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
   if (c.turn_rad != 0.0) {
     measure([&] { return vehicle.Turn(c.turn_rad); }, &t.turn_left, &t.turn_right);
     state_.net_turn_rad += c.turn_rad;
-    ++state_.wall_index;
-    state_.wall_data.emplace_back();
-    state_.control.after_left_turn = c.turn_rad > 0;
+    if (!detour_turn) {  // a detour's turns go round an obstacle: the same wall after them
+      ++state_.wall_index;
+      state_.wall_data.emplace_back();
+      state_.control.after_left_turn = c.turn_rad > 0;
+    }
   }
-  state_.control.turned_right_in_place = c.turn_rad < 0 && c.forward_cm <= 0.0;
+  state_.control.turned_right_in_place = !detour_turn && c.turn_rad < 0 && c.forward_cm <= 0.0;
   // The corrected pose (3.35)-(3.36) from the measured motion, as Stage 2 computes it.
   const odometry::CycleMotion motion = odometry::CorrectedCycleMotion(t, options_.odometer);
   state_.pose = state_.pose * motion.relative;
@@ -176,8 +231,26 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
   else if (near_start) state_.stop = StopReason::kBackAtStart;
   else if (state_.cycle >= options_.max_cycles || std::abs(state_.net_turn_rad) > 2 * kTwoPi)
     state_.stop = StopReason::kCycleLimit;
+  else if (PathRevisits(state_.path, state_.pose, options_) >= options_.looping_visits)
+    state_.stop = StopReason::kLooping;
+  state_.path.push_back(state_.pose);
   r.stop = state_.stop;
   return r;
+}
+
+int PathRevisits(const std::vector<geometry::Pose2>& path, const geometry::Pose2& pose, const SurveyOptions& o) {
+  // A visit is a run of consecutive poses there (one pass, its neighbouring stops included).
+  int visits = 0;
+  bool inside = false;
+  const int n = static_cast<int>(path.size()) - o.looping_recent_cycles;
+  for (int i = 0; i < n; ++i) {
+    const geometry::Pose2& p = path[static_cast<size_t>(i)];
+    const bool near = (p.translation - pose.translation).norm() <= o.looping_radius_cm &&
+                      std::abs(geometry::NormalizeAngle(p.rotation_rad - pose.rotation_rad)) <= o.looping_heading_deg * kDeg;
+    visits += near && !inside;
+    inside = near;
+  }
+  return visits;
 }
 
 std::vector<std::vector<Eigen::Vector2d>> SurveyLoop::WallData() const {

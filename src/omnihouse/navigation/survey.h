@@ -16,6 +16,7 @@
 #include <Eigen/Core>
 
 #include "omnihouse/geometry/pose2.h"
+#include "omnihouse/navigation/detour.h"
 #include "omnihouse/navigation/perception.h"
 #include "omnihouse/navigation/survey_record.h"
 #include "omnihouse/navigation/wall_following.h"
@@ -35,6 +36,20 @@ struct SurveyOptions {
   // Back at the start: after a net turn of 360 degrees, within this lateral distance of the start
   // position and at most one step before it along the path (cm).
   double return_tolerance_cm = 45.0;
+  // Going round in circles: stopped once the corrected pose has passed within looping_radius_cm and
+  // looping_heading_deg of the current one looping_visits times before (not counting the last
+  // looping_recent_cycles). A survey of a room's outline never passes the same place the same way
+  // twice (its return to the start is checked first).
+  double looping_radius_cm = 30.0;
+  double looping_heading_deg = 20.0;
+  int looping_recent_cycles = 8;
+  int looping_visits = 1;
+  // No turn (nor heading adjustment) with turn_blocking_points of the recent scans (the last
+  // recent_scans) within turn_clearance_cm of the axle's midpoint: the body's corners sweep 29 cm
+  // round it.
+  double turn_clearance_cm = 34.0;
+  int turn_blocking_points = 3;
+  int recent_scans = 4;
   // Beyond the thesis: the walls meet at right angles (its setting), so each wall beside the robot
   // tells the pose's heading modulo 90 degrees, relative to the first wall followed. The corrected
   // pose's heading is reset to it whenever a wall of at least manhattan_min_points points is
@@ -43,6 +58,9 @@ struct SurveyOptions {
   bool manhattan_heading = true;
   int manhattan_min_points = 15;
   double manhattan_max_deg = 5.0;
+  // Beyond the thesis: round an obstacle off the room's axes (navigation/detour.h) instead of
+  // turning at it as at a corner. Needs manhattan_heading (the axes).
+  DetourOptions detour;
 
   std::string Check() const;
 };
@@ -57,6 +75,11 @@ struct SurveyState {
   double distance_cm = 0.0;         // driven forward
   std::optional<double> manhattan_reference_rad;  // the first wall's GCS direction, modulo pi/2
   ControlState control;
+  std::optional<Detour> detour;     // round an obstacle, when under way
+  // The floor points of the last few cycles, GCS, the latest last: what lies beside the robot now,
+  // where its body hides the floor.
+  std::vector<std::vector<Eigen::Vector2d>> recent_scans_gcs;
+  std::vector<geometry::Pose2> path;           // the corrected pose after each cycle's motion
   StopReason stop = StopReason::kNone;
   std::vector<std::vector<Eigen::Vector2d>> wall_data;  // WallData_index, GCS points
 };
@@ -85,6 +108,11 @@ class SurveyLoop {
   SurveyOptions options_;
   SurveyState state_;
 };
+
+// How many times `path` has passed `pose` before (runs of consecutive poses within options'
+// looping_radius_cm and looping_heading_deg), leaving out its last looping_recent_cycles poses (a
+// turn on the spot, a detour's legs): the survey stops as kLooping at looping_visits.
+int PathRevisits(const std::vector<geometry::Pose2>& path, const geometry::Pose2& pose, const SurveyOptions& options);
 
 // What one cycle's record and images go to (a session writer, a progress line); returning an
 // error message stops the survey (e.g. the disk is full: never lose data silently).

@@ -8,13 +8,15 @@ namespace omnihouse::navigation {
 namespace {
 
 // The names as they appear in session files (docs/formats.md): changing one breaks old sessions.
-constexpr std::array<std::pair<StopReason, const char*>, 6> kStopReasonNames = {{
+constexpr std::array<std::pair<StopReason, const char*>, 8> kStopReasonNames = {{
     {StopReason::kNone, "none"},
     {StopReason::kBackAtStart, "back_at_start"},
     {StopReason::kCollision, "collision"},
     {StopReason::kCaptureFailed, "capture_failed"},
     {StopReason::kWallLost, "wall_lost"},
     {StopReason::kCycleLimit, "cycle_limit"},
+    {StopReason::kLooping, "looping"},
+    {StopReason::kBlocked, "blocked"},
 }};
 
 }  // namespace

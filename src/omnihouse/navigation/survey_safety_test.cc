@@ -2,11 +2,15 @@
 // Issue 4 §2: when perception fails the robot stops or re-captures; it never drives blind, and it
 // never drives on after a contact.
 
+#include <algorithm>
+#include <numbers>
 #include <optional>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
 
+#include "omnihouse/geometry/pose2.h"
 #include "omnihouse/navigation/survey.h"
 #include "omnihouse/sim/renderer.h"
 #include "omnihouse/testing/simulated_survey.h"
@@ -108,6 +112,32 @@ TEST(SurveySafety, NeverDrivesOnAfterAContact) {
   EXPECT_EQ(s.stop, StopReason::kCollision);
   EXPECT_EQ(s.cycles, 1);
   EXPECT_EQ(vehicle.motions, 1);
+}
+
+TEST(SurveySafety, GoingRoundInCirclesIsCounted) {
+  // A 150 cm square driven clockwise twice in 30 cm steps with right turns on the spot: every
+  // corner and side is passed the same way again.
+  const SurveyOptions o;
+  std::vector<geometry::Pose2> path;
+  geometry::Pose2 pose = geometry::GcsFromVehicle(0, 0, 0);
+  int most = 0;
+  for (int lap = 0; lap < 2; ++lap)
+    for (int side = 0; side < 4; ++side) {
+      for (int step = 0; step < 5; ++step) {
+        most = std::max(most, PathRevisits(path, pose, o));
+        path.push_back(pose);
+        pose = geometry::AdvanceVehicle(pose, 30.0, 0.0, 0.0);
+      }
+      pose = geometry::AdvanceVehicle(pose, 0.0, 0.0, -std::numbers::pi / 2);
+    }
+  EXPECT_EQ(most, 1);  // the second lap passes each place once before
+  EXPECT_EQ(PathRevisits(path, pose, o), 2);  // the first corner, a third time
+  // The same place facing another way (a corridor driven back), or within the last few cycles (a
+  // turn on the spot), is no revisit.
+  EXPECT_EQ(PathRevisits(path, geometry::AdvanceVehicle(pose, 0.0, 0.0, std::numbers::pi), o), 0);
+  SurveyOptions recent = o;
+  recent.looping_recent_cycles = static_cast<int>(path.size());
+  EXPECT_EQ(PathRevisits(path, pose, recent), 0);
 }
 
 }  // namespace

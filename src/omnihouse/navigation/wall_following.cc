@@ -18,6 +18,12 @@ constexpr double kCollinearCm = 6.0;
 // A left wall's end is taken as a convex corner only this near (cm): farther, the end of the
 // points is where the detection gives out, not where the wall does.
 constexpr double kConvexEndRangeCm = 300.0;
+// An off-axis obstacle ahead is gone round only when no wall's point in the corridor is within
+// this of it (cm): a wall just behind it leaves no way round, and it is a corner to turn at.
+constexpr double kWallBehindObstacleCm = 60.0;
+// A point ahead is confirmed by one of the last scan's within this distance (cm): the odometry of
+// one step, and the floor points' scatter, are a few cm.
+constexpr double kConfirmCm = 10.0;
 
 std::vector<Eigen::Vector2d> Slice(const std::vector<Eigen::Vector2d>& p, int begin, int end) {
   return std::vector<Eigen::Vector2d>(p.begin() + begin, p.begin() + end);
@@ -90,6 +96,8 @@ std::string WallFollowingOptions::Check() const {
     return "need hold_distance_cm >= 0, hold_lookahead_cm > 0, hold_max_deg in [0, 90)";
   if (!(segments.min_points >= 4)) return "segments.min_points must be >= 4 (the corner classifier's minimum)";
   if (!(axis_tolerance_deg > 0 && axis_tolerance_deg < 45)) return "axis_tolerance_deg must be in (0, 45)";
+  if (!(unconfirmed_clearance_cm > 0 && unconfirmed_clearance_cm <= safe_range_front_cm))
+    return "unconfirmed_clearance_cm must be in (0, safe_range_front_cm]";
   if (!(reacquire_far_cm >= pass_length_far_cm && std::isfinite(reacquire_far_cm)))
     return "reacquire_far_cm must be finite and >= pass_length_far_cm";
   return regions.Check();
@@ -109,7 +117,7 @@ std::vector<WallSegment> SegmentWalls(const std::vector<Eigen::Vector2d>& p, con
 }
 
 Surroundings Survey(const std::vector<Eigen::Vector2d>& points, const WallFollowingOptions& o,
-                    std::optional<double> axes_local_rad) {
+                    std::optional<double> axes_local_rad, const std::vector<Eigen::Vector2d>* previous_in_local) {
   Surroundings s;
   // Scan order around the mast starting behind the robot (azimuth 270: right, ahead, left, back),
   // so that the walls right, ahead and left of it are each one unbroken run.
@@ -122,10 +130,48 @@ Surroundings Survey(const std::vector<Eigen::Vector2d>& points, const WallFollow
   for (const int i : s.order) ordered.push_back(points[i]);
   s.segments = SegmentWalls(ordered, o.segments);
 
-  // D_F: the nearest obstacle in the corridor the body sweeps ahead.
-  for (const Eigen::Vector2d& p : points)
-    if (p.y() > 0 && std::abs(p.x()) <= o.corridor_half_width_cm)
-      s.distances.front = std::min(s.distances.front.value_or(kInf), p.y());
+  // D_F: the nearest obstacle in the corridor the body sweeps ahead that the scan confirms: a point
+  // of a straight run, or one the last scan saw there too. A few points of neither (a plank's
+  // shading taken for an edge, seen from one place only, or seen at the first stop) only limit the
+  // step (front_any).
+  std::vector<char> in_segment(points.size(), 0);
+  for (const WallSegment& w : s.segments)
+    for (int j = w.begin; j < w.end; ++j) in_segment[static_cast<size_t>(s.order[j])] = 1;
+  auto seen_before = [&](const Eigen::Vector2d& p) {
+    if (!previous_in_local) return false;
+    for (const Eigen::Vector2d& q : *previous_in_local)
+      if ((q - p).squaredNorm() <= kConfirmCm * kConfirmCm) return true;
+    return false;
+  };
+  for (size_t i = 0; i < points.size(); ++i) {
+    const Eigen::Vector2d& p = points[i];
+    if (!(p.y() > 0 && std::abs(p.x()) <= o.corridor_half_width_cm)) continue;
+    s.front_any = std::min(s.front_any.value_or(kInf), p.y());
+    if (p.y() < s.distances.front.value_or(kInf) && (in_segment[i] || seen_before(p))) s.distances.front = p.y();
+  }
+
+  // Off the room's axes: no wall (the angle between the segment and the nearest axis).
+  auto off_axes = [&](const WallSegment& w, double tolerance_deg) {
+    if (!axes_local_rad) return false;
+    const double q = 90.0, a = w.direction_deg - *axes_local_rad / kDeg;
+    return std::abs(a - q * std::round(a / q)) > tolerance_deg;
+  };
+  if (axes_local_rad) {
+    // What the corridor's nearest points belong to: an off-axis obstacle or a wall.
+    double obstacle = kInf, wall = kInf;
+    for (const WallSegment& w : s.segments) {
+      const bool off = off_axes(w, o.axis_tolerance_deg);
+      double& nearest = off ? obstacle : wall;
+      for (int j = w.begin; j < w.end; ++j) {
+        const int i = s.order[j];
+        if (off) s.off_axis_points.push_back(i);
+        const Eigen::Vector2d& p = points[i];
+        if (p.y() > 0 && std::abs(p.x()) <= o.corridor_half_width_cm) nearest = std::min(nearest, p.y());
+      }
+    }
+    s.obstacle_ahead = obstacle < kInf && obstacle <= s.distances.front.value_or(kInf) + o.convex_margin_cm &&
+                       wall >= obstacle + kWallBehindObstacleCm;
+  }
 
   // Walls running along the path, left and right of the mast; collinear pieces (one wall seen in
   // parts, e.g. where the body hides its foot beside the robot) are taken together.
@@ -134,27 +180,22 @@ Surroundings Survey(const std::vector<Eigen::Vector2d>& points, const WallFollow
     double distance, y_min, y_max;
   };
   std::vector<Side> left, right, far_left;
-  // Off the room's axes: no wall (the angle between the segment and the nearest axis).
-  auto off_axes = [&](const WallSegment& w) {
-    if (!axes_local_rad) return false;
-    const double q = 90.0, a = w.direction_deg - *axes_local_rad / kDeg;
-    return std::abs(a - q * std::round(a / q)) > o.axis_tolerance_deg;
-  };
-  auto collect = [&](bool on_axes_only) {
+  auto collect = [&](double axis_tolerance_deg) {
     left.clear(), right.clear(), far_left.clear();
     for (int k = 0; k < static_cast<int>(s.segments.size()); ++k) {
       const WallSegment& w = s.segments[k];
-      if (!IsParallel(w, o.parallel_tolerance_deg) || (on_axes_only && off_axes(w))) continue;
+      if (!IsParallel(w, o.parallel_tolerance_deg) || off_axes(w, axis_tolerance_deg)) continue;
       const double x0 = CrossingX(w.line);
       if (x0 < 0 && -x0 <= o.reacquire_far_cm && w.y_min <= 0.0 && w.y_max >= 0.0) far_left.push_back({k, -x0, w.y_min, w.y_max});
       if (std::abs(x0) > o.pass_length_far_cm) continue;  // no wall beside within passLength_far
       (x0 < 0 ? left : right).push_back({k, std::abs(x0), w.y_min, w.y_max});
     }
   };
-  collect(true);
+  collect(o.axis_tolerance_deg);
   // Nothing on the left on the axes at all: the heading may have drifted past the tolerance (it is
-  // reset only within manhattan_max_deg), so every parallel segment counts again.
-  if (axes_local_rad && left.empty() && far_left.empty()) collect(false);
+  // reset only within manhattan_max_deg), so segments up to twice as far off count again (not
+  // farther: a door's leaf at 45 degrees is never a wall).
+  if (axes_local_rad && left.empty() && far_left.empty()) collect(2.0 * o.axis_tolerance_deg);
   // Nothing on the left within passLength_far: the nearest far wall beside, to steer back to.
   const bool reacquiring = left.empty() && !far_left.empty();
   if (reacquiring) left = far_left;
@@ -220,11 +261,15 @@ double AdjustmentRad(const LeftWall& left, const WallFollowingOptions& o) {
   return a;
 }
 
+double RoomAhead(const Surroundings& s, const WallFollowingOptions& o) {
+  const double confirmed = s.distances.front.value_or(kInf) - o.safe_range_front_cm;
+  return std::min(confirmed, s.front_any.value_or(kInf) - o.unconfirmed_clearance_cm);
+}
+
 Decision Decide(const Surroundings& s, const ControlState& state, const WallFollowingOptions& o) {
   Decision d;
   const WallDistances& w = s.distances;
-  const double front = w.front.value_or(kInf);
-  const double room_ahead = front - o.safe_range_front_cm;
+  const double room_ahead = RoomAhead(s, o);
   // Step 2.2 (and its Step 3.2): forward while the wall ahead allows, else turn right.
   auto forward_or_turn_right = [&]() {
     if (room_ahead >= 1.0) {

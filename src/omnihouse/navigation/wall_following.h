@@ -54,6 +54,9 @@ struct WallFollowingOptions {
   double pass_length_far_cm = 110.0;   // passLength_far: a wall farther to the side is not followed
   double move_dist_fix_cm = 30.0;      // moveDist_fix: one forward step between captures
   double safe_range_front_cm = 75.0;   // safeRange_F: nearest approach to the wall ahead
+  // Nearest approach to points ahead the scan does not confirm (Surroundings::front_any): the body
+  // reaches 22 cm ahead of the mast and turns within 29 cm of it.
+  double unconfirmed_clearance_cm = 40.0;
   double safe_range_left_back_cm = 75.0;  // safeRange_LB: how far past a convex corner before turning left
   // The corridor the body sweeps forward: points within this half-width of the path are obstacles.
   double corridor_half_width_cm = 34.0;
@@ -96,7 +99,14 @@ struct Surroundings {
   std::vector<int> order;            // the scan-ordered point indices the segments index into
   std::optional<LeftWall> left;
   WallDistances distances;           // D_L (wall beside), D_F, D_R, D_LB
+  std::optional<double> front_any;   // the nearest point in the corridor ahead, confirmed or not
   bool convex_end_ahead = false;     // the left wall ends ahead, with open floor beyond it
+  // With the room's axes known: the points of every segment off them (into the input points), and
+  // whether what stops the robot ahead is such an obstacle rather than a wall (the nearest point in
+  // the corridor belongs to an off-axis segment, every wall's point there is farther by
+  // kWallBehindObstacleCm): an open door's leaf to go round, not a corner to turn at.
+  std::vector<int> off_axis_points;
+  bool obstacle_ahead = false;
 };
 
 // Classifies the scan's points (CCS_local) into walls and measures the distances. axes_local_rad,
@@ -105,11 +115,18 @@ struct Surroundings {
 // - left wall: the nearest segment left of the mast running within parallel_tolerance of Y_local;
 //   D_L is its distance when it reaches beside the robot (y_min <= 0 <= y_max); D_LB = -y_max when
 //   it ended behind the robot (the vehicle "exceeds the corner", Fig. 4.10(b));
-// - D_F: the nearest point ahead inside the swept corridor (one is enough: a wall's corner seen
-//   at the corridor's edge may be the only point of what the body would hit);
+// - D_F: the nearest point ahead inside the swept corridor that the scan confirms: one of a
+//   segment (a wall's corner seen at the corridor's edge may be the only point of what the body
+//   would hit), or one with a point of the previous scan (previous_in_local: placed in this scan's
+//   CCS_local; null at the first stop) within a few cm. front_any is the nearest of all;
 // - D_R: the nearest parallel segment right of the mast.
 Surroundings Survey(const std::vector<Eigen::Vector2d>& points_in_local, const WallFollowingOptions& options,
-                    std::optional<double> axes_local_rad = std::nullopt);
+                    std::optional<double> axes_local_rad = std::nullopt,
+                    const std::vector<Eigen::Vector2d>* previous_in_local = nullptr);
+
+// How far the robot may move ahead: safeRange_F short of D_F, and unconfirmed_clearance_cm short of
+// any point ahead (cm; negative when already nearer).
+double RoomAhead(const Surroundings& s, const WallFollowingOptions& options);
 
 // Alg. 4.3 Step 3: the turn (counter-clockwise positive, radians) that makes the vehicle parallel to
 // a wall line whose direction is theta_L0 (degrees from V_x, in [0, 180)): theta_L0 - 90 degrees.

@@ -82,6 +82,36 @@ TEST(Decide, StopsSafeRangeFBeforeTheWallAheadThenTurnsRight) {  // Step 2.2 ii,
   EXPECT_NEAR(d2.turn_rad, -std::numbers::pi / 2, 1e-12);
 }
 
+TEST(Survey, AFewPointsAheadSeenOnceOnlyLimitTheStep) {
+  const WallFollowingOptions o;
+  // Along the wall, the wall ahead at 400 cm, and 3 points 60 cm ahead (a plank's shading taken for
+  // an edge): no straight run.
+  std::vector<Vector2d> points = Scan({{{-75, -300}, {-75, 400}}, {{-75, 400}, {300, 400}}});
+  for (const double x : {-3.0, -1.5, 0.0}) points.emplace_back(x, 60.0);
+  // Without a previous scan (the first stop) only the straight runs confirm: D_F is the wall ahead.
+  const Surroundings first = Survey(points, o);
+  ASSERT_TRUE(first.distances.front && first.front_any);
+  EXPECT_NEAR(*first.distances.front, 400.0, 1.0);
+  EXPECT_NEAR(*first.front_any, 60.0, 1e-9);
+  // The previous scan (from 30 cm back, placed here) saw the walls but nothing there: D_F is the
+  // wall ahead, and the speck only keeps the step unconfirmed_clearance_cm short of it.
+  std::vector<Vector2d> previous = Scan({{{-75, -330}, {-75, 370}}, {{-75, 370}, {300, 370}}});
+  for (Vector2d& p : previous) p.y() += 30.0;
+  const Surroundings later = Survey(points, o, std::nullopt, &previous);
+  ASSERT_TRUE(later.distances.front && later.front_any);
+  EXPECT_NEAR(*later.distances.front, 400.0, 1.0);
+  EXPECT_NEAR(*later.front_any, 60.0, 1e-9);
+  const Decision d = Decide(later, ControlState{}, o);
+  EXPECT_NEAR(d.forward_cm, 60.0 - o.unconfirmed_clearance_cm, 1e-9);
+  EXPECT_EQ(d.turn_rad, 0.0);
+  // Seen there by the previous scan too, it is an obstacle: the robot turns at it.
+  previous.emplace_back(-1.0, 61.0);
+  const Surroundings confirmed = Survey(points, o, std::nullopt, &previous);
+  ASSERT_TRUE(confirmed.distances.front);
+  EXPECT_NEAR(*confirmed.distances.front, 60.0, 1e-9);
+  EXPECT_LT(Decide(confirmed, ControlState{}, o).turn_rad, 0.0);
+}
+
 TEST(Decide, PastAConvexCornerGoesOnToSafeRangeLBThenTurnsLeft) {  // Step 3.1, Fig. 4.10(b)
   const WallFollowingOptions o;
   // The left wall ended 30 cm behind the mast; the next wall runs from its end to the left; the
@@ -139,9 +169,12 @@ TEST(Survey, ASegmentOffTheRoomsAxesIsNoWall) {
   EXPECT_NEAR(rotated.left->direction_deg, 110.0, 0.5);
   EXPECT_FALSE(Survey(turned, o, -20 * kDeg).left && Survey(turned, o, -20 * kDeg).left->direction_deg > 105.0)
       << "axes of the wrong sign kept the wall";
-  // Nothing on the axes at all (a heading drifted past the tolerance): the parallel segments count.
-  const Surroundings drifted = Survey(points, o, 30 * kDeg);
+  // Nothing on the axes at all (a heading drifted past the tolerance): segments up to twice the
+  // tolerance off count, so the wall 20 degrees off does and the leaf 45 degrees off does not.
+  const Surroundings drifted = Survey(points, o, 20 * kDeg);
   ASSERT_TRUE(drifted.left);
+  EXPECT_NEAR(drifted.left->distance_cm, 95.0, 0.5);
+  EXPECT_FALSE(Survey(points, o, 30 * kDeg).left) << "a segment 30 degrees off the axes taken for a wall";
 }
 
 TEST(Survey, AFarWallIsSteeredBackToWhenNothingNearIsOnTheLeft) {

@@ -22,9 +22,13 @@ using Rgb = Eigen::Vector3f;
 
 // The first steps along a scan line (sample indices), and whether each changed only the light.
 constexpr int kChainSteps = 8;
+// A linear colour channel this bright is the camera's 8-bit ceiling (250 of 255 at gamma 2.2 and
+// above): the scene there is brighter than the camera shows, its colour unknown.
+constexpr float kClippedLinear = 0.95f;
 struct Chain {
   std::array<int, kChainSteps> step{};
   std::array<bool, kChainSteps> light_only{};
+  std::array<bool, kChainSteps> clipped{};  // the colour after the step saturates the camera
   int size = 0;
 };
 
@@ -346,6 +350,7 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
       const Rgb after = mean_of(*step + 2, *step + 5);
       chain.step[chain.size] = *step;
       chain.light_only[chain.size] = floor_in_other_light(after);
+      chain.clipped[chain.size] = after.maxCoeff() >= kClippedLinear;
       ++chain.size;
       step = next_step(*step + 3, after);
     }
@@ -362,7 +367,8 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
     std::vector<float> heights;
     for (int l = 0; l < lines; ++l) {
       const Chain& c = chains[static_cast<size_t>(l)];
-      if (c.size < 2 || c.light_only[0]) continue;
+      // Not a band the camera clips (a sunlit strip, a glint): its colour, and so its step, is lost.
+      if (c.size < 2 || c.light_only[0] || c.clipped[0]) continue;
       const std::optional<double> b = band_of(l, c.step[0], c.step[1]);
       if (b && *b >= options.min_mopboard_cm && *b <= options.max_mopboard_cm) heights.push_back(static_cast<float>(*b));
     }

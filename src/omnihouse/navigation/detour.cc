@@ -1,0 +1,162 @@
+// SPDX-License-Identifier: MIT
+#include "omnihouse/navigation/detour.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace omnihouse::navigation {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr double kQuarter = std::numbers::pi / 2;
+
+// The angle modulo pi/2, in [-pi/4, pi/4).
+double ModQuarter(double a) { return a - kQuarter * std::floor(a / kQuarter + 0.5); }
+
+// The turn (counter-clockwise positive) that brings the robot's forward direction onto `gcs_dir`,
+// at most max_rad either way.
+double TurnOnto(const Eigen::Vector2d& gcs_dir, const geometry::Pose2& gcs_from_local, double max_rad) {
+  const Eigen::Vector2d forward = gcs_from_local.RotationMatrix() * Eigen::Vector2d::UnitY();
+  const double a = std::atan2(forward.x() * gcs_dir.y() - forward.y() * gcs_dir.x(), forward.dot(gcs_dir));
+  return std::clamp(a, -max_rad, max_rad);
+}
+
+// Grows the box by the points within grow_cm of it, as long as it stays within max_size_cm.
+void Grow(Detour& d, const std::vector<Eigen::Vector2d>& gcs, const DetourOptions& o) {
+  for (bool grew = true; grew;) {
+    grew = false;
+    for (const Eigen::Vector2d& p : gcs) {
+      const double u = d.out.dot(p), v = d.along.dot(p);
+      const double du = std::max({d.out_min - u, u - d.out_max, 0.0}), dv = std::max({d.along_min - v, v - d.along_max, 0.0});
+      if (du == 0.0 && dv == 0.0) continue;
+      if (std::hypot(du, dv) > o.grow_cm) continue;
+      const double out_min = std::min(d.out_min, u), out_max = std::max(d.out_max, u);
+      const double along_min = std::min(d.along_min, v), along_max = std::max(d.along_max, v);
+      if (out_max - out_min > o.max_size_cm || along_max - along_min > o.max_size_cm) continue;
+      d.out_min = out_min, d.out_max = out_max, d.along_min = along_min, d.along_max = along_max;
+      grew = true;
+    }
+  }
+}
+
+std::vector<Eigen::Vector2d> OffAxisInGcs(const Surroundings& s, const std::vector<Eigen::Vector2d>& local,
+                                          const geometry::Pose2& gcs_from_local) {
+  std::vector<Eigen::Vector2d> out;
+  out.reserve(s.off_axis_points.size());
+  for (const int i : s.off_axis_points) out.push_back(gcs_from_local(local[static_cast<size_t>(i)]));
+  return out;
+}
+
+}  // namespace
+
+std::string DetourOptions::Check() const {
+  if (!(clearance_cm >= 0 && std::isfinite(clearance_cm))) return "clearance_cm must be finite and >= 0";
+  if (!(grow_cm > 0 && std::isfinite(grow_cm))) return "grow_cm must be finite and > 0";
+  if (!(max_size_cm > 0 && std::isfinite(max_size_cm))) return "max_size_cm must be finite and > 0";
+  if (!(same_wall_cm > 0 && std::isfinite(same_wall_cm))) return "same_wall_cm must be finite and > 0";
+  return "";
+}
+
+const char* DetourLegName(Detour::Leg leg) {
+  switch (leg) {
+    case Detour::Leg::kOut: return "out";
+    case Detour::Leg::kPast: return "past";
+    case Detour::Leg::kBack: return "back";
+  }
+  return "?";
+}
+
+std::optional<Detour> StartDetour(const Surroundings& s, const std::vector<Eigen::Vector2d>& local,
+                                  const geometry::Pose2& gcs_from_local, double axes_local_rad,
+                                  const WallFollowingOptions& f, const DetourOptions& o) {
+  if (!s.left) return std::nullopt;
+  Detour d;
+  // The room's axis nearest the robot's forward direction (local +Y), and its right.
+  const double forward_local = kQuarter + ModQuarter(axes_local_rad - kQuarter);
+  const Eigen::Matrix2d r = gcs_from_local.RotationMatrix();
+  d.along = r * Eigen::Vector2d(std::cos(forward_local), std::sin(forward_local));
+  d.out = Eigen::Vector2d(d.along.y(), -d.along.x());
+  const Eigen::Vector2d foot = s.left->line.Project(Eigen::Vector2d::Zero());
+  d.wall = d.out.dot(gcs_from_local(foot));
+  // The seed: the obstacle's points in the corridor ahead, within one growth step of the nearest.
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const int i : s.off_axis_points) {
+    const Eigen::Vector2d& p = local[static_cast<size_t>(i)];
+    if (p.y() > 0 && std::abs(p.x()) <= f.corridor_half_width_cm) nearest = std::min(nearest, p.y());
+  }
+  if (!std::isfinite(nearest)) return std::nullopt;
+  bool seeded = false;
+  for (const int i : s.off_axis_points) {
+    const Eigen::Vector2d& p = local[static_cast<size_t>(i)];
+    if (!(p.y() > 0 && std::abs(p.x()) <= f.corridor_half_width_cm && p.y() <= nearest + o.grow_cm)) continue;
+    const Eigen::Vector2d g = gcs_from_local(p);
+    const double u = d.out.dot(g), v = d.along.dot(g);
+    if (!seeded) d.out_min = d.out_max = u, d.along_min = d.along_max = v, seeded = true;
+    d.out_min = std::min(d.out_min, u), d.out_max = std::max(d.out_max, u);
+    d.along_min = std::min(d.along_min, v), d.along_max = std::max(d.along_max, v);
+  }
+  Grow(d, OffAxisInGcs(s, local, gcs_from_local), o);
+  return d;
+}
+
+std::optional<DetourMove> StepDetour(Detour& d, const Surroundings& s, const std::vector<Eigen::Vector2d>& local,
+                                     const geometry::Pose2& gcs_from_local, const WallFollowingOptions& f,
+                                     const DetourOptions& o) {
+  Grow(d, OffAxisInGcs(s, local, gcs_from_local), o);
+  const Eigen::Vector2d mast = gcs_from_local.translation;
+  const double room_ahead = RoomAhead(s, f);
+  const double clear = f.corridor_half_width_cm + o.clearance_cm;
+  const double max_adjust = f.hold_max_deg * kDeg;
+  DetourMove m;
+  auto go = [&](double need, const Eigen::Vector2d& dir) {
+    m.decision.forward_cm = std::min({f.move_dist_fix_cm, need, room_ahead});
+    m.adjust_rad = TurnOnto(dir, gcs_from_local, max_adjust);
+  };
+  switch (d.leg) {
+    case Detour::Leg::kOut: {
+      const double need = d.out_max + clear - d.out.dot(mast);
+      if (need < 1.0) {  // clear of the box: turn to pass it
+        m.decision.turn_rad = kQuarter;
+        d.leg = Detour::Leg::kPast;
+        return m;
+      }
+      if (room_ahead < need) return std::nullopt;  // no way round it on this side
+      go(need, d.out);
+      return m;
+    }
+    case Detour::Leg::kPast: {
+      const double need = d.along_max + clear - d.along.dot(mast);
+      if (need < 1.0) {
+        m.decision.turn_rad = kQuarter;
+        d.leg = Detour::Leg::kBack;
+        return m;
+      }
+      if (room_ahead < 1.0) return std::nullopt;  // a wall ahead before the box is passed
+      go(need, d.along);
+      return m;
+    }
+    case Detour::Leg::kBack: {
+      const double hold = f.hold_distance_cm > 0 ? f.hold_distance_cm : f.safe_range_front_cm;
+      const double need = d.out.dot(mast) - d.wall - hold;
+      if (std::min(need, room_ahead) >= 1.0) {
+        go(need, -d.out);
+      } else {  // at the following distance: on along the wall
+        m.decision.turn_rad = -kQuarter;
+        m.finished = true;
+      }
+      return m;
+    }
+  }
+  return std::nullopt;
+}
+
+bool SeesDetourWall(const Detour& d, const Surroundings& s, const geometry::Pose2& gcs_from_local,
+                    const DetourOptions& o) {
+  if (d.leg != Detour::Leg::kPast || !s.left || s.left->far || !s.distances.left) return false;
+  const double expected = d.out.dot(gcs_from_local.translation) - d.wall;
+  return std::abs(*s.distances.left - expected) <= o.same_wall_cm;
+}
+
+}  // namespace omnihouse::navigation

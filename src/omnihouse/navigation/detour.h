@@ -1,0 +1,77 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// Beyond the thesis: a detour round an obstacle that is not a wall. An open door's leaf stands in
+// the room off its axes, hinged at the wall; Alg. 4.4 turns right at it as at a corner and then has
+// no wall to follow. The detour instead leaves the wall (a right turn), passes the obstacle (left),
+// comes back to the wall (left) and follows it on (right): four turns that make no new wall, with
+// the obstacle's box (on the room's axes, grown from every scan's off-axis points) kept clear by the
+// swept corridor plus a margin. Pure functions of CCS_local points and the pose.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "omnihouse/geometry/pose2.h"
+#include "omnihouse/navigation/wall_following.h"
+
+namespace omnihouse::navigation {
+
+struct DetourOptions {
+  bool enabled = true;
+  double clearance_cm = 10.0;   // kept from the obstacle's box beyond the swept corridor's half-width
+  double grow_cm = 20.0;        // an off-axis point this near the box is part of the obstacle
+  double max_size_cm = 200.0;   // the box grows no larger along either axis (a door's leaf: <= 100)
+  double same_wall_cm = 15.0;   // the left wall seen while passing is the wall left within this
+
+  std::string Check() const;
+};
+
+struct Detour {
+  enum class Leg {
+    kOut,   // away from the wall, until the corridor clears the box
+    kPast,  // along the wall, until the corridor is past the box
+    kBack,  // back to the wall, to the following distance
+  };
+  Leg leg = Leg::kOut;
+  // The frame of the wall left, GCS unit vectors on the room's axes: `along` the way the robot
+  // went, `out` away from the wall (the robot's right as the detour began).
+  Eigen::Vector2d along = Eigen::Vector2d::UnitX();
+  Eigen::Vector2d out = -Eigen::Vector2d::UnitY();
+  double wall = 0.0;  // the wall's line: out . p
+  // The obstacle's box: out . p and along . p of its points.
+  double out_min = 0.0, out_max = 0.0, along_min = 0.0, along_max = 0.0;
+};
+
+const char* DetourLegName(Detour::Leg leg);  // "out", "past", "back"
+
+// The detour that begins as Alg. 4.4 turns right at an obstacle (Surroundings::obstacle_ahead):
+// gcs_from_local places the scan, axes_local_rad is a room axis in CCS_local. nullopt without a
+// left wall to come back to or without obstacle points ahead.
+std::optional<Detour> StartDetour(const Surroundings& s, const std::vector<Eigen::Vector2d>& points_in_local,
+                                  const geometry::Pose2& gcs_from_local, double axes_local_rad,
+                                  const WallFollowingOptions& following, const DetourOptions& options);
+
+// One cycle of a detour: the box grown by this scan's off-axis points, then the leg's move, its
+// heading held on the leg's axis by adjust_rad. Its turns make no new wall; `finished` after the
+// last. nullopt: the detour is over and Alg. 4.4 decides, either because the room leaves no way
+// round the box on the right (in leg kOut: what the robot turned at was a corner after all) or
+// because a wall blocks the way past it (kPast: e.g. the room's corner beyond a leaf).
+struct DetourMove {
+  Decision decision;
+  double adjust_rad = 0.0;
+  bool finished = false;
+};
+std::optional<DetourMove> StepDetour(Detour& detour, const Surroundings& s,
+                                     const std::vector<Eigen::Vector2d>& points_in_local,
+                                     const geometry::Pose2& gcs_from_local, const WallFollowingOptions& following,
+                                     const DetourOptions& options);
+
+// Whether the scan's left wall is the wall the detour left (beside, within same_wall_cm of where
+// that wall should be): its points are that wall's WallData.
+bool SeesDetourWall(const Detour& detour, const Surroundings& s, const geometry::Pose2& gcs_from_local,
+                    const DetourOptions& options);
+
+}  // namespace omnihouse::navigation
