@@ -67,6 +67,26 @@ struct RoomRun {
 
 bool MetEveryTarget(const RoomRun& r) { return r.run.closed && r.missed.empty(); }
 
+// How honest the walls' sigmas are (issue 13 §6): over the laid-out rooms with every wall matched,
+// the walls whose length has a sigma, and how many lie within 1 and 2 of it of the truth.
+struct SigmaCoverage {
+  int walls = 0, within_1 = 0, within_2 = 0;
+  double Percent(int n) const { return walls > 0 ? 100.0 * n / walls : 0.0; }
+};
+SigmaCoverage WallSigmaCoverage(const std::vector<RoomRun>& rooms) {
+  SigmaCoverage c;
+  for (const RoomRun& r : rooms) {
+    if (!r.run.closed || !r.run.joint.walls_matched) continue;
+    for (const eval::WallAccuracy& w : r.run.joint.walls) {
+      if (!w.error_sigmas) continue;
+      ++c.walls;
+      c.within_1 += std::abs(*w.error_sigmas) <= 1.0;
+      c.within_2 += std::abs(*w.error_sigmas) <= 2.0;
+    }
+  }
+  return c;
+}
+
 // Room i of the run: the wall counts from min to max in steps of 2, round and round; seed + i.
 int WallsOf(const StressArgs& a, int i) { return a.min_walls + 2 * (i % ((a.max_walls - a.min_walls) / 2 + 1)); }
 
@@ -131,6 +151,10 @@ std::string Outcomes(const std::vector<RoomRun>& rooms) {
                       "{:.3f} %; worst wall median {:.3f} %, max {:.3f} %; |perimeter| median {:.3f} %, max {:.3f} %.\n",
                       mean.size(), Quantile(mean, 0.5), Quantile(mean, 0.95), Quantile(worst, 0.5), Quantile(worst, 1.0),
                       Quantile(perimeter, 0.5), Quantile(perimeter, 1.0));
+  if (const SigmaCoverage c = WallSigmaCoverage(rooms); c.walls > 0)
+    md << fmt::format("\nWall sigmas: of {} walls with one, {:.1f} % lie within 1 sigma of the truth and {:.1f} % within 2 "
+                      "(honest: 68 % and 95 %).\n",
+                      c.walls, c.Percent(c.within_1), c.Percent(c.within_2));
   return md.str();
 }
 
@@ -174,6 +198,7 @@ std::string Table(const StressArgs& args, const std::vector<RoomRun>& rooms) {
 io::Json SummaryJson(const StressArgs& args, const std::vector<RoomRun>& rooms, const std::string& table, int exit_code) {
   io::Json list = io::Json::array();
   int met = 0, skipped = 0;
+  const SigmaCoverage sigmas = WallSigmaCoverage(rooms);
   for (const RoomRun& r : rooms) {
     const bool generated = r.not_generated.empty();
     io::Json j = {{"name", r.name}, {"file", generated ? io::Json(r.file) : io::Json(nullptr)}, {"walls", r.walls},
@@ -204,7 +229,9 @@ io::Json SummaryJson(const StressArgs& args, const std::vector<RoomRun>& rooms, 
           {"min_walls", args.min_walls}, {"max_walls", args.max_walls}, {"first_seed", args.seed},
           {"realism", args.realism}, {"detector", args.detector}, {"table", table},
           {"rooms_surveyed", static_cast<int>(rooms.size()) - skipped}, {"rooms_skipped", skipped},
-          {"rooms_meeting_every_target", met}, {"rooms", std::move(list)}};
+          {"rooms_meeting_every_target", met},
+          {"wall_sigmas", {{"walls", sigmas.walls}, {"within_1_sigma", sigmas.within_1}, {"within_2_sigma", sigmas.within_2}}},
+          {"rooms", std::move(list)}};
 }
 
 int Execute(const StressArgs& args, std::vector<RoomRun>* rooms, std::string* table_path) {

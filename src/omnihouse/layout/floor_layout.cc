@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 #include <limits>
 #include <numbers>
 
@@ -130,13 +131,19 @@ MergedWalls MergeWallsTurnedRoundNothing(const std::vector<std::vector<Eigen::Ve
   out.walls = survey_walls;
   std::vector<std::vector<int>> members;  // the survey walls each current wall holds
   for (int i = 0; i < static_cast<int>(survey_walls.size()); ++i) members.push_back({i});
-  // Which way the robot ran along a wall: its points were added in the order it drove, each stop's
-  // in scan order (so the first and last alone can mislead): the last quarter's mean from the first's.
-  auto travel = [](const std::vector<Eigen::Vector2d>& w) {
-    const size_t q = std::max<size_t>(1, w.size() / 4);
-    Eigen::Vector2d first = Eigen::Vector2d::Zero(), last = Eigen::Vector2d::Zero();
-    for (size_t i = 0; i < q; ++i) first += w[i], last += w[w.size() - 1 - i];
-    return Eigen::Vector2d((last - first) / static_cast<double>(q));
+  // Two walls one after the other along a line overlap little; the two faces of something thin
+  // the robot went round (a U-turn) overlap along their whole length.
+  auto overlap_share = [](const std::vector<Eigen::Vector2d>& a, const std::vector<Eigen::Vector2d>& b,
+                          const Eigen::Vector2d& dir) {
+    auto extent = [&](const std::vector<Eigen::Vector2d>& w) {
+      double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+      for (const Eigen::Vector2d& p : w) lo = std::min(lo, p.dot(dir)), hi = std::max(hi, p.dot(dir));
+      return std::pair{lo, hi};
+    };
+    const auto [a0, a1] = extent(a);
+    const auto [b0, b1] = extent(b);
+    const double shorter = std::max(1e-9, std::min(a1 - a0, b1 - b0));
+    return std::max(0.0, std::min(a1, b1) - std::max(a0, b0)) / shorter;
   };
   const double min_cos = std::cos(10.0 * std::numbers::pi / 180.0);
   for (bool merged = true; merged && out.walls.size() >= 6;) {
@@ -148,7 +155,7 @@ MergedWalls MergeWallsTurnedRoundNothing(const std::vector<std::vector<Eigen::Ve
       const auto fa = geometry::FitLine(out.walls[a]), fb = geometry::FitLine(out.walls[b]);
       if (!fa || !fb) continue;
       if (std::abs(fa->line.Direction().dot(fb->line.Direction())) < min_cos) continue;
-      if (travel(out.walls[a]).dot(travel(out.walls[b])) <= 0.0) continue;
+      if (overlap_share(out.walls[a], out.walls[b], fa->line.Direction()) > 0.3) continue;
       if (std::abs(fa->line.SignedDistance(fb->mean)) > max_offset_cm) continue;
       // Into a (or into b when b is wall 0), the other two removed.
       const int keep = b == 0 ? b : a;

@@ -104,8 +104,9 @@ std::optional<FloorLayout> LayoutFromLines(const LineLayout& lines, const std::v
 
 // Walls the survey turned round without seeing: a false convex corner (the wall beside hidden by an
 // open door's leaf, or lost in a patch of sun), a left turn, then the same wall ahead and a right
-// turn. A survey wall with fewer than max_points points between two walls that run parallel, the
-// same way, within max_offset_cm of one line, is no wall: the three are one. Repeated until none
+// turn. A survey wall with fewer than max_points points between two walls that run parallel
+// within max_offset_cm of one line, one after the other along it (overlapping by at most 30 % of
+// the shorter: not the two faces of something thin gone round), is no wall: the three are one. Repeated until none
 // is left (never below 4 walls); wall 0 stays wall 0.
 struct MergedWalls {
   std::vector<std::vector<Eigen::Vector2d>> walls;  // WallData after the merges, survey order

@@ -121,12 +121,13 @@ TEST(MergeWallsTurnedRoundNothing, JoinsAWallTheSurveyLeftAndCameBackTo) {
   for (int k = 0; k < n; ++k) EXPECT_LT((layout->corners[k] - corners[k]).norm(), 1.0) << k;
 
   // A real step of 30 cm between the two halves (a chimney breast's face unseen) is no false
-  // corner; nor is a U-turn (the next wall run back the other way).
+  // corner; nor is a U-turn (the next wall back along the first: both faces of a thin leaf).
   std::vector<std::vector<Vector2d>> stepped = broken;
   for (Vector2d& p : stepped[4]) p += Vector2d(0, 30);  // the top wall: 30 cm out
   EXPECT_EQ(MergeWallsTurnedRoundNothing(stepped).walls.size(), broken.size());
   std::vector<std::vector<Vector2d>> back = broken;
-  std::reverse(back[4].begin(), back[4].end());
+  back[4] = std::vector<Vector2d>(back[2].rbegin(), back[2].rend());
+  for (Vector2d& p : back[4]) p += Vector2d(0, -4);  // the leaf's other face, 4 cm off
   EXPECT_EQ(MergeWallsTurnedRoundNothing(back).walls.size(), broken.size());
   // Unchanged where nothing needs merging.
   EXPECT_EQ(MergeWallsTurnedRoundNothing(survey).walls.size(), survey.size());

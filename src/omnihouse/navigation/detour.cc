@@ -29,6 +29,8 @@ void Grow(Detour& d, const std::vector<Eigen::Vector2d>& gcs, const DetourOption
     grew = false;
     for (const Eigen::Vector2d& p : gcs) {
       const double u = d.out.dot(p), v = d.along.dot(p);
+      // Not the wall's own foot: short pieces of it off the axes would chain the box along it.
+      if (u - d.wall < o.wall_margin_cm) continue;
       const double du = std::max({d.out_min - u, u - d.out_max, 0.0}), dv = std::max({d.along_min - v, v - d.along_max, 0.0});
       if (du == 0.0 && dv == 0.0) continue;
       if (std::hypot(du, dv) > o.grow_cm) continue;
@@ -56,6 +58,7 @@ std::string DetourOptions::Check() const {
   if (!(grow_cm > 0 && std::isfinite(grow_cm))) return "grow_cm must be finite and > 0";
   if (!(max_size_cm > 0 && std::isfinite(max_size_cm))) return "max_size_cm must be finite and > 0";
   if (!(same_wall_cm > 0 && std::isfinite(same_wall_cm))) return "same_wall_cm must be finite and > 0";
+  if (!(wall_margin_cm >= 0 && std::isfinite(wall_margin_cm))) return "wall_margin_cm must be finite and >= 0";
   return "";
 }
 
@@ -93,10 +96,12 @@ std::optional<Detour> StartDetour(const Surroundings& s, const std::vector<Eigen
     if (!(p.y() > 0 && std::abs(p.x()) <= f.corridor_half_width_cm && p.y() <= nearest + o.grow_cm)) continue;
     const Eigen::Vector2d g = gcs_from_local(p);
     const double u = d.out.dot(g), v = d.along.dot(g);
+    if (u - d.wall < o.wall_margin_cm) continue;
     if (!seeded) d.out_min = d.out_max = u, d.along_min = d.along_max = v, seeded = true;
     d.out_min = std::min(d.out_min, u), d.out_max = std::max(d.out_max, u);
     d.along_min = std::min(d.along_min, v), d.along_max = std::max(d.along_max, v);
   }
+  if (!seeded) return std::nullopt;
   Grow(d, OffAxisInGcs(s, local, gcs_from_local), o);
   return d;
 }

@@ -25,6 +25,9 @@ struct DetourOptions {
   double grow_cm = 20.0;        // an off-axis point this near the box is part of the obstacle
   double max_size_cm = 200.0;   // the box grows no larger along either axis (a door's leaf: <= 100)
   double same_wall_cm = 15.0;   // the left wall seen while passing is the wall left within this
+  // Off-axis points this near the wall's line are not the obstacle's (pieces of the wall's own foot
+  // would chain the box along it); the leaf's last few cm at its hinge are left out with them.
+  double wall_margin_cm = 5.0;
 
   std::string Check() const;
 };

@@ -2,6 +2,7 @@
 #include "omnihouse/navigation/survey.h"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <utility>
 
@@ -33,8 +34,10 @@ std::string SurveyOptions::Check() const {
   if (manhattan_min_points < 2 || !(manhattan_max_deg > 0))
     return "need manhattan_min_points >= 2 and manhattan_max_deg > 0";
   if (!(return_tolerance_cm > 0)) return "return_tolerance_cm must be > 0";
-  if (!(turn_clearance_cm > 0) || turn_blocking_points < 1 || recent_scans < 1)
-    return "need turn_clearance_cm > 0, turn_blocking_points >= 1, recent_scans >= 1";
+  if (!(turn_clearance_cm > 0) || turn_blocking_points < 1 || recent_scans < 1 || !(hidden_ahead_cm >= 0) ||
+      !(min_remembered_range_cm >= 0))
+    return "need turn_clearance_cm > 0, turn_blocking_points >= 1, recent_scans >= 1, hidden_ahead_cm >= 0, "
+           "min_remembered_range_cm >= 0";
   if (!(looping_radius_cm > 0 && looping_heading_deg > 0 && looping_recent_cycles >= 0 && looping_visits >= 1))
     return "need looping_radius_cm > 0, looping_heading_deg > 0, looping_recent_cycles >= 0, looping_visits >= 1";
   return "";
@@ -106,8 +109,11 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
   r.pose = state_.pose;
   perception_.PlaceInGcs(r.points, state_.pose);  // Alg. 4.2 Step 4 with the pose as settled
   const geometry::Pose2 gcs_from_local = geometry::GcsFromCcsLocalTransform(state_.pose, l_bias);
+  // Kept for the cycles after, not those nearer than the body lets the camera see the floor (its
+  // mask's edge): seen from another heading they would lie ahead.
   std::vector<Eigen::Vector2d>& scan = state_.recent_scans_gcs.emplace_back();
-  for (const FloorPoint& p : r.points) scan.push_back(p.p_in_gcs);
+  for (const FloorPoint& p : r.points)
+    if (p.p_in_local.norm() >= options_.min_remembered_range_cm) scan.push_back(p.p_in_gcs);
   if (static_cast<int>(state_.recent_scans_gcs.size()) > options_.recent_scans)
     state_.recent_scans_gcs.erase(state_.recent_scans_gcs.begin());
 
@@ -188,6 +194,37 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
     return n >= options_.turn_blocking_points;
   };
   if (c.adjust_rad != 0.0 && crowded(state_.pose.translation)) c.adjust_rad = 0.0;
+  // Nor a move into what two of the earlier scans saw just ahead, where the body now hides the
+  // floor (a door's leaf met after a turn; seen once only, it is a speck of the floor's texture):
+  // the move stops unconfirmed_clearance_cm short of it, and with no move left and no turn the
+  // survey stops.
+  if (c.forward_cm > 0.0) {
+    std::vector<std::pair<size_t, Eigen::Vector2d>> hidden;  // (scan, point in CCS_local)
+    for (size_t k = 0; k + 1 < state_.recent_scans_gcs.size(); ++k)
+      for (const Eigen::Vector2d& g : state_.recent_scans_gcs[k]) {
+        const Eigen::Vector2d p = geometry::CcsLocalFromGcs(g, state_.pose, l_bias);
+        if (p.y() > 0 && p.y() < options_.hidden_ahead_cm && std::abs(p.x()) <= f.corridor_half_width_cm)
+          hidden.emplace_back(k, p);
+      }
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const auto& [k, p] : hidden) {
+      if (p.y() >= nearest) continue;
+      for (const auto& [j, q] : hidden)
+        if (j != k && (q - p).norm() <= 10.0) {
+          nearest = p.y();
+          break;
+        }
+    }
+    const double allowed = nearest - f.unconfirmed_clearance_cm;
+    if (allowed < c.forward_cm) {
+      c.forward_cm = allowed >= 1.0 ? allowed : 0.0;
+      if (c.forward_cm == 0.0 && c.turn_rad == 0.0) {
+        r.command = Command{};
+        r.stop = state_.stop = StopReason::kBlocked;
+        return r;
+      }
+    }
+  }
   if (c.turn_rad != 0.0 && crowded(geometry::AdvanceVehicle(state_.pose, c.forward_cm, 0.0, 0.0).translation)) {
     r.command = Command{};
     r.stop = state_.stop = StopReason::kBlocked;

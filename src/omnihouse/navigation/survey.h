@@ -50,6 +50,13 @@ struct SurveyOptions {
   double turn_clearance_cm = 34.0;
   int turn_blocking_points = 3;
   int recent_scans = 4;
+  // The floor the body hides ahead of the mast (cm): a move is kept unconfirmed_clearance_cm short
+  // of what two of the earlier recent scans saw there (within 10 cm of each other), and where that leaves no
+  // move and no turn the survey stops (kBlocked).
+  double hidden_ahead_cm = 60.0;
+  // The recent scans keep only points at least this far from the mast when seen (cm): nearer, the
+  // body hides the floor (51 cm sideways), and a point there is the mask's edge, not an obstacle.
+  double min_remembered_range_cm = 50.0;
   // Beyond the thesis: the walls meet at right angles (its setting), so each wall beside the robot
   // tells the pose's heading modulo 90 degrees, relative to the first wall followed. The corrected
   // pose's heading is reset to it whenever a wall of at least manhattan_min_points points is

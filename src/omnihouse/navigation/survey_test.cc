@@ -58,6 +58,37 @@ void ExpectCompleteSurvey(const sim::Room& room) {
 }
 
 TEST(SurveyTest, BoxReturnsToStartWithEveryWall) { ExpectCompleteSurvey(testing::SharedBox()); }
+
+// Issue 13 §1, §5: the box's door open 45 degrees into the room, its leaf across the path along
+// wall 2 (tip 57 cm out, the robot following 75 cm out with its body's corridor 34 cm either side).
+// The robot goes round it (a detour: four turns that make no new wall) and closes with 4 walls.
+TEST(SurveyTest, GoesRoundAnOpenDoorsLeaf) {
+  sim::Room room = testing::SharedBox();
+  ASSERT_EQ(room.openings[0].type, sim::Opening::Type::kDoor);
+  room.openings[0].offset_cm = 150.0;
+  room.openings[0].open_deg = 45.0;
+  int detour_turns = 0, last_wall = 0;
+  bool last_turned = false;
+  const testing::SimulatedSurvey o = testing::RunIdealUnitSurvey(
+      room, 1, SurveyOptions{}, [&](const CycleRecord& r, const geometry::Pose2&, const sim::SimulatedVehicle&) {
+        if (last_turned && r.wall_index == last_wall) ++detour_turns;
+        if (std::getenv("DIAG"))
+          std::printf("  cycle %d wall %d F %.1f turn %.0f fwd %.1f\n", r.cycle, r.wall_index, r.distances.front.value_or(-1),
+                      r.command.turn_rad * 57.2958, r.command.forward_cm);
+        last_turned = r.command.turn_rad != 0.0;
+        last_wall = r.wall_index;
+      });
+  EXPECT_EQ(o.summary.stop, StopReason::kBackAtStart) << StopReasonName(o.summary.stop);
+  EXPECT_EQ(o.summary.walls, 4);
+  EXPECT_EQ(o.collisions, 0);
+  EXPECT_EQ(detour_turns, 4);
+  // Without the detour Alg. 4.4 turns at the leaf as at a corner and the survey does not close with 4.
+  SurveyOptions without;
+  without.detour.enabled = false;
+  const testing::SimulatedSurvey w = testing::RunIdealUnitSurvey(room, 1, without);
+  EXPECT_FALSE(w.summary.stop == StopReason::kBackAtStart && w.summary.walls == 4)
+      << StopReasonName(w.summary.stop) << " with " << w.summary.walls << " walls";
+}
 TEST(SurveyTest, LRoomReturnsToStartWithEveryWall) { ExpectCompleteSurvey(testing::SharedLRoom()); }
 TEST(SurveyTest, ThesisLabReturnsToStartWithEveryWall) { ExpectCompleteSurvey(testing::SharedThesisLab()); }
 
