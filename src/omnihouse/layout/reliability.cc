@@ -7,6 +7,8 @@
 
 #include <spdlog/fmt/fmt.h>
 
+#include "omnihouse/geometry/polygon.h"
+
 namespace omnihouse::layout {
 
 std::string ReliabilityOptions::Check() const {
@@ -19,6 +21,9 @@ std::string ReliabilityOptions::Check() const {
   if (!(max_optimizer_disagreement_percent > 0.0 && std::isfinite(max_optimizer_disagreement_percent)))
     return "max_optimizer_disagreement_percent must be finite and > 0";
   if (!(max_ceiling_spread_cm > 0.0 && std::isfinite(max_ceiling_spread_cm))) return "max_ceiling_spread_cm must be finite and > 0";
+  if (!(max_outside_share >= 0.0 && max_outside_share <= 1.0)) return "max_outside_share must be in [0, 1]";
+  if (!(outside_gate_cm > 0.0 && std::isfinite(outside_gate_cm))) return "outside_gate_cm must be finite and > 0";
+  if (!(sight_range_cm > 0.0 && std::isfinite(sight_range_cm))) return "sight_range_cm must be finite and > 0";
   return "";
 }
 
@@ -92,6 +97,27 @@ std::vector<std::string> ReliabilityProblems(const FloorLayout& thesis, const Fl
                                      final_layout.perimeter_cm, final_layout.optimizer, thesis.perimeter_cm, disagreement,
                                      options.max_optimizer_disagreement_percent));
   }
+  return problems;
+}
+
+std::vector<std::string> SightProblems(const FloorLayout& thesis, const std::vector<navigation::CycleRecord>& cycles,
+                                       const ReliabilityOptions& options) {
+  if (const std::string p = options.Check(); !p.empty()) throw std::invalid_argument("SightProblems: " + p);
+  int seen = 0, outside = 0;
+  for (const navigation::CycleRecord& c : cycles)
+    for (const navigation::FloorPoint& p : c.points) {
+      if (p.p_in_local.norm() > options.sight_range_cm) continue;
+      ++seen;
+      outside += !geometry::PointInPolygon(p.p_in_gcs, thesis.corners) &&
+                 geometry::DistanceToBoundary(p.p_in_gcs, thesis.corners) > options.outside_gate_cm;
+    }
+  std::vector<std::string> problems;
+  if (seen > 0 && outside > options.max_outside_share * seen)
+    problems.push_back(fmt::format("{:.0f} % of the floor points the camera saw within {:.0f} cm lie more than {:.0f} cm "
+                                   "outside the layout (at most {:.0f} %): the survey went round something other than the "
+                                   "room?",
+                                   100.0 * outside / seen, options.sight_range_cm, options.outside_gate_cm,
+                                   100.0 * options.max_outside_share));
   return problems;
 }
 

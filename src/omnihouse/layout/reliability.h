@@ -13,6 +13,7 @@
 
 #include "omnihouse/layout/floor_layout.h"
 #include "omnihouse/layout/house_layout.h"
+#include "omnihouse/navigation/survey_record.h"
 
 namespace omnihouse::layout {
 
@@ -51,6 +52,16 @@ struct ReliabilityOptions {
   // and 2.0-4.3 cm in 4 varied ones; 13.3 cm in generated-1003-10 (stress --realism varied, seed
   // 1000), whose wall and ceiling are both 0.86 white and whose ceiling came out 18 cm high.
   double max_ceiling_spread_cm = 8.0;
+  // At most this share (in [0, 1]) of the floor points the lower camera saw within
+  // sight_range_cm of the robot may lie more than outside_gate_cm (> 0) outside the layout: a
+  // survey that went round something other than the room (a loop of phantom walls, closed back at
+  // the start) sees the room's real walls beyond its layout. Open doors and windows show a little
+  // floor beyond. Measured: 0-0.6 % in the 9 closed varied rooms of `stress --realism varied
+  // --seed 1000` (of its first 30); 27 % in generated-1098-10, whose survey closed a 4-wall loop
+  // of phantoms in a 10-wall room (perimeter -66 %), marked reliable before this check.
+  double max_outside_share = 0.1;
+  double outside_gate_cm = 50.0;
+  double sight_range_cm = 300.0;
 
   std::string Check() const;
 };
@@ -63,6 +74,12 @@ struct ReliabilityOptions {
 std::vector<std::string> ReliabilityProblems(const FloorLayout& thesis, const FloorLayout& final_layout,
                                              const std::vector<std::vector<Eigen::Vector2d>>& wall_data,
                                              const ReliabilityOptions& options = {});
+
+// What the cameras saw against the layout: the floor points of every cycle (CycleRecord::points,
+// p_in_gcs, placed with the survey's own poses, so against Alg. 5.1's layout `thesis`). Empty:
+// the check passed. Precondition: options.Check() is empty.
+std::vector<std::string> SightProblems(const FloorLayout& thesis, const std::vector<navigation::CycleRecord>& cycles,
+                                       const ReliabilityOptions& options = {});
 
 // The problems of Stage 3's result: today, a ceiling edge the columns do not agree on.
 // Precondition: options.Check() is empty.

@@ -111,6 +111,32 @@ TEST(ReliabilityProblems, OptimizersThatDisagreeFlagTheLoop) {
   EXPECT_TRUE(ReliabilityProblems(thesis, joint, Seen(thesis)).empty());
 }
 
+TEST(SightProblems, FloorSeenFarBeyondTheLayoutIsARoomNotGoneRound) {
+  // One stop in the rectangle's middle seeing its walls: nothing outside.
+  const FloorLayout l = Rectangle();
+  navigation::CycleRecord c;
+  auto see = [&](const Vector2d& gcs) {
+    navigation::FloorPoint p;
+    p.p_in_gcs = gcs;
+    p.p_in_local = gcs - Vector2d(200, 150);
+    c.points.push_back(p);
+  };
+  for (int i = 0; i < 40; ++i) see(Vector2d(10.0 * i, 300.0));
+  EXPECT_TRUE(SightProblems(l, {c}).empty());
+  // The room's real wall 80 cm beyond the layout's wall 1, seen along 10 of its points (20 %).
+  for (int i = 0; i < 10; ++i) see(Vector2d(480.0, 100.0 + 10.0 * i));
+  const std::vector<std::string> p = SightProblems(l, {c});
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_NE(p[0].find("20 % of the floor points"), std::string::npos) << p[0];
+  // Beyond the sight range the points do not count; within the gate they are the walls' own.
+  ReliabilityOptions near;
+  near.sight_range_cm = 250.0;
+  EXPECT_TRUE(SightProblems(l, {c}, near).empty());
+  ReliabilityOptions wide;
+  wide.outside_gate_cm = 90.0;
+  EXPECT_TRUE(SightProblems(l, {c}, wide).empty());
+}
+
 TEST(HouseProblems, ACeilingEdgeTheColumnsDisagreeOnIsFlagged) {
   HouseLayoutResult house;
   EXPECT_TRUE(HouseProblems(house).empty());  // no ceiling found: nothing claimed

@@ -58,6 +58,7 @@ Result<SurveyHouse> BuildSurveyHouse(const std::vector<std::vector<Eigen::Vector
     out.layout = WithHouseLayout(std::move(out.layout), *out.house);
   }
   out.layout.problems = ReliabilityProblems(out.thesis, out.layout, wall_data);
+  for (std::string& p : SightProblems(out.thesis, cycles)) out.layout.problems.push_back(std::move(p));
   if (out.house)
     for (std::string& p : HouseProblems(*out.house)) out.layout.problems.push_back(std::move(p));
   out.layout.notes = merged.notes;
