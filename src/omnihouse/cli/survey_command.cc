@@ -85,8 +85,8 @@ std::string StopAdvice(navigation::StopReason reason) {
       return "it came back to where it had been, facing the same way, without closing the room's loop: it was going "
              "round something other than the room's outline (what it took for walls is in the session's cycles)";
     case navigation::StopReason::kBlocked:
-      return "its next turn would have swept something it had seen beside it (an open door's leaf, furniture); clear "
-             "the way and survey again";
+      return "its next turn or move would have met something it had seen where its body now hides the floor (an open "
+             "door's leaf, furniture); clear the way and survey again";
     default:
       return navigation::StopReasonName(reason);
   }

@@ -33,7 +33,7 @@ enum class StopReason {
   kWallLost,        // no wall on the left for too many cycles: it does not drive blind
   kCycleLimit,      // the configured cycle or turn budget was used up
   kLooping,         // back where it had been, facing the same way, without closing the room's loop
-  kBlocked,         // its next turn would sweep something beside it: it stopped rather than touch it
+  kBlocked,         // its next turn or move would meet what earlier scans saw where the body hides the floor
 };
 const char* StopReasonName(StopReason reason);  // "back_at_start", "collision", ...
 std::optional<StopReason> StopReasonFromName(const std::string& name);
