@@ -8,6 +8,11 @@
 
 namespace omnihouse::geometry {
 
+double NormalizeQuarterTurn(double angle_rad) {
+  constexpr double kQuarter = std::numbers::pi / 2.0;
+  return angle_rad - kQuarter * std::floor(angle_rad / kQuarter + 0.5);
+}
+
 double NormalizeAngle(double angle_rad) {
   constexpr double kPi = std::numbers::pi;
   constexpr double kTwoPi = 2.0 * std::numbers::pi;

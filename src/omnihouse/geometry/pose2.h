@@ -8,6 +8,10 @@ namespace omnihouse::geometry {
 // The angle equal to angle_rad modulo 2*pi, in (-pi, pi]. Non-finite input gives NaN.
 double NormalizeAngle(double angle_rad);
 
+// The angle modulo pi/2, in [-pi/4, pi/4): its offset from the nearest of four right angles (a
+// rectilinear room's axes).
+double NormalizeQuarterTurn(double angle_rad);
+
 // A rigid transform of the plane (SE(2)), read a_from_b: it maps a point given in frame b to the
 // same point in frame a, p_in_a = R(rotation_rad) * p_in_b + translation. Lengths in cm.
 // rotation_rad is the angle of b's x-axis measured counter-clockwise from a's x-axis.

@@ -18,6 +18,13 @@ Pose2 RandomPose(std::mt19937& rng) {
   return Pose2{Eigen::Vector2d(xy(rng), xy(rng)), angle(rng)};
 }
 
+TEST(NormalizeQuarterTurn, OffsetFromTheNearestRightAngle) {
+  EXPECT_NEAR(NormalizeQuarterTurn(0.1), 0.1, 1e-15);
+  EXPECT_NEAR(NormalizeQuarterTurn(kPi / 2 + 0.1), 0.1, 1e-15);
+  EXPECT_NEAR(NormalizeQuarterTurn(-kPi - 0.2), -0.2, 1e-15);
+  EXPECT_NEAR(NormalizeQuarterTurn(kPi / 4), -kPi / 4, 1e-15);  // [-pi/4, pi/4)
+}
+
 TEST(NormalizeAngle, EdgeCases) {
   EXPECT_EQ(NormalizeAngle(0.0), 0.0);
   EXPECT_EQ(NormalizeAngle(kPi), kPi);

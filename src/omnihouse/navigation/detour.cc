@@ -12,15 +12,18 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kQuarter = std::numbers::pi / 2;
 
-// The angle modulo pi/2, in [-pi/4, pi/4).
-double ModQuarter(double a) { return a - kQuarter * std::floor(a / kQuarter + 0.5); }
-
 // The turn (counter-clockwise positive) that brings the robot's forward direction onto `gcs_dir`,
 // at most max_rad either way.
 double TurnOnto(const Eigen::Vector2d& gcs_dir, const geometry::Pose2& gcs_from_local, double max_rad) {
   const Eigen::Vector2d forward = gcs_from_local.RotationMatrix() * Eigen::Vector2d::UnitY();
   const double a = std::atan2(forward.x() * gcs_dir.y() - forward.y() * gcs_dir.x(), forward.dot(gcs_dir));
   return std::clamp(a, -max_rad, max_rad);
+}
+
+// The box with the point (out . p, along . p) = (u, v) in it.
+void Include(Detour& d, double u, double v) {
+  d.out_min = std::min(d.out_min, u), d.out_max = std::max(d.out_max, u);
+  d.along_min = std::min(d.along_min, v), d.along_max = std::max(d.along_max, v);
 }
 
 // Grows the box by the points within grow_cm of it, as long as it stays within max_size_cm.
@@ -34,10 +37,10 @@ void Grow(Detour& d, const std::vector<Eigen::Vector2d>& gcs, const DetourOption
       const double du = std::max({d.out_min - u, u - d.out_max, 0.0}), dv = std::max({d.along_min - v, v - d.along_max, 0.0});
       if (du == 0.0 && dv == 0.0) continue;
       if (std::hypot(du, dv) > o.grow_cm) continue;
-      const double out_min = std::min(d.out_min, u), out_max = std::max(d.out_max, u);
-      const double along_min = std::min(d.along_min, v), along_max = std::max(d.along_max, v);
-      if (out_max - out_min > o.max_size_cm || along_max - along_min > o.max_size_cm) continue;
-      d.out_min = out_min, d.out_max = out_max, d.along_min = along_min, d.along_max = along_max;
+      Detour grown = d;
+      Include(grown, u, v);
+      if (grown.out_max - grown.out_min > o.max_size_cm || grown.along_max - grown.along_min > o.max_size_cm) continue;
+      d = grown;
       grew = true;
     }
   }
@@ -62,22 +65,13 @@ std::string DetourOptions::Check() const {
   return "";
 }
 
-const char* DetourLegName(Detour::Leg leg) {
-  switch (leg) {
-    case Detour::Leg::kOut: return "out";
-    case Detour::Leg::kPast: return "past";
-    case Detour::Leg::kBack: return "back";
-  }
-  return "?";
-}
-
 std::optional<Detour> StartDetour(const Surroundings& s, const std::vector<Eigen::Vector2d>& local,
                                   const geometry::Pose2& gcs_from_local, double axes_local_rad,
                                   const WallFollowingOptions& f, const DetourOptions& o) {
   if (!s.left) return std::nullopt;
   Detour d;
   // The room's axis nearest the robot's forward direction (local +Y), and its right.
-  const double forward_local = kQuarter + ModQuarter(axes_local_rad - kQuarter);
+  const double forward_local = kQuarter + geometry::NormalizeQuarterTurn(axes_local_rad - kQuarter);
   const Eigen::Matrix2d r = gcs_from_local.RotationMatrix();
   d.along = r * Eigen::Vector2d(std::cos(forward_local), std::sin(forward_local));
   d.out = Eigen::Vector2d(d.along.y(), -d.along.x());
@@ -90,18 +84,16 @@ std::optional<Detour> StartDetour(const Surroundings& s, const std::vector<Eigen
     if (p.y() > 0 && std::abs(p.x()) <= f.corridor_half_width_cm) nearest = std::min(nearest, p.y());
   }
   if (!std::isfinite(nearest)) return std::nullopt;
-  bool seeded = false;
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  d.out_min = d.along_min = kInf, d.out_max = d.along_max = -kInf;  // empty
   for (const int i : s.off_axis_points) {
     const Eigen::Vector2d& p = local[static_cast<size_t>(i)];
     if (!(p.y() > 0 && std::abs(p.x()) <= f.corridor_half_width_cm && p.y() <= nearest + o.grow_cm)) continue;
     const Eigen::Vector2d g = gcs_from_local(p);
     const double u = d.out.dot(g), v = d.along.dot(g);
-    if (u - d.wall < o.wall_margin_cm) continue;
-    if (!seeded) d.out_min = d.out_max = u, d.along_min = d.along_max = v, seeded = true;
-    d.out_min = std::min(d.out_min, u), d.out_max = std::max(d.out_max, u);
-    d.along_min = std::min(d.along_min, v), d.along_max = std::max(d.along_max, v);
+    if (u - d.wall >= o.wall_margin_cm) Include(d, u, v);
   }
-  if (!seeded) return std::nullopt;
+  if (d.out_min > d.out_max) return std::nullopt;  // every seed at the wall's foot
   Grow(d, OffAxisInGcs(s, local, gcs_from_local), o);
   return d;
 }

@@ -48,8 +48,6 @@ struct Detour {
   double out_min = 0.0, out_max = 0.0, along_min = 0.0, along_max = 0.0;
 };
 
-const char* DetourLegName(Detour::Leg leg);  // "out", "past", "back"
-
 // The detour that begins as Alg. 4.4 turns right at an obstacle (Surroundings::obstacle_ahead):
 // gcs_from_local places the scan, axes_local_rad is a room axis in CCS_local. nullopt without a
 // left wall to come back to or without obstacle points ahead.

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <span>
 #include <utility>
 
 #include "omnihouse/geometry/frames.h"
@@ -16,11 +17,37 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 // S_L' keeps the left wall's points within this distance of its fitted line (cm): several times
 // the floor points' noise near the robot (RMS about 1 cm), far below a corner's neighbour's offset.
 constexpr double kMaxLeftWallResidualCm = 5.0;
+// Two remembered points this near each other, from different scans, are one thing seen twice (cm).
+constexpr double kSeenTwiceCm = 10.0;
 
-// The angle modulo pi/2, in [-pi/4, pi/4).
-double ModQuarter(double a) {
-  const double q = std::numbers::pi / 2;
-  return a - q * std::floor(a / q + 0.5);
+// How many of the scans' points lie within radius_cm of `axle` (GCS).
+int PointsNear(const std::vector<std::vector<Eigen::Vector2d>>& scans, const Eigen::Vector2d& axle, double radius_cm) {
+  int n = 0;
+  for (const std::vector<Eigen::Vector2d>& scan : scans)
+    for (const Eigen::Vector2d& p : scan) n += (p - axle).norm() <= radius_cm;
+  return n;
+}
+
+// The nearest point (CCS_local y, cm) that two of `scans` saw within kSeenTwiceCm of each other,
+// in the corridor ahead and nearer than ahead_cm; infinity if none.
+double NearestSeenTwiceAhead(std::span<const std::vector<Eigen::Vector2d>> scans, const geometry::Pose2& pose,
+                             double l_bias_cm, double corridor_half_width_cm, double ahead_cm) {
+  std::vector<std::pair<size_t, Eigen::Vector2d>> ahead;  // (scan, point in CCS_local)
+  for (size_t k = 0; k < scans.size(); ++k)
+    for (const Eigen::Vector2d& g : scans[k]) {
+      const Eigen::Vector2d p = geometry::CcsLocalFromGcs(g, pose, l_bias_cm);
+      if (p.y() > 0 && p.y() < ahead_cm && std::abs(p.x()) <= corridor_half_width_cm) ahead.emplace_back(k, p);
+    }
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const auto& [k, p] : ahead) {
+    if (p.y() >= nearest) continue;
+    for (const auto& [j, q] : ahead)
+      if (j != k && (q - p).norm() <= kSeenTwiceCm) {
+        nearest = p.y();
+        break;
+      }
+  }
+  return nearest;
 }
 
 }  // namespace
@@ -52,10 +79,10 @@ void SurveyLoop::CorrectHeading(double wall_direction_local_rad) {
   // The wall's direction in the GCS (CCS_local's axes are the VCS's).
   const double gcs = state_.pose.rotation_rad + wall_direction_local_rad;
   if (!state_.manhattan_reference_rad) {
-    state_.manhattan_reference_rad = ModQuarter(gcs);
+    state_.manhattan_reference_rad = geometry::NormalizeQuarterTurn(gcs);
     return;
   }
-  const double error = ModQuarter(gcs - *state_.manhattan_reference_rad);
+  const double error = geometry::NormalizeQuarterTurn(gcs - *state_.manhattan_reference_rad);
   if (std::abs(error) > options_.manhattan_max_deg * kDeg) return;
   state_.pose.rotation_rad = geometry::NormalizeAngle(state_.pose.rotation_rad - error);
 }
@@ -188,10 +215,7 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
   c.turn_rad = d.turn_rad;
   // Where the body hides the floor, what the recent scans saw there: no turn that would sweep it.
   auto crowded = [&](const Eigen::Vector2d& axle) {
-    int n = 0;
-    for (const std::vector<Eigen::Vector2d>& scan : state_.recent_scans_gcs)
-      for (const Eigen::Vector2d& p : scan) n += (p - axle).norm() <= options_.turn_clearance_cm;
-    return n >= options_.turn_blocking_points;
+    return PointsNear(state_.recent_scans_gcs, axle, options_.turn_clearance_cm) >= options_.turn_blocking_points;
   };
   if (c.adjust_rad != 0.0 && crowded(state_.pose.translation)) c.adjust_rad = 0.0;
   // Nor a move into what two of the earlier scans saw just ahead, where the body now hides the
@@ -199,23 +223,11 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
   // the move stops unconfirmed_clearance_cm short of it, and with no move left and no turn the
   // survey stops.
   if (c.forward_cm > 0.0) {
-    std::vector<std::pair<size_t, Eigen::Vector2d>> hidden;  // (scan, point in CCS_local)
-    for (size_t k = 0; k + 1 < state_.recent_scans_gcs.size(); ++k)
-      for (const Eigen::Vector2d& g : state_.recent_scans_gcs[k]) {
-        const Eigen::Vector2d p = geometry::CcsLocalFromGcs(g, state_.pose, l_bias);
-        if (p.y() > 0 && p.y() < options_.hidden_ahead_cm && std::abs(p.x()) <= f.corridor_half_width_cm)
-          hidden.emplace_back(k, p);
-      }
-    double nearest = std::numeric_limits<double>::infinity();
-    for (const auto& [k, p] : hidden) {
-      if (p.y() >= nearest) continue;
-      for (const auto& [j, q] : hidden)
-        if (j != k && (q - p).norm() <= 10.0) {
-          nearest = p.y();
-          break;
-        }
-    }
-    const double allowed = nearest - f.unconfirmed_clearance_cm;
+    const std::span<const std::vector<Eigen::Vector2d>> earlier(state_.recent_scans_gcs.data(),
+                                                                state_.recent_scans_gcs.size() - 1);  // not this one
+    const double allowed = NearestSeenTwiceAhead(earlier, state_.pose, l_bias, f.corridor_half_width_cm,
+                                                 options_.hidden_ahead_cm) -
+                           f.unconfirmed_clearance_cm;
     if (allowed < c.forward_cm) {
       c.forward_cm = allowed >= 1.0 ? allowed : 0.0;
       if (c.forward_cm == 0.0 && c.turn_rad == 0.0) {
