@@ -114,6 +114,8 @@ std::optional<DetourMove> StepDetour(Detour& d, const Surroundings& s, const std
   switch (d.leg) {
     case Detour::Leg::kOut: {
       const double need = d.out_max + clear - d.out.dot(mast);
+      // A wall beside on the left too near to see its foot: this was a corner, not an obstacle.
+      if (s.hidden_wall_left) return std::nullopt;
       if (need < 1.0) {  // clear of the box: turn to pass it
         m.decision.turn_rad = kQuarter;
         d.leg = Detour::Leg::kPast;
@@ -125,6 +127,7 @@ std::optional<DetourMove> StepDetour(Detour& d, const Surroundings& s, const std
     }
     case Detour::Leg::kPast: {
       const double need = d.along_max + clear - d.along.dot(mast);
+      if (need < 1.0 && s.hidden_wall_left) return std::nullopt;  // no way back to the wall there
       if (need < 1.0) {
         m.decision.turn_rad = kQuarter;
         d.leg = Detour::Leg::kBack;

@@ -58,8 +58,10 @@ std::optional<Detour> StartDetour(const Surroundings& s, const std::vector<Eigen
 // One cycle of a detour: the box grown by this scan's off-axis points, then the leg's move, its
 // heading held on the leg's axis by adjust_rad. Its turns make no new wall; `finished` after the
 // last. nullopt: the detour is over and Alg. 4.4 decides, either because the room leaves no way
-// round the box on the right (in leg kOut: what the robot turned at was a corner after all) or
-// because a wall blocks the way past it (kPast: e.g. the room's corner beyond a leaf).
+// round the box on the right (in leg kOut: what the robot turned at was a corner after all; so
+// too with a wall beside on the left too near to see, Surroundings::hidden_wall_left) or because a
+// wall blocks the way past it (kPast: e.g. the room's corner beyond a leaf, or a hidden wall on the
+// left where it would turn back).
 struct DetourMove {
   Decision decision;
   double adjust_rad = 0.0;

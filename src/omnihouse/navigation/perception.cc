@@ -109,7 +109,9 @@ Perception::Perception(camera::PanoTable lower_table, const camera::RigOptions& 
   floor_.outer_radius_px = detector_.outer_radius_px;
 }
 
-std::vector<vision::EdgePoint> Perception::DetectEdges(const cv::Mat& lower_image) const {
+std::vector<vision::EdgePoint> Perception::DetectEdges(const cv::Mat& lower_image,
+                                                       std::vector<vision::EdgePoint>* hidden_feet) const {
+  if (hidden_feet) hidden_feet->clear();
   if (options_.edge_detector == EdgeDetector::kFloor) {
     // The height of a band's top above its foot, on a wall standing at the foot's floor point:
     // (4.7) for the foot's distance, (4.8) for the top's height, through the calibrated table.
@@ -125,7 +127,7 @@ std::vector<vision::EdgePoint> Perception::DetectEdges(const cv::Mat& lower_imag
       if (!top) return std::nullopt;
       return top->z();
     };
-    return vision::DetectFloorBoundary(lower_image, table_.center_px(), o);
+    return vision::DetectFloorBoundary(lower_image, table_.center_px(), o, hidden_feet);
   }
   return vision::DetectMopboardEdges(lower_image, table_.center_px(), detector_);
 }
@@ -160,8 +162,13 @@ void Perception::PlaceInGcs(std::vector<FloorPoint>& points, const geometry::Pos
   for (FloorPoint& p : points) p.p_in_gcs = geometry::GcsFromCcsLocal(p.p_in_local, gcs_from_vcs, rig_.options().l_bias_cm);
 }
 
-std::vector<FloorPoint> Perception::LocateLocal(const cv::Mat& lower_image) const {
-  return LocalPoints(DetectEdges(lower_image));
+std::vector<FloorPoint> Perception::LocateLocal(const cv::Mat& lower_image, std::vector<Eigen::Vector2d>* hidden_feet) const {
+  if (!hidden_feet) return LocalPoints(DetectEdges(lower_image));
+  std::vector<vision::EdgePoint> hidden;
+  std::vector<FloorPoint> points = LocalPoints(DetectEdges(lower_image, &hidden));
+  hidden_feet->clear();
+  for (const FloorPoint& p : LocalPoints(hidden)) hidden_feet->push_back(p.p_in_local);
+  return points;
 }
 
 std::vector<FloorPoint> Perception::Locate(const cv::Mat& lower_image, const geometry::Pose2& gcs_from_vcs) const {

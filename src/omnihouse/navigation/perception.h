@@ -75,12 +75,15 @@ class Perception {
                                       const geometry::Pose2& gcs_from_vcs) const;
   // Steps 1-3 only (CCS_local; p_in_gcs left zero), for a caller that settles the pose afterwards
   // and then calls PlaceInGcs.
-  std::vector<FloorPoint> LocateLocal(const cv::Mat& lower_image) const;
+  // With hidden_feet (the floor detector only; else left empty): the floor points, CCS_local, where
+  // the lines that start on the mopboard leave the body's mask, a wall standing nearer than each
+  // (vision::DetectFloorBoundary).
+  std::vector<FloorPoint> LocateLocal(const cv::Mat& lower_image, std::vector<Eigen::Vector2d>* hidden_feet = nullptr) const;
   // Alg. 4.2 Step 4, (4.3)-(4.6): every point's p_in_gcs from its p_in_local.
   void PlaceInGcs(std::vector<FloorPoint>& points, const geometry::Pose2& gcs_from_vcs) const;
 
   // Alg. 4.1 (or the chosen detector) alone: the edge pixels of one lower image.
-  std::vector<vision::EdgePoint> DetectEdges(const cv::Mat& lower_image) const;
+  std::vector<vision::EdgePoint> DetectEdges(const cv::Mat& lower_image, std::vector<vision::EdgePoint>* hidden_feet = nullptr) const;
   // The threshold detectors' options with the mask and annulus filled in, as Locate uses them for
   // kOtsu and kThesis.
   const vision::MopboardDetectorOptions& detector_options() const { return detector_; }

@@ -50,6 +50,31 @@ double NearestSeenTwiceAhead(std::span<const std::vector<Eigen::Vector2d>> scans
   return nearest;
 }
 
+// Lines that start on the mopboard (Perception's hidden feet, CCS_local) this many or more, straight
+// ahead or beside on the left, show a wall there nearer than the body lets the camera see.
+constexpr int kMinHiddenFeet = 3;
+// "Beside": within this distance along Y_local of the mast; "straight ahead": within this of the
+// path's centre line (cm). A hidden foot is where its line leaves the mask, not where the wall is:
+// off to the side of the path, the wall hiding it may lie beside the corridor, not in it.
+constexpr double kBesideCm = 30.0;
+constexpr double kStraightAheadCm = 10.0;
+
+// What the hidden feet tell the navigation: a wall straight ahead is nearer than the nearest of
+// them (D_F at most that), one beside on the left is too near to follow by its foot.
+void ApplyHiddenFeet(const std::vector<Eigen::Vector2d>& feet, Surroundings& s) {
+  int ahead = 0, left = 0;
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector2d& p : feet) {
+    if (p.y() > 0 && std::abs(p.x()) <= kStraightAheadCm) ++ahead, nearest = std::min(nearest, p.y());
+    if (p.x() < 0 && std::abs(p.y()) <= kBesideCm) ++left;
+  }
+  if (ahead >= kMinHiddenFeet) {
+    s.distances.front = std::min(s.distances.front.value_or(nearest), nearest);
+    s.front_any = std::min(s.front_any.value_or(nearest), nearest);
+  }
+  s.hidden_wall_left = left >= kMinHiddenFeet;
+}
+
 }  // namespace
 
 std::string SurveyOptions::Check() const {
@@ -111,7 +136,8 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
   r.timestamp_s = pair->timestamp_s;
 
   // Steps 3.2-3.4: edge points, their floor positions, the walls around.
-  r.points = perception_.LocateLocal(pair->lower);
+  std::vector<Eigen::Vector2d> hidden_feet;
+  r.points = perception_.LocateLocal(pair->lower, &hidden_feet);
   std::vector<Eigen::Vector2d> local;
   local.reserve(r.points.size());
   for (const FloorPoint& p : r.points) local.push_back(p.p_in_local);
@@ -125,7 +151,33 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
   const double l_bias = perception_.rig().options().l_bias_cm;
   if (!state_.recent_scans_gcs.empty())
     for (const Eigen::Vector2d& g : state_.recent_scans_gcs.back()) previous.push_back(geometry::CcsLocalFromGcs(g, state_.pose, l_bias));
-  const Surroundings around = Survey(local, f, axes_local, state_.recent_scans_gcs.empty() ? nullptr : &previous);
+  // The latest scan taken far enough away (else the latest) tells what moved with the robot.
+  const Eigen::Vector2d origin_gcs = geometry::GcsFromCcsLocalTransform(state_.pose, l_bias).translation;
+  std::optional<size_t> far_scan;
+  for (size_t k = state_.recent_origins_gcs.size(); k-- > 0 && !far_scan;)
+    if ((state_.recent_origins_gcs[k] - origin_gcs).norm() >= kParallaxBaselineCm) far_scan = k;
+  if (!far_scan && !state_.recent_origins_gcs.empty()) far_scan = state_.recent_origins_gcs.size() - 1;
+  std::optional<EarlierScan> parallax;
+  if (far_scan) {
+    parallax.emplace();
+    for (const auto* set : {&state_.recent_scans_gcs[*far_scan], &state_.recent_mirror_images_gcs[*far_scan]})
+      for (const Eigen::Vector2d& g : *set) parallax->points_in_local.push_back(geometry::CcsLocalFromGcs(g, state_.pose, l_bias));
+    parallax->origin_in_local = geometry::CcsLocalFromGcs(state_.recent_origins_gcs[*far_scan], state_.pose, l_bias);
+  }
+  Surroundings around = Survey(local, f, axes_local, state_.recent_scans_gcs.empty() ? nullptr : &previous,
+                               parallax ? &*parallax : nullptr);
+  ApplyHiddenFeet(hidden_feet, around);
+  // Mirror images that scan saw are no obstacle to remember either.
+  if (far_scan && !around.moved_previous.empty()) {
+    std::vector<Eigen::Vector2d>& points = state_.recent_scans_gcs[*far_scan];
+    std::vector<char> drop(points.size(), 0);
+    for (const int j : around.moved_previous)
+      if (static_cast<size_t>(j) < points.size()) drop[static_cast<size_t>(j)] = 1;
+    std::vector<Eigen::Vector2d> kept;
+    for (size_t j = 0; j < points.size(); ++j)
+      if (!drop[j]) kept.push_back(points[j]);
+    points = std::move(kept);
+  }
   r.distances = around.distances;
   // Not from a far wall: its direction is the least sure, and the first one sets the axes.
   if (options_.manhattan_heading && around.left && !around.left->far && around.distances.left) {
@@ -138,11 +190,21 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
   const geometry::Pose2 gcs_from_local = geometry::GcsFromCcsLocalTransform(state_.pose, l_bias);
   // Kept for the cycles after, not those nearer than the body lets the camera see the floor (its
   // mask's edge): seen from another heading they would lie ahead.
+  // Mirror images apart: no obstacle, only compared with later scans (they move on with the robot).
   std::vector<Eigen::Vector2d>& scan = state_.recent_scans_gcs.emplace_back();
-  for (const FloorPoint& p : r.points)
-    if (p.p_in_local.norm() >= options_.min_remembered_range_cm) scan.push_back(p.p_in_gcs);
-  if (static_cast<int>(state_.recent_scans_gcs.size()) > options_.recent_scans)
+  std::vector<Eigen::Vector2d>& mirrored = state_.recent_mirror_images_gcs.emplace_back();
+  state_.recent_origins_gcs.push_back(gcs_from_local.translation);
+  std::vector<char> moved(r.points.size(), 0);
+  for (const int i : around.moved_points) moved[static_cast<size_t>(i)] = 1;
+  for (size_t i = 0; i < r.points.size(); ++i) {
+    if (moved[i]) mirrored.push_back(r.points[i].p_in_gcs);
+    else if (r.points[i].p_in_local.norm() >= options_.min_remembered_range_cm) scan.push_back(r.points[i].p_in_gcs);
+  }
+  if (static_cast<int>(state_.recent_scans_gcs.size()) > options_.recent_scans) {
     state_.recent_scans_gcs.erase(state_.recent_scans_gcs.begin());
+    state_.recent_mirror_images_gcs.erase(state_.recent_mirror_images_gcs.begin());
+    state_.recent_origins_gcs.erase(state_.recent_origins_gcs.begin());
+  }
 
   // A detour under way: its move this cycle. One that cannot get out from the wall was no detour:
   // the turn that began it was Alg. 4.4's at a corner, and the wall on the left is a new one.
@@ -206,6 +268,9 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
   Command& c = r.command;
   if (detour_move) {
     c.adjust_rad = detour_move->adjust_rad;
+  } else if (around.hidden_wall_left && !around.distances.left) {
+    // Away from the wall too near to see, once: from then on straight, the wall's direction unknown.
+    if (d.forward_cm > 0.0 && !state_.veered_from_hidden_wall) c.adjust_rad = -f.hold_max_deg * kDeg;
   } else if (around.left) {
     WallFollowingOptions straight_only = f;
     if (d.forward_cm <= 0.0) straight_only.hold_distance_cm = 0.0;  // the hold steers moves, not turns
@@ -213,6 +278,7 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
   }
   c.forward_cm = d.forward_cm;
   c.turn_rad = d.turn_rad;
+  state_.veered_from_hidden_wall = around.hidden_wall_left && !around.distances.left && !detour_move;
   // Where the body hides the floor, what the recent scans saw there: no turn that would sweep it.
   auto crowded = [&](const Eigen::Vector2d& axle) {
     return PointsNear(state_.recent_scans_gcs, axle, options_.turn_clearance_cm) >= options_.turn_blocking_points;

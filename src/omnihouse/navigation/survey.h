@@ -86,6 +86,12 @@ struct SurveyState {
   // The floor points of the last few cycles, GCS, the latest last: what lies beside the robot now,
   // where its body hides the floor.
   std::vector<std::vector<Eigen::Vector2d>> recent_scans_gcs;
+  // Beside each of them: its mirror images (Surroundings::moved_points, GCS; no obstacle, only
+  // compared with later scans), and CCS_local's origin where it was taken.
+  std::vector<std::vector<Eigen::Vector2d>> recent_mirror_images_gcs;
+  std::vector<Eigen::Vector2d> recent_origins_gcs;
+  // The last cycle had a wall too near to see beside on the left (and veered away from it).
+  bool veered_from_hidden_wall = false;
   std::vector<geometry::Pose2> path;           // the corrected pose after each cycle's motion
   StopReason stop = StopReason::kNone;
   std::vector<std::vector<Eigen::Vector2d>> wall_data;  // WallData_index, GCS points

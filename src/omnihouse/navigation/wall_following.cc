@@ -24,6 +24,10 @@ constexpr double kWallBehindObstacleCm = 60.0;
 // A point ahead is confirmed by one of the last scan's within this distance (cm): the odometry of
 // one step, and the floor points' scatter, are a few cm.
 constexpr double kConfirmCm = 10.0;
+// A point moved with the robot (a mirror image) when the previous scan saw it displaced by this
+// share of the robot's motion since, within kMovedAcrossCm across it (Surroundings::moved_points).
+constexpr double kMovedMin = 0.5, kMovedMax = 1.2, kMovedAcrossCm = 5.0;
+constexpr int kMovedMinPoints = 5;
 
 std::vector<Eigen::Vector2d> Slice(const std::vector<Eigen::Vector2d>& p, int begin, int end) {
   return std::vector<Eigen::Vector2d>(p.begin() + begin, p.begin() + end);
@@ -117,7 +121,8 @@ std::vector<WallSegment> SegmentWalls(const std::vector<Eigen::Vector2d>& p, con
 }
 
 Surroundings Survey(const std::vector<Eigen::Vector2d>& points, const WallFollowingOptions& o,
-                    std::optional<double> axes_local_rad, const std::vector<Eigen::Vector2d>* previous_in_local) {
+                    std::optional<double> axes_local_rad, const std::vector<Eigen::Vector2d>* previous_in_local,
+                    const EarlierScan* parallax_scan) {
   Surroundings s;
   // Scan order around the mast starting behind the robot (azimuth 270: right, ahead, left, back),
   // so that the walls right, ahead and left of it are each one unbroken run.
@@ -143,9 +148,43 @@ Surroundings Survey(const std::vector<Eigen::Vector2d>& points, const WallFollow
       if ((q - p).squaredNorm() <= kConfirmCm * kConfirmCm) return true;
     return false;
   };
+  auto in_corridor = [&](const Eigen::Vector2d& p) { return p.y() > 0 && std::abs(p.x()) <= o.corridor_half_width_cm; };
+  // Seen from two places: the parallax scan was taken far enough away to tell a mirror image.
+  const bool parallax = parallax_scan && parallax_scan->origin_in_local.norm() >= kParallaxBaselineCm;
+  auto seen_there_from_afar = [&](const Eigen::Vector2d& p) {
+    for (const Eigen::Vector2d& q : parallax_scan->points_in_local)
+      if ((q - p).squaredNorm() <= kConfirmCm * kConfirmCm) return true;
+    return false;
+  };
+  std::vector<char> moved(points.size(), 0);
+  if (parallax) {
+    // A point that the robot's motion since that scan (-origin) carried along: the scan saw it at
+    // p + s x origin, s in [kMovedMin, kMovedMax], not at p.
+    const std::vector<Eigen::Vector2d>& before = parallax_scan->points_in_local;
+    const Eigen::Vector2d& t = parallax_scan->origin_in_local;
+    std::vector<char> moved_before(before.size(), 0);
+    for (size_t i = 0; i < points.size(); ++i) {
+      const Eigen::Vector2d& p = points[i];
+      if (!in_corridor(p) || seen_there_from_afar(p)) continue;
+      for (size_t j = 0; j < before.size(); ++j) {
+        const Eigen::Vector2d d = before[j] - p;
+        const double along = d.dot(t) / t.squaredNorm();
+        if (along >= kMovedMin && along <= kMovedMax && (d - along * t).norm() <= kMovedAcrossCm)
+          moved[i] = 1, moved_before[j] = 1;
+      }
+      if (moved[i]) s.moved_points.push_back(static_cast<int>(i));
+    }
+    for (size_t j = 0; j < moved_before.size(); ++j)
+      if (moved_before[j]) s.moved_previous.push_back(static_cast<int>(j));
+    // A mirror image is a line of points; a few that happen to meet earlier ones so are not.
+    if (static_cast<int>(s.moved_points.size()) < kMovedMinPoints) {
+      s.moved_points.clear(), s.moved_previous.clear();
+      std::fill(moved.begin(), moved.end(), 0);
+    }
+  }
   for (size_t i = 0; i < points.size(); ++i) {
     const Eigen::Vector2d& p = points[i];
-    if (!(p.y() > 0 && std::abs(p.x()) <= o.corridor_half_width_cm)) continue;
+    if (!in_corridor(p) || moved[i]) continue;
     s.front_any = std::min(s.front_any.value_or(kInf), p.y());
     if (p.y() < s.distances.front.value_or(kInf) && (in_segment[i] || seen_before(p))) s.distances.front = p.y();
   }
@@ -291,6 +330,8 @@ Decision Decide(const Surroundings& s, const ControlState& state, const WallFoll
   }
   // Step 2.1: a wall beside (within the band, or steered back into it by the distance hold).
   if (w.left) return forward_or_turn_right();
+  // A wall beside whose foot the body hides: on along it (the distance hold turns away from it).
+  if (s.hidden_wall_left) return forward_or_turn_right();
   // Step 3.1: the wall beside ended behind: safeRange_LB past its end, then turn left. Not just
   // after turning right on the spot: that wall is the one turned from, and turning back would
   // repeat the last two cycles for ever. Ahead if there is room, else right again (a dead end).

@@ -93,6 +93,12 @@ struct LeftWall {
   double direction_deg = 90.0;
 };
 
+// A scan taken elsewhere, placed in this one's CCS_local: its points and where it was taken.
+struct EarlierScan {
+  std::vector<Eigen::Vector2d> points_in_local;
+  Eigen::Vector2d origin_in_local = Eigen::Vector2d::Zero();
+};
+
 // What one scan tells the navigation: the walls around and the distances of Alg. 4.4.
 struct Surroundings {
   std::vector<WallSegment> segments;
@@ -100,6 +106,15 @@ struct Surroundings {
   std::optional<LeftWall> left;
   WallDistances distances;           // D_L (wall beside), D_F, D_R, D_LB
   std::optional<double> front_any;   // the nearest point in the corridor ahead, confirmed or not
+  // Mirror images: points in the corridor ahead (into the input points) that the parallax scan,
+  // taken at least kParallaxBaselineCm away, saw displaced by 50-120 % of the robot's own motion
+  // (those of that scan in moved_previous, into its points_in_local), not where they are.
+  // A glossy floor's reflection of a far wall's ceiling edge lies at D x H / (H + ceiling) and
+  // follows the robot at nine tenths of its pace; it is no obstacle.
+  std::vector<int> moved_points, moved_previous;
+  // A wall stands beside on the left nearer than the body lets the camera see its foot (the
+  // survey sets it from Perception's hidden feet): no left wall to follow, none to turn left round.
+  bool hidden_wall_left = false;
   bool convex_end_ahead = false;     // the left wall ends ahead, with open floor beyond it
   // With the room's axes known: the points of every segment off them (into the input points), and
   // whether what stops the robot ahead is such an obstacle rather than a wall (the nearest point in
@@ -119,10 +134,17 @@ struct Surroundings {
 //   segment (a wall's corner seen at the corridor's edge may be the only point of what the body
 //   would hit), or one with a point of the previous scan (previous_in_local: placed in this scan's
 //   CCS_local; null at the first stop) within a few cm. front_any is the nearest of all;
+//   points that moved with the robot since `parallax`, an earlier scan taken at least
+//   kParallaxBaselineCm away (moved_points), count in neither;
 // - D_R: the nearest parallel segment right of the mast.
 Surroundings Survey(const std::vector<Eigen::Vector2d>& points_in_local, const WallFollowingOptions& options,
                     std::optional<double> axes_local_rad = std::nullopt,
-                    const std::vector<Eigen::Vector2d>* previous_in_local = nullptr);
+                    const std::vector<Eigen::Vector2d>* previous_in_local = nullptr,
+                    const EarlierScan* parallax = nullptr);
+
+// How far apart two scans must be taken for what both see at one place to be no mirror image (cm):
+// a step of 15 cm moves the ceiling edge's reflection 13 cm, beyond a point's confirmation (10 cm).
+inline constexpr double kParallaxBaselineCm = 15.0;
 
 // How far the robot may move ahead: safeRange_F short of D_F, and unconfirmed_clearance_cm short of
 // any point ahead (cm; negative when already nearer).

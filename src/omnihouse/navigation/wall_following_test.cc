@@ -112,6 +112,53 @@ TEST(Survey, AFewPointsAheadSeenOnceOnlyLimitTheStep) {
   EXPECT_LT(Decide(confirmed, ControlState{}, o).turn_rad, 0.0);
 }
 
+// A glossy floor mirrors a far wall's ceiling edge at D x H / (H + ceiling), a straight line a
+// tenth of the way there that follows the robot at nine tenths of its pace. The wall on the left,
+// a far wall ahead at 600 cm and its reflection at 62 cm, seen after a 30 cm step; the scan
+// before saw the walls where they are and the reflection at 65 cm ahead of where it was taken.
+TEST(Survey, AMirrorImageThatFollowsTheRobotIsNoObstacle) {
+  const WallFollowingOptions o;
+  // Scan() sees the nearest of the walls and reflections, as a scan line takes the first boundary.
+  const std::vector<Vector2d> points =
+      Scan({{{-75, -300}, {-75, 600}}, {{-75, 600}, {300, 600}}, {{-30, 62}, {30, 62}}});
+  std::vector<Vector2d> previous =
+      Scan({{{-75, -270}, {-75, 630}}, {{-75, 630}, {300, 630}}, {{-30, 65}, {30, 65}}});
+  for (Vector2d& p : previous) p.y() -= 30.0;  // placed in this scan's CCS_local
+  auto mirrored = [](const std::vector<Vector2d>& scan, double y) {
+    return std::count_if(scan.begin(), scan.end(), [&](const Vector2d& p) { return std::abs(p.y() - y) < 1e-6; });
+  };
+  const auto reflected = mirrored(points, 62.0);
+  ASSERT_GE(reflected, 40);
+  // From this place only, the straight run is the wall ahead: the robot would turn at it.
+  const Surroundings alone = Survey(points, o);
+  ASSERT_TRUE(alone.distances.front);
+  EXPECT_NEAR(*alone.distances.front, 62.0, 1e-9);
+  EXPECT_LT(Decide(alone, ControlState{}, o).turn_rad, 0.0);
+  // With the scan before, taken 30 cm back: the run moved 27 cm with the robot, no obstacle.
+  EarlierScan before{previous, Vector2d(0.0, -30.0)};
+  const Surroundings seen = Survey(points, o, std::nullopt, &previous, &before);
+  EXPECT_EQ(static_cast<long>(seen.moved_points.size()), reflected);
+  EXPECT_GE(static_cast<long>(seen.moved_previous.size()), mirrored(previous, 35.0) - 2);
+  // (The far wall is behind the reflection in those lines: nothing is ahead in the corridor.)
+  EXPECT_FALSE(seen.distances.front);
+  EXPECT_FALSE(seen.front_any);
+  const Decision d = Decide(seen, ControlState{}, o);
+  EXPECT_EQ(d.forward_cm, o.move_dist_fix_cm);
+  EXPECT_EQ(d.turn_rad, 0.0);
+  // Taken less than kParallaxBaselineCm away, the scan before cannot tell.
+  EarlierScan near{previous, Vector2d(0.0, -10.0)};
+  EXPECT_TRUE(Survey(points, o, std::nullopt, &previous, &near).moved_points.empty());
+  // A wall that stands where the scan before saw it is an obstacle, whatever else that scan saw.
+  std::vector<Vector2d> real = previous;
+  for (const Vector2d& p : points)
+    if (std::abs(p.y() - 62.0) < 1e-6) real.push_back(p);
+  EarlierScan wall_before{real, Vector2d(0.0, -30.0)};
+  const Surroundings wall = Survey(points, o, std::nullopt, &real, &wall_before);
+  EXPECT_TRUE(wall.moved_points.empty());
+  ASSERT_TRUE(wall.distances.front);
+  EXPECT_NEAR(*wall.distances.front, 62.0, 1e-9);
+}
+
 TEST(Decide, PastAConvexCornerGoesOnToSafeRangeLBThenTurnsLeft) {  // Step 3.1, Fig. 4.10(b)
   const WallFollowingOptions o;
   // The left wall ended 30 cm behind the mast; the next wall runs from its end to the left; the
@@ -146,6 +193,26 @@ TEST(Decide, NoWallOnTheLeftIsBlocked) {  // never drive blind
   EXPECT_TRUE(d.blocked);
   EXPECT_EQ(d.forward_cm, 0.0);
   EXPECT_EQ(d.turn_rad, 0.0);
+}
+
+// A wall beside on the left nearer than the body lets the camera see its foot (Perception's
+// hidden feet): on along it, not blocked, and no left turn round a corner that is not there.
+TEST(Decide, AWallTooNearToSeeBesideIsGoneAlongNotTurnedRound) {
+  const WallFollowingOptions o;
+  Surroundings s = Survey(Scan({{{75, -300}, {75, 400}}}), o);  // only the wall on the right seen
+  s.hidden_wall_left = true;
+  Decision d = Decide(s, ControlState{}, o);
+  EXPECT_FALSE(d.blocked);
+  EXPECT_EQ(d.forward_cm, o.move_dist_fix_cm);
+  EXPECT_EQ(d.turn_rad, 0.0);
+  // The part of it seen ended behind (its foot hidden beside): Step 3.1 would turn left into it.
+  Surroundings behind = Survey(Scan({{{-75, -300}, {-75, -30}}, {{-400, 500}, {300, 500}}}), o);
+  ASSERT_TRUE(behind.distances.left_back);
+  EXPECT_GT(Decide(behind, ControlState{}, o).turn_rad, 0.0);
+  behind.hidden_wall_left = true;
+  d = Decide(behind, ControlState{}, o);
+  EXPECT_EQ(d.turn_rad, 0.0);
+  EXPECT_EQ(d.forward_cm, o.move_dist_fix_cm);
 }
 
 TEST(Survey, ASegmentOffTheRoomsAxesIsNoWall) {

@@ -125,7 +125,8 @@ std::string FloorBoundaryOptions::Check() const {
 }
 
 std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Vector2d& center_px,
-                                           const FloorBoundaryOptions& options) {
+                                           const FloorBoundaryOptions& options, std::vector<EdgePoint>* hidden_feet) {
+  if (hidden_feet) hidden_feet->clear();
   internal::RequireScanInput("DetectFloorBoundary", options.Check(), image, options.vehicle_mask, center_px);
 
   cv::Mat bgr;
@@ -219,6 +220,27 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
   std::vector<Rgb> own(static_cast<size_t>(lines), Rgb::Zero());
   for (int l = 0; l < lines; ++l)
     if (profile[static_cast<size_t>(l)].usable()) own[static_cast<size_t>(l)] = reference_median(l, 0);
+  // Lines that start on another material than the floor off the sure floor (below), or on the
+  // image's mopboard (step 4): a wall stands there nearer than its foot can be seen; reported as
+  // hidden feet where the line leaves the mask.
+  std::vector<char> hidden(static_cast<size_t>(lines), 0);
+  auto report_hidden = [&]() {
+    if (!hidden_feet) return;
+    for (int l = 0; l < lines; ++l) {
+      if (!hidden[static_cast<size_t>(l)]) continue;
+      EdgePoint e;
+      e.azimuth_rad = azimuth_of(l);
+      e.pixel = center_px + (r_in + profile[static_cast<size_t>(l)].start) * dirs[static_cast<size_t>(l)];
+      e.integer_pixel = Eigen::Vector2i(static_cast<int>(std::lround(e.pixel.x())), static_cast<int>(std::lround(e.pixel.y())));
+      hidden_feet->push_back(e);
+    }
+  };
+  auto on_sure_floor = [&](int l) {
+    if (!options.sure_floor_azimuth_rad) return false;
+    const double off = std::remainder(azimuth_of(l) - *options.sure_floor_azimuth_rad, 2.0 * std::numbers::pi);
+    return std::abs(off) <= options.sure_floor_half_width_deg * kDeg;
+  };
+  Rgb global;  // the image's floor: the sure floor's lines' starts
   {
     for (auto& p : pool) p.clear();
     for (int l = 0; l < lines; ++l)
@@ -229,26 +251,32 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
     if (options.sure_floor_azimuth_rad) {
       std::array<std::vector<float>, 3> sure;
       for (int l = 0; l < lines; ++l) {
-        if (!profile[static_cast<size_t>(l)].usable()) continue;
-        const double off = std::remainder(azimuth_of(l) - *options.sure_floor_azimuth_rad, 2.0 * std::numbers::pi);
-        if (std::abs(off) > options.sure_floor_half_width_deg * kDeg) continue;
+        if (!profile[static_cast<size_t>(l)].usable() || !on_sure_floor(l)) continue;
         for (int c = 0; c < 3; ++c) sure[static_cast<size_t>(c)].push_back(own[static_cast<size_t>(l)][c]);
       }
       if (!sure[0].empty())
         for (int c = 0; c < 3; ++c) pool[c] = std::move(sure[static_cast<size_t>(c)]);
     }
-    Rgb global;
     for (int c = 0; c < 3; ++c) global[c] = Median(pool[c]);
     const float global_mean = std::max(1e-4f, global.mean());
+    // Chromaticity with the departure's offset (step 3): a dark floor's noise, a few levels of a
+    // small value, would otherwise swing it past floor_chroma line to line.
+    const float eps = static_cast<float>(options.log_offset);
+    const Rgb global_chroma = (global.array() + eps).matrix() / (global.mean() + eps);
     for (int l = 0; l < lines; ++l) {
       Line& line = profile[static_cast<size_t>(l)];
       if (!line.usable()) continue;
       const Rgb& o = own[static_cast<size_t>(l)];
       const float mean = std::max(1e-4f, o.mean());
       const double ratio = mean / global_mean;
-      const double chroma = (o / mean - global / global_mean).norm();
-      if (ratio > options.start_ratio || ratio < 1.0 / options.start_ratio || chroma > options.floor_chroma)
+      const double chroma = ((o.array() + eps).matrix() / (o.mean() + eps) - global_chroma).norm();
+      if (ratio > options.start_ratio || ratio < 1.0 / options.start_ratio || chroma > options.floor_chroma) {
+        // Another material than the floor, off the sure floor: a wall's foot the body hides. (On
+        // the sure floor it is the floor in another light: a sunlit patch differs in chromaticity
+        // too. Only brighter or darker, it may be a lamp's shadow anywhere.)
+        hidden[static_cast<size_t>(l)] = chroma > options.floor_chroma && !on_sure_floor(l);
         line.end = line.start;
+      }
     }
   }
   // The floor of each line still usable: its reference samples pooled with its neighbours'.
@@ -277,7 +305,10 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
       spread_c.push_back((chroma(x) - chroma(f)).norm());
     }
   }
-  if (spread_b.empty()) return {};
+  if (spread_b.empty()) {
+    report_hidden();
+    return {};
+  }
   const float t_b = static_cast<float>(std::max(options.k_brightness * Quantile(spread_b, 0.9), options.min_contrast));
   const float t_c = static_cast<float>(std::max(options.k_sigma * Median(spread_c), options.min_chroma));
   // A sample's departure from a colour, in thresholds: above 1 it is not that colour.
@@ -362,18 +393,43 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
     if (!options.band_height_cm) return std::nullopt;
     return options.band_height_cm(azimuth_of(l), r_in + foot, r_in + top);
   };
+  // Its colour there too: the median of those bands' colours.
   std::optional<double> mopboard_cm;
+  std::optional<Rgb> mopboard_colour;
   {
     std::vector<float> heights;
+    std::array<std::vector<float>, 3> colours;
     for (int l = 0; l < lines; ++l) {
       const Chain& c = chains[static_cast<size_t>(l)];
       // Not a band the camera clips (a sunlit strip, a glint): its colour, and so its step, is lost.
       if (c.size < 2 || c.light_only[0] || c.clipped[0]) continue;
       const std::optional<double> b = band_of(l, c.step[0], c.step[1]);
-      if (b && *b >= options.min_mopboard_cm && *b <= options.max_mopboard_cm) heights.push_back(static_cast<float>(*b));
+      if (!(b && *b >= options.min_mopboard_cm && *b <= options.max_mopboard_cm)) continue;
+      heights.push_back(static_cast<float>(*b));
+      const Line& line = profile[static_cast<size_t>(l)];
+      const int a = c.step[0] + 2, e = c.step[1] - 1;
+      if (e <= a) continue;
+      Rgb m = Rgb::Zero();
+      for (int k = a; k < e; ++k) m += line.filtered[static_cast<size_t>(k)];
+      m /= static_cast<float>(e - a);
+      for (int ch = 0; ch < 3; ++ch) colours[static_cast<size_t>(ch)].push_back(m[ch]);
     }
-    if (static_cast<int>(heights.size()) >= options.min_mopboard_lines) mopboard_cm = Median(heights);
+    if (static_cast<int>(heights.size()) >= options.min_mopboard_lines) {
+      mopboard_cm = Median(heights);
+      if (static_cast<int>(colours[0].size()) >= options.min_mopboard_lines)
+        mopboard_colour = Rgb(Median(colours[0]), Median(colours[1]), Median(colours[2]));
+    }
   }
+  // A line that starts on that mopboard (its own start unlike the image's floor, and less than half
+  // as far from the mopboard's colour: a nearer mopboard is lit brighter) starts beside a wall
+  // whose foot the body hides: what it steps to next is the mopboard's top, a wall seen too far by
+  // the floor's geometry. It gives nothing.
+  auto starts_on_mopboard = [&](int l) {
+    if (!mopboard_colour) return false;
+    const Rgb& o = own[static_cast<size_t>(l)];
+    const float from_floor = departure(o, global);
+    return from_floor > tau && 2.0f * departure(o, *mopboard_colour) < from_floor;
+  };
 
   // Which step of each line is the floor's boundary. `hit` the step taken; `other`, when the line
   // alone cannot tell, the other reading (settled below by the neighbouring lines).
@@ -393,6 +449,10 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
       return *band <= options.max_mopboard_cm;
     };
     std::optional<int>& hit = hits[static_cast<size_t>(l)];
+    if (starts_on_mopboard(l)) {
+      hidden[static_cast<size_t>(l)] = 1;
+      continue;
+    }
     for (int i = 0; i < chain.size; ++i) {
       if (!chain.light_only[i] || !options.band_height_cm) {
         if (options.band_height_cm && i + 1 < chain.size && !mopboard_sized(chain.step[i], chain.step[i + 1])) {
@@ -505,6 +565,7 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
     edges.push_back(e);
     line_of.push_back(l);
   }
+  report_hidden();
   // A wall's boundary runs on from line to line; a lone point (a speck of noise on a dark floor, a
   // glint in a glossy one) has no neighbour near its radius and is dropped.
   if (options.neighbour_lines == 0) return edges;

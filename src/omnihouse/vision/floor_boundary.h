@@ -134,7 +134,15 @@ struct FloorBoundaryOptions {
 // The floor's boundary points on an 8-bit BGR (CV_8UC3) or grey (CV_8UC1) image around center_px,
 // in scanning order; lines that find none give none. Preconditions as DetectMopboardEdges' (broken
 // ones throw std::invalid_argument naming them).
+// hidden_feet, when given, receives the lines that start on the image's mopboard (its colour
+// measured where it shows plainly, see the detector's step 4) or, away from the sure floor, on
+// another material than the floor (step 2's chromaticity test; on the sure floor that is the floor
+// in another light, a sunlit patch): a wall stands there nearer than the body lets the camera see
+// its foot. Each is
+// the pixel where its line leaves the mask (the nearest floor the line could show), in scanning
+// order; those lines give no boundary point.
 std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Vector2d& center_px,
-                                           const FloorBoundaryOptions& options);
+                                           const FloorBoundaryOptions& options,
+                                           std::vector<EdgePoint>* hidden_feet = nullptr);
 
 }  // namespace omnihouse::vision

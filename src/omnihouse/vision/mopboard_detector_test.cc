@@ -413,6 +413,17 @@ cv::Mat RingImage(const Vector2d& c, const cv::Vec3d& floor, const cv::Vec3d& ba
   return image;
 }
 
+// A body mask for RingImage's 320 x 240 image that reaches r = 104 px, past the foot at 100.3 (the
+// body hides the floor there), except in a wedge of about 37 degrees either side of azimuth 180.
+cv::Mat MaskBeyondTheFootButAWedge() {
+  cv::Mat mask = cv::Mat::zeros(240, 320, CV_8UC1);
+  cv::circle(mask, cv::Point(160, 120), 104, cv::Scalar(255), cv::FILLED);
+  const std::vector<cv::Point> wedge = {{160, 120}, {0, 0}, {0, 239}};
+  cv::fillPoly(mask, std::vector<std::vector<cv::Point>>{wedge}, cv::Scalar(0));
+  cv::circle(mask, cv::Point(160, 120), 60, cv::Scalar(255), cv::FILLED);
+  return mask;
+}
+
 TEST(DetectFloorBoundary, FindsStepsOfEitherPolarityAndAnyColour) {
   const Vector2d c(160.0, 120.0);
   struct Case {
@@ -439,11 +450,7 @@ TEST(DetectFloorBoundary, FindsStepsOfEitherPolarityAndAnyColour) {
   // Lines that start on the band (the body hides the floor there) give nothing, not the band's
   // top: the mask reaches r = 104 except in a wedge round azimuth 180 degrees, the sure floor.
   FloorBoundaryOptions hidden = o;
-  hidden.vehicle_mask = cv::Mat::zeros(240, 320, CV_8UC1);
-  cv::circle(hidden.vehicle_mask, cv::Point(160, 120), 104, cv::Scalar(255), cv::FILLED);
-  const std::vector<cv::Point> wedge = {{160, 120}, {0, 0}, {0, 239}};  // |azimuth - 180| < ~37 degrees
-  cv::fillPoly(hidden.vehicle_mask, std::vector<std::vector<cv::Point>>{wedge}, cv::Scalar(0));
-  cv::circle(hidden.vehicle_mask, cv::Point(160, 120), 60, cv::Scalar(255), cv::FILLED);
+  hidden.vehicle_mask = MaskBeyondTheFootButAWedge();
   hidden.sure_floor_azimuth_rad = std::numbers::pi;
   const cv::Mat image = RingImage(c, {0.5, 0.5, 0.5}, {0.02, 0.02, 0.02}, {0.5, 0.5, 0.5});
   const std::vector<EdgePoint> seen = DetectFloorBoundary(image, c, hidden);
@@ -518,6 +525,38 @@ TEST(DetectFloorBoundary, PassesPatchesOfLightAndShadowsBeforeTheMopboard) {
     EXPECT_GE(in_shadow, 18);
     // Without the neighbours, the shadow's edge is the line's first reading.
     if (settle == 0) EXPECT_GE(at_shadow_edge, 18);
+  }
+}
+
+// Beside a wall nearer than the body lets the camera see its foot, the lines start on the mopboard.
+// A light mopboard on a dark floor, a little less red (its start within the start test's ratio and
+// chromaticity of the floor, its foot a step of colour), passes for floor there, and its top would be
+// taken for the boundary, a wall seen too far. With the mopboard's colour measured where it shows
+// plainly (a wedge round azimuth 180 degrees, the sure floor), those lines give no edge and are
+// reported as hidden feet where they leave the mask.
+TEST(DetectFloorBoundary, LinesStartingOnTheMopboardAreHiddenFeetNotEdges) {
+  const Vector2d c(160.0, 120.0);
+  const cv::Mat image = RingImage(c, {0.10, 0.06, 0.03}, {0.25, 0.17, 0.10}, {0.6, 0.6, 0.6});
+  FloorBoundaryOptions o;
+  o.inner_radius_px = 50;
+  o.outer_radius_px = 150;
+  o.angular_step_deg = 3;
+  o.band_height_cm = [](double, double foot, double top) { return std::optional<double>(0.5 * (top - foot)); };
+  o.vehicle_mask = MaskBeyondTheFootButAWedge();
+  o.sure_floor_azimuth_rad = std::numbers::pi;
+  auto off_wedge_deg = [](double az) { return std::abs(std::remainder(az - std::numbers::pi, 2 * std::numbers::pi)) / kDeg; };
+  std::vector<EdgePoint> hidden;
+  const std::vector<EdgePoint> edges = DetectFloorBoundary(image, c, o, &hidden);
+  EXPECT_GE(edges.size(), 15u);
+  for (const EdgePoint& e : edges) {
+    EXPECT_NEAR((e.pixel - c).norm(), 100.3, 0.3) << "at azimuth " << e.azimuth_rad / kDeg;
+    EXPECT_LT(off_wedge_deg(e.azimuth_rad), 40.0) << "at azimuth " << e.azimuth_rad / kDeg;
+  }
+  // Every line outside the wedge (about 95 of 120) starts on the band, beyond the mask's 104 px.
+  EXPECT_GE(hidden.size(), 90u);
+  for (const EdgePoint& h : hidden) {
+    EXPECT_GT(off_wedge_deg(h.azimuth_rad), 34.0) << "at azimuth " << h.azimuth_rad / kDeg;
+    EXPECT_NEAR((h.pixel - c).norm(), 104.0, 1.5) << "at azimuth " << h.azimuth_rad / kDeg;
   }
 }
 
