@@ -218,8 +218,9 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
     return m;
   };
   std::vector<Rgb> own(static_cast<size_t>(lines), Rgb::Zero());
+  std::vector<char> started(static_cast<size_t>(lines), 0);  // own[l] measured
   for (int l = 0; l < lines; ++l)
-    if (profile[static_cast<size_t>(l)].usable()) own[static_cast<size_t>(l)] = reference_median(l, 0);
+    if (profile[static_cast<size_t>(l)].usable()) own[static_cast<size_t>(l)] = reference_median(l, 0), started[static_cast<size_t>(l)] = 1;
   // Lines that start on another material than the floor off the sure floor (below), or on the
   // image's mopboard (step 4): a wall stands there nearer than its foot can be seen; reported as
   // hidden feet where the line leaves the mask.
@@ -425,7 +426,9 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
   // whose foot the body hides: what it steps to next is the mopboard's top, a wall seen too far by
   // the floor's geometry. It gives nothing.
   auto starts_on_mopboard = [&](int l) {
-    if (!mopboard_colour) return false;
+    // Not a line the mask left too short to scan: it has no start colour (zero, which is nearer a
+    // dark mopboard than the floor).
+    if (!mopboard_colour || !started[static_cast<size_t>(l)]) return false;
     const Rgb& o = own[static_cast<size_t>(l)];
     const float from_floor = departure(o, global);
     return from_floor > tau && 2.0f * departure(o, *mopboard_colour) < from_floor;
