@@ -151,12 +151,11 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
   const double l_bias = perception_.rig().options().l_bias_cm;
   if (!state_.recent_scans_gcs.empty())
     for (const Eigen::Vector2d& g : state_.recent_scans_gcs.back()) previous.push_back(geometry::CcsLocalFromGcs(g, state_.pose, l_bias));
-  // The latest scan taken far enough away (else the latest) tells what moved with the robot.
+  // The latest scan taken far enough away tells what moved with the robot (a nearer one cannot).
   const Eigen::Vector2d origin_gcs = geometry::GcsFromCcsLocalTransform(state_.pose, l_bias).translation;
   std::optional<size_t> far_scan;
   for (size_t k = state_.recent_origins_gcs.size(); k-- > 0 && !far_scan;)
     if ((state_.recent_origins_gcs[k] - origin_gcs).norm() >= kParallaxBaselineCm) far_scan = k;
-  if (!far_scan && !state_.recent_origins_gcs.empty()) far_scan = state_.recent_origins_gcs.size() - 1;
   std::optional<EarlierScan> parallax;
   if (far_scan) {
     parallax.emplace();

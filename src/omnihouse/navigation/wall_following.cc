@@ -29,6 +29,13 @@ constexpr double kConfirmCm = 10.0;
 constexpr double kMovedMin = 0.5, kMovedMax = 1.2, kMovedAcrossCm = 5.0;
 constexpr int kMovedMinPoints = 5;
 
+// Whether one of `scan`'s points lies within kConfirmCm of p (both in one frame).
+bool SeenThere(const std::vector<Eigen::Vector2d>& scan, const Eigen::Vector2d& p) {
+  for (const Eigen::Vector2d& q : scan)
+    if ((q - p).squaredNorm() <= kConfirmCm * kConfirmCm) return true;
+  return false;
+}
+
 std::vector<Eigen::Vector2d> Slice(const std::vector<Eigen::Vector2d>& p, int begin, int end) {
   return std::vector<Eigen::Vector2d>(p.begin() + begin, p.begin() + end);
 }
@@ -142,20 +149,11 @@ Surroundings Survey(const std::vector<Eigen::Vector2d>& points, const WallFollow
   std::vector<char> in_segment(points.size(), 0);
   for (const WallSegment& w : s.segments)
     for (int j = w.begin; j < w.end; ++j) in_segment[static_cast<size_t>(s.order[j])] = 1;
-  auto seen_before = [&](const Eigen::Vector2d& p) {
-    if (!previous_in_local) return false;
-    for (const Eigen::Vector2d& q : *previous_in_local)
-      if ((q - p).squaredNorm() <= kConfirmCm * kConfirmCm) return true;
-    return false;
-  };
+  auto seen_before = [&](const Eigen::Vector2d& p) { return previous_in_local && SeenThere(*previous_in_local, p); };
   auto in_corridor = [&](const Eigen::Vector2d& p) { return p.y() > 0 && std::abs(p.x()) <= o.corridor_half_width_cm; };
   // Seen from two places: the parallax scan was taken far enough away to tell a mirror image.
   const bool parallax = parallax_scan && parallax_scan->origin_in_local.norm() >= kParallaxBaselineCm;
-  auto seen_there_from_afar = [&](const Eigen::Vector2d& p) {
-    for (const Eigen::Vector2d& q : parallax_scan->points_in_local)
-      if ((q - p).squaredNorm() <= kConfirmCm * kConfirmCm) return true;
-    return false;
-  };
+  auto seen_there_from_afar = [&](const Eigen::Vector2d& p) { return SeenThere(parallax_scan->points_in_local, p); };
   std::vector<char> moved(points.size(), 0);
   if (parallax) {
     // A point that the robot's motion since that scan (-origin) carried along: the scan saw it at
