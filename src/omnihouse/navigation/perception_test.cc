@@ -172,7 +172,7 @@ TEST(Perception, ImprovedBeatsThesisAlg41And42OnFloorPointsAgainstTheTrueWalls) 
   EXPECT_LT(better.Quantile(0.95), thesis.Quantile(0.95));
   // The floor model (issue 13 §1), on the same images: as accurate as Otsu's rule where that works
   // (a dark mopboard), without an outlier at the lamps' shadows on the floor.
-  // Measured: 2003 points, median 0.21 cm, RMS 0.37 cm, p95 0.72 cm, max 2.60 cm, 0 % > 10 cm.
+  // Measured: 2061 points, median 0.21 cm, RMS 0.38 cm, p95 0.73 cm, max 2.60 cm, 0 % > 10 cm.
   ASSERT_GE(floor_model.d.size(), 1500u);
   EXPECT_LT(floor_model.Quantile(0.5), 0.25);
   EXPECT_LT(floor_model.Rms(), 0.45);

@@ -25,6 +25,11 @@ constexpr int kChainSteps = 8;
 // A linear colour channel this bright is the camera's 8-bit ceiling (250 of 255 at gamma 2.2 and
 // above): the scene there is brighter than the camera shows, its colour unknown.
 constexpr float kClippedLinear = 0.95f;
+// The narrowest band beyond an edge that still locates it: the sub-pixel step reads the band's
+// colour from 2 samples past the edge to 2 before the band's end.
+constexpr int kMinMopboardBandPx = 4;
+// ... and at least this many px per cm of its height: near the robot (about 1 m at most).
+constexpr double kMinBandPxPerCm = 1.0;
 struct Chain {
   std::array<int, kChainSteps> step{};
   std::array<bool, kChainSteps> light_only{};
@@ -434,6 +439,15 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
     return from_floor > tau && 2.0f * departure(o, *mopboard_colour) < from_floor;
   };
 
+  // Whether the band from `foot` to `top` on line l is as tall as a mopboard: the image's, where it
+  // shows plainly; else any from min_mopboard_cm to max_mopboard_cm.
+  auto mopboard_band = [&](int l, int foot, int top) {
+    const std::optional<double> band = band_of(l, foot, top);
+    if (!band || *band < options.min_mopboard_cm) return false;
+    if (mopboard_cm) return std::abs(*band - *mopboard_cm) <= std::max(options.mopboard_tolerance_cm, 0.2 * *mopboard_cm);
+    return *band <= options.max_mopboard_cm;
+  };
+
   // Which step of each line is the floor's boundary. `hit` the step taken; `other`, when the line
   // alone cannot tell, the other reading (settled below by the neighbouring lines).
   std::vector<std::optional<int>> hits(static_cast<size_t>(lines)), others(static_cast<size_t>(lines));
@@ -445,11 +459,45 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
     // A step of the light only is either a mopboard much like the floor, whose top is the next step
     // a mopboard's height up, or a change of light on the floor (a lamp's shadow cast by a corner,
     // a bright pool), with the mopboard farther out.
-    auto mopboard_sized = [&](int foot, int top) {
-      const std::optional<double> band = band_of(l, foot, top);
-      if (!band || *band < options.min_mopboard_cm) return false;
-      if (mopboard_cm) return std::abs(*band - *mopboard_cm) <= std::max(options.mopboard_tolerance_cm, 0.2 * *mopboard_cm);
-      return *band <= options.max_mopboard_cm;
+    auto mopboard_sized = [&](int foot, int top) { return mopboard_band(l, foot, top); };
+    // Whether the line is on the floor again after step i, past the blur of its edge: a sunlit
+    // patch's edge is a wide penumbra, the floor there still brighter and warmer than the floor.
+    // The band up to the next step is judged by its median colour, twice as loosely as the light
+    // test; `exact`: as the floor itself, within its own spread.
+    std::array<std::vector<float>, 3> band_samples;
+    auto floor_beyond = [&](int l, int i, bool exact) {
+      const Line& line = profile[static_cast<size_t>(l)];
+      const int a = chain.step[i] + 3, b = std::min(i + 1 < chain.size ? chain.step[i + 1] : line.end, line.end);
+      if (b - a < 3) return false;
+      for (int c = 0; c < 3; ++c) {
+        band_samples[static_cast<size_t>(c)].clear();
+        for (int k = a; k < b; ++k) band_samples[static_cast<size_t>(c)].push_back(line.filtered[static_cast<size_t>(k)][c]);
+      }
+      const Rgb m(Median(band_samples[0]), Median(band_samples[1]), Median(band_samples[2]));
+      const Rgb& f = floor[static_cast<size_t>(l)];
+      if (exact) return departure(m, f) <= tau;
+      const double ratio = std::exp(log_brightness(m) - log_brightness(f));
+      return (chroma(m) - chroma(f)).norm() <= 2.0 * t_c && ratio <= options.light_ratio && ratio >= 1.0 / options.light_ratio;
+    };
+    // The mean colour of the band after step i (from 2 samples past it to the next step), if any.
+    auto band_mean = [&](int l, int i) -> std::optional<Rgb> {
+      const Line& line = profile[static_cast<size_t>(l)];
+      const int a = chain.step[i] + 2, b = std::min(i + 1 < chain.size ? chain.step[i + 1] : line.end, line.end);
+      if (b <= a) return std::nullopt;
+      Rgb m = Rgb::Zero();
+      for (int k = a; k < b; ++k) m += line.filtered[static_cast<size_t>(k)];
+      return Rgb(m / static_cast<float>(b - a));
+    };
+    // Whether that band looks more like the floor than like the image's mopboard (a sunlit patch's
+    // penumbra, as thin as a low mopboard); false when the mopboard's colour is unknown.
+    auto nearer_floor = [&](int l, int i) {
+      const std::optional<Rgb> m = band_mean(l, i);
+      return mopboard_colour && m && departure(*m, floor[static_cast<size_t>(l)]) < departure(*m, *mopboard_colour);
+    };
+    // Whether that band is brighter than the floor.
+    auto brighter_band = [&](int l, int i) {
+      const std::optional<Rgb> m = band_mean(l, i);
+      return m && log_brightness(*m) > log_brightness(floor[static_cast<size_t>(l)]);
     };
     std::optional<int>& hit = hits[static_cast<size_t>(l)];
     if (starts_on_mopboard(l)) {
@@ -457,6 +505,29 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
       continue;
     }
     for (int i = 0; i < chain.size; ++i) {
+      // A band the camera clips that is no mopboard is a patch of light on the floor (the sun through
+      // a window) when the floor shows again beyond it, past the penumbras on either side of its
+      // edge (each a step or two of the light only, as thin as a low mopboard): on from there. Its
+      // colour is lost, so it cannot be judged as another surface; a sunlit wall has no floor
+      // beyond it, and a patch against a wall ends at the mopboard's foot. One as tall as a
+      // mopboard (a white one in the sun) is a strip of light only when the floor itself follows,
+      // past steps of the light only (a grazing beam through a window: 3-5 cm wide).
+      if (chain.clipped[i] && options.band_height_cm && i + 1 < chain.size) {
+        const bool no_mopboard = !mopboard_sized(chain.step[i], chain.step[i + 1]);
+        int j = i + 1;
+        bool floor_again = false;
+        for (; j < chain.size; ++j) {
+          if ((floor_again = !chain.clipped[j] && floor_beyond(l, j, /*exact=*/!no_mopboard))) break;
+          if (!no_mopboard && !chain.light_only[j]) break;
+          if (no_mopboard && !chain.light_only[j] && j + 1 < chain.size && mopboard_sized(chain.step[j], chain.step[j + 1]) &&
+              !nearer_floor(l, j))
+            break;  // the mopboard's foot: judged as a step
+        }
+        if (floor_again || (no_mopboard && j < chain.size)) {
+          i = floor_again ? j : j - 1;
+          continue;
+        }
+      }
       if (!chain.light_only[i] || !options.band_height_cm) {
         if (options.band_height_cm && i + 1 < chain.size && !mopboard_sized(chain.step[i], chain.step[i + 1])) {
           // The foot is next (of a mopboard like the floor, or another-coloured one): judged as a step.
@@ -469,6 +540,8 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
         hit = chain.step[i];
         break;
       }
+      // A brightening just before a clipped band is its penumbra, not a mopboard.
+      if (i + 1 < chain.size && chain.clipped[i + 1] && brighter_band(l, i)) continue;
       if (i + 1 == chain.size) {
         // Nothing beyond to tell a mopboard like the floor from a change of light: where the image
         // shows its mopboard plainly elsewhere, this is not it.
@@ -543,7 +616,15 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
         band_end = chain.step[i];
         break;
       }
-    if (band_end - *hit < options.min_band_px) continue;
+    // A thinner band is kept when it is as tall as a mopboard and near: a low mopboard beside the
+    // robot (5 cm at 70 cm is 7 px) is a wall's foot too. Far off a band is thin because it is far,
+    // and its edge is located too coarsely (each px several cm of floor).
+    if (band_end - *hit < options.min_band_px) {
+      const std::optional<double> band = band_of(l, *hit, band_end);
+      if (!(band_end - *hit >= kMinMopboardBandPx && band_end < line.end && mopboard_band(l, *hit, band_end) &&
+            band_end - *hit >= kMinBandPxPerCm * *band))
+        continue;
+    }
     const Eigen::Vector2d& dir = dirs[static_cast<size_t>(l)];
     const double r_edge = r_in + *hit;
     EdgePoint e;
