@@ -439,14 +439,14 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
     return from_floor > tau && 2.0f * departure(o, *mopboard_colour) < from_floor;
   };
 
-  // Whether the band from `foot` to `top` on line l is as tall as a mopboard: the image's, where it
-  // shows plainly; else any from min_mopboard_cm to max_mopboard_cm.
-  auto mopboard_band = [&](int l, int foot, int top) {
-    const std::optional<double> band = band_of(l, foot, top);
+  // Whether a band this tall (cm) is as tall as a mopboard: the image's, where it shows plainly;
+  // else any from min_mopboard_cm to max_mopboard_cm.
+  auto mopboard_height = [&](const std::optional<double>& band) {
     if (!band || *band < options.min_mopboard_cm) return false;
     if (mopboard_cm) return std::abs(*band - *mopboard_cm) <= std::max(options.mopboard_tolerance_cm, 0.2 * *mopboard_cm);
     return *band <= options.max_mopboard_cm;
   };
+  std::array<std::vector<float>, 3> band_samples;  // floor_beyond's, per channel
 
   // Which step of each line is the floor's boundary. `hit` the step taken; `other`, when the line
   // alone cannot tell, the other reading (settled below by the neighbouring lines).
@@ -459,15 +459,16 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
     // A step of the light only is either a mopboard much like the floor, whose top is the next step
     // a mopboard's height up, or a change of light on the floor (a lamp's shadow cast by a corner,
     // a bright pool), with the mopboard farther out.
-    auto mopboard_sized = [&](int foot, int top) { return mopboard_band(l, foot, top); };
+    auto mopboard_sized = [&](int foot, int top) { return mopboard_height(band_of(l, foot, top)); };
+    const Line& line = profile[static_cast<size_t>(l)];
+    // Where the band after step i ends: at the next step, or the line's end.
+    auto band_end_after = [&](int i) { return std::min(i + 1 < chain.size ? chain.step[i + 1] : line.end, line.end); };
     // Whether the line is on the floor again after step i, past the blur of its edge: a sunlit
     // patch's edge is a wide penumbra, the floor there still brighter and warmer than the floor.
     // The band up to the next step is judged by its median colour, twice as loosely as the light
     // test; `exact`: as the floor itself, within its own spread.
-    std::array<std::vector<float>, 3> band_samples;
-    auto floor_beyond = [&](int l, int i, bool exact) {
-      const Line& line = profile[static_cast<size_t>(l)];
-      const int a = chain.step[i] + 3, b = std::min(i + 1 < chain.size ? chain.step[i + 1] : line.end, line.end);
+    auto floor_beyond = [&](int i, bool exact) {
+      const int a = chain.step[i] + 3, b = band_end_after(i);
       if (b - a < 3) return false;
       for (int c = 0; c < 3; ++c) {
         band_samples[static_cast<size_t>(c)].clear();
@@ -480,9 +481,8 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
       return (chroma(m) - chroma(f)).norm() <= 2.0 * t_c && ratio <= options.light_ratio && ratio >= 1.0 / options.light_ratio;
     };
     // The mean colour of the band after step i (from 2 samples past it to the next step), if any.
-    auto band_mean = [&](int l, int i) -> std::optional<Rgb> {
-      const Line& line = profile[static_cast<size_t>(l)];
-      const int a = chain.step[i] + 2, b = std::min(i + 1 < chain.size ? chain.step[i + 1] : line.end, line.end);
+    auto band_mean = [&](int i) -> std::optional<Rgb> {
+      const int a = chain.step[i] + 2, b = band_end_after(i);
       if (b <= a) return std::nullopt;
       Rgb m = Rgb::Zero();
       for (int k = a; k < b; ++k) m += line.filtered[static_cast<size_t>(k)];
@@ -490,13 +490,13 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
     };
     // Whether that band looks more like the floor than like the image's mopboard (a sunlit patch's
     // penumbra, as thin as a low mopboard); false when the mopboard's colour is unknown.
-    auto nearer_floor = [&](int l, int i) {
-      const std::optional<Rgb> m = band_mean(l, i);
+    auto nearer_floor = [&](int i) {
+      const std::optional<Rgb> m = band_mean(i);
       return mopboard_colour && m && departure(*m, floor[static_cast<size_t>(l)]) < departure(*m, *mopboard_colour);
     };
     // Whether that band is brighter than the floor.
-    auto brighter_band = [&](int l, int i) {
-      const std::optional<Rgb> m = band_mean(l, i);
+    auto brighter_band = [&](int i) {
+      const std::optional<Rgb> m = band_mean(i);
       return m && log_brightness(*m) > log_brightness(floor[static_cast<size_t>(l)]);
     };
     std::optional<int>& hit = hits[static_cast<size_t>(l)];
@@ -517,10 +517,10 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
         int j = i + 1;
         bool floor_again = false;
         for (; j < chain.size; ++j) {
-          if ((floor_again = !chain.clipped[j] && floor_beyond(l, j, /*exact=*/!no_mopboard))) break;
+          if ((floor_again = !chain.clipped[j] && floor_beyond(j, /*exact=*/!no_mopboard))) break;
           if (!no_mopboard && !chain.light_only[j]) break;
           if (no_mopboard && !chain.light_only[j] && j + 1 < chain.size && mopboard_sized(chain.step[j], chain.step[j + 1]) &&
-              !nearer_floor(l, j))
+              !nearer_floor(j))
             break;  // the mopboard's foot: judged as a step
         }
         if (floor_again || (no_mopboard && j < chain.size)) {
@@ -541,7 +541,7 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
         break;
       }
       // A brightening just before a clipped band is its penumbra, not a mopboard.
-      if (i + 1 < chain.size && chain.clipped[i + 1] && brighter_band(l, i)) continue;
+      if (i + 1 < chain.size && chain.clipped[i + 1] && brighter_band(i)) continue;
       if (i + 1 == chain.size) {
         // Nothing beyond to tell a mopboard like the floor from a change of light: where the image
         // shows its mopboard plainly elsewhere, this is not it.
@@ -620,10 +620,10 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
     // robot (5 cm at 70 cm is 7 px) is a wall's foot too. Far off a band is thin because it is far,
     // and its edge is located too coarsely (each px several cm of floor).
     if (band_end - *hit < options.min_band_px) {
-      const std::optional<double> band = band_of(l, *hit, band_end);
-      if (!(band_end - *hit >= kMinMopboardBandPx && band_end < line.end && mopboard_band(l, *hit, band_end) &&
-            band_end - *hit >= kMinBandPxPerCm * *band))
-        continue;
+      const std::optional<double> band = band_end - *hit >= kMinMopboardBandPx && band_end < line.end
+                                             ? band_of(l, *hit, band_end)
+                                             : std::nullopt;
+      if (!(mopboard_height(band) && band_end - *hit >= kMinBandPxPerCm * *band)) continue;
     }
     const Eigen::Vector2d& dir = dirs[static_cast<size_t>(l)];
     const double r_edge = r_in + *hit;
