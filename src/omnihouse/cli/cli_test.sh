@@ -337,6 +337,16 @@ check "rebuild --json exits 0" [ "$code" -eq 0 ]
 check "rebuild --json prints its summary, with the layout's walls" \
   json "$tmp/rebuild.json" 'j.format === "omnihouse.rebuild_summary/1" && j.exit_code === 0 && j.optimizer === "thesis" && j.cycles > 10 && j.layout.walls === 8'
 check "rebuild --optimizer thesis writes Alg. 5.1's layout" contains "$tmp/rebuilt-thesis/layout.json" '"optimizer": *"thesis"'
+"$bin" rebuild --session "$tmp/survey/session" --out "$tmp/rebuilt-plaster" --mopboard-depth 2 >"$tmp/plaster.log" 2>&1; code=$?
+check "rebuild --mopboard-depth 2 exits 0 and says the walls are plaster to plaster" \
+  bash -c "[ $code -eq 0 ] && grep -q 'plaster to plaster' '$tmp/rebuilt-plaster/layout.json'"
+# The lab turns left at 6 of its corners and right at 2: each wall's line 2 cm out, 4 x 2 x 2 cm more.
+check "rebuild --mopboard-depth 2 puts the lab's walls 2 cm further out: the perimeter 16 cm longer" \
+  node -e 'const r = f => JSON.parse(require("fs").readFileSync(f, "utf8")); const d = r(process.argv[2]).perimeter - r(process.argv[1]).perimeter; process.exit(Math.abs(d - 16) < 0.01 ? 0 : 1)' \
+  "$tmp/rebuilt/layout.json" "$tmp/rebuilt-plaster/layout.json"
+"$bin" rebuild --session "$tmp/survey/session" --out "$tmp/rebuilt-deep" --mopboard-depth 9 >"$tmp/deep.log" 2>&1; code=$?
+check "rebuild refuses a mopboard deeper than 5 cm (exit 2, naming the option)" \
+  bash -c "[ $code -eq 2 ] && grep -q -- '--mopboard-depth' '$tmp/deep.log'"
 "$bin" experiment --hardware ideal --rig "$tmp/survey/rig-calibrated.json" --runs 2 --out "$tmp/exp" --json >"$tmp/exp.json" 2>"$tmp/exp.err"; code=$?
 check "experiment --runs 2 exits 0" [ "$code" -eq 0 ]
 check "experiment --json: both runs compared, joint better than 0.5 % mean" \

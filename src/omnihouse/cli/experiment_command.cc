@@ -40,6 +40,7 @@ struct ExperimentArgs {
   unsigned seed = 1;
   std::string hardware;
   std::string detector = "otsu";
+  layout::MopboardDepth mopboard_depth;
   std::string out = "out";
   bool quiet = false;
   bool json = false;  // one JSON summary on stdout, nothing else there
@@ -195,7 +196,7 @@ int Execute(const ExperimentArgs& args, ExperimentOutcome* outcome) {
   ProgressBar bar(!args.quiet && !args.json);
   for (int i = 0; i < args.runs; ++i) {
     bar.Update(static_cast<double>(i) / args.runs, fmt::format("surveying run {} of {} (seed {})", i + 1, args.runs, args.seed + i));
-    runs.push_back(SurveyOnce(*room, args.seed + i, *hardware, rig, perception, views, renderer));
+    runs.push_back(SurveyOnce(*room, args.seed + i, *hardware, rig, perception, views, renderer, {}, args.mopboard_depth));
     bar.Finish();
     std::cout << fmt::format("run {}/{} (seed {}): {}\n", i + 1, args.runs, args.seed + i,
                              runs.back().closed ? fmt::format("thesis {:.3f} %, joint {:.3f} % mean width error",
@@ -224,6 +225,7 @@ void AddExperimentCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--seed", args->seed, "Seed of the first run (run i uses seed + i)")->capture_default_str();
   AddHardwareOption(cmd, args->hardware);
   AddDetectorOption(cmd, args->detector);
+  AddMopboardDepthOptions(cmd, args->mopboard_depth);
   cmd->add_option("--out", args->out, "Output folder for the Markdown table")->capture_default_str();
   cmd->footer("Example:\n  omnihouse experiment --room ../shared/rooms/thesis-lab.json --runs 9");
   cmd->add_flag("--quiet", args->quiet, "Print nothing but errors (the Markdown table is still written)");

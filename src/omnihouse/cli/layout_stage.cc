@@ -18,14 +18,15 @@ namespace omnihouse::cli {
 
 int BuildFloorLayout(const navigation::SurveySummary& summary, const std::vector<navigation::CycleRecord>& cycles,
                      std::vector<robot::ImagePair> images, const io::RigFile& rig, const std::string& optimizer,
-                     const std::string& out_dir, const std::string& command, const ReportContext& report) {
+                     const layout::MopboardDepth& mopboard_depth, const std::string& out_dir,
+                     const std::string& command, const ReportContext& report) {
   auto fail = [&](const std::string& message) {
     std::cerr << command << ": " << message << "\n";
     return kExitJobFailed;
   };
   const std::optional<layout::RigViews> views = HouseRigViews(rig);
   Result<layout::SurveyHouse> built = layout::BuildSurveyHouse(summary.wall_data, cycles, std::move(images), rig.odometer,
-                                                               rig.rig.l_bias_cm, optimizer == "joint", views);
+                                                               rig.rig.l_bias_cm, optimizer == "joint", views, mopboard_depth);
   if (!built) return fail(built.error());
   const layout::FloorLayout& floor = built->layout;
   const std::vector<layout::StopImages>& stops = built->stops;

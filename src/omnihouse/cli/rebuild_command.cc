@@ -27,6 +27,7 @@ struct RebuildArgs {
   std::string out = "out";
   std::string optimizer = "joint";
   std::string detector;  // empty: the session's own
+  layout::MopboardDepth mopboard_depth;
   bool quiet = false;
   bool json = false;  // one JSON summary on stdout, nothing else there
 };
@@ -79,7 +80,7 @@ int Run(const RebuildArgs& args, RebuildOutcome* outcome) {
                                             navigation::StopReasonName(summary.stop)));
   std::error_code ec;
   std::filesystem::create_directories(args.out, ec);
-  return BuildFloorLayout(summary, cycles, std::move(kept.images), rig, args.optimizer, args.out, "omnihouse rebuild",
+  return BuildFloorLayout(summary, cycles, std::move(kept.images), rig, args.optimizer, args.mopboard_depth, args.out, "omnihouse rebuild",
                           ReportContext{"The recorded survey", fmt::format("Rebuilt from the session {}: {} cycles, {} walls; optimizer {}.",
                                                                           args.session, cycles.size(), summary.walls, args.optimizer),
                                         std::nullopt});
@@ -107,6 +108,7 @@ void AddRebuildCommand(CLI::App& app, int& exit_code) {
       ->capture_default_str()
       ->check(CLI::IsMember({"joint", "thesis"}));
   AddDetectorOption(cmd, args->detector);
+  AddMopboardDepthOptions(cmd, args->mopboard_depth);
   cmd->footer("Example:\n  omnihouse rebuild --session out/session --out out/rebuilt");
   cmd->add_flag("--quiet", args->quiet, "Print nothing but errors");
   cmd->add_flag("--json", args->json, "Print one JSON summary on stdout instead of the report lines");

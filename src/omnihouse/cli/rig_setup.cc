@@ -49,6 +49,19 @@ CLI::Option* AddDetectorOption(CLI::App* cmd, std::string& detector) {
       ->check(CLI::IsMember(navigation::EdgeDetectorNames()));
 }
 
+void AddMopboardDepthOptions(CLI::App* cmd, layout::MopboardDepth& depth) {
+  depth.sigma_cm = 0.1;  // a ruler read to the millimetre
+  cmd->add_option("--mopboard-depth", depth.cm,
+                  "How far the mopboard's face stands proud of the wall's plaster, cm, as measured with a ruler "
+                  "on its top edge: the walls are found at the face and reported plaster to plaster (default 0: "
+                  "at the face)")
+      ->check(CLI::Range(0.0, 5.0));
+  cmd->add_option("--mopboard-depth-sigma", depth.sigma_cm,
+                  "The 1-sigma uncertainty of --mopboard-depth, cm (default 0.1, a ruler's reading); it adds to "
+                  "each wall's sigma")
+      ->check(CLI::Range(0.0, 5.0));
+}
+
 bool SessionDetector(const io::Session& session, const std::string& given, std::string* detector, std::string* error) {
   const std::string recorded = navigation::EdgeDetectorName(session.detector.value_or(navigation::EdgeDetector::kOtsu));
   if (!given.empty() && given != recorded) {

@@ -11,6 +11,7 @@
 
 #include "omnihouse/io/rig_file.h"
 #include "omnihouse/io/session_file.h"
+#include "omnihouse/layout/survey_house.h"
 #include "omnihouse/layout/wall_images.h"
 #include "omnihouse/navigation/perception.h"
 #include "omnihouse/sim/hardware.h"
@@ -28,6 +29,10 @@ int CalibratedRig(const std::string& rig_path, const std::string& out_dir, const
 // --detector: which edge detector Stage 1 uses ("otsu", the default; "floor", the floor-appearance
 // model; "thesis", Alg. 4.1 as written with the thesis' fixed threshold). Adds the option to cmd.
 CLI::Option* AddDetectorOption(CLI::App* cmd, std::string& detector);
+
+// `--mopboard-depth CM` and `--mopboard-depth-sigma CM`: how far the mopboard's face stands proud
+// of the plaster, as the user measured it, so that walls are reported plaster to plaster.
+void AddMopboardDepthOptions(CLI::App* cmd, layout::MopboardDepth& depth);
 
 // The detector a replay of `session` (rebuild, survey --resume) uses: the one it was recorded with
 // ("otsu" for sessions recorded before the session kept it). `given` is --detector's value, empty

@@ -23,7 +23,7 @@ void WorstFigures::Add(const eval::AccuracyReport& a) {
 SimulatedRun SurveyOnce(const sim::Room& room, unsigned seed, const sim::Hardware& hardware, const io::RigFile& rig,
                         const navigation::Perception& perception,
                         const std::optional<layout::RigViews>& views, const sim::Renderer& renderer,
-                        const navigation::SurveyOptions& survey_options) {
+                        const navigation::SurveyOptions& survey_options, const layout::MopboardDepth& mopboard_depth) {
   SimulatedRun run;
   run.seed = seed;
   sim::SimulatedVehicleOptions vehicle_options;
@@ -41,7 +41,8 @@ SimulatedRun SurveyOnce(const sim::Room& room, unsigned seed, const sim::Hardwar
   run.cycles = static_cast<int>(kept.cycles.size());
   if (run.stop != navigation::StopReason::kBackAtStart) return run;
   const Result<layout::SurveyHouse> built = layout::BuildSurveyHouse(kept.summary.wall_data, kept.cycles, std::move(kept.images),
-                                                                     rig.odometer, rig.rig.l_bias_cm, /*refine_jointly=*/true, views);
+                                                                     rig.odometer, rig.rig.l_bias_cm, /*refine_jointly=*/true, views,
+                                                                     mopboard_depth);
   if (!built) {
     run.problem = built.error();
     return run;

@@ -9,6 +9,7 @@
 
 #include "omnihouse/eval/accuracy.h"
 #include "omnihouse/io/rig_file.h"
+#include "omnihouse/layout/survey_house.h"
 #include "omnihouse/layout/wall_images.h"
 #include "omnihouse/navigation/perception.h"
 #include "omnihouse/navigation/survey.h"
@@ -36,7 +37,8 @@ struct SimulatedRun {
 SimulatedRun SurveyOnce(const sim::Room& room, unsigned seed, const sim::Hardware& hardware, const io::RigFile& rig,
                         const navigation::Perception& perception,
                         const std::optional<layout::RigViews>& views, const sim::Renderer& renderer,
-                        const navigation::SurveyOptions& survey_options = {});
+                        const navigation::SurveyOptions& survey_options = {},
+                        const layout::MopboardDepth& mopboard_depth = {});
 
 // The worst figures (absolute values) over the layouts Add()ed; 0 before any, and for a figure a
 // layout does not have.

@@ -45,6 +45,7 @@ struct StressArgs {
   std::string out = "out/stress";
   std::string detector = "otsu";
   std::string realism = "plain";  // each room's look, drawn from its own seed (sim::DrawRealism)
+  layout::MopboardDepth mopboard_depth;  // the same figure for every room, as the user configured it
   bool quiet = false;
   bool json = false;
 };
@@ -168,6 +169,10 @@ std::string Table(const StressArgs& args, const std::vector<RoomRun>& rooms) {
         "Targets (DESIGN.md): mean wall <= 0.5 %, worst wall <= 2 %, perimeter <= 0.1 %, every door and window "
         "found and typed right with edges within 3 cm and nothing extra, ceiling within 1 %. Alg. 5.1's mean and worst "
         "on the same survey beside them.\n\n";
+  if (args.mopboard_depth.cm > 0)
+    md << fmt::format("Walls plaster to plaster: the mopboard's face taken {:.2f} ± {:.2f} cm proud of the wall in every "
+                      "room (--mopboard-depth).\n\n",
+                      args.mopboard_depth.cm, args.mopboard_depth.sigma_cm);
   md << "| room | walls | cycles | joint mean % | joint worst % | perimeter % | openings right | extra | worst edge cm | "
         "ceiling % | thesis mean % | thesis worst % | outcome |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   int met = 0;
@@ -227,7 +232,9 @@ io::Json SummaryJson(const StressArgs& args, const std::vector<RoomRun>& rooms, 
   }
   return {{"format", "omnihouse.stress_summary/1"}, {"exit_code", exit_code}, {"rooms_requested", args.rooms},
           {"min_walls", args.min_walls}, {"max_walls", args.max_walls}, {"first_seed", args.seed},
-          {"realism", args.realism}, {"detector", args.detector}, {"table", table},
+          {"realism", args.realism}, {"detector", args.detector},
+          {"mopboard_depth_cm", args.mopboard_depth.cm}, {"mopboard_depth_sigma_cm", args.mopboard_depth.sigma_cm},
+          {"table", table},
           {"rooms_surveyed", static_cast<int>(rooms.size()) - skipped}, {"rooms_skipped", skipped},
           {"rooms_meeting_every_target", met},
           {"wall_sigmas", {{"walls", sigmas.walls}, {"within_1_sigma", sigmas.within_1}, {"within_2_sigma", sigmas.within_2}}},
@@ -305,7 +312,8 @@ int Execute(const StressArgs& args, std::vector<RoomRun>* rooms, std::string* ta
         return code;
     }
     const Unit& unit = per_room ? own : shared;
-    r.run = SurveyOnce(*room, seed, unit.hardware, unit.rig, *unit.perception, unit.views, *unit.renderer);  // as `omnihouse survey` does
+    r.run = SurveyOnce(*room, seed, unit.hardware, unit.rig, *unit.perception, unit.views, *unit.renderer, {},
+                       args.mopboard_depth);  // as `omnihouse survey` does
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     if (r.run.closed) r.missed = eval::MissedTargets(r.run.joint);
     bar.Finish();
@@ -358,6 +366,7 @@ void AddStressCommand(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember({"plain", "varied"}))
       ->capture_default_str();
   AddDetectorOption(cmd, args->detector);
+  AddMopboardDepthOptions(cmd, args->mopboard_depth);
   cmd->add_option("--out", args->out, "Output folder: stress.md and rooms/")->capture_default_str();
   cmd->add_flag("--quiet", args->quiet, "Print nothing but errors (the table is still written)");
   cmd->add_flag("--json", args->json, "Print one JSON summary on stdout instead of the table");

@@ -50,6 +50,7 @@ struct SurveyArgs {
   std::string resume;
   std::string optimizer = "joint";
   std::string detector;  // empty: "otsu", or the resumed session's own
+  layout::MopboardDepth mopboard_depth;
   bool quiet = false;  // no progress bar and no report lines, only errors
   bool json = false;   // one JSON summary on stdout, nothing else there
 };
@@ -272,7 +273,7 @@ int Run(const SurveyArgs& args, SurveyOutcome* outcome) {
   // Stage 2, once the loop is closed.
   int layout_code = kExitOk;
   if (back) {
-    layout_code = BuildFloorLayout(summary, cycles, std::move(pairs), rig, args.optimizer, out, "omnihouse survey",
+    layout_code = BuildFloorLayout(summary, cycles, std::move(pairs), rig, args.optimizer, args.mopboard_depth, out, "omnihouse survey",
                                 ReportContext{room->name.empty() ? "The surveyed room" : room->name,
                                               fmt::format("Simulated survey, seed {}: {} cycles, {:.1f} m driven, "
                                                           "{} walls; optimizer {}.",
@@ -323,6 +324,7 @@ void AddSurveyCommand(CLI::App& app, int& exit_code) {
       ->capture_default_str()
       ->check(CLI::IsMember({"joint", "thesis"}));
   AddDetectorOption(cmd, args->detector);
+  AddMopboardDepthOptions(cmd, args->mopboard_depth);
   resume->excludes(room)->excludes(rig)->excludes(seed)->excludes(out)->excludes(hardware);
   cmd->footer("Example:\n  omnihouse survey --room ../shared/rooms/box.json --out out/box");
   cmd->add_flag("--quiet", args->quiet, "Print nothing but errors (no progress bar, no summary)");

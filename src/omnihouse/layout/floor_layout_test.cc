@@ -134,6 +134,37 @@ TEST(MergeWallsTurnedRoundNothing, JoinsAWallTheSurveyLeftAndCameBackTo) {
   EXPECT_TRUE(MergeWallsTurnedRoundNothing(survey).notes.empty());
 }
 
+// The L-room measured at the face of a 2 cm deep mopboard, and where its plaster is.
+TEST(AtPlaster, MovesEveryWallOutByTheDepthAndKeepsTheOpeningsWhereTheyAre) {
+  FloorLayout face;
+  face.corners = {{2, 2}, {498, 2}, {498, 248}, {238, 248}, {238, 478}, {2, 478}};
+  for (size_t k = 0; k < face.corners.size(); ++k) {
+    WallEstimate w;
+    w.length_cm = (face.corners[(k + 1) % face.corners.size()] - face.corners[k]).norm();
+    w.sigma_cm = 0.5;
+    face.walls.push_back(w);
+  }
+  face.openings = {{OpeningEstimate::Type::kDoor, 0, 100, 80, 0, 200, std::nullopt},
+                   {OpeningEstimate::Type::kWindow, 3, 50, 100, 90, 200, std::nullopt}};
+  const FloorLayout plaster = AtPlaster(face, 2.0, 0.3);
+  const std::vector<Vector2d> truth = {{0, 0}, {500, 0}, {500, 250}, {240, 250}, {240, 480}, {0, 480}};
+  ASSERT_EQ(plaster.corners.size(), truth.size());
+  for (size_t k = 0; k < truth.size(); ++k) EXPECT_NEAR((plaster.corners[k] - truth[k]).norm(), 0.0, 1e-9) << k;
+  const std::vector<double> lengths = {500, 250, 260, 230, 240, 480};
+  for (size_t k = 0; k < lengths.size(); ++k) EXPECT_NEAR(plaster.walls[k].length_cm, lengths[k], 1e-9) << k;
+  // Two inside corners: 4 cm longer, and the depth's sigma twice over; one of each: unchanged.
+  EXPECT_NEAR(*plaster.walls[0].sigma_cm, std::hypot(0.5, 0.6), 1e-9);
+  EXPECT_NEAR(*plaster.walls[2].sigma_cm, 0.5, 1e-9);
+  EXPECT_NEAR(plaster.perimeter_cm, 1960.0, 1e-9);
+  EXPECT_NEAR(plaster.area_cm2, 500 * 250 + 240 * 230, 1e-6);
+  // The door 102 cm from the room's corner, the window 298 cm up the wall from y = 0.
+  EXPECT_NEAR(plaster.openings[0].offset_cm, 102.0, 1e-9);
+  EXPECT_NEAR(plaster.openings[1].offset_cm, 48.0, 1e-9);
+  EXPECT_DOUBLE_EQ(plaster.openings[1].width_cm, 100.0);
+  // No depth: the layout as it was.
+  EXPECT_EQ(AtPlaster(face, 0.0, 0.3).corners, face.corners);
+}
+
 TEST(ThesisOptimize, RefusesTooFewWalls) {
   EXPECT_FALSE(ThesisOptimize({{{0, 0}, {1, 0}}, {{0, 0}, {0, 1}}, {{1, 1}, {2, 1}}}));
   ThesisOptimizerOptions bad;

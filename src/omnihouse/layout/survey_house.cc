@@ -29,7 +29,7 @@ Result<SurveyHouse> BuildSurveyHouse(const std::vector<std::vector<Eigen::Vector
                                      const std::vector<navigation::CycleRecord>& survey_cycles,
                                      std::vector<robot::ImagePair> images, const odometry::Odometer& odometer,
                                      double l_bias_cm, bool refine_jointly, const std::optional<RigViews>& views,
-                                     const HouseLayoutOptions& options) {
+                                     const MopboardDepth& mopboard_depth, const HouseLayoutOptions& options) {
   SurveyHouse out;
   // Turns round nothing undone: the walls, and each cycle's wall, after the merges.
   const MergedWalls merged = MergeWallsTurnedRoundNothing(survey_wall_data);
@@ -64,6 +64,13 @@ Result<SurveyHouse> BuildSurveyHouse(const std::vector<std::vector<Eigen::Vector
   out.layout.notes = merged.notes;
   if (out.joint)
     for (std::string& n : DisagreementNotes(out.joint->disagreements, cycles)) out.layout.notes.push_back(std::move(n));
+  // Last: the self-checks above compare the walls with their points, which lie at the face.
+  if (mopboard_depth.cm > 0.0) {
+    out.layout = AtPlaster(out.layout, mopboard_depth.cm, mopboard_depth.sigma_cm);
+    out.layout.notes.push_back(fmt::format("the walls are given plaster to plaster: found at the mopboard's face, moved "
+                                           "{:.1f} ± {:.1f} cm behind it as configured (--mopboard-depth)",
+                                           mopboard_depth.cm, mopboard_depth.sigma_cm));
+  }
   return out;
 }
 

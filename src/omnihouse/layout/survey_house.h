@@ -33,12 +33,20 @@ struct SurveyHouse {
 std::vector<std::string> DisagreementNotes(const std::vector<OdometryDisagreement>& disagreements,
                                            const std::vector<navigation::CycleRecord>& cycles);
 
+// How far the mopboard's face stands proud of the plaster, as the user measured it (a ruler on
+// its top edge), cm, with its 1-sigma: the walls are found at the face and reported at the plaster
+// (AtPlaster). 0: the walls as found, at the face.
+struct MopboardDepth {
+  double cm = 0.0;
+  double sigma_cm = 0.0;
+};
+
 // `images` holds one pair per cycle. Errors: "the floor layout could not be built from the walls
 // found", "the joint refinement of the floor layout failed".
 Result<SurveyHouse> BuildSurveyHouse(const std::vector<std::vector<Eigen::Vector2d>>& wall_data,
                                      const std::vector<navigation::CycleRecord>& cycles,
                                      std::vector<robot::ImagePair> images, const odometry::Odometer& odometer,
                                      double l_bias_cm, bool refine_jointly, const std::optional<RigViews>& views,
-                                     const HouseLayoutOptions& options = {});
+                                     const MopboardDepth& mopboard_depth = {}, const HouseLayoutOptions& options = {});
 
 }  // namespace omnihouse::layout

@@ -83,7 +83,7 @@ inline SimulatedHouse RunIdealUnitHouse(const sim::Room& room, std::uint32_t see
       {}, &images);
   Result<layout::SurveyHouse> built =
       layout::BuildSurveyHouse(out.survey.summary.wall_data, cycles, std::move(images), survey_options.odometer,
-                               camera::RigOptions{}.l_bias_cm, /*refine_jointly=*/true, IdealUnitRigViews(), options);
+                               camera::RigOptions{}.l_bias_cm, /*refine_jointly=*/true, IdealUnitRigViews(), {}, options);
   if (!built) return out;
   out.thesis = std::move(built->thesis);
   out.joint = std::move(built->joint);
