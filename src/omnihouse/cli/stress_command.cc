@@ -9,6 +9,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -46,6 +47,7 @@ struct StressArgs {
   std::string detector = "otsu";
   std::string realism = "plain";  // each room's look, drawn from its own seed (sim::DrawRealism)
   layout::MopboardDepth mopboard_depth;  // the same figure for every room, as the user configured it
+  bool mopboard_ruler = false;           // instead, each room's as a person reads it (RulerReadingCm)
   bool quiet = false;
   bool json = false;
 };
@@ -64,7 +66,17 @@ struct RoomRun {
   double seconds = 0.0;
   std::string not_generated;        // why the generator found no such room (then nothing else is set)
   std::string unit;                 // with --hardware per-room: the room's unit's folder
+  layout::MopboardDepth mopboard_depth;  // what the survey was told
 };
+
+// A ruler's reading of the mopboard's depth, as a person takes it on its top edge: the true depth
+// off by a normal error of kRulerErrorCm (drawn from the room's seed), read to the nearest millimetre.
+constexpr double kRulerErrorCm = 0.1;
+double RulerReadingCm(double true_cm, unsigned seed) {
+  std::mt19937 rng(seed ^ 0x5eed'd0e5u);
+  const double read = true_cm + std::normal_distribution<double>(0.0, kRulerErrorCm)(rng);
+  return std::max(0.0, std::round(read * 10.0) / 10.0);
+}
 
 bool MetEveryTarget(const RoomRun& r) { return r.run.closed && r.missed.empty(); }
 
@@ -169,7 +181,10 @@ std::string Table(const StressArgs& args, const std::vector<RoomRun>& rooms) {
         "Targets (DESIGN.md): mean wall <= 0.5 %, worst wall <= 2 %, perimeter <= 0.1 %, every door and window "
         "found and typed right with edges within 3 cm and nothing extra, ceiling within 1 %. Alg. 5.1's mean and worst "
         "on the same survey beside them.\n\n";
-  if (args.mopboard_depth.cm > 0)
+  if (args.mopboard_ruler)
+    md << "Walls plaster to plaster: each room's mopboard depth as a person reads it with a ruler (1 mm RMS, to "
+          "the nearest mm; --mopboard-depth-ruler).\n\n";
+  else if (args.mopboard_depth.cm > 0)
     md << fmt::format("Walls plaster to plaster: the mopboard's face taken {:.2f} ± {:.2f} cm proud of the wall in every "
                       "room (--mopboard-depth).\n\n",
                       args.mopboard_depth.cm, args.mopboard_depth.sigma_cm);
@@ -215,6 +230,7 @@ io::Json SummaryJson(const StressArgs& args, const std::vector<RoomRun>& rooms, 
       continue;
     }
     j["cycles"] = r.run.cycles;
+    j["mopboard_depth_cm"] = r.mopboard_depth.cm;
     j["stop"] = navigation::StopReasonName(r.run.stop);
     j["closed"] = r.run.closed;
     j["seconds"] = r.seconds;
@@ -233,7 +249,9 @@ io::Json SummaryJson(const StressArgs& args, const std::vector<RoomRun>& rooms, 
   return {{"format", "omnihouse.stress_summary/1"}, {"exit_code", exit_code}, {"rooms_requested", args.rooms},
           {"min_walls", args.min_walls}, {"max_walls", args.max_walls}, {"first_seed", args.seed},
           {"realism", args.realism}, {"detector", args.detector},
-          {"mopboard_depth_cm", args.mopboard_depth.cm}, {"mopboard_depth_sigma_cm", args.mopboard_depth.sigma_cm},
+          {"mopboard_depth", args.mopboard_ruler ? io::Json("ruler")
+                                                 : io::Json({{"cm", args.mopboard_depth.cm},
+                                                             {"sigma_cm", args.mopboard_depth.sigma_cm}})},
           {"table", table},
           {"rooms_surveyed", static_cast<int>(rooms.size()) - skipped}, {"rooms_skipped", skipped},
           {"rooms_meeting_every_target", met},
@@ -312,8 +330,10 @@ int Execute(const StressArgs& args, std::vector<RoomRun>* rooms, std::string* ta
         return code;
     }
     const Unit& unit = per_room ? own : shared;
+    r.mopboard_depth = args.mopboard_depth;
+    if (args.mopboard_ruler) r.mopboard_depth = {RulerReadingCm(room->mopboard_depth_cm, seed), kRulerErrorCm};
     r.run = SurveyOnce(*room, seed, unit.hardware, unit.rig, *unit.perception, unit.views, *unit.renderer, {},
-                       args.mopboard_depth);  // as `omnihouse survey` does
+                       r.mopboard_depth);  // as `omnihouse survey` does
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     if (r.run.closed) r.missed = eval::MissedTargets(r.run.joint);
     bar.Finish();
@@ -367,6 +387,10 @@ void AddStressCommand(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   AddDetectorOption(cmd, args->detector);
   AddMopboardDepthOptions(cmd, args->mopboard_depth);
+  cmd->add_flag("--mopboard-depth-ruler", args->mopboard_ruler,
+                "Instead of one --mopboard-depth for every room, each room's own as a person reads it with a ruler "
+                "(its true depth off by a 1 mm RMS error from the room's seed, to the nearest mm; sigma 0.1 cm)")
+      ->excludes("--mopboard-depth");
   cmd->add_option("--out", args->out, "Output folder: stress.md and rooms/")->capture_default_str();
   cmd->add_flag("--quiet", args->quiet, "Print nothing but errors (the table is still written)");
   cmd->add_flag("--json", args->json, "Print one JSON summary on stdout instead of the table");
