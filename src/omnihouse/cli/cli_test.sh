@@ -363,11 +363,16 @@ check "stress writes its table" contains "$tmp/stress/stress.md" "Every target m
 check "stress's room file is gen-room's for the same seed and walls" cmp -s "$tmp/gen101.json" "$tmp/stress/rooms/generated-101-6.json"
 # --realism varied: each room's look from its own seed, as gen-room draws it (the survey's outcome aside).
 "$bin" stress --hardware ideal --rig "$tmp/survey/rig-calibrated.json" --rooms 1 --min-walls 4 --max-walls 4 --seed 100 \
-  --realism varied --out "$tmp/stress-varied" --quiet >/dev/null 2>&1
+  --realism varied --mopboard-depth-ruler --out "$tmp/stress-varied" --json >"$tmp/stress-varied.json" 2>/dev/null
 "$bin" gen-room --seed 100 --walls 4 --realism varied --out "$tmp/gen100v.json" >/dev/null 2>&1
 check "stress --realism varied surveys gen-room --realism varied's room" \
   cmp -s "$tmp/gen100v.json" "$tmp/stress-varied/rooms/generated-100-4.json"
 check "stress --realism varied says so in its table" contains "$tmp/stress-varied/stress.md" "--realism varied"
+check "stress --mopboard-depth-ruler tells the survey the room's own depth as a ruler reads it (to the mm, within 5 sigma)" \
+  node -e 'const r = f => JSON.parse(require("fs").readFileSync(f, "utf8")); const s = r(process.argv[1]), room = r(process.argv[2]);
+    const read = s.rooms[0].mopboard_depth_cm, truth = room.mopboard.depth || 0;
+    process.exit(s.mopboard_depth === "ruler" && truth > 0.5 && Math.abs(read - truth) < 0.5 && Math.abs(read * 10 - Math.round(read * 10)) < 1e-9 ? 0 : 1)' \
+  "$tmp/stress-varied.json" "$tmp/gen100v.json"
 # On a terminal (a pty from util-linux's script, Debian-essential) the same run shows a progress bar
 # with an ETA, rewritten in place.
 script -qec "'$bin' stress --hardware ideal --rig '$tmp/survey/rig-calibrated.json' --rooms 2 --min-walls 4 --max-walls 4 --seed 100 --out '$tmp/stress-tty'" \
