@@ -126,41 +126,35 @@ std::optional<FloorLayout> LayoutFromLines(const LineLayout& lines, const std::v
 }
 
 FloorLayout AtPlaster(const FloorLayout& at_face, double depth_cm, double depth_sigma_cm) {
-  const int n = static_cast<int>(at_face.corners.size());
-  if (!(depth_cm > 0.0) || n < 3 || static_cast<int>(at_face.walls.size()) != n) return at_face;
-  FloorLayout out = at_face;
-  auto corner = [&](const std::vector<Eigen::Vector2d>& c, int k) { return c[static_cast<size_t>((k % n + n) % n)]; };
-  std::vector<Eigen::Vector2d> direction(static_cast<size_t>(n));
-  std::vector<Eigen::Vector2d> moved_start(static_cast<size_t>(n));  // a point of each wall's moved line
-  for (int k = 0; k < n; ++k) {
-    const Eigen::Vector2d d = (corner(at_face.corners, k + 1) - corner(at_face.corners, k)).normalized();
-    direction[static_cast<size_t>(k)] = d;
-    // Counter-clockwise: the room lies to the left of each wall, the plaster to its right.
-    moved_start[static_cast<size_t>(k)] = corner(at_face.corners, k) + depth_cm * Eigen::Vector2d(d.y(), -d.x());
+  const size_t n = at_face.corners.size();
+  if (!(depth_cm > 0.0) || n < 3 || at_face.walls.size() != n) return at_face;
+  // Each wall's line moved out: counter-clockwise, the room lies on its left (the line's normal),
+  // the plaster on its right.
+  std::vector<geometry::Line2> moved;
+  for (size_t k = 0; k < n; ++k) {
+    const std::optional<geometry::Line2> wall = geometry::Line2::ThroughPoints(at_face.corners[k], at_face.corners[(k + 1) % n]);
+    if (!wall) return at_face;  // a wall of no length: no line to move
+    moved.push_back(wall->ParallelThrough(at_face.corners[k] - depth_cm * wall->Normal()));
   }
-  for (int k = 0; k < n; ++k) {
-    const size_t j = static_cast<size_t>((k + n - 1) % n), i = static_cast<size_t>(k);
-    Eigen::Matrix2d a;
-    a.col(0) = direction[j];
-    a.col(1) = -direction[i];
-    if (std::abs(a.determinant()) < 1e-9) return at_face;  // parallel neighbours: no corner to move
-    const Eigen::Vector2d st = a.inverse() * (moved_start[i] - moved_start[j]);
-    out.corners[i] = moved_start[j] + st.x() * direction[j];
+  FloorLayout out = at_face;
+  for (size_t k = 0; k < n; ++k) {
+    const std::optional<Eigen::Vector2d> c = moved[(k + n - 1) % n].Intersect(moved[k], 1e-9);
+    if (!c) return at_face;  // parallel neighbours: no corner to move
+    out.corners[k] = *c;
   }
   out.perimeter_cm = 0.0;
-  for (int k = 0; k < n; ++k) {
-    const size_t i = static_cast<size_t>(k);
-    WallEstimate& w = out.walls[i];
+  for (size_t k = 0; k < n; ++k) {
+    WallEstimate& w = out.walls[k];
     const double before = w.length_cm;
-    w.length_cm = (corner(out.corners, k + 1) - corner(out.corners, k)).norm();
+    w.length_cm = (out.corners[(k + 1) % n] - out.corners[k]).norm();
     // The depth's own uncertainty, fully correlated between the wall's two ends.
     if (w.sigma_cm) w.sigma_cm = std::hypot(*w.sigma_cm, depth_sigma_cm * std::abs(w.length_cm - before) / depth_cm);
     out.perimeter_cm += w.length_cm;
   }
   for (OpeningEstimate& o : out.openings) {
-    if (o.wall < 0 || o.wall >= n) continue;
-    const size_t i = static_cast<size_t>(o.wall);
-    o.offset_cm += direction[i].dot(at_face.corners[i] - out.corners[i]);
+    if (o.wall < 0 || o.wall >= static_cast<int>(n)) continue;
+    const size_t k = static_cast<size_t>(o.wall);
+    o.offset_cm += moved[k].Direction().dot(at_face.corners[k] - out.corners[k]);
   }
   out.area_cm2 = std::abs(geometry::SignedArea(out.corners));
   return out;

@@ -65,8 +65,8 @@ inline const char* ReliabilityStatus(const std::vector<std::string>& problems) {
 // where they are on their walls (their offsets from the moved corners), perimeter and area anew.
 // A wall's length changes by depth_cm at each end, longer at an inside corner of the room, shorter
 // at a corner standing into it; depth_sigma_cm (the depth's 1-sigma, one figure for the whole
-// room) adds to each wall's sigma as much. The walls must be counter-clockwise (as layout.json);
-// depth_cm >= 0 (0 returns the layout as it is) and no two neighbouring walls parallel.
+// room) adds to each wall's sigma as much. The walls must be counter-clockwise (as layout.json).
+// Returned as it is for depth_cm <= 0, and for a wall of no length or two neighbours parallel.
 FloorLayout AtPlaster(const FloorLayout& at_face, double depth_cm, double depth_sigma_cm);
 
 // How many of the layout's openings are doors (the rest are windows).
