@@ -62,13 +62,14 @@ std::string DetourOptions::Check() const {
   if (!(max_size_cm > 0 && std::isfinite(max_size_cm))) return "max_size_cm must be finite and > 0";
   if (!(same_wall_cm > 0 && std::isfinite(same_wall_cm))) return "same_wall_cm must be finite and > 0";
   if (!(wall_margin_cm >= 0 && std::isfinite(wall_margin_cm))) return "wall_margin_cm must be finite and >= 0";
+  if (!(out_front_cm > 0 && std::isfinite(out_front_cm))) return "out_front_cm must be finite and > 0";
   return "";
 }
 
-std::optional<Detour> StartDetour(const Surroundings& s, const std::vector<Eigen::Vector2d>& local,
-                                  const geometry::Pose2& gcs_from_local, double axes_local_rad,
-                                  const WallFollowingOptions& f, const DetourOptions& o) {
-  if (!s.left) return std::nullopt;
+namespace {
+
+// The detour's frame on the left wall s.left (which it has), its box empty.
+Detour Frame(const Surroundings& s, const geometry::Pose2& gcs_from_local, double axes_local_rad) {
   Detour d;
   // The room's axis nearest the robot's forward direction (local +Y), and its right.
   const double forward_local = kQuarter + geometry::NormalizeQuarterTurn(axes_local_rad - kQuarter);
@@ -77,6 +78,66 @@ std::optional<Detour> StartDetour(const Surroundings& s, const std::vector<Eigen
   d.out = Eigen::Vector2d(d.along.y(), -d.along.x());
   const Eigen::Vector2d foot = s.left->line.Project(Eigen::Vector2d::Zero());
   d.wall = d.out.dot(gcs_from_local(foot));
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  d.out_min = d.along_min = kInf, d.out_max = d.along_max = -kInf;  // empty
+  return d;
+}
+
+bool Empty(const Detour& d) { return d.out_min > d.out_max; }
+
+}  // namespace
+
+std::optional<TurnedAt> WhatWasTurnedAt(const Surroundings& s, const std::vector<Eigen::Vector2d>& local,
+                                        const geometry::Pose2& gcs_from_local, double axes_local_rad,
+                                        const WallFollowingOptions& f) {
+  if (!s.left) return std::nullopt;
+  auto in_corridor = [&](const Eigen::Vector2d& p) { return p.y() > 0 && std::abs(p.x()) <= f.corridor_half_width_cm; };
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector2d& p : local)
+    if (in_corridor(p)) nearest = std::min(nearest, p.y());
+  if (!(nearest < f.safe_range_front_cm + 1.0)) return std::nullopt;  // RoomAhead < 1 cm: Decide turns
+  TurnedAt t{Frame(s, gcs_from_local, axes_local_rad), {}};
+  // As StartDetour's seed: the points within one growth step (DetourOptions' default) of the nearest.
+  const double reach = nearest + DetourOptions{}.grow_cm;
+  for (const Eigen::Vector2d& p : local)
+    if (in_corridor(p) && p.y() <= reach) t.points_gcs.push_back(gcs_from_local(p));
+  return t;
+}
+
+bool TurnedAtNothing(const TurnedAt& t, const std::vector<Eigen::Vector2d>& gcs, const Eigen::Vector2d& mast,
+                     double seen_again_cm, double visible_from_cm) {
+  if (t.points_gcs.empty()) return false;
+  for (const Eigen::Vector2d& p : t.points_gcs) {
+    if ((p - mast).norm() < visible_from_cm) return false;
+    for (const Eigen::Vector2d& q : gcs)
+      if ((q - p).norm() <= seen_again_cm) return false;
+  }
+  return true;
+}
+
+std::optional<Detour> DetourRoundWhatWasTurnedAt(const TurnedAt& t, const Surroundings& s,
+                                                 const std::vector<Eigen::Vector2d>& gcs,
+                                                 const geometry::Pose2& gcs_from_local, const WallFollowingOptions& f,
+                                                 const DetourOptions& o) {
+  Detour d = t.frame;
+  double room = std::numeric_limits<double>::infinity();
+  if (s.distances.front) room = *s.distances.front - o.out_front_cm;
+  if (s.front_any) room = std::min(room, *s.front_any - f.unconfirmed_clearance_cm);
+  if (std::isfinite(room)) d.out_limit = d.out.dot(gcs_from_local.translation) + room;
+  for (const Eigen::Vector2d& g : t.points_gcs) {
+    const double u = d.out.dot(g), v = d.along.dot(g);
+    if (u - d.wall >= o.wall_margin_cm) Include(d, u, v);
+  }
+  if (Empty(d)) return std::nullopt;
+  Grow(d, gcs, o);
+  return d;
+}
+
+std::optional<Detour> StartDetour(const Surroundings& s, const std::vector<Eigen::Vector2d>& local,
+                                  const geometry::Pose2& gcs_from_local, double axes_local_rad,
+                                  const WallFollowingOptions& f, const DetourOptions& o) {
+  if (!s.left) return std::nullopt;
+  Detour d = Frame(s, gcs_from_local, axes_local_rad);
   // The seed: the obstacle's points in the corridor ahead, within one growth step of the nearest.
   double nearest = std::numeric_limits<double>::infinity();
   for (const int i : s.off_axis_points) {
@@ -84,8 +145,6 @@ std::optional<Detour> StartDetour(const Surroundings& s, const std::vector<Eigen
     if (p.y() > 0 && std::abs(p.x()) <= f.corridor_half_width_cm) nearest = std::min(nearest, p.y());
   }
   if (!std::isfinite(nearest)) return std::nullopt;
-  constexpr double kInf = std::numeric_limits<double>::infinity();
-  d.out_min = d.along_min = kInf, d.out_max = d.along_max = -kInf;  // empty
   for (const int i : s.off_axis_points) {
     const Eigen::Vector2d& p = local[static_cast<size_t>(i)];
     if (!(p.y() > 0 && std::abs(p.x()) <= f.corridor_half_width_cm && p.y() <= nearest + o.grow_cm)) continue;
@@ -93,7 +152,7 @@ std::optional<Detour> StartDetour(const Surroundings& s, const std::vector<Eigen
     const double u = d.out.dot(g), v = d.along.dot(g);
     if (u - d.wall >= o.wall_margin_cm) Include(d, u, v);
   }
-  if (d.out_min > d.out_max) return std::nullopt;  // every seed at the wall's foot
+  if (Empty(d)) return std::nullopt;  // every seed at the wall's foot
   Grow(d, OffAxisInGcs(s, local, gcs_from_local), o);
   return d;
 }
@@ -121,8 +180,15 @@ std::optional<DetourMove> StepDetour(Detour& d, const Surroundings& s, const std
         d.leg = Detour::Leg::kPast;
         return m;
       }
-      if (room_ahead < need) return std::nullopt;  // no way round it on this side
+      // The way out measured as the detour began, else what this scan allows.
+      const double room = d.out_limit ? *d.out_limit - d.out.dot(mast) : room_ahead;
+      if (room < need) return std::nullopt;  // no way round it on this side
       go(need, d.out);
+      if (d.out_limit) {  // short of what this scan sees ahead unconfirmed, not of the wall measured
+        const double unconfirmed = s.front_any ? *s.front_any - f.unconfirmed_clearance_cm : need;
+        m.decision.forward_cm = std::min({f.move_dist_fix_cm, need, unconfirmed});
+        if (m.decision.forward_cm < 1.0) return std::nullopt;
+      }
       return m;
     }
     case Detour::Leg::kPast: {

@@ -28,6 +28,10 @@ struct DetourOptions {
   // Off-axis points this near the wall's line are not the obstacle's (pieces of the wall's own foot
   // would chain the box along it); the leaf's last few cm at its hinge are left out with them.
   double wall_margin_cm = 5.0;
+  // A detour begun after the turn (DetourRoundWhatWasTurnedAt) measures its way out once, from the
+  // wall ahead as the turn left it, and goes out to at most this far from it (cm; below safeRange_F:
+  // the body hides the floor within about 60 cm ahead, so the wall is not watched on the way).
+  double out_front_cm = 55.0;
 
   std::string Check() const;
 };
@@ -46,6 +50,8 @@ struct Detour {
   double wall = 0.0;  // the wall's line: out . p
   // The obstacle's box: out . p and along . p of its points.
   double out_min = 0.0, out_max = 0.0, along_min = 0.0, along_max = 0.0;
+  // The leg kOut goes no farther out than this (out . p of the mast), when set: measured as it began.
+  std::optional<double> out_limit;
 };
 
 // The detour that begins as Alg. 4.4 turns right at an obstacle (Surroundings::obstacle_ahead):
@@ -54,6 +60,40 @@ struct Detour {
 std::optional<Detour> StartDetour(const Surroundings& s, const std::vector<Eigen::Vector2d>& points_in_local,
                                   const geometry::Pose2& gcs_from_local, double axes_local_rad,
                                   const WallFollowingOptions& following, const DetourOptions& options);
+
+// What Alg. 4.4 turned right at on the spot, kept for the next cycle: the detour's frame on the
+// wall it left (its box empty) and the points in the corridor ahead that stopped the robot (GCS).
+struct TurnedAt {
+  Detour frame;
+  std::vector<Eigen::Vector2d> points_gcs;
+};
+
+// TurnedAt for a scan where Alg. 4.4 turns right on the spot with s.left beside: nullopt without a
+// left wall, or when no point of the scan stopped the robot (the nearest in the corridor ahead is
+// safeRange_F or farther: a hidden foot did).
+std::optional<TurnedAt> WhatWasTurnedAt(const Surroundings& s, const std::vector<Eigen::Vector2d>& points_in_local,
+                                        const geometry::Pose2& gcs_from_local, double axes_local_rad,
+                                        const WallFollowingOptions& following);
+
+// Whether what the robot turned right at is gone after the turn: the scan taken then, from the
+// same place (its points points_gcs, its mast at mast_gcs), has no point within seen_again_cm of
+// any of TurnedAt's points, though each lies where it sees the floor (visible_from_cm or more from
+// the mast). Then it was a phantom (a shadow's edge, a glint the floor model took for a wall, seen
+// only from the heading before the turn), not an obstacle.
+bool TurnedAtNothing(const TurnedAt& turned_at, const std::vector<Eigen::Vector2d>& points_gcs,
+                     const Eigen::Vector2d& mast_gcs, double seen_again_cm, double visible_from_cm);
+
+// The detour round what the robot turned right at, begun one cycle late: after the turn no wall
+// stands on the left, so that was no corner but an obstacle (the tip of an open door's leaf, a
+// short run of points ahead). The robot already faces out from the wall (leg kOut); the box is the
+// points that stopped it, grown by this scan's points (points_gcs; all of them: a leaf open at
+// 90 degrees lies on the room's axes). nullopt when every point of it lies at the wall's foot.
+// The way out is limited by out_front_cm short of s's wall ahead (D_F; else front_any short by
+// unconfirmed_clearance_cm; else by nothing the scan saw).
+std::optional<Detour> DetourRoundWhatWasTurnedAt(const TurnedAt& turned_at, const Surroundings& s,
+                                                 const std::vector<Eigen::Vector2d>& points_gcs,
+                                                 const geometry::Pose2& gcs_from_local,
+                                                 const WallFollowingOptions& following, const DetourOptions& options);
 
 // One cycle of a detour: the box grown by this scan's off-axis points, then the leg's move, its
 // heading held on the leg's axis by adjust_rad. Its turns make no new wall; `finished` after the

@@ -162,10 +162,111 @@ TEST(Detour, EndsAtAWallBeyondTheLeaf) {
   ASSERT_EQ(d.turns_deg.size(), 2u);  // out, then along until the wall ahead
 }
 
+// A post 2 cm square, 61-63 cm out from the wall followed, and the room's far side 250 cm out:
+// what Alg. 4.4 turns right at, too short to be the left wall after the turn.
+std::vector<Segment> PostWorld() {
+  const Vector2d a(300, -61), b(302, -61), c(302, -63), d(300, -63);
+  return {{{-500, 0}, {900, 0}}, {{900, 0}, {900, -250}}, {{-500, -250}, {900, -250}},
+          {a, b}, {b, c}, {c, d}, {d, a}};
+}
+
+TEST(Detour, GoesRoundWhatItTurnedAtWhenNoWallIsBesideAfterTheTurn) {
+  const std::vector<Segment> world = PostWorld();
+  const WallFollowingOptions f;
+  const DetourOptions o;
+  // Following the wall 75 cm away, the post ahead in the corridor: a wall ahead to Alg. 4.4.
+  const geometry::Pose2 before = At(227, -75, 0);
+  const std::vector<Vector2d> seen = Scan(world, before);
+  const Surroundings s = Survey(seen, f, AxesLocal(before), &seen);
+  ASSERT_TRUE(s.distances.front);
+  EXPECT_LT(*s.distances.front, f.safe_range_front_cm + 1.0);
+  EXPECT_NEAR(Decide(s, ControlState{}, f).turn_rad, -std::numbers::pi / 2, 1e-12);
+  const std::optional<TurnedAt> turned_at = WhatWasTurnedAt(s, seen, before, AxesLocal(before), f);
+  ASSERT_TRUE(turned_at);
+  ASSERT_FALSE(turned_at->points_gcs.empty());
+  for (const Vector2d& p : turned_at->points_gcs) EXPECT_NEAR(p.x(), 300.0, 1.0);
+
+  // After the turn no wall is on the left: Alg. 4.4 is blocked.
+  geometry::Pose2 pose = At(227, -75, -90);
+  std::vector<Vector2d> local = Scan(world, pose);
+  Surroundings after = Survey(local, f, AxesLocal(pose), &local);
+  ASSERT_FALSE(after.left);
+  ASSERT_TRUE(Decide(after, ControlState{.turned_right_in_place = true}, f).blocked);
+  std::vector<Vector2d> gcs;
+  for (const Vector2d& p : local) gcs.push_back(pose(p));
+  std::optional<Detour> detour = DetourRoundWhatWasTurnedAt(*turned_at, after, gcs, pose, f, o);
+  ASSERT_TRUE(detour);
+  // The box is the post as seen, its face towards the robot (in the frame of the wall left:
+  // out = -y, along = +x); the way out ends out_front_cm short of the far side, 175 cm ahead.
+  EXPECT_NEAR(detour->out_min, 61.0, 1.0);
+  EXPECT_NEAR(detour->out_max, 63.0, 1.0);
+  EXPECT_NEAR(detour->along_min, 300.0, 1.0);
+  EXPECT_NEAR(detour->along_max, 300.0, 1.0);
+  ASSERT_TRUE(detour->out_limit);
+  EXPECT_NEAR(*detour->out_limit, 250.0 - o.out_front_cm, 1.0);
+
+  // Out, past, back: three turns (left, left, right) and the same wall followed on, the post
+  // never within the corridor's half-width of the mast.
+  std::vector<double> turns_deg;
+  double clearance = 1e9;
+  bool finished = false;
+  for (int i = 0; i < 40 && !finished; ++i) {
+    local = Scan(world, pose);
+    after = Survey(local, f, AxesLocal(pose), &local);
+    const std::optional<DetourMove> m = StepDetour(*detour, after, local, pose, f, o);
+    ASSERT_TRUE(m) << "cycle " << i;
+    pose = geometry::AdvanceVehicle(pose, 0.0, 0.0, m->adjust_rad);
+    pose = geometry::AdvanceVehicle(pose, m->decision.forward_cm, 0.0, m->decision.turn_rad);
+    const Vector2d nearest = pose.translation.cwiseMax(Vector2d(300, -63)).cwiseMin(Vector2d(302, -61));
+    clearance = std::min(clearance, (pose.translation - nearest).norm());
+    if (m->decision.turn_rad != 0) turns_deg.push_back(m->decision.turn_rad / kDeg);
+    finished = m->finished;
+  }
+  ASSERT_TRUE(finished);
+  ASSERT_EQ(turns_deg.size(), 3u);
+  EXPECT_NEAR(turns_deg[0], 90.0, 1e-9);
+  EXPECT_NEAR(turns_deg[1], 90.0, 1e-9);
+  EXPECT_NEAR(turns_deg[2], -90.0, 1e-9);
+  EXPECT_NEAR(geometry::HeadingRad(pose) / kDeg, 0.0, 0.5);
+  EXPECT_NEAR(pose.translation.y(), -75.0, 2.0);
+  EXPECT_GE(pose.translation.x(), 302.0 + f.corridor_half_width_cm);
+  EXPECT_GE(clearance, f.corridor_half_width_cm);
+}
+
+TEST(Detour, WhatIsNotSeenAgainAfterTheTurnWasNothing) {
+  TurnedAt t;
+  t.points_gcs = {{300, -61}, {300, -62}};
+  const Eigen::Vector2d mast(227, -75);
+  // The scan after the turn sees the wall behind and the far side; not the post.
+  const std::vector<Vector2d> elsewhere = {{227, 0}, {227, -250}, {400, -250}};
+  EXPECT_TRUE(TurnedAtNothing(t, elsewhere, mast, 10.0, 60.0));
+  // One of its points seen again (within 10 cm): something is there.
+  std::vector<Vector2d> again = elsewhere;
+  again.push_back({303, -68});
+  EXPECT_FALSE(TurnedAtNothing(t, again, mast, 10.0, 60.0));
+  // Where the body hides the floor nothing can be seen again: no verdict.
+  EXPECT_FALSE(TurnedAtNothing(t, elsewhere, Eigen::Vector2d(260, -75), 10.0, 60.0));
+  EXPECT_FALSE(TurnedAtNothing(TurnedAt{}, elsewhere, mast, 10.0, 60.0));
+}
+
+TEST(Detour, NothingToGoRoundWhenAHiddenFootStoppedTheRobot) {
+  // The nearest point in the corridor is farther than safeRange_F: no point of the scan was what
+  // Alg. 4.4 turned at.
+  const std::vector<Segment> world = PostWorld();
+  const WallFollowingOptions f;
+  const geometry::Pose2 far_back = At(150, -75, 0);
+  const std::vector<Vector2d> seen = Scan(world, far_back);
+  const Surroundings s = Survey(seen, f, AxesLocal(far_back), &seen);
+  EXPECT_FALSE(WhatWasTurnedAt(s, seen, far_back, AxesLocal(far_back), f));
+}
+
 TEST(Detour, OptionsAreChecked) {
   DetourOptions o;
   EXPECT_EQ(o.Check(), "");
   o.grow_cm = 0.0;
+  EXPECT_NE(o.Check(), "");
+  o = DetourOptions{};
+  o.out_front_cm = 0.0;
   EXPECT_NE(o.Check(), "");
 }
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "omnihouse/navigation/survey.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -19,6 +20,10 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kMaxLeftWallResidualCm = 5.0;
 // Two remembered points this near each other, from different scans, are one thing seen twice (cm).
 constexpr double kSeenTwiceCm = 10.0;
+// Points this near a phantom are its own (cm): one growth step of a detour's box.
+constexpr double kPhantomRadiusCm = 20.0;
+// Phantoms are forgotten after this many cycles (the robot has passed them; a reflection moves on).
+constexpr int kPhantomCycles = 20;
 
 // How many of the scans' points lie within radius_cm of `axle` (GCS).
 int PointsNear(const std::vector<std::vector<Eigen::Vector2d>>& scans, const Eigen::Vector2d& axle, double radius_cm) {
@@ -49,6 +54,10 @@ double NearestSeenTwiceAhead(std::span<const std::vector<Eigen::Vector2d>> scans
   }
   return nearest;
 }
+
+// A remembered point a later scan sees through is forgotten: its line of sight, and the lines either
+// side, each end this much or more beyond it (cm), and it lies where that scan sees the floor.
+constexpr double kSeenThroughCm = 15.0;
 
 // Lines that start on the mopboard (Perception's hidden feet, CCS_local) this many or more, straight
 // ahead or beside on the left, show a wall there nearer than the body lets the camera see.
@@ -138,17 +147,34 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
   // Steps 3.2-3.4: edge points, their floor positions, the walls around.
   std::vector<Eigen::Vector2d> hidden_feet;
   r.points = perception_.LocateLocal(pair->lower, &hidden_feet);
+  const double l_bias = perception_.rig().options().l_bias_cm;
+  // The points the navigation uses (CCS_local; nav[i] is local[i]'s index into r.points): not those
+  // at a phantom found earlier.
+  std::erase_if(state_.phantoms, [&](const SurveyState::Phantom& p) { return p.until_cycle < state_.cycle; });
+  std::vector<Eigen::Vector2d> phantoms_local;
+  for (const SurveyState::Phantom& p : state_.phantoms)
+    phantoms_local.push_back(geometry::CcsLocalFromGcs(p.gcs, state_.pose, l_bias));
   std::vector<Eigen::Vector2d> local;
+  std::vector<int> nav;
   local.reserve(r.points.size());
-  for (const FloorPoint& p : r.points) local.push_back(p.p_in_local);
+  nav.reserve(r.points.size());
+  for (size_t i = 0; i < r.points.size(); ++i) {
+    const Eigen::Vector2d& p = r.points[i].p_in_local;
+    if (std::any_of(phantoms_local.begin(), phantoms_local.end(),
+                    [&](const Eigen::Vector2d& q) { return (p - q).norm() <= kPhantomRadiusCm; }))
+      continue;
+    local.push_back(p);
+    nav.push_back(static_cast<int>(i));
+  }
   const WallFollowingOptions& f = options_.following;
   // The room's axes in CCS_local, once the first wall has set them.
   std::optional<double> axes_local;
   if (options_.manhattan_heading && state_.manhattan_reference_rad)
     axes_local = *state_.manhattan_reference_rad - state_.pose.rotation_rad;
+  // What the recent scans saw that this one sees through was not there (a shadow's edge, a glint).
+  ForgetSeenThrough(state_.recent_scans_gcs, local, state_.pose, l_bias, options_.hidden_ahead_cm);
   // The last scan's points, placed in this one's CCS_local, confirm what lies ahead.
   std::vector<Eigen::Vector2d> previous;
-  const double l_bias = perception_.rig().options().l_bias_cm;
   if (!state_.recent_scans_gcs.empty())
     for (const Eigen::Vector2d& g : state_.recent_scans_gcs.back()) previous.push_back(geometry::CcsLocalFromGcs(g, state_.pose, l_bias));
   // The latest scan taken far enough away tells what moved with the robot (a nearer one cannot).
@@ -193,11 +219,12 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
   std::vector<Eigen::Vector2d>& scan = state_.recent_scans_gcs.emplace_back();
   std::vector<Eigen::Vector2d>& mirrored = state_.recent_mirror_images_gcs.emplace_back();
   state_.recent_origins_gcs.push_back(gcs_from_local.translation);
-  std::vector<char> moved(r.points.size(), 0);
+  std::vector<char> moved(local.size(), 0);
   for (const int i : around.moved_points) moved[static_cast<size_t>(i)] = 1;
-  for (size_t i = 0; i < r.points.size(); ++i) {
-    if (moved[i]) mirrored.push_back(r.points[i].p_in_gcs);
-    else if (r.points[i].p_in_local.norm() >= options_.min_remembered_range_cm) scan.push_back(r.points[i].p_in_gcs);
+  for (size_t i = 0; i < local.size(); ++i) {
+    const FloorPoint& p = r.points[static_cast<size_t>(nav[i])];
+    if (moved[i]) mirrored.push_back(p.p_in_gcs);
+    else if (p.p_in_local.norm() >= options_.min_remembered_range_cm) scan.push_back(p.p_in_gcs);
   }
   if (static_cast<int>(state_.recent_scans_gcs.size()) > options_.recent_scans) {
     state_.recent_scans_gcs.erase(state_.recent_scans_gcs.begin());
@@ -232,7 +259,7 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
         // A segment's end can hold a point of the next wall round a corner: only points on the line.
         if (InAzimuthRange(az, f.regions.left_from_deg, f.regions.left_to_deg) &&
             std::abs(around.left->line.SignedDistance(local[i])) <= kMaxLeftWallResidualCm)
-          r.left_wall_points.push_back(i);
+          r.left_wall_points.push_back(nav[static_cast<size_t>(i)]);
       }
     }
     std::vector<Eigen::Vector2d>& data = state_.wall_data[state_.wall_index];
@@ -255,6 +282,44 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
     state_.detour = StartDetour(around, local, gcs_from_local, *axes_local, f, options_.detour);
     detour_turn = state_.detour.has_value();
   }
+  // No wall on the left after Alg. 4.4's right turn on the spot: what it turned at was no corner
+  // (the wall that stood ahead would be beside now). Not seen again from the same place, though
+  // in sight, it was a phantom: the turn is undone and its points are no obstacle. Otherwise it is
+  // an obstacle: the detour round it, one cycle late. Either way the turn made no new wall.
+  if (d.blocked && !detour_move && options_.detour.enabled && state_.control.turned_right_in_place &&
+      state_.turned_at && !around.hidden_wall_left && state_.wall_data.back().empty()) {
+    const std::vector<Eigen::Vector2d>& turned_at = state_.turned_at->points_gcs;
+    std::vector<Eigen::Vector2d> gcs;
+    gcs.reserve(r.points.size());
+    for (const FloorPoint& p : r.points) gcs.push_back(p.p_in_gcs);
+    auto undo_turn = [&] {
+      state_.wall_data.pop_back();
+      r.wall_index = --state_.wall_index;
+      detour_turn = true;
+    };
+    if (TurnedAtNothing(*state_.turned_at, gcs, gcs_from_local.translation, kSeenTwiceCm, options_.hidden_ahead_cm)) {
+      d = Decision{};
+      d.turn_rad = std::numbers::pi / 2;
+      undo_turn();
+      for (const Eigen::Vector2d& t : turned_at) state_.phantoms.push_back({t, state_.cycle + kPhantomCycles});
+      for (std::vector<Eigen::Vector2d>& scan_gcs : state_.recent_scans_gcs)
+        std::erase_if(scan_gcs, [&](const Eigen::Vector2d& g) {
+          return std::any_of(turned_at.begin(), turned_at.end(), [&](const Eigen::Vector2d& t) { return (g - t).norm() <= kPhantomRadiusCm; });
+        });
+    } else {
+      if (std::optional<Detour> late = DetourRoundWhatWasTurnedAt(*state_.turned_at, around, gcs, gcs_from_local, f, options_.detour)) {
+        detour_move = StepDetour(*late, around, local, gcs_from_local, f, options_.detour);
+        if (detour_move && !detour_move->finished) {
+          state_.detour = late;
+          undo_turn();
+          d = detour_move->decision;
+        } else {
+          detour_move.reset();
+        }
+      }
+    }
+  }
+  state_.turned_at.reset();
   if (near_start) {
     d = Decision{};
     const double room = RoomAhead(around, f);
@@ -336,6 +401,8 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
     }
   }
   state_.control.turned_right_in_place = !detour_turn && c.turn_rad < 0 && c.forward_cm <= 0.0;
+  if (state_.control.turned_right_in_place && axes_local && !r.bumped)
+    state_.turned_at = WhatWasTurnedAt(around, local, gcs_from_local, *axes_local, f);
   // The corrected pose (3.35)-(3.36) from the measured motion, as Stage 2 computes it.
   const odometry::CycleMotion motion = odometry::CorrectedCycleMotion(t, options_.odometer);
   state_.pose = state_.pose * motion.relative;
@@ -365,6 +432,34 @@ int PathRevisits(const std::vector<geometry::Pose2>& path, const geometry::Pose2
     inside = near;
   }
   return visits;
+}
+
+void ForgetSeenThrough(std::vector<std::vector<Eigen::Vector2d>>& scans, const std::vector<Eigen::Vector2d>& now,
+                       const geometry::Pose2& pose, double l_bias_cm, double visible_from_cm) {
+  constexpr int kBins = 360;  // one per degree of azimuth round the mast, about one per scan line
+  auto bin = [](const Eigen::Vector2d& p) {
+    const int b = static_cast<int>(std::floor(std::atan2(p.y(), p.x()) * 180.0 / std::numbers::pi));
+    return (b % kBins + kBins) % kBins;
+  };
+  std::vector<double> nearest(kBins, std::numeric_limits<double>::infinity());
+  std::vector<char> seen(kBins, 0);
+  for (const Eigen::Vector2d& p : now) {
+    const int b = bin(p);
+    nearest[static_cast<size_t>(b)] = std::min(nearest[static_cast<size_t>(b)], p.norm());
+    seen[static_cast<size_t>(b)] = 1;
+  }
+  for (std::vector<Eigen::Vector2d>& scan : scans)
+    std::erase_if(scan, [&](const Eigen::Vector2d& g) {
+      const Eigen::Vector2d q = geometry::CcsLocalFromGcs(g, pose, l_bias_cm);
+      const double r = q.norm();
+      if (r < visible_from_cm) return false;
+      const int b = bin(q);
+      for (int k = b - 1; k <= b + 1; ++k) {
+        const size_t j = static_cast<size_t>((k + kBins) % kBins);
+        if (!seen[j] || nearest[j] < r + kSeenThroughCm) return false;
+      }
+      return true;
+    });
 }
 
 std::vector<std::vector<Eigen::Vector2d>> SurveyLoop::WallData() const {

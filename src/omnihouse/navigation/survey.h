@@ -83,6 +83,17 @@ struct SurveyState {
   std::optional<double> manhattan_reference_rad;  // the first wall's GCS direction, modulo pi/2
   ControlState control;
   std::optional<Detour> detour;     // round an obstacle, when under way
+  // What the last cycle's right turn on the spot (Alg. 4.4's) was made at: when no wall stands on
+  // the left after it, the detour round it begins (navigation/detour.h, DetourRoundWhatWasTurnedAt).
+  std::optional<TurnedAt> turned_at;
+  // Phantoms: what such a turn was made at and the scan after it did not see again from the same
+  // place (a shadow's edge or a reflection the floor model took for a wall, GCS). Points near one
+  // are no obstacle to the navigation until the cycle given.
+  struct Phantom {
+    Eigen::Vector2d gcs = Eigen::Vector2d::Zero();
+    int until_cycle = 0;
+  };
+  std::vector<Phantom> phantoms;
   // The floor points of the last few cycles, GCS, the latest last: what lies beside the robot now,
   // where its body hides the floor.
   std::vector<std::vector<Eigen::Vector2d>> recent_scans_gcs;
@@ -126,6 +137,14 @@ class SurveyLoop {
 // looping_radius_cm and looping_heading_deg), leaving out its last looping_recent_cycles poses (a
 // turn on the spot, a detour's legs): the survey stops as kLooping at looping_visits.
 int PathRevisits(const std::vector<geometry::Pose2>& path, const geometry::Pose2& pose, const SurveyOptions& options);
+
+// Forgets what `scans` (GCS) remember that a scan now sees through: points (at least
+// visible_from_cm from the mast, where `now` sees the floor) whose line of sight, and the lines a
+// degree either side, all end 15 cm or more beyond them in `now` (that scan's points, CCS_local at
+// `pose`). What a scan saw that the next one, from elsewhere, sees the floor beyond was not there:
+// a shadow's edge or a glint taken for a wall from one place only.
+void ForgetSeenThrough(std::vector<std::vector<Eigen::Vector2d>>& scans, const std::vector<Eigen::Vector2d>& now,
+                       const geometry::Pose2& pose, double l_bias_cm, double visible_from_cm);
 
 // What one cycle's record and images go to (a session writer, a progress line); returning an
 // error message stops the survey (e.g. the disk is full: never lose data silently).

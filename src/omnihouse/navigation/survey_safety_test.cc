@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
 
+#include "omnihouse/geometry/frames.h"
 #include "omnihouse/geometry/pose2.h"
 #include "omnihouse/navigation/survey.h"
 #include "omnihouse/sim/renderer.h"
@@ -138,6 +139,32 @@ TEST(SurveySafety, GoingRoundInCirclesIsCounted) {
   SurveyOptions recent = o;
   recent.looping_recent_cycles = static_cast<int>(path.size());
   EXPECT_EQ(PathRevisits(path, pose, recent), 0);
+}
+
+TEST(SurveySafety, WhatALaterScanSeesThroughIsForgotten) {
+  // The robot at the origin facing +x (CCS_local's Y), l_bias 0. Remembered: a speck 100 cm ahead,
+  // a post 100 cm to the left, a point 40 cm ahead (where the body hides the floor) and one 200 cm
+  // to the right. Now: a wall 300 cm ahead seen on every line within 10 degrees of the forward
+  // direction, the post seen again, and nothing to the right.
+  const geometry::Pose2 pose = geometry::GcsFromVehicle(0, 0, 0);
+  auto gcs = [&](double x_local, double y_local) { return geometry::GcsFromCcsLocalTransform(pose, 0.0)(Eigen::Vector2d(x_local, y_local)); };
+  std::vector<std::vector<Eigen::Vector2d>> scans = {{gcs(0, 100), gcs(-100, 0)}, {gcs(0, 40), gcs(200, 0)}};
+  std::vector<Eigen::Vector2d> now;
+  for (int k = -20; k <= 20; ++k) {
+    const double az = std::numbers::pi / 2 + 0.5 * k * std::numbers::pi / 180.0;
+    now.push_back(300.0 / std::sin(az) * Eigen::Vector2d(std::cos(az), std::sin(az)));
+  }
+  now.push_back({-100, 0.5});
+  ForgetSeenThrough(scans, now, pose, 0.0, 60.0);
+  ASSERT_EQ(scans[0].size(), 1u);  // the speck is gone, the post kept
+  EXPECT_NEAR((scans[0][0] - gcs(-100, 0)).norm(), 0.0, 1e-9);
+  EXPECT_EQ(scans[1].size(), 2u);  // too near to be seen, and where nothing is seen now: kept
+  // A wall only 10 cm beyond the speck does not refute it (a thing at the wall's foot).
+  std::vector<std::vector<Eigen::Vector2d>> near_wall = {{gcs(0, 100)}};
+  std::vector<Eigen::Vector2d> wall;
+  for (const Eigen::Vector2d& p : now) wall.push_back(p * 110.0 / 300.0);
+  ForgetSeenThrough(near_wall, wall, pose, 0.0, 60.0);
+  EXPECT_EQ(near_wall[0].size(), 1u);
 }
 
 }  // namespace
