@@ -373,6 +373,16 @@ check "stress --mopboard-depth-ruler tells the survey the room's own depth as a 
     const read = s.rooms[0].mopboard_depth_cm, truth = room.mopboard.depth || 0;
     process.exit(s.mopboard_depth === "ruler" && truth > 0.5 && Math.abs(read - truth) < 0.5 && Math.abs(read * 10 - Math.round(read * 10)) < 1e-9 ? 0 : 1)' \
   "$tmp/stress-varied.json" "$tmp/gen100v.json"
+# Short walls (issue 13 §5): the features cut as gen-room cuts them, their walls counted.
+"$bin" stress --hardware ideal --rig "$tmp/survey/rig-calibrated.json" --rooms 1 --min-walls 4 --max-walls 4 --seed 100 \
+  --jogs 1 --out "$tmp/stress-jog" --json >"$tmp/stress-jog.json" 2>/dev/null
+"$bin" gen-room --seed 100 --walls 4 --jogs 1 --out "$tmp/gen100j.json" >/dev/null 2>&1
+check "stress --jogs surveys gen-room --jogs's room" cmp -s "$tmp/gen100j.json" "$tmp/stress-jog/rooms/generated-100-4-jogs1.json"
+check "stress --jogs: the room's walls include the jog's two, and the summary names the feature" \
+  json "$tmp/stress-jog.json" 'j.rooms[0].walls === 6 && j.features.jogs === 1 && j.features.short_walls === false && j.rooms[0].generated'
+"$bin" stress --rooms 1 --short-walls --jogs 1 --out "$tmp/stress-excl" >"$tmp/stress-excl.log" 2>&1; code=$?
+check "stress --short-walls with --jogs exits 2 and names both" \
+  bash -c "[ $code -eq 2 ] && grep -q -- '--short-walls' '$tmp/stress-excl.log' && grep -q -- '--jogs' '$tmp/stress-excl.log'"
 # On a terminal (a pty from util-linux's script, Debian-essential) the same run shows a progress bar
 # with an ETA, rewritten in place.
 script -qec "'$bin' stress --hardware ideal --rig '$tmp/survey/rig-calibrated.json' --rooms 2 --min-walls 4 --max-walls 4 --seed 100 --out '$tmp/stress-tty'" \

@@ -48,6 +48,11 @@ struct StressArgs {
   std::string realism = "plain";  // each room's look, drawn from its own seed (sim::DrawRealism)
   layout::MopboardDepth mopboard_depth;  // the same figure for every room, as the user configured it
   bool mopboard_ruler = false;           // instead, each room's as a person reads it (RulerReadingCm)
+  // Short walls and narrow passages (issue 13 §5), as gen-room cuts them: the same features in every
+  // room, or with short_walls one in turn per room (ShortWallsOf).
+  int chimney_breasts = 0, niches = 0, jogs = 0, pillars = 0;
+  bool corridor = false;
+  bool short_walls = false;
   bool quiet = false;
   bool json = false;
 };
@@ -102,6 +107,39 @@ SigmaCoverage WallSigmaCoverage(const std::vector<RoomRun>& rooms) {
 
 // Room i of the run: the wall counts from min to max in steps of 2, round and round; seed + i.
 int WallsOf(const StressArgs& a, int i) { return a.min_walls + 2 * (i % ((a.max_walls - a.min_walls) / 2 + 1)); }
+
+// Room i's generator options: the surveyable defaults for its wall count, and the short-wall
+// features asked for. With --short-walls, room i has one feature, in turn: a jog, a chimney
+// breast, a niche, a pillar, a corridor (the turn advances once per cycle of the wall counts, so
+// that every wall count meets every feature).
+sim::RoomGeneratorOptions GeneratorOptionsOf(const StressArgs& a, int i) {
+  sim::RoomGeneratorOptions o = sim::SurveyableRoomOptions(WallsOf(a, i));
+  o.chimney_breasts = a.chimney_breasts, o.niches = a.niches, o.jogs = a.jogs, o.pillars = a.pillars;
+  o.corridor = a.corridor;
+  if (a.short_walls) {
+    const int counts = (a.max_walls - a.min_walls) / 2 + 1;
+    switch ((i % counts + i / counts) % 5) {
+      case 0: o.jogs = 1; break;
+      case 1: o.chimney_breasts = 1; break;
+      case 2: o.niches = 1; break;
+      case 3: o.pillars = 1; break;
+      default: o.corridor = true; break;
+    }
+  }
+  return o;
+}
+
+// The features as gen-room's options, for the table's header ("" when none).
+std::string FeatureFlags(const StressArgs& a) {
+  if (a.short_walls) return " plus one short-wall feature per room, in turn (--short-walls)";
+  std::string f;
+  if (a.chimney_breasts) f += fmt::format(" --chimney-breasts {}", a.chimney_breasts);
+  if (a.niches) f += fmt::format(" --niches {}", a.niches);
+  if (a.jogs) f += fmt::format(" --jogs {}", a.jogs);
+  if (a.pillars) f += fmt::format(" --pillars {}", a.pillars);
+  if (a.corridor) f += " --corridor";
+  return f;
+}
 
 std::string Outcome(const RoomRun& r) {
   if (!r.not_generated.empty()) return "skipped: " + r.not_generated;
@@ -175,8 +213,9 @@ std::string Table(const StressArgs& args, const std::vector<RoomRun>& rooms) {
   std::ostringstream md;
   md << fmt::format("# Stress run: {} generated rooms of {} to {} walls, seeds {} to {}\n\n", rooms.size(), args.min_walls,
                     args.max_walls, args.seed, args.seed + rooms.size() - 1);
+  const std::string features = FeatureFlags(args);
   md << "Each room from `omnihouse gen-room --seed S --walls N" << (args.realism == "plain" ? "" : " --realism " + args.realism)
-     << "` (the surveyable defaults), surveyed once with noise, "
+     << (args.short_walls ? "`" + features : features + "`") << " (the surveyable defaults), surveyed once with noise, "
         "drift and slip drawn from the same seed, Stages 1-3 with the joint optimizer, scored against the room. "
         "Targets (DESIGN.md): mean wall <= 0.5 %, worst wall <= 2 %, perimeter <= 0.1 %, every door and window "
         "found and typed right with edges within 3 cm and nothing extra, ceiling within 1 %. Alg. 5.1's mean and worst "
@@ -249,6 +288,8 @@ io::Json SummaryJson(const StressArgs& args, const std::vector<RoomRun>& rooms, 
   return {{"format", "omnihouse.stress_summary/1"}, {"exit_code", exit_code}, {"rooms_requested", args.rooms},
           {"min_walls", args.min_walls}, {"max_walls", args.max_walls}, {"first_seed", args.seed},
           {"realism", args.realism}, {"detector", args.detector},
+          {"features", {{"chimney_breasts", args.chimney_breasts}, {"niches", args.niches}, {"jogs", args.jogs},
+                        {"pillars", args.pillars}, {"corridor", args.corridor}, {"short_walls", args.short_walls}}},
           {"mopboard_depth", args.mopboard_ruler ? io::Json("ruler")
                                                  : io::Json({{"cm", args.mopboard_depth.cm},
                                                              {"sigma_cm", args.mopboard_depth.sigma_cm}})},
@@ -302,8 +343,9 @@ int Execute(const StressArgs& args, std::vector<RoomRun>* rooms, std::string* ta
     r.walls = WallsOf(args, i);
     const unsigned seed = args.seed + static_cast<unsigned>(i);
     bar.Update(static_cast<double>(i) / args.rooms, fmt::format("room {} of {} ({} walls, seed {})", i + 1, args.rooms, r.walls, seed));
-    Result<sim::Room> room = sim::GenerateRoom(seed, sim::SurveyableRoomOptions(r.walls));
+    Result<sim::Room> room = sim::GenerateRoom(seed, GeneratorOptionsOf(args, i));
     if (room) room = sim::DrawRealism(*sim::RoomRealismFromName(args.realism), seed, *room);  // as gen-room does
+    if (room) r.walls = static_cast<int>(room->corners.size());  // with the features' walls
     if (!room) {  // rare with many walls: the seed has no such room; the run goes on without it
       bar.Finish();
       r.name = fmt::format("generated-{}-{}", seed, r.walls);
@@ -391,6 +433,21 @@ void AddStressCommand(CLI::App& app, int& exit_code) {
                 "Instead of one --mopboard-depth for every room, each room's own as a person reads it with a ruler "
                 "(its true depth off by a 1 mm RMS error from the room's seed, to the nearest mm; sigma 0.1 cm)")
       ->excludes("--mopboard-depth");
+  // The short-wall features, as gen-room takes them (each adds walls to the room's count).
+  auto* breasts = cmd->add_option("--chimney-breasts", args->chimney_breasts, "Chimney breasts in every room, as gen-room's, 0..8")
+                      ->check(CLI::Range(0, 8));
+  auto* niches = cmd->add_option("--niches", args->niches, "Niches in every room, as gen-room's, 0..8")->check(CLI::Range(0, 8));
+  auto* jogs = cmd->add_option("--jogs", args->jogs, "Jogs in every room, as gen-room's, 0..8")->check(CLI::Range(0, 8));
+  auto* pillars = cmd->add_option("--pillars", args->pillars, "Pillars in every room, as gen-room's, 0..8")->check(CLI::Range(0, 8));
+  auto* corridor = cmd->add_flag("--corridor", args->corridor, "A corridor out of one wall in every room, as gen-room's");
+  cmd->add_flag("--short-walls", args->short_walls,
+                "One short-wall feature per room, in turn: a jog, a chimney breast, a niche, a pillar, a corridor "
+                "(issue 13 §5: walls from 20 cm, passages from 80 cm)")
+      ->excludes(breasts)
+      ->excludes(niches)
+      ->excludes(jogs)
+      ->excludes(pillars)
+      ->excludes(corridor);
   cmd->add_option("--out", args->out, "Output folder: stress.md and rooms/")->capture_default_str();
   cmd->add_flag("--quiet", args->quiet, "Print nothing but errors (the table is still written)");
   cmd->add_flag("--json", args->json, "Print one JSON summary on stdout instead of the table");
