@@ -3,7 +3,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <set>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 #include <spdlog/fmt/fmt.h>
 
@@ -24,6 +28,12 @@ std::string ReliabilityOptions::Check() const {
   if (!(max_outside_share >= 0.0 && max_outside_share <= 1.0)) return "max_outside_share must be in [0, 1]";
   if (!(outside_gate_cm > 0.0 && std::isfinite(outside_gate_cm))) return "outside_gate_cm must be finite and > 0";
   if (!(sight_range_cm > 0.0 && std::isfinite(sight_range_cm))) return "sight_range_cm must be finite and > 0";
+  if (!(unexplained_near_cm > 0.0 && unexplained_far_cm > unexplained_near_cm && std::isfinite(unexplained_far_cm)))
+    return "need 0 < unexplained_near_cm < unexplained_far_cm, finite";
+  if (!(unexplained_range_cm > 0.0 && unexplained_cell_cm > 0.0 && unexplained_max_extent_cm > 0.0 &&
+        std::isfinite(unexplained_range_cm) && std::isfinite(unexplained_cell_cm) && std::isfinite(unexplained_max_extent_cm)))
+    return "unexplained_range_cm, unexplained_cell_cm and unexplained_max_extent_cm must be finite and > 0";
+  if (unexplained_min_stops < 1) return "unexplained_min_stops must be >= 1";
   return "";
 }
 
@@ -118,6 +128,54 @@ std::vector<std::string> SightProblems(const FloorLayout& thesis, const std::vec
                                    "room?",
                                    100.0 * outside / seen, options.sight_range_cm, options.outside_gate_cm,
                                    100.0 * options.max_outside_share));
+  return problems;
+}
+
+std::vector<std::string> UnexplainedProblems(const FloorLayout& layout, const std::vector<navigation::CycleRecord>& cycles,
+                                             const ReliabilityOptions& o) {
+  if (const std::string p = o.Check(); !p.empty()) throw std::invalid_argument("UnexplainedProblems: " + p);
+  std::vector<std::string> problems;
+  if (layout.corners.size() < 3) return problems;
+  // The cells (unexplained_cell_cm on a side) the unexplained points fall in, and the stops that saw each.
+  std::map<std::pair<long, long>, std::set<int>> stops_in;
+  for (size_t k = 0; k < cycles.size(); ++k)
+    for (const navigation::FloorPoint& p : cycles[k].points) {
+      if (p.p_in_local.norm() > o.unexplained_range_cm) continue;
+      const double d = geometry::DistanceToBoundary(p.p_in_gcs, layout.corners);
+      if (d <= o.unexplained_near_cm || d >= o.unexplained_far_cm) continue;
+      stops_in[{std::lround(std::floor(p.p_in_gcs.x() / o.unexplained_cell_cm)),
+                std::lround(std::floor(p.p_in_gcs.y() / o.unexplained_cell_cm))}]
+          .insert(static_cast<int>(k));
+    }
+  std::set<std::pair<long, long>> cells;
+  for (const auto& [cell, stops] : stops_in)
+    if (static_cast<int>(stops.size()) >= o.unexplained_min_stops) cells.insert(cell);
+  // The largest extent of the cells that touch (8-neighbours), along either axis.
+  double longest = 0.0;
+  std::set<std::pair<long, long>> done;
+  for (const auto& start : cells) {
+    if (done.count(start)) continue;
+    long x0 = start.first, x1 = start.first, y0 = start.second, y1 = start.second;
+    std::vector<std::pair<long, long>> todo = {start};
+    done.insert(start);
+    while (!todo.empty()) {
+      const auto [x, y] = todo.back();
+      todo.pop_back();
+      x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+      for (long dx = -1; dx <= 1; ++dx)
+        for (long dy = -1; dy <= 1; ++dy) {
+          const std::pair<long, long> n{x + dx, y + dy};
+          if (cells.count(n) && done.insert(n).second) todo.push_back(n);
+        }
+    }
+    longest = std::max(longest, o.unexplained_cell_cm * static_cast<double>(std::max(x1 - x0, y1 - y0) + 1));
+  }
+  if (longest > o.unexplained_max_extent_cm)
+    problems.push_back(fmt::format("something {:.0f} cm long, seen from {} stops or more, lies {:.0f}-{:.0f} cm from the "
+                                   "walls and the layout does not explain it (at most {:.0f} cm): a wall missed, or "
+                                   "points of something else beside a wall?",
+                                   longest, o.unexplained_min_stops, o.unexplained_near_cm, o.unexplained_far_cm,
+                                   o.unexplained_max_extent_cm));
   return problems;
 }
 

@@ -62,6 +62,24 @@ struct ReliabilityOptions {
   double max_outside_share = 0.1;
   double outside_gate_cm = 50.0;
   double sight_range_cm = 300.0;
+  // Something straight the layout does not explain: floor points between unexplained_near_cm and
+  // unexplained_far_cm (0 < near < far) from every wall of the layout handed over, placed with its
+  // refined poses, seen within unexplained_range_cm (> 0) of the robot from at least
+  // unexplained_min_stops (>= 1) stops, in unexplained_cell_cm (> 0) cells that touch, may reach at
+  // most unexplained_max_extent_cm (> 0): a wall missed, or a wall pulled off by points of something
+  // else beside it. Measured (eighth session): at most 70 cm in every layout marked reliable whose
+  // walls are all within 2 % (24 plain rooms of `stress --hardware per-room --rooms 24 --min-walls 4
+  // --max-walls 16 --seed 1000`; 12 of `stress --realism varied ... --rooms 100 --seed 1000
+  // --detector floor`), 90 cm in an unreliable one; 120 cm in generated-1078-10 (10 walls laid out
+  // as 8, perimeter -19 %), 255-265 cm in generated-1056-6 and -1014-12 (worst walls 2.7 and
+  // 2.5 %), all three marked reliable before. Layouts that fit one wall over a jog or a niche's
+  // mouth (`stress --short-walls`) reach 75-125 cm: most stay below the bound.
+  double unexplained_near_cm = 8.0;
+  double unexplained_far_cm = 60.0;
+  double unexplained_range_cm = 250.0;
+  int unexplained_min_stops = 3;
+  double unexplained_cell_cm = 5.0;
+  double unexplained_max_extent_cm = 100.0;
 
   std::string Check() const;
 };
@@ -80,6 +98,13 @@ std::vector<std::string> ReliabilityProblems(const FloorLayout& thesis, const Fl
 // the check passed. Precondition: options.Check() is empty.
 std::vector<std::string> SightProblems(const FloorLayout& thesis, const std::vector<navigation::CycleRecord>& cycles,
                                        const ReliabilityOptions& options = {});
+
+// What the cameras saw beside the walls that the layout does not explain (the unexplained_*
+// options): the floor points of every cycle against `final_layout`, the layout handed over, in the
+// GCS of the points. Empty: the check passed. Precondition: options.Check() is empty.
+std::vector<std::string> UnexplainedProblems(const FloorLayout& final_layout,
+                                             const std::vector<navigation::CycleRecord>& cycles,
+                                             const ReliabilityOptions& options = {});
 
 // The problems of Stage 3's result: today, a ceiling edge the columns do not agree on.
 // Precondition: options.Check() is empty.

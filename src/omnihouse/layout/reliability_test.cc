@@ -137,6 +137,41 @@ TEST(SightProblems, FloorSeenFarBeyondTheLayoutIsARoomNotGoneRound) {
   EXPECT_TRUE(SightProblems(l, {c}, wide).empty());
 }
 
+TEST(UnexplainedProblems, SomethingLongBesideAWallThatTheLayoutLacksIsFlagged) {
+  const FloorLayout l = Rectangle();
+  // Stops along the middle of the rectangle, each seeing wall 0 (y = 0) and, 30 cm inside it, a
+  // straight run from x = 100 to x = 100 + length: a wall the layout lacks (a jog fitted over), or
+  // something standing beside the wall.
+  auto stops = [&](double length, int count) {
+    std::vector<navigation::CycleRecord> cycles(static_cast<size_t>(count));
+    for (int k = 0; k < count; ++k) {
+      const Vector2d robot(120.0 + 40.0 * k, 120.0);
+      auto see = [&](const Vector2d& gcs) {
+        navigation::FloorPoint p;
+        p.p_in_gcs = gcs;
+        p.p_in_local = gcs - robot;
+        cycles[static_cast<size_t>(k)].points.push_back(p);
+      };
+      for (double x = 0; x <= 400; x += 2) see(Vector2d(x, 0.5));
+      for (double x = 100; x <= 100 + length; x += 2) see(Vector2d(x, 30.0));
+    }
+    return cycles;
+  };
+  EXPECT_TRUE(UnexplainedProblems(l, stops(0.0, 4)).empty());     // the wall's own points only
+  EXPECT_TRUE(UnexplainedProblems(l, stops(80.0, 4)).empty());    // 85 cm long: within 100
+  const std::vector<std::string> p = UnexplainedProblems(l, stops(200.0, 4));
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_NE(p[0].find("something 205 cm long"), std::string::npos) << p[0];
+  EXPECT_TRUE(UnexplainedProblems(l, stops(200.0, 2)).empty());   // seen from 2 stops only
+  // Within 8 cm of the wall it is the wall's own (a frame, a mopboard standing proud).
+  ReliabilityOptions far_from_wall;
+  far_from_wall.unexplained_near_cm = 35.0;
+  EXPECT_TRUE(UnexplainedProblems(l, stops(200.0, 4), far_from_wall).empty());
+  ReliabilityOptions bad;
+  bad.unexplained_far_cm = bad.unexplained_near_cm;
+  EXPECT_NE(bad.Check().find("unexplained_near_cm"), std::string::npos);
+}
+
 TEST(HouseProblems, ACeilingEdgeTheColumnsDisagreeOnIsFlagged) {
   HouseLayoutResult house;
   EXPECT_TRUE(HouseProblems(house).empty());  // no ceiling found: nothing claimed
