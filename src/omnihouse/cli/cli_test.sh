@@ -373,6 +373,9 @@ check "stress --mopboard-depth-ruler tells the survey the room's own depth as a 
     const read = s.rooms[0].mopboard_depth_cm, truth = room.mopboard.depth || 0;
     process.exit(s.mopboard_depth === "ruler" && truth > 0.5 && Math.abs(read - truth) < 0.5 && Math.abs(read * 10 - Math.round(read * 10)) < 1e-9 ? 0 : 1)' \
   "$tmp/stress-varied.json" "$tmp/gen100v.json"
+"$bin" stress --rooms 1 --mopboard-depth-ruler --mopboard-depth-sigma 0.5 --out "$tmp/stress-ruler-sigma" >"$tmp/stress-ruler-sigma.log" 2>&1; code=$?
+check "stress --mopboard-depth-ruler with --mopboard-depth-sigma exits 2 and names both (the ruler's sigma is its own)" \
+  bash -c "[ $code -eq 2 ] && grep -q -- '--mopboard-depth-ruler' '$tmp/stress-ruler-sigma.log' && grep -q -- '--mopboard-depth-sigma' '$tmp/stress-ruler-sigma.log'"
 # Short walls (issue 13 §5): the features cut as gen-room cuts them, their walls counted.
 "$bin" stress --hardware ideal --rig "$tmp/survey/rig-calibrated.json" --rooms 1 --min-walls 4 --max-walls 4 --seed 100 \
   --jogs 1 --out "$tmp/stress-jog" --json >"$tmp/stress-jog.json" 2>/dev/null

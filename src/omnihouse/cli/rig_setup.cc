@@ -50,7 +50,7 @@ CLI::Option* AddDetectorOption(CLI::App* cmd, std::string& detector) {
 }
 
 void AddMopboardDepthOptions(CLI::App* cmd, layout::MopboardDepth& depth) {
-  depth.sigma_cm = 0.1;  // a ruler read to the millimetre
+  depth.sigma_cm = kRulerSigmaCm;
   cmd->add_option("--mopboard-depth", depth.cm,
                   "How far the mopboard's face stands proud of the wall's plaster, cm, as measured with a ruler "
                   "on its top edge: the walls are found at the face and reported plaster to plaster (default 0: "

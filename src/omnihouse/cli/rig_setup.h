@@ -33,6 +33,8 @@ CLI::Option* AddDetectorOption(CLI::App* cmd, std::string& detector);
 // `--mopboard-depth CM` and `--mopboard-depth-sigma CM`: how far the mopboard's face stands proud
 // of the plaster, as the user measured it, so that walls are reported plaster to plaster.
 void AddMopboardDepthOptions(CLI::App* cmd, layout::MopboardDepth& depth);
+// A depth read with a ruler to the millimetre: its 1-sigma uncertainty (cm), --mopboard-depth-sigma's default.
+inline constexpr double kRulerSigmaCm = 0.1;
 
 // The detector a replay of `session` (rebuild, survey --resume) uses: the one it was recorded with
 // ("otsu" for sessions recorded before the session kept it). `given` is --detector's value, empty

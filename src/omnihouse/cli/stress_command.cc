@@ -75,11 +75,10 @@ struct RoomRun {
 };
 
 // A ruler's reading of the mopboard's depth, as a person takes it on its top edge: the true depth
-// off by a normal error of kRulerErrorCm (drawn from the room's seed), read to the nearest millimetre.
-constexpr double kRulerErrorCm = 0.1;
+// off by a normal error of kRulerSigmaCm (drawn from the room's seed), read to the nearest millimetre.
 double RulerReadingCm(double true_cm, unsigned seed) {
   std::mt19937 rng(seed ^ 0x5eed'd0e5u);
-  const double read = true_cm + std::normal_distribution<double>(0.0, kRulerErrorCm)(rng);
+  const double read = true_cm + std::normal_distribution<double>(0.0, kRulerSigmaCm)(rng);
   return std::max(0.0, std::round(read * 10.0) / 10.0);
 }
 
@@ -373,7 +372,7 @@ int Execute(const StressArgs& args, std::vector<RoomRun>* rooms, std::string* ta
     }
     const Unit& unit = per_room ? own : shared;
     r.mopboard_depth = args.mopboard_depth;
-    if (args.mopboard_ruler) r.mopboard_depth = {RulerReadingCm(room->mopboard_depth_cm, seed), kRulerErrorCm};
+    if (args.mopboard_ruler) r.mopboard_depth = {RulerReadingCm(room->mopboard_depth_cm, seed), kRulerSigmaCm};
     r.run = SurveyOnce(*room, seed, unit.hardware, unit.rig, *unit.perception, unit.views, *unit.renderer, {},
                        r.mopboard_depth);  // as `omnihouse survey` does
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
@@ -432,7 +431,8 @@ void AddStressCommand(CLI::App& app, int& exit_code) {
   cmd->add_flag("--mopboard-depth-ruler", args->mopboard_ruler,
                 "Instead of one --mopboard-depth for every room, each room's own as a person reads it with a ruler "
                 "(its true depth off by a 1 mm RMS error from the room's seed, to the nearest mm; sigma 0.1 cm)")
-      ->excludes("--mopboard-depth");
+      ->excludes("--mopboard-depth")
+      ->excludes("--mopboard-depth-sigma");
   // The short-wall features, as gen-room takes them (each adds walls to the room's count).
   auto* breasts = cmd->add_option("--chimney-breasts", args->chimney_breasts, "Chimney breasts in every room, as gen-room's, 0..8")
                       ->check(CLI::Range(0, 8));
