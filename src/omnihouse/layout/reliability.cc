@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <utility>
@@ -11,6 +12,7 @@
 
 #include <spdlog/fmt/fmt.h>
 
+#include "omnihouse/geometry/frames.h"
 #include "omnihouse/geometry/polygon.h"
 
 namespace omnihouse::layout {
@@ -132,21 +134,27 @@ std::vector<std::string> SightProblems(const FloorLayout& thesis, const std::vec
 }
 
 std::vector<std::string> UnexplainedProblems(const FloorLayout& layout, const std::vector<navigation::CycleRecord>& cycles,
+                                             const std::vector<geometry::Pose2>& poses, double l_bias_cm,
                                              const ReliabilityOptions& o) {
   if (const std::string p = o.Check(); !p.empty()) throw std::invalid_argument("UnexplainedProblems: " + p);
+  if (!poses.empty() && poses.size() != cycles.size())
+    throw std::invalid_argument("UnexplainedProblems: poses must be empty or one per cycle");
   std::vector<std::string> problems;
   if (layout.corners.size() < 3) return problems;
   // The cells (unexplained_cell_cm on a side) the unexplained points fall in, and the stops that saw each.
   std::map<std::pair<long, long>, std::set<int>> stops_in;
-  for (size_t k = 0; k < cycles.size(); ++k)
+  for (size_t k = 0; k < cycles.size(); ++k) {
+    const std::optional<geometry::Pose2> gcs_from_local =
+        poses.empty() ? std::nullopt : std::optional(geometry::GcsFromCcsLocalTransform(poses[k], l_bias_cm));
     for (const navigation::FloorPoint& p : cycles[k].points) {
       if (p.p_in_local.norm() > o.unexplained_range_cm) continue;
-      const double d = geometry::DistanceToBoundary(p.p_in_gcs, layout.corners);
+      const Eigen::Vector2d g = gcs_from_local ? (*gcs_from_local)(p.p_in_local) : p.p_in_gcs;
+      const double d = geometry::DistanceToBoundary(g, layout.corners);
       if (d <= o.unexplained_near_cm || d >= o.unexplained_far_cm) continue;
-      stops_in[{std::lround(std::floor(p.p_in_gcs.x() / o.unexplained_cell_cm)),
-                std::lround(std::floor(p.p_in_gcs.y() / o.unexplained_cell_cm))}]
+      stops_in[{std::lround(std::floor(g.x() / o.unexplained_cell_cm)), std::lround(std::floor(g.y() / o.unexplained_cell_cm))}]
           .insert(static_cast<int>(k));
     }
+  }
   std::set<std::pair<long, long>> cells;
   for (const auto& [cell, stops] : stops_in)
     if (static_cast<int>(stops.size()) >= o.unexplained_min_stops) cells.insert(cell);

@@ -11,6 +11,7 @@
 
 #include <Eigen/Core>
 
+#include "omnihouse/geometry/pose2.h"
 #include "omnihouse/layout/floor_layout.h"
 #include "omnihouse/layout/house_layout.h"
 #include "omnihouse/navigation/survey_record.h"
@@ -100,10 +101,13 @@ std::vector<std::string> SightProblems(const FloorLayout& thesis, const std::vec
                                        const ReliabilityOptions& options = {});
 
 // What the cameras saw beside the walls that the layout does not explain (the unexplained_*
-// options): the floor points of every cycle against `final_layout`, the layout handed over, in the
-// GCS of the points. Empty: the check passed. Precondition: options.Check() is empty.
+// options): the floor points of every cycle against `final_layout`, the layout handed over, placed
+// as it placed them: with `poses` (one per cycle, GCS from VCS, e.g. the joint refinement's) and
+// l_bias_cm from CCS_local; with no poses, at the records' own p_in_gcs. Empty: the check passed.
+// Preconditions: options.Check() is empty; poses empty or one per cycle.
 std::vector<std::string> UnexplainedProblems(const FloorLayout& final_layout,
                                              const std::vector<navigation::CycleRecord>& cycles,
+                                             const std::vector<geometry::Pose2>& poses = {}, double l_bias_cm = 0.0,
                                              const ReliabilityOptions& options = {});
 
 // The problems of Stage 3's result: today, a ceiling edge the columns do not agree on.

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "omnihouse/layout/reliability.h"
 
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -163,10 +164,20 @@ TEST(UnexplainedProblems, SomethingLongBesideAWallThatTheLayoutLacksIsFlagged) {
   ASSERT_EQ(p.size(), 1u);
   EXPECT_NE(p[0].find("something 205 cm long"), std::string::npos) << p[0];
   EXPECT_TRUE(UnexplainedProblems(l, stops(200.0, 2)).empty());   // seen from 2 stops only
+  // Placed with poses given (the joint refinement's), not at the records' p_in_gcs: the robot
+  // faced +y at each stop, so CCS_local is the GCS moved to the robot.
+  std::vector<navigation::CycleRecord> moved = stops(200.0, 4);
+  std::vector<geometry::Pose2> poses;
+  for (size_t k = 0; k < moved.size(); ++k) {
+    poses.push_back(geometry::GcsFromVehicle(120.0 + 40.0 * static_cast<double>(k), 120.0, std::numbers::pi / 2));
+    for (navigation::FloorPoint& p : moved[k].points) p.p_in_gcs = Vector2d(200, 150);  // the middle: explained by nothing, flagged by nothing
+  }
+  EXPECT_TRUE(UnexplainedProblems(l, moved).empty());
+  EXPECT_EQ(UnexplainedProblems(l, moved, poses, 0.0), p);
   // Within 8 cm of the wall it is the wall's own (a frame, a mopboard standing proud).
   ReliabilityOptions far_from_wall;
   far_from_wall.unexplained_near_cm = 35.0;
-  EXPECT_TRUE(UnexplainedProblems(l, stops(200.0, 4), far_from_wall).empty());
+  EXPECT_TRUE(UnexplainedProblems(l, stops(200.0, 4), {}, 0.0, far_from_wall).empty());
   ReliabilityOptions bad;
   bad.unexplained_far_cm = bad.unexplained_near_cm;
   EXPECT_NE(bad.Check().find("unexplained_near_cm"), std::string::npos);

@@ -6,7 +6,6 @@
 
 #include <spdlog/fmt/fmt.h>
 
-#include "omnihouse/geometry/frames.h"
 #include "omnihouse/layout/reliability.h"
 #include "omnihouse/layout/survey_stops.h"
 
@@ -60,16 +59,7 @@ Result<SurveyHouse> BuildSurveyHouse(const std::vector<std::vector<Eigen::Vector
   }
   out.layout.problems = ReliabilityProblems(out.thesis, out.layout, wall_data);
   for (std::string& p : SightProblems(out.thesis, cycles)) out.layout.problems.push_back(std::move(p));
-  {
-    // Against the layout handed over, the points placed as it placed them: with the refined poses.
-    std::vector<navigation::CycleRecord> placed = cycles;
-    if (poses.size() == placed.size())
-      for (size_t i = 0; i < placed.size(); ++i) {
-        const geometry::Pose2 gcs_from_local = geometry::GcsFromCcsLocalTransform(poses[i], l_bias_cm);
-        for (navigation::FloorPoint& p : placed[i].points) p.p_in_gcs = gcs_from_local(p.p_in_local);
-      }
-    for (std::string& p : UnexplainedProblems(out.layout, placed)) out.layout.problems.push_back(std::move(p));
-  }
+  for (std::string& p : UnexplainedProblems(out.layout, cycles, poses, l_bias_cm)) out.layout.problems.push_back(std::move(p));
   if (out.house)
     for (std::string& p : HouseProblems(*out.house)) out.layout.problems.push_back(std::move(p));
   out.layout.notes = merged.notes;

@@ -46,6 +46,34 @@ void Grow(Detour& d, const std::vector<Eigen::Vector2d>& gcs, const DetourOption
   }
 }
 
+// The detour's frame on the left wall s.left (which it has), its box empty.
+Detour Frame(const Surroundings& s, const geometry::Pose2& gcs_from_local, double axes_local_rad) {
+  Detour d;
+  // The room's axis nearest the robot's forward direction (local +Y), and its right.
+  const double forward_local = kQuarter + geometry::NormalizeQuarterTurn(axes_local_rad - kQuarter);
+  const Eigen::Matrix2d r = gcs_from_local.RotationMatrix();
+  d.along = r * Eigen::Vector2d(std::cos(forward_local), std::sin(forward_local));
+  d.out = Eigen::Vector2d(d.along.y(), -d.along.x());
+  const Eigen::Vector2d foot = s.left->line.Project(Eigen::Vector2d::Zero());
+  d.wall = d.out.dot(gcs_from_local(foot));
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  d.out_min = d.along_min = kInf, d.out_max = d.along_max = -kInf;  // empty
+  return d;
+}
+
+bool Empty(const Detour& d) { return d.out_min > d.out_max; }
+
+// In the corridor the body sweeps ahead (CCS_local).
+bool InCorridor(const Eigen::Vector2d& p, const WallFollowingOptions& f) {
+  return p.y() > 0 && std::abs(p.x()) <= f.corridor_half_width_cm;
+}
+
+// The box with the point g (GCS) in it, unless g lies at the wall's foot (within wall_margin_cm).
+void IncludeOffTheWall(Detour& d, const Eigen::Vector2d& g, const DetourOptions& o) {
+  const double u = d.out.dot(g), v = d.along.dot(g);
+  if (u - d.wall >= o.wall_margin_cm) Include(d, u, v);
+}
+
 std::vector<Eigen::Vector2d> OffAxisInGcs(const Surroundings& s, const std::vector<Eigen::Vector2d>& local,
                                           const geometry::Pose2& gcs_from_local) {
   std::vector<Eigen::Vector2d> out;
@@ -66,41 +94,19 @@ std::string DetourOptions::Check() const {
   return "";
 }
 
-namespace {
-
-// The detour's frame on the left wall s.left (which it has), its box empty.
-Detour Frame(const Surroundings& s, const geometry::Pose2& gcs_from_local, double axes_local_rad) {
-  Detour d;
-  // The room's axis nearest the robot's forward direction (local +Y), and its right.
-  const double forward_local = kQuarter + geometry::NormalizeQuarterTurn(axes_local_rad - kQuarter);
-  const Eigen::Matrix2d r = gcs_from_local.RotationMatrix();
-  d.along = r * Eigen::Vector2d(std::cos(forward_local), std::sin(forward_local));
-  d.out = Eigen::Vector2d(d.along.y(), -d.along.x());
-  const Eigen::Vector2d foot = s.left->line.Project(Eigen::Vector2d::Zero());
-  d.wall = d.out.dot(gcs_from_local(foot));
-  constexpr double kInf = std::numeric_limits<double>::infinity();
-  d.out_min = d.along_min = kInf, d.out_max = d.along_max = -kInf;  // empty
-  return d;
-}
-
-bool Empty(const Detour& d) { return d.out_min > d.out_max; }
-
-}  // namespace
 
 std::optional<TurnedAt> WhatWasTurnedAt(const Surroundings& s, const std::vector<Eigen::Vector2d>& local,
                                         const geometry::Pose2& gcs_from_local, double axes_local_rad,
-                                        const WallFollowingOptions& f) {
+                                        const WallFollowingOptions& f, const DetourOptions& o) {
   if (!s.left) return std::nullopt;
-  auto in_corridor = [&](const Eigen::Vector2d& p) { return p.y() > 0 && std::abs(p.x()) <= f.corridor_half_width_cm; };
   double nearest = std::numeric_limits<double>::infinity();
   for (const Eigen::Vector2d& p : local)
-    if (in_corridor(p)) nearest = std::min(nearest, p.y());
+    if (InCorridor(p, f)) nearest = std::min(nearest, p.y());
   if (!(nearest < f.safe_range_front_cm + 1.0)) return std::nullopt;  // RoomAhead < 1 cm: Decide turns
   TurnedAt t{Frame(s, gcs_from_local, axes_local_rad), {}};
-  // As StartDetour's seed: the points within one growth step (DetourOptions' default) of the nearest.
-  const double reach = nearest + DetourOptions{}.grow_cm;
+  // As StartDetour's seed: the points within one growth step of the nearest.
   for (const Eigen::Vector2d& p : local)
-    if (in_corridor(p) && p.y() <= reach) t.points_gcs.push_back(gcs_from_local(p));
+    if (InCorridor(p, f) && p.y() <= nearest + o.grow_cm) t.points_gcs.push_back(gcs_from_local(p));
   return t;
 }
 
@@ -124,10 +130,7 @@ std::optional<Detour> DetourRoundWhatWasTurnedAt(const TurnedAt& t, const Surrou
   if (s.distances.front) room = *s.distances.front - o.out_front_cm;
   if (s.front_any) room = std::min(room, *s.front_any - f.unconfirmed_clearance_cm);
   if (std::isfinite(room)) d.out_limit = d.out.dot(gcs_from_local.translation) + room;
-  for (const Eigen::Vector2d& g : t.points_gcs) {
-    const double u = d.out.dot(g), v = d.along.dot(g);
-    if (u - d.wall >= o.wall_margin_cm) Include(d, u, v);
-  }
+  for (const Eigen::Vector2d& g : t.points_gcs) IncludeOffTheWall(d, g, o);
   if (Empty(d)) return std::nullopt;
   Grow(d, gcs, o);
   return d;
@@ -142,15 +145,12 @@ std::optional<Detour> StartDetour(const Surroundings& s, const std::vector<Eigen
   double nearest = std::numeric_limits<double>::infinity();
   for (const int i : s.off_axis_points) {
     const Eigen::Vector2d& p = local[static_cast<size_t>(i)];
-    if (p.y() > 0 && std::abs(p.x()) <= f.corridor_half_width_cm) nearest = std::min(nearest, p.y());
+    if (InCorridor(p, f)) nearest = std::min(nearest, p.y());
   }
   if (!std::isfinite(nearest)) return std::nullopt;
   for (const int i : s.off_axis_points) {
     const Eigen::Vector2d& p = local[static_cast<size_t>(i)];
-    if (!(p.y() > 0 && std::abs(p.x()) <= f.corridor_half_width_cm && p.y() <= nearest + o.grow_cm)) continue;
-    const Eigen::Vector2d g = gcs_from_local(p);
-    const double u = d.out.dot(g), v = d.along.dot(g);
-    if (u - d.wall >= o.wall_margin_cm) Include(d, u, v);
+    if (InCorridor(p, f) && p.y() <= nearest + o.grow_cm) IncludeOffTheWall(d, gcs_from_local(p), o);
   }
   if (Empty(d)) return std::nullopt;  // every seed at the wall's foot
   Grow(d, OffAxisInGcs(s, local, gcs_from_local), o);

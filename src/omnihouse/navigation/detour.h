@@ -70,10 +70,10 @@ struct TurnedAt {
 
 // TurnedAt for a scan where Alg. 4.4 turns right on the spot with s.left beside: nullopt without a
 // left wall, or when no point of the scan stopped the robot (the nearest in the corridor ahead is
-// safeRange_F or farther: a hidden foot did).
+// safeRange_F or farther: a hidden foot did). Its points: those within grow_cm of the nearest.
 std::optional<TurnedAt> WhatWasTurnedAt(const Surroundings& s, const std::vector<Eigen::Vector2d>& points_in_local,
                                         const geometry::Pose2& gcs_from_local, double axes_local_rad,
-                                        const WallFollowingOptions& following);
+                                        const WallFollowingOptions& following, const DetourOptions& options);
 
 // Whether what the robot turned right at is gone after the turn: the scan taken then, from the
 // same place (its points points_gcs, its mast at mast_gcs), has no point within seen_again_cm of

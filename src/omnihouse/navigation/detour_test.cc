@@ -181,7 +181,7 @@ TEST(Detour, GoesRoundWhatItTurnedAtWhenNoWallIsBesideAfterTheTurn) {
   ASSERT_TRUE(s.distances.front);
   EXPECT_LT(*s.distances.front, f.safe_range_front_cm + 1.0);
   EXPECT_NEAR(Decide(s, ControlState{}, f).turn_rad, -std::numbers::pi / 2, 1e-12);
-  const std::optional<TurnedAt> turned_at = WhatWasTurnedAt(s, seen, before, AxesLocal(before), f);
+  const std::optional<TurnedAt> turned_at = WhatWasTurnedAt(s, seen, before, AxesLocal(before), f, o);
   ASSERT_TRUE(turned_at);
   ASSERT_FALSE(turned_at->points_gcs.empty());
   for (const Vector2d& p : turned_at->points_gcs) EXPECT_NEAR(p.x(), 300.0, 1.0);
@@ -257,7 +257,7 @@ TEST(Detour, NothingToGoRoundWhenAHiddenFootStoppedTheRobot) {
   const geometry::Pose2 far_back = At(150, -75, 0);
   const std::vector<Vector2d> seen = Scan(world, far_back);
   const Surroundings s = Survey(seen, f, AxesLocal(far_back), &seen);
-  EXPECT_FALSE(WhatWasTurnedAt(s, seen, far_back, AxesLocal(far_back), f));
+  EXPECT_FALSE(WhatWasTurnedAt(s, seen, far_back, AxesLocal(far_back), f, DetourOptions{}));
 }
 
 TEST(Detour, OptionsAreChecked) {

@@ -25,6 +25,11 @@ constexpr double kPhantomRadiusCm = 20.0;
 // Phantoms are forgotten after this many cycles (the robot has passed them; a reflection moves on).
 constexpr int kPhantomCycles = 20;
 
+// Whether any of `points` lies within radius_cm of p.
+bool NearAny(const std::vector<Eigen::Vector2d>& points, const Eigen::Vector2d& p, double radius_cm) {
+  return std::any_of(points.begin(), points.end(), [&](const Eigen::Vector2d& q) { return (p - q).norm() <= radius_cm; });
+}
+
 // How many of the scans' points lie within radius_cm of `axle` (GCS).
 int PointsNear(const std::vector<std::vector<Eigen::Vector2d>>& scans, const Eigen::Vector2d& axle, double radius_cm) {
   int n = 0;
@@ -160,9 +165,7 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
   nav.reserve(r.points.size());
   for (size_t i = 0; i < r.points.size(); ++i) {
     const Eigen::Vector2d& p = r.points[i].p_in_local;
-    if (std::any_of(phantoms_local.begin(), phantoms_local.end(),
-                    [&](const Eigen::Vector2d& q) { return (p - q).norm() <= kPhantomRadiusCm; }))
-      continue;
+    if (NearAny(phantoms_local, p, kPhantomRadiusCm)) continue;
     local.push_back(p);
     nav.push_back(static_cast<int>(i));
   }
@@ -303,19 +306,16 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
       undo_turn();
       for (const Eigen::Vector2d& t : turned_at) state_.phantoms.push_back({t, state_.cycle + kPhantomCycles});
       for (std::vector<Eigen::Vector2d>& scan_gcs : state_.recent_scans_gcs)
-        std::erase_if(scan_gcs, [&](const Eigen::Vector2d& g) {
-          return std::any_of(turned_at.begin(), turned_at.end(), [&](const Eigen::Vector2d& t) { return (g - t).norm() <= kPhantomRadiusCm; });
-        });
-    } else {
-      if (std::optional<Detour> late = DetourRoundWhatWasTurnedAt(*state_.turned_at, around, gcs, gcs_from_local, f, options_.detour)) {
-        detour_move = StepDetour(*late, around, local, gcs_from_local, f, options_.detour);
-        if (detour_move && !detour_move->finished) {
-          state_.detour = late;
-          undo_turn();
-          d = detour_move->decision;
-        } else {
-          detour_move.reset();
-        }
+        std::erase_if(scan_gcs, [&](const Eigen::Vector2d& g) { return NearAny(turned_at, g, kPhantomRadiusCm); });
+    } else if (std::optional<Detour> late = DetourRoundWhatWasTurnedAt(*state_.turned_at, around, gcs, gcs_from_local, f,
+                                                                       options_.detour)) {
+      detour_move = StepDetour(*late, around, local, gcs_from_local, f, options_.detour);
+      if (detour_move && !detour_move->finished) {
+        state_.detour = late;
+        undo_turn();
+        d = detour_move->decision;
+      } else {
+        detour_move.reset();
       }
     }
   }
@@ -402,7 +402,7 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
   }
   state_.control.turned_right_in_place = !detour_turn && c.turn_rad < 0 && c.forward_cm <= 0.0;
   if (state_.control.turned_right_in_place && axes_local && !r.bumped)
-    state_.turned_at = WhatWasTurnedAt(around, local, gcs_from_local, *axes_local, f);
+    state_.turned_at = WhatWasTurnedAt(around, local, gcs_from_local, *axes_local, f, options_.detour);
   // The corrected pose (3.35)-(3.36) from the measured motion, as Stage 2 computes it.
   const odometry::CycleMotion motion = odometry::CorrectedCycleMotion(t, options_.odometer);
   state_.pose = state_.pose * motion.relative;
