@@ -283,11 +283,11 @@ int RunScene(const CalibrateArgs& args, const sim::Hardware& hardware) {
   }
   // Then the odometer, as the thesis does before a survey (§3.3): the unit measures its own drift
   // beside a wall with the lower camera just calibrated (omnihouse calibrate-odometry --scene wall).
-  const auto drift = CalibrateDriftInScene(hardware, rig_file);
+  const auto drift = CalibrateDriftInScene(hardware, rig_file, args.tape_error_cm);
   if (!drift) return Fail(kExitJobFailed, "the drift calibration run failed: " + drift.error());
   rig_file.odometer.drift = drift->fit.curve;
   rig_file.odometer.noise = navigation::WithMeasuredNoise(*drift, rig_file.odometer.noise);
-  rig_file.odometer.wheels = navigation::WithMeasuredWheelBase(*drift, rig_file.odometer.wheels);
+  rig_file.odometer.wheels = navigation::WithMeasuredWheels(*drift, rig_file.odometer.wheels);
   std::cout << fmt::format("odometer: {} straight moves beside a wall: {:+.2f} cm to the left after 150 cm "
                            "(fit RMS {:.3f} cm)\n",
                            drift->trials.size(), drift->fit.curve.DeviationCm(150.0), drift->fit.rms_residual_cm)

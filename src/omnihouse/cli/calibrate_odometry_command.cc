@@ -67,12 +67,12 @@ int Run(const CalibrateOdometryArgs& args) {
     const auto hardware = LoadHardware(args.hardware);
     if (!hardware) return Fail(kExitBadInput, hardware.error());
     if (!rig->lower_table) return Fail(kExitBadInput, args.rig + ": the rig has no lower camera table: calibrate it first");
-    const auto run = CalibrateDriftInScene(*hardware, *rig, args.seed);
+    const auto run = CalibrateDriftInScene(*hardware, *rig, TapeErrorFor(args.hardware), args.seed);
     if (!run) return Fail(kExitJobFailed, "the drift calibration run failed: " + run.error());
     rows = run->table;
     fit = run->fit;
     rig->odometer.noise = navigation::WithMeasuredNoise(*run, rig->odometer.noise);
-    rig->odometer.wheels = navigation::WithMeasuredWheelBase(*run, rig->odometer.wheels);
+    rig->odometer.wheels = navigation::WithMeasuredWheels(*run, rig->odometer.wheels);
     noise_line = OdometerNoiseLine(*run, rig->odometer.noise);
     std::cout << fmt::format("Drift calibration run: the unit \"{}\" drove straight beside a wall {} times and measured "
                              "its distance to it with the lower camera before and after each move:\n",

@@ -274,6 +274,16 @@ io::Json SummaryJson(const StressArgs& args, const std::vector<RoomRun>& rooms, 
     j["seconds"] = r.seconds;
     if (r.run.closed) {
       j["joint"] = HouseFiguresJson(r.run.joint);
+      if (r.run.joint.walls_matched) {
+        io::Json walls = io::Json::array();
+        for (const eval::WallAccuracy& w : r.run.joint.walls) {
+          const std::optional<double> sigma =
+              w.error_sigmas && *w.error_sigmas != 0.0 ? std::optional(w.error_cm / *w.error_sigmas) : std::nullopt;
+          walls.push_back({{"room_wall", w.room_wall}, {"real_cm", w.real_cm}, {"error_cm", w.error_cm},
+                           {"sigma_cm", Nullable(sigma)}});
+        }
+        j["joint"]["walls"] = std::move(walls);
+      }
       j["thesis"] = WidthFiguresJson(r.run.thesis);
       j["status"] = layout::ReliabilityStatus(r.run.unreliable);
       j["problems"] = r.run.unreliable;

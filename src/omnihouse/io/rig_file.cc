@@ -111,6 +111,7 @@ Result<RigFile> ParseRigDocument(const Json& doc, const std::string& source, con
       noise->Number("heading_deg_per_sqrt_m", &n.heading_deg_per_sqrt_m);
       noise->Number("turn_fraction", &n.turn_fraction);
       noise->Number("turn_deg", &n.turn_deg);
+      noise->OptionalNumber("distance_scale_sigma", &n.distance_scale_sigma);
       if (noise->Finish()) {
         if (const std::string e = n.Check(); !e.empty()) noise->FailCheck(e);
       }
@@ -159,7 +160,8 @@ Json RigToJson(const RigFile& file) {
                      {"distance_floor", n.distance_floor_cm},
                      {"heading_deg_per_sqrt_m", n.heading_deg_per_sqrt_m},
                      {"turn_fraction", n.turn_fraction},
-                     {"turn_deg", n.turn_deg}}}};
+                     {"turn_deg", n.turn_deg},
+                     {"distance_scale_sigma", n.distance_scale_sigma}}}};
   return j;
 }
 

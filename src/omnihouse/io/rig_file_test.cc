@@ -53,6 +53,7 @@ void ExpectSameRig(const RigFile& a, const RigFile& b) {
   EXPECT_EQ(a.odometer.noise.heading_deg_per_sqrt_m, b.odometer.noise.heading_deg_per_sqrt_m);
   EXPECT_EQ(a.odometer.noise.turn_fraction, b.odometer.noise.turn_fraction);
   EXPECT_EQ(a.odometer.noise.turn_deg, b.odometer.noise.turn_deg);
+  EXPECT_EQ(a.odometer.noise.distance_scale_sigma, b.odometer.noise.distance_scale_sigma);
   EXPECT_NEAR(a.rig.lower_yaw_rad, b.rig.lower_yaw_rad, 1e-15);
   EXPECT_NEAR(a.rig.upper_yaw_rad, b.rig.upper_yaw_rad, 1e-15);
   EXPECT_EQ(a.lower_table.has_value(), b.lower_table.has_value());
@@ -80,7 +81,7 @@ RigFile SampleRig() {
   file.odometer.wheels.ticks_per_rev = 2048;
   file.odometer.wheels.distance_scale = 1.004;
   file.odometer.drift.coeffs = {0.0, -0.002, 0.0004, -1.4e-6};
-  file.odometer.noise = {0.004, 0.15, 0.25, 0.006, 0.05};
+  file.odometer.noise = {0.004, 0.15, 0.25, 0.006, 0.05, 0.0012};
   file.lower_table = SmallTable(-65, 10);
   file.upper_table = SmallTable(-10, 65);
   return file;
@@ -197,6 +198,8 @@ TEST(RigFile, BrokenFilesNameTheFileAndTheField) {
        {": odometer.distance_scale: distance_scale must be in (0.5, 2)"}},
       {"noise_range", [](Json& j) { j["odometer"]["noise"]["heading_deg_per_sqrt_m"] = -0.1; }, nullptr,
        {": odometer.noise.heading_deg_per_sqrt_m: heading_deg_per_sqrt_m must be in [0, 30]"}},
+      {"scale_sigma_range", [](Json& j) { j["odometer"]["noise"]["distance_scale_sigma"] = 0.5; }, nullptr,
+       {": odometer.noise.distance_scale_sigma: distance_scale_sigma must be in [0, 0.5)"}},
       {"noise_missing", [](Json& j) { j["odometer"]["noise"].erase("turn_deg"); }, nullptr,
        {": odometer.noise.turn_deg: expected a finite number, the key is missing"}},
       {"unknown_camera", [](Json& j) { j["cameras"]["middle"] = Json::object(); }, nullptr, {": cameras.middle: unknown key"}},

@@ -55,6 +55,20 @@ struct JointOptions {
   // robot to first order. The turns make it observable (a wall seen ahead, then beside); its prior
   // is zero within shift_prior_cm (0: held at zero).
   double shift_prior_cm = 2.0;
+  // The odometer's distance scale's 1-sigma as a fraction (odometry::OdometerNoise): every
+  // straight move shares its error, so the walls' positions along the path cannot average it out
+  // and the loop closes whatever it is. It adds (sigma L)^2 to each wall length L's variance. (Solved
+  // for instead, within its prior, it took up the floor points' range errors: over the 24 plain
+  // generated rooms the perimeters came out +0.31 % against +0.24 % held.)
+  double distance_scale_sigma = 0.01;
+  // Each wall's offset carries this much more error (1 sigma, cm) than its points' scatter says,
+  // however many there are: the calibration's range error at the distance the robot follows the
+  // wall, which every point a stop sees of the wall shares and the next stop repeats. It adds to
+  // every wall length's sigma twice (one per neighbour). Measured, not derived: over the 24 plain
+  // generated rooms of `stress --hardware per-room --seed 1000` (wheels taped, the mopboard's
+  // depth by ruler) the walls' length errors scatter 0.8 cm RMS whatever their length, where the
+  // points alone gave the shortest walls sigmas of 0.02-0.06 cm (docs/accuracy.md, ninth session).
+  double wall_offset_floor_cm = 0.4;
   // A motion whose refined relative pose departs from the odometry by more than this many of the
   // odometer's sigmas (in position or heading) is reported as a disagreement (a slip, a bump).
   double disagreement_sigmas = 5.0;

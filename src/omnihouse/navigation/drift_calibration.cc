@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "omnihouse/navigation/drift_calibration.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <numbers>
@@ -73,12 +74,39 @@ std::optional<double> HeadingNoiseDegPerSqrtM(const std::vector<DriftTrial>& tri
 odometry::OdometerNoise WithMeasuredNoise(const DriftCalibration& run, odometry::OdometerNoise noise) {
   if (run.heading_deg_per_sqrt_m) noise.heading_deg_per_sqrt_m = *run.heading_deg_per_sqrt_m;
   if (run.turn_fraction) noise.turn_fraction = *run.turn_fraction;
+  if (run.distance_scale_sigma) noise.distance_scale_sigma = *run.distance_scale_sigma;
+  if (run.distance_fraction) noise.distance_fraction = *run.distance_fraction;
   return noise;
 }
 
-odometry::WheelModel WithMeasuredWheelBase(const DriftCalibration& run, odometry::WheelModel wheels) {
+odometry::WheelModel WithMeasuredWheels(const DriftCalibration& run, odometry::WheelModel wheels) {
   if (run.wheel_base_cm) wheels.wheel_base_cm = *run.wheel_base_cm;
+  if (run.distance_scale) wheels.distance_scale = *run.distance_scale;
   return wheels;
+}
+
+std::optional<ScaleFit> FitDistanceScale(const std::vector<DriftTrial>& trials) {
+  double tc = 0.0, cc = 0.0;
+  int n = 0;
+  for (const DriftTrial& t : trials) {
+    if (!t.taped_cm) continue;
+    tc += *t.taped_cm * t.counted_cm;
+    cc += t.counted_cm * t.counted_cm;
+    ++n;
+  }
+  if (n < 2 || !(cc > 0)) return std::nullopt;
+  ScaleFit fit;
+  fit.k = tc / cc;
+  double rr = 0.0;
+  for (const DriftTrial& t : trials)
+    if (t.taped_cm) rr += std::pow(*t.taped_cm - fit.k * t.counted_cm, 2);
+  // Least squares through the origin: var(k) = s^2 / sum(c^2), s^2 the residuals' variance, at
+  // least a reading to the millimetre's (0.03 cm: uniform over 1 mm).
+  constexpr double kReadingSigmaCm = 0.03;
+  fit.sigma = std::sqrt(std::max(rr / (n - 1), kReadingSigmaCm * kReadingSigmaCm) / cc) / fit.k;
+  // Each move's error as f D: f^2 = sum(r^2) / sum(D^2), with the degree of freedom the fit took.
+  fit.fraction = std::sqrt(rr / cc * n / (n - 1));
+  return fit;
 }
 
 Result<LeftWallSighting> SightLeftWall(const robot::ImagePair& pair, const Perception& perception,
@@ -106,7 +134,7 @@ Result<LeftWallSighting> SightLeftWall(const robot::ImagePair& pair, const Perce
 
 Result<DriftCalibration> CalibrateDrift(robot::Vehicle& vehicle, robot::OmniCameraPair& cameras,
                                         const Perception& perception, const std::function<void()>& reset,
-                                        const DriftCalibrationOptions& options) {
+                                        const DriftCalibrationOptions& options, const TapeReading& tape) {
   using R = Result<DriftCalibration>;
   if (std::string e = options.Check(); !e.empty()) return R::Error("drift calibration options: " + e);
   auto measure = [&](const std::string& when) -> Result<LeftWallSighting> {
@@ -133,6 +161,13 @@ Result<DriftCalibration> CalibrateDrift(robot::Vehicle& vehicle, robot::OmniCame
       if (!(std::abs(counted - d) <= options.max_count_error * d))
         return R::Error("the encoders counted " + Cm(counted) + " for the " + Cm(d) +
                         " move: check the rig's wheel model (wheel_diameter, encoder_ticks_per_rev)");
+      trial.counted_cm = counted;
+      if (tape) {
+        trial.taped_cm = tape();
+        if (trial.taped_cm && !(std::abs(*trial.taped_cm - counted) <= options.max_count_error * d))
+          return R::Error("the tape read " + Cm(*trial.taped_cm) + " for the " + Cm(d) + " move the encoders counted as " +
+                          Cm(counted) + ": check the reading");
+      }
       Result<LeftWallSighting> after = measure("after the " + Cm(d) + " move");
       if (!after) return R::Error(after.error());
       trial.before_cm = before->distance_cm;
@@ -150,6 +185,11 @@ Result<DriftCalibration> CalibrateDrift(robot::Vehicle& vehicle, robot::OmniCame
   if (!fit) return R::Error("the drift curve could not be fitted to the measured deviations");
   out.fit = *fit;
   out.heading_deg_per_sqrt_m = HeadingNoiseDegPerSqrtM(out.trials);
+  if (const std::optional<ScaleFit> scale = FitDistanceScale(out.trials)) {
+    out.distance_scale = options.wheels.distance_scale * scale->k;
+    out.distance_scale_sigma = scale->sigma;
+    out.distance_fraction = scale->fraction;
+  }
   // The full turns: the wall stands where it stood. The robot really turned a full turn plus the
   // change of the wall's direction (within a quarter turn of it); its encoders said what the wheel
   // model makes of their ticks.

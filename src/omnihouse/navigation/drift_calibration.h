@@ -7,7 +7,9 @@
 // again. The decrease of the distance is the leftward deviation d_y(D) of that move; the mean over
 // the trials of each distance is a row of Table 3.2, and the rows are fitted as (3.32)
 // (odometry::FitDriftCurve). Someone puts the robot back at its start before every trial (the
-// `reset` callback: on a real robot a person, in the simulator a fresh vehicle).
+// `reset` callback: on a real robot a person, in the simulator a fresh vehicle), and may read
+// with a tape how far it went (the `tape` callback): a wall beside the robot cannot show that, and
+// the wheels' true size (the odometer's distance scale) is fitted from it.
 
 #include <functional>
 #include <optional>
@@ -51,6 +53,8 @@ struct LeftWallSighting {
 // One trial: the left wall before and after the move.
 struct DriftTrial {
   double distance_cm = 0.0;       // commanded
+  double counted_cm = 0.0;        // what the encoders counted (the options' wheel model)
+  std::optional<double> taped_cm; // how far it went, as the person with the tape read it
   double before_cm = 0.0, after_cm = 0.0;
   double before_direction_rad = 0.0, after_direction_rad = 0.0;
   double deviation_cm() const { return before_cm - after_cm; }  // leftward: toward the wall
@@ -75,32 +79,52 @@ struct DriftCalibration {
   // Unset with fewer than two turns.
   std::optional<double> turn_fraction;
   // Their mean: the odometer's systematic turn error (wheels and a base unlike the model's), and
-  // the wheel base that removes it (WithMeasuredWheelBase). Unset without turns.
+  // the wheel base that removes it (WithMeasuredWheels). Unset without turns.
   std::optional<double> mean_turn_error_rad;
   std::optional<double> wheel_base_cm;
+  // The straight moves' taped lengths against their counts, fitted through the origin: taped =
+  // k counted. distance_scale is the options' wheel scale times k (odometry::WheelModel),
+  // distance_scale_sigma k's 1-sigma as a fraction, from the fit's scatter, and distance_fraction
+  // the scatter itself as a fraction of each move's length (odometry::OdometerNoise: the tape's
+  // own error is in it, so it errs high). Unset with fewer than two taped moves.
+  std::optional<double> distance_scale;
+  std::optional<double> distance_scale_sigma;
+  std::optional<double> distance_fraction;
 };
+
+// The person with the tape: how far the robot went in the straight move just made (cm), or
+// nullopt when nobody measured.
+using TapeReading = std::function<std::optional<double>()>;
 
 // The left wall seen in one image pair; an error when it is not seen well enough.
 Result<LeftWallSighting> SightLeftWall(const robot::ImagePair& pair, const Perception& perception,
                                        const DriftCalibrationOptions& options);
 
-// `noise` with the figures the run measured (heading_deg_per_sqrt_m, turn_fraction) in place of
-// its own; the rest (the distance noise, which a wall beside cannot show) as given.
+// `noise` with the figures the run measured (heading_deg_per_sqrt_m, turn_fraction and, with a
+// tape, distance_scale_sigma and distance_fraction) in place of its own; the rest as given.
 odometry::OdometerNoise WithMeasuredNoise(const DriftCalibration& run, odometry::OdometerNoise noise);
 
 // `wheels` with the wheel base the full turns measured (the base for which the encoders' turn is
-// the wall's), when they did.
-odometry::WheelModel WithMeasuredWheelBase(const DriftCalibration& run, odometry::WheelModel wheels);
+// the wall's) and the distance scale the tape measured, when they did.
+odometry::WheelModel WithMeasuredWheels(const DriftCalibration& run, odometry::WheelModel wheels);
 
 // The pooled heading noise of trials (DriftCalibration::heading_deg_per_sqrt_m); nullopt unless
 // some distance has two trials or more.
 std::optional<double> HeadingNoiseDegPerSqrtM(const std::vector<DriftTrial>& trials);
 
-// Runs every trial (reset, measure, MoveForward(D), measure) and fits the curve. Errors: a capture
-// that fails, a wall not seen, a bump, encoders that counted another distance than commanded, a
-// fit that fails.
+// The distance scale fit of the taped trials (DriftCalibration::distance_scale, _sigma), as k and
+// its sigma; nullopt with fewer than two taped trials.
+struct ScaleFit {
+  double k = 1.0, sigma = 0.0;
+  double fraction = 0.0;  // the moves' scatter about k as a fraction of their length
+};
+std::optional<ScaleFit> FitDistanceScale(const std::vector<DriftTrial>& trials);
+
+// Runs every trial (reset, measure, MoveForward(D), measure, tape) and fits the curve. Errors: a
+// capture that fails, a wall not seen, a bump, encoders that counted another distance than
+// commanded, a tape reading not a plausible length, a fit that fails.
 Result<DriftCalibration> CalibrateDrift(robot::Vehicle& vehicle, robot::OmniCameraPair& cameras,
                                         const Perception& perception, const std::function<void()>& reset,
-                                        const DriftCalibrationOptions& options = {});
+                                        const DriftCalibrationOptions& options = {}, const TapeReading& tape = {});
 
 }  // namespace omnihouse::navigation

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <numbers>
 #include <optional>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -18,8 +19,10 @@ namespace omnihouse::navigation {
 namespace {
 
 // The run of navigation::CalibrateDrift in the drift calibration hall with `vehicle_hardware`,
-// the ideal unit's cameras (so that only the odometer is measured here).
-Result<DriftCalibration> RunInHall(const sim::VehicleHardware& vehicle_hardware, bool slip) {
+// the ideal unit's cameras (so that only the odometer is measured here); with a tape off by up to
+// tape_error_cm (uniform) when one is given.
+Result<DriftCalibration> RunInHall(const sim::VehicleHardware& vehicle_hardware, bool slip,
+                                   std::optional<double> tape_error_cm = std::nullopt) {
   const sim::Room room = sim::DriftCalibrationRoom();
   sim::SimulatedVehicleOptions options;
   options.hardware = vehicle_hardware;
@@ -33,10 +36,23 @@ Result<DriftCalibration> RunInHall(const sim::VehicleHardware& vehicle_hardware,
   std::uint32_t trial = 0;
   const testing::CalibratedRig& cal = testing::IdealUnitCalibratedRig();
   const Perception perception(cal.lower_table, cal.rig, BodyBox{}, PerceptionOptions{});
-  return CalibrateDrift(placed, cameras, perception, [&] {
-    options.seed = 100 + trial++;
-    vehicle.emplace(room, options);
-  });
+  geometry::Pose2 start;
+  std::mt19937 rng(7);
+  TapeReading tape;
+  if (tape_error_cm) {
+    tape = [&]() -> std::optional<double> {
+      const double went = (vehicle->TruePose().translation - start.translation).norm();
+      return went + std::uniform_real_distribution<double>(-*tape_error_cm, *tape_error_cm)(rng);
+    };
+  }
+  return CalibrateDrift(
+      placed, cameras, perception,
+      [&] {
+        options.seed = 100 + trial++;
+        vehicle.emplace(room, options);
+        start = vehicle->TruePose();
+      },
+      {}, tape);
 }
 
 // The leftward deviation a commanded straight move of d cm really has on this vehicle: its drift
@@ -117,7 +133,7 @@ TEST(DriftCalibration, TheTurnNoiseIsMeasuredFromFullTurns) {
     const double effective = unit.wheel_base_cm * (1 + unit.wheel_base_error) /
                              (1 + 0.5 * (unit.left_wheel_radius_error + unit.right_wheel_radius_error));
     EXPECT_NEAR(*run->wheel_base_cm, effective, 0.05);
-    EXPECT_NEAR(WithMeasuredWheelBase(*run, odometry::WheelModel{}).wheel_base_cm, *run->wheel_base_cm, 0.0);
+    EXPECT_NEAR(WithMeasuredWheels(*run, odometry::WheelModel{}).wheel_base_cm, *run->wheel_base_cm, 0.0);
     // 8 turns, 7 degrees of freedom: about 27 % spread; the per-turn 0.1 deg is folded in.
     EXPECT_GT(*run->turn_fraction, 0.5 * truth);
     EXPECT_LT(*run->turn_fraction, 1.6 * truth);
@@ -126,6 +142,47 @@ TEST(DriftCalibration, TheTurnNoiseIsMeasuredFromFullTurns) {
     EXPECT_EQ(noise.heading_deg_per_sqrt_m, *run->heading_deg_per_sqrt_m);
     EXPECT_EQ(noise.distance_fraction, odometry::OdometerNoise{}.distance_fraction);  // not measured here
   }
+}
+
+// The wheels' true size: a person reads with a tape how far each straight move went. A wall
+// beside the robot cannot show it, and a survey's loop closes whatever it is.
+TEST(DriftCalibration, TheWheelsTrueSizeIsMeasuredWithATape) {
+  const sim::VehicleHardware unit = sim::DrawHardware(3).vehicle;  // wheels +0.81 % / +0.63 %
+  const double truth = 1.0 + 0.5 * (unit.left_wheel_radius_error + unit.right_wheel_radius_error);
+  const auto run = RunInHall(unit, /*slip=*/true, /*tape_error_cm=*/0.3);
+  ASSERT_TRUE(run) << run.error();
+  ASSERT_TRUE(run->distance_scale && run->distance_scale_sigma && run->distance_fraction);
+  std::printf("  distance scale %.5f +- %.3f %% (true %.5f), per move %.2f %% (slip %.2f %%)\n", *run->distance_scale,
+              100 * *run->distance_scale_sigma, truth, 100 * *run->distance_fraction, 100 * unit.slip.distance_fraction);
+  // 21 moves of 30-150 cm, each off by its slip (0.5 %) and the tape (up to 3 mm): about 0.1 %.
+  EXPECT_NEAR(*run->distance_scale, truth, 0.003);
+  EXPECT_LT(std::abs(*run->distance_scale - truth), 3.0 * *run->distance_scale_sigma);
+  EXPECT_LT(*run->distance_scale_sigma, 0.003);
+  EXPECT_GT(*run->distance_fraction, 0.5 * unit.slip.distance_fraction);
+  EXPECT_LT(*run->distance_fraction, 2.0 * unit.slip.distance_fraction);
+  EXPECT_EQ(WithMeasuredWheels(*run, odometry::WheelModel{}).distance_scale, *run->distance_scale);
+  const odometry::OdometerNoise noise = WithMeasuredNoise(*run, odometry::OdometerNoise{});
+  EXPECT_EQ(noise.distance_scale_sigma, *run->distance_scale_sigma);
+  EXPECT_EQ(noise.distance_fraction, *run->distance_fraction);
+}
+
+TEST(DriftCalibration, TheDistanceScaleIsFittedThroughTheOrigin) {
+  // Taped = 1.01 counted, each off by +-0.2 cm in turn: k = 1.01 within the sums' asymmetry.
+  std::vector<DriftTrial> trials;
+  for (int i = 0; i < 10; ++i) {
+    DriftTrial t;
+    t.distance_cm = t.counted_cm = 100.0;
+    t.taped_cm = 101.0 + (i % 2 == 0 ? 0.2 : -0.2);
+    trials.push_back(t);
+  }
+  trials.push_back(DriftTrial{});  // no tape reading: left out
+  const std::optional<ScaleFit> fit = FitDistanceScale(trials);
+  ASSERT_TRUE(fit);
+  EXPECT_NEAR(fit->k, 1.01, 1e-12);
+  // s^2 = 10 * 0.04 / 9, sum(c^2) = 1e5: sigma(k) = sqrt(s^2 / 1e5) / k.
+  EXPECT_NEAR(fit->sigma, std::sqrt(0.4 / 9 / 1e5) / 1.01, 1e-12);
+  EXPECT_NEAR(fit->fraction, std::sqrt(0.4 / 1e5 * 10 / 9), 1e-12);
+  EXPECT_FALSE(FitDistanceScale({trials[0]}));  // one reading fixes no scatter
 }
 
 TEST(DriftCalibration, HeadingNoiseIsPooledOverDistances) {

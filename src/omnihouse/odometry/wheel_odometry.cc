@@ -21,6 +21,7 @@ std::string OdometerNoise::Check() const {
   if (!in(heading_deg_per_sqrt_m, 0, 30)) return "heading_deg_per_sqrt_m must be in [0, 30]";
   if (!in(turn_fraction, 0, 0.5)) return "turn_fraction must be in [0, 0.5]";
   if (!(in(turn_deg, 0, 30) && turn_deg > 0)) return "turn_deg must be in (0, 30]";
+  if (!(in(distance_scale_sigma, 0, 0.5) && distance_scale_sigma < 0.5)) return "distance_scale_sigma must be in [0, 0.5)";
   return {};
 }
 

@@ -40,6 +40,9 @@ struct OdometerNoise {
   double heading_deg_per_sqrt_m = 0.5;    // heading error of a straight move per sqrt(metre), [0, 30]
   double turn_fraction = 0.01;            // of the turned angle, [0, 0.5]
   double turn_deg = 0.2;                  // of every turn (the adjustment and the turn), (0, 30]
+  // The wheel model's distance scale (WheelModel::distance_scale), 1 sigma as a fraction: every
+  // straight move shares its error. The loose guess until a tape measures it, [0, 0.5).
+  double distance_scale_sigma = 0.01;
 
   // Empty when valid; otherwise the first violated constraint.
   std::string Check() const;

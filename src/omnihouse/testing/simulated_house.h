@@ -38,8 +38,9 @@ inline layout::RigViews IdealUnitRigViews() {
 
 // The ideal unit's odometer as `omnihouse calibrate` leaves it: the drift curve, the wheel base,
 // the heading and the turn noise it measured itself in the drift hall (navigation::CalibrateDrift, the ideal unit's
-// cameras as calibrated), once per process; its distance noise the robot's own guess
-// (odometry::OdometerNoise). Throws when the run fails.
+// cameras as calibrated), once per process; its distance scale the rig's nominal one (the ideal
+// unit's wheels are, and nobody tapes them: cli::CalibrateDriftInScene) and its distance noise the
+// robot's own guess (odometry::OdometerNoise). Throws when the run fails.
 inline const odometry::Odometer& IdealUnitCalibratedOdometer() {
   static const odometry::Odometer odometer = [] {
     const sim::Hardware unit = sim::IdealHardware();
@@ -61,7 +62,7 @@ inline const odometry::Odometer& IdealUnitCalibratedOdometer() {
     odometry::Odometer o;
     o.drift = run->fit.curve;
     o.noise = navigation::WithMeasuredNoise(*run, o.noise);
-    o.wheels = navigation::WithMeasuredWheelBase(*run, o.wheels);
+    o.wheels = navigation::WithMeasuredWheels(*run, o.wheels);
     return o;
   }();
   return odometer;
