@@ -4,7 +4,9 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include <spdlog/fmt/fmt.h>
 
@@ -53,15 +55,39 @@ int Run(const CalibrateOdometryArgs& args) {
   if (!rig) return Fail(kExitBadInput, rig.error());
   std::vector<odometry::DriftSample> rows;
   odometry::DriftCurveFit fit;
-  std::string noise_line;  // the noise measured in the scene (a tape's table measures none)
+  std::string noise_line;  // the noise measured in the scene, or the distance a table's tape measured
   if (!args.table.empty()) {
     auto read = io::ReadDriftTableFile(args.table);
     if (!read) return Fail(kExitBadInput, read.error());
-    rows = std::move(*read);
+    rows = read->rows;
     const auto fitted = odometry::FitDriftCurve(rows);
     if (!fitted) return Fail(kExitBadInput, args.table + ": the rows do not fix a cubic through the origin");
     fit = *fitted;
     std::cout << "Drift calibration from the measured deviations in " << args.table << ":\n";
+    // The taped lengths: the robot drove each commanded distance by its encoders (the rig's wheel
+    // model), so the commanded distance is what they counted.
+    std::vector<navigation::DriftTrial> taped;
+    for (const io::TapedMove& m : read->taped) {
+      navigation::DriftTrial t;
+      t.distance_cm = t.counted_cm = m.commanded_cm;
+      t.taped_cm = m.travelled_cm;
+      taped.push_back(t);
+    }
+    if (const std::optional<navigation::ScaleFit> scale = navigation::FitDistanceScale(taped)) {
+      odometry::Odometer& o = rig->odometer;
+      o.wheels.distance_scale *= scale->k;
+      o.noise.distance_scale_sigma = scale->sigma;
+      o.noise.distance_fraction = scale->fraction;
+      if (const std::string e = o.wheels.Check() + o.noise.Check(); !e.empty())
+        return Fail(kExitBadInput, args.table + ": travelled: the taped lengths give " + e);
+      noise_line = fmt::format("odometer distance (rig file odometer.distance_scale and noise): {} taped moves went {:.4f} "
+                               "times their count (+- {:.2f} %): distance scale {:.4f}, {:.2f} % a move",
+                               taped.size(), scale->k, 100.0 * scale->sigma, o.wheels.distance_scale,
+                               100.0 * scale->fraction);
+    } else if (!taped.empty()) {
+      return Fail(kExitBadInput, args.table + ": travelled: expected at least 2 taped lengths to fit the distance scale, got " +
+                                     std::to_string(taped.size()));
+    }
   } else {
     if (args.scene != "wall") return Fail(kExitBadInput, "--scene " + args.scene + ": unknown scene, expected \"wall\"");
     const auto hardware = LoadHardware(args.hardware);

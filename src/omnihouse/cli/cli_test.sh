@@ -274,6 +274,19 @@ check "calibrate-odometry --table reproduces (3.32)" \
 "$bin" calibrate-odometry --rig "$tmp/unit/rig-calibrated.json" --scene wall --out "$tmp/odo/run.json" >"$tmp/odorun.log" 2>&1; code=$?
 check "calibrate-odometry --scene wall: the unit measures its own drift" \
   bash -c "[ $code -eq 0 ] && grep -q 'drove straight beside a wall 21 times' '$tmp/odorun.log' && grep -q 'Drift curve (3.34)' '$tmp/odorun.log'"
+# The same with the lengths a tape read: 70340 cm where the encoders counted 70000, a scale 1.00486.
+cat >"$tmp/table-taped.json" <<'JSON'
+{"format": "omnihouse.drift_table/1", "units": "cm", "rows": [
+  {"distance": 50, "deviations": [0.83], "travelled": [50.2, 50.3]},
+  {"distance": 100, "deviations": [2.14], "travelled": [100.5, 100.4]},
+  {"distance": 150, "deviations": [3.32], "travelled": [150.8, 150.7]}]}
+JSON
+"$bin" calibrate-odometry --rig "$tmp/unit/rig-calibrated.json" --table "$tmp/table-taped.json" --out "$tmp/odo/taped.json" \
+  >"$tmp/odotaped.log" 2>&1; code=$?
+check "calibrate-odometry --table with taped lengths fits the wheels' distance scale" \
+  bash -c "[ $code -eq 0 ] && grep -q '6 taped moves went 1.0049 times their count' '$tmp/odotaped.log'"
+check "the taped scale and its sigma are in the rig" \
+  json "$tmp/odo/taped.json" 'j.odometer.noise.distance_scale_sigma > 0 && j.odometer.noise.distance_scale_sigma < 0.002 && j.odometer.distance_scale > 0.99'
 sed 's/"deviations": \[0.31\]/"deviations": []/' "$tmp/table32.json" >"$tmp/table-bad.json"
 "$bin" calibrate-odometry --rig "$tmp/unit/rig-calibrated.json" --table "$tmp/table-bad.json" --out "$tmp/odo/bad.json" \
   >"$tmp/odobad.log" 2>&1; code=$?

@@ -9,22 +9,22 @@
 namespace omnihouse::io {
 namespace {
 
-using Samples = std::vector<odometry::DriftSample>;
-
-Result<Samples> ParseDocument(const Json& doc, const std::string& source) {
+Result<DriftTable> ParseDocument(const Json& doc, const std::string& source) {
   JsonReader reader(source);
   ObjectFields root(reader, doc, "");
-  if (!root.Tag("format", kDriftTableFormat)) return Result<Samples>::Error(reader.error());
+  if (!root.Tag("format", kDriftTableFormat)) return Result<DriftTable>::Error(reader.error());
   root.Tag("units", "cm");
-  Samples samples;
+  DriftTable table;
+  std::vector<odometry::DriftSample>& samples = table.rows;
   std::set<double> distances;
   if (const Json* rows = root.Array("rows", "rows of {\"distance\", \"deviations\"}")) {
     for (size_t k = 0; k < rows->size() && reader.ok(); ++k) {
       ObjectFields row(reader, (*rows)[k], ElementPath("rows", k));
       odometry::DriftSample s;
-      std::vector<double> trials;
+      std::vector<double> trials, travelled;
       row.Number("distance", &s.distance_cm);
       row.NumberList("deviations", &trials);
+      if (row.Has("travelled")) row.NumberList("travelled", &travelled);
       if (!row.Finish()) break;
       if (!(s.distance_cm > 0 && s.distance_cm <= 1000))
         row.Fail("distance", "expected a distance in (0, 1000] cm, got " + FormatNumber(s.distance_cm));
@@ -41,6 +41,14 @@ Result<Samples> ParseDocument(const Json& doc, const std::string& source) {
         }
         sum += t;
       }
+      for (const double t : travelled) {
+        if (!(std::abs(t - s.distance_cm) <= 0.1 * s.distance_cm)) {
+          row.Fail("travelled", "expected taped lengths within 10 % of the distance (" + FormatNumber(std::round(9000 * s.distance_cm) / 1e4) +
+                                    " to " + FormatNumber(std::round(11000 * s.distance_cm) / 1e4) + " cm), got " + FormatNumber(t));
+          break;
+        }
+        table.taped.push_back({s.distance_cm, t});
+      }
       if (!reader.ok()) break;
       s.deviation_cm = sum / static_cast<double>(trials.size());
       samples.push_back(s);
@@ -49,19 +57,19 @@ Result<Samples> ParseDocument(const Json& doc, const std::string& source) {
   root.Finish();
   if (reader.ok() && samples.size() < 3)
     root.Fail("rows", "expected at least 3 distances to fit the drift curve, got " + std::to_string(samples.size()));
-  if (!reader.ok()) return Result<Samples>::Error(reader.error());
-  return samples;
+  if (!reader.ok()) return Result<DriftTable>::Error(reader.error());
+  return table;
 }
 
 }  // namespace
 
-Result<Samples> ParseDriftTableFile(std::string_view text, std::string_view source) {
-  return ParseAndRead<Samples>(text, source, "drift table", ParseDocument);
+Result<DriftTable> ParseDriftTableFile(std::string_view text, std::string_view source) {
+  return ParseAndRead<DriftTable>(text, source, "drift table", ParseDocument);
 }
 
-Result<Samples> ReadDriftTableFile(const std::string& path) {
+Result<DriftTable> ReadDriftTableFile(const std::string& path) {
   Result<std::string> text = ReadTextFile(path);
-  if (!text) return Result<Samples>::Error(text.error());
+  if (!text) return Result<DriftTable>::Error(text.error());
   return ParseDriftTableFile(*text, path);
 }
 
