@@ -4,9 +4,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <optional>
 #include <string>
-#include <vector>
 
 #include <spdlog/fmt/fmt.h>
 
@@ -66,27 +64,28 @@ int Run(const CalibrateOdometryArgs& args) {
     std::cout << "Drift calibration from the measured deviations in " << args.table << ":\n";
     // The taped lengths: the robot drove each commanded distance by its encoders (the rig's wheel
     // model), so the commanded distance is what they counted.
-    std::vector<navigation::DriftTrial> taped;
+    navigation::DriftCalibration taped;
     for (const io::TapedMove& m : read->taped) {
       navigation::DriftTrial t;
       t.distance_cm = t.counted_cm = m.commanded_cm;
       t.taped_cm = m.travelled_cm;
-      taped.push_back(t);
+      taped.trials.push_back(t);
     }
-    if (const std::optional<navigation::ScaleFit> scale = navigation::FitDistanceScale(taped)) {
-      odometry::Odometer& o = rig->odometer;
-      o.wheels.distance_scale *= scale->k;
-      o.noise.distance_scale_sigma = scale->sigma;
-      o.noise.distance_fraction = scale->fraction;
+    odometry::Odometer& o = rig->odometer;
+    navigation::SetTapedDistanceScale(o.wheels, taped);
+    if (taped.distance_scale) {
+      const double k = *taped.distance_scale / o.wheels.distance_scale;
+      o.noise = navigation::WithMeasuredNoise(taped, o.noise);
+      o.wheels = navigation::WithMeasuredWheels(taped, o.wheels);
       if (const std::string e = o.wheels.Check() + o.noise.Check(); !e.empty())
         return Fail(kExitBadInput, args.table + ": travelled: the taped lengths give " + e);
       noise_line = fmt::format("odometer distance (rig file odometer.distance_scale and noise): {} taped moves went {:.4f} "
                                "times their count (+- {:.2f} %): distance scale {:.4f}, {:.2f} % a move",
-                               taped.size(), scale->k, 100.0 * scale->sigma, o.wheels.distance_scale,
-                               100.0 * scale->fraction);
-    } else if (!taped.empty()) {
+                               taped.trials.size(), k, 100.0 * o.noise.distance_scale_sigma, o.wheels.distance_scale,
+                               100.0 * o.noise.distance_fraction);
+    } else if (!taped.trials.empty()) {
       return Fail(kExitBadInput, args.table + ": travelled: expected at least 2 taped lengths to fit the distance scale, got " +
-                                     std::to_string(taped.size()));
+                                     std::to_string(taped.trials.size()));
     }
   } else {
     if (args.scene != "wall") return Fail(kExitBadInput, "--scene " + args.scene + ": unknown scene, expected \"wall\"");

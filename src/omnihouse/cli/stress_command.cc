@@ -276,12 +276,9 @@ io::Json SummaryJson(const StressArgs& args, const std::vector<RoomRun>& rooms, 
       j["joint"] = HouseFiguresJson(r.run.joint);
       if (r.run.joint.walls_matched) {
         io::Json walls = io::Json::array();
-        for (const eval::WallAccuracy& w : r.run.joint.walls) {
-          const std::optional<double> sigma =
-              w.error_sigmas && *w.error_sigmas != 0.0 ? std::optional(w.error_cm / *w.error_sigmas) : std::nullopt;
+        for (const eval::WallAccuracy& w : r.run.joint.walls)
           walls.push_back({{"room_wall", w.room_wall}, {"real_cm", w.real_cm}, {"error_cm", w.error_cm},
-                           {"sigma_cm", Nullable(sigma)}});
-        }
+                           {"sigma_cm", Nullable(w.sigma_cm)}});
         j["joint"]["walls"] = std::move(walls);
       }
       j["thesis"] = WidthFiguresJson(r.run.thesis);

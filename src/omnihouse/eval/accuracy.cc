@@ -275,7 +275,8 @@ AccuracyReport Evaluate(const sim::Room& truth, const layout::FloorLayout& layou
       w.estimated_cm = EstimatedLength(layout, w.layout_wall);
       w.error_cm = w.estimated_cm - w.real_cm;
       w.error_percent = Percent(w.error_cm, w.real_cm);
-      w.error_sigmas = InSigmas(w.error_cm, layout.walls[static_cast<size_t>(w.layout_wall)].sigma_cm);
+      w.sigma_cm = layout.walls[static_cast<size_t>(w.layout_wall)].sigma_cm;
+      w.error_sigmas = InSigmas(w.error_cm, w.sigma_cm);
       sum_abs += std::abs(w.error_percent);
       if (std::abs(w.error_percent) > max_abs) {
         max_abs = std::abs(w.error_percent);

@@ -40,7 +40,8 @@ struct WallAccuracy {
   double estimated_cm = 0.0;  // the layout's WallEstimate::length_cm
   double error_cm = 0.0;      // estimated - real
   double error_percent = 0.0; // 100 * error_cm / real_cm, signed
-  // error_cm in units of the layout wall's 1-sigma (WallEstimate::sigma_cm), when it gives one > 0.
+  std::optional<double> sigma_cm;  // the layout wall's 1-sigma (WallEstimate::sigma_cm), when it gives one
+  // error_cm in units of sigma_cm, when it is > 0.
   std::optional<double> error_sigmas;
 };
 

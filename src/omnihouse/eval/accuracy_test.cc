@@ -178,6 +178,26 @@ TEST(Accuracy, DifferentWallCountsAreReportedNotMatched) {
   EXPECT_EQ(e.perimeter_estimated_cm, 0.0);
 }
 
+// Each matched wall carries its layout wall's sigma, also where the error is nil (the ratio alone
+// would not give it back).
+TEST(Accuracy, WallsCarryTheirSigma) {
+  const sim::Room room = SharedBox();
+  layout::FloorLayout layout = LayoutOf(room, SomeMotion());
+  ASSERT_EQ(layout.walls.size(), layout.corners.size());
+  for (layout::WallEstimate& w : layout.walls) w.sigma_cm = 0.7;
+  const AccuracyReport r = Evaluate(room, layout);
+  ASSERT_TRUE(r.walls_matched);
+  for (const WallAccuracy& w : r.walls) {
+    EXPECT_EQ(w.sigma_cm, 0.7);
+    EXPECT_NEAR(*w.error_sigmas, w.error_cm / 0.7, 1e-12);
+    EXPECT_LT(std::abs(w.error_cm), 1e-6);
+  }
+  layout.walls[0].sigma_cm.reset();  // one wall without: exactly one matched wall has none
+  int without = 0;
+  for (const WallAccuracy& w : Evaluate(room, layout).walls) without += !w.sigma_cm && !w.error_sigmas;
+  EXPECT_EQ(without, 1);
+}
+
 TEST(Accuracy, CeilingHeightError) {
   const sim::Room room = SharedBox();
   layout::FloorLayout layout = LayoutOf(room, SomeMotion());

@@ -41,10 +41,13 @@ Result<DriftTable> ParseDocument(const Json& doc, const std::string& source) {
         }
         sum += t;
       }
+      const double margin = 0.1 * s.distance_cm;  // a taped length within 10 % of the distance
+      // The bounds as a person writes them (110, not 110.00000000000001).
+      auto rounded = [](double cm) { return FormatNumber(std::round(cm * 1e4) / 1e4); };
       for (const double t : travelled) {
-        if (!(std::abs(t - s.distance_cm) <= 0.1 * s.distance_cm)) {
-          row.Fail("travelled", "expected taped lengths within 10 % of the distance (" + FormatNumber(std::round(9000 * s.distance_cm) / 1e4) +
-                                    " to " + FormatNumber(std::round(11000 * s.distance_cm) / 1e4) + " cm), got " + FormatNumber(t));
+        if (!(std::abs(t - s.distance_cm) <= margin)) {
+          row.Fail("travelled", "expected taped lengths within 10 % of the distance (" + rounded(s.distance_cm - margin) +
+                                    " to " + rounded(s.distance_cm + margin) + " cm), got " + FormatNumber(t));
           break;
         }
         table.taped.push_back({s.distance_cm, t});

@@ -131,7 +131,6 @@ std::string JointOptions::Check() const {
   if (!(disagreement_sigmas > 0)) return "need disagreement_sigmas > 0";
   if (!(shift_prior_cm >= 0)) return "need shift_prior_cm >= 0";
   if (!(wall_offset_floor_cm >= 0)) return "need wall_offset_floor_cm >= 0";
-  if (!(distance_scale_sigma >= 0 && distance_scale_sigma < 0.5)) return "need distance_scale_sigma in [0, 0.5)";
   if (!(association_gate_cm > 0 && max_point_range_cm > 0 && huber_sigmas > 0 && max_iterations > 0))
     return "need a positive association gate, point range, Huber scale and iteration count";
   return "";
@@ -240,7 +239,7 @@ std::optional<JointLayout> JointRefine(const FloorLayout& preliminary, const std
       const int a = (k + n - 1) % n, b = (k + 1) % n;
       const double var = offset_cov[a][a] + offset_cov[b][b] + 2.0 * offset_cov[a][b] +
                          2.0 * o.wall_offset_floor_cm * o.wall_offset_floor_cm +
-                         std::pow(o.distance_scale_sigma * w.length_cm, 2);
+                         std::pow(o.odometry.distance_scale_sigma * w.length_cm, 2);
       if (var >= 0) w.sigma_cm = std::sqrt(var);
     }
     l.walls.push_back(w);

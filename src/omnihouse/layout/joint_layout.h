@@ -37,7 +37,11 @@ struct Motion {
 
 struct JointOptions {
   // The odometer's noise (1 sigma): the robot's own figure (odometry::Odometer::noise, from the rig
-  // file), never the simulator's slip model.
+  // file), never the simulator's slip model. Its distance_scale_sigma is an error every straight
+  // move shares, so the walls' positions along the path cannot average it out and the loop closes
+  // whatever it is: it adds (sigma L)^2 to each wall length L's variance. (Solved for instead,
+  // within its prior, it took up the floor points' range errors: over the 24 plain generated rooms
+  // the perimeters came out +0.31 % against +0.24 % held.)
   odometry::OdometerNoise odometry;
   // A floor point's noise grows with its range from the mast: sigma = base + per_m * range.
   double point_sigma_cm = 0.3;
@@ -55,12 +59,6 @@ struct JointOptions {
   // robot to first order. The turns make it observable (a wall seen ahead, then beside); its prior
   // is zero within shift_prior_cm (0: held at zero).
   double shift_prior_cm = 2.0;
-  // The odometer's distance scale's 1-sigma as a fraction (odometry::OdometerNoise): every
-  // straight move shares its error, so the walls' positions along the path cannot average it out
-  // and the loop closes whatever it is. It adds (sigma L)^2 to each wall length L's variance. (Solved
-  // for instead, within its prior, it took up the floor points' range errors: over the 24 plain
-  // generated rooms the perimeters came out +0.31 % against +0.24 % held.)
-  double distance_scale_sigma = 0.01;
   // Each wall's offset carries this much more error (1 sigma, cm) than its points' scatter says,
   // however many there are: the calibration's range error at the distance the robot follows the
   // wall, which every point a stop sees of the wall shares and the next stop repeats. It adds to

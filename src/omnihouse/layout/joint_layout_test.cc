@@ -133,20 +133,20 @@ TEST(JointRefine, EveryWallsSigmaCarriesTheOffsetFloorAndTheDistanceScale) {
   const Synthetic s = DriveRound();
   JointOptions none;
   none.wall_offset_floor_cm = 0.0;
-  none.distance_scale_sigma = 0.0;
+  none.odometry.distance_scale_sigma = 0.0;
   const auto bare = JointRefine(s.preliminary, s.stops, s.motions, none);
   const JointOptions defaults;
   const auto full = JointRefine(s.preliminary, s.stops, s.motions, defaults);
   ASSERT_TRUE(bare && full);
   ASSERT_GT(defaults.wall_offset_floor_cm, 0.0);
-  ASSERT_GT(defaults.distance_scale_sigma, 0.0);
+  ASSERT_GT(defaults.odometry.distance_scale_sigma, 0.0);
   for (size_t k = 0; k < 4; ++k) {
     ASSERT_TRUE(bare->layout.walls[k].sigma_cm && full->layout.walls[k].sigma_cm);
     const double with = *full->layout.walls[k].sigma_cm, without = *bare->layout.walls[k].sigma_cm;
     const double length = full->layout.walls[k].length_cm;
     std::printf("wall %zu: sigma %.3f cm from the points and odometry, %.3f cm in all\n", k, without, with);
     EXPECT_NEAR(with * with - without * without,
-                2.0 * std::pow(defaults.wall_offset_floor_cm, 2) + std::pow(defaults.distance_scale_sigma * length, 2), 1e-9);
+                2.0 * std::pow(defaults.wall_offset_floor_cm, 2) + std::pow(defaults.odometry.distance_scale_sigma * length, 2), 1e-9);
     EXPECT_EQ(length, bare->layout.walls[k].length_cm);
   }
 }

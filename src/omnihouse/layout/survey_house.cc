@@ -47,7 +47,6 @@ Result<SurveyHouse> BuildSurveyHouse(const std::vector<std::vector<Eigen::Vector
     const SurveyStops in = StopsFromCycles(cycles, odometer, l_bias_cm);
     JointOptions joint;
     joint.odometry = odometer.noise;
-    joint.distance_scale_sigma = odometer.noise.distance_scale_sigma;
     out.joint = JointRefine(out.thesis, in.stops, in.motions, joint);
     if (!out.joint) return Result<SurveyHouse>::Error("the joint refinement of the floor layout failed");
     out.layout = out.joint->layout;

@@ -109,6 +109,14 @@ std::optional<ScaleFit> FitDistanceScale(const std::vector<DriftTrial>& trials) 
   return fit;
 }
 
+void SetTapedDistanceScale(const odometry::WheelModel& wheels, DriftCalibration& run) {
+  const std::optional<ScaleFit> scale = FitDistanceScale(run.trials);
+  if (!scale) return;
+  run.distance_scale = wheels.distance_scale * scale->k;
+  run.distance_scale_sigma = scale->sigma;
+  run.distance_fraction = scale->fraction;
+}
+
 Result<LeftWallSighting> SightLeftWall(const robot::ImagePair& pair, const Perception& perception,
                                        const DriftCalibrationOptions& options) {
   using R = Result<LeftWallSighting>;
@@ -185,11 +193,7 @@ Result<DriftCalibration> CalibrateDrift(robot::Vehicle& vehicle, robot::OmniCame
   if (!fit) return R::Error("the drift curve could not be fitted to the measured deviations");
   out.fit = *fit;
   out.heading_deg_per_sqrt_m = HeadingNoiseDegPerSqrtM(out.trials);
-  if (const std::optional<ScaleFit> scale = FitDistanceScale(out.trials)) {
-    out.distance_scale = options.wheels.distance_scale * scale->k;
-    out.distance_scale_sigma = scale->sigma;
-    out.distance_fraction = scale->fraction;
-  }
+  SetTapedDistanceScale(options.wheels, out);
   // The full turns: the wall stands where it stood. The robot really turned a full turn plus the
   // change of the wall's direction (within a quarter turn of it); its encoders said what the wheel
   // model makes of their ticks.

@@ -120,6 +120,11 @@ struct ScaleFit {
 };
 std::optional<ScaleFit> FitDistanceScale(const std::vector<DriftTrial>& trials);
 
+// run's distance_scale (relative to `wheels`, whose model counted the trials), distance_scale_sigma
+// and distance_fraction from the taped trials in run.trials; left unset without two of them.
+// CalibrateDrift calls it; a user's table of taped moves can too.
+void SetTapedDistanceScale(const odometry::WheelModel& wheels, DriftCalibration& run);
+
 // Runs every trial (reset, measure, MoveForward(D), measure, tape) and fits the curve. Errors: a
 // capture that fails, a wall not seen, a bump, encoders that counted another distance than
 // commanded, a tape reading not a plausible length, a fit that fails.
