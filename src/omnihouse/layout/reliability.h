@@ -59,8 +59,13 @@ struct ReliabilityOptions {
   // the start) sees the room's real walls beyond its layout. Open doors and windows show a little
   // floor beyond. Measured: 0-0.6 % in the 9 closed varied rooms of `stress --realism varied
   // --seed 1000` (of its first 30); 27 % in generated-1098-10, whose survey closed a 4-wall loop
-  // of phantoms in a 10-wall room (perimeter -66 %), marked reliable before this check.
-  double max_outside_share = 0.1;
+  // of phantoms in a 10-wall room (perimeter -66 %), marked reliable before this check. Tenth
+  // session, the 37 closed rooms of `stress --realism varied --rooms 100 --seed 1000` (shares
+  // computed from the sessions against the layout handed over): 0-0.5 % in the 34 whose walls
+  // were all matched; 5.0 % in generated-1074-12 and 8.5 % in generated-1063-10 (12 and 10 walls
+  // laid out as 8, perimeter -13 % and -21 %; the second marked reliable with the bound at 10 %),
+  // 18 % in generated-1098-10. Hence 2 %.
+  double max_outside_share = 0.02;
   double outside_gate_cm = 50.0;
   double sight_range_cm = 300.0;
   // Something straight the layout does not explain: floor points between unexplained_near_cm and

@@ -136,6 +136,15 @@ TEST(SightProblems, FloorSeenFarBeyondTheLayoutIsARoomNotGoneRound) {
   ReliabilityOptions wide;
   wide.outside_gate_cm = 90.0;
   EXPECT_TRUE(SightProblems(l, {c}, wide).empty());
+  // The bound is 2 %: a little floor seen through an open door (3 of 153 points) passes, a wall
+  // missed along 4 of 154 does not.
+  navigation::CycleRecord door;
+  c = door;
+  for (int i = 0; i < 150; ++i) see(Vector2d(2.5 * i, 300.0));
+  for (int i = 0; i < 3; ++i) see(Vector2d(480.0, 100.0 + 10.0 * i));
+  EXPECT_TRUE(SightProblems(l, {c}).empty());
+  see(Vector2d(480.0, 130.0));
+  EXPECT_EQ(SightProblems(l, {c}).size(), 1u);
 }
 
 TEST(UnexplainedProblems, SomethingLongBesideAWallThatTheLayoutLacksIsFlagged) {

@@ -21,6 +21,8 @@ constexpr double kConvexEndRangeCm = 300.0;
 // An off-axis obstacle ahead is gone round only when no wall's point in the corridor is within
 // this of it (cm): a wall just behind it leaves no way round, and it is a corner to turn at.
 constexpr double kWallBehindObstacleCm = 60.0;
+// A far wall on the left is steered back to when it reaches to within this far ahead (cm).
+constexpr double kFarWallAheadCm = 100.0;
 // A point ahead is confirmed by one of the last scan's within this distance (cm): the odometry of
 // one step, and the floor points' scatter, are a few cm.
 constexpr double kConfirmCm = 10.0;
@@ -109,6 +111,8 @@ std::string WallFollowingOptions::Check() const {
   if (!(axis_tolerance_deg > 0 && axis_tolerance_deg < 45)) return "axis_tolerance_deg must be in (0, 45)";
   if (!(unconfirmed_clearance_cm > 0 && unconfirmed_clearance_cm <= safe_range_front_cm))
     return "unconfirmed_clearance_cm must be in (0, safe_range_front_cm]";
+  if (!(unconfirmed_visible_cm >= unconfirmed_clearance_cm && unconfirmed_visible_cm <= safe_range_front_cm))
+    return "unconfirmed_visible_cm must be in [unconfirmed_clearance_cm, safe_range_front_cm]";
   if (!(reacquire_far_cm >= pass_length_far_cm && std::isfinite(reacquire_far_cm)))
     return "reacquire_far_cm must be finite and >= pass_length_far_cm";
   return regions.Check();
@@ -223,7 +227,10 @@ Surroundings Survey(const std::vector<Eigen::Vector2d>& points, const WallFollow
       const WallSegment& w = s.segments[k];
       if (!IsParallel(w, o.parallel_tolerance_deg) || off_axes(w, axis_tolerance_deg)) continue;
       const double x0 = CrossingX(w.line);
-      if (x0 < 0 && -x0 <= o.reacquire_far_cm && w.y_min <= 0.0 && w.y_max >= 0.0) far_left.push_back({k, -x0, w.y_min, w.y_max});
+      // Beside, or beginning a little ahead: its near end hidden behind an obstacle (an open door's
+      // leaf in the corner, turned at as at the corner itself).
+      if (x0 < 0 && -x0 <= o.reacquire_far_cm && w.y_min <= kFarWallAheadCm && w.y_max >= 0.0)
+        far_left.push_back({k, -x0, w.y_min, w.y_max});
       if (std::abs(x0) > o.pass_length_far_cm) continue;  // no wall beside within passLength_far
       (x0 < 0 ? left : right).push_back({k, std::abs(x0), w.y_min, w.y_max});
     }
@@ -300,7 +307,7 @@ double AdjustmentRad(const LeftWall& left, const WallFollowingOptions& o) {
 
 double RoomAhead(const Surroundings& s, const WallFollowingOptions& o) {
   const double confirmed = s.distances.front.value_or(kInf) - o.safe_range_front_cm;
-  return std::min(confirmed, s.front_any.value_or(kInf) - o.unconfirmed_clearance_cm);
+  return std::min(confirmed, s.front_any.value_or(kInf) - o.unconfirmed_visible_cm);
 }
 
 Decision Decide(const Surroundings& s, const ControlState& state, const WallFollowingOptions& o) {

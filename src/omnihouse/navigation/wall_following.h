@@ -57,6 +57,12 @@ struct WallFollowingOptions {
   // Nearest approach to points ahead the scan does not confirm (Surroundings::front_any): the body
   // reaches 22 cm ahead of the mast and turns within 29 cm of it.
   double unconfirmed_clearance_cm = 40.0;
+  // ... and no nearer than this (cm, in [unconfirmed_clearance_cm, safe_range_front_cm]): the body
+  // hides the floor within about 60 cm ahead of the mast, and a point the next scan cannot see
+  // again is neither confirmed nor refuted. At 40 cm the robot drove into what it had seen once
+  // (a door's leaf seen edge-on, two lines 62 cm ahead, then hidden: generated-1011-6 of `stress
+  // --realism varied`).
+  double unconfirmed_visible_cm = 65.0;
   double safe_range_left_back_cm = 75.0;  // safeRange_LB: how far past a convex corner before turning left
   // The corridor the body sweeps forward: points within this half-width of the path are obstacles.
   double corridor_half_width_cm = 34.0;
@@ -77,7 +83,9 @@ struct WallFollowingOptions {
   double axis_tolerance_deg = 12.0;
   // With no wall within pass_length_far beside, ahead or behind on the left (after a turn at an
   // obstacle, a start far from the wall), a parallel wall up to reacquire_far_cm away on the left
-  // (> pass_length_far_cm; equal to it disables this) is steered back to by the distance hold.
+  // (> pass_length_far_cm; equal to it disables this), beside or beginning at most 100 cm ahead (its
+  // near end hidden behind a door's leaf turned at in a corner), is steered back to by the distance
+  // hold.
   double reacquire_far_cm = 250.0;
 
   std::string Check() const;
@@ -146,7 +154,7 @@ Surroundings Survey(const std::vector<Eigen::Vector2d>& points_in_local, const W
 // a step of 15 cm moves the ceiling edge's reflection 13 cm, beyond a point's confirmation (10 cm).
 inline constexpr double kParallaxBaselineCm = 15.0;
 
-// How far the robot may move ahead: safeRange_F short of D_F, and unconfirmed_clearance_cm short of
+// How far the robot may move ahead: safeRange_F short of D_F, and unconfirmed_visible_cm short of
 // any point ahead (cm; negative when already nearer).
 double RoomAhead(const Surroundings& s, const WallFollowingOptions& options);
 

@@ -94,7 +94,10 @@ TEST(Survey, AFewPointsAheadSeenOnceOnlyLimitTheStep) {
   EXPECT_NEAR(*first.distances.front, 400.0, 1.0);
   EXPECT_NEAR(*first.front_any, 60.0, 1e-9);
   // The previous scan (from 30 cm back, placed here) saw the walls but nothing there: D_F is the
-  // wall ahead, and the speck only keeps the step unconfirmed_clearance_cm short of it.
+  // wall ahead, and the speck only keeps the step unconfirmed_visible_cm short of it, where the
+  // next scan still sees it. At 90 cm the step goes to 65 cm from it; at 60 cm it is already
+  // nearer, and Alg. 4.4 turns at it (the survey's check after the turn tells a phantom, gone from
+  // the same place, from an obstacle to go round).
   std::vector<Vector2d> previous = Scan({{{-75, -330}, {-75, 370}}, {{-75, 370}, {300, 370}}});
   for (Vector2d& p : previous) p.y() += 30.0;
   const Surroundings later = Survey(points, o, std::nullopt, &previous);
@@ -102,8 +105,13 @@ TEST(Survey, AFewPointsAheadSeenOnceOnlyLimitTheStep) {
   EXPECT_NEAR(*later.distances.front, 400.0, 1.0);
   EXPECT_NEAR(*later.front_any, 60.0, 1e-9);
   const Decision d = Decide(later, ControlState{}, o);
-  EXPECT_NEAR(d.forward_cm, 60.0 - o.unconfirmed_clearance_cm, 1e-9);
-  EXPECT_EQ(d.turn_rad, 0.0);
+  EXPECT_EQ(d.forward_cm, 0.0);
+  EXPECT_EQ(d.turn_rad, -std::numbers::pi / 2);
+  std::vector<Vector2d> farther = Scan({{{-75, -300}, {-75, 400}}, {{-75, 400}, {300, 400}}});
+  for (const double x : {-3.0, -1.5, 0.0}) farther.emplace_back(x, 90.0);
+  const Decision step = Decide(Survey(farther, o, std::nullopt, &previous), ControlState{}, o);
+  EXPECT_NEAR(step.forward_cm, 90.0 - o.unconfirmed_visible_cm, 1e-9);
+  EXPECT_EQ(step.turn_rad, 0.0);
   // Seen there by the previous scan too, it is an obstacle: the robot turns at it.
   previous.emplace_back(-1.0, 61.0);
   const Surroundings confirmed = Survey(points, o, std::nullopt, &previous);
@@ -258,6 +266,32 @@ TEST(Survey, AFarWallIsSteeredBackToWhenNothingNearIsOnTheLeft) {
   WallFollowingOptions off = o;
   off.reacquire_far_cm = off.pass_length_far_cm;
   EXPECT_TRUE(Decide(Survey(points, off), ControlState{}, off).blocked);
+}
+
+// Just after turning right at an open door's leaf in a corner, as at the corner itself: the wall
+// that stood ahead is on the left now, 130 cm off, and the leaf (from its hinge at the foot of that
+// wall, 31 degrees off the axes) hides it from 23 cm behind to 60 cm ahead; the wall followed until
+// now is behind.
+// Nothing on the left is beside: the far wall beginning ahead is steered back to, not a lost wall.
+TEST(Survey, AFarWallBeginningAheadIsSteeredBackTo) {
+  const WallFollowingOptions o;
+  const auto points = Scan({{{-130, -78}, {-130, 400}},       // the wall ahead before the turn
+                            {{-130, 60}, {-85, -15}},        // the leaf
+                            {{-300, -78}, {300, -78}},       // the wall followed before the turn
+                            {{200, -300}, {200, 400}}});     // the far side of the room
+  const Surroundings s = Survey(points, o, 0.0);
+  ASSERT_TRUE(s.left);
+  EXPECT_TRUE(s.left->far);
+  EXPECT_NEAR(s.left->distance_cm, 130.0, 1.0);  // its piece ends at the hinge
+  EXPECT_GT(s.left->y_min, 0.0);  // it begins ahead
+  EXPECT_FALSE(s.distances.left);
+  const Decision d = Decide(s, ControlState{}, o);
+  EXPECT_FALSE(d.blocked);
+  EXPECT_GT(d.forward_cm, 0.0);
+  EXPECT_GT(AdjustmentRad(*s.left, o), 0.0);  // towards it
+  // One that begins farther ahead than a step or three is not the wall to steer to.
+  const auto farther = Scan({{{-130, 150}, {-130, 400}}, {{-300, -78}, {300, -78}}, {{200, -300}, {200, 400}}});
+  EXPECT_TRUE(Decide(Survey(farther, o, 0.0), ControlState{}, o).blocked);
 }
 
 TEST(Decide, DoesNotTurnBackLeftJustAfterTurningRightOnTheSpot) {

@@ -28,12 +28,23 @@ constexpr float kClippedLinear = 0.95f;
 // The narrowest band beyond an edge that still locates it: the sub-pixel step reads the band's
 // colour from 2 samples past the edge to 2 before the band's end.
 constexpr int kMinMopboardBandPx = 4;
+// Samples skipped past a clipped stretch at a line's start (its edge blurred by the optics and the
+// median filter).
+constexpr int kClippedStartMarginPx = 3;
+// ... and the floor must show again within this many samples of the patch's end (its penumbra).
+constexpr int kMaxPenumbraPx = 12;
+// A line within this of the sure floor's azimuth (degrees) looks ahead of the robot: what stands at
+// the end of a patch of light there is in its way (a door's leaf across a beam through the door).
+constexpr double kAheadHalfWidthDeg = 60.0;
+// Consecutive samples within the floor's own spread that show the floor again past a patch of light.
+constexpr int kFloorRunPx = 3;
 // ... and at least this many px per cm of its height: near the robot (about 1 m at most).
 constexpr double kMinBandPxPerCm = 1.0;
 struct Chain {
   std::array<int, kChainSteps> step{};
   std::array<bool, kChainSteps> light_only{};
   std::array<bool, kChainSteps> clipped{};  // the colour after the step saturates the camera
+  std::array<bool, kChainSteps> floor{};    // the floor itself shows again after it (out of a clipped patch)
   int size = 0;
 };
 
@@ -41,6 +52,8 @@ struct Chain {
 struct Line {
   std::vector<Rgb> filtered;  // indexed by sample (all N; only [start, end) meaningful)
   int start = 0, end = 0;     // the floor-side scan: after the mask, before the mask or border again
+  int unmasked = 0;           // where the line leaves the mask (start, unless a clipped patch began there)
+  bool lit = false;           // it began on a clipped patch of light, skipped up to start
   bool usable() const { return end > start; }
 };
 
@@ -183,7 +196,7 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
     while (s < n && m[s]) ++s;
     int e = s;
     while (e < n && !m[e]) ++e;
-    line.start = s;
+    line.start = line.unmasked = s;
     line.end = e;
     if (e - s < options.reference_px + options.min_run_px + 2) {
       line.end = line.start;  // too short to hold floor and a band
@@ -200,6 +213,16 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
         for (int j = a; j <= b; ++j) window.push_back(raw[static_cast<size_t>(j)][c]);
         line.filtered[static_cast<size_t>(k)][c] = Median(window);
       }
+    }
+    // A sunlit patch the robot stands in (or the sun on its own body, past the mask's edge): the
+    // camera clips it, so it is no floor to learn from, nor a surface whose edge is a boundary.
+    // The line starts past it (step 2 says where the floor shows again).
+    int lit = line.start;
+    while (lit < line.end && line.filtered[static_cast<size_t>(lit)].maxCoeff() >= kClippedLinear) ++lit;
+    if (lit > line.start) {
+      line.lit = true;
+      line.start = lit;
+      if (line.end - line.start < options.reference_px + options.min_run_px + 2) line.end = line.start;
     }
   }
 
@@ -230,13 +253,16 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
   // image's mopboard (step 4): a wall stands there nearer than its foot can be seen; reported as
   // hidden feet where the line leaves the mask.
   std::vector<char> hidden(static_cast<size_t>(lines), 0);
+  // Lines on the sure floor that start on a clipped patch with no floor beyond it: the sample where
+  // the patch ends, or -1 (step 2).
+  std::vector<int> beyond_light(static_cast<size_t>(lines), -1);
   auto report_hidden = [&]() {
     if (!hidden_feet) return;
     for (int l = 0; l < lines; ++l) {
       if (!hidden[static_cast<size_t>(l)]) continue;
       EdgePoint e;
       e.azimuth_rad = azimuth_of(l);
-      e.pixel = center_px + (r_in + profile[static_cast<size_t>(l)].start) * dirs[static_cast<size_t>(l)];
+      e.pixel = center_px + (r_in + profile[static_cast<size_t>(l)].unmasked) * dirs[static_cast<size_t>(l)];
       e.integer_pixel = Eigen::Vector2i(static_cast<int>(std::lround(e.pixel.x())), static_cast<int>(std::lround(e.pixel.y())));
       hidden_feet->push_back(e);
     }
@@ -246,18 +272,28 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
     const double off = std::remainder(azimuth_of(l) - *options.sure_floor_azimuth_rad, 2.0 * std::numbers::pi);
     return std::abs(off) <= options.sure_floor_half_width_deg * kDeg;
   };
+  auto ahead_of_robot = [&](int l) {
+    if (!options.sure_floor_azimuth_rad) return false;
+    const double off = std::remainder(azimuth_of(l) - *options.sure_floor_azimuth_rad, 2.0 * std::numbers::pi);
+    return std::abs(off) <= kAheadHalfWidthDeg * kDeg;
+  };
   Rgb global;  // the image's floor: the sure floor's lines' starts
   {
+    // Not from lines that began on a clipped patch while others did not: their starts may lie in
+    // its penumbra.
+    bool any_unlit = false;
+    for (const Line& line : profile) any_unlit = any_unlit || (line.usable() && !line.lit);
+    auto pooled = [&](int l) { return profile[static_cast<size_t>(l)].usable() && !(any_unlit && profile[static_cast<size_t>(l)].lit); };
     for (auto& p : pool) p.clear();
     for (int l = 0; l < lines; ++l)
-      if (profile[static_cast<size_t>(l)].usable())
+      if (pooled(l))
         for (int c = 0; c < 3; ++c) pool[c].push_back(own[static_cast<size_t>(l)][c]);
     if (pool[0].empty()) return {};
     // Only the sure floor's lines, when it is given (ahead of the robot).
     if (options.sure_floor_azimuth_rad) {
       std::array<std::vector<float>, 3> sure;
       for (int l = 0; l < lines; ++l) {
-        if (!profile[static_cast<size_t>(l)].usable() || !on_sure_floor(l)) continue;
+        if (!pooled(l) || !on_sure_floor(l)) continue;
         for (int c = 0; c < 3; ++c) sure[static_cast<size_t>(c)].push_back(own[static_cast<size_t>(l)][c]);
       }
       if (!sure[0].empty())
@@ -269,14 +305,47 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
     // small value, would otherwise swing it past floor_chroma line to line.
     const float eps = static_cast<float>(options.log_offset);
     const Rgb global_chroma = (global.array() + eps).matrix() / (global.mean() + eps);
+    auto chroma_off = [&](const Rgb& o) { return ((o.array() + eps).matrix() / (o.mean() + eps) - global_chroma).norm(); };
+    auto unlike_floor = [&](const Rgb& o) {
+      const double ratio = std::max(1e-4f, o.mean()) / global_mean;
+      return ratio > options.start_ratio || ratio < 1.0 / options.start_ratio || chroma_off(o) > options.floor_chroma;
+    };
     for (int l = 0; l < lines; ++l) {
       Line& line = profile[static_cast<size_t>(l)];
       if (!line.usable()) continue;
+      // Past a clipped patch at its start, the line starts where the floor shows again, past the
+      // patch's penumbra. Where it does not, something stands beyond the patch (a door's leaf
+      // across a beam of sunlight, a sunlit wall): a hidden foot, as near as the mask's edge.
+      if (line.lit) {
+        int k = line.start + kClippedStartMarginPx;
+        for (; k <= line.start + kMaxPenumbraPx && k + options.reference_px + options.min_run_px + 2 <= line.end; ++k) {
+          // Every reference sample like the floor: the line's floor is learnt from them.
+          bool like = true;
+          for (auto& p : pool) p.clear();
+          for (int j = k; j < k + options.reference_px && like; ++j) {
+            like = !unlike_floor(line.filtered[static_cast<size_t>(j)]);
+            for (int c = 0; c < 3; ++c) pool[c].push_back(line.filtered[static_cast<size_t>(j)][c]);
+          }
+          if (like) {
+            const Rgb m(Median(pool[0]), Median(pool[1]), Median(pool[2]));
+            line.start = k;
+            own[static_cast<size_t>(l)] = m;
+            break;
+          }
+        }
+        if (line.start != k) {
+          // Ahead, where the robot never stands nearer than its safe range to a wall, the patch lies
+          // on the floor and what stands at its end is an obstacle's foot: an edge there. Beside
+          // the robot the patch may be a sunlit wall, its end too far for its foot.
+          if (ahead_of_robot(l)) beyond_light[static_cast<size_t>(l)] = line.start;
+          else hidden[static_cast<size_t>(l)] = 1;
+          line.end = line.start;
+          continue;
+        }
+      }
       const Rgb& o = own[static_cast<size_t>(l)];
-      const float mean = std::max(1e-4f, o.mean());
-      const double ratio = mean / global_mean;
-      const double chroma = ((o.array() + eps).matrix() / (o.mean() + eps) - global_chroma).norm();
-      if (ratio > options.start_ratio || ratio < 1.0 / options.start_ratio || chroma > options.floor_chroma) {
+      const double chroma = chroma_off(o);
+      if (unlike_floor(o)) {
         // Another material than the floor, off the sure floor: a wall's foot the body hides. (On
         // the sure floor it is the floor in another light: a sunlit patch differs in chromaticity
         // too. Only brighter or darker, it may be a lamp's shadow anywhere.)
@@ -340,7 +409,11 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
     };
     // A boundary must follow floor: a line that does not start on it (a wall foot the body hides,
     // its mopboard seen first) gives nothing, whatever lies beyond.
-    if (departure(at(line.start), f) > tau && departure(at(line.start + 1), f) > tau) continue;
+    // One that began in a patch of sunlight starts where the floor itself shows, past the penumbra.
+    int first = line.start;
+    const int last_first = line.lit ? std::min(line.start + kMaxPenumbraPx, line.end - options.min_run_px - 2) : line.start;
+    while (first < last_first && (departure(at(first), f) > tau || departure(at(first + 1), f) > tau)) ++first;
+    if (departure(at(first), f) > tau && departure(at(first + 1), f) > tau) continue;
     // The next step at or after `from` away from the colour `ref` (the floor, or the floor in
     // another light): the first sample that departs from ref, with the run after it, and where the
     // colour steps against the samples just before it.
@@ -380,7 +453,8 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
     };
     // The line's first steps out from the floor, each marked whether only the light changed.
     Chain& chain = chains[static_cast<size_t>(l)];
-    std::optional<int> step = next_step(line.start, f);
+    std::optional<int> step = next_step(first, f);
+    bool out_of_clip = false;  // the last step left a band the camera clips
     while (step && chain.size < kChainSteps) {
       // The colour after the step, once the (optically blurred) transition has settled; the next
       // step is searched from there.
@@ -389,6 +463,28 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
       chain.light_only[chain.size] = floor_in_other_light(after);
       chain.clipped[chain.size] = after.maxCoeff() >= kClippedLinear;
       ++chain.size;
+      const bool leaving_clip = chain.size >= 2 && chain.clipped[chain.size - 2] && !chain.clipped[chain.size - 1];
+      if (leaving_clip && !out_of_clip && chain.size < kChainSteps) {
+        // Out of a patch of light the camera clips, its penumbra fades to the floor in a gradient
+        // that steps against itself again and again: where the floor itself shows again (a run
+        // of samples within its spread, near), that is the step, and the next is found from the floor.
+        out_of_clip = true;
+        const int last = std::min(*step + kMaxPenumbraPx, line.end - kFloorRunPx);
+        std::optional<int> back;
+        for (int k = *step + 2, run = 0; k < last + kFloorRunPx && !back; ++k) {
+          run = departure(at(k), f) <= tau ? run + 1 : 0;
+          if (run == kFloorRunPx) back = k - kFloorRunPx + 1;
+        }
+        if (back) {
+          chain.step[chain.size] = *back;
+          chain.light_only[chain.size] = true;
+          chain.clipped[chain.size] = false;
+          chain.floor[chain.size] = true;
+          ++chain.size;
+          step = next_step(*back + 1, f);
+          continue;
+        }
+      }
       step = next_step(*step + 3, after);
     }
   }
@@ -511,14 +607,17 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
       // colour is lost, so it cannot be judged as another surface; a sunlit wall has no floor
       // beyond it, and a patch against a wall ends at the mopboard's foot. One as tall as a
       // mopboard (a white one in the sun) is a strip of light only when the floor itself follows,
-      // past steps of the light only (a grazing beam through a window: 3-5 cm wide).
+      // past steps of the light only and its penumbra (a grazing beam through a window: 3-5 cm
+      // wide; a patch's far edge, the sun's light fading over several cm).
       if (chain.clipped[i] && options.band_height_cm && i + 1 < chain.size) {
         const bool no_mopboard = !mopboard_sized(chain.step[i], chain.step[i + 1]);
         int j = i + 1;
         bool floor_again = false;
         for (; j < chain.size; ++j) {
-          if ((floor_again = !chain.clipped[j] && floor_beyond(j, /*exact=*/!no_mopboard))) break;
-          if (!no_mopboard && !chain.light_only[j]) break;
+          if ((floor_again = !chain.clipped[j] && (chain.floor[j] || floor_beyond(j, /*exact=*/!no_mopboard)))) break;
+          // Past one as tall as a mopboard, only the floor in the sun's light (a brighter, warmer
+          // penumbra) or in another light may lie before the floor itself shows.
+          if (!no_mopboard && !chain.light_only[j] && !brighter_band(j)) break;
           if (no_mopboard && !chain.light_only[j] && j + 1 < chain.size && mopboard_sized(chain.step[j], chain.step[j + 1]) &&
               !nearer_floor(j))
             break;  // the mopboard's foot: judged as a step
@@ -608,6 +707,15 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
     const Line& line = profile[static_cast<size_t>(l)];
     const Chain& chain = chains[static_cast<size_t>(l)];
     const std::optional<int>& hit = settled[static_cast<size_t>(l)];
+    if (const int b = beyond_light[static_cast<size_t>(l)]; b >= 0) {
+      EdgePoint e;
+      e.azimuth_rad = azimuth_of(l);
+      e.pixel = center_px + (r_in + b) * dirs[static_cast<size_t>(l)];
+      e.integer_pixel = Eigen::Vector2i(static_cast<int>(std::lround(e.pixel.x())), static_cast<int>(std::lround(e.pixel.y())));
+      edges.push_back(e);
+      line_of.push_back(l);
+      continue;
+    }
     if (!hit) continue;
     // The band beyond the edge (up to the next step) must be wide enough to locate the edge in.
     int band_end = line.end;
@@ -634,13 +742,21 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
     e.pixel = q;
     if (options.subpixel) {
       // The floor level before the step and the band's after it, from the filtered profile.
-      const int fa = std::max(line.start, *hit - 7), fb = std::max(line.start, *hit - 3);
+      // Not from before the step the line last took (a penumbra's fade): from after it, or the
+      // line's floor when the floor there is too short to measure.
+      int from = line.start;
+      for (int i = 0; i < chain.size && chain.step[i] < *hit; ++i) from = chain.step[i] + 2;
+      int fa = std::max(from, *hit - 7), fb = std::max(from, *hit - 3);
+      if (fb - fa < 2) fa = from, fb = *hit - 1;
       const int ba = *hit + 2, bb = std::min(band_end - 2, *hit + 6);
-      if (fb > fa && bb >= ba) {
-        Rgb fl = Rgb::Zero(), bd = Rgb::Zero();
-        for (int k = fa; k < fb; ++k) fl += line.filtered[static_cast<size_t>(k)];
+      if (bb >= ba) {
+        Rgb fl = floor[static_cast<size_t>(l)], bd = Rgb::Zero();
+        if (fb > fa) {
+          fl = Rgb::Zero();
+          for (int k = fa; k < fb; ++k) fl += line.filtered[static_cast<size_t>(k)];
+          fl /= static_cast<float>(fb - fa);
+        }
         for (int k = ba; k <= bb; ++k) bd += line.filtered[static_cast<size_t>(k)];
-        fl /= static_cast<float>(fb - fa);
         bd /= static_cast<float>(bb - ba + 1);
         if (const std::optional<double> r = SubpixelRadius(bgr, lut, center_px, dir, r_edge, fl, bd))
           e.pixel = center_px + *r * dir;

@@ -9,7 +9,11 @@
 // Per scan line (azimuths as in mopboard_detector.h), sampled at 1 px steps from where the line
 // leaves the vehicle mask:
 // 1. the colour profile in linear RGB (the camera's gamma undone), each channel median-filtered
-//    along the line so that thin dark lines on the floor (plank seams, tile grout) vanish;
+//    along the line so that thin dark lines on the floor (plank seams, tile grout) vanish; samples
+//    the camera clips at the line's start (a patch of sunlight the robot stands in) are skipped,
+//    and such a line starts where the floor shows again past the patch's penumbra; where it does
+//    not, something stands at the patch's end: ahead (within 60 degrees of the sure floor's
+//    azimuth) an edge there, elsewhere a hidden foot (the patch may be a sunlit wall beside the robot);
 // 2. the floor's colour: the median of the first reference_px samples, pooled over the
 //    neighbouring lines (a few lines starting on something else do not move it); a line whose start
 //    is unlike the floor most lines start on is not scanned (it starts on a wall the body hides); the floor's
@@ -137,8 +141,9 @@ struct FloorBoundaryOptions {
 // hidden_feet, when given, receives the lines that start on the image's mopboard (its colour
 // measured where it shows plainly, see the detector's step 4) or, away from the sure floor, on
 // another material than the floor (step 2's chromaticity test; on the sure floor that is the floor
-// in another light, a sunlit patch): a wall stands there nearer than the body lets the camera see
-// its foot. Each is
+// in another light, a sunlit patch), or that start on a clipped patch with no floor beyond it
+// beside the robot (step 1): a wall or an obstacle stands there nearer than the camera can see its
+// foot. Each is
 // the pixel where its line leaves the mask (the nearest floor the line could show), in scanning
 // order; those lines give no boundary point.
 std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Vector2d& center_px,

@@ -605,6 +605,132 @@ TEST(DetectFloorBoundary, PassesSunlitPatchesAndKeepsALowMopboard) {
   EXPECT_GE(edges.size(), 175u);  // of 180 lines
 }
 
+// The scenes below on PolarImage: the annulus from r = 40 px out to outer_px, lines 2 degrees apart,
+// a band 1 cm high per px.
+FloorBoundaryOptions PolarSceneOptions(double outer_px) {
+  FloorBoundaryOptions o;
+  o.inner_radius_px = 40;
+  o.outer_radius_px = outer_px;
+  o.angular_step_deg = 2;
+  o.band_height_cm = [](double, double foot, double top) { return std::optional<double>(top - foot); };
+  return o;
+}
+
+// Whether azimuth az (radians, any turn) lies within [from_deg, to_deg] of [0, 360).
+bool InDegrees(double az, double from_deg, double to_deg) {
+  if (az < 0) az += 2 * std::numbers::pi;
+  return az >= from_deg * kDeg && az <= to_deg * kDeg;
+}
+
+// Expects every edge at radius_px (within 0.5 px); returns how many lie within [from_deg, to_deg].
+int EdgesAllAtRadius(const std::vector<EdgePoint>& edges, const Vector2d& c, double radius_px, double from_deg,
+                     double to_deg) {
+  int within = 0;
+  for (const EdgePoint& e : edges) {
+    EXPECT_NEAR((e.pixel - c).norm(), radius_px, 0.5) << "at azimuth " << e.azimuth_rad / kDeg;
+    within += InDegrees(e.azimuth_rad, from_deg, to_deg);
+  }
+  return within;
+}
+
+// The robot stands in the sun: a patch the camera clips runs from the lines' start (the mask's
+// edge, r = 40) out to r = 75 across azimuths 20-70 degrees, its penumbra (brighter and warmer
+// than the floor) to 80, then the floor to 110 and a dark mopboard. Across 200-250 degrees the
+// patch runs to 90 and a dark door's leaf stands at its end, out past the annulus. The first
+// lines start where the floor shows again and find the mopboard's foot; the second find no
+// floor beyond the patch and report hidden feet where they leave the mask, not edges.
+TEST(DetectFloorBoundary, LinesStartingInTheSunStartWhereTheFloorShowsAgain) {
+  const Vector2d c(160.0, 150.0);
+  const cv::Vec3d floor(0.30, 0.20, 0.11), wall(0.75, 0.75, 0.72), mopboard(0.03, 0.03, 0.03), sun(1.5, 1.3, 1.1);
+  const cv::Vec3d warm = 0.5 * (floor * 2.0 + cv::Vec3d(0.3, 0.15, 0.0));
+  const cv::Vec3d leaf(0.06, 0.03, 0.01);
+  auto in = [](double az, double from_deg, double to_deg) { return az >= from_deg * kDeg && az <= to_deg * kDeg; };
+  const cv::Mat image = PolarImage(c, [&](double r, double az) -> cv::Vec3d {
+    if (az < 0) az += 2 * std::numbers::pi;
+    if (in(az, 20, 70)) {
+      if (r < 75) return sun;
+      if (r < 80) return warm;
+    }
+    if (in(az, 200, 250)) return r < 90 ? sun : leaf;
+    if (r < 110) return floor;
+    if (r < 116) return mopboard;
+    return wall;
+  });
+  FloorBoundaryOptions o = PolarSceneOptions(140);
+  std::vector<EdgePoint> hidden;
+  const std::vector<EdgePoint> edges = DetectFloorBoundary(image, c, o, &hidden);
+  EXPECT_GE(EdgesAllAtRadius(edges, c, 110.0, 24, 66), 20);
+  int behind_patch = 0;
+  for (const EdgePoint& h : hidden) {
+    const double az = h.azimuth_rad;
+    // (The lines on the first patch's sides see it and the floor mixed: they may go either way.)
+    EXPECT_TRUE(InDegrees(az, 198, 252) || InDegrees(az, 18, 22) || InDegrees(az, 68, 72))
+        << "a hidden foot at azimuth " << az / kDeg;
+    EXPECT_NEAR((h.pixel - c).norm(), 40.0, 1.0) << "at azimuth " << az / kDeg;
+    behind_patch += InDegrees(az, 204, 246);
+  }
+  EXPECT_GE(behind_patch, 20);
+  // Ahead of the robot (the sure floor round azimuth 225 degrees), where no wall stands nearer than
+  // its safe range, the patch lies on the floor and the leaf's foot is where it ends: edges there.
+  o.sure_floor_azimuth_rad = 225 * kDeg;
+  const std::vector<EdgePoint> ahead = DetectFloorBoundary(image, c, o, &hidden);
+  int at_leaf = 0;
+  for (const EdgePoint& e : ahead) {
+    if (!InDegrees(e.azimuth_rad, 204, 246)) continue;
+    ++at_leaf;
+    EXPECT_NEAR((e.pixel - c).norm(), 90.0, 1.5) << "at azimuth " << e.azimuth_rad / kDeg;
+  }
+  EXPECT_GE(at_leaf, 20);
+  for (const EdgePoint& h : hidden)
+    EXPECT_FALSE(InDegrees(h.azimuth_rad, 204, 246)) << "a hidden foot ahead at azimuth " << h.azimuth_rad / kDeg;
+}
+
+// A patch of sunlight on the floor as tall as a mopboard would be (r = 70 to 84, 14 cm at 1 cm
+// per px here, the image's mopboard not measurable: its top lies past the annulus), whose far
+// edge fades back to the floor in three steps (r = 84 to 96, as the sun's penumbra does), then the
+// floor to 110 and the mopboard. The patch is passed by: every line finds the mopboard's foot.
+TEST(DetectFloorBoundary, PassesASunlitPatchWhosePenumbraFadesInSteps) {
+  const Vector2d c(160.0, 150.0);
+  const cv::Vec3d floor(0.30, 0.20, 0.11), mopboard(0.03, 0.03, 0.03), sun(1.5, 1.3, 1.1);
+  const cv::Vec3d glow(0.30, 0.15, 0.0);  // the sun's warmer light on the floor
+  auto in = [](double az, double from_deg, double to_deg) { return az >= from_deg * kDeg && az <= to_deg * kDeg; };
+  const cv::Mat image = PolarImage(c, [&](double r, double az) -> cv::Vec3d {
+    if (az < 0) az += 2 * std::numbers::pi;
+    if (in(az, 20, 70) && r >= 70 && r < 96) {
+      if (r < 84) return sun;
+      const double lit = r < 88 ? 1.2 : (r < 92 ? 0.7 : 0.35);  // the sun's share, fading out
+      return floor * (1.0 + lit) + glow * lit;
+    }
+    if (r < 110) return floor;
+    return mopboard;  // up past the annulus
+  });
+  EXPECT_GE(EdgesAllAtRadius(DetectFloorBoundary(image, c, PolarSceneOptions(135)), c, 110.0, 24, 66), 20);
+}
+
+// Everywhere a floor to r = 91, a mopboard of the floor's hue but darker to 101 (10 cm at 1 cm per
+// px; a step of the light only, so its height is not measured from it), a light wall beyond. Across
+// azimuths 20-70 degrees a clipped patch of sunlight as tall as a mopboard (r = 70 to 80), its
+// penumbra fading smoothly back to the floor by r = 88, then the floor itself for 3 px only. The
+// floor is found again where it shows, and the mopboard's foot beyond it.
+TEST(DetectFloorBoundary, FindsTheFloorAgainPastAFadingPenumbra) {
+  const Vector2d c(160.0, 150.0);
+  const cv::Vec3d floor(0.30, 0.20, 0.11), wall(0.75, 0.75, 0.72), sun(1.5, 1.3, 1.1);
+  const cv::Vec3d mopboard = floor * 0.6, glow(0.30, 0.15, 0.0);
+  auto in = [](double az, double from_deg, double to_deg) { return az >= from_deg * kDeg && az <= to_deg * kDeg; };
+  const cv::Mat image = PolarImage(c, [&](double r, double az) -> cv::Vec3d {
+    if (az < 0) az += 2 * std::numbers::pi;
+    if (in(az, 20, 70) && r >= 70 && r < 88) {
+      if (r < 80) return sun;
+      const double lit = 1.2 * (88 - r) / 8;  // the sun's share, fading out
+      return floor * (1.0 + lit) + glow * lit;
+    }
+    if (r < 91) return floor;
+    if (r < 101) return mopboard;
+    return wall;
+  });
+  EXPECT_GE(EdgesAllAtRadius(DetectFloorBoundary(image, c, PolarSceneOptions(140)), c, 91.0, 24, 66), 20);
+}
+
 TEST(FloorBoundaryOptions, CheckNamesTheViolatedRule) {
   EXPECT_EQ(FloorBoundaryOptions{}.Check(), "");
   auto message = [](auto edit) {
