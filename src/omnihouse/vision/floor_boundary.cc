@@ -222,6 +222,7 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
     if (lit > line.start) {
       line.lit = true;
       line.start = lit;
+      // Too little left past it to judge (a patch out to the annulus' end, or nearly): nothing.
       if (line.end - line.start < options.reference_px + options.min_run_px + 2) line.end = line.start;
     }
   }
@@ -337,8 +338,12 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
           // Ahead, where the robot never stands nearer than its safe range to a wall, the patch lies
           // on the floor and what stands at its end is an obstacle's foot: an edge there. Beside
           // the robot the patch may be a sunlit wall, its end too far for its foot.
-          if (ahead_of_robot(l)) beyond_light[static_cast<size_t>(l)] = line.start;
-          else hidden[static_cast<size_t>(l)] = 1;
+          if (ahead_of_robot(l)) {
+            beyond_light[static_cast<size_t>(l)] = line.start;
+            started[static_cast<size_t>(l)] = 0;  // its start colour is the penumbra's: no mopboard test
+          } else {
+            hidden[static_cast<size_t>(l)] = 1;
+          }
           line.end = line.start;
           continue;
         }
@@ -392,6 +397,8 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
   };
   constexpr float tau = 1.0f;
 
+  // Where each line's scan for steps begins: its start, or past a sunlit patch's penumbra.
+  std::vector<int> scan_from(static_cast<size_t>(lines), 0);
   // 3-5. The steps along each line, the boundary among them, refined.
   std::vector<Chain> chains(static_cast<size_t>(lines));
   std::vector<float> steps;  // next_step's local steps around a candidate
@@ -410,7 +417,8 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
     // A boundary must follow floor: a line that does not start on it (a wall foot the body hides,
     // its mopboard seen first) gives nothing, whatever lies beyond.
     // One that began in a patch of sunlight starts where the floor itself shows, past the penumbra.
-    int first = line.start;
+    int& first = scan_from[static_cast<size_t>(l)];
+    first = line.start;
     const int last_first = line.lit ? std::min(line.start + kMaxPenumbraPx, line.end - options.min_run_px - 2) : line.start;
     while (first < last_first && (departure(at(first), f) > tau || departure(at(first + 1), f) > tau)) ++first;
     if (departure(at(first), f) > tau && departure(at(first + 1), f) > tau) continue;
@@ -454,7 +462,7 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
     // The line's first steps out from the floor, each marked whether only the light changed.
     Chain& chain = chains[static_cast<size_t>(l)];
     std::optional<int> step = next_step(first, f);
-    bool out_of_clip = false;  // the last step left a band the camera clips
+    bool out_of_clip = false;  // the floor was looked for past the line's first clipped band (once per line)
     while (step && chain.size < kChainSteps) {
       // The colour after the step, once the (optically blurred) transition has settled; the next
       // step is searched from there.
@@ -744,7 +752,7 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
       // The floor level before the step and the band's after it, from the filtered profile.
       // Not from before the step the line last took (a penumbra's fade): from after it, or the
       // line's floor when the floor there is too short to measure.
-      int from = line.start;
+      int from = scan_from[static_cast<size_t>(l)];
       for (int i = 0; i < chain.size && chain.step[i] < *hit; ++i) from = chain.step[i] + 2;
       int fa = std::max(from, *hit - 7), fb = std::max(from, *hit - 3);
       if (fb - fa < 2) fa = from, fb = *hit - 1;

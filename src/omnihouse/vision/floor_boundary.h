@@ -13,7 +13,8 @@
 //    the camera clips at the line's start (a patch of sunlight the robot stands in) are skipped,
 //    and such a line starts where the floor shows again past the patch's penumbra; where it does
 //    not, something stands at the patch's end: ahead (within 60 degrees of the sure floor's
-//    azimuth) an edge there, elsewhere a hidden foot (the patch may be a sunlit wall beside the robot);
+//    azimuth) an edge there, elsewhere a hidden foot (the patch may be a sunlit wall beside the
+//    robot); a line the patch leaves too short to judge gives nothing;
 // 2. the floor's colour: the median of the first reference_px samples, pooled over the
 //    neighbouring lines (a few lines starting on something else do not move it); a line whose start
 //    is unlike the floor most lines start on is not scanned (it starts on a wall the body hides); the floor's
