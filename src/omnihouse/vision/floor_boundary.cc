@@ -254,30 +254,30 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
   // image's mopboard (step 4): a wall stands there nearer than its foot can be seen; reported as
   // hidden feet where the line leaves the mask.
   std::vector<char> hidden(static_cast<size_t>(lines), 0);
-  // Lines on the sure floor that start on a clipped patch with no floor beyond it: the sample where
-  // the patch ends, or -1 (step 2).
+  // Lines ahead of the robot (kAheadHalfWidthDeg) that start on a clipped patch with no floor
+  // beyond it: the sample where the patch ends, or -1 (step 2).
   std::vector<int> beyond_light(static_cast<size_t>(lines), -1);
+  // The point of line l at `radius` px from the centre (integer pixel rounded from it).
+  auto point_on = [&](int l, double radius) {
+    EdgePoint e;
+    e.azimuth_rad = azimuth_of(l);
+    e.pixel = center_px + radius * dirs[static_cast<size_t>(l)];
+    e.integer_pixel = Eigen::Vector2i(static_cast<int>(std::lround(e.pixel.x())), static_cast<int>(std::lround(e.pixel.y())));
+    return e;
+  };
   auto report_hidden = [&]() {
     if (!hidden_feet) return;
-    for (int l = 0; l < lines; ++l) {
-      if (!hidden[static_cast<size_t>(l)]) continue;
-      EdgePoint e;
-      e.azimuth_rad = azimuth_of(l);
-      e.pixel = center_px + (r_in + profile[static_cast<size_t>(l)].unmasked) * dirs[static_cast<size_t>(l)];
-      e.integer_pixel = Eigen::Vector2i(static_cast<int>(std::lround(e.pixel.x())), static_cast<int>(std::lround(e.pixel.y())));
-      hidden_feet->push_back(e);
-    }
+    for (int l = 0; l < lines; ++l)
+      if (hidden[static_cast<size_t>(l)]) hidden_feet->push_back(point_on(l, r_in + profile[static_cast<size_t>(l)].unmasked));
   };
-  auto on_sure_floor = [&](int l) {
+  // Whether line l lies within half_width_deg of the sure floor's azimuth (false when none is given).
+  auto near_sure_azimuth = [&](int l, double half_width_deg) {
     if (!options.sure_floor_azimuth_rad) return false;
     const double off = std::remainder(azimuth_of(l) - *options.sure_floor_azimuth_rad, 2.0 * std::numbers::pi);
-    return std::abs(off) <= options.sure_floor_half_width_deg * kDeg;
+    return std::abs(off) <= half_width_deg * kDeg;
   };
-  auto ahead_of_robot = [&](int l) {
-    if (!options.sure_floor_azimuth_rad) return false;
-    const double off = std::remainder(azimuth_of(l) - *options.sure_floor_azimuth_rad, 2.0 * std::numbers::pi);
-    return std::abs(off) <= kAheadHalfWidthDeg * kDeg;
-  };
+  auto on_sure_floor = [&](int l) { return near_sure_azimuth(l, options.sure_floor_half_width_deg); };
+  auto ahead_of_robot = [&](int l) { return near_sure_azimuth(l, kAheadHalfWidthDeg); };
   Rgb global;  // the image's floor: the sure floor's lines' starts
   {
     // Not from lines that began on a clipped patch while others did not: their starts may lie in
@@ -316,7 +316,7 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
       if (!line.usable()) continue;
       // Past a clipped patch at its start, the line starts where the floor shows again, past the
       // patch's penumbra. Where it does not, something stands beyond the patch (a door's leaf
-      // across a beam of sunlight, a sunlit wall): a hidden foot, as near as the mask's edge.
+      // across a beam of sunlight, a sunlit wall).
       if (line.lit) {
         int k = line.start + kClippedStartMarginPx;
         for (; k <= line.start + kMaxPenumbraPx && k + options.reference_px + options.min_run_px + 2 <= line.end; ++k) {
@@ -716,11 +716,7 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
     const Chain& chain = chains[static_cast<size_t>(l)];
     const std::optional<int>& hit = settled[static_cast<size_t>(l)];
     if (const int b = beyond_light[static_cast<size_t>(l)]; b >= 0) {
-      EdgePoint e;
-      e.azimuth_rad = azimuth_of(l);
-      e.pixel = center_px + (r_in + b) * dirs[static_cast<size_t>(l)];
-      e.integer_pixel = Eigen::Vector2i(static_cast<int>(std::lround(e.pixel.x())), static_cast<int>(std::lround(e.pixel.y())));
-      edges.push_back(e);
+      edges.push_back(point_on(l, r_in + b));
       line_of.push_back(l);
       continue;
     }
@@ -743,11 +739,7 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
     }
     const Eigen::Vector2d& dir = dirs[static_cast<size_t>(l)];
     const double r_edge = r_in + *hit;
-    EdgePoint e;
-    e.azimuth_rad = azimuth_of(l);
-    const Eigen::Vector2d q = center_px + r_edge * dir;
-    e.integer_pixel = Eigen::Vector2i(static_cast<int>(std::lround(q.x())), static_cast<int>(std::lround(q.y())));
-    e.pixel = q;
+    EdgePoint e = point_on(l, r_edge);
     if (options.subpixel) {
       // The floor level before the step and the band's after it, from the filtered profile.
       // Not from before the step the line last took (a penumbra's fade): from after it, or the

@@ -564,48 +564,7 @@ TEST(DetectFloorBoundary, LinesStartingOnTheMopboardAreHiddenFeetNotEdges) {
   }
 }
 
-// Everywhere a floor to r = 110, a dark 6 cm mopboard to 116 (1 cm per px here: thinner than
-// min_band_px, as a low one beside the robot is), a light wall beyond. Across azimuths 20-70
-// degrees a sunlit patch the camera clips lies on the floor from r = 70 to 90, with penumbras 5 px
-// wide either side, brighter and warmer than the floor; across 110-160 degrees a strip of light as
-// tall as the mopboard (r = 80 to 86, a beam grazing a window's side) with the floor either side.
-// Every line finds the mopboard's foot, and nothing is found on the patches.
-TEST(DetectFloorBoundary, PassesSunlitPatchesAndKeepsALowMopboard) {
-  const Vector2d c(160.0, 150.0);
-  const cv::Vec3d floor(0.30, 0.20, 0.11), wall(0.75, 0.75, 0.72), mopboard(0.03, 0.03, 0.03), sun(1.5, 1.5, 1.5);
-  const cv::Vec3d warm = 0.5 * (floor * 2.0 + cv::Vec3d(0.3, 0.15, 0.0));  // a penumbra: lit, warmer
-  auto in = [](double az, double from_deg, double to_deg) { return az >= from_deg * kDeg && az <= to_deg * kDeg; };
-  const cv::Mat image = PolarImage(c, [&](double r, double az) -> cv::Vec3d {
-    if (az < 0) az += 2 * std::numbers::pi;
-    if (in(az, 20, 70)) {
-      if (r >= 70 && r < 90) return sun;
-      if ((r >= 65 && r < 70) || (r >= 90 && r < 95)) return warm;
-    }
-    if (in(az, 110, 160) && r >= 80 && r < 86) return sun;
-    if (r < 110) return floor;
-    if (r < 116) return mopboard;
-    return wall;
-  });
-  FloorBoundaryOptions o;
-  o.inner_radius_px = 40;
-  o.outer_radius_px = 140;
-  o.angular_step_deg = 2;
-  o.band_height_cm = [](double, double foot, double top) { return std::optional<double>(top - foot); };
-  const std::vector<EdgePoint> edges = DetectFloorBoundary(image, c, o);
-  int on_patch = 0, on_strip = 0;
-  for (const EdgePoint& e : edges) {
-    double az = e.azimuth_rad;
-    if (az < 0) az += 2 * std::numbers::pi;
-    EXPECT_NEAR((e.pixel - c).norm(), 110.0, 0.5) << "at azimuth " << az / kDeg;
-    on_patch += in(az, 24, 66);
-    on_strip += in(az, 114, 156);
-  }
-  EXPECT_GE(on_patch, 20);
-  EXPECT_GE(on_strip, 20);
-  EXPECT_GE(edges.size(), 175u);  // of 180 lines
-}
-
-// The scenes below on PolarImage: the annulus from r = 40 px out to outer_px, lines 2 degrees apart,
+// The scenes on PolarImage from here on: the annulus from r = 40 px out to outer_px, lines 2 degrees apart,
 // a band 1 cm high per px.
 FloorBoundaryOptions PolarSceneOptions(double outer_px) {
   FloorBoundaryOptions o;
@@ -631,6 +590,42 @@ int EdgesAllAtRadius(const std::vector<EdgePoint>& edges, const Vector2d& c, dou
     within += InDegrees(e.azimuth_rad, from_deg, to_deg);
   }
   return within;
+}
+
+// Everywhere a floor to r = 110, a dark 6 cm mopboard to 116 (1 cm per px here: thinner than
+// min_band_px, as a low one beside the robot is), a light wall beyond. Across azimuths 20-70
+// degrees a sunlit patch the camera clips lies on the floor from r = 70 to 90, with penumbras 5 px
+// wide either side, brighter and warmer than the floor; across 110-160 degrees a strip of light as
+// tall as the mopboard (r = 80 to 86, a beam grazing a window's side) with the floor either side.
+// Every line finds the mopboard's foot, and nothing is found on the patches.
+TEST(DetectFloorBoundary, PassesSunlitPatchesAndKeepsALowMopboard) {
+  const Vector2d c(160.0, 150.0);
+  const cv::Vec3d floor(0.30, 0.20, 0.11), wall(0.75, 0.75, 0.72), mopboard(0.03, 0.03, 0.03), sun(1.5, 1.5, 1.5);
+  const cv::Vec3d warm = 0.5 * (floor * 2.0 + cv::Vec3d(0.3, 0.15, 0.0));  // a penumbra: lit, warmer
+  auto in = [](double az, double from_deg, double to_deg) { return az >= from_deg * kDeg && az <= to_deg * kDeg; };
+  const cv::Mat image = PolarImage(c, [&](double r, double az) -> cv::Vec3d {
+    if (az < 0) az += 2 * std::numbers::pi;
+    if (in(az, 20, 70)) {
+      if (r >= 70 && r < 90) return sun;
+      if ((r >= 65 && r < 70) || (r >= 90 && r < 95)) return warm;
+    }
+    if (in(az, 110, 160) && r >= 80 && r < 86) return sun;
+    if (r < 110) return floor;
+    if (r < 116) return mopboard;
+    return wall;
+  });
+  const std::vector<EdgePoint> edges = DetectFloorBoundary(image, c, PolarSceneOptions(140));
+  int on_patch = 0, on_strip = 0;
+  for (const EdgePoint& e : edges) {
+    double az = e.azimuth_rad;
+    if (az < 0) az += 2 * std::numbers::pi;
+    EXPECT_NEAR((e.pixel - c).norm(), 110.0, 0.5) << "at azimuth " << az / kDeg;
+    on_patch += in(az, 24, 66);
+    on_strip += in(az, 114, 156);
+  }
+  EXPECT_GE(on_patch, 20);
+  EXPECT_GE(on_strip, 20);
+  EXPECT_GE(edges.size(), 175u);  // of 180 lines
 }
 
 // The robot stands in the sun: a patch the camera clips runs from the lines' start (the mask's
