@@ -24,6 +24,13 @@ constexpr double kSeenTwiceCm = 10.0;
 constexpr double kPhantomRadiusCm = 20.0;
 // Phantoms are forgotten after this many cycles (the robot has passed them; a reflection moves on).
 constexpr int kPhantomCycles = 20;
+// Back on wall 0 (BackOnFirstWall): its line within this (cm; the wall's fit and the drift over a
+// loop, well under a jog's depth) and this angle (degrees), the robot's heading within the other
+// (it may be steering back to the wall), at most this far past the start (cm).
+constexpr double kFirstWallCm = 15.0;
+constexpr double kFirstWallDeg = 10.0;
+constexpr double kFirstWallHeadingDeg = 30.0;
+constexpr double kFirstWallPastCm = 200.0;
 
 // Whether any of `points` lies within radius_cm of p.
 bool NearAny(const std::vector<Eigen::Vector2d>& points, const Eigen::Vector2d& p, double radius_cm) {
@@ -273,8 +280,18 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
   // Step 3.7 (checked before moving): back at the start after the loop closed.
   const Eigen::Vector2d to_start = geometry::VcsFromGcs(Eigen::Vector2d::Zero(), state_.pose);
   const bool looped = std::abs(state_.net_turn_rad) >= kTwoPi - 0.1;
-  const bool near_start = looped && std::abs(to_start.x()) <= options_.return_tolerance_cm &&
-                          to_start.y() <= f.move_dist_fix_cm && to_start.y() >= -f.move_dist_fix_cm;
+  const bool at_start = std::abs(to_start.x()) <= options_.return_tolerance_cm && to_start.y() <= f.move_dist_fix_cm &&
+                        to_start.y() >= -f.move_dist_fix_cm;
+  // Or back beside wall 0, level with the start or past it but off to the side: something kept
+  // the robot from its start (a phantom turned at by the last corner, a door's leaf there) and
+  // it has found wall 0 again. Near enough that Stage 2 uses what it sees of it: the loop closes
+  // in the data.
+  const bool on_first_wall =
+      state_.wall_index > 0 && around.left && !around.left->far && !state_.detour &&
+      to_start.y() <= f.move_dist_fix_cm && to_start.y() >= -kFirstWallPastCm &&
+      std::abs(geometry::NormalizeAngle(state_.pose.rotation_rad)) <= kFirstWallHeadingDeg * kDeg &&  // the start's: 0
+      BackOnFirstWall(state_.wall_data.front(), *around.left, gcs_from_local, kFirstWallCm, kFirstWallDeg);
+  const bool near_start = looped && (at_start || on_first_wall);
 
   // Steps 3.5-3.6: Alg. 4.3 then Alg. 4.4, or the detour's move while one is under way.
   Decision d = detour_move ? detour_move->decision : Decide(around, state_.control, f);
@@ -285,11 +302,13 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
     state_.detour = StartDetour(around, local, gcs_from_local, *axes_local, f, options_.detour);
     detour_turn = state_.detour.has_value();
   }
-  // No wall on the left after Alg. 4.4's right turn on the spot: what it turned at was no corner
-  // (the wall that stood ahead would be beside now). Not seen again from the same place, though
-  // in sight, it was a phantom: the turn is undone and its points are no obstacle. Otherwise it is
-  // an obstacle: the detour round it, one cycle late. Either way the turn made no new wall.
-  if (d.blocked && !detour_move && options_.detour.enabled && state_.control.turned_right_in_place &&
+  // No wall on the left after Alg. 4.4's right turn on the spot (none at all, or only a far one
+  // being steered back to): what it turned at was no corner (the wall that stood ahead would be
+  // beside now). Not seen again from the same place, though in sight, it was a phantom: the turn
+  // is undone and its points are no obstacle. Otherwise it is an obstacle: the detour round it,
+  // one cycle late. Either way the turn made no new wall.
+  const bool no_near_left = d.blocked || (around.left && around.left->far && !around.distances.left);
+  if (no_near_left && !detour_move && options_.detour.enabled && state_.control.turned_right_in_place &&
       state_.turned_at && !around.hidden_wall_left && state_.wall_data.back().empty()) {
     const std::vector<Eigen::Vector2d>& turned_at = state_.turned_at->points_gcs;
     std::vector<Eigen::Vector2d> gcs;
@@ -417,6 +436,18 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
   state_.path.push_back(state_.pose);
   r.stop = state_.stop;
   return r;
+}
+
+bool BackOnFirstWall(const std::vector<Eigen::Vector2d>& wall0_gcs, const LeftWall& left,
+                     const geometry::Pose2& gcs_from_local, double tolerance_cm, double tolerance_deg) {
+  if (wall0_gcs.size() < 10) return false;
+  const std::optional<geometry::LineFit> fit = geometry::FitLine(wall0_gcs);
+  if (!fit) return false;
+  const Eigen::Vector2d foot_local = left.line.Project(Eigen::Vector2d::Zero());
+  const Eigen::Vector2d foot = gcs_from_local(foot_local);
+  const Eigen::Vector2d direction = gcs_from_local(foot_local + left.line.Direction()) - foot;
+  const double sin_angle = std::abs(fit->line.Direction().x() * direction.y() - fit->line.Direction().y() * direction.x());
+  return sin_angle <= std::sin(tolerance_deg * kDeg) && std::abs(fit->line.SignedDistance(foot)) <= tolerance_cm;
 }
 
 int PathRevisits(const std::vector<geometry::Pose2>& path, const geometry::Pose2& pose, const SurveyOptions& o) {

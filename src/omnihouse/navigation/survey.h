@@ -133,6 +133,13 @@ class SurveyLoop {
   SurveyState state_;
 };
 
+// Whether the wall on the left (CCS_local, placed in the GCS by gcs_from_local) is wall 0 again:
+// parallel to the line fitted to wall 0's points (GCS; at least 10 of them) within
+// tolerance_deg, its foot beside the mast within tolerance_cm of it. After a whole turn, with the
+// start's heading, the loop has closed there even where something keeps the robot from its start.
+bool BackOnFirstWall(const std::vector<Eigen::Vector2d>& wall0_gcs, const LeftWall& left,
+                     const geometry::Pose2& gcs_from_local, double tolerance_cm, double tolerance_deg);
+
 // How many times `path` has passed `pose` before (runs of consecutive poses within options'
 // looping_radius_cm and looping_heading_deg), leaving out its last looping_recent_cycles poses (a
 // turn on the spot, a detour's legs): the survey stops as kLooping at looping_visits.

@@ -11,6 +11,7 @@
 #include <opencv2/core.hpp>
 
 #include "omnihouse/geometry/frames.h"
+#include "omnihouse/geometry/line2.h"
 #include "omnihouse/geometry/pose2.h"
 #include "omnihouse/navigation/survey.h"
 #include "omnihouse/sim/renderer.h"
@@ -139,6 +140,29 @@ TEST(SurveySafety, GoingRoundInCirclesIsCounted) {
   SurveyOptions recent = o;
   recent.looping_recent_cycles = static_cast<int>(path.size());
   EXPECT_EQ(PathRevisits(path, pose, recent), 0);
+}
+
+TEST(SurveySafety, WallZeroBesideAgainClosesTheLoop) {
+  // Wall 0 measured along GCS x = -45 from the start (the origin, facing +y) onwards. Back near its
+  // start 80 cm from it, facing +y, with a left wall seen 80 cm to the left (CCS_local x = -80):
+  // that is wall 0 again. 20 cm off its line, or at 15 degrees to it, it is another wall.
+  std::vector<Eigen::Vector2d> wall0;
+  for (int k = 0; k <= 40; ++k) wall0.emplace_back(-45.0 + 0.3 * ((k % 3) - 1), 5.0 * k);
+  auto left_at = [](double x_local, double angle_deg) {
+    const double a = angle_deg * std::numbers::pi / 180.0;
+    return LeftWall{{}, false, *geometry::Line2::FromPointAndDirection({x_local, 0.0}, {std::sin(a), std::cos(a)}), -x_local};
+  };
+  const geometry::Pose2 there = geometry::GcsFromCcsLocalTransform(geometry::GcsFromVehicle(35, -90, std::numbers::pi / 2), 0.0);
+  EXPECT_TRUE(BackOnFirstWall(wall0, left_at(-80, 0), there, 15.0, 10.0));
+  EXPECT_TRUE(BackOnFirstWall(wall0, left_at(-80, 180), there, 15.0, 10.0));  // a line's direction is either way
+  EXPECT_TRUE(BackOnFirstWall(wall0, left_at(-90, 5), there, 15.0, 10.0));
+  EXPECT_FALSE(BackOnFirstWall(wall0, left_at(-60, 0), there, 15.0, 10.0));  // a jog's wall, 20 cm nearer
+  EXPECT_FALSE(BackOnFirstWall(wall0, left_at(-80, 15), there, 15.0, 10.0));
+  // Seen from elsewhere, the same local wall lies elsewhere.
+  const geometry::Pose2 inside = geometry::GcsFromCcsLocalTransform(geometry::GcsFromVehicle(135, -90, std::numbers::pi / 2), 0.0);
+  EXPECT_FALSE(BackOnFirstWall(wall0, left_at(-80, 0), inside, 15.0, 10.0));
+  // Too little of wall 0 to know its line.
+  EXPECT_FALSE(BackOnFirstWall({wall0.begin(), wall0.begin() + 9}, left_at(-80, 0), there, 15.0, 10.0));
 }
 
 TEST(SurveySafety, WhatALaterScanSeesThroughIsForgotten) {

@@ -603,6 +603,12 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
       const std::optional<Rgb> m = band_mean(i);
       return m && log_brightness(*m) > log_brightness(floor[static_cast<size_t>(l)]);
     };
+    // Whether a vertical face rising at sample k would show at least kMinBandPxPerCm px per cm of
+    // its height (within about 1 m of the mast).
+    auto near_robot = [&](int k) {
+      const std::optional<double> cm = band_of(l, k, k + 10);
+      return cm && *cm > 0.0 && 10.0 >= kMinBandPxPerCm * *cm;
+    };
     std::optional<int>& hit = hits[static_cast<size_t>(l)];
     if (starts_on_mopboard(l)) {
       hidden[static_cast<size_t>(l)] = 1;
@@ -626,6 +632,14 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
           // Past one as tall as a mopboard, only the floor in the sun's light (a brighter, warmer
           // penumbra) or in another light may lie before the floor itself shows.
           if (!no_mopboard && !chain.light_only[j] && !brighter_band(j)) break;
+          // A band of the floor's colour in another light, then a step to another colour: a strip
+          // of floor between a patch of sun and the mopboard's foot (the wall over a white
+          // mopboard in the sun is not the floor's colour; where it is, nothing tells them apart).
+          if (!no_mopboard && chain.light_only[j] && !chain.clipped[j] && j + 1 < chain.size &&
+              !chain.light_only[j + 1] && !chain.clipped[j + 1] && chain.step[j + 1] - chain.step[j] >= kFloorRunPx + 2) {
+            floor_again = true;
+            break;
+          }
           if (no_mopboard && !chain.light_only[j] && j + 1 < chain.size && mopboard_sized(chain.step[j], chain.step[j + 1]) &&
               !nearer_floor(j))
             break;  // the mopboard's foot: judged as a step
@@ -649,16 +663,25 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
       }
       // A brightening just before a clipped band is its penumbra, not a mopboard.
       if (i + 1 < chain.size && chain.clipped[i + 1] && brighter_band(i)) continue;
+      // A band whose colour is the floor's itself, within its spread, is the floor: a plank's shade
+      // just past the threshold where the step began.
+      if (!chain.clipped[i] && floor_beyond(i, /*exact=*/true)) continue;
       if (i + 1 == chain.size) {
         // Nothing beyond to tell a mopboard like the floor from a change of light: where the image
-        // shows its mopboard plainly elsewhere, this is not it.
-        if (!mopboard_cm) hit = chain.step[i];
+        // shows its mopboard plainly elsewhere, this is not it. Unless it is darker, near and on
+        // the sure floor ahead, in the robot's way: the vertical face of something the floor's
+        // colour (a door's leaf of the same wood) takes less light than the floor, and a shadow
+        // taken for it costs a detour, not a collision.
+        if (!mopboard_cm || (on_sure_floor(l) && !brighter_band(i) && near_robot(chain.step[i]))) hit = chain.step[i];
         break;
       }
       // A mopboard-sized band (as tall as the image's mopboard, when it shows plainly elsewhere) is
       // the mopboard, unless the next step is itself the foot of one: this step was then a change
       // of light just before the mopboard.
       const bool next_is_foot = i + 2 < chain.size && mopboard_sized(chain.step[i + 1], chain.step[i + 2]);
+      // Nor is a band of the light only with the floor itself beyond it: a plank lighter than the
+      // one the robot stands on, a stripe of light on the floor (a mopboard has a wall above it).
+      if (!chain.clipped[i] && floor_beyond(i + 1, /*exact=*/true)) continue;
       if (mopboard_sized(chain.step[i], chain.step[i + 1]) && !next_is_foot) {
         hit = chain.step[i];
         // When the next step is to another colour and nothing beyond it shows whether its own band

@@ -726,6 +726,101 @@ TEST(DetectFloorBoundary, FindsTheFloorAgainPastAFadingPenumbra) {
   EXPECT_GE(EdgesAllAtRadius(DetectFloorBoundary(image, c, PolarSceneOptions(140)), c, 91.0, 24, 66), 20);
 }
 
+// Everywhere a floor to r = 110, a dark 14 cm mopboard to 124 (1 cm per px), a light wall beyond.
+// Across azimuths 20-70 degrees the mopboard stands nearer, at r = 92, and a patch of sunlight the
+// camera clips lies on the floor from r = 70 to 84, as tall as the mopboard would be, then a strip
+// of the floor in the sun's penumbra (brighter) to the mopboard's foot: no floor as the floor
+// itself shows beyond the patch. The strip is floor: every line there finds the mopboard's foot.
+TEST(DetectFloorBoundary, AStripOfFloorBetweenThePatchAndTheMopboardIsFloor) {
+  const Vector2d c(160.0, 150.0);
+  const cv::Vec3d floor(0.30, 0.20, 0.11), wall(0.75, 0.75, 0.72), mopboard(0.03, 0.03, 0.03), sun(1.5, 1.3, 1.1);
+  const cv::Mat image = PolarImage(c, [&](double r, double az) -> cv::Vec3d {
+    const double foot = InDegrees(az, 20, 70) ? 92 : 110;
+    if (InDegrees(az, 20, 70) && r >= 70 && r < foot) return r < 84 ? sun : floor * 1.3;
+    if (r < foot) return floor;
+    if (r < foot + 14) return mopboard;
+    return wall;
+  });
+  const std::vector<EdgePoint> edges = DetectFloorBoundary(image, c, PolarSceneOptions(140));
+  int at_foot = 0;
+  for (const EdgePoint& e : edges) {
+    const bool patch = InDegrees(e.azimuth_rad, 24, 66);
+    if (!patch && !InDegrees(e.azimuth_rad, 18, 72)) {
+      EXPECT_NEAR((e.pixel - c).norm(), 110.0, 0.5);
+    }
+    if (!patch) continue;
+    EXPECT_NEAR((e.pixel - c).norm(), 92.0, 0.5) << "at azimuth " << e.azimuth_rad / kDeg;
+    ++at_foot;
+  }
+  EXPECT_GE(at_foot, 20);
+}
+
+// Everywhere a floor of planks to r = 110, a dark 15 cm mopboard to 125 (1 cm per px), a light wall
+// beyond. Across azimuths 20-70 degrees the wall lies past the annulus, and a plank a quarter
+// lighter crosses the lines from r = 80 to 95, as tall as the mopboard would be there, with the
+// floor's own shade beyond it to the lines' end. A plank is no mopboard: nothing is found there.
+// (Below: a plank barely lighter than the floor.)
+TEST(DetectFloorBoundary, PassesAPlankOfAnotherShadeWithTheFloorBeyondIt) {
+  const Vector2d c(160.0, 150.0);
+  const cv::Vec3d floor(0.30, 0.20, 0.11), wall(0.75, 0.75, 0.72), mopboard(0.03, 0.03, 0.03);
+  const cv::Mat image = PolarImage(c, [&](double r, double az) -> cv::Vec3d {
+    if (InDegrees(az, 20, 70)) return r >= 80 && r < 95 ? floor * 1.25 : floor;
+    if (r < 110) return floor;
+    if (r < 125) return mopboard;
+    return wall;
+  });
+  const std::vector<EdgePoint> edges = DetectFloorBoundary(image, c, PolarSceneOptions(135));
+  EXPECT_EQ(EdgesAllAtRadius(edges, c, 110.0, 22, 68), 0);
+  EXPECT_GE(edges.size(), 145u);  // of the 155 lines off the plank
+  // A plank just past the threshold where it begins (16 % lighter for 10 px, then 8 %) out to the
+  // lines' end, in an image whose mopboard's top lies past the annulus everywhere (its height
+  // unknown): its colour is the floor's, within the floor's spread. Nothing is found there.
+  const cv::Mat faint = PolarImage(c, [&](double r, double az) -> cv::Vec3d {
+    if (InDegrees(az, 20, 70)) return r < 80 ? floor : floor * (r < 90 ? 1.16 : 1.08);
+    return r < 110 ? floor : mopboard;
+  });
+  const std::vector<EdgePoint> on_faint = DetectFloorBoundary(faint, c, PolarSceneOptions(135));
+  EXPECT_EQ(EdgesAllAtRadius(on_faint, c, 110.0, 22, 68), 0);
+  EXPECT_GE(on_faint.size(), 145u);
+}
+
+// As above, but across azimuths 200-250 degrees a door's leaf of the floor's wood stands from
+// r = 60 (within a metre of the mast at 1 px per cm of height) out past the annulus: the floor's
+// hue, darker (its face is vertical and takes less of the light). The image's mopboard shows
+// plainly elsewhere, so the step alone would be taken for a lamp's shadow. Ahead of the robot (the
+// sure floor round 225 degrees) it is an edge; beside the robot it is not; nor, ahead, is a
+// brighter band (a pool of light), nor the same leaf farther out.
+TEST(DetectFloorBoundary, AFloorColouredLeafNearAheadIsAnEdge) {
+  const Vector2d c(160.0, 150.0);
+  const cv::Vec3d floor(0.30, 0.20, 0.11), wall(0.75, 0.75, 0.72), mopboard(0.03, 0.03, 0.03);
+  auto scene = [&](double leaf_from, double shade) {
+    return PolarImage(c, [=](double r, double az) -> cv::Vec3d {
+      if (InDegrees(az, 200, 250) && r >= leaf_from) return floor * shade;
+      if (r < 110) return floor;
+      if (r < 125) return mopboard;
+      return wall;
+    });
+  };
+  // A vertical face 10 px tall at radius k: 10 cm up within 90 px of the centre, 15 cm beyond.
+  FloorBoundaryOptions o = PolarSceneOptions(135);
+  o.band_height_cm = [](double, double foot, double top) { return std::optional<double>((top - foot) * (foot < 90 ? 1.0 : 1.5)); };
+  auto at_leaf = [&](const cv::Mat& image, double ahead_deg, double radius_px) {
+    o.sure_floor_azimuth_rad = ahead_deg * kDeg;
+    int n = 0;
+    for (const EdgePoint& e : DetectFloorBoundary(image, c, o))
+      if (InDegrees(e.azimuth_rad, 204, 246)) {
+        ++n;
+        EXPECT_NEAR((e.pixel - c).norm(), radius_px, 1.0) << "at azimuth " << e.azimuth_rad / kDeg;
+      }
+    return n;
+  };
+  const cv::Mat dark_leaf = scene(60, 0.55);
+  EXPECT_GE(at_leaf(dark_leaf, 225, 60.0), 18);  // the corridor ahead: 30 degrees either side
+  EXPECT_EQ(at_leaf(dark_leaf, 45, 60.0), 0);
+  EXPECT_EQ(at_leaf(scene(60, 1.6), 225, 60.0), 0);
+  EXPECT_EQ(at_leaf(scene(95, 0.55), 225, 95.0), 0);
+}
+
 TEST(FloorBoundaryOptions, CheckNamesTheViolatedRule) {
   EXPECT_EQ(FloorBoundaryOptions{}.Check(), "");
   auto message = [](auto edit) {
