@@ -13,6 +13,11 @@ namespace {
 
 using camera::CameraId;
 
+// The ceiling's edge as a change of colour alone (WallImage::chroma, over a window's mean): well
+// above the cameras' colour noise there, below a tinted wall's step to a white ceiling (a pink
+// wall of albedo (0.76, 0.52, 0.52), seen in 8 bits, is about 0.07 from grey).
+constexpr double kMinCeilingChroma = 0.03;
+
 double Median(std::vector<double> v) {
   if (v.empty()) return std::nan("");
   const size_t h = v.size() / 2;
@@ -52,62 +57,75 @@ struct Column {
 
 int IndexOfHeight(const WallImage& w, double z) { return static_cast<int>(std::floor((z - w.z0_cm) / w.step_cm)); }
 
-// The strongest step of a column's grey level between samples j - 1 and j for j in [lo, hi]:
-// `falling` looks for bright below and dark above (the ceiling's edge), else dark below and bright
-// above (the mopboard's top). Returns the edge's height where the level crosses the middle of the
-// two sides' means, and the contrast (step over the bright side), or nullopt.
+// The strongest step of a column between samples j - 1 and j for j in [lo, hi] in `signal`: the
+// grey level falling (bright below, dark above: a wall lit by the lamps under a ceiling in shade)
+// or rising (the mopboard's top; a dark wall under a white ceiling), or the chromaticity changing
+// (a pink wall under a white ceiling, lit alike: the grey level does not change), as far as the
+// wall image has it. Returns the edge's height where the level that stepped (the grey, or the
+// chromaticity along its change) crosses the middle of the two sides' means, and the contrast
+// (the grey step over the bright side; the chromaticity's change), or nullopt. With one_stop, only
+// where every sample either side came from one stop's image: the join of two images (their
+// exposures differ, and so does the light they see on the ceiling from two places) is no edge.
 struct Step {
   double z_cm, contrast;
 };
-std::optional<Step> StrongestStep(const Column& col, int lo, int hi, int window, bool falling) {
-  std::optional<Step> best;
-  double best_step = 0.0;
+enum class Signal { kFalling, kRising, kChroma };
+std::optional<Step> StrongestStep(const Column& col, int lo, int hi, int window, Signal signal, bool one_stop) {
+  if (signal == Signal::kChroma && col.w->chroma.empty()) return std::nullopt;
+  auto chroma = [&](int j) { return col.w->chroma.at<cv::Vec2f>(col.rows() - 1 - j, col.c); };
+  double best_step = 0.0, best_contrast = 0.0, best_level = 0.0;
   int best_j = -1;
-  double best_level = 0.0;
+  cv::Vec2f best_direction(0, 0);
   for (int j = std::max(lo, window); j <= hi && j + window <= col.rows(); ++j) {
     double below = 0.0, above = 0.0;
+    cv::Vec2f below_c(0, 0), above_c(0, 0);
     bool ok = true;
     for (int i = 1; i <= window && ok; ++i) {
-      ok = col.valid(j - i) && col.valid(j + i - 1);
-      if (ok) below += col.g(j - i), above += col.g(j + i - 1);
+      ok = col.valid(j - i) && col.valid(j + i - 1) && (!one_stop || (col.stop(j - i) == col.stop(j) && col.stop(j + i - 1) == col.stop(j)));
+      if (!ok) break;
+      if (signal == Signal::kChroma) below_c += chroma(j - i), above_c += chroma(j + i - 1);
+      else below += col.g(j - i), above += col.g(j + i - 1);
     }
     if (!ok) continue;
+    if (signal == Signal::kChroma) {
+      const cv::Vec2f change = (above_c - below_c) / static_cast<float>(window);
+      const double step = cv::norm(change);
+      if (step > best_step) {
+        best_step = best_contrast = step;
+        best_j = j;
+        best_direction = change / static_cast<float>(step);
+        best_level = 0.5 * (below_c + above_c).dot(best_direction) / window;
+      }
+      continue;
+    }
     below /= window;
     above /= window;
-    const double step = falling ? below - above : above - below;
+    const double step = signal == Signal::kFalling ? below - above : above - below;
     if (step > best_step) {
       best_step = step;
       best_j = j;
       best_level = 0.5 * (below + above);
-      const double bright = falling ? below : above;
-      best = Step{0.0, step / std::max(1.0, bright)};
+      best_contrast = step / std::max(1.0, std::max(below, above));
     }
   }
-  if (!best) return std::nullopt;
+  if (best_j < 0) return std::nullopt;
   // The crossing of the middle level nearest the step.
+  auto level = [&](int j) { return signal == Signal::kChroma ? static_cast<double>(chroma(j).dot(best_direction)) : col.g(j); };
   for (int d = 0; d <= window / 2; ++d) {
     for (const int j : {best_j - d, best_j + d}) {
       if (!col.valid(j - 1) || !col.valid(j)) continue;
-      const double a = col.g(j - 1), b = col.g(j);
-      if ((a - best_level) * (b - best_level) <= 0 && a != b) {
-        best->z_cm = col.center(j - 1) + vision::ThresholdCrossing(a, b, best_level) * col.w->step_cm;
-        return best;
-      }
+      const double a = level(j - 1), b = level(j);
+      if ((a - best_level) * (b - best_level) <= 0 && a != b)
+        return Step{col.center(j - 1) + vision::ThresholdCrossing(a, b, best_level) * col.w->step_cm, best_contrast};
     }
   }
-  best->z_cm = col.center(best_j) - 0.5 * col.w->step_cm;
-  return best;
+  return Step{col.center(best_j) - 0.5 * col.w->step_cm, best_contrast};
 }
 
 // Every column's edge (the ceiling's in the upper images, the mopboard's in the lower), first over
 // [z_lo, z_hi], then again within +-15 cm of the first median; the median and its uncertainty.
-struct EdgeHeight {
-  std::optional<double> z_cm, sigma_cm;
-  std::optional<double> spread_cm;  // the columns' robust spread about the median
-  int columns = 0;
-};
-EdgeHeight MedianEdge(const std::vector<WallImage>& walls, double z_lo, double z_hi, int window, bool falling,
-                      double min_contrast, double pose_sigma_cm) {
+EdgeHeight MedianEdge(const std::vector<WallImage>& walls, double z_lo, double z_hi, int window, Signal signal,
+                      double min_contrast, double pose_sigma_cm, bool one_stop) {
   EdgeHeight out;
   double around = std::nan("");
   for (int pass = 0; pass < 2; ++pass) {
@@ -115,7 +133,7 @@ EdgeHeight MedianEdge(const std::vector<WallImage>& walls, double z_lo, double z
     for (const WallImage& w : walls) {
       const double lo = pass == 0 ? z_lo : around - 15.0, hi = pass == 0 ? z_hi : around + 15.0;
       for (int c = 0; c < w.gray.cols; ++c) {
-        const auto step = StrongestStep(Column{&w, c}, IndexOfHeight(w, lo), IndexOfHeight(w, hi), window, falling);
+        const auto step = StrongestStep(Column{&w, c}, IndexOfHeight(w, lo), IndexOfHeight(w, hi), window, signal, one_stop);
         if (step && step->contrast >= min_contrast) z.push_back(step->z_cm);
       }
     }
@@ -529,6 +547,23 @@ std::string HouseLayoutOptions::Check() const {
   return "";
 }
 
+EdgeHeight FindCeilingEdge(const std::vector<WallImage>& upper, const HouseLayoutOptions& o) {
+  const double ceiling_pose_sigma = std::hypot(o.pose_sigma_cm, o.ceiling_systematic_sigma_cm);
+  std::vector<EdgeHeight> ways;
+  for (const bool one_stop : {false, true})
+    for (const auto& [signal, min_contrast] : {std::pair{Signal::kFalling, 0.1}, std::pair{Signal::kRising, 0.1},
+                                               std::pair{Signal::kChroma, kMinCeilingChroma}})
+      ways.push_back(MedianEdge(upper, o.ceiling_search_from_cm, o.images.upper_z_max_cm, o.edge_window, signal,
+                                min_contrast, ceiling_pose_sigma, one_stop));
+  int most = 0;
+  for (const EdgeHeight& e : ways) most = std::max(most, e.z_cm ? e.columns : 0);
+  EdgeHeight ceiling = ways[0];
+  for (const EdgeHeight& e : ways)
+    if (e.z_cm && 3 * e.columns >= most && (!ceiling.z_cm || 3 * ceiling.columns < most || *e.spread_cm < *ceiling.spread_cm))
+      ceiling = e;
+  return ceiling;
+}
+
 HouseLayoutResult DetectHouseLayout(const FloorLayout& floor, const std::vector<StopImages>& stops, const RigViews& rig,
                                     const HouseLayoutOptions& o) {
   HouseLayoutResult out;
@@ -536,15 +571,14 @@ HouseLayoutResult DetectHouseLayout(const FloorLayout& floor, const std::vector<
   const std::vector<WallImage> upper = BuildWallImages(floor, stops, rig, CameraId::kUpper, o.images);
 
   // Step 2: the ceiling's edge in the upper images, the mopboard's top in the lower ones.
-  const EdgeHeight ceiling = MedianEdge(upper, o.ceiling_search_from_cm, o.images.upper_z_max_cm, o.edge_window,
-                                        /*falling=*/true, 0.1, std::hypot(o.pose_sigma_cm, o.ceiling_systematic_sigma_cm));
+  const EdgeHeight ceiling = FindCeilingEdge(upper, o);
   out.ceiling_cm = ceiling.z_cm;
   out.ceiling_sigma_cm = ceiling.sigma_cm;
   out.ceiling_columns = ceiling.columns;
   out.ceiling_spread_cm = ceiling.spread_cm;
   double mopboard = o.mopboard_height_cm;
   if (o.measure_mopboard) {
-    const EdgeHeight m = MedianEdge(lower, 1.0, 30.0, 3, /*falling=*/false, 0.3, 0.0);
+    const EdgeHeight m = MedianEdge(lower, 1.0, 30.0, 3, Signal::kRising, 0.3, 0.0, /*one_stop=*/false);
     out.mopboard_cm = m.z_cm;
     out.mopboard_columns = m.columns;
     if (m.z_cm) mopboard = *m.z_cm;

@@ -109,6 +109,25 @@ struct HouseLayoutResult {
   std::vector<OpeningEstimate> openings;                       // step 5, by wall then offset; each top > bottom, width > 0
 };
 
+// An edge's height over the columns of wall images: the median, its 1-sigma uncertainty and the
+// columns' robust spread about it (cm), and how many columns showed it.
+struct EdgeHeight {
+  std::optional<double> z_cm, sigma_cm;
+  std::optional<double> spread_cm;
+  int columns = 0;
+};
+
+// Step 2's ceiling from the upper camera's wall images: every column's strongest step above
+// options.ceiling_search_from_cm, then again within 15 cm of their median, in each of three
+// signals: the grey level falling (a wall lit by the lamps under a ceiling in shade), rising (a
+// dark wall under a white ceiling), or the chromaticity changing alone (a tinted wall lit as
+// brightly as the white ceiling); each over every sample, and again only where every sample either
+// side comes from one stop's image (the join of two images, whose exposures and views of the
+// ceiling differ, is no edge; but a survey's images often join at the edge itself). The edge is
+// one height all round: of the six, the one whose columns agree best wins, among those found in at
+// least a third as many columns as the most (the tops of a few doors agree well by chance).
+EdgeHeight FindCeilingEdge(const std::vector<WallImage>& upper, const HouseLayoutOptions& options);
+
 // Precondition: options.Check() is empty. Stops without images are skipped.
 HouseLayoutResult DetectHouseLayout(const FloorLayout& floor, const std::vector<StopImages>& stops, const RigViews& rig,
                                     const HouseLayoutOptions& options = {});

@@ -122,5 +122,60 @@ TEST(HouseLayout, DoorUnderALampLitWallBelowABlurredCeilingEdge) {
   EXPECT_EQ(a.openings_estimated, a.openings_real);
 }
 
+// A wall image 200 columns wide from 50 to 400 cm (1 cm samples) of one stop, its grey level and
+// chromaticity given by height.
+template <typename Grey, typename Chroma>
+WallImage SyntheticWall(Grey grey_at, Chroma chroma_at) {
+  WallImage w;
+  w.camera = camera::CameraId::kUpper;
+  w.z0_cm = 50.0;
+  w.length_cm = 200.0;
+  w.gray = cv::Mat(350, 200, CV_32F);
+  w.chroma = cv::Mat(350, 200, CV_32FC2);
+  w.stop = cv::Mat(350, 200, CV_32S, cv::Scalar(0));
+  w.cm_per_px = cv::Mat(350, 200, CV_32F, cv::Scalar(1.0));
+  for (int r = 0; r < w.gray.rows; ++r)
+    for (int c = 0; c < w.gray.cols; ++c) {
+      const double z = w.Z(r);
+      w.gray.at<float>(r, c) = static_cast<float>(grey_at(z, c) + 2.0 * ((r * 7 + c * 13) % 5 - 2) / 2.0);  // a little texture
+      w.chroma.at<cv::Vec2f>(r, c) = chroma_at(z);
+    }
+  return w;
+}
+
+// The ceiling's edge at 250 cm however it shows: the grey level rising across it (a dark wall under
+// a white ceiling), falling (a wall lit by the lamps), or only the colour changing (a pink wall as
+// bright as the ceiling); and not at the joins of two stops' images above it, where the grey level
+// jumps further than at the edge (their exposures and views of the ceiling differ).
+TEST(FindCeilingEdge, RisingFallingOrOnlyTheColourChanging) {
+  const HouseLayoutOptions o;
+  auto neutral = [](double) { return cv::Vec2f(0, 0); };
+  auto check = [&](const WallImage& w, const char* what) {
+    const EdgeHeight e = FindCeilingEdge({w, w}, o);
+    ASSERT_TRUE(e.z_cm) << what;
+    EXPECT_NEAR(*e.z_cm, 250.0, 0.6) << what;
+    EXPECT_GE(e.columns, 380) << what;
+    ASSERT_TRUE(e.spread_cm) << what;
+    EXPECT_LT(*e.spread_cm, 1.0) << what;
+  };
+  check(SyntheticWall([](double z, int) { return z < 250 ? 100.0 : 180.0; }, neutral), "rising");
+  check(SyntheticWall([](double z, int) { return z < 250 ? 210.0 : 130.0; }, neutral), "falling");
+  check(SyntheticWall([](double, int) { return 170.0; },
+                      [](double z) { return z < 250 ? cv::Vec2f(0.07f, 0.03f) : cv::Vec2f(0, 0); }),
+        "the colour only");
+  // From 262-279 cm up (varying from column to column, as the joins of a survey's images are
+  // jagged) the samples come from two other stops in turn, 9 cm each.
+  auto band = [](double z, int c) {
+    const double above = z - 262 - (c * 7) % 18;
+    return above < 0 ? 0 : 1 + static_cast<int>(above) / 9 % 2;
+  };
+  WallImage seams = SyntheticWall([&](double z, int c) { return z < 250 ? 210.0 : (band(z, c) == 1 ? 250.0 : 120.0); }, neutral);
+  for (int r = 0; r < seams.stop.rows; ++r)
+    for (int c = 0; c < seams.stop.cols; ++c) seams.stop.at<int>(r, c) = band(seams.Z(r), c);
+  check(seams, "joins of images above the edge");
+  // A grey wall as grey as a grey ceiling: no edge at all.
+  EXPECT_FALSE(FindCeilingEdge({SyntheticWall([](double, int) { return 170.0; }, neutral)}, o).z_cm);
+}
+
 }  // namespace
 }  // namespace omnihouse::layout

@@ -44,6 +44,21 @@ float Bilinear(const cv::Mat& gray, const Vector2d& px) {
   return top + fy * (bottom - top);
 }
 
+// Bilinear chromaticity (WallImage::chroma) at a pixel of an 8-bit BGR image.
+cv::Vec2f BilinearChroma(const cv::Mat& bgr, const Vector2d& px) {
+  const int x0 = static_cast<int>(std::floor(px.x())), y0 = static_cast<int>(std::floor(px.y()));
+  const float fx = static_cast<float>(px.x() - x0), fy = static_cast<float>(px.y() - y0);
+  cv::Vec3f c(0, 0, 0);
+  for (int dy = 0; dy <= 1; ++dy)
+    for (int dx = 0; dx <= 1; ++dx) {
+      const float weight = (dx ? fx : 1 - fx) * (dy ? fy : 1 - fy);
+      const cv::Vec3b& v = bgr.at<cv::Vec3b>(y0 + dy, x0 + dx);
+      c += weight * cv::Vec3f(v[0], v[1], v[2]);
+    }
+  const float sum = std::max(1.0f, c[0] + c[1] + c[2]);
+  return {(c[2] - c[1]) / sum, (c[2] + c[1] - 2 * c[0]) / (2 * sum)};
+}
+
 cv::Mat Grey(const cv::Mat& image) {
   if (image.empty() || image.channels() == 1) return image;
   cv::Mat g;
@@ -55,6 +70,7 @@ struct StopGeometry {
   Vector2d mast;          // CCS_local origin in the GCS
   Eigen::Matrix2d local_from_gcs;
   cv::Mat image;          // grey
+  cv::Mat colour;         // BGR, or empty
 };
 
 }  // namespace
@@ -119,7 +135,9 @@ std::vector<WallImage> BuildWallImages(const FloorLayout& layout, const std::vec
     const geometry::Pose2 gcs_from_local = geometry::GcsFromCcsLocalTransform(stops[i].pose, views.rig.l_bias_cm);
     geo[i].mast = gcs_from_local.translation;
     geo[i].local_from_gcs = gcs_from_local.RotationMatrix().transpose();
-    geo[i].image = Grey(lower ? stops[i].lower : stops[i].upper);
+    const cv::Mat& image = lower ? stops[i].lower : stops[i].upper;
+    geo[i].image = Grey(image);
+    if (image.type() == CV_8UC3) geo[i].colour = image;
   }
 
   const int n = static_cast<int>(layout.corners.size());
@@ -138,6 +156,9 @@ std::vector<WallImage> BuildWallImages(const FloorLayout& layout, const std::vec
     w.gray = cv::Mat(rows, cols, CV_32F, cv::Scalar(std::numeric_limits<float>::quiet_NaN()));
     w.stop = cv::Mat(rows, cols, CV_32S, cv::Scalar(-1));
     w.cm_per_px = cv::Mat(rows, cols, CV_32F, cv::Scalar(0));
+    // (Only the ceiling's edge, in the upper camera's images, is looked for in colour.)
+    const bool colour = !lower && std::all_of(geo.begin(), geo.end(), [](const StopGeometry& g) { return g.image.empty() || !g.colour.empty(); });
+    if (colour) w.chroma = cv::Mat(rows, cols, CV_32FC2, cv::Scalar::all(std::numeric_limits<float>::quiet_NaN()));
 
     // Alg. 5.2 Steps 1-2: the cover ranges of the wall's own spots.
     std::vector<int> own;
@@ -185,6 +206,7 @@ std::vector<WallImage> BuildWallImages(const FloorLayout& layout, const std::vec
           constexpr double kAny = std::numeric_limits<double>::infinity();
           const std::optional<Vector2d> px_up = ProjectLocal(rig, table, camera, local, z + options.step_cm, -kAny, kAny, kAny);
           w.gray.at<float>(r, c) = Bilinear(g.image, *px);
+          if (colour) w.chroma.at<cv::Vec2f>(r, c) = BilinearChroma(g.colour, *px);
           w.stop.at<int>(r, c) = i;
           if (px_up) w.cm_per_px.at<float>(r, c) = static_cast<float>(options.step_cm / std::max(1e-3, (*px_up - *px).norm()));
           break;

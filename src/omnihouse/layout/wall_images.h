@@ -78,6 +78,10 @@ struct WallImage {
   camera::CameraId camera = camera::CameraId::kLower;
   double z0_cm = 0.0, step_cm = 1.0, length_cm = 0.0;
   cv::Mat gray;        // CV_32F grey level, NaN where no stop sees the point
+  // CV_32FC2 chromaticity, for the upper camera where the stops' images are in colour (else
+  // empty): (R - G) / (R + G + B) and (R + G - 2B) / 2(R + G + B) of the 8-bit values, so neutral
+  // greys are (0, 0) in any light.
+  cv::Mat chroma;
   cv::Mat stop;        // CV_32S index into the stops of the image the sample came from, -1 none
   cv::Mat cm_per_px;   // CV_32F the wall's size of one image pixel there, cm (for uncertainties)
 
