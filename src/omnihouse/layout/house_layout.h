@@ -7,8 +7,8 @@
 //
 // The pipeline, per wall of the layout and per camera:
 //   1. the wall's scanning regions, side by side (Alg. 5.2; wall_images.h);
-//   2. beyond the thesis: the ceiling's edge (the wall below it is lit by the room's lamps, the
-//      ceiling beside them is not) and the mopboard's top edge, each the median over every column
+//   2. beyond the thesis: the ceiling's edge (FindCeilingEdge: a step of the grey level either
+//      way, or of the colour alone) and the mopboard's top edge, each the median over every column
 //      of every wall; the mopboard's measured height then excludes the mopboard from the regions
 //      (the thesis' pre-defined H is the fallback);
 //   3. binarization against the wall's own brightness around each point (the thesis uses one
