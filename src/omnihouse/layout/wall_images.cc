@@ -140,6 +140,8 @@ std::vector<WallImage> BuildWallImages(const FloorLayout& layout, const std::vec
     if (image.type() == CV_8UC3) geo[i].colour = image;
   }
 
+  // Only the ceiling's edge, in the upper camera's images, is looked for in colour.
+  const bool colour = !lower && std::all_of(geo.begin(), geo.end(), [](const StopGeometry& g) { return g.image.empty() || !g.colour.empty(); });
   const int n = static_cast<int>(layout.corners.size());
   std::vector<WallImage> out;
   for (int k = 0; k < n; ++k) {
@@ -156,8 +158,6 @@ std::vector<WallImage> BuildWallImages(const FloorLayout& layout, const std::vec
     w.gray = cv::Mat(rows, cols, CV_32F, cv::Scalar(std::numeric_limits<float>::quiet_NaN()));
     w.stop = cv::Mat(rows, cols, CV_32S, cv::Scalar(-1));
     w.cm_per_px = cv::Mat(rows, cols, CV_32F, cv::Scalar(0));
-    // (Only the ceiling's edge, in the upper camera's images, is looked for in colour.)
-    const bool colour = !lower && std::all_of(geo.begin(), geo.end(), [](const StopGeometry& g) { return g.image.empty() || !g.colour.empty(); });
     if (colour) w.chroma = cv::Mat(rows, cols, CV_32FC2, cv::Scalar::all(std::numeric_limits<float>::quiet_NaN()));
 
     // Alg. 5.2 Steps 1-2: the cover ranges of the wall's own spots.

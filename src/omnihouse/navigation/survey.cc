@@ -287,7 +287,7 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
   // it has found wall 0 again. Near enough that Stage 2 uses what it sees of it: the loop closes
   // in the data.
   const bool on_first_wall =
-      state_.wall_index > 0 && around.left && !around.left->far && !state_.detour &&
+      looped && state_.wall_index > 0 && around.left && !around.left->far && !state_.detour &&
       to_start.y() <= f.move_dist_fix_cm && to_start.y() >= -kFirstWallPastCm &&
       std::abs(geometry::NormalizeAngle(state_.pose.rotation_rad)) <= kFirstWallHeadingDeg * kDeg &&  // the start's: 0
       BackOnFirstWall(state_.wall_data.front(), *around.left, gcs_from_local, kFirstWallCm, kFirstWallDeg);
@@ -443,9 +443,8 @@ bool BackOnFirstWall(const std::vector<Eigen::Vector2d>& wall0_gcs, const LeftWa
   if (wall0_gcs.size() < 10) return false;
   const std::optional<geometry::LineFit> fit = geometry::FitLine(wall0_gcs);
   if (!fit) return false;
-  const Eigen::Vector2d foot_local = left.line.Project(Eigen::Vector2d::Zero());
-  const Eigen::Vector2d foot = gcs_from_local(foot_local);
-  const Eigen::Vector2d direction = gcs_from_local(foot_local + left.line.Direction()) - foot;
+  const Eigen::Vector2d foot = gcs_from_local(left.line.Project(Eigen::Vector2d::Zero()));
+  const Eigen::Vector2d direction = gcs_from_local.RotationMatrix() * left.line.Direction();
   const double sin_angle = std::abs(fit->line.Direction().x() * direction.y() - fit->line.Direction().y() * direction.x());
   return sin_angle <= std::sin(tolerance_deg * kDeg) && std::abs(fit->line.SignedDistance(foot)) <= tolerance_cm;
 }
