@@ -4,9 +4,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <sstream>
 
 #include <Eigen/Dense>
+#include <ceres/ceres.h>
 
 namespace omnihouse::camera {
 namespace {
@@ -16,6 +18,46 @@ constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 std::string Describe(const Landmark& l, size_t index) {
   return "landmark " + (l.id.empty() ? "#" + std::to_string(index) : "\"" + l.id + "\"");
 }
+
+// The F statistic above which the lean's two parameters explain the residual beyond chance:
+// F(2, m) is exceeded with 1 % probability above 4.6 for many marks, 5.4 for m = 30.
+constexpr double kLeanSignificanceF = 5.0;
+
+Eigen::Matrix3d TiltMatrix(const Eigen::Vector2d& tilt_rad) {
+  const double angle = tilt_rad.norm();
+  if (!(angle > 0.0)) return Eigen::Matrix3d::Identity();
+  return Eigen::AngleAxisd(angle, Eigen::Vector3d(tilt_rad.x() / angle, tilt_rad.y() / angle, 0.0)).toRotationMatrix();
+}
+
+Ray RayTo(const Eigen::Vector3d& p) { return {std::atan2(p.y(), p.x()), std::atan2(p.z(), p.head<2>().norm())}; }
+
+// The landmarks as a camera leaning by tilt_rad sees them: positions in its own frame.
+std::vector<Landmark> InCameraFrame(const std::vector<Landmark>& landmarks, const Eigen::Vector2d& tilt_rad) {
+  const Eigen::Matrix3d r = TiltMatrix(tilt_rad);
+  std::vector<Landmark> out = landmarks;
+  for (Landmark& l : out) l.p_in_ccs_cm = r * l.p_in_ccs_cm;
+  return out;
+}
+
+// The pixel residuals (x, y per landmark) of the linear fit (3.17) in the frame of a camera
+// leaning by the two parameters: Levenberg-Marquardt's residual over the lean alone (the fit
+// solves the rest exactly for each lean tried).
+struct LeanResiduals {
+  const std::vector<Landmark>* landmarks;
+  LandmarkCalibrationOptions options;
+  bool operator()(double const* const* lean, double* residuals) const {
+    const Eigen::Vector2d tilt(lean[0][0], lean[0][1]);
+    const std::vector<Landmark> seen = InCameraFrame(*landmarks, tilt);
+    const auto fit = CalibrateFromLandmarks(seen, options);
+    if (!fit) return false;
+    for (size_t k = 0; k < seen.size(); ++k) {
+      const Eigen::Vector2d e = fit->camera.Project(RayTo(seen[k].p_in_ccs_cm)) - seen[k].pixel;
+      residuals[2 * k] = e.x();
+      residuals[2 * k + 1] = e.y();
+    }
+    return true;
+  }
+};
 
 }  // namespace
 
@@ -142,6 +184,66 @@ Result<LandmarkCalibration> CalibrateFromLandmarks(const std::vector<Landmark>& 
                     std::to_string(options.max_rms_px) +
                     " px: the positions (in the camera's CCS) and pixels do not fit one camera");
   }
+  return out;
+}
+
+Eigen::Matrix3d TiltedCamera::CameraFromCcs() const { return TiltMatrix(tilt_rad); }
+
+Eigen::Vector2d TiltedCamera::Project(const Ray& ray_in_ccs) const {
+  const double c = std::cos(ray_in_ccs.elevation_rad);
+  const Eigen::Vector3d d(c * std::cos(ray_in_ccs.azimuth_rad), c * std::sin(ray_in_ccs.azimuth_rad),
+                          std::sin(ray_in_ccs.elevation_rad));
+  return camera.Project(RayTo(CameraFromCcs() * d));
+}
+
+Result<TiltedLandmarkCalibration> CalibrateTiltedFromLandmarks(const std::vector<Landmark>& landmarks,
+                                                               const LandmarkCalibrationOptions& options,
+                                                               double max_tilt_deg) {
+  using R = Result<TiltedLandmarkCalibration>;
+  // Each lean is fitted without the RMS bound (a lean far from the answer fits worse); the bound
+  // holds for the lean found.
+  LandmarkCalibrationOptions loose = options;
+  loose.max_rms_px = std::numeric_limits<double>::max();
+  // The thesis' fit first: its errors are the input's, and it is where the lean starts from.
+  const auto untilted = CalibrateFromLandmarks(landmarks, loose);
+  if (!untilted) return R::Error(untilted.error());
+  double lean[2] = {0.0, 0.0};
+  ceres::Problem problem;
+  auto* cost = new ceres::DynamicNumericDiffCostFunction<LeanResiduals, ceres::CENTRAL>(
+      new LeanResiduals{&landmarks, loose});
+  cost->AddParameterBlock(2);
+  cost->SetNumResiduals(2 * static_cast<int>(landmarks.size()));
+  problem.AddResidualBlock(cost, nullptr, lean);
+  ceres::Solver::Options solver;
+  solver.max_num_iterations = 50;
+  solver.function_tolerance = 1e-12;
+  solver.parameter_tolerance = 1e-12;
+  solver.logging_type = ceres::SILENT;
+  ceres::Solver::Summary summary;
+  ceres::Solve(solver, &problem, &summary);
+  if (!summary.IsSolutionUsable()) return R::Error("landmarks: the fit of the camera's lean did not converge: " + summary.message);
+  const Eigen::Vector2d tilt(lean[0], lean[1]);
+  if (tilt.norm() > max_tilt_deg * std::numbers::pi / 180.0)
+    return R::Error("landmarks: the camera would lean " + std::to_string(tilt.norm() * kRadToDeg) + " deg on the mast, more than " +
+                    std::to_string(max_tilt_deg) + " deg: do the positions (from the mast's foot) and the pixels belong together?");
+  // The lean is kept only where the marks show it beyond their own scatter: an F-test of the two
+  // parameters it adds against the fit's residual. A camera that sits straight gets a lean of its
+  // pixel noise otherwise (0.005 degrees on the ideal unit, the residual 0.0612 -> 0.0610 px),
+  // which moves floor points without making them truer.
+  // Sums of squared pixel residuals over the 2 n coordinates: the radial fit's, and the lean's
+  // (Ceres' cost is half of it).
+  const double count = static_cast<double>(landmarks.size());
+  const double ss0 = count * untilted->summary.rms_px * untilted->summary.rms_px, ss1 = 2.0 * summary.final_cost;
+  const double free = 2.0 * count - (RadialPolynomial::kDegree + 1) - (options.estimate_center ? 2 : 0) - 2;
+  const bool significant = free > 0 && (ss0 - ss1) / 2.0 > kLeanSignificanceF * ss1 / free;
+  const Eigen::Vector2d kept = significant ? tilt : Eigen::Vector2d::Zero();
+  auto fit = CalibrateFromLandmarks(InCameraFrame(landmarks, kept), options);
+  if (!fit) return R::Error(fit.error());
+  TiltedLandmarkCalibration out;
+  out.camera.camera = fit->camera;
+  out.camera.tilt_rad = kept;
+  out.summary = fit->summary;
+  out.untilted_rms_px = untilted->summary.rms_px;
   return out;
 }
 

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "omnihouse/camera/radial.h"
 #include "omnihouse/geometry/result.h"
@@ -60,5 +61,33 @@ struct LandmarkCalibration {
 // elevation; an RMS residual above max_rms_px.
 Result<LandmarkCalibration> CalibrateFromLandmarks(const std::vector<Landmark>& landmarks,
                                                    const LandmarkCalibrationOptions& options);
+
+// A camera whose mirror axis leans against the CCS's Z axis (the mast): the camera sits tilted
+// on the mast, or the mast leans on the vehicle (issue 13, §3). The lean is the small rotation
+// about the horizontal axis (x, y, 0) by |(x, y)| radians that turns a point from the CCS into
+// the camera's own frame, in which the radial model (3.20) holds. The thesis' camera is the
+// one with no lean.
+struct TiltedCamera {
+  RadialCamera camera;                              // (3.20) in the camera's own frame
+  Eigen::Vector2d tilt_rad = Eigen::Vector2d::Zero();  // the rotation vector's x and y
+
+  Eigen::Matrix3d CameraFromCcs() const;
+  // The pixel of a ray given in the CCS.
+  Eigen::Vector2d Project(const Ray& ray_in_ccs) const;
+};
+
+struct TiltedLandmarkCalibration {
+  TiltedCamera camera;
+  LandmarkCalibrationSummary summary;  // of the fit with the lean
+  double untilted_rms_px = 0.0;        // CalibrateFromLandmarks' own RMS, for comparison
+};
+
+// Landmark learning with the lean: CalibrateFromLandmarks in the camera's frame for each lean
+// tried, the lean chosen by Ceres (Levenberg-Marquardt) to minimise the landmarks' pixel
+// residuals. A lean above max_tilt_deg is refused (not a camera on a mast: wrong positions).
+// Errors: those of CalibrateFromLandmarks, a fit that does not converge, too large a lean.
+Result<TiltedLandmarkCalibration> CalibrateTiltedFromLandmarks(const std::vector<Landmark>& landmarks,
+                                                               const LandmarkCalibrationOptions& options,
+                                                               double max_tilt_deg = 10.0);
 
 }  // namespace omnihouse::camera

@@ -6,6 +6,7 @@
 #include <numbers>
 #include <random>
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 #include "omnihouse/camera/mirror.h"
@@ -173,6 +174,80 @@ TEST(LandmarkCalibration, RefusesBadInputNamingTheLandmark) {
   r = CalibrateFromLandmarks(flat, LandmarkCalibrationOptions{});
   ASSERT_FALSE(r);
   EXPECT_NE(r.error().find("too few distinct elevations"), std::string::npos) << r.error();
+}
+
+// Issue 13 §3: a camera leaning on the mast (its mirror axis 0.9 degrees off the CCS's Z) breaks the
+// thesis' radial symmetry. The lean is recovered, and with it the pixels and the table's rays.
+TEST(TiltedLandmarkCalibration, RecoversTheLeanOfACameraOnTheMast) {
+  MirrorOptions options;
+  options.center_px = {321.3, 238.2};
+  const HyperboloidalMirror mirror(options);
+  const Eigen::Vector2d lean = Eigen::Vector2d(0.7, -0.55) * kDeg;
+  const Eigen::Matrix3d camera_from_ccs =
+      Eigen::AngleAxisd(lean.norm(), Eigen::Vector3d(lean.x(), lean.y(), 0).normalized()).toRotationMatrix();
+  double worst_lean = 0, worst_ray_px = 0;
+  for (unsigned seed = 1; seed <= 5; ++seed) {
+    // The object's positions are in the CCS; the leaning camera sees each at its own frame's pixel.
+    std::vector<Landmark> landmarks = Landmarks(mirror, 150, 0.0, seed);
+    std::mt19937 rng(seed);
+    std::normal_distribution<double> noise(0.0, 0.2);
+    for (Landmark& l : landmarks) {
+      l.p_in_ccs_cm = camera_from_ccs.transpose() * l.p_in_ccs_cm;
+      l.pixel = *mirror.Project(camera_from_ccs * l.p_in_ccs_cm) + Eigen::Vector2d(noise(rng), noise(rng));
+    }
+    const auto thesis = CalibrateFromLandmarks(landmarks, LandmarkCalibrationOptions{});
+    const auto tilted = CalibrateTiltedFromLandmarks(landmarks, LandmarkCalibrationOptions{});
+    ASSERT_TRUE(thesis) << thesis.error();
+    ASSERT_TRUE(tilted) << tilted.error();
+    EXPECT_DOUBLE_EQ(tilted->untilted_rms_px, thesis->summary.rms_px);
+    worst_lean = std::max(worst_lean, (tilted->camera.tilt_rad - lean).norm() / kDeg);
+    // The residual falls to the pixel noise (0.2 px per axis); the radial model alone leaves 0.93-1.02 px.
+    EXPECT_NEAR(tilted->summary.rms_px, 0.2 * std::sqrt(2.0), 0.06) << "seed " << seed;
+    EXPECT_GT(thesis->summary.rms_px, 3 * tilted->summary.rms_px) << "seed " << seed;
+    // Any ray of the CCS is seen where the leaning mirror shows it.
+    for (double rho = -1.0; rho <= 0.1; rho += 0.1)
+      for (double theta = 0; theta < 6.28; theta += 0.5) {
+        const Ray ray{theta, rho};
+        const Eigen::Vector3d d(std::cos(rho) * std::cos(theta), std::cos(rho) * std::sin(theta), std::sin(rho));
+        worst_ray_px = std::max(worst_ray_px, (tilted->camera.Project(ray) - *mirror.Project(camera_from_ccs * d)).norm());
+      }
+  }
+  std::printf("lean 0.89 deg, 150 landmarks, sigma 0.2 px, 5 seeds: lean within %.4f deg, rays within %.3f px\n",
+              worst_lean, worst_ray_px);
+  // Measured: 0.024 deg and 0.14 px.
+  EXPECT_LT(worst_lean, 0.03);
+  EXPECT_LT(worst_ray_px, 0.3);
+}
+
+// A camera that sits straight keeps no lean: one fitted to its pixel noise would move floor points
+// without making them truer. The fit is the thesis' then.
+TEST(TiltedLandmarkCalibration, AStraightCameraKeepsNoLean) {
+  const HyperboloidalMirror mirror{MirrorOptions{}};
+  int kept = 0;
+  for (unsigned seed = 1; seed <= 10; ++seed) {
+    const std::vector<Landmark> landmarks = Landmarks(mirror, 150, 0.2, seed);
+    const auto tilted = CalibrateTiltedFromLandmarks(landmarks, LandmarkCalibrationOptions{});
+    const auto thesis = CalibrateFromLandmarks(landmarks, LandmarkCalibrationOptions{});
+    ASSERT_TRUE(tilted && thesis);
+    kept += tilted->camera.tilt_rad != Eigen::Vector2d::Zero();
+    EXPECT_EQ(tilted->camera.camera.center_px, thesis->camera.center_px) << "seed " << seed;
+  }
+  EXPECT_EQ(kept, 0);
+}
+
+// A lean no camera on a mast has is refused: the positions are not in the camera's CCS.
+TEST(TiltedLandmarkCalibration, RefusesALeanBeyondTheBound) {
+  const HyperboloidalMirror mirror{MirrorOptions{}};
+  std::vector<Landmark> landmarks = Landmarks(mirror, 100, 0.1, 3);
+  const Eigen::Matrix3d turn = Eigen::AngleAxisd(6 * kDeg, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  for (Landmark& l : landmarks) l.p_in_ccs_cm = turn * l.p_in_ccs_cm;
+  const auto fits = CalibrateTiltedFromLandmarks(landmarks, LandmarkCalibrationOptions{}, 10.0);
+  ASSERT_TRUE(fits) << fits.error();
+  EXPECT_NEAR(fits->camera.tilt_rad.norm() / kDeg, 6.0, 0.05);
+  EXPECT_FALSE(CalibrateFromLandmarks(landmarks, LandmarkCalibrationOptions{}));  // over 3 px without the lean
+  const auto r = CalibrateTiltedFromLandmarks(landmarks, LandmarkCalibrationOptions{}, 3.0);
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().find("lean"), std::string::npos) << r.error();
 }
 
 }  // namespace

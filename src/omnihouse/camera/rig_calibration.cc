@@ -56,7 +56,7 @@ double YawFromAngles(const CameraSightings& s, double h, const Eigen::Vector2d& 
 
 Result<CameraCalibration> CalibrateCameraFromSightings(const CameraSightings& s,
                                                        const LandmarkCalibrationOptions& fit_options,
-                                                       const TableCoverage& coverage) {
+                                                       const TableCoverage& coverage, bool estimate_tilt) {
   using R = Result<CameraCalibration>;
   if (s.marks.size() < 2) return R::Error("no focal pair: fewer than two marks were seen");
   const MarkSighting& near = s.marks[0];
@@ -80,9 +80,19 @@ Result<CameraCalibration> CalibrateCameraFromSightings(const CameraSightings& s,
     out.fit = std::move(*fit);
     center = out.fit.camera.center_px;
   }
+  out.untilted_rms_px = out.fit.summary.rms_px;
+  if (estimate_tilt) {
+    auto tilted = CalibrateTiltedFromLandmarks(out.landmarks_in_ccs, options);
+    if (!tilted) return R::Error(tilted.error());
+    out.fit.camera = tilted->camera.camera;
+    out.fit.summary = tilted->summary;
+    out.tilt_rad = tilted->camera.tilt_rad;
+  }
   const PanoTableOptions table_options = CoveringTableOptions(out.fit.camera, coverage);
   if (const std::string e = table_options.Check(); !e.empty()) return R::Error("table: " + e);
-  out.table = PanoTable::Build(out.fit.camera, table_options);
+  const TiltedCamera camera{out.fit.camera, out.tilt_rad};
+  out.table = *PanoTable::BuildFromProjection([&](const Ray& ray) -> std::optional<Eigen::Vector2d> { return camera.Project(ray); },
+                                              table_options, camera.camera.width_px, camera.camera.height_px);
   return out;
 }
 

@@ -52,16 +52,21 @@ struct CameraCalibration {
   double yaw_rad = 0.0;          // the CCS X axis' turn about the mast after the mount
   std::vector<Landmark> landmarks_in_ccs;  // the marks in the calibrated CCS, sighting order
   std::array<std::string, 2> focal_pair;
-  LandmarkCalibration fit;       // the radial camera and its residuals
-  PanoTable table;
+  LandmarkCalibration fit;       // the radial camera (in its own, leaning frame) and its residuals
+  Eigen::Vector2d tilt_rad = Eigen::Vector2d::Zero();  // its lean on the mast (TiltedCamera)
+  double untilted_rms_px = 0.0;  // the thesis' fit's RMS, with no lean
+  PanoTable table;               // rays in the CCS (mast-aligned): the lean is in its entries
 };
 
 // Calibrates one camera from its sightings: (3.13) from the focal pair, then the yaw (the circular
 // mean of each mark's image angle about the centre against its azimuth; twice, the second time
-// about the fitted centre), then CalibrateFromLandmarks in the CCS so found, then the table.
+// about the fitted centre), then CalibrateFromLandmarks in the CCS so found, then the camera's
+// lean with it (CalibrateTiltedFromLandmarks, unless estimate_tilt is false: the thesis' radially
+// symmetric camera), then the table, whose rays are the mast's: a leaning camera's floor points
+// and wall heights need nothing else downstream.
 // Errors: fewer than two sightings, a degenerate focal pair, the landmark fit's own errors.
 Result<CameraCalibration> CalibrateCameraFromSightings(const CameraSightings& sightings,
                                                        const LandmarkCalibrationOptions& fit_options,
-                                                       const TableCoverage& coverage = {});
+                                                       const TableCoverage& coverage = {}, bool estimate_tilt = true);
 
 }  // namespace omnihouse::camera

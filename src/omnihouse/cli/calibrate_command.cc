@@ -88,9 +88,11 @@ Result<LandmarkTable> CalibrateLandmarksFile(const std::string& path, const Cali
   camera::LandmarkCalibrationOptions options;
   options.width_px = file->width_px;
   options.height_px = file->height_px;
-  const auto calibration = camera::CalibrateFromLandmarks(file->landmarks, options);
+  // The camera's lean with it, as the calibration scene fits it: the same table from its file.
+  const auto calibration = camera::CalibrateTiltedFromLandmarks(file->landmarks, options);
   if (!calibration) return R::Error(path + ": " + calibration.error());
-  const camera::RadialCamera& cam = calibration->camera;
+  const camera::RadialCamera& cam = calibration->camera.camera;
+  const Eigen::Vector2d& lean = calibration->camera.tilt_rad;
   const camera::PanoTableOptions table_options = TableOptionsFor(cam, args);
   if (const std::string e = table_options.Check(); !e.empty()) return R::Error("table: " + e);
 
@@ -102,6 +104,8 @@ Result<LandmarkTable> CalibrateLandmarksFile(const std::string& path, const Cali
   std::cout << fmt::format("  landmarks used:     {}\n", s.landmarks_used)
             << fmt::format("  residual:           RMS {:.3f} px, max {:.3f} px ({})\n", s.rms_px, s.max_px,
                            s.worst_landmark)
+            << fmt::format("  lean on the mast:   {:.3f} deg (without it, RMS {:.3f} px)\n", lean.norm() * kRadToDeg,
+                           calibration->untilted_rms_px)
             << fmt::format("  elevation range:    {:.1f} to {:.1f} deg (in the camera's CCS)\n", s.min_elevation_rad * kRadToDeg,
                            s.max_elevation_rad * kRadToDeg)
             << fmt::format("  image centre:       ({:.2f}, {:.2f}) px\n", cam.center_px.x(), cam.center_px.y())
@@ -111,10 +115,13 @@ Result<LandmarkTable> CalibrateLandmarksFile(const std::string& path, const Cali
 
   LandmarkTable table;
   table.file.camera = file->camera;
-  table.file.table = camera::PanoTable::Build(cam, table_options);
-  table.file.model = cam;
+  table.file.table = *camera::PanoTable::BuildFromProjection(
+      [&](const camera::Ray& ray) -> std::optional<Eigen::Vector2d> { return calibration->camera.Project(ray); },
+      table_options, cam.width_px, cam.height_px);
+  table.file.model = cam;  // in the camera's own frame: the record gives its lean
   table.file.calibration_json =
-      CalibrationRecord("landmarks", fs::path(path).filename().string(), s.landmarks_used, "landmarks", s.rms_px, s.max_px);
+      CalibrationRecord("landmarks", fs::path(path).filename().string(), s.landmarks_used, "landmarks", s.rms_px, s.max_px,
+                        fmt::format(R"(, "lean_rad": [{:.8f}, {:.8f}])", lean.x(), lean.y()));
   if (file->focal_height_above_reference_cm) table.focal_height_cm = std::abs(*file->focal_height_above_reference_cm);
   return table;
 }
@@ -277,7 +284,9 @@ int RunScene(const CalibrateArgs& args, const sim::Hardware& hardware) {
                              s.landmarks_used, cal.fit.camera.center_px.x(), cal.fit.camera.center_px.y())
               << fmt::format("  focal point (3.13): {:.2f} cm above the mast's foot; yaw {:.2f} deg\n",
                              cal.focal_height_cm, cal.yaw_rad * kRadToDeg)
-              << fmt::format("  residual:           RMS {:.3f} px, max {:.3f} px ({})\n", s.rms_px, s.max_px, s.worst_landmark);
+              << fmt::format("  residual:           RMS {:.3f} px, max {:.3f} px ({})\n", s.rms_px, s.max_px, s.worst_landmark)
+              << fmt::format("  lean on the mast:   {:.3f} deg (without it, RMS {:.3f} px)\n",
+                             cal.tilt_rad.norm() * kRadToDeg, cal.untilted_rms_px);
     (id == camera::CameraId::kLower ? rig_file.lower_table : rig_file.upper_table) = cal.table;
     written += fmt::format("  {} and {}\n", landmarks_path, image_path);
   }

@@ -76,6 +76,18 @@ check "the default unit's focal points are its own, not the design's ($focal)" a
 check "the default unit's calibration estimates the cameras' yaw (true -0.947 and -0.189 deg)" \
   bash -c "grep -q 'yaw -0.95 deg' '$tmp/unit.log' && grep -q 'yaw -0.19 deg' '$tmp/unit.log'"
 check "calibrate --scene also calibrates the odometer beside a wall" contains "$tmp/unit.log" "odometer: 21 straight moves beside a wall"
+# Issue 13 §3: each camera's lean on the mast (the cameras 0.68 and 0.49 deg against it, the mast 0.38
+# deg), estimated from the marks: measured 1.00 and 0.72 deg, the residual from 1.12 and 0.80 px
+# without it down to 0.18 and 0.08 px.
+lean=$(sed -n 's/.*lean on the mast: *\([0-9.]*\) deg (without it, RMS \([0-9.]*\) px).*/\1 \2/p' "$tmp/unit.log" | tr '\n' ' ')
+rms=$(sed -n 's/.*residual: *RMS \([0-9.]*\) px.*/\1/p' "$tmp/unit.log" | tr '\n' ' ')
+check "the default unit's calibration estimates each camera's lean ($lean; RMS $rms)" awk -v l="$lean" -v r="$rms" \
+  'BEGIN { split(l, v, " "); split(r, w, " "); exit !(v[1] > 0.3 && v[1] < 1.5 && v[3] > 0.3 && v[3] < 1.5 && v[2] > 0.5 && v[4] > 0.5 && w[1] < 0.25 && w[2] < 0.25) }'
+"$bin" calibrate --landmarks "$tmp/unit/rig-calibrated.lower.landmarks.json" --out "$tmp/unit-lower.table.json" >"$tmp/unitlm.log" 2>&1
+check "calibrate --landmarks on the unit's landmarks file gives the scene's table, lean and all" node -e '
+  const fs = require("fs"), a = JSON.parse(fs.readFileSync(process.argv[1])), b = JSON.parse(fs.readFileSync(process.argv[2]));
+  process.exit(a.entries.length === b.entries.length && a.entries.every((x, k) => Math.abs(x - b.entries[k]) < 1e-6) &&
+               b.calibration.lean_rad.length === 2 ? 0 : 1)' "$tmp/unit/rig-calibrated.lower.table.json" "$tmp/unit-lower.table.json"
 check "a calibrated rig holds no mirror" bash -c "! grep -q '\"mirror\"' '$tmp/unit/rig-calibrated.json'"
 "$bin" gen-hardware --seed 7 --out "$tmp/unit-7.json" >"$tmp/genhw.log" 2>&1; code=$?
 check "gen-hardware writes a unit" bash -c "[ $code -eq 0 ] && grep -q '\"format\": \"omnihouse.hardware/1\"' '$tmp/unit-7.json'"

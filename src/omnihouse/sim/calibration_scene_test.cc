@@ -10,6 +10,7 @@
 
 #include "omnihouse/camera/mirror.h"
 #include "omnihouse/camera/pano_table.h"
+#include "omnihouse/camera/rig.h"
 #include "omnihouse/camera/rig_calibration.h"
 
 namespace omnihouse::sim {
@@ -181,6 +182,71 @@ TEST(CalibrationScene, AnImperfectUnitCalibratesWithRealisticErrors) {
     EXPECT_GT(std::abs(heights[Index(id)] - c.focal_height_cm), 1e-3);  // the tape's error enters
     EXPECT_LT((cal.fit.camera.center_px - c.TrueMirror().center_px).norm(), 1.5 + 20 * c.tilt_deg * kDeg * 230);
   }
+}
+
+// Issue 13 §3: the unit's cameras lean on the mast and the mast on the vehicle (DefaultHardware:
+// the lower camera 0.68 degrees, the upper 0.49, the mast 0.38). With the lean estimated from the marks the table's
+// floor points and wall heights follow the truth; the thesis' radially symmetric fit of the same
+// marks spreads them by azimuth. An exact tape, so that (3.13)'s error stays out.
+TEST(CalibrationScene, TheLeanOfEachCameraIsEstimatedFromTheMarks) {
+  const Hardware unit = DefaultHardware();
+  const auto scenes = ObserveCalibrationScenes(unit, ExactTape());
+  double floor_rms[2], wall_rms[2], rms_px[2][2];
+  for (const bool lean : {false, true}) {
+    camera::CameraCalibration cal[2];
+    for (const CameraId id : {CameraId::kLower, CameraId::kUpper}) {
+      auto c = camera::CalibrateCameraFromSightings(scenes[Index(id)].sightings, camera::LandmarkCalibrationOptions{}, {}, lean);
+      ASSERT_TRUE(c) << c.error();
+      cal[Index(id)] = std::move(*c);
+      rms_px[lean][Index(id)] = cal[Index(id)].fit.summary.rms_px;
+    }
+    camera::RigOptions ro;
+    ro.lower_focal_height_cm = cal[0].focal_height_cm;
+    ro.upper_focal_height_cm = cal[1].focal_height_cm;
+    ro.lower_yaw_rad = cal[0].yaw_rad;
+    ro.upper_yaw_rad = cal[1].yaw_rad;
+    const camera::Rig rig(ro);
+    // Floor points 40-200 cm from the mast all round, by their distance from it.
+    double sum2 = 0;
+    int count = 0;
+    for (const double d : {40.0, 60.0, 80.0, 100.0, 150.0, 200.0})
+      for (int a = 0; a < 360; a += 10) {
+        const Eigen::Vector3d p(d * std::cos(a * kDeg), d * std::sin(a * kDeg), 0.0);
+        const auto ray = cal[0].table.Inverse(*TruePixel(unit, CameraId::kLower, p));
+        ASSERT_TRUE(ray);
+        const auto f = rig.FloorPoint(*ray);
+        ASSERT_TRUE(f);
+        sum2 += std::pow(f->head<2>().norm() - d, 2);
+        ++count;
+      }
+    floor_rms[lean] = std::sqrt(sum2 / count);
+    // Wall points 100-250 cm high at 60-250 cm, their height from the upper camera at the true distance.
+    sum2 = 0;
+    count = 0;
+    for (const double d : {60.0, 100.0, 150.0, 250.0})
+      for (const double h : {100.0, 150.0, 200.0, 250.0})
+        for (int a = 0; a < 360; a += 15) {
+          const Eigen::Vector3d p(d * std::cos(a * kDeg), d * std::sin(a * kDeg), h);
+          const auto pixel = TruePixel(unit, CameraId::kUpper, p);
+          if (!pixel) continue;  // above the upper mirror's field of view, near the mast
+          const auto ray = cal[1].table.Inverse(*pixel);
+          ASSERT_TRUE(ray);
+          sum2 += std::pow(rig.PointAtDistance(CameraId::kUpper, *ray, d)->z() - h, 2);
+          ++count;
+        }
+    ASSERT_GT(count, 150);
+    wall_rms[lean] = std::sqrt(sum2 / count);
+  }
+  std::printf("radial fit: marks RMS %.3f / %.3f px, floor points RMS %.2f cm, wall heights RMS %.2f cm\n"
+              "with the lean: marks RMS %.3f / %.3f px, floor points RMS %.2f cm, wall heights RMS %.2f cm\n",
+              rms_px[0][0], rms_px[0][1], floor_rms[0], wall_rms[0], rms_px[1][0], rms_px[1][1], floor_rms[1], wall_rms[1]);
+  // Measured: marks 1.267 / 0.828 px, floor 3.87 cm, walls 0.48 cm without the lean; 0.162 / 0.077 px,
+  // 0.39 cm, 0.14 cm with it. What is left on the floor is mostly the mast's lean moving the focal
+  // point sideways (h sin 0.38 deg = 0.23 cm), which Stage 2 solves for as the floor points' shift.
+  EXPECT_LT(floor_rms[1], 0.25 * floor_rms[0]);
+  EXPECT_LT(wall_rms[1], 0.5 * wall_rms[0]);
+  EXPECT_LT(rms_px[1][0], 0.25);
+  EXPECT_LT(rms_px[1][1], 0.25);
 }
 
 // Nothing of the mirror reaches the detection side: with both mirrors' axes moved off the
