@@ -38,6 +38,10 @@ bool SeenThere(const std::vector<Eigen::Vector2d>& scan, const Eigen::Vector2d& 
   return false;
 }
 
+// A run's end point this far off the line through the rest belongs to another wall (cm): several
+// times the floor points' noise near the robot, far below a corner's neighbour's offset.
+constexpr double kCornerNeighbourCm = 5.0;
+
 std::vector<Eigen::Vector2d> Slice(const std::vector<Eigen::Vector2d>& p, int begin, int end) {
   return std::vector<Eigen::Vector2d>(p.begin() + begin, p.begin() + end);
 }
@@ -79,6 +83,17 @@ void Split(const std::vector<Eigen::Vector2d>& p, int begin, int end, const Segm
       if (mid > begin && mid < end) {
         Split(p, begin, mid, o, out);
         Split(p, mid, end, o, out);
+        return;
+      }
+    }
+    // An end point far off the line of the rest is the next wall's, round a corner whose other side
+    // shows too few points for the classifier (one or two where the front wall meets the left):
+    // left in, it turns the line by several degrees.
+    for (const bool first : {true, false}) {
+      const int b = first ? begin + 1 : begin, e = first ? end : end - 1;
+      const std::optional<WallSegment> rest = MakeSegment(p, b, e);
+      if (rest && std::abs(rest->line.SignedDistance(p[first ? begin : end - 1])) > kCornerNeighbourCm) {
+        Split(p, b, e, o, out);
         return;
       }
     }

@@ -62,6 +62,22 @@ TEST(SegmentWalls, SplitsACornerIntoTwoStraightWalls) {
   EXPECT_FALSE(s.convex_end_ahead);  // the left wall runs into the wall ahead: a concave corner
 }
 
+// The start beside wall 0, its foot hidden beside the robot: the wall is seen 49-138 cm ahead, and
+// one point of the front wall round the corner (its others hidden) ends the same run. Too few for
+// the corner classifier, it turned the left wall's line by 6 degrees, and the robot veered away
+// from it past the parallel tolerance (generated-9000-4 and -9023-8 of the plain suite lost the
+// wall at the second stop). It belongs to another wall: the line is the wall's own.
+TEST(SegmentWalls, AnEndPointOfTheNextWallRoundACornerIsNotTheWalls) {
+  std::vector<Eigen::Vector2d> points;
+  for (double y = 49.0; y <= 138.0; y += 3.0) points.emplace_back(-45.0 + 0.3 * std::sin(y), y);
+  points.emplace_back(-23.3, 144.8);
+  const Surroundings s = Survey(points, WallFollowingOptions{});
+  ASSERT_TRUE(s.left);
+  EXPECT_NEAR(s.left->direction_deg, 90.0, 0.5);
+  EXPECT_NEAR(s.left->distance_cm, 45.0, 0.5);
+  EXPECT_LT(s.left->y_max, 140.0);
+}
+
 TEST(Decide, GoesForwardByMoveDistAlongAWall) {  // Step 2.1, 2.2 i
   const auto points = Scan({{{-75, -300}, {-75, 400}}, {{-75, 400}, {300, 400}}});
   const Decision d = Decide(Survey(points, {}), ControlState{}, WallFollowingOptions{});
