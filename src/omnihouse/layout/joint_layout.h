@@ -64,9 +64,10 @@ struct JointOptions {
   // wall, which every point a stop sees of the wall shares and the next stop repeats. It adds to
   // every wall length's sigma twice (one per neighbour). Measured, not derived: over the 24 plain
   // generated rooms of `stress --hardware per-room --seed 1000` (wheels taped, the mopboard's
-  // depth by ruler) the walls' length errors scatter 0.8 cm RMS whatever their length, where the
-  // points alone gave the shortest walls sigmas of 0.02-0.06 cm (docs/accuracy.md, ninth session).
-  double wall_offset_floor_cm = 0.4;
+  // depth by ruler) the walls' length errors scatter 0.55 cm RMS whatever their length, where the
+  // points alone gave the shortest walls sigmas of 0.02-0.06 cm. It was 0.4 cm for 0.77 cm RMS
+  // until the cameras' lean was calibrated (docs/accuracy.md, ninth and twelfth sessions).
+  double wall_offset_floor_cm = 0.3;
   // A motion whose refined relative pose departs from the odometry by more than this many of the
   // odometer's sigmas (in position or heading) is reported as a disagreement (a slip, a bump).
   double disagreement_sigmas = 5.0;
