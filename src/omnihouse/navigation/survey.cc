@@ -303,11 +303,11 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
     detour_turn = state_.detour.has_value();
   }
   // No wall on the left after Alg. 4.4's right turn on the spot (none at all, or only a far one
-  // being steered back to): what it turned at was no corner (the wall that stood ahead would be
+  // being steered back to, or one that begins ahead): what it turned at was no corner (the wall that stood ahead would be
   // beside now). Not seen again from the same place, though in sight, it was a phantom: the turn
   // is undone and its points are no obstacle. Otherwise it is an obstacle: the detour round it,
   // one cycle late. Either way the turn made no new wall.
-  const bool no_near_left = d.blocked || (around.left && around.left->far && !around.distances.left);
+  const bool no_near_left = NoWallBesideOnTheLeft(around, d);
   if (no_near_left && !detour_move && options_.detour.enabled && state_.control.turned_right_in_place &&
       state_.turned_at && !around.hidden_wall_left && state_.wall_data.back().empty()) {
     const std::vector<Eigen::Vector2d>& turned_at = state_.turned_at->points_gcs;
@@ -436,6 +436,10 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
   state_.path.push_back(state_.pose);
   r.stop = state_.stop;
   return r;
+}
+
+bool NoWallBesideOnTheLeft(const Surroundings& s, const Decision& d) {
+  return d.blocked || (s.left && !s.distances.left && (s.left->far || s.left->y_min > 0.0));
 }
 
 bool BackOnFirstWall(const std::vector<Eigen::Vector2d>& wall0_gcs, const LeftWall& left,

@@ -133,6 +133,11 @@ class SurveyLoop {
   SurveyState state_;
 };
 
+// Whether no wall stands beside on the left: none at all (Decide is blocked), or the only one is
+// far (being steered back to) or begins ahead. Just after Alg. 4.4's right turn on the spot at a
+// corner, the wall that stood ahead is beside; otherwise what it turned at was no corner.
+bool NoWallBesideOnTheLeft(const Surroundings& s, const Decision& d);
+
 // Whether the wall on the left (CCS_local, placed in the GCS by gcs_from_local) is wall 0 again:
 // parallel to the line fitted to wall 0's points (GCS; at least 10 of them) within
 // tolerance_deg, its foot beside the mast within tolerance_cm of it. After a whole turn, with the

@@ -165,6 +165,28 @@ TEST(SurveySafety, WallZeroBesideAgainClosesTheLoop) {
   EXPECT_FALSE(BackOnFirstWall({wall0.begin(), wall0.begin() + 9}, left_at(-80, 0), there, 15.0, 10.0));
 }
 
+// After a right turn on the spot, a wall beside on the left says the turn was at a corner. A wall
+// that only begins ahead (a plank's speck turned at, now seen ahead-left: generated-1025-4 of the
+// varied suite turned so and lost the wall two stops later), a far one, or none, says it was not.
+TEST(SurveySafety, AWallThatBeginsAheadIsNoneBeside) {
+  auto left = [](bool far, double y_min, std::optional<double> beside) {
+    Surroundings s;
+    s.left = LeftWall{};
+    s.left->far = far;
+    s.left->y_min = y_min;
+    s.left->y_max = y_min + 80.0;
+    s.distances.left = beside;
+    return s;
+  };
+  Decision blocked;
+  blocked.blocked = true;
+  EXPECT_TRUE(NoWallBesideOnTheLeft(Surroundings{}, blocked));
+  EXPECT_FALSE(NoWallBesideOnTheLeft(left(false, -40.0, 70.0), Decision{}));  // the wall turned at, beside now
+  EXPECT_TRUE(NoWallBesideOnTheLeft(left(false, 35.0, std::nullopt), Decision{}));
+  EXPECT_TRUE(NoWallBesideOnTheLeft(left(true, -40.0, std::nullopt), Decision{}));
+  EXPECT_FALSE(NoWallBesideOnTheLeft(left(false, -40.0, std::nullopt), Decision{}));  // ended behind: Step 3.1's
+}
+
 TEST(SurveySafety, WhatALaterScanSeesThroughIsForgotten) {
   // The robot at the origin facing +x (CCS_local's Y), l_bias 0. Remembered: a speck 100 cm ahead,
   // a post 100 cm to the left, a point 40 cm ahead (where the body hides the floor) and one 200 cm
