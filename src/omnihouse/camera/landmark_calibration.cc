@@ -19,9 +19,11 @@ std::string Describe(const Landmark& l, size_t index) {
   return "landmark " + (l.id.empty() ? "#" + std::to_string(index) : "\"" + l.id + "\"");
 }
 
-// The F statistic above which the lean's two parameters explain the residual beyond chance:
-// F(2, m) is exceeded with 1 % probability above 4.6 for many marks, 5.4 for m = 30.
-constexpr double kLeanSignificanceF = 5.0;
+// The lean's two parameters are kept when they explain the residual beyond chance at this level.
+constexpr double kLeanSignificance = 0.01;
+
+// The value F(2, m) exceeds with probability alpha: its tail is (1 + 2 f / m)^(-m / 2) exactly.
+double FisherF2Quantile(double alpha, double m) { return m / 2.0 * (std::pow(alpha, -2.0 / m) - 1.0); }
 
 Eigen::Matrix3d TiltMatrix(const Eigen::Vector2d& tilt_rad) {
   const double angle = tilt_rad.norm();
@@ -200,6 +202,7 @@ Result<TiltedLandmarkCalibration> CalibrateTiltedFromLandmarks(const std::vector
                                                                const LandmarkCalibrationOptions& options,
                                                                double max_tilt_deg) {
   using R = Result<TiltedLandmarkCalibration>;
+  if (!(max_tilt_deg > 0.0 && std::isfinite(max_tilt_deg))) return R::Error("max_tilt_deg must be finite and > 0");
   // Each lean is fitted without the RMS bound (a lean far from the answer fits worse); the bound
   // holds for the lean found.
   LandmarkCalibrationOptions loose = options;
@@ -221,11 +224,9 @@ Result<TiltedLandmarkCalibration> CalibrateTiltedFromLandmarks(const std::vector
   solver.logging_type = ceres::SILENT;
   ceres::Solver::Summary summary;
   ceres::Solve(solver, &problem, &summary);
-  if (!summary.IsSolutionUsable()) return R::Error("landmarks: the fit of the camera's lean did not converge: " + summary.message);
+  if (summary.termination_type != ceres::CONVERGENCE)
+    return R::Error("landmarks: the fit of the camera's lean did not converge: " + summary.message);
   const Eigen::Vector2d tilt(lean[0], lean[1]);
-  if (tilt.norm() > max_tilt_deg * std::numbers::pi / 180.0)
-    return R::Error("landmarks: the camera would lean " + std::to_string(tilt.norm() * kRadToDeg) + " deg on the mast, more than " +
-                    std::to_string(max_tilt_deg) + " deg: do the positions (from the mast's foot) and the pixels belong together?");
   // The lean is kept only where the marks show it beyond their own scatter: an F-test of the two
   // parameters it adds against the fit's residual. A camera that sits straight gets a lean of its
   // pixel noise otherwise (0.005 degrees on the ideal unit, the residual 0.0612 -> 0.0610 px),
@@ -235,8 +236,11 @@ Result<TiltedLandmarkCalibration> CalibrateTiltedFromLandmarks(const std::vector
   const double count = static_cast<double>(landmarks.size());
   const double ss0 = count * untilted->summary.rms_px * untilted->summary.rms_px, ss1 = 2.0 * summary.final_cost;
   const double free = 2.0 * count - (RadialPolynomial::kDegree + 1) - (options.estimate_center ? 2 : 0) - 2;
-  const bool significant = free > 0 && (ss0 - ss1) / 2.0 > kLeanSignificanceF * ss1 / free;
+  const bool significant = free > 0 && (ss0 - ss1) / 2.0 > FisherF2Quantile(kLeanSignificance, free) * ss1 / free;
   const Eigen::Vector2d kept = significant ? tilt : Eigen::Vector2d::Zero();
+  if (kept.norm() > max_tilt_deg * std::numbers::pi / 180.0)
+    return R::Error("landmarks: the camera would lean " + std::to_string(kept.norm() * kRadToDeg) + " deg on the mast, more than " +
+                    std::to_string(max_tilt_deg) + " deg: do the positions (from the mast's foot) and the pixels belong together?");
   auto fit = CalibrateFromLandmarks(InCameraFrame(landmarks, kept), options);
   if (!fit) return R::Error(fit.error());
   TiltedLandmarkCalibration out;

@@ -84,8 +84,10 @@ struct TiltedLandmarkCalibration {
 
 // Landmark learning with the lean: CalibrateFromLandmarks in the camera's frame for each lean
 // tried, the lean chosen by Ceres (Levenberg-Marquardt) to minimise the landmarks' pixel
-// residuals. A lean above max_tilt_deg is refused (not a camera on a mast: wrong positions).
-// Errors: those of CalibrateFromLandmarks, a fit that does not converge, too large a lean.
+// residuals. The lean is kept only where the marks show it beyond their scatter (an F-test of
+// its two parameters at 1 %); otherwise it is zero and the fit is the thesis'. A lean above
+// max_tilt_deg (finite, > 0) is refused (not a camera on a mast: wrong positions). Errors: those
+// of CalibrateFromLandmarks, a fit that does not converge, too large a lean.
 Result<TiltedLandmarkCalibration> CalibrateTiltedFromLandmarks(const std::vector<Landmark>& landmarks,
                                                                const LandmarkCalibrationOptions& options,
                                                                double max_tilt_deg = 10.0);

@@ -20,6 +20,17 @@ PanoTableOptions CoveringTableOptions(const RadialCamera& camera, const TableCov
   return options;
 }
 
+PanoTableOptions CoveringTableOptions(const TiltedCamera& camera, const TableCoverage& coverage) {
+  TableCoverage widened = coverage;
+  widened.margin_deg += camera.tilt_rad.norm() * 180.0 / std::numbers::pi;
+  return CoveringTableOptions(camera.camera, widened);
+}
+
+PanoTable TableOf(const TiltedCamera& camera, const PanoTableOptions& options) {
+  return *PanoTable::BuildFromProjection([&](const Ray& ray) -> std::optional<Eigen::Vector2d> { return camera.Project(ray); },
+                                         options, camera.camera.width_px, camera.camera.height_px);
+}
+
 namespace {
 
 // The marks in the CCS of a camera at focal height h with yaw `yaw_rad` (RigOptions' geometry).
@@ -88,11 +99,10 @@ Result<CameraCalibration> CalibrateCameraFromSightings(const CameraSightings& s,
     out.fit.summary = tilted->summary;
     out.tilt_rad = tilted->camera.tilt_rad;
   }
-  const PanoTableOptions table_options = CoveringTableOptions(out.fit.camera, coverage);
-  if (const std::string e = table_options.Check(); !e.empty()) return R::Error("table: " + e);
   const TiltedCamera camera{out.fit.camera, out.tilt_rad};
-  out.table = *PanoTable::BuildFromProjection([&](const Ray& ray) -> std::optional<Eigen::Vector2d> { return camera.Project(ray); },
-                                              table_options, camera.camera.width_px, camera.camera.height_px);
+  const PanoTableOptions table_options = CoveringTableOptions(camera, coverage);
+  if (const std::string e = table_options.Check(); !e.empty()) return R::Error("table: " + e);
+  out.table = TableOf(camera, table_options);
   return out;
 }
 

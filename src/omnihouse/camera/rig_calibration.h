@@ -46,6 +46,11 @@ struct TableCoverage {
 };
 // The table options covering a calibrated camera's range widened by the margin, within (-90, 90).
 PanoTableOptions CoveringTableOptions(const RadialCamera& camera, const TableCoverage& coverage);
+// ... of a leaning camera, whose table's rays are the mast's: widened by its lean as well (its
+// calibrated ring spans the mast's elevations lean away from its own range).
+PanoTableOptions CoveringTableOptions(const TiltedCamera& camera, const TableCoverage& coverage);
+// The table of a leaning camera: each entry the pixel where it sees the mast's ray.
+PanoTable TableOf(const TiltedCamera& camera, const PanoTableOptions& options);
 
 struct CameraCalibration {
   double focal_height_cm = 0.0;  // O_m above O_w, along the mast (3.13)

@@ -93,7 +93,7 @@ Result<LandmarkTable> CalibrateLandmarksFile(const std::string& path, const Cali
   if (!calibration) return R::Error(path + ": " + calibration.error());
   const camera::RadialCamera& cam = calibration->camera.camera;
   const Eigen::Vector2d& lean = calibration->camera.tilt_rad;
-  const camera::PanoTableOptions table_options = TableOptionsFor(cam, args);
+  const camera::PanoTableOptions table_options = camera::CoveringTableOptions(calibration->camera, CoverageOf(args));
   if (const std::string e = table_options.Check(); !e.empty()) return R::Error("table: " + e);
 
   const auto& s = calibration->summary;
@@ -106,7 +106,7 @@ Result<LandmarkTable> CalibrateLandmarksFile(const std::string& path, const Cali
                            s.worst_landmark)
             << fmt::format("  lean on the mast:   {:.3f} deg (without it, RMS {:.3f} px)\n", lean.norm() * kRadToDeg,
                            calibration->untilted_rms_px)
-            << fmt::format("  elevation range:    {:.1f} to {:.1f} deg (in the camera's CCS)\n", s.min_elevation_rad * kRadToDeg,
+            << fmt::format("  elevation range:    {:.1f} to {:.1f} deg (in the camera's own frame)\n", s.min_elevation_rad * kRadToDeg,
                            s.max_elevation_rad * kRadToDeg)
             << fmt::format("  image centre:       ({:.2f}, {:.2f}) px\n", cam.center_px.x(), cam.center_px.y())
             << fmt::format("  table:              {} x {} entries, {:.1f} to {:.1f} deg\n", table_options.azimuth_samples,
@@ -115,9 +115,7 @@ Result<LandmarkTable> CalibrateLandmarksFile(const std::string& path, const Cali
 
   LandmarkTable table;
   table.file.camera = file->camera;
-  table.file.table = *camera::PanoTable::BuildFromProjection(
-      [&](const camera::Ray& ray) -> std::optional<Eigen::Vector2d> { return calibration->camera.Project(ray); },
-      table_options, cam.width_px, cam.height_px);
+  table.file.table = camera::TableOf(calibration->camera, table_options);
   table.file.model = cam;  // in the camera's own frame: the record gives its lean
   table.file.calibration_json =
       CalibrationRecord("landmarks", fs::path(path).filename().string(), s.landmarks_used, "landmarks", s.rms_px, s.max_px,

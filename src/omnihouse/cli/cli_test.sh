@@ -84,10 +84,12 @@ rms=$(sed -n 's/.*residual: *RMS \([0-9.]*\) px.*/\1/p' "$tmp/unit.log" | tr '\n
 check "the default unit's calibration estimates each camera's lean ($lean; RMS $rms)" awk -v l="$lean" -v r="$rms" \
   'BEGIN { split(l, v, " "); split(r, w, " "); exit !(v[1] > 0.3 && v[1] < 1.5 && v[3] > 0.3 && v[3] < 1.5 && v[2] > 0.5 && v[4] > 0.5 && w[1] < 0.25 && w[2] < 0.25) }'
 "$bin" calibrate --landmarks "$tmp/unit/rig-calibrated.lower.landmarks.json" --out "$tmp/unit-lower.table.json" >"$tmp/unitlm.log" 2>&1
+# The entries are written to 1e-4 px.
 check "calibrate --landmarks on the unit's landmarks file gives the scene's table, lean and all" node -e '
   const fs = require("fs"), a = JSON.parse(fs.readFileSync(process.argv[1])), b = JSON.parse(fs.readFileSync(process.argv[2]));
-  process.exit(a.entries.length === b.entries.length && a.entries.every((x, k) => Math.abs(x - b.entries[k]) < 1e-6) &&
-               b.calibration.lean_rad.length === 2 ? 0 : 1)' "$tmp/unit/rig-calibrated.lower.table.json" "$tmp/unit-lower.table.json"
+  process.exit(a.entries.length === b.entries.length && a.entries.every((x, k) => Math.abs(x - b.entries[k]) < 1e-3) &&
+               b.calibration.lean_rad.length === 2 && Math.hypot(...b.calibration.lean_rad) > 0.01 ? 0 : 1)' \
+  "$tmp/unit/rig-calibrated.lower.table.json" "$tmp/unit-lower.table.json"
 check "a calibrated rig holds no mirror" bash -c "! grep -q '\"mirror\"' '$tmp/unit/rig-calibrated.json'"
 "$bin" gen-hardware --seed 7 --out "$tmp/unit-7.json" >"$tmp/genhw.log" 2>&1; code=$?
 check "gen-hardware writes a unit" bash -c "[ $code -eq 0 ] && grep -q '\"format\": \"omnihouse.hardware/1\"' '$tmp/unit-7.json'"

@@ -427,15 +427,24 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
   state_.pose = state_.pose * motion.relative;
   state_.odometry = state_.odometry * motion.measured;
 
+  const bool closing = ClosingOnStart(state_.pose, state_.net_turn_rad, options_);
   if (r.bumped) state_.stop = StopReason::kCollision;
   else if (near_start) state_.stop = StopReason::kBackAtStart;
   else if (state_.cycle >= options_.max_cycles || std::abs(state_.net_turn_rad) > 2 * kTwoPi)
     state_.stop = StopReason::kCycleLimit;
-  else if (PathRevisits(state_.path, state_.pose, options_) >= options_.looping_visits)
+  else if (!closing && PathRevisits(state_.path, state_.pose, options_) >= options_.looping_visits)
     state_.stop = StopReason::kLooping;
   state_.path.push_back(state_.pose);
   r.stop = state_.stop;
   return r;
+}
+
+bool ClosingOnStart(const geometry::Pose2& pose, double net_turn_rad, const SurveyOptions& o) {
+  const Eigen::Vector2d to_start = geometry::VcsFromGcs(Eigen::Vector2d::Zero(), pose);
+  const double step = o.following.move_dist_fix_cm;
+  return std::abs(net_turn_rad) >= kTwoPi - 0.1 && std::abs(to_start.x()) <= o.return_tolerance_cm &&
+         to_start.y() >= -step && to_start.y() <= 2.0 * step &&
+         std::abs(geometry::NormalizeAngle(pose.rotation_rad)) <= kFirstWallHeadingDeg * kDeg;  // the start's: 0
 }
 
 bool NoWallBesideOnTheLeft(const Surroundings& s, const Decision& d) {

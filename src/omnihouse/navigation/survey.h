@@ -133,6 +133,12 @@ class SurveyLoop {
   SurveyState state_;
 };
 
+// Whether the robot, its whole turn made, is on its last steps to the start: within
+// return_tolerance_cm of it laterally, at most two steps before it (or one past), facing as it
+// started. Those steps pass where the first ones began; that is no circle (kLooping is not
+// counted then), and the next stop closes the loop.
+bool ClosingOnStart(const geometry::Pose2& pose, double net_turn_rad, const SurveyOptions& options);
+
 // Whether no wall stands beside on the left: none at all (Decide is blocked), or the only one is
 // far (being steered back to) or begins ahead. Just after Alg. 4.4's right turn on the spot at a
 // corner, the wall that stood ahead is beside; otherwise what it turned at was no corner.

@@ -167,7 +167,8 @@ TEST(SurveySafety, WallZeroBesideAgainClosesTheLoop) {
 
 // After a right turn on the spot, a wall beside on the left says the turn was at a corner. A wall
 // that only begins ahead (a plank's speck turned at, now seen ahead-left: generated-1025-4 of the
-// varied suite turned so and lost the wall two stops later), a far one, or none, says it was not.
+// varied suite, surveyed with the eleventh session's calibration, turned so and lost the wall at
+// the next stop), a far one, or none, says it was not.
 TEST(SurveySafety, AWallThatBeginsAheadIsNoneBeside) {
   auto left = [](bool far, double y_min, std::optional<double> beside) {
     Surroundings s;
@@ -185,6 +186,23 @@ TEST(SurveySafety, AWallThatBeginsAheadIsNoneBeside) {
   EXPECT_TRUE(NoWallBesideOnTheLeft(left(false, 35.0, std::nullopt), Decision{}));
   EXPECT_TRUE(NoWallBesideOnTheLeft(left(true, -40.0, std::nullopt), Decision{}));
   EXPECT_FALSE(NoWallBesideOnTheLeft(left(false, -40.0, std::nullopt), Decision{}));  // ended behind: Step 3.1's
+}
+
+// The last steps to the start pass where the first ones began (generated-1001-6 of the plain
+// suite, back at wall 0 but 27 cm aside, was stopped as looping 31 cm before its start): that is
+// the loop closing, not a circle. Before the whole turn, farther off, or facing elsewhere it is.
+TEST(SurveySafety, TheLastStepsToTheStartAreNoCircle) {
+  const SurveyOptions o;
+  const double whole = 2.0 * std::numbers::pi;
+  auto at = [](double x, double y, double heading_deg) {
+    return geometry::Pose2{Eigen::Vector2d(x, y), heading_deg * std::numbers::pi / 180.0};
+  };
+  EXPECT_TRUE(ClosingOnStart(at(26.6, -30.8, -0.9), whole, o));
+  EXPECT_TRUE(ClosingOnStart(at(26.6, -30.8, -0.9), -whole, o));  // round the other way
+  EXPECT_FALSE(ClosingOnStart(at(26.6, -30.8, -0.9), whole - 0.5, o));
+  EXPECT_FALSE(ClosingOnStart(at(26.6, -70.0, -0.9), whole, o));  // more than two steps before it
+  EXPECT_FALSE(ClosingOnStart(at(60.0, -30.8, -0.9), whole, o));  // beside it, too far
+  EXPECT_FALSE(ClosingOnStart(at(26.6, -30.8, 180.0), whole, o));  // facing away
 }
 
 TEST(SurveySafety, WhatALaterScanSeesThroughIsForgotten) {

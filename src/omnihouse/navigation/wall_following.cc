@@ -88,9 +88,10 @@ void Split(const std::vector<Eigen::Vector2d>& p, int begin, int end, const Segm
     }
     // An end point far off the line of the rest is the next wall's, round a corner whose other side
     // shows too few points for the classifier (one or two where the front wall meets the left):
-    // left in, it turns the line by several degrees.
+    // left in, it turns the line by several degrees. Not below min_points: clutter keeps its run.
     for (const bool first : {true, false}) {
       const int b = first ? begin + 1 : begin, e = first ? end : end - 1;
+      if (e - b < o.min_points) break;
       const std::optional<WallSegment> rest = MakeSegment(p, b, e);
       if (rest && std::abs(rest->line.SignedDistance(p[first ? begin : end - 1])) > kCornerNeighbourCm) {
         Split(p, b, e, o, out);
