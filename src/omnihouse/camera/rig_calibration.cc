@@ -15,8 +15,15 @@ PanoTableOptions CoveringTableOptions(const RadialCamera& camera, const TableCov
   options.azimuth_samples = coverage.azimuth_samples;
   options.elevation_samples = coverage.elevation_samples;
   const double margin = coverage.margin_deg * std::numbers::pi / 180.0, limit = std::numbers::pi / 2 - 1e-3;
-  options.min_elevation_rad = std::max(camera.min_elevation_rad - margin, -limit);
-  options.max_elevation_rad = std::min(camera.max_elevation_rad + margin, limit);
+  // Outwards to whole micro-degrees, so that the range is the one a table file gives back (files
+  // hold degrees; not every double of radians has a decimal of degrees that converts back to it,
+  // and a replay must use the table the survey used, bit for bit).
+  auto snapped = [](double rad, bool down) {
+    const double micro = rad * (180.0 / std::numbers::pi) * 1e6;
+    return (down ? std::floor(micro) : std::ceil(micro)) / 1e6 * (std::numbers::pi / 180.0);
+  };
+  options.min_elevation_rad = std::max(snapped(camera.min_elevation_rad - margin, true), -limit);
+  options.max_elevation_rad = std::min(snapped(camera.max_elevation_rad + margin, false), limit);
   return options;
 }
 
