@@ -76,11 +76,6 @@ RadialCamera ToCamera(const Intrinsics& in, int width_px, int height_px, double 
   return cam;
 }
 
-// The ray of a point in the CCS (azimuth atan2(Y, X), elevation atan2(Z, hypot(X, Y))).
-Ray RayOfPoint(const Eigen::Vector3d& p) {
-  return {std::atan2(p.y(), p.x()), std::atan2(p.z(), std::hypot(p.x(), p.y()))};
-}
-
 // Reprojection residual (px) of one board point: board -> CCS by the pose, then (3.20), the
 // decentering and the stretch applied to the offset from the centre (RadialCamera::Project).
 struct ReprojectionCost {
@@ -534,11 +529,6 @@ std::string CheckerboardCalibrationSummary::BriefReport() const {
   if (num_outliers > 0) s << " (" << num_outliers << " outliers > " << outlier_threshold_px << " px, inlier rms " << inlier_rms_px << " px)";
   if (!success && !message.empty()) s << ": " << message;
   return s.str();
-}
-
-Eigen::Vector3d BearingFromRay(const Ray& ray) {
-  const double c = std::cos(ray.elevation_rad);
-  return {c * std::cos(ray.azimuth_rad), c * std::sin(ray.azimuth_rad), std::sin(ray.elevation_rad)};
 }
 
 std::optional<Ray> UnprojectPixel(const RadialCamera& camera, const Eigen::Vector2d& pixel_px, double lo_rad,

@@ -140,9 +140,6 @@ BoardPoseEstimate EstimateBoardPoses(const RadialCamera& camera,
 std::optional<Ray> UnprojectPixel(const RadialCamera& camera, const Eigen::Vector2d& pixel_px,
                                   double lo_rad, double hi_rad);
 
-// The unit direction of a ray in the CCS (azimuth from +X towards +Y, elevation towards +Z).
-Eigen::Vector3d BearingFromRay(const Ray& ray);
-
 // Linear board pose from bearings: the plane-to-bearing homography H = [r1 r2 t] from
 // b_i x (H [X_i, Y_i, 1]) = 0 (DLT, Hartley-normalized board coordinates), scaled to unit
 // rotation columns, signed so the points lie in front along their bearings, and projected onto

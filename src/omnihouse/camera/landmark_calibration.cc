@@ -31,8 +31,6 @@ Eigen::Matrix3d TiltMatrix(const Eigen::Vector2d& tilt_rad) {
   return Eigen::AngleAxisd(angle, Eigen::Vector3d(tilt_rad.x() / angle, tilt_rad.y() / angle, 0.0)).toRotationMatrix();
 }
 
-Ray RayTo(const Eigen::Vector3d& p) { return {std::atan2(p.y(), p.x()), std::atan2(p.z(), p.head<2>().norm())}; }
-
 // The landmarks as a camera leaning by tilt_rad sees them: positions in its own frame.
 std::vector<Landmark> InCameraFrame(const std::vector<Landmark>& landmarks, const Eigen::Vector2d& tilt_rad) {
   const Eigen::Matrix3d r = TiltMatrix(tilt_rad);
@@ -53,7 +51,7 @@ struct LeanResiduals {
     const auto fit = CalibrateFromLandmarks(seen, options);
     if (!fit) return false;
     for (size_t k = 0; k < seen.size(); ++k) {
-      const Eigen::Vector2d e = fit->camera.Project(RayTo(seen[k].p_in_ccs_cm)) - seen[k].pixel;
+      const Eigen::Vector2d e = fit->camera.Project(RayOfPoint(seen[k].p_in_ccs_cm)) - seen[k].pixel;
       residuals[2 * k] = e.x();
       residuals[2 * k + 1] = e.y();
     }
@@ -192,10 +190,7 @@ Result<LandmarkCalibration> CalibrateFromLandmarks(const std::vector<Landmark>& 
 Eigen::Matrix3d TiltedCamera::CameraFromCcs() const { return TiltMatrix(tilt_rad); }
 
 Eigen::Vector2d TiltedCamera::Project(const Ray& ray_in_ccs) const {
-  const double c = std::cos(ray_in_ccs.elevation_rad);
-  const Eigen::Vector3d d(c * std::cos(ray_in_ccs.azimuth_rad), c * std::sin(ray_in_ccs.azimuth_rad),
-                          std::sin(ray_in_ccs.elevation_rad));
-  return camera.Project(RayTo(CameraFromCcs() * d));
+  return camera.Project(RayOfPoint(CameraFromCcs() * BearingFromRay(ray_in_ccs)));
 }
 
 Result<TiltedLandmarkCalibration> CalibrateTiltedFromLandmarks(const std::vector<Landmark>& landmarks,

@@ -7,6 +7,13 @@
 
 namespace omnihouse::camera {
 
+Eigen::Vector3d BearingFromRay(const Ray& ray) {
+  const double c = std::cos(ray.elevation_rad);
+  return {c * std::cos(ray.azimuth_rad), c * std::sin(ray.azimuth_rad), std::sin(ray.elevation_rad)};
+}
+
+Ray RayOfPoint(const Eigen::Vector3d& p) { return {std::atan2(p.y(), p.x()), std::atan2(p.z(), std::hypot(p.x(), p.y()))}; }
+
 double RadialPolynomial::Evaluate(double rho_rad) const { return EvaluateT(rho_rad, coeffs.data()); }
 
 double RadialPolynomial::Derivative(double rho_rad) const {

@@ -17,6 +17,11 @@ struct Ray {
   double elevation_rad = 0.0;
 };
 
+// The unit direction of a ray in the CCS (azimuth from +X towards +Y, elevation towards +Z).
+Eigen::Vector3d BearingFromRay(const Ray& ray);
+// The ray of a point (or direction) in the CCS: azimuth atan2(Y, X), elevation atan2(Z, hypot(X, Y)).
+Ray RayOfPoint(const Eigen::Vector3d& p);
+
 // The radial stretching function r = f_r(rho) of (3.14): image radius in px from the image
 // centre as a 5th-degree polynomial of the elevation rho. Stored over the scaled variable
 // s = (rho - rho_center_rad) / rho_scale_rad, which keeps the least-squares problem well

@@ -32,6 +32,9 @@ constexpr double kFirstWallDeg = 10.0;
 constexpr double kFirstWallHeadingDeg = 30.0;
 constexpr double kFirstWallPastCm = 200.0;
 
+// Whether the 90-degree turns add up to a whole turn round the room (either way).
+bool Looped(double net_turn_rad) { return std::abs(net_turn_rad) >= kTwoPi - 0.1; }
+
 // Whether any of `points` lies within radius_cm of p.
 bool NearAny(const std::vector<Eigen::Vector2d>& points, const Eigen::Vector2d& p, double radius_cm) {
   return std::any_of(points.begin(), points.end(), [&](const Eigen::Vector2d& q) { return (p - q).norm() <= radius_cm; });
@@ -279,7 +282,7 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
 
   // Step 3.7 (checked before moving): back at the start after the loop closed.
   const Eigen::Vector2d to_start = geometry::VcsFromGcs(Eigen::Vector2d::Zero(), state_.pose);
-  const bool looped = std::abs(state_.net_turn_rad) >= kTwoPi - 0.1;
+  const bool looped = Looped(state_.net_turn_rad);
   const bool at_start = std::abs(to_start.x()) <= options_.return_tolerance_cm && to_start.y() <= f.move_dist_fix_cm &&
                         to_start.y() >= -f.move_dist_fix_cm;
   // Or back beside wall 0, level with the start or past it but off to the side: something kept
@@ -302,11 +305,11 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
     state_.detour = StartDetour(around, local, gcs_from_local, *axes_local, f, options_.detour);
     detour_turn = state_.detour.has_value();
   }
-  // No wall on the left after Alg. 4.4's right turn on the spot (none at all, or only a far one
-  // being steered back to, or one that begins ahead): what it turned at was no corner (the wall that stood ahead would be
-  // beside now). Not seen again from the same place, though in sight, it was a phantom: the turn
-  // is undone and its points are no obstacle. Otherwise it is an obstacle: the detour round it,
-  // one cycle late. Either way the turn made no new wall.
+  // No wall beside on the left after Alg. 4.4's right turn on the spot (NoWallBesideOnTheLeft):
+  // what it turned at was no corner (the wall that stood ahead would be beside now). Not seen
+  // again from the same place, though in sight, it was a phantom: the turn is undone and its
+  // points are no obstacle. Otherwise it is an obstacle: the detour round it, one cycle late.
+  // Either way the turn made no new wall.
   const bool no_near_left = NoWallBesideOnTheLeft(around, d);
   if (no_near_left && !detour_move && options_.detour.enabled && state_.control.turned_right_in_place &&
       state_.turned_at && !around.hidden_wall_left && state_.wall_data.back().empty()) {
@@ -442,7 +445,7 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
 bool ClosingOnStart(const geometry::Pose2& pose, double net_turn_rad, const SurveyOptions& o) {
   const Eigen::Vector2d to_start = geometry::VcsFromGcs(Eigen::Vector2d::Zero(), pose);
   const double step = o.following.move_dist_fix_cm;
-  return std::abs(net_turn_rad) >= kTwoPi - 0.1 && std::abs(to_start.x()) <= o.return_tolerance_cm &&
+  return Looped(net_turn_rad) && std::abs(to_start.x()) <= o.return_tolerance_cm &&
          to_start.y() >= -step && to_start.y() <= 2.0 * step &&
          std::abs(geometry::NormalizeAngle(pose.rotation_rad)) <= kFirstWallHeadingDeg * kDeg;  // the start's: 0
 }

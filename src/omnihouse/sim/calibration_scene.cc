@@ -95,14 +95,10 @@ std::vector<SceneMark> CalibrationSceneLayout(const Hardware& hardware, camera::
   const CalibrationObjectOptions& lay = options.layout;
   const double fh = local_from_ccs.translation().z();
   const double frac = options.mark_radius_fraction, clear = options.floor_clearance_cm;
-  auto direction = [](const camera::Ray& r) {
-    return Eigen::Vector3d(std::cos(r.azimuth_rad) * std::cos(r.elevation_rad),
-                           std::sin(r.azimuth_rad) * std::cos(r.elevation_rad), std::sin(r.elevation_rad));
-  };
   // The farthest distance from O_m of a mark on this CCS ray: the pole, or where the sphere
   // (radius frac * distance) would touch the floor or the ceiling.
   auto reach = [&](const camera::Ray& ray_in_ccs) {
-    const Eigen::Vector3d d = local_from_ccs.linear() * direction(ray_in_ccs);
+    const Eigen::Vector3d d = local_from_ccs.linear() * camera::BearingFromRay(ray_in_ccs);
     const double horizontal = d.head<2>().norm();
     double t = lay.pole_distance_cm / horizontal;
     if (d.z() < 0) t = std::min(t, (fh - clear) / (-d.z() + frac));
@@ -133,16 +129,16 @@ std::vector<SceneMark> CalibrationSceneLayout(const Hardware& hardware, camera::
   const double hi = mirror.max_elevation_rad() - options.elevation_margin_deg * kDeg;
   // The focal pair on a ray halfway between two poles, each mark measured on its own.
   const camera::Ray pair_ray{0.0, lo + 0.5 * (hi - lo)};
-  const Eigen::Vector3d near = 0.4 * reach(pair_ray) * direction(pair_ray);
+  const Eigen::Vector3d near = 0.4 * reach(pair_ray) * camera::BearingFromRay(pair_ray);
   marks.push_back(mark("L0", near, lay.poles, tape()));
   // Behind it on the ray from the true O_m (the CCS origin) through its true centre.
-  marks.push_back(mark("L1", reach(pair_ray) * direction(pair_ray), lay.poles, tape()));
+  marks.push_back(mark("L1", reach(pair_ray) * camera::BearingFromRay(pair_ray), lay.poles, tape()));
   for (int p = 0; p < lay.poles; ++p) {
     const double theta = (p + 0.5) * 2 * kPi / lay.poles;
     for (int m = 0; m < lay.marks_per_pole; ++m) {
       const double t = (m + (p % 2 == 0 ? 0.0 : 0.5)) / (lay.marks_per_pole - 0.5);
       const camera::Ray ray{theta, lo + std::min(t, 1.0) * (hi - lo)};
-      marks.push_back(mark("L" + std::to_string(marks.size()), reach(ray) * direction(ray), p, object_offset));
+      marks.push_back(mark("L" + std::to_string(marks.size()), reach(ray) * camera::BearingFromRay(ray), p, object_offset));
     }
   }
   return marks;
