@@ -110,11 +110,11 @@ std::optional<TurnedAt> WhatWasTurnedAt(const Surroundings& s, const std::vector
   return t;
 }
 
-bool TurnedAtNothing(const TurnedAt& t, const std::vector<Eigen::Vector2d>& gcs, const Eigen::Vector2d& mast,
-                     double seen_again_cm, double visible_from_cm) {
+bool TurnedAtNothing(const TurnedAt& t, const std::vector<Eigen::Vector2d>& gcs, double seen_again_cm,
+                     const std::function<bool(const Eigen::Vector2d&)>& sees_floor_at) {
   if (t.points_gcs.empty()) return false;
   for (const Eigen::Vector2d& p : t.points_gcs) {
-    if ((p - mast).norm() < visible_from_cm) return false;
+    if (!sees_floor_at(p)) return false;
     for (const Eigen::Vector2d& q : gcs)
       if ((q - p).norm() <= seen_again_cm) return false;
   }

@@ -8,6 +8,7 @@
 // the obstacle's box (on the room's axes, grown from every scan's off-axis points) kept clear by the
 // swept corridor plus a margin. Pure functions of CCS_local points and the pose.
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -76,12 +77,12 @@ std::optional<TurnedAt> WhatWasTurnedAt(const Surroundings& s, const std::vector
                                         const WallFollowingOptions& following, const DetourOptions& options);
 
 // Whether what the robot turned right at is gone after the turn: the scan taken then, from the
-// same place (its points points_gcs, its mast at mast_gcs), has no point within seen_again_cm of
-// any of TurnedAt's points, though each lies where it sees the floor (visible_from_cm or more from
-// the mast). Then it was a phantom (a shadow's edge, a glint the floor model took for a wall, seen
-// only from the heading before the turn), not an obstacle.
-bool TurnedAtNothing(const TurnedAt& turned_at, const std::vector<Eigen::Vector2d>& points_gcs,
-                     const Eigen::Vector2d& mast_gcs, double seen_again_cm, double visible_from_cm);
+// same place (its points points_gcs), has no point within seen_again_cm of any of TurnedAt's
+// points, though each lies where it sees the floor (sees_floor_at, GCS: beyond the body's mask,
+// Perception::SeesFloorAt). Then it was a phantom (a shadow's edge, a glint the floor model took
+// for a wall, seen only from the heading before the turn), not an obstacle.
+bool TurnedAtNothing(const TurnedAt& turned_at, const std::vector<Eigen::Vector2d>& points_gcs, double seen_again_cm,
+                     const std::function<bool(const Eigen::Vector2d&)>& sees_floor_at);
 
 // The detour round what the robot turned right at, begun one cycle late: after the turn no wall
 // stands on the left, so that was no corner but an obstacle (the tip of an open door's leaf, a

@@ -237,16 +237,20 @@ TEST(Detour, WhatIsNotSeenAgainAfterTheTurnWasNothing) {
   TurnedAt t;
   t.points_gcs = {{300, -61}, {300, -62}};
   const Eigen::Vector2d mast(227, -75);
+  // Seen from the mast beyond 55 cm (the body's mask, as a circle here).
+  auto sees = [](const Eigen::Vector2d& from) {
+    return [from](const Eigen::Vector2d& p) { return (p - from).norm() >= 55.0; };
+  };
   // The scan after the turn sees the wall behind and the far side; not the post.
   const std::vector<Vector2d> elsewhere = {{227, 0}, {227, -250}, {400, -250}};
-  EXPECT_TRUE(TurnedAtNothing(t, elsewhere, mast, 10.0, 60.0));
+  EXPECT_TRUE(TurnedAtNothing(t, elsewhere, 10.0, sees(mast)));
   // One of its points seen again (within 10 cm): something is there.
   std::vector<Vector2d> again = elsewhere;
   again.push_back({303, -68});
-  EXPECT_FALSE(TurnedAtNothing(t, again, mast, 10.0, 60.0));
+  EXPECT_FALSE(TurnedAtNothing(t, again, 10.0, sees(mast)));
   // Where the body hides the floor nothing can be seen again: no verdict.
-  EXPECT_FALSE(TurnedAtNothing(t, elsewhere, Eigen::Vector2d(260, -75), 10.0, 60.0));
-  EXPECT_FALSE(TurnedAtNothing(TurnedAt{}, elsewhere, mast, 10.0, 60.0));
+  EXPECT_FALSE(TurnedAtNothing(t, elsewhere, 10.0, sees(Eigen::Vector2d(260, -75))));
+  EXPECT_FALSE(TurnedAtNothing(TurnedAt{}, elsewhere, 10.0, sees(mast)));
 }
 
 TEST(Detour, NothingToGoRoundWhenAHiddenFootStoppedTheRobot) {

@@ -82,6 +82,11 @@ class Perception {
   // Alg. 4.2 Step 4, (4.3)-(4.6): every point's p_in_gcs from its p_in_local.
   void PlaceInGcs(std::vector<FloorPoint>& points, const geometry::Pose2& gcs_from_vcs) const;
 
+  // Whether this camera sees the floor at p (CCS_local) and margin_cm nearer along its ray: the
+  // floor there lies outside the body's mask and inside the scanned annulus (a boundary right at
+  // the mask's edge is not found: the detectors need floor before it).
+  bool SeesFloorAt(const Eigen::Vector2d& p_in_local, double margin_cm) const;
+
   // Alg. 4.1 (or the chosen detector) alone: the edge pixels of one lower image.
   std::vector<vision::EdgePoint> DetectEdges(const cv::Mat& lower_image, std::vector<vision::EdgePoint>* hidden_feet = nullptr) const;
   // The threshold detectors' options with the mask and annulus filled in, as Locate uses them for

@@ -223,5 +223,22 @@ TEST(BodyMask, CoversTheRenderedBody) {
   }
 }
 
+// SeesFloorAt agrees with the mask: the body hides the floor within about 51 cm sideways, 49 cm
+// ahead and farther towards its corners (the box's corner is 29 cm from V), and nothing beyond
+// the scanned annulus counts.
+TEST(Perception, SeesTheFloorWhereTheBodyDoesNotHideIt) {
+  const testing::CalibratedRig& cal = Calibrated();
+  const Perception perception(cal.lower_table, cal.rig, BodyBox{}, PerceptionOptions{});
+  EXPECT_TRUE(perception.SeesFloorAt(Vector2d(-65, 0), 5.0));   // beside, on the left
+  EXPECT_TRUE(perception.SeesFloorAt(Vector2d(65, 0), 5.0));
+  EXPECT_FALSE(perception.SeesFloorAt(Vector2d(-45, 0), 0.0));  // under the body's side
+  EXPECT_FALSE(perception.SeesFloorAt(Vector2d(-56, 0), 10.0)); // visible, but not 10 cm nearer
+  EXPECT_TRUE(perception.SeesFloorAt(Vector2d(0, 70), 5.0));    // ahead
+  EXPECT_FALSE(perception.SeesFloorAt(Vector2d(0, 35), 0.0));
+  EXPECT_FALSE(perception.SeesFloorAt(Vector2d(-45, 45), 0.0)); // 64 cm off, towards a corner
+  EXPECT_TRUE(perception.SeesFloorAt(Vector2d(-70, 70), 5.0));
+  EXPECT_FALSE(perception.SeesFloorAt(Vector2d(0, 900), 5.0));  // beyond max_range_cm
+}
+
 }  // namespace
 }  // namespace omnihouse::navigation

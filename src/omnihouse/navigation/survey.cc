@@ -20,6 +20,9 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kMaxLeftWallResidualCm = 5.0;
 // Two remembered points this near each other, from different scans, are one thing seen twice (cm).
 constexpr double kSeenTwiceCm = 10.0;
+// A point turned at is checked for where the body's mask leaves this much floor before it (cm):
+// the floor detector needs a stretch of floor before the boundary it finds.
+constexpr double kSeenFromMaskCm = 5.0;
 // Points this near a phantom are its own (cm): one growth step of a detour's box.
 constexpr double kPhantomRadiusCm = 20.0;
 // Phantoms are forgotten after this many cycles (the robot has passed them; a reflection moves on).
@@ -322,7 +325,11 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
       r.wall_index = --state_.wall_index;
       detour_turn = true;
     };
-    if (TurnedAtNothing(*state_.turned_at, gcs, gcs_from_local.translation, kSeenTwiceCm, options_.hidden_ahead_cm)) {
+    const geometry::Pose2 local_from_gcs = gcs_from_local.Inverse();
+    auto sees_floor_at = [&](const Eigen::Vector2d& g) {
+      return perception_.SeesFloorAt(local_from_gcs(g), kSeenFromMaskCm);
+    };
+    if (TurnedAtNothing(*state_.turned_at, gcs, kSeenTwiceCm, sees_floor_at)) {
       d = Decision{};
       d.turn_rad = std::numbers::pi / 2;
       undo_turn();
@@ -423,8 +430,11 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
     }
   }
   state_.control.turned_right_in_place = !detour_turn && c.turn_rad < 0 && c.forward_cm <= 0.0;
-  if (state_.control.turned_right_in_place && axes_local && !r.bumped)
-    state_.turned_at = WhatWasTurnedAt(around, local, gcs_from_local, *axes_local, f, options_.detour);
+  // Before the first wall has set the room's axes (a turn in the first scans), the left wall's
+  // direction as this scan saw it stands in for them (WhatWasTurnedAt needs a left wall).
+  if (state_.control.turned_right_in_place && !r.bumped && options_.detour.enabled && around.left)
+    state_.turned_at = WhatWasTurnedAt(around, local, gcs_from_local,
+                                       axes_local.value_or(around.left->direction_deg * kDeg), f, options_.detour);
   // The corrected pose (3.35)-(3.36) from the measured motion, as Stage 2 computes it.
   const odometry::CycleMotion motion = odometry::CorrectedCycleMotion(t, options_.odometer);
   state_.pose = state_.pose * motion.relative;
