@@ -91,6 +91,17 @@ PanoTable PanoTable::FromEntries(const PanoTableOptions& options, std::vector<Ei
   return t;
 }
 
+std::optional<double> PanoTable::FirstFoldElevation() const {
+  const int m = options_.azimuth_samples, n = options_.elevation_samples;
+  if (m < 1 || n < 2) return std::nullopt;
+  const double first = (Entry(0, 0) - center_px_).norm(), last = (Entry(0, n - 1) - center_px_).norm();
+  const double way = last >= first ? 1.0 : -1.0;
+  for (int j = 1; j < n; ++j)
+    for (int i = 0; i < m; ++i)
+      if (!(way * ((Entry(i, j) - center_px_).norm() - (Entry(i, j - 1) - center_px_).norm()) > 0.0)) return Elevation(j);
+  return std::nullopt;
+}
+
 // (3.18)
 double PanoTable::Azimuth(int i) const { return i * (kTwoPi / options_.azimuth_samples); }
 

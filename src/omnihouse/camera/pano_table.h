@@ -68,6 +68,10 @@ class PanoTable {
   // The image centre the table implies: the centre of its innermost ring (exact for a radial
   // camera). Where a survey starts its radial scans.
   const Eigen::Vector2d& center_px() const { return center_px_; }
+  // The first elevation rho_j (j >= 1) where a column's distance from center_px() stops growing
+  // from rho_{j-1} (or stops shrinking, in a table whose rings shrink with elevation): rings that
+  // fold cannot be inverted. nullopt when every column changes strictly one way.
+  std::optional<double> FirstFoldElevation() const;
 
   // Both look-ups cover the table's elevation range widened by half a row at each end (where the
   // nearest entry is still the first or last row), continuing the table linearly there.

@@ -166,6 +166,20 @@ TEST_F(TableFromLandmarks, ForwardMatchesTheRadialModelBetweenEntries) {
 
 // NaN and infinities must never reach the column/row casts (undefined behaviour) nor come back
 // as a NaN pixel inside the optional.
+// A calibrated table's rings grow steadily; one whose entries fold back at a row cannot be
+// inverted, and says where.
+TEST_F(TableFromLandmarks, RingsThatFoldAreFound) {
+  EXPECT_FALSE(table_.FirstFoldElevation());
+  const PanoTableOptions& o = table_.options();
+  std::vector<Eigen::Vector2d> entries = table_.entries();
+  const int m = o.azimuth_samples, j = o.elevation_samples / 2;
+  // Column 7's entry at row j pulled back behind row j - 1.
+  entries[j * m + 7] = table_.center_px() + 0.9 * (table_.Entry(7, j - 1) - table_.center_px());
+  const PanoTable folded = PanoTable::FromEntries(o, entries, table_.width_px(), table_.height_px());
+  ASSERT_TRUE(folded.FirstFoldElevation());
+  EXPECT_DOUBLE_EQ(*folded.FirstFoldElevation(), table_.Elevation(j));
+}
+
 TEST_F(TableFromLandmarks, NonFiniteRaysAndPixelsAreNullopt) {
   constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
   constexpr double kInf = std::numeric_limits<double>::infinity();

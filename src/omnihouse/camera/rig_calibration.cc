@@ -110,6 +110,12 @@ Result<CameraCalibration> CalibrateCameraFromSightings(const CameraSightings& s,
   const PanoTableOptions table_options = CoveringTableOptions(camera, coverage);
   if (const std::string e = table_options.Check(); !e.empty()) return R::Error("table: " + e);
   out.table = TableOf(camera, table_options);
+  // Beyond the marks (the margin, the lean) f_r is extrapolated, and only the marks' range was
+  // checked to grow with elevation.
+  if (const std::optional<double> fold = out.table.FirstFoldElevation())
+    return R::Error("table: the calibrated f_r folds at " + std::to_string(*fold * 180.0 / std::numbers::pi) +
+                    " deg of elevation, where the table extends beyond the marks' range (its margin and the "
+                    "camera's lean); marks nearer that elevation would fix it");
   return out;
 }
 

@@ -2,6 +2,8 @@
 #include "omnihouse/io/table_file.h"
 
 #include <cmath>
+#include <numbers>
+#include <optional>
 #include <vector>
 
 #include "omnihouse/io/json_fields.h"
@@ -117,6 +119,10 @@ bool ReadTableObject(ObjectFields& f, TableFile* out) {
   std::vector<Eigen::Vector2d> entries(numbers.size() / 2);
   for (size_t k = 0; k < entries.size(); ++k) entries[k] = {numbers[2 * k], numbers[2 * k + 1]};
   file.table = camera::PanoTable::FromEntries(options, std::move(entries), width_px, height_px);
+  if (const std::optional<double> fold = file.table.FirstFoldElevation())
+    return f.Fail("entries", "expected each azimuth's entries to move steadily away from (or towards) the table's centre "
+                             "as the elevation grows; the rings fold at " +
+                                 std::to_string(*fold * 180.0 / std::numbers::pi) + " deg, so the table cannot be inverted");
   *out = std::move(file);
   return true;
 }

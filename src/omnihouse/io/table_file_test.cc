@@ -146,6 +146,11 @@ TEST(TableFile, BrokenFilesNameTheFileAndTheField) {
       {"entries_count", [](Json& j) { j["entries"].erase(j["entries"].size() - 1); }, nullptr,
        {": entries: expected 2 * M * N = 576 numbers", "got 575"}},
       {"entries_string", [](Json& j) { j["entries"][5] = "x"; }, nullptr, {": entries[5]: expected a finite number"}},
+      {"entries_fold",  // row 4's entry of azimuth 3 back on row 0's
+       [](Json& j) {
+         for (int k = 0; k < 2; ++k) j["entries"][2 * (4 * 36 + 3) + k] = j["entries"][2 * 3 + k];
+       },
+       nullptr, {": entries: expected each azimuth's entries to move steadily", "the rings fold at"}},
       {"model_coefficients", [](Json& j) { j["model"]["coefficients"].erase(0); }, nullptr,
        {": model.coefficients: expected the coefficients", "an array of 6 finite numbers"}},
       {"model_scale", [](Json& j) { j["model"]["rho_scale_deg"] = 0; }, nullptr,
