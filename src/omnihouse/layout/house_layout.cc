@@ -70,21 +70,30 @@ struct Step {
   double z_cm, contrast;
 };
 enum class Signal { kFalling, kRising, kChroma };
-std::optional<Step> StrongestStep(const Column& col, int lo, int hi, int window, Signal signal, bool one_stop) {
+std::optional<Step> StrongestStep(const Column& col, int lo, int hi, int window, Signal signal, bool one_stop,
+                                  double gamma) {
   if (signal == Signal::kChroma && col.w->chroma.empty()) return std::nullopt;
   auto chroma = [&](int j) { return col.w->chroma.at<cv::Vec2f>(col.rows() - 1 - j, col.c); };
+  // The light itself, the camera's gamma undone: the optics blur it, not its 8-bit encoding, so the
+  // edge lies where it crosses the middle of its two sides. (The encoded level's middle lies on the
+  // dark side of it: about 2 cm down a white ceiling over a tinted wall, 1 cm up under a grey one.)
+  auto linear = [&](int j) { return std::pow(std::max(0.0f, col.g(j)) / 255.0, gamma); };
   double best_step = 0.0, best_contrast = 0.0, best_level = 0.0;
   int best_j = -1;
   cv::Vec2f best_direction(0, 0);
   for (int j = std::max(lo, window); j <= hi && j + window <= col.rows(); ++j) {
-    double below = 0.0, above = 0.0;
+    double below = 0.0, above = 0.0, below_linear = 0.0, above_linear = 0.0;
     cv::Vec2f below_c(0, 0), above_c(0, 0);
     bool ok = true;
     for (int i = 1; i <= window && ok; ++i) {
       ok = col.valid(j - i) && col.valid(j + i - 1) && (!one_stop || (col.stop(j - i) == col.stop(j) && col.stop(j + i - 1) == col.stop(j)));
       if (!ok) break;
-      if (signal == Signal::kChroma) below_c += chroma(j - i), above_c += chroma(j + i - 1);
-      else below += col.g(j - i), above += col.g(j + i - 1);
+      if (signal == Signal::kChroma) {
+        below_c += chroma(j - i), above_c += chroma(j + i - 1);
+      } else {
+        below += col.g(j - i), above += col.g(j + i - 1);
+        below_linear += linear(j - i), above_linear += linear(j + i - 1);
+      }
     }
     if (!ok) continue;
     if (signal == Signal::kChroma) {
@@ -104,13 +113,13 @@ std::optional<Step> StrongestStep(const Column& col, int lo, int hi, int window,
     if (step > best_step) {
       best_step = step;
       best_j = j;
-      best_level = 0.5 * (below + above);
+      best_level = 0.5 * (below_linear + above_linear) / window;
       best_contrast = step / std::max(1.0, std::max(below, above));
     }
   }
   if (best_j < 0) return std::nullopt;
   // The crossing of the middle level nearest the step.
-  auto level = [&](int j) { return signal == Signal::kChroma ? static_cast<double>(chroma(j).dot(best_direction)) : col.g(j); };
+  auto level = [&](int j) { return signal == Signal::kChroma ? static_cast<double>(chroma(j).dot(best_direction)) : linear(j); };
   for (int d = 0; d <= window / 2; ++d) {
     for (const int j : {best_j - d, best_j + d}) {
       if (!col.valid(j - 1) || !col.valid(j)) continue;
@@ -125,7 +134,7 @@ std::optional<Step> StrongestStep(const Column& col, int lo, int hi, int window,
 // Every column's edge (the ceiling's in the upper images, the mopboard's in the lower), first over
 // [z_lo, z_hi], then again within +-15 cm of the first median; the median and its uncertainty.
 EdgeHeight MedianEdge(const std::vector<WallImage>& walls, double z_lo, double z_hi, int window, Signal signal,
-                      double min_contrast, double pose_sigma_cm, bool one_stop) {
+                      double min_contrast, double pose_sigma_cm, bool one_stop, double gamma) {
   EdgeHeight out;
   double around = std::nan("");
   for (int pass = 0; pass < 2; ++pass) {
@@ -133,7 +142,8 @@ EdgeHeight MedianEdge(const std::vector<WallImage>& walls, double z_lo, double z
     for (const WallImage& w : walls) {
       const double lo = pass == 0 ? z_lo : around - 15.0, hi = pass == 0 ? z_hi : around + 15.0;
       for (int c = 0; c < w.gray.cols; ++c) {
-        const auto step = StrongestStep(Column{&w, c}, IndexOfHeight(w, lo), IndexOfHeight(w, hi), window, signal, one_stop);
+        const auto step =
+            StrongestStep(Column{&w, c}, IndexOfHeight(w, lo), IndexOfHeight(w, hi), window, signal, one_stop, gamma);
         if (step && step->contrast >= min_contrast) z.push_back(step->z_cm);
       }
     }
@@ -534,6 +544,9 @@ std::string HouseLayoutOptions::Check() const {
   if (!(reference_percentile > 0 && reference_percentile <= 1)) return "reference_percentile: expected in (0, 1]";
   if (!(reference_half_width_cm > 0)) return "reference_half_width_cm: expected > 0";
   if (!(mopboard_height_cm > 0)) return "mopboard_height_cm: expected > 0";
+  if (!(camera_gamma > 0 && camera_gamma <= 10)) return "camera_gamma: expected in (0, 10]";
+  if (!(plaster_behind_face_cm >= 0 && std::isfinite(plaster_behind_face_cm)))
+    return "plaster_behind_face_cm: expected a finite number >= 0";
   if (!(band_margin_cm >= 0)) return "band_margin_cm: expected >= 0";
   if (!(band_margin_px >= 0)) return "band_margin_px: expected >= 0";
   if (edge_window < 2) return "edge_window: expected >= 2";
@@ -554,7 +567,7 @@ EdgeHeight FindCeilingEdge(const std::vector<WallImage>& upper, const HouseLayou
     for (const auto& [signal, min_contrast] : {std::pair{Signal::kFalling, 0.1}, std::pair{Signal::kRising, 0.1},
                                                std::pair{Signal::kChroma, kMinCeilingChroma}})
       ways.push_back(MedianEdge(upper, o.ceiling_search_from_cm, o.images.upper_z_max_cm, o.edge_window, signal,
-                                min_contrast, ceiling_pose_sigma, one_stop));
+                                min_contrast, ceiling_pose_sigma, one_stop, o.camera_gamma));
   int most = 0;
   for (const EdgeHeight& e : ways) most = std::max(most, e.z_cm ? e.columns : 0);
   EdgeHeight ceiling = ways[0];
@@ -568,7 +581,8 @@ HouseLayoutResult DetectHouseLayout(const FloorLayout& floor, const std::vector<
                                     const HouseLayoutOptions& o) {
   HouseLayoutResult out;
   const std::vector<WallImage> lower = BuildWallImages(floor, stops, rig, CameraId::kLower, o.images);
-  const std::vector<WallImage> upper = BuildWallImages(floor, stops, rig, CameraId::kUpper, o.images);
+  const FloorLayout plaster = AtPlaster(floor, o.plaster_behind_face_cm, 0.0);
+  const std::vector<WallImage> upper = BuildWallImages(plaster, stops, rig, CameraId::kUpper, o.images);
 
   // Step 2: the ceiling's edge in the upper images, the mopboard's top in the lower ones.
   const EdgeHeight ceiling = FindCeilingEdge(upper, o);
@@ -578,7 +592,7 @@ HouseLayoutResult DetectHouseLayout(const FloorLayout& floor, const std::vector<
   out.ceiling_spread_cm = ceiling.spread_cm;
   double mopboard = o.mopboard_height_cm;
   if (o.measure_mopboard) {
-    const EdgeHeight m = MedianEdge(lower, 1.0, 30.0, 3, Signal::kRising, 0.3, 0.0, /*one_stop=*/false);
+    const EdgeHeight m = MedianEdge(lower, 1.0, 30.0, 3, Signal::kRising, 0.3, 0.0, /*one_stop=*/false, o.camera_gamma);
     out.mopboard_cm = m.z_cm;
     out.mopboard_columns = m.columns;
     if (m.z_cm) mopboard = *m.z_cm;
@@ -589,6 +603,16 @@ HouseLayoutResult DetectHouseLayout(const FloorLayout& floor, const std::vector<
   const bool top_is_ceiling = out.ceiling_cm.has_value();
   FindObjects(lower, mopboard, top, top_is_ceiling, o, &out.individual_lower, &out.combined_lower);
   FindObjects(upper, mopboard, top, top_is_ceiling, o, &out.individual_upper, &out.combined_upper);
+  // The upper objects along the plaster's walls, placed along the face's as the lower ones are
+  // (AtPlaster moves each wall's start by this much along it).
+  for (std::vector<WallObject>* objects : {&out.individual_upper, &out.combined_upper})
+    for (WallObject& w : *objects) {
+      const size_t k = static_cast<size_t>(w.wall);
+      if (k >= floor.corners.size() || k >= plaster.corners.size()) continue;
+      const Eigen::Vector2d along = (floor.corners[(k + 1) % floor.corners.size()] - floor.corners[k]).normalized();
+      const double shift = along.dot(floor.corners[k] - plaster.corners[k]);
+      w.left_cm -= shift, w.right_cm -= shift;
+    }
 
   // Step 5, Alg. 5.3 per wall.
   std::vector<bool> used(out.combined_lower.size(), false);

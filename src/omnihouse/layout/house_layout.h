@@ -51,6 +51,15 @@ struct HouseLayoutOptions {
   // pixel, and their blur and resampling spread the edge about 2.4 pixels (12 cm) down the wall.
   double band_margin_cm = 2.0;
   double band_margin_px = 3.0;
+  // The walls of the floor layout given to DetectHouseLayout are found at the mopboard's face; the
+  // plaster stands this far behind it (cm, >= 0; the user's --mopboard-depth). The upper camera's
+  // wall images lie on the plaster, where the ceiling's edge and the openings' tops are: on the
+  // face they came out low by about (edge height - upper focal height) x depth / distance (2-3 cm
+  // of ceiling for a 2 cm deep mopboard). The lower camera's stay on the face (the mopboard).
+  double plaster_behind_face_cm = 0.0;
+  // The camera's gamma, as its maker states it (8-bit value = 255 x^(1/gamma) of the light x): the
+  // ceiling's and the mopboard's edges are located in the light, decoded; in (0, 10].
+  double camera_gamma = 2.2;
   // The ceiling's edge is searched above this height (cm), with this many samples each side.
   double ceiling_search_from_cm = 150.0;
   int edge_window = 6;

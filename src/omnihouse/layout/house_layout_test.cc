@@ -147,6 +147,23 @@ WallImage SyntheticWall(Grey grey_at, Chroma chroma_at) {
 // a white ceiling), falling (a wall lit by the lamps), or only the colour changing (a pink wall as
 // bright as the ceiling); and not at the joins of two stops' images above it, where the grey level
 // jumps further than at the edge (their exposures and views of the ceiling differ).
+// A mopboard standing 2 cm proud of the plaster: the walls are found at its face, and the ceiling's
+// edge is on the plaster. The upper camera's wall images there (HouseLayoutOptions::
+// plaster_behind_face_cm, from the user's --mopboard-depth) put it at its height; on the face
+// they put it about 2.5 cm low (the edge 2 m above the upper focal point, seen from 1.5-2 m).
+TEST(HouseLayout, TheCeilingsEdgeIsOnThePlasterBehindADeepMopboard) {
+  sim::Room room = testing::SharedBox();
+  room.mopboard_depth_cm = 2.0;
+  const testing::SimulatedHouse at_plaster = testing::RunIdealUnitHouse(room, 1, {}, {}, MopboardDepth{2.0, 0.1});
+  const testing::SimulatedHouse at_face = testing::RunIdealUnitHouse(room, 1);
+  ASSERT_TRUE(at_plaster.layout.ceiling_height_cm && at_face.layout.ceiling_height_cm);
+  const double plaster_error = *at_plaster.layout.ceiling_height_cm - room.ceiling_height_cm;
+  const double face_error = *at_face.layout.ceiling_height_cm - room.ceiling_height_cm;
+  std::printf("ceiling error: %+.2f cm on the plaster, %+.2f cm on the mopboard's face\n", plaster_error, face_error);
+  EXPECT_LE(std::abs(plaster_error), 1.0);
+  EXPECT_LE(face_error, plaster_error - 1.5);
+}
+
 TEST(FindCeilingEdge, RisingFallingOrOnlyTheColourChanging) {
   const HouseLayoutOptions o;
   auto neutral = [](double) { return cv::Vec2f(0, 0); };

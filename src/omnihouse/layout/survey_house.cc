@@ -54,7 +54,9 @@ Result<SurveyHouse> BuildSurveyHouse(const std::vector<std::vector<Eigen::Vector
   }
   out.stops = SurveyStopImages(cycles, poses, std::move(images), static_cast<int>(out.layout.walls.size()));
   if (views) {
-    out.house = DetectHouseLayout(out.layout, out.stops, *views, options);
+    HouseLayoutOptions house_options = options;
+    house_options.plaster_behind_face_cm = std::max(mopboard_depth.cm, 0.0);
+    out.house = DetectHouseLayout(out.layout, out.stops, *views, house_options);
     out.layout = WithHouseLayout(std::move(out.layout), *out.house);
   }
   out.layout.problems = ReliabilityProblems(out.thesis, out.layout, wall_data);

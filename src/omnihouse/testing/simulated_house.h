@@ -73,7 +73,8 @@ inline const odometry::Odometer& IdealUnitCalibratedOdometer() {
 // (IdealUnitCalibratedOdometer) in the survey and in Stage 2, whatever survey_options.odometer says.
 inline SimulatedHouse RunIdealUnitHouse(const sim::Room& room, std::uint32_t seed,
                                         const layout::HouseLayoutOptions& options = {},
-                                        navigation::SurveyOptions survey_options = {}) {
+                                        navigation::SurveyOptions survey_options = {},
+                                        const layout::MopboardDepth& mopboard_depth = {}) {
   survey_options.odometer = IdealUnitCalibratedOdometer();
   SimulatedHouse out;
   std::vector<navigation::CycleRecord> cycles;
@@ -84,7 +85,8 @@ inline SimulatedHouse RunIdealUnitHouse(const sim::Room& room, std::uint32_t see
       {}, &images);
   Result<layout::SurveyHouse> built =
       layout::BuildSurveyHouse(out.survey.summary.wall_data, cycles, std::move(images), survey_options.odometer,
-                               camera::RigOptions{}.l_bias_cm, /*refine_jointly=*/true, IdealUnitRigViews(), {}, options);
+                               camera::RigOptions{}.l_bias_cm, /*refine_jointly=*/true, IdealUnitRigViews(), mopboard_depth,
+                               options);
   if (!built) return out;
   out.thesis = std::move(built->thesis);
   out.joint = std::move(built->joint);
