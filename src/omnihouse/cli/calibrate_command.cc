@@ -53,6 +53,7 @@ struct CalibrateArgs {
   int azimuth_samples = 360;
   int elevation_samples = 161;
   double table_margin_deg = 1.5;
+  unsigned seed = 1;  // the scene's tape readings and the drift run's chance (CalibrateSceneInto)
 };
 
 int Fail(int code, const std::string& message) {
@@ -252,6 +253,7 @@ int RunScene(const CalibrateArgs& args, const sim::Hardware& hardware) {
                "measured as a person does (tape-measure error), nothing taken from the hardware.\n";
   sim::CalibrationSceneOptions scene;
   scene.tape_error_cm = args.tape_error_cm;
+  scene.layout.seed = args.seed;
   const auto calibrated = sim::CalibrateInScene(hardware, scene, CoverageOf(args));
   if (!calibrated) return Fail(kExitJobFailed, calibrated.error());
   io::RigFile rig_file;
@@ -290,7 +292,7 @@ int RunScene(const CalibrateArgs& args, const sim::Hardware& hardware) {
   }
   // Then the odometer, as the thesis does before a survey (§3.3): the unit measures its own drift
   // beside a wall with the lower camera just calibrated (omnihouse calibrate-odometry --scene wall).
-  const auto drift = CalibrateDriftInScene(hardware, rig_file, args.tape_error_cm);
+  const auto drift = CalibrateDriftInScene(hardware, rig_file, args.tape_error_cm, args.seed);
   if (!drift) return Fail(kExitJobFailed, "the drift calibration run failed: " + drift.error());
   rig_file.odometer.drift = drift->fit.curve;
   rig_file.odometer.noise = navigation::WithMeasuredNoise(*drift, rig_file.odometer.noise);
@@ -310,10 +312,11 @@ int RunScene(const CalibrateArgs& args, const sim::Hardware& hardware) {
 
 }  // namespace
 
-int CalibrateSceneInto(const std::string& out_path, const sim::Hardware& hardware, double tape_error_cm) {
+int CalibrateSceneInto(const std::string& out_path, const sim::Hardware& hardware, double tape_error_cm, unsigned seed) {
   CalibrateArgs args;
   args.scene = "default";
   args.tape_error_cm = tape_error_cm;
+  args.seed = seed;
   args.out = out_path;
   return RunScene(args, hardware);
 }

@@ -17,12 +17,12 @@ constexpr int kThesisThreshold = 120;
 }  // namespace
 
 int CalibratedRig(const std::string& rig_path, const std::string& out_dir, const sim::Hardware& hardware,
-                  double tape_error_cm, io::RigFile* rig, std::string* error) {
+                  double tape_error_cm, io::RigFile* rig, std::string* error, unsigned calibration_seed) {
   std::string path = rig_path;
   if (path.empty()) {
     path = (std::filesystem::path(out_dir) / "rig-calibrated.json").string();
     std::cout << "Calibrating the cameras first (omnihouse calibrate --scene default --out " << path << ")\n";
-    if (const int code = CalibrateSceneInto(path, hardware, tape_error_cm); code != kExitOk) {
+    if (const int code = CalibrateSceneInto(path, hardware, tape_error_cm, calibration_seed); code != kExitOk) {
       *error = "the calibration from the rendered scene failed";
       return code;
     }

@@ -21,10 +21,10 @@ namespace omnihouse::cli {
 // The calibrated rig: read from rig_path, or, when it is empty, the simulated unit `hardware`
 // (measured with a tape `tape_error_cm` off) calibrated first — cameras in the rendered scene, then
 // the odometer beside a wall — into out_dir/rig-calibrated.json (`omnihouse calibrate --scene
-// default --hardware ...`) and read back. Returns the exit code; *error says what went
-// wrong (the calibration prints its own messages).
+// default --hardware ...`; calibration_seed as CalibrateSceneInto's) and read back. Returns the exit
+// code; *error says what went wrong (the calibration prints its own messages).
 int CalibratedRig(const std::string& rig_path, const std::string& out_dir, const sim::Hardware& hardware,
-                  double tape_error_cm, io::RigFile* rig, std::string* error);
+                  double tape_error_cm, io::RigFile* rig, std::string* error, unsigned calibration_seed = 1);
 
 // --detector: which edge detector Stage 1 uses ("otsu", the default; "floor", the floor-appearance
 // model; "thesis", Alg. 4.1 as written with the thesis' fixed threshold). Adds the option to cmd.

@@ -323,10 +323,11 @@ int Execute(const StressArgs& args, std::vector<RoomRun>* rooms, std::string* ta
     std::optional<sim::Renderer> renderer;
   };
   const auto calibrate = [&](const sim::Hardware& hardware, const std::string& rig_path, const std::string& dir,
-                             double tape_error_cm, Unit* unit) -> int {
+                             double tape_error_cm, Unit* unit, unsigned calibration_seed) -> int {
     unit->hardware = hardware;
     std::string error;
-    if (const int code = CalibratedRig(rig_path, dir, hardware, tape_error_cm, &unit->rig, &error); code != kExitOk)
+    if (const int code = CalibratedRig(rig_path, dir, hardware, tape_error_cm, &unit->rig, &error, calibration_seed);
+        code != kExitOk)
       return Fail(code, error);
     unit->perception.emplace(SurveyPerception(unit->rig, args.detector));
     unit->views = HouseRigViews(unit->rig);
@@ -340,7 +341,7 @@ int Execute(const StressArgs& args, std::vector<RoomRun>* rooms, std::string* ta
   if (!per_room) {
     const Result<sim::Hardware> hardware = LoadHardware(args.hardware);
     if (!hardware) return Fail(kExitBadInput, hardware.error());
-    if (const int code = calibrate(*hardware, args.rig, args.out, TapeErrorFor(args.hardware), &shared); code != kExitOk)
+    if (const int code = calibrate(*hardware, args.rig, args.out, TapeErrorFor(args.hardware), &shared, 1); code != kExitOk)
       return code;
   }
   ProgressBar bar(!args.quiet && !args.json);
@@ -373,7 +374,8 @@ int Execute(const StressArgs& args, std::vector<RoomRun>* rooms, std::string* ta
       if (const auto w = io::WriteHardwareFile((fs::path(dir) / "hardware.json").string(), hardware); !w)
         return Fail(kExitJobFailed, w.error());
       r.unit = dir;
-      if (const int code = RunQuietly(true, [&] { return calibrate(hardware, "", dir, TapeErrorFor(""), &own); });
+      // Each unit measured by its own hand: its own tape readings and drift run (the seed's).
+      if (const int code = RunQuietly(true, [&] { return calibrate(hardware, "", dir, TapeErrorFor(""), &own, seed); });
           code != kExitOk)
         return code;
     }
