@@ -164,8 +164,6 @@ TEST_F(TableFromLandmarks, ForwardMatchesTheRadialModelBetweenEntries) {
   EXPECT_FALSE(table_.Inverse(Eigen::Vector2d(0, 0)));
 }
 
-// NaN and infinities must never reach the column/row casts (undefined behaviour) nor come back
-// as a NaN pixel inside the optional.
 // A calibrated table's rings grow steadily; one whose entries fold back at a row cannot be
 // inverted, and says where.
 TEST_F(TableFromLandmarks, RingsThatFoldAreFound) {
@@ -180,6 +178,8 @@ TEST_F(TableFromLandmarks, RingsThatFoldAreFound) {
   EXPECT_DOUBLE_EQ(*folded.FirstFoldElevation(), table_.Elevation(j));
 }
 
+// NaN and infinities must never reach the column/row casts (undefined behaviour) nor come back
+// as a NaN pixel inside the optional.
 TEST_F(TableFromLandmarks, NonFiniteRaysAndPixelsAreNullopt) {
   constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
   constexpr double kInf = std::numeric_limits<double>::infinity();

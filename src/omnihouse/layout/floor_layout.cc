@@ -153,11 +153,16 @@ FloorLayout AtPlaster(const FloorLayout& at_face, double depth_cm, double depth_
   }
   for (OpeningEstimate& o : out.openings) {
     if (o.wall < 0 || o.wall >= static_cast<int>(n)) continue;
-    const size_t k = static_cast<size_t>(o.wall);
-    o.offset_cm += moved[k].Direction().dot(at_face.corners[k] - out.corners[k]);
+    o.offset_cm += PlasterShiftAlong(at_face, out, static_cast<size_t>(o.wall));
   }
   out.area_cm2 = std::abs(geometry::SignedArea(out.corners));
   return out;
+}
+
+double PlasterShiftAlong(const FloorLayout& at_face, const FloorLayout& at_plaster, size_t k) {
+  const size_t n = at_face.corners.size();
+  const Eigen::Vector2d along = (at_face.corners[(k + 1) % n] - at_face.corners[k]).normalized();
+  return along.dot(at_face.corners[k] - at_plaster.corners[k]);
 }
 
 MergedWalls MergeWallsTurnedRoundNothing(const std::vector<std::vector<Eigen::Vector2d>>& survey_walls, int max_points,

@@ -68,6 +68,10 @@ inline const char* ReliabilityStatus(const std::vector<std::string>& problems) {
 // room) adds to each wall's sigma as much. The walls must be counter-clockwise (as layout.json).
 // Returned as it is for depth_cm <= 0, and for a wall of no length or two neighbours parallel.
 FloorLayout AtPlaster(const FloorLayout& at_face, double depth_cm, double depth_sigma_cm);
+// How far along wall k its start moved between at_face and at_plaster (AtPlaster's result), cm: a
+// position along the wall from its start at the face plus this is the same position measured from
+// the plaster's start. Precondition: k indexes both layouts' corners.
+double PlasterShiftAlong(const FloorLayout& at_face, const FloorLayout& at_plaster, size_t k);
 
 // How many of the layout's openings are doors (the rest are windows).
 inline int DoorCount(const FloorLayout& layout) {

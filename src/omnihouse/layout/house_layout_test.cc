@@ -143,10 +143,6 @@ WallImage SyntheticWall(Grey grey_at, Chroma chroma_at) {
   return w;
 }
 
-// The ceiling's edge at 250 cm however it shows: the grey level rising across it (a dark wall under
-// a white ceiling), falling (a wall lit by the lamps), or only the colour changing (a pink wall as
-// bright as the ceiling); and not at the joins of two stops' images above it, where the grey level
-// jumps further than at the edge (their exposures and views of the ceiling differ).
 // A mopboard standing 2 cm proud of the plaster: the walls are found at its face, and the ceiling's
 // edge is on the plaster. The upper camera's wall images there (HouseLayoutOptions::
 // plaster_behind_face_cm, from the user's --mopboard-depth) put it at its height; on the face
@@ -164,6 +160,10 @@ TEST(HouseLayout, TheCeilingsEdgeIsOnThePlasterBehindADeepMopboard) {
   EXPECT_LE(face_error, plaster_error - 1.5);
 }
 
+// The ceiling's edge at 250 cm however it shows: the grey level rising across it (a dark wall under
+// a white ceiling), falling (a wall lit by the lamps), or only the colour changing (a pink wall as
+// bright as the ceiling); and not at the joins of two stops' images above it, where the grey level
+// jumps further than at the edge (their exposures and views of the ceiling differ).
 TEST(FindCeilingEdge, RisingFallingOrOnlyTheColourChanging) {
   const HouseLayoutOptions o;
   auto neutral = [](double) { return cv::Vec2f(0, 0); };
