@@ -96,14 +96,22 @@ std::vector<SceneMark> CalibrationSceneLayout(const Hardware& hardware, camera::
   const double fh = local_from_ccs.translation().z();
   const double frac = options.mark_radius_fraction, clear = options.floor_clearance_cm;
   // The farthest distance from O_m of a mark on this CCS ray: the pole, or where the sphere
-  // (radius frac * distance) would touch the floor or the ceiling.
+  // (radius frac * distance) would touch the floor or the ceiling; and whether it stands on the
+  // floor (on its stand of floor_clearance_cm) rather than on the pole.
+  struct Reach {
+    double t;
+    bool on_floor;
+  };
   auto reach = [&](const camera::Ray& ray_in_ccs) {
     const Eigen::Vector3d d = local_from_ccs.linear() * camera::BearingFromRay(ray_in_ccs);
     const double horizontal = d.head<2>().norm();
-    double t = lay.pole_distance_cm / horizontal;
-    if (d.z() < 0) t = std::min(t, (fh - clear) / (-d.z() + frac));
-    if (d.z() > 0) t = std::min(t, (lay.ceiling_height_cm - fh - clear) / (d.z() + frac));
-    return t;
+    Reach r{lay.pole_distance_cm / horizontal, false};
+    if (d.z() < 0) {
+      const double floor = (fh - clear) / (-d.z() + frac);
+      if (floor < r.t) r = {floor, true};
+    }
+    if (d.z() > 0) r.t = std::min(r.t, (lay.ceiling_height_cm - fh - clear) / (d.z() + frac));
+    return r;
   };
   std::mt19937_64 rng(options.layout.seed * 2 + (id == camera::CameraId::kLower ? 0 : 1));
   auto tape = [&] {
@@ -115,12 +123,18 @@ std::vector<SceneMark> CalibrationSceneLayout(const Hardware& hardware, camera::
   // The user's view of a measured position: the nominal camera (mount only) at its nominal height.
   camera::RigOptions nominal_options;
   const camera::Rig nominal(nominal_options);
-  auto mark = [&](const std::string& name, const Eigen::Vector3d& p_in_ccs, int ray, const Eigen::Vector3d& error) {
+  // A mark standing on the floor is as high as its stand and its own radius, which its maker
+  // knows to a tenth of a millimetre: the tape gives only where it stands.
+  auto mark = [&](const std::string& name, const camera::Ray& ray_in_ccs, double fraction, int ray,
+                  const Eigen::Vector3d& error) {
+    const Reach r = reach(ray_in_ccs);
     SceneMark m;
     m.id = name;
     m.ray = ray;
-    m.p_true_in_local_cm = local_from_ccs * p_in_ccs;
+    m.on_floor = r.on_floor && fraction == 1.0;
+    m.p_true_in_local_cm = local_from_ccs * (fraction * r.t * camera::BearingFromRay(ray_in_ccs));
     m.p_measured_in_local_cm = m.p_true_in_local_cm + error;
+    if (m.on_floor) m.p_measured_in_local_cm.z() = m.p_true_in_local_cm.z();
     m.p_in_ccs_cm = nominal.CcsFromLocal(id, m.p_measured_in_local_cm);
     return m;
   };
@@ -129,16 +143,15 @@ std::vector<SceneMark> CalibrationSceneLayout(const Hardware& hardware, camera::
   const double hi = mirror.max_elevation_rad() - options.elevation_margin_deg * kDeg;
   // The focal pair on a ray halfway between two poles, each mark measured on its own.
   const camera::Ray pair_ray{0.0, lo + 0.5 * (hi - lo)};
-  const Eigen::Vector3d near = 0.4 * reach(pair_ray) * camera::BearingFromRay(pair_ray);
-  marks.push_back(mark("L0", near, lay.poles, tape()));
+  marks.push_back(mark("L0", pair_ray, 0.4, lay.poles, tape()));
   // Behind it on the ray from the true O_m (the CCS origin) through its true centre.
-  marks.push_back(mark("L1", reach(pair_ray) * camera::BearingFromRay(pair_ray), lay.poles, tape()));
+  marks.push_back(mark("L1", pair_ray, 1.0, lay.poles, tape()));
   for (int p = 0; p < lay.poles; ++p) {
     const double theta = (p + 0.5) * 2 * kPi / lay.poles;
     for (int m = 0; m < lay.marks_per_pole; ++m) {
       const double t = (m + (p % 2 == 0 ? 0.0 : 0.5)) / (lay.marks_per_pole - 0.5);
       const camera::Ray ray{theta, lo + std::min(t, 1.0) * (hi - lo)};
-      marks.push_back(mark("L" + std::to_string(marks.size()), reach(ray) * camera::BearingFromRay(ray), p, object_offset));
+      marks.push_back(mark("L" + std::to_string(marks.size()), ray, 1.0, p, object_offset));
     }
   }
   return marks;

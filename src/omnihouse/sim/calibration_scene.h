@@ -57,6 +57,7 @@ struct SceneMark {
   int ray = 0;   // index into the layout's rays: 0 .. poles-1 the poles, poles the focal ray
   Eigen::Vector3d p_true_in_local_cm = Eigen::Vector3d::Zero();
   Eigen::Vector3d p_measured_in_local_cm = Eigen::Vector3d::Zero();
+  bool on_floor = false;  // on a stand on the floor, where its ray meets the floor before the pole
 };
 
 // The scene's marks for one camera, placed through the unit's true camera (the scene is the
@@ -64,7 +65,12 @@ struct SceneMark {
 // placed on the ray from the true focal point O_m through L0's centre, as a person does who moves
 // L1 until it hides behind L0 in the image. The measured positions carry tape-measure error: the
 // object's placement as a whole (one offset per axis) and each focal mark's own, each uniform
-// within +-options.tape_error_cm, seeded by options.layout.seed and the camera.
+// within +-options.tape_error_cm, seeded by options.layout.seed and the camera. A mark whose ray
+// meets the floor before its pole stands on the floor, on a stand of floor_clearance_cm: its
+// height is its stand's and its own radius, known, and only where it stands is taped (its x and
+// y carry the error, its z does not). The tape's error in height would otherwise be the floor's:
+// every floor point the lower camera sees scales by it (0.51 % RMS over 60 drawn units, against
+// 0.09 % with the stands' heights known).
 std::vector<SceneMark> CalibrationSceneLayout(const Hardware& hardware, camera::CameraId id,
                                               const CalibrationSceneOptions& options);
 

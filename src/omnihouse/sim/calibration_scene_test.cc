@@ -81,20 +81,38 @@ TEST(CalibrationScene, EveryMarkIsFoundWhereTheExactModelProjectsIt) {
 }
 
 // The tape: the object as a whole within +-tape_error_cm per axis, the two focal marks each on
-// their own; the truth is where the scene renders them.
+// their own; a mark standing on the floor has its known height, only where it stands is taped.
+// The truth is where the scene renders them.
 TEST(CalibrationScene, MeasuredPositionsCarryTheTapesError) {
   const CalibrationSceneOptions options;
   for (const CameraId id : {CameraId::kLower, CameraId::kUpper}) {
+    SCOPED_TRACE(CameraName(id));
     const auto marks = CalibrationSceneLayout(DefaultHardware(), id, options);
-    const Eigen::Vector3d object = marks[2].p_measured_in_local_cm - marks[2].p_true_in_local_cm;
-    EXPECT_GT(object.norm(), 0.0);
+    const auto on_pole = std::find_if(marks.begin() + 2, marks.end(), [](const SceneMark& m) { return !m.on_floor; });
+    ASSERT_NE(on_pole, marks.end());
+    const Eigen::Vector3d object = on_pole->p_measured_in_local_cm - on_pole->p_true_in_local_cm;
+    EXPECT_GT(std::abs(object.z()), 0.0);
+    int on_floor = 0;
     for (size_t k = 0; k < marks.size(); ++k) {
-      const Eigen::Vector3d e = marks[k].p_measured_in_local_cm - marks[k].p_true_in_local_cm;
+      const SceneMark& m = marks[k];
+      const Eigen::Vector3d e = m.p_measured_in_local_cm - m.p_true_in_local_cm;
       EXPECT_LE(e.cwiseAbs().maxCoeff(), options.tape_error_cm + 1e-12);
+      if (m.on_floor) {
+        ++on_floor;
+        EXPECT_EQ(e.z(), 0.0) << m.id;
+        // On its stand: its surface floor_clearance_cm above the floor.
+        const double radius = options.mark_radius_fraction * (m.p_true_in_local_cm - DefaultHardware().LocalFromCcs(id).translation()).norm();
+        EXPECT_NEAR(m.p_true_in_local_cm.z() - radius, options.floor_clearance_cm, 0.05) << m.id;
+      }
       if (k >= 2) {
-        EXPECT_LT((e - object).norm(), 1e-9) << marks[k].id;
+        if (m.on_floor) EXPECT_LT((e.head<2>() - object.head<2>()).norm(), 1e-9) << m.id;
+        else EXPECT_LT((e - object).norm(), 1e-9) << m.id;
       }
     }
+    // The lower camera sees most of its marks on the floor (its steep rays meet it before the
+    // poles); the upper camera none.
+    if (id == CameraId::kLower) EXPECT_GT(on_floor, static_cast<int>(marks.size()) / 2);
+    else EXPECT_EQ(on_floor, 0);
     const auto exact = CalibrationSceneLayout(DefaultHardware(), id, ExactTape());
     for (const SceneMark& m : exact) EXPECT_EQ(m.p_measured_in_local_cm, m.p_true_in_local_cm);
   }
@@ -158,6 +176,52 @@ TEST(CalibrationScene, CalibratedTableMatchesTheExactModelOverTheWholeImage) {
     EXPECT_LE(rms, 0.3);
     EXPECT_LE(worst, 1.0);
   }
+}
+
+// What the floor-range scale of a calibrated unit comes to: the mean over every azimuth of
+// |floor point| / D - 1 for floor points D from the mast's foot, the unit's true mirror giving
+// their pixels and the calibrated table and rig locating them (percent).
+double FloorRangeErrorPercent(const Hardware& unit, const SceneCalibration& calibrated, double distance_cm) {
+  const camera::Rig rig(calibrated.rig);
+  double sum = 0.0;
+  int count = 0;
+  for (int k = 0; k < 72; ++k) {
+    const double azimuth = k * 5.0 * kDeg;
+    const Eigen::Vector3d p(distance_cm * std::cos(azimuth), distance_cm * std::sin(azimuth), 0.0);
+    const auto pixel = TruePixel(unit, CameraId::kLower, p);
+    if (!pixel) continue;
+    const auto ray = calibrated.cameras[0].table.Inverse(*pixel);
+    const auto located = ray ? rig.FloorPoint(*ray) : std::nullopt;
+    if (!located) continue;
+    sum += located->head<2>().norm() / distance_cm - 1.0;
+    ++count;
+  }
+  EXPECT_EQ(count, 72);
+  return 100.0 * sum / std::max(count, 1);
+}
+
+// The tape's error in height is the floor's: a calibration object taped 3 mm high puts every floor
+// point the lower camera locates 0.9 % too far (at a focal height of 35 cm). The marks standing on
+// the floor have their stands' known heights, and they are most of what the lower camera sees:
+// whatever the tape says of the poles, the floor's range comes out right. Measured over the drawn
+// units 1-6: -0.13 to +0.09 % at 60 cm (RMS 0.07 %; 0.51 % RMS over 60 units when the floor marks'
+// heights were taped too).
+TEST(CalibrationScene, TheFloorsRangeDoesNotFollowTheTapesHeights) {
+  double sum2 = 0.0;
+  const int units = 6;
+  for (int seed = 1; seed <= units; ++seed) {
+    const Hardware unit = DrawHardware(seed);
+    CalibrationSceneOptions options;
+    options.layout.seed = seed;
+    const auto calibrated = CalibrateInScene(unit, options);
+    ASSERT_TRUE(calibrated) << calibrated.error();
+    const double error = FloorRangeErrorPercent(unit, *calibrated, 60.0);
+    std::printf("unit %d: floor range at 60 cm %+.3f %%, lower focal height %+.2f cm off\n", seed, error,
+                calibrated->rig.lower_focal_height_cm - unit.lower.focal_height_cm);
+    EXPECT_LT(std::abs(error), 0.2) << "unit " << seed;
+    sum2 += error * error;
+  }
+  EXPECT_LT(std::sqrt(sum2 / units), 0.1);
 }
 
 // An imperfect unit calibrated as a person does: the yaw is found from the images, the focal
