@@ -58,8 +58,8 @@ std::string OdometerNoiseLine(const navigation::DriftCalibration& run, const odo
     line += fmt::format(" (a full turn went {:.2f} deg {} the encoders' count on average: wheel base {:.2f} cm)",
                         std::abs(*run.mean_turn_error_rad) * 180.0 / std::numbers::pi,
                         *run.mean_turn_error_rad >= 0 ? "beyond" : "short of", *run.wheel_base_cm);
-  line += fmt::format("; distance {:.2f} % {} + {:.2f} cm as given", 100.0 * noise.distance_fraction,
-                      run.distance_fraction ? "measured" : "as given", noise.distance_floor_cm);
+  line += fmt::format("; distance {:.2f} % + {:.2f} cm {}", 100.0 * noise.distance_fraction, noise.distance_floor_cm,
+                      run.distance_fraction ? "measured" : "as given");
   if (run.distance_scale && run.distance_scale_sigma)
     line += fmt::format("; distance scale {:.4f} +- {:.2f} % measured with a tape (rig file odometer.distance_scale)",
                         *run.distance_scale, 100.0 * *run.distance_scale_sigma);

@@ -62,12 +62,15 @@ struct JointOptions {
   // Each wall's offset carries this much more error (1 sigma, cm) than its points' scatter says,
   // however many there are: the calibration's range error at the distance the robot follows the
   // wall, which every point a stop sees of the wall shares and the next stop repeats. It adds to
-  // every wall length's sigma twice (one per neighbour). Measured, not derived: over the 24 plain
-  // generated rooms of `stress --hardware per-room --seed 1000` (wheels taped, the mopboard's
-  // depth by ruler) the walls' length errors scatter 0.55 cm RMS whatever their length, where the
-  // points alone gave the shortest walls sigmas of 0.02-0.06 cm. It was 0.4 cm for 0.77 cm RMS
-  // until the cameras' lean was calibrated (docs/accuracy.md, ninth and twelfth sessions).
-  double wall_offset_floor_cm = 0.3;
+  // every wall length's sigma twice (one per neighbour). It was 0.3 cm, measured from the 0.55 cm
+  // RMS scatter of the walls' length errors over the 24 plain generated rooms of `stress
+  // --hardware per-room --seed 1000`, while the calibration object's taped height still scaled
+  // every floor point (0.51 % RMS over 60 units). With the floor marks' heights known the range
+  // error is 0.066 % RMS at 60 cm (sim/calibration_scene.h): 0.05 cm at the 60-75 cm the robot
+  // keeps from a wall. Measured with it (fourteenth session, the odometer's per-move floor
+  // measured too): 76.3 % of the reliable varied suite's walls within 1 sigma, 94.9 % within 2;
+  // plain 82.0 / 99.6 %, fresh plain seeds 82.9 / 99.3 %.
+  double wall_offset_floor_cm = 0.05;
   // A motion whose refined relative pose departs from the odometry by more than this many of the
   // odometer's sigmas (in position or heading) is reported as a disagreement (a slip, a bump).
   double disagreement_sigmas = 5.0;

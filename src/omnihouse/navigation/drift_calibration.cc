@@ -76,6 +76,7 @@ odometry::OdometerNoise WithMeasuredNoise(const DriftCalibration& run, odometry:
   if (run.turn_fraction) noise.turn_fraction = *run.turn_fraction;
   if (run.distance_scale_sigma) noise.distance_scale_sigma = *run.distance_scale_sigma;
   if (run.distance_fraction) noise.distance_fraction = *run.distance_fraction;
+  if (run.distance_floor_cm) noise.distance_floor_cm = *run.distance_floor_cm;
   return noise;
 }
 
@@ -104,8 +105,35 @@ std::optional<ScaleFit> FitDistanceScale(const std::vector<DriftTrial>& trials) 
   // least a reading to the millimetre's (0.03 cm: uniform over 1 mm).
   constexpr double kReadingSigmaCm = 0.03;
   fit.sigma = std::sqrt(std::max(rr / (n - 1), kReadingSigmaCm * kReadingSigmaCm) / cc) / fit.k;
-  // Each move's error as f D: f^2 = sum(r^2) / sum(D^2), with the degree of freedom the fit took.
-  fit.fraction = std::sqrt(rr / cc * n / (n - 1));
+  // Each move's error as (f D)^2 + floor^2: the squared residuals (times n / (n - 1), the degree
+  // of freedom k took) against D^2 and 1 by least squares, each weighted by the inverse square of
+  // its model variance (a squared residual scatters as much as its variance: the long moves'
+  // would otherwise decide the floor), from equal weights, a few rounds; the floor at least a
+  // millimetre reading's. Moves of one length cannot tell the two apart: all of it is then f's.
+  const double inflate = static_cast<double>(n) / (n - 1);
+  double f2 = 0.0, floor2 = kReadingSigmaCm * kReadingSigmaCm;
+  for (int round = 0; round < 10; ++round) {
+    double s_dd = 0.0, s_d = 0.0, s_1 = 0.0, s_rd = 0.0, s_r = 0.0;
+    for (const DriftTrial& t : trials) {
+      if (!t.taped_cm) continue;
+      const double d2 = t.counted_cm * t.counted_cm, r2 = inflate * std::pow(*t.taped_cm - fit.k * t.counted_cm, 2);
+      const double w = round == 0 ? 1.0 : 1.0 / std::pow(f2 * d2 + floor2, 2);
+      s_dd += w * d2 * d2, s_d += w * d2, s_1 += w, s_rd += w * r2 * d2, s_r += w * r2;
+    }
+    const double det = s_1 * s_dd - s_d * s_d;
+    double a = -1.0, b = 0.0;
+    if (det > 1e-9 * s_1 * s_dd) {
+      a = (s_1 * s_rd - s_d * s_r) / det;
+      b = (s_dd * s_r - s_d * s_rd) / det;
+    }
+    if (a < 0.0 || b < kReadingSigmaCm * kReadingSigmaCm) {
+      b = kReadingSigmaCm * kReadingSigmaCm;
+      a = std::max(0.0, (s_rd - b * s_d) / s_dd);
+    }
+    f2 = a, floor2 = b;
+  }
+  fit.fraction = std::sqrt(f2);
+  fit.floor_cm = std::sqrt(floor2);
   return fit;
 }
 
@@ -115,6 +143,7 @@ void SetTapedDistanceScale(const odometry::WheelModel& wheels, DriftCalibration&
   run.distance_scale = wheels.distance_scale * scale->k;
   run.distance_scale_sigma = scale->sigma;
   run.distance_fraction = scale->fraction;
+  run.distance_floor_cm = scale->floor_cm;
 }
 
 Result<LeftWallSighting> SightLeftWall(const robot::ImagePair& pair, const Perception& perception,

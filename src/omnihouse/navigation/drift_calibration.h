@@ -85,11 +85,13 @@ struct DriftCalibration {
   // The straight moves' taped lengths against their counts, fitted through the origin: taped =
   // k counted. distance_scale is the options' wheel scale times k (odometry::WheelModel),
   // distance_scale_sigma k's 1-sigma as a fraction, from the fit's scatter, and distance_fraction
-  // the scatter itself as a fraction of each move's length (odometry::OdometerNoise: the tape's
-  // own error is in it, so it errs high). Unset with fewer than two taped moves.
+  // and distance_floor_cm the scatter itself, (f D)^2 + floor^2 for a move of length D
+  // (odometry::OdometerNoise: the tape's own error is in it, so it errs high). Unset with fewer
+  // than two taped moves.
   std::optional<double> distance_scale;
   std::optional<double> distance_scale_sigma;
   std::optional<double> distance_fraction;
+  std::optional<double> distance_floor_cm;
 };
 
 // The person with the tape: how far the robot went in the straight move just made (cm), or
@@ -101,7 +103,8 @@ Result<LeftWallSighting> SightLeftWall(const robot::ImagePair& pair, const Perce
                                        const DriftCalibrationOptions& options);
 
 // `noise` with the figures the run measured (heading_deg_per_sqrt_m, turn_fraction and, with a
-// tape, distance_scale_sigma and distance_fraction) in place of its own; the rest as given.
+// tape, distance_scale_sigma, distance_fraction and distance_floor_cm) in place of its own; the
+// rest as given.
 odometry::OdometerNoise WithMeasuredNoise(const DriftCalibration& run, odometry::OdometerNoise noise);
 
 // `wheels` with the wheel base the full turns measured (the base for which the encoders' turn is
@@ -116,12 +119,16 @@ std::optional<double> HeadingNoiseDegPerSqrtM(const std::vector<DriftTrial>& tri
 // its sigma; nullopt with fewer than two taped trials.
 struct ScaleFit {
   double k = 1.0, sigma = 0.0;
-  double fraction = 0.0;  // the moves' scatter about k as a fraction of their length
+  // The moves' scatter about k: (fraction D)^2 + floor_cm^2 for a move of length D (all of it the
+  // fraction's when every move had one length; the floor at least a millimetre reading's).
+  double fraction = 0.0;
+  double floor_cm = 0.0;
 };
 std::optional<ScaleFit> FitDistanceScale(const std::vector<DriftTrial>& trials);
 
-// run's distance_scale (relative to `wheels`, whose model counted the trials), distance_scale_sigma
-// and distance_fraction from the taped trials in run.trials; left unset without two of them.
+// run's distance_scale (relative to `wheels`, whose model counted the trials), distance_scale_sigma,
+// distance_fraction and distance_floor_cm from the taped trials in run.trials; left unset without
+// two of them.
 // CalibrateDrift calls it; a user's table of taped moves can too.
 void SetTapedDistanceScale(const odometry::WheelModel& wheels, DriftCalibration& run);
 

@@ -151,9 +151,10 @@ TEST(DriftCalibration, TheWheelsTrueSizeIsMeasuredWithATape) {
   const double truth = 1.0 + 0.5 * (unit.left_wheel_radius_error + unit.right_wheel_radius_error);
   const auto run = RunInHall(unit, /*slip=*/true, /*tape_error_cm=*/0.3);
   ASSERT_TRUE(run) << run.error();
-  ASSERT_TRUE(run->distance_scale && run->distance_scale_sigma && run->distance_fraction);
-  std::printf("  distance scale %.5f +- %.3f %% (true %.5f), per move %.2f %% (slip %.2f %%)\n", *run->distance_scale,
-              100 * *run->distance_scale_sigma, truth, 100 * *run->distance_fraction, 100 * unit.slip.distance_fraction);
+  ASSERT_TRUE(run->distance_scale && run->distance_scale_sigma && run->distance_fraction && run->distance_floor_cm);
+  std::printf("  distance scale %.5f +- %.3f %% (true %.5f), per move %.2f %% (slip %.2f %%) and %.3f cm\n",
+              *run->distance_scale, 100 * *run->distance_scale_sigma, truth, 100 * *run->distance_fraction,
+              100 * unit.slip.distance_fraction, *run->distance_floor_cm);
   // 21 moves of 30-150 cm, each off by its slip (0.5 %) and the tape (up to 3 mm): about 0.1 %.
   EXPECT_NEAR(*run->distance_scale, truth, 0.003);
   EXPECT_LT(std::abs(*run->distance_scale - truth), 3.0 * *run->distance_scale_sigma);
@@ -164,6 +165,10 @@ TEST(DriftCalibration, TheWheelsTrueSizeIsMeasuredWithATape) {
   const odometry::OdometerNoise noise = WithMeasuredNoise(*run, odometry::OdometerNoise{});
   EXPECT_EQ(noise.distance_scale_sigma, *run->distance_scale_sigma);
   EXPECT_EQ(noise.distance_fraction, *run->distance_fraction);
+  // The floor is the tape's reading (uniform within 3 mm: 0.17 cm) and the wheels' stops
+  // (0.05 cm each), no longer a loose 0.3 cm guess on top of the measured scatter.
+  EXPECT_LT(*run->distance_floor_cm, 0.3);
+  EXPECT_EQ(noise.distance_floor_cm, *run->distance_floor_cm);
 }
 
 TEST(DriftCalibration, TheDistanceScaleIsFittedThroughTheOrigin) {
@@ -181,8 +186,30 @@ TEST(DriftCalibration, TheDistanceScaleIsFittedThroughTheOrigin) {
   EXPECT_NEAR(fit->k, 1.01, 1e-12);
   // s^2 = 10 * 0.04 / 9, sum(c^2) = 1e5: sigma(k) = sqrt(s^2 / 1e5) / k.
   EXPECT_NEAR(fit->sigma, std::sqrt(0.4 / 9 / 1e5) / 1.01, 1e-12);
-  EXPECT_NEAR(fit->fraction, std::sqrt(0.4 / 1e5 * 10 / 9), 1e-12);
+  // Moves of one length: the scatter (10 / 9 of 0.04 cm^2 a move) is the fraction's but for a
+  // millimetre reading's floor (0.03 cm).
+  EXPECT_NEAR(fit->floor_cm, 0.03, 1e-12);
+  EXPECT_NEAR(fit->fraction, std::sqrt((0.4 / 9 - 0.03 * 0.03) / 1e4), 1e-12);
   EXPECT_FALSE(FitDistanceScale({trials[0]}));  // one reading fixes no scatter
+}
+
+// Moves of two lengths tell the scatter's floor from its share of the length: off by
+// +-hypot(0.005 D, 0.2 cm) each, 30 and 150 cm long, the fit gives both back (times the degree
+// of freedom k took: 8 readings, 8 / 7 of the variance).
+TEST(DriftCalibration, TheMovesScatterIsSplitIntoAFractionAndAFloor) {
+  std::vector<DriftTrial> trials;
+  for (const double d : {30.0, 150.0})
+    for (int i = 0; i < 4; ++i) {
+      DriftTrial t;
+      t.distance_cm = t.counted_cm = d;
+      t.taped_cm = d + (i % 2 == 0 ? 1.0 : -1.0) * std::hypot(0.005 * d, 0.2);
+      trials.push_back(t);
+    }
+  const std::optional<ScaleFit> fit = FitDistanceScale(trials);
+  ASSERT_TRUE(fit);
+  EXPECT_NEAR(fit->k, 1.0, 1e-12);
+  EXPECT_NEAR(fit->fraction, 0.005 * std::sqrt(8.0 / 7.0), 1e-9);
+  EXPECT_NEAR(fit->floor_cm, 0.2 * std::sqrt(8.0 / 7.0), 1e-9);
 }
 
 TEST(DriftCalibration, HeadingNoiseIsPooledOverDistances) {
