@@ -27,6 +27,8 @@ std::string ReliabilityOptions::Check() const {
   if (!(max_optimizer_disagreement_percent > 0.0 && std::isfinite(max_optimizer_disagreement_percent)))
     return "max_optimizer_disagreement_percent must be finite and > 0";
   if (!(max_ceiling_spread_cm > 0.0 && std::isfinite(max_ceiling_spread_cm))) return "max_ceiling_spread_cm must be finite and > 0";
+  if (!(min_ceiling_above_openings_cm >= 0.0 && std::isfinite(min_ceiling_above_openings_cm)))
+    return "min_ceiling_above_openings_cm must be finite and >= 0";
   if (!(max_outside_share >= 0.0 && max_outside_share <= 1.0)) return "max_outside_share must be in [0, 1]";
   if (!(outside_gate_cm > 0.0 && std::isfinite(outside_gate_cm))) return "outside_gate_cm must be finite and > 0";
   if (!(sight_range_cm > 0.0 && std::isfinite(sight_range_cm))) return "sight_range_cm must be finite and > 0";
@@ -195,6 +197,17 @@ std::vector<std::string> HouseProblems(const HouseLayoutResult& house, const Rel
                                    "{:.1f}): its height of {:.1f} cm is not measured",
                                    *house.ceiling_spread_cm, house.ceiling_columns, options.max_ceiling_spread_cm,
                                    *house.ceiling_cm));
+  if (house.ceiling_cm) {
+    const OpeningEstimate* highest = nullptr;
+    for (const OpeningEstimate& o : house.openings)
+      if (!highest || o.top_cm > highest->top_cm) highest = &o;
+    if (highest && *house.ceiling_cm < highest->top_cm + options.min_ceiling_above_openings_cm)
+      problems.push_back(fmt::format("the ceiling's edge at {:.1f} cm is not {:.0f} cm above the top of the {} found on "
+                                     "wall {} ({:.1f} cm): it may be that opening's top, not the ceiling",
+                                     *house.ceiling_cm, options.min_ceiling_above_openings_cm,
+                                     highest->type == OpeningEstimate::Type::kDoor ? "door" : "window", highest->wall,
+                                     highest->top_cm));
+  }
   return problems;
 }
 

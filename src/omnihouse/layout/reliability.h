@@ -53,6 +53,15 @@ struct ReliabilityOptions {
   // and 2.0-4.3 cm in 4 varied ones; 13.3 cm in generated-1003-10 (stress --realism varied, seed
   // 1000), whose wall and ceiling are both 0.86 white and whose ceiling came out 18 cm high.
   double max_ceiling_spread_cm = 8.0;
+  // The ceiling must be at least this far above the top of every door and window found (cm,
+  // >= 0): an edge at an opening's height is the opening's top, or its frame's. Measured
+  // (fourteenth session, 113 layouts of the plain, fresh and varied suites): the ceiling found
+  // 12.5 cm or more above every opening found, but in generated-1066-6 (varied: white door and
+  // frames, dark windows up to 224 cm, a 269 cm ceiling that only far views show), where it came
+  // out at 208 cm, 2 cm below a window's top it had found, -22.6 %, marked reliable before. The
+  // generator keeps every opening 20 cm or more below the ceiling; a real window that reaches
+  // nearer flags its room for a tape.
+  double min_ceiling_above_openings_cm = 5.0;
   // At most this share (in [0, 1]) of the floor points the lower camera saw within
   // sight_range_cm of the robot may lie more than outside_gate_cm (> 0) outside the layout: a
   // survey that went round something other than the room (a loop of phantom walls, closed back at
@@ -115,7 +124,8 @@ std::vector<std::string> UnexplainedProblems(const FloorLayout& final_layout,
                                              const std::vector<geometry::Pose2>& poses = {}, double l_bias_cm = 0.0,
                                              const ReliabilityOptions& options = {});
 
-// The problems of Stage 3's result: today, a ceiling edge the columns do not agree on.
+// The problems of Stage 3's result: a ceiling edge the columns do not agree on, or one no higher
+// than the doors and windows found.
 // Precondition: options.Check() is empty.
 std::vector<std::string> HouseProblems(const HouseLayoutResult& house, const ReliabilityOptions& options = {});
 

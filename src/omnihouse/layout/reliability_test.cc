@@ -209,6 +209,35 @@ TEST(HouseProblems, ACeilingEdgeTheColumnsDisagreeOnIsFlagged) {
   EXPECT_NE(bad.Check().find("max_ceiling_spread_cm"), std::string::npos);
 }
 
+// generated-1066-6 (varied): the ceiling's edge found at 208.2 cm, a window's top found at
+// 210.1 cm; the ceiling is 269 cm. The edge was the openings' tops.
+TEST(HouseProblems, ACeilingNoHigherThanTheOpeningsIsFlagged) {
+  HouseLayoutResult house;
+  house.ceiling_cm = 208.2;
+  house.ceiling_columns = 300;
+  house.ceiling_spread_cm = 3.0;
+  OpeningEstimate door, window;
+  door.type = OpeningEstimate::Type::kDoor;
+  door.wall = 5, door.width_cm = 88, door.top_cm = 190.0;
+  window.type = OpeningEstimate::Type::kWindow;
+  window.wall = 1, window.width_cm = 66, window.bottom_cm = 115.0, window.top_cm = 210.1;
+  house.openings = {door, window};
+  const std::vector<std::string> p = HouseProblems(house);
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_NE(p[0].find("the ceiling's edge at 208.2 cm is not 5 cm above the top of the window found on wall 1 (210.1 cm)"),
+            std::string::npos)
+      << p[0];
+  house.ceiling_cm = 216.0;  // 5.9 cm above it: a ceiling may be that low
+  EXPECT_TRUE(HouseProblems(house).empty());
+  house.ceiling_cm = 214.0;
+  EXPECT_EQ(HouseProblems(house).size(), 1u);
+  house.openings.clear();  // no openings: nothing to compare
+  EXPECT_TRUE(HouseProblems(house).empty());
+  ReliabilityOptions bad;
+  bad.min_ceiling_above_openings_cm = -1.0;
+  EXPECT_NE(bad.Check().find("min_ceiling_above_openings_cm"), std::string::npos);
+}
+
 TEST(ReliabilityOptions, CheckNamesTheViolatedRule) {
   EXPECT_EQ(ReliabilityOptions{}.Check(), "");
   ReliabilityOptions o;
