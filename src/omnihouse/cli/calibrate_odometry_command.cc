@@ -80,9 +80,10 @@ int Run(const CalibrateOdometryArgs& args) {
       if (const std::string e = o.wheels.Check() + o.noise.Check(); !e.empty())
         return Fail(kExitBadInput, args.table + ": travelled: the taped lengths give " + e);
       noise_line = fmt::format("odometer distance (rig file odometer.distance_scale and noise): {} taped moves went {:.4f} "
-                               "times their count (+- {:.2f} %): distance scale {:.4f}, {:.2f} % a move",
+                               "times their count (+- {:.2f} %): distance scale {:.4f}, {:.2f} % + {:.2f} cm a move ({})",
                                taped.trials.size(), k, 100.0 * o.noise.distance_scale_sigma, o.wheels.distance_scale,
-                               100.0 * o.noise.distance_fraction);
+                               100.0 * o.noise.distance_fraction, o.noise.distance_floor_cm,
+                               taped.distance_floor_cm ? "the floor measured" : "the floor as given: one length taped");
     } else if (!taped.trials.empty()) {
       return Fail(kExitBadInput, args.table + ": travelled: expected at least 2 taped lengths to fit the distance scale, got " +
                                      std::to_string(taped.trials.size()));

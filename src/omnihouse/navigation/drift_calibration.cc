@@ -89,11 +89,16 @@ odometry::WheelModel WithMeasuredWheels(const DriftCalibration& run, odometry::W
 std::optional<ScaleFit> FitDistanceScale(const std::vector<DriftTrial>& trials) {
   double tc = 0.0, cc = 0.0;
   int n = 0;
+  std::optional<double> one_length;  // the counted length, while every taped move has it
+  bool lengths_differ = false;
   for (const DriftTrial& t : trials) {
     if (!t.taped_cm) continue;
+    if (!std::isfinite(*t.taped_cm) || !std::isfinite(t.counted_cm)) return std::nullopt;
     tc += *t.taped_cm * t.counted_cm;
     cc += t.counted_cm * t.counted_cm;
     ++n;
+    if (!one_length) one_length = t.counted_cm;
+    else if (std::abs(t.counted_cm - *one_length) > 1e-9 * std::abs(*one_length)) lengths_differ = true;
   }
   if (n < 2 || !(cc > 0)) return std::nullopt;
   ScaleFit fit;
@@ -104,33 +109,43 @@ std::optional<ScaleFit> FitDistanceScale(const std::vector<DriftTrial>& trials) 
   // Least squares through the origin: var(k) = s^2 / sum(c^2), s^2 the residuals' variance, at
   // least a reading to the millimetre's (0.03 cm: uniform over 1 mm).
   constexpr double kReadingSigmaCm = 0.03;
-  fit.sigma = std::sqrt(std::max(rr / (n - 1), kReadingSigmaCm * kReadingSigmaCm) / cc) / fit.k;
-  // Each move's error as (f D)^2 + floor^2: the squared residuals (times n / (n - 1), the degree
-  // of freedom k took) against D^2 and 1 by least squares, each weighted by the inverse square of
-  // its model variance (a squared residual scatters as much as its variance: the long moves'
-  // would otherwise decide the floor), from equal weights, a few rounds; the floor at least a
-  // millimetre reading's. Moves of one length cannot tell the two apart: all of it is then f's.
-  const double inflate = static_cast<double>(n) / (n - 1);
-  double f2 = 0.0, floor2 = kReadingSigmaCm * kReadingSigmaCm;
-  for (int round = 0; round < 10; ++round) {
-    double s_dd = 0.0, s_d = 0.0, s_1 = 0.0, s_rd = 0.0, s_r = 0.0;
+  constexpr double kReading2 = kReadingSigmaCm * kReadingSigmaCm;
+  fit.sigma = std::sqrt(std::max(rr / (n - 1), kReading2) / cc) / fit.k;
+  const double inflate = static_cast<double>(n) / (n - 1);  // the degree of freedom k took
+  if (!lengths_differ) {
+    // Moves of one length cannot tell a floor from a fraction: all of it is the fraction's, and
+    // the floor is not measured.
+    fit.fraction = std::sqrt(rr / cc * inflate);
+    return fit;
+  }
+  // Each move's error as (f D)^2 + floor^2: the squared residuals against D^2 and 1 by least
+  // squares, each weighted by the inverse square of its model variance (a squared residual
+  // scatters as much as its variance: the long moves' would otherwise decide the floor), from
+  // equal weights until the estimates settle. Where the best fit has f^2 < 0 or the floor below a
+  // millimetre reading's, the better of the two edges (f = 0, or the floor at the reading's).
+  double f2 = 0.0, floor2 = kReading2;
+  for (int round = 0; round < 50; ++round) {
+    double s_dd = 0.0, s_d = 0.0, s_1 = 0.0, s_rd = 0.0, s_r = 0.0, s_rr = 0.0;
     for (const DriftTrial& t : trials) {
       if (!t.taped_cm) continue;
       const double d2 = t.counted_cm * t.counted_cm, r2 = inflate * std::pow(*t.taped_cm - fit.k * t.counted_cm, 2);
       const double w = round == 0 ? 1.0 : 1.0 / std::pow(f2 * d2 + floor2, 2);
-      s_dd += w * d2 * d2, s_d += w * d2, s_1 += w, s_rd += w * r2 * d2, s_r += w * r2;
+      s_dd += w * d2 * d2, s_d += w * d2, s_1 += w, s_rd += w * r2 * d2, s_r += w * r2, s_rr += w * r2 * r2;
     }
+    const auto cost = [&](double a, double b) {
+      return s_rr - 2.0 * a * s_rd - 2.0 * b * s_r + a * a * s_dd + 2.0 * a * b * s_d + b * b * s_1;
+    };
     const double det = s_1 * s_dd - s_d * s_d;
-    double a = -1.0, b = 0.0;
-    if (det > 1e-9 * s_1 * s_dd) {
-      a = (s_1 * s_rd - s_d * s_r) / det;
-      b = (s_dd * s_r - s_d * s_rd) / det;
+    double a = (s_1 * s_rd - s_d * s_r) / det, b = (s_dd * s_r - s_d * s_rd) / det;
+    if (!(a >= 0.0 && b >= kReading2)) {
+      const double a_edge = std::max(0.0, (s_rd - kReading2 * s_d) / s_dd);  // the floor at the reading's
+      const double b_edge = std::max(kReading2, s_r / s_1);                  // no fraction
+      if (cost(a_edge, kReading2) <= cost(0.0, b_edge)) a = a_edge, b = kReading2;
+      else a = 0.0, b = b_edge;
     }
-    if (a < 0.0 || b < kReadingSigmaCm * kReadingSigmaCm) {
-      b = kReadingSigmaCm * kReadingSigmaCm;
-      a = std::max(0.0, (s_rd - b * s_d) / s_dd);
-    }
+    const bool settled = std::abs(a - f2) <= 1e-12 * std::max(a, 1e-12) && std::abs(b - floor2) <= 1e-12 * b;
     f2 = a, floor2 = b;
+    if (round > 0 && settled) break;
   }
   fit.fraction = std::sqrt(f2);
   fit.floor_cm = std::sqrt(floor2);

@@ -86,8 +86,8 @@ struct DriftCalibration {
   // k counted. distance_scale is the options' wheel scale times k (odometry::WheelModel),
   // distance_scale_sigma k's 1-sigma as a fraction, from the fit's scatter, and distance_fraction
   // and distance_floor_cm the scatter itself, (f D)^2 + floor^2 for a move of length D
-  // (odometry::OdometerNoise: the tape's own error is in it, so it errs high). Unset with fewer
-  // than two taped moves.
+  // (odometry::OdometerNoise: the tape's own error is in it, so it errs high); the floor only
+  // from moves of more than one length. Unset with fewer than two taped moves.
   std::optional<double> distance_scale;
   std::optional<double> distance_scale_sigma;
   std::optional<double> distance_fraction;
@@ -116,13 +116,14 @@ odometry::WheelModel WithMeasuredWheels(const DriftCalibration& run, odometry::W
 std::optional<double> HeadingNoiseDegPerSqrtM(const std::vector<DriftTrial>& trials);
 
 // The distance scale fit of the taped trials (DriftCalibration::distance_scale, _sigma), as k and
-// its sigma; nullopt with fewer than two taped trials.
+// its sigma; nullopt with fewer than two taped trials or a reading that is not finite.
 struct ScaleFit {
   double k = 1.0, sigma = 0.0;
-  // The moves' scatter about k: (fraction D)^2 + floor_cm^2 for a move of length D (all of it the
-  // fraction's when every move had one length; the floor at least a millimetre reading's).
+  // The moves' scatter about k: (fraction D)^2 + floor_cm^2 for a move of length D, the floor at
+  // least a millimetre reading's. When every move had one length, all of it is the fraction's
+  // and the floor is not measured (unset).
   double fraction = 0.0;
-  double floor_cm = 0.0;
+  std::optional<double> floor_cm;
 };
 std::optional<ScaleFit> FitDistanceScale(const std::vector<DriftTrial>& trials);
 

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 #include <optional>
 #include <random>
@@ -168,6 +169,7 @@ TEST(DriftCalibration, TheWheelsTrueSizeIsMeasuredWithATape) {
   // The floor is the tape's reading (uniform within 3 mm: 0.17 cm) and the wheels' stops
   // (0.05 cm each), no longer a loose 0.3 cm guess on top of the measured scatter.
   EXPECT_LT(*run->distance_floor_cm, 0.3);
+  EXPECT_GT(*run->distance_floor_cm, 0.1);  // measured 0.21 cm: not stuck at a reading's 0.03
   EXPECT_EQ(noise.distance_floor_cm, *run->distance_floor_cm);
 }
 
@@ -186,10 +188,15 @@ TEST(DriftCalibration, TheDistanceScaleIsFittedThroughTheOrigin) {
   EXPECT_NEAR(fit->k, 1.01, 1e-12);
   // s^2 = 10 * 0.04 / 9, sum(c^2) = 1e5: sigma(k) = sqrt(s^2 / 1e5) / k.
   EXPECT_NEAR(fit->sigma, std::sqrt(0.4 / 9 / 1e5) / 1.01, 1e-12);
-  // Moves of one length: the scatter (10 / 9 of 0.04 cm^2 a move) is the fraction's but for a
-  // millimetre reading's floor (0.03 cm).
-  EXPECT_NEAR(fit->floor_cm, 0.03, 1e-12);
-  EXPECT_NEAR(fit->fraction, std::sqrt((0.4 / 9 - 0.03 * 0.03) / 1e4), 1e-12);
+  // Moves of one length: the scatter (10 / 9 of 0.04 cm^2 a move) is all the fraction's, and no
+  // floor is measured.
+  EXPECT_NEAR(fit->fraction, std::sqrt(0.4 / 1e5 * 10 / 9), 1e-12);
+  EXPECT_FALSE(fit->floor_cm);
+  DriftCalibration run;
+  run.trials = trials;
+  SetTapedDistanceScale(odometry::WheelModel{}, run);
+  EXPECT_FALSE(run.distance_floor_cm);
+  EXPECT_EQ(WithMeasuredNoise(run, odometry::OdometerNoise{}).distance_floor_cm, odometry::OdometerNoise{}.distance_floor_cm);
   EXPECT_FALSE(FitDistanceScale({trials[0]}));  // one reading fixes no scatter
 }
 
@@ -209,7 +216,21 @@ TEST(DriftCalibration, TheMovesScatterIsSplitIntoAFractionAndAFloor) {
   ASSERT_TRUE(fit);
   EXPECT_NEAR(fit->k, 1.0, 1e-12);
   EXPECT_NEAR(fit->fraction, 0.005 * std::sqrt(8.0 / 7.0), 1e-9);
-  EXPECT_NEAR(fit->floor_cm, 0.2 * std::sqrt(8.0 / 7.0), 1e-9);
+  ASSERT_TRUE(fit->floor_cm);
+  EXPECT_NEAR(*fit->floor_cm, 0.2 * std::sqrt(8.0 / 7.0), 1e-9);
+  // Short moves scattering more than long ones: the best fit's fraction would be negative; no
+  // fraction and the floor take it all (the floor's edge fits worse).
+  for (size_t i = 0; i < trials.size(); ++i) {
+    DriftTrial& t = trials[i];
+    t.taped_cm = t.distance_cm + (i % 2 == 0 ? 1.0 : -1.0) * (t.distance_cm < 100 ? 0.4 : 0.3);
+  }
+  const std::optional<ScaleFit> flat = FitDistanceScale(trials);
+  ASSERT_TRUE(flat && flat->floor_cm);
+  EXPECT_EQ(flat->fraction, 0.0);
+  EXPECT_GT(*flat->floor_cm, 0.3);
+  EXPECT_LT(*flat->floor_cm, 0.45);
+  trials[0].taped_cm = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(FitDistanceScale(trials));  // not a reading
 }
 
 TEST(DriftCalibration, HeadingNoiseIsPooledOverDistances) {

@@ -68,9 +68,10 @@ struct SceneMark {
 // within +-options.tape_error_cm, seeded by options.layout.seed and the camera. A mark whose ray
 // meets the floor before its pole stands on the floor, on a stand of floor_clearance_cm: its
 // height is its stand's and its own radius, known, and only where it stands is taped (its x and
-// y carry the error, its z does not). The tape's error in height would otherwise be the floor's:
-// every floor point the lower camera sees scales by it (0.51 % RMS over 60 drawn units, against
-// 0.09 % with the stands' heights known).
+// y carry the error, the object's offset for the object's marks and the far focal mark's own for
+// it; its z does not). The tape's error in height would otherwise be the floor's: every floor
+// point the lower camera sees scales by it (0.51 % RMS over 60 drawn units, against 0.066 % RMS,
+// worst 0.123 %, with the stands' heights known).
 std::vector<SceneMark> CalibrationSceneLayout(const Hardware& hardware, camera::CameraId id,
                                               const CalibrationSceneOptions& options);
 
