@@ -68,8 +68,10 @@ struct JointOptions {
   // every floor point (0.51 % RMS over 60 units). With the floor marks' heights known the range
   // error is 0.066 % RMS at 60 cm (sim/calibration_scene.h): 0.05 cm at the 60-75 cm the robot
   // keeps from a wall. Measured with it (fourteenth session, the odometer's per-move floor
-  // measured too): 76.3 % of the reliable varied suite's walls within 1 sigma, 94.9 % within 2;
-  // plain 82.0 / 99.6 %, fresh plain seeds 82.9 / 99.3 %.
+  // measured too): 82.0 % of the reliable varied suite's walls within 1 sigma, 96.7 % within 2;
+  // plain 83.8 / 99.6 %, fresh plain seeds 83.2 / 99.3 %: still more than the 68 / 95 % of honest
+  // sigmas (the unit's shared range error is taken per wall; the odometry's fraction and floor
+  // are added, not in quadrature).
   double wall_offset_floor_cm = 0.05;
   // A motion whose refined relative pose departs from the odometry by more than this many of the
   // odometer's sigmas (in position or heading) is reported as a disagreement (a slip, a bump).
