@@ -82,18 +82,14 @@ std::optional<Step> StrongestStep(const Column& col, int lo, int hi, int window,
   int best_j = -1;
   cv::Vec2f best_direction(0, 0);
   for (int j = std::max(lo, window); j <= hi && j + window <= col.rows(); ++j) {
-    double below = 0.0, above = 0.0, below_linear = 0.0, above_linear = 0.0;
+    double below = 0.0, above = 0.0;
     cv::Vec2f below_c(0, 0), above_c(0, 0);
     bool ok = true;
     for (int i = 1; i <= window && ok; ++i) {
       ok = col.valid(j - i) && col.valid(j + i - 1) && (!one_stop || (col.stop(j - i) == col.stop(j) && col.stop(j + i - 1) == col.stop(j)));
       if (!ok) break;
-      if (signal == Signal::kChroma) {
-        below_c += chroma(j - i), above_c += chroma(j + i - 1);
-      } else {
-        below += col.g(j - i), above += col.g(j + i - 1);
-        below_linear += linear(j - i), above_linear += linear(j + i - 1);
-      }
+      if (signal == Signal::kChroma) below_c += chroma(j - i), above_c += chroma(j + i - 1);
+      else below += col.g(j - i), above += col.g(j + i - 1);
     }
     if (!ok) continue;
     if (signal == Signal::kChroma) {
@@ -111,6 +107,9 @@ std::optional<Step> StrongestStep(const Column& col, int lo, int hi, int window,
     above /= window;
     const double step = signal == Signal::kFalling ? below - above : above - below;
     if (step > best_step) {
+      // The middle level in the light, only for a new best (each sample's decoding costs a pow).
+      double below_linear = 0.0, above_linear = 0.0;
+      for (int i = 1; i <= window; ++i) below_linear += linear(j - i), above_linear += linear(j + i - 1);
       best_step = step;
       best_j = j;
       best_level = 0.5 * (below_linear + above_linear) / window;

@@ -123,12 +123,17 @@ std::optional<ScaleFit> FitDistanceScale(const std::vector<DriftTrial>& trials) 
   // scatters as much as its variance: the long moves' would otherwise decide the floor), from
   // equal weights until the estimates settle. Where the best fit has f^2 < 0 or the floor below a
   // millimetre reading's, the better of the two edges (f = 0, or the floor at the reading's).
+  struct Squared {
+    double d2, r2;  // the move's length and its residual, squared
+  };
+  std::vector<Squared> moves;
+  for (const DriftTrial& t : trials)
+    if (t.taped_cm)
+      moves.push_back({t.counted_cm * t.counted_cm, inflate * std::pow(*t.taped_cm - fit.k * t.counted_cm, 2)});
   double f2 = 0.0, floor2 = kReading2;
   for (int round = 0; round < 50; ++round) {
     double s_dd = 0.0, s_d = 0.0, s_1 = 0.0, s_rd = 0.0, s_r = 0.0, s_rr = 0.0;
-    for (const DriftTrial& t : trials) {
-      if (!t.taped_cm) continue;
-      const double d2 = t.counted_cm * t.counted_cm, r2 = inflate * std::pow(*t.taped_cm - fit.k * t.counted_cm, 2);
+    for (const auto& [d2, r2] : moves) {
       const double w = round == 0 ? 1.0 : 1.0 / std::pow(f2 * d2 + floor2, 2);
       s_dd += w * d2 * d2, s_d += w * d2, s_1 += w, s_rd += w * r2 * d2, s_r += w * r2, s_rr += w * r2 * r2;
     }
