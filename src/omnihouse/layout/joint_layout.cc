@@ -131,8 +131,9 @@ std::string JointOptions::Check() const {
   if (!(disagreement_sigmas > 0)) return "need disagreement_sigmas > 0";
   if (!(shift_prior_cm >= 0)) return "need shift_prior_cm >= 0";
   if (!(wall_offset_floor_cm >= 0)) return "need wall_offset_floor_cm >= 0";
-  if (!(association_gate_cm > 0 && max_point_range_cm > 0 && huber_sigmas > 0 && max_iterations > 0))
-    return "need a positive association gate, point range, Huber scale and iteration count";
+  if (!(association_gate_cm > 0 && max_point_range_cm > 0 && huber_sigmas > 0 && odometry_huber_sigmas > 0 &&
+        max_iterations > 0))
+    return "need a positive association gate, point range, Huber scales and iteration count";
   return "";
 }
 
@@ -172,7 +173,8 @@ std::optional<JointLayout> JointRefine(const FloorLayout& preliminary, const std
   // Each motion's sigmas in position and heading, from the odometer's noise.
   auto sigmas_of = [&](const Motion& m) {
     const odometry::OdometerNoise& noise = o.odometry;
-    const double sigma_t = noise.distance_fraction * m.distance_cm + noise.distance_floor_cm;
+    // In quadrature, as the drift calibration fits them (navigation::FitDistanceScale).
+    const double sigma_t = std::hypot(noise.distance_fraction * m.distance_cm, noise.distance_floor_cm);
     const double heading = noise.heading_deg_per_sqrt_m * kDeg * std::sqrt(m.distance_cm / 100.0);
     const double turn = noise.turn_fraction * m.turned_rad;
     return std::pair{sigma_t, std::sqrt(heading * heading + turn * turn + 2.0 * std::pow(noise.turn_deg * kDeg, 2))};
@@ -182,7 +184,7 @@ std::optional<JointLayout> JointRefine(const FloorLayout& preliminary, const std
     const auto [sigma_t, sigma_phi] = sigmas_of(m);
     problem.AddResidualBlock(new ceres::AutoDiffCostFunction<Odometry, 3, 3, 3>(
                                  new Odometry{m.relative.translation, m.relative.rotation_rad, sigma_t, sigma_phi}),
-                             nullptr, pose[s].data(), pose[s + 1].data());
+                             new ceres::HuberLoss(o.odometry_huber_sigmas), pose[s].data(), pose[s + 1].data());
   }
   problem.SetParameterBlockConstant(pose[0].data());  // stop 0 defines the GCS
   if (o.shift_prior_cm > 0) {

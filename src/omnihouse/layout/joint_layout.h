@@ -54,6 +54,12 @@ struct JointOptions {
   double association_gate_cm = 12.0;
   double max_point_range_cm = 120.0;
   double huber_sigmas = 2.0;  // the robust loss's scale, in sigmas
+  // The odometry's robust loss, in its sigmas: a motion the walls contradict by more (a slip, a
+  // bump) pulls no harder than this, so vision wins. Its sigmas are the drift calibration's, in
+  // quadrature as fitted: (fraction x D)^2 + floor^2 in position. Summed instead (until the
+  // fifteenth session) they weighed the odometry 1.3-1.4 times looser than measured; without the
+  // robust loss, a 15 cm slip then kept 1.1 cm of itself in the perimeter (JointRefine tests).
+  double odometry_huber_sigmas = 3.0;
   // Every floor point of the lower camera shares one shift in the VCS, solved for (cm): what a
   // camera tilted a little, or a mast offset off its design (l_bias), does to the points near the
   // robot to first order. The turns make it observable (a wall seen ahead, then beside); its prior
@@ -69,9 +75,9 @@ struct JointOptions {
   // error is 0.066 % RMS at 60 cm (sim/calibration_scene.h): 0.05 cm at the 60-75 cm the robot
   // keeps from a wall. Measured with it (fourteenth session, the odometer's per-move floor
   // measured too): 82.0 % of the reliable varied suite's walls within 1 sigma, 96.7 % within 2;
-  // plain 83.8 / 99.6 %, fresh plain seeds 83.2 / 99.3 %: still more than the 68 / 95 % of honest
-  // sigmas (the unit's shared range error is taken per wall; the odometry's fraction and floor
-  // are added, not in quadrature).
+  // plain 83.8 / 99.6 %, fresh plain seeds 83.2 / 99.3 %: more than the 68 / 95 % of honest
+  // sigmas (the unit's shared range error is taken per wall, and the odometry's fraction and floor
+  // were added, not in quadrature; docs/accuracy.md has the figures since).
   double wall_offset_floor_cm = 0.05;
   // A motion whose refined relative pose departs from the odometry by more than this many of the
   // odometer's sigmas (in position or heading) is reported as a disagreement (a slip, a bump).

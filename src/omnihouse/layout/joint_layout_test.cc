@@ -84,19 +84,20 @@ TEST(JointRefine, ASlipIsOvercomeByTheWallsAndReported) {
   s.motions[14].relative.rotation_rad -= 3.0 * std::numbers::pi / 180;
   const auto joint = JointRefine(s.preliminary, s.stops, s.motions);
   ASSERT_TRUE(joint);
-  // The walls won, nearly: measured 1400.56 cm and 13.98 of the 15 cm taken out (the points' robust
-  // loss caps their pull; the neighbouring motions and the shared shift take up the rest).
-  EXPECT_NEAR(joint->layout.perimeter_cm, 1400.0, 1.0);
+  // The walls won: measured 1399.98 cm and 14.80 of the 15 cm taken out. The odometry's robust
+  // loss caps the slipped motion's pull as the points' caps theirs (without it, in quadrature,
+  // the perimeter kept 1.1 cm of the slip; with the sigmas summed, 0.56 cm).
+  EXPECT_NEAR(joint->layout.perimeter_cm, 1400.0, 0.3);
   ASSERT_EQ(joint->disagreements.size(), 2u);
   const OdometryDisagreement& along = joint->disagreements[0];
   EXPECT_EQ(along.from_stop, 11);
-  EXPECT_NEAR(along.position_cm, 15.0, 2.0);
+  EXPECT_NEAR(along.position_cm, 15.0, 0.5);
   EXPECT_GT(along.sigmas, 5.0);
   const OdometryDisagreement& turn = joint->disagreements[1];
   EXPECT_EQ(turn.from_stop, 14);
-  // Measured 2.6 deg: the points' robust loss caps their pull, and the neighbouring motions take
-  // the rest of the 3 degrees within their own sigmas.
-  EXPECT_GT(turn.heading_deg, 2.4);
+  // Measured 2.88 deg: the neighbouring motions take the rest of the 3 degrees within their own
+  // sigmas.
+  EXPECT_GT(turn.heading_deg, 2.7);
   EXPECT_LT(turn.heading_deg, 3.1);
 }
 
