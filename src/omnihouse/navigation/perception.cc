@@ -110,8 +110,10 @@ Perception::Perception(camera::PanoTable lower_table, const camera::RigOptions& 
 }
 
 std::vector<vision::EdgePoint> Perception::DetectEdges(const cv::Mat& lower_image,
-                                                       std::vector<vision::EdgePoint>* hidden_feet) const {
+                                                       std::vector<vision::EdgePoint>* hidden_feet,
+                                                       std::vector<vision::EdgePoint>* clear_ends) const {
   if (hidden_feet) hidden_feet->clear();
+  if (clear_ends) clear_ends->clear();
   if (options_.edge_detector == EdgeDetector::kFloor) {
     // The height of a band's top above its foot, on a wall standing at the foot's floor point:
     // (4.7) for the foot's distance, (4.8) for the top's height, through the calibrated table.
@@ -127,7 +129,7 @@ std::vector<vision::EdgePoint> Perception::DetectEdges(const cv::Mat& lower_imag
       if (!top) return std::nullopt;
       return top->z();
     };
-    return vision::DetectFloorBoundary(lower_image, table_.center_px(), o, hidden_feet);
+    return vision::DetectFloorBoundary(lower_image, table_.center_px(), o, hidden_feet, clear_ends);
   }
   return vision::DetectMopboardEdges(lower_image, table_.center_px(), detector_);
 }
@@ -180,12 +182,26 @@ bool Perception::SeesFloorAt(const Eigen::Vector2d& p_in_local, double margin_cm
   return true;
 }
 
-std::vector<FloorPoint> Perception::LocateLocal(const cv::Mat& lower_image, std::vector<Eigen::Vector2d>* hidden_feet) const {
-  if (!hidden_feet) return LocalPoints(DetectEdges(lower_image));
-  std::vector<vision::EdgePoint> hidden;
-  std::vector<FloorPoint> points = LocalPoints(DetectEdges(lower_image, &hidden));
-  hidden_feet->clear();
-  for (const FloorPoint& p : LocalPoints(hidden)) hidden_feet->push_back(p.p_in_local);
+std::vector<FloorPoint> Perception::LocateLocal(const cv::Mat& lower_image, std::vector<Eigen::Vector2d>* hidden_feet,
+                                                std::vector<Eigen::Vector2d>* clear_ends) const {
+  std::vector<vision::EdgePoint> hidden, clear;
+  std::vector<FloorPoint> points =
+      LocalPoints(DetectEdges(lower_image, hidden_feet ? &hidden : nullptr, clear_ends ? &clear : nullptr));
+  if (hidden_feet) {
+    hidden_feet->clear();
+    for (const FloorPoint& p : LocalPoints(hidden)) hidden_feet->push_back(p.p_in_local);
+  }
+  if (clear_ends) {
+    clear_ends->clear();
+    for (const vision::EdgePoint& e : clear) {
+      const std::optional<camera::Ray> ray = table_.Inverse(e.pixel, options_.lookup);
+      const std::optional<Eigen::Vector3d> floor = ray ? rig_.FloorPoint(*ray) : std::nullopt;
+      if (!floor) continue;
+      const Eigen::Vector2d p = floor->head<2>();
+      const double r = p.norm();
+      clear_ends->push_back(r > options_.max_range_cm ? Eigen::Vector2d(p * (options_.max_range_cm / r)) : p);
+    }
+  }
   return points;
 }
 

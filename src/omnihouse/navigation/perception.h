@@ -78,7 +78,10 @@ class Perception {
   // With hidden_feet (the floor detector only; else left empty): the floor points, CCS_local, where
   // the lines that start on the mopboard leave the body's mask, a wall standing nearer than each
   // (vision::DetectFloorBoundary).
-  std::vector<FloorPoint> LocateLocal(const cv::Mat& lower_image, std::vector<Eigen::Vector2d>* hidden_feet = nullptr) const;
+  // With clear_ends too: the farthest floor point of each line that saw the floor to its end
+  // (no boundary on it), CCS_local, at most max_range_cm from the mast.
+  std::vector<FloorPoint> LocateLocal(const cv::Mat& lower_image, std::vector<Eigen::Vector2d>* hidden_feet = nullptr,
+                                      std::vector<Eigen::Vector2d>* clear_ends = nullptr) const;
   // Alg. 4.2 Step 4, (4.3)-(4.6): every point's p_in_gcs from its p_in_local.
   void PlaceInGcs(std::vector<FloorPoint>& points, const geometry::Pose2& gcs_from_vcs) const;
 
@@ -88,7 +91,8 @@ class Perception {
   bool SeesFloorAt(const Eigen::Vector2d& p_in_local, double margin_cm) const;
 
   // Alg. 4.1 (or the chosen detector) alone: the edge pixels of one lower image.
-  std::vector<vision::EdgePoint> DetectEdges(const cv::Mat& lower_image, std::vector<vision::EdgePoint>* hidden_feet = nullptr) const;
+  std::vector<vision::EdgePoint> DetectEdges(const cv::Mat& lower_image, std::vector<vision::EdgePoint>* hidden_feet = nullptr,
+                                             std::vector<vision::EdgePoint>* clear_ends = nullptr) const;
   // The threshold detectors' options with the mask and annulus filled in, as Locate uses them for
   // kOtsu and kThesis.
   const vision::MopboardDetectorOptions& detector_options() const { return detector_; }

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <numbers>
 #include <span>
@@ -34,6 +35,10 @@ constexpr double kFirstWallCm = 15.0;
 constexpr double kFirstWallDeg = 10.0;
 constexpr double kFirstWallHeadingDeg = 30.0;
 constexpr double kFirstWallPastCm = 200.0;
+
+// A loop closes only when every wall between its first and last stretch got this many points:
+// in the closed loops of the varied and plain suites (fourteenth session) each had 30 or more.
+constexpr int kMinLoopWallPoints = 10;
 
 // Whether the 90-degree turns add up to a whole turn round the room (either way).
 bool Looped(double net_turn_rad) { return std::abs(net_turn_rad) >= kTwoPi - 0.1; }
@@ -163,8 +168,8 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
   r.timestamp_s = pair->timestamp_s;
 
   // Steps 3.2-3.4: edge points, their floor positions, the walls around.
-  std::vector<Eigen::Vector2d> hidden_feet;
-  r.points = perception_.LocateLocal(pair->lower, &hidden_feet);
+  std::vector<Eigen::Vector2d> hidden_feet, clear_ends;
+  r.points = perception_.LocateLocal(pair->lower, &hidden_feet, &clear_ends);
   const double l_bias = perception_.rig().options().l_bias_cm;
   // The points the navigation uses (CCS_local; nav[i] is local[i]'s index into r.points): not those
   // at a phantom found earlier.
@@ -205,8 +210,22 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
       for (const Eigen::Vector2d& g : *set) parallax->points_in_local.push_back(geometry::CcsLocalFromGcs(g, state_.pose, l_bias));
     parallax->origin_in_local = geometry::CcsLocalFromGcs(state_.recent_origins_gcs[*far_scan], state_.pose, l_bias);
   }
+  // What the last scan saw the floor beyond (where its camera saw the floor) is no obstacle unless
+  // confirmed: a speck that one view of the floor took for an edge.
+  std::function<bool(const Eigen::Vector2d&)> seen_through_before;
+  if (state_.last_sight) {
+    const geometry::Pose2 last_from_now = geometry::GcsFromCcsLocalTransform(state_.last_sight_pose, l_bias).Inverse() *
+                                          geometry::GcsFromCcsLocalTransform(state_.pose, l_bias);
+    seen_through_before = [&, last_from_now](const Eigen::Vector2d& p) {
+      const Eigen::Vector2d q = last_from_now(p);
+      return perception_.SeesFloorAt(q, kSeenFromMaskCm) && state_.last_sight->SawFloorThrough(q);
+    };
+  }
   Surroundings around = Survey(local, f, axes_local, state_.recent_scans_gcs.empty() ? nullptr : &previous,
-                               parallax ? &*parallax : nullptr);
+                               parallax ? &*parallax : nullptr, seen_through_before);
+  std::vector<Eigen::Vector2d> sight = local;
+  sight.insert(sight.end(), clear_ends.begin(), clear_ends.end());
+  state_.last_sight.emplace(sight);
   ApplyHiddenFeet(hidden_feet, around);
   // Mirror images that scan saw are no obstacle to remember either.
   if (far_scan && !around.moved_previous.empty()) {
@@ -227,6 +246,7 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
     if (n >= options_.manhattan_min_points) CorrectHeading(around.left->direction_deg * kDeg);
   }
   r.pose = state_.pose;
+  state_.last_sight_pose = state_.pose;  // as this scan's points are placed
   perception_.PlaceInGcs(r.points, state_.pose);  // Alg. 4.2 Step 4 with the pose as settled
   const geometry::Pose2 gcs_from_local = geometry::GcsFromCcsLocalTransform(state_.pose, l_bias);
   // Kept for the cycles after, not those nearer than the body lets the camera see the floor (its
@@ -237,10 +257,12 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
   state_.recent_origins_gcs.push_back(gcs_from_local.translation);
   std::vector<char> moved(local.size(), 0);
   for (const int i : around.moved_points) moved[static_cast<size_t>(i)] = 1;
+  std::vector<char> seen_through(local.size(), 0);
+  for (const int i : around.seen_through_points) seen_through[static_cast<size_t>(i)] = 1;
   for (size_t i = 0; i < local.size(); ++i) {
     const FloorPoint& p = r.points[static_cast<size_t>(nav[i])];
     if (moved[i]) mirrored.push_back(p.p_in_gcs);
-    else if (p.p_in_local.norm() >= options_.min_remembered_range_cm) scan.push_back(p.p_in_gcs);
+    else if (!seen_through[i] && p.p_in_local.norm() >= options_.min_remembered_range_cm) scan.push_back(p.p_in_gcs);
   }
   if (static_cast<int>(state_.recent_scans_gcs.size()) > options_.recent_scans) {
     state_.recent_scans_gcs.erase(state_.recent_scans_gcs.begin());
@@ -297,7 +319,10 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
       to_start.y() <= f.move_dist_fix_cm && to_start.y() >= -kFirstWallPastCm &&
       std::abs(geometry::NormalizeAngle(state_.pose.rotation_rad)) <= kFirstWallHeadingDeg * kDeg &&  // the start's: 0
       BackOnFirstWall(state_.wall_data.front(), *around.left, gcs_from_local, kFirstWallCm, kFirstWallDeg);
-  const bool near_start = looped && (at_start || on_first_wall);
+  // And every wall between the first and this stretch (which is the first again) was seen: a loop of
+  // turns at things that were no corner (a phantom, then nothing on the left, turned at again)
+  // adds up to a whole turn near the start without going round the room.
+  const bool near_start = looped && (at_start || on_first_wall) && EveryWallBetweenSeen(state_.wall_data, kMinLoopWallPoints);
 
   // Steps 3.5-3.6: Alg. 4.3 then Alg. 4.4, or the detour's move while one is under way.
   Decision d = detour_move ? detour_move->decision : Decide(around, state_.control, f);
@@ -362,8 +387,13 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
   if (detour_move) {
     c.adjust_rad = detour_move->adjust_rad;
   } else if (around.hidden_wall_left && !around.distances.left) {
-    // Away from the wall too near to see, once: from then on straight, the wall's direction unknown.
-    if (d.forward_cm > 0.0 && !state_.veered_from_hidden_wall) c.adjust_rad = -f.hold_max_deg * kDeg;
+    // Away from the wall too near to see, by the hold's full angle. Once the room's axes are known,
+    // that angle off the wall's axis (it lies on one): a robot already turning away from it (the hold
+    // steering out to its distance when the wall's foot last showed) goes on so, rather than turn
+    // further off each cycle the foot stays hidden. Before, once: from then on straight.
+    if (d.forward_cm > 0.0)
+      c.adjust_rad = AwayFromHiddenWallRad(state_.pose.rotation_rad, state_.manhattan_reference_rad,
+                                           state_.veered_from_hidden_wall, f.hold_max_deg * kDeg);
   } else if (around.left) {
     WallFollowingOptions straight_only = f;
     if (d.forward_cm <= 0.0) straight_only.hold_distance_cm = 0.0;  // the hold steers moves, not turns
@@ -460,6 +490,18 @@ bool ClosingOnStart(const geometry::Pose2& pose, double net_turn_rad, const Surv
          std::abs(geometry::NormalizeAngle(pose.rotation_rad)) <= kFirstWallHeadingDeg * kDeg;  // the start's: 0
 }
 
+bool EveryWallBetweenSeen(const std::vector<std::vector<Eigen::Vector2d>>& wall_data, int min_points) {
+  for (size_t k = 1; k + 1 < wall_data.size(); ++k)
+    if (static_cast<int>(wall_data[k].size()) < min_points) return false;
+  return true;
+}
+
+double AwayFromHiddenWallRad(double heading_rad, std::optional<double> axes_rad, bool veered_before, double hold_max_rad) {
+  if (!axes_rad) return veered_before ? 0.0 : -hold_max_rad;
+  const double off = std::remainder(heading_rad - *axes_rad, std::numbers::pi / 2);
+  return std::clamp(-hold_max_rad - off, -hold_max_rad, hold_max_rad);
+}
+
 bool NoWallBesideOnTheLeft(const Surroundings& s, const Decision& d) {
   return d.blocked || (s.left && !s.distances.left && (s.left->far || s.left->y_min > 0.0));
 }
@@ -490,31 +532,45 @@ int PathRevisits(const std::vector<geometry::Pose2>& path, const geometry::Pose2
   return visits;
 }
 
+namespace {
+constexpr int kSightBins = 360;  // one per degree of azimuth round the mast, about one per scan line
+int SightBin(const Eigen::Vector2d& p) {
+  const int b = static_cast<int>(std::floor(std::atan2(p.y(), p.x()) * 180.0 / std::numbers::pi));
+  return (b % kSightBins + kSightBins) % kSightBins;
+}
+}  // namespace
+
+SightLines::SightLines(const std::vector<Eigen::Vector2d>& points_in_local)
+    : nearest_(kSightBins, std::numeric_limits<double>::infinity()), seen_(kSightBins, 0) {
+  for (const Eigen::Vector2d& p : points_in_local) {
+    const size_t b = static_cast<size_t>(SightBin(p));
+    nearest_[b] = std::min(nearest_[b], p.norm());
+    seen_[b] = 1;
+  }
+}
+
+bool SightLines::SawFloorThrough(const Eigen::Vector2d& q) const {
+  // Lines are a degree apart in the image, not in CCS_local (the mast stands off the camera's
+  // axis, the camera is yawed): a bin may hold none, its neighbours one each.
+  const double r = q.norm();
+  const int b = SightBin(q);
+  int seen = 0;
+  for (int k = b - 2; k <= b + 2; ++k) {
+    const size_t j = static_cast<size_t>((k + kSightBins) % kSightBins);
+    if (!seen_[j]) continue;
+    if (nearest_[j] < r + kSeenThroughCm) return false;
+    ++seen;
+  }
+  return seen >= 2;
+}
+
 void ForgetSeenThrough(std::vector<std::vector<Eigen::Vector2d>>& scans, const std::vector<Eigen::Vector2d>& now,
                        const geometry::Pose2& pose, double l_bias_cm, double visible_from_cm) {
-  constexpr int kBins = 360;  // one per degree of azimuth round the mast, about one per scan line
-  auto bin = [](const Eigen::Vector2d& p) {
-    const int b = static_cast<int>(std::floor(std::atan2(p.y(), p.x()) * 180.0 / std::numbers::pi));
-    return (b % kBins + kBins) % kBins;
-  };
-  std::vector<double> nearest(kBins, std::numeric_limits<double>::infinity());
-  std::vector<char> seen(kBins, 0);
-  for (const Eigen::Vector2d& p : now) {
-    const int b = bin(p);
-    nearest[static_cast<size_t>(b)] = std::min(nearest[static_cast<size_t>(b)], p.norm());
-    seen[static_cast<size_t>(b)] = 1;
-  }
+  const SightLines sight(now);
   for (std::vector<Eigen::Vector2d>& scan : scans)
     std::erase_if(scan, [&](const Eigen::Vector2d& g) {
       const Eigen::Vector2d q = geometry::CcsLocalFromGcs(g, pose, l_bias_cm);
-      const double r = q.norm();
-      if (r < visible_from_cm) return false;
-      const int b = bin(q);
-      for (int k = b - 1; k <= b + 1; ++k) {
-        const size_t j = static_cast<size_t>((k + kBins) % kBins);
-        if (!seen[j] || nearest[j] < r + kSeenThroughCm) return false;
-      }
-      return true;
+      return q.norm() >= visible_from_cm && sight.SawFloorThrough(q);
     });
 }
 

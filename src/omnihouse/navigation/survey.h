@@ -72,6 +72,20 @@ struct SurveyOptions {
   std::string Check() const;
 };
 
+// What one scan saw of the floor round the mast (its points and its lines' clear ends, CCS_local:
+// Perception::LocateLocal): the nearest boundary, or farthest floor, per degree of azimuth. It saw
+// the floor through q (CCS_local) when, within 2 degrees of q's azimuth, at least two degrees hold
+// something and all of it lies 15 cm or more beyond q.
+class SightLines {
+ public:
+  explicit SightLines(const std::vector<Eigen::Vector2d>& points_in_local);
+  bool SawFloorThrough(const Eigen::Vector2d& q_in_local) const;
+
+ private:
+  std::vector<double> nearest_;  // per degree; infinity where the line found nothing
+  std::vector<char> seen_;       // per degree: the line found a boundary
+};
+
 // The loop's state between cycles (what --resume restores by replaying the recorded cycles).
 struct SurveyState {
   int cycle = 0;
@@ -101,6 +115,10 @@ struct SurveyState {
   // compared with later scans), and CCS_local's origin where it was taken.
   std::vector<std::vector<Eigen::Vector2d>> recent_mirror_images_gcs;
   std::vector<Eigen::Vector2d> recent_origins_gcs;
+  // The last scan's sight lines and the pose it was taken at: a point of this scan, unconfirmed,
+  // that it saw the floor beyond is no obstacle (Surroundings::seen_through_points).
+  std::optional<SightLines> last_sight;
+  geometry::Pose2 last_sight_pose;
   // The last cycle had a wall too near to see beside on the left (and veered away from it).
   bool veered_from_hidden_wall = false;
   std::vector<geometry::Pose2> path;           // the corrected pose after each cycle's motion
@@ -144,6 +162,17 @@ bool ClosingOnStart(const geometry::Pose2& pose, double net_turn_rad, const Surv
 // corner, the wall that stood ahead is beside; otherwise what it turned at was no corner.
 bool NoWallBesideOnTheLeft(const Surroundings& s, const Decision& d);
 
+// Whether every wall of `wall_data` (WallData_index, GCS) but the first and the last (the stretch
+// along the first wall again, at the loop's end) holds at least min_points points.
+bool EveryWallBetweenSeen(const std::vector<std::vector<Eigen::Vector2d>>& wall_data, int min_points);
+
+// The heading adjustment away from a wall beside on the left too near to see (rad, negative:
+// right). With the room's axes (axes_rad, GCS modulo pi/2; the wall lies on one), hold_max_rad off
+// the axis nearest the heading (GCS), at most hold_max_rad either way: a robot already turned
+// that far away (the hold steering out to its distance when the foot last showed) goes straight
+// on. Without them, hold_max_rad once: nothing if the last cycle veered (veered_before).
+double AwayFromHiddenWallRad(double heading_rad, std::optional<double> axes_rad, bool veered_before, double hold_max_rad);
+
 // Whether the wall on the left (CCS_local, placed in the GCS by gcs_from_local) is wall 0 again:
 // parallel to the line fitted to wall 0's points (GCS; at least 10 of them) within
 // tolerance_deg, its foot beside the mast within tolerance_cm of it. After a whole turn, with the
@@ -157,9 +186,8 @@ bool BackOnFirstWall(const std::vector<Eigen::Vector2d>& wall0_gcs, const LeftWa
 int PathRevisits(const std::vector<geometry::Pose2>& path, const geometry::Pose2& pose, const SurveyOptions& options);
 
 // Forgets what `scans` (GCS) remember that a scan now sees through: points (at least
-// visible_from_cm from the mast, where `now` sees the floor) whose line of sight, and the lines a
-// degree either side, all end 15 cm or more beyond them in `now` (that scan's points, CCS_local at
-// `pose`). What a scan saw that the next one, from elsewhere, sees the floor beyond was not there:
+// visible_from_cm from the mast, where `now` sees the floor) that `now` (that scan's points,
+// CCS_local at `pose`) saw the floor through (SightLines). What a scan saw that the next one, from elsewhere, sees the floor beyond was not there:
 // a shadow's edge or a glint taken for a wall from one place only.
 void ForgetSeenThrough(std::vector<std::vector<Eigen::Vector2d>>& scans, const std::vector<Eigen::Vector2d>& now,
                        const geometry::Pose2& pose, double l_bias_cm, double visible_from_cm);

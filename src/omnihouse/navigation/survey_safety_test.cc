@@ -231,5 +231,48 @@ TEST(SurveySafety, WhatALaterScanSeesThroughIsForgotten) {
   EXPECT_EQ(near_wall[0].size(), 1u);
 }
 
+TEST(SurveySafety, ALoopClosesOnlyWithEveryWallBetweenSeen) {
+  const std::vector<Eigen::Vector2d> ten(10, Eigen::Vector2d::Zero()), nine(9, Eigen::Vector2d::Zero());
+  // The first and the last stretch (wall 0 at both ends of the loop) may be empty: the start's wall
+  // too near to see, the last step onto the start.
+  EXPECT_TRUE(EveryWallBetweenSeen({{}, ten, ten, ten, {}}, 10));
+  EXPECT_FALSE(EveryWallBetweenSeen({ten, ten, nine, ten, ten}, 10));
+  // Four turns on the spot at things that were no corner: a whole turn, no wall between.
+  EXPECT_FALSE(EveryWallBetweenSeen({ten, {}, {}, {}, {}}, 10));
+  EXPECT_TRUE(EveryWallBetweenSeen({ten}, 10));
+}
+
+TEST(SurveySafety, AWallTooNearToSeeIsTurnedAwayFromByTheHoldsAngleOffItsAxis) {
+  constexpr double kDeg = std::numbers::pi / 180.0;
+  const double hold = 20.0 * kDeg;
+  const double axes = 30.0 * kDeg;  // the first wall's GCS direction (modulo 90 degrees)
+  EXPECT_NEAR(AwayFromHiddenWallRad(120.0 * kDeg, axes, false, hold), -20.0 * kDeg, 1e-12);  // along an axis
+  EXPECT_NEAR(AwayFromHiddenWallRad(100.0 * kDeg, axes, true, hold), 0.0, 1e-12);    // already 20 off: straight on
+  EXPECT_NEAR(AwayFromHiddenWallRad(85.0 * kDeg, axes, true, hold), 15.0 * kDeg, 1e-12);  // 35 off: back to 20
+  EXPECT_NEAR(AwayFromHiddenWallRad(-150.0 * kDeg, axes, false, hold), -20.0 * kDeg, 1e-12);  // any axis
+  EXPECT_NEAR(AwayFromHiddenWallRad(130.0 * kDeg, axes, false, hold), -20.0 * kDeg, 1e-12);  // at most the hold's
+  // Without the axes: once.
+  EXPECT_NEAR(AwayFromHiddenWallRad(90.0 * kDeg, std::nullopt, false, hold), -20.0 * kDeg, 1e-12);
+  EXPECT_EQ(AwayFromHiddenWallRad(70.0 * kDeg, std::nullopt, true, hold), 0.0);
+}
+
+TEST(SurveySafety, SightLinesTellWhereAScanSawTheFloorBeyondAPoint) {
+  // One line every 0.8 degrees (a line a degree apart in the image lands unevenly on CCS_local's
+  // degrees): a wall 300 cm ahead over 20 degrees, a lone post at 100 cm on the left.
+  std::vector<Eigen::Vector2d> lines;
+  for (int k = -12; k <= 12; ++k) {
+    const double az = std::numbers::pi / 2 + 0.8 * k * std::numbers::pi / 180.0;
+    lines.push_back(300.0 / std::sin(az) * Eigen::Vector2d(std::cos(az), std::sin(az)));
+  }
+  lines.push_back({-100, 0.0});
+  const SightLines sight(lines);
+  EXPECT_TRUE(sight.SawFloorThrough({0, 100}));    // the floor seen to the wall, 200 cm beyond
+  EXPECT_TRUE(sight.SawFloorThrough({-5, 280}));   // 15 cm before the wall
+  EXPECT_FALSE(sight.SawFloorThrough({0, 295}));   // at the wall's foot: not beyond it
+  EXPECT_FALSE(sight.SawFloorThrough({-80, 0}));   // one line only, and it ends at the post
+  EXPECT_FALSE(sight.SawFloorThrough({100, 0}));   // nothing seen there: unknown
+  EXPECT_FALSE(sight.SawFloorThrough({0, -100}));
+}
+
 }  // namespace
 }  // namespace omnihouse::navigation

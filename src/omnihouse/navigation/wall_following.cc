@@ -149,7 +149,8 @@ std::vector<WallSegment> SegmentWalls(const std::vector<Eigen::Vector2d>& p, con
 
 Surroundings Survey(const std::vector<Eigen::Vector2d>& points, const WallFollowingOptions& o,
                     std::optional<double> axes_local_rad, const std::vector<Eigen::Vector2d>* previous_in_local,
-                    const EarlierScan* parallax_scan) {
+                    const EarlierScan* parallax_scan,
+                    const std::function<bool(const Eigen::Vector2d&)>& seen_through_before) {
   Surroundings s;
   // Scan order around the mast starting behind the robot (azimuth 270: right, ahead, left, back),
   // so that the walls right, ahead and left of it are each one unbroken run.
@@ -203,8 +204,13 @@ Surroundings Survey(const std::vector<Eigen::Vector2d>& points, const WallFollow
   for (size_t i = 0; i < points.size(); ++i) {
     const Eigen::Vector2d& p = points[i];
     if (!in_corridor(p) || moved[i]) continue;
+    const bool confirmed = in_segment[i] || seen_before(p);
+    if (!confirmed && seen_through_before && seen_through_before(p)) {
+      s.seen_through_points.push_back(static_cast<int>(i));
+      continue;
+    }
     s.front_any = std::min(s.front_any.value_or(kInf), p.y());
-    if (p.y() < s.distances.front.value_or(kInf) && (in_segment[i] || seen_before(p))) s.distances.front = p.y();
+    if (p.y() < s.distances.front.value_or(kInf) && confirmed) s.distances.front = p.y();
   }
 
   // Off the room's axes: no wall (the angle between the segment and the nearest axis).

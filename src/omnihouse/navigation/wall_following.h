@@ -6,6 +6,7 @@
 // heading adjustment (Alg. 4.3) and the control decision (Alg. 4.4). Pure functions of CCS_local
 // points (X_local right, Y_local forward, cm, origin at the mast's foot).
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -120,6 +121,11 @@ struct Surroundings {
   // A glossy floor's reflection of a far wall's ceiling edge lies at D x H / (H + ceiling) and
   // follows the robot at nine tenths of its pace; it is no obstacle.
   std::vector<int> moved_points, moved_previous;
+  // Points in the corridor ahead, neither on a segment nor seen there by the previous scan, where
+  // an earlier scan saw the floor beyond them (into the input points; Survey's seen_through_before):
+  // what one view of the floor took for an edge and another saw through (a grout line, a glint).
+  // They count in neither D_F nor front_any.
+  std::vector<int> seen_through_points;
   // A wall stands beside on the left nearer than the body lets the camera see its foot (the
   // survey sets it from Perception's hidden feet): no left wall to follow, none to turn left round.
   bool hidden_wall_left = false;
@@ -143,12 +149,14 @@ struct Surroundings {
 //   would hit), or one with a point of the previous scan (previous_in_local: placed in this scan's
 //   CCS_local; null at the first stop) within a few cm. front_any is the nearest of all;
 //   points that moved with the robot since `parallax`, an earlier scan taken at least
-//   kParallaxBaselineCm away (moved_points), count in neither;
+//   kParallaxBaselineCm away (moved_points), count in neither, nor do unconfirmed points for which
+//   seen_through_before (when given) is true (seen_through_points);
 // - D_R: the nearest parallel segment right of the mast.
 Surroundings Survey(const std::vector<Eigen::Vector2d>& points_in_local, const WallFollowingOptions& options,
                     std::optional<double> axes_local_rad = std::nullopt,
                     const std::vector<Eigen::Vector2d>* previous_in_local = nullptr,
-                    const EarlierScan* parallax = nullptr);
+                    const EarlierScan* parallax = nullptr,
+                    const std::function<bool(const Eigen::Vector2d&)>& seen_through_before = {});
 
 // How far apart two scans must be taken for what both see at one place to be no mirror image (cm):
 // a step of 15 cm moves the ceiling edge's reflection 13 cm, beyond a point's confirmation (10 cm).

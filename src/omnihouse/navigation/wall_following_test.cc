@@ -136,6 +136,39 @@ TEST(Survey, AFewPointsAheadSeenOnceOnlyLimitTheStep) {
   EXPECT_LT(Decide(confirmed, ControlState{}, o).turn_rad, 0.0);
 }
 
+TEST(Survey, AFewPointsAheadAnEarlierScanSawTheFloorBeyondAreNoObstacle) {
+  const WallFollowingOptions o;
+  // The scene of AFewPointsAheadSeenOnceOnlyLimitTheStep: the speck 60 cm ahead, not seen by the
+  // previous scan, which saw the floor beyond it (a grout line, a glint: one view's edge).
+  std::vector<Vector2d> points = Scan({{{-75, -300}, {-75, 400}}, {{-75, 400}, {300, 400}}});
+  const size_t first_speck = points.size();
+  for (const double x : {-3.0, -1.5, 0.0}) points.emplace_back(x, 60.0);
+  std::vector<Vector2d> previous = Scan({{{-75, -330}, {-75, 370}}, {{-75, 370}, {300, 370}}});
+  for (Vector2d& p : previous) p.y() += 30.0;
+  auto speck_seen_through = [](const Vector2d& p) { return std::abs(p.y() - 60.0) < 1.0; };
+  const Surroundings s = Survey(points, o, std::nullopt, &previous, nullptr, speck_seen_through);
+  ASSERT_TRUE(s.distances.front && s.front_any);
+  EXPECT_NEAR(*s.front_any, 400.0, 1.0);
+  EXPECT_NEAR(*s.distances.front, 400.0, 1.0);
+  ASSERT_EQ(s.seen_through_points.size(), 3u);
+  EXPECT_EQ(s.seen_through_points[0], static_cast<int>(first_speck));
+  const Decision d = Decide(s, ControlState{}, o);
+  EXPECT_EQ(d.forward_cm, o.move_dist_fix_cm);
+  EXPECT_EQ(d.turn_rad, 0.0);
+  // What the scan confirms stays, whatever the predicate says: a straight run (the wall ahead), a
+  // point the previous scan saw there too.
+  previous.emplace_back(-1.0, 61.0);
+  auto everything = [](const Vector2d&) { return true; };
+  const Surroundings confirmed = Survey(points, o, std::nullopt, &previous, nullptr, everything);
+  ASSERT_TRUE(confirmed.distances.front);
+  EXPECT_NEAR(*confirmed.distances.front, 60.0, 1e-9);
+  const Surroundings wall_only = Survey(Scan({{{-75, -300}, {-75, 400}}, {{-75, 400}, {300, 400}}}), o, std::nullopt,
+                                        nullptr, nullptr, everything);
+  ASSERT_TRUE(wall_only.distances.front);
+  EXPECT_NEAR(*wall_only.distances.front, 400.0, 1.0);
+  EXPECT_TRUE(wall_only.seen_through_points.empty());
+}
+
 // A glossy floor mirrors a far wall's ceiling edge at D x H / (H + ceiling), a straight line a
 // tenth of the way there that follows the robot at nine tenths of its pace. The wall on the left,
 // a far wall ahead at 600 cm and its reflection at 62 cm, seen after a 30 cm step; the scan

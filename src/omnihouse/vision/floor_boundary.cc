@@ -143,8 +143,10 @@ std::string FloorBoundaryOptions::Check() const {
 }
 
 std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Vector2d& center_px,
-                                           const FloorBoundaryOptions& options, std::vector<EdgePoint>* hidden_feet) {
+                                           const FloorBoundaryOptions& options, std::vector<EdgePoint>* hidden_feet,
+                                           std::vector<EdgePoint>* clear_ends) {
   if (hidden_feet) hidden_feet->clear();
+  if (clear_ends) clear_ends->clear();
   internal::RequireScanInput("DetectFloorBoundary", options.Check(), image, options.vehicle_mask, center_px);
 
   cv::Mat bgr;
@@ -257,6 +259,8 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
   // Lines ahead of the robot (kAheadHalfWidthDeg) that start on a clipped patch with no floor
   // beyond it: the sample where the patch ends, or -1 (step 2).
   std::vector<int> beyond_light(static_cast<size_t>(lines), -1);
+  // Lines whose steps were looked for from the floor (step 4): with none, the floor reaches their end.
+  std::vector<char> scanned(static_cast<size_t>(lines), 0);
   // The point of line l at `radius` px from the centre (integer pixel rounded from it).
   auto point_on = [&](int l, double radius) {
     EdgePoint e;
@@ -422,6 +426,7 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
     const int last_first = line.lit ? std::min(line.start + kMaxPenumbraPx, line.end - options.min_run_px - 2) : line.start;
     while (first < last_first && (departure(at(first), f) > tau || departure(at(first + 1), f) > tau)) ++first;
     if (departure(at(first), f) > tau && departure(at(first + 1), f) > tau) continue;
+    scanned[static_cast<size_t>(l)] = 1;
     // The next step at or after `from` away from the colour `ref` (the floor, or the floor in
     // another light): the first sample that departs from ref, with the run after it, and where the
     // colour steps against the samples just before it.
@@ -789,6 +794,13 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
     line_of.push_back(l);
   }
   report_hidden();
+  if (clear_ends)
+    for (int l = 0; l < lines; ++l) {
+      const Line& line = profile[static_cast<size_t>(l)];
+      if (scanned[static_cast<size_t>(l)] && !settled[static_cast<size_t>(l)] && !hidden[static_cast<size_t>(l)] &&
+          beyond_light[static_cast<size_t>(l)] < 0 && line.usable())
+        clear_ends->push_back(point_on(l, r_in + line.end - 1));
+    }
   // A wall's boundary runs on from line to line; a lone point (a speck of noise on a dark floor, a
   // glint in a glossy one) has no neighbour near its radius and is dropped.
   if (options.neighbour_lines == 0) return edges;

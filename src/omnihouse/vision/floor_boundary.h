@@ -147,8 +147,12 @@ struct FloorBoundaryOptions {
 // foot. Each is
 // the pixel where its line leaves the mask (the nearest floor the line could show), in scanning
 // order; those lines give no boundary point.
+// clear_ends, when given, receives the lines scanned from the floor to their end (the annulus' or
+// the image's) that found no boundary (no step, or only the floor's own: its texture, another
+// light): the farthest floor each saw, in scanning order.
 std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Vector2d& center_px,
                                            const FloorBoundaryOptions& options,
-                                           std::vector<EdgePoint>* hidden_feet = nullptr);
+                                           std::vector<EdgePoint>* hidden_feet = nullptr,
+                                           std::vector<EdgePoint>* clear_ends = nullptr);
 
 }  // namespace omnihouse::vision

@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <functional>
 #include <numbers>
 #include <optional>
@@ -459,6 +458,35 @@ TEST(DetectFloorBoundary, FindsStepsOfEitherPolarityAndAnyColour) {
     EXPECT_NEAR((e.pixel - c).norm(), 100.3, 0.3) << "at azimuth " << e.azimuth_rad / kDeg;
     EXPECT_LT(std::abs(std::remainder(e.azimuth_rad - std::numbers::pi, 2 * std::numbers::pi)), 40 * kDeg);
   }
+}
+
+// Lines that find no boundary but saw the floor to their end say so (clear_ends, the farthest
+// floor each saw); lines with a boundary, or none scanned, do not.
+TEST(DetectFloorBoundary, LinesThatSeeOnlyFloorReportWhereTheirFloorEnds) {
+  const Vector2d c(160.0, 120.0);
+  FloorBoundaryOptions o;
+  o.inner_radius_px = 50;
+  o.outer_radius_px = 110;
+  o.angular_step_deg = 5;
+  std::vector<EdgePoint> clear;
+  // The annulus ends at 110 px: the ring's foot at 100.3 on every line, nothing clear.
+  const cv::Mat ring = RingImage(c, {0.5, 0.5, 0.5}, {0.02, 0.02, 0.02}, {0.5, 0.5, 0.5});
+  EXPECT_EQ(DetectFloorBoundary(ring, c, o, nullptr, &clear).size(), 72u);
+  EXPECT_TRUE(clear.empty());
+  // Ending at 95 px, the floor reaches every line's end.
+  o.outer_radius_px = 95;
+  EXPECT_TRUE(DetectFloorBoundary(ring, c, o, nullptr, &clear).empty());
+  ASSERT_EQ(clear.size(), 72u);
+  for (const EdgePoint& e : clear) EXPECT_NEAR((e.pixel - c).norm(), 95.0, 0.5);  // the annulus' last sample
+  // Lines that start on the band (the mask reaches past the foot but in a wedge) are no clear floor.
+  o.outer_radius_px = 150;
+  o.vehicle_mask = MaskBeyondTheFootButAWedge();
+  o.sure_floor_azimuth_rad = std::numbers::pi;
+  const cv::Mat floor_only(240, 320, CV_8UC3, cv::Scalar::all(128));
+  DetectFloorBoundary(ring, c, o, nullptr, &clear);
+  EXPECT_TRUE(clear.empty());
+  DetectFloorBoundary(floor_only, c, o, nullptr, &clear);
+  EXPECT_EQ(clear.size(), 72u);
 }
 
 // An image drawn by colour_at(radius, azimuth) in linear RGB, area-sampled as RingImage.
