@@ -76,8 +76,9 @@ struct JointOptions {
   // keeps from a wall. Measured with it (fourteenth session, the odometer's per-move floor
   // measured too): 82.0 % of the reliable varied suite's walls within 1 sigma, 96.7 % within 2;
   // plain 83.8 / 99.6 %, fresh plain seeds 83.2 / 99.3 %: more than the 68 / 95 % of honest
-  // sigmas (the unit's shared range error is taken per wall, and the odometry's fraction and floor
-  // were added, not in quadrature; docs/accuracy.md has the figures since).
+  // sigmas. With the odometry in quadrature (fifteenth session): 77.3 / 96.1 %, plain 78.9 /
+  // 99.6 %, fresh 78.6 / 98.9 %; still a little loose (the unit's shared range error is taken per
+  // wall; docs/accuracy.md).
   double wall_offset_floor_cm = 0.05;
   // A motion whose refined relative pose departs from the odometry by more than this many of the
   // odometer's sigmas (in position or heading) is reported as a disagreement (a slip, a bump).
