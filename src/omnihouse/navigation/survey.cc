@@ -36,6 +36,11 @@ constexpr double kFirstWallDeg = 10.0;
 constexpr double kFirstWallHeadingDeg = 30.0;
 constexpr double kFirstWallPastCm = 200.0;
 
+// What a scan confirmed ahead is kept (SurveyState::confirmed_ahead_gcs): the corridor's points
+// within this of D_F (cm), while within this range of the mast (cm).
+constexpr double kKeptAheadDepthCm = 5.0;
+constexpr double kKeptAheadRangeCm = 250.0;
+
 // A loop closes only when every wall between its first and last stretch got this many points:
 // in the closed loops of the varied and plain suites (fourteenth session) each had 30 or more.
 constexpr int kMinLoopWallPoints = 10;
@@ -227,6 +232,22 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
   sight.insert(sight.end(), clear_ends.begin(), clear_ends.end());
   state_.last_sight.emplace(sight);
   ApplyHiddenFeet(hidden_feet, around);
+  // What a scan confirmed ahead (D_F's points) stands until a later scan sees the floor beyond it,
+  // or the robot has passed it: a leaf seen 106 cm ahead need not show from 30 cm nearer.
+  {
+    const geometry::Pose2 to_gcs = geometry::GcsFromCcsLocalTransform(state_.pose, l_bias);
+    auto seen_through = [&](const Eigen::Vector2d& p) {
+      return perception_.SeesFloorAt(p, kSeenFromMaskCm) && state_.last_sight->SawFloorThrough(p);
+    };
+    std::vector<char> excluded(local.size(), 0);
+    for (const int i : around.moved_points) excluded[static_cast<size_t>(i)] = 1;
+    for (const int i : around.seen_through_points) excluded[static_cast<size_t>(i)] = 1;
+    std::vector<Eigen::Vector2d> confirmable;
+    for (size_t i = 0; i < local.size(); ++i)
+      if (!excluded[i]) confirmable.push_back(local[i]);
+    state_.confirmed_ahead_gcs =
+        KeepWhatWasConfirmedAhead(state_.confirmed_ahead_gcs, to_gcs, seen_through, f.corridor_half_width_cm, confirmable, around);
+  }
   // Mirror images that scan saw are no obstacle to remember either.
   if (far_scan && !around.moved_previous.empty()) {
     std::vector<Eigen::Vector2d>& points = state_.recent_scans_gcs[*far_scan];
@@ -361,6 +382,7 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
       for (const Eigen::Vector2d& t : turned_at) state_.phantoms.push_back({t, state_.cycle + kPhantomCycles});
       for (std::vector<Eigen::Vector2d>& scan_gcs : state_.recent_scans_gcs)
         std::erase_if(scan_gcs, [&](const Eigen::Vector2d& g) { return NearAny(turned_at, g, kPhantomRadiusCm); });
+      std::erase_if(state_.confirmed_ahead_gcs, [&](const Eigen::Vector2d& g) { return NearAny(turned_at, g, kPhantomRadiusCm); });
     } else if (std::optional<Detour> late = DetourRoundWhatWasTurnedAt(*state_.turned_at, around, gcs, gcs_from_local, f,
                                                                        options_.detour)) {
       detour_move = StepDetour(*late, around, local, gcs_from_local, f, options_.detour);
@@ -488,6 +510,32 @@ bool ClosingOnStart(const geometry::Pose2& pose, double net_turn_rad, const Surv
   return Looped(net_turn_rad) && std::abs(to_start.x()) <= o.return_tolerance_cm &&
          to_start.y() >= -step && to_start.y() <= 2.0 * step &&
          std::abs(geometry::NormalizeAngle(pose.rotation_rad)) <= kFirstWallHeadingDeg * kDeg;  // the start's: 0
+}
+
+std::vector<Eigen::Vector2d> KeepWhatWasConfirmedAhead(const std::vector<Eigen::Vector2d>& kept_gcs,
+                                                       const geometry::Pose2& gcs_from_local,
+                                                       const std::function<bool(const Eigen::Vector2d&)>& seen_through,
+                                                       double corridor_half_width_cm,
+                                                       const std::vector<Eigen::Vector2d>& points_in_local, Surroundings& s) {
+  const geometry::Pose2 local_from_gcs = gcs_from_local.Inverse();
+  std::vector<Eigen::Vector2d> kept;
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector2d& g : kept_gcs) {
+    const Eigen::Vector2d p = local_from_gcs(g);
+    if (p.y() <= 0.0 || p.norm() > kKeptAheadRangeCm) continue;  // passed, or far behind a turn
+    if (seen_through(p)) continue;
+    kept.push_back(g);
+    if (std::abs(p.x()) <= corridor_half_width_cm) nearest = std::min(nearest, p.y());
+  }
+  if (nearest < s.distances.front.value_or(std::numeric_limits<double>::infinity())) {
+    s.distances.front = nearest;
+    s.front_any = std::min(s.front_any.value_or(nearest), nearest);
+  }
+  if (s.distances.front)
+    for (const Eigen::Vector2d& p : points_in_local)
+      if (p.y() > 0.0 && std::abs(p.x()) <= corridor_half_width_cm && std::abs(p.y() - *s.distances.front) <= kKeptAheadDepthCm)
+        kept.push_back(gcs_from_local(p));
+  return kept;
 }
 
 bool EveryWallBetweenSeen(const std::vector<std::vector<Eigen::Vector2d>>& wall_data, int min_points) {

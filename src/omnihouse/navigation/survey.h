@@ -119,6 +119,9 @@ struct SurveyState {
   // that it saw the floor beyond is no obstacle (Surroundings::seen_through_points).
   std::optional<SightLines> last_sight;
   geometry::Pose2 last_sight_pose;
+  // What scans confirmed ahead (D_F's points, GCS) that no later scan has seen the floor beyond:
+  // it still limits D_F (a leaf seen once from afar may not show from nearer).
+  std::vector<Eigen::Vector2d> confirmed_ahead_gcs;
   // The last cycle had a wall too near to see beside on the left (and veered away from it).
   bool veered_from_hidden_wall = false;
   std::vector<geometry::Pose2> path;           // the corrected pose after each cycle's motion
@@ -161,6 +164,17 @@ bool ClosingOnStart(const geometry::Pose2& pose, double net_turn_rad, const Surv
 // far (being steered back to) or begins ahead. Just after Alg. 4.4's right turn on the spot at a
 // corner, the wall that stood ahead is beside; otherwise what it turned at was no corner.
 bool NoWallBesideOnTheLeft(const Surroundings& s, const Decision& d);
+
+// What scans confirmed ahead stands until a later one sees the floor beyond it: of kept_gcs (GCS),
+// those still ahead of the mast (CCS_local y > 0, within 250 cm) for which seen_through (CCS_local)
+// is false; the nearest of them in the corridor ahead lowers s's D_F (and front_any) to it.
+// Returned with them: points_in_local (this scan's, CCS_local at gcs_from_local; no mirror image
+// or speck seen through) in the corridor within 5 cm of D_F, in the GCS.
+std::vector<Eigen::Vector2d> KeepWhatWasConfirmedAhead(const std::vector<Eigen::Vector2d>& kept_gcs,
+                                                       const geometry::Pose2& gcs_from_local,
+                                                       const std::function<bool(const Eigen::Vector2d&)>& seen_through,
+                                                       double corridor_half_width_cm,
+                                                       const std::vector<Eigen::Vector2d>& points_in_local, Surroundings& s);
 
 // Whether every wall of `wall_data` (WallData_index, GCS) but the first and the last (the stretch
 // along the first wall again, at the loop's end) holds at least min_points points.

@@ -231,6 +231,35 @@ TEST(SurveySafety, WhatALaterScanSeesThroughIsForgotten) {
   EXPECT_EQ(near_wall[0].size(), 1u);
 }
 
+TEST(SurveySafety, WhatAScanConfirmedAheadStandsUntilTheFloorIsSeenBeyondIt) {
+  // The robot at the origin facing +x (CCS_local's Y), l_bias 0. Kept from the last scan: a leaf's
+  // foot 76 cm ahead, a point now behind the robot. This scan found nothing ahead.
+  const geometry::Pose2 to_gcs = geometry::GcsFromCcsLocalTransform(geometry::GcsFromVehicle(0, 0, 0), 0.0);
+  const std::vector<Eigen::Vector2d> kept = {to_gcs({5, 76}), to_gcs({0, -20})};
+  auto never = [](const Eigen::Vector2d&) { return false; };
+  Surroundings s;
+  std::vector<Eigen::Vector2d> now = KeepWhatWasConfirmedAhead(kept, to_gcs, never, 34.0, {}, s);
+  ASSERT_TRUE(s.distances.front && s.front_any);
+  EXPECT_NEAR(*s.distances.front, 76.0, 1e-9);
+  EXPECT_NEAR(*s.front_any, 76.0, 1e-9);
+  ASSERT_EQ(now.size(), 1u);  // the leaf, not the point passed
+  EXPECT_NEAR((now[0] - kept[0]).norm(), 0.0, 1e-9);
+  // Seen through now (the floor seen beyond it): gone, D_F as the scan found it.
+  Surroundings clear;
+  auto through_the_leaf = [](const Eigen::Vector2d& p) { return std::abs(p.y() - 76.0) < 1.0; };
+  EXPECT_TRUE(KeepWhatWasConfirmedAhead(kept, to_gcs, through_the_leaf, 34.0, {}, clear).empty());
+  EXPECT_FALSE(clear.distances.front);
+  // A wall this scan confirms 120 cm ahead: the kept leaf is nearer and stands; the wall's points
+  // within 5 cm of D_F are kept for the next cycle (not those 10 cm beyond, nor those off the corridor).
+  Surroundings wall;
+  wall.distances.front = 120.0;
+  now = KeepWhatWasConfirmedAhead({}, to_gcs, never, 34.0, {{0, 120}, {3, 122}, {10, 130}, {50, 120}}, wall);
+  EXPECT_EQ(now.size(), 2u);
+  now = KeepWhatWasConfirmedAhead(now, to_gcs, never, 34.0, {}, wall);
+  EXPECT_NEAR(*wall.distances.front, 120.0, 1e-9);
+  EXPECT_EQ(now.size(), 2u);
+}
+
 TEST(SurveySafety, ALoopClosesOnlyWithEveryWallBetweenSeen) {
   const std::vector<Eigen::Vector2d> ten(10, Eigen::Vector2d::Zero()), nine(9, Eigen::Vector2d::Zero());
   // The first and the last stretch (wall 0 at both ends of the loop) may be empty: the start's wall
