@@ -54,8 +54,9 @@ struct JointOptions {
   double association_gate_cm = 12.0;
   double max_point_range_cm = 120.0;
   double huber_sigmas = 2.0;  // the robust loss's scale, in sigmas
-  // The odometry's robust loss, in its sigmas: a motion the walls contradict by more (a slip, a
-  // bump) pulls no harder than this, so vision wins. Its sigmas are the drift calibration's, in
+  // The odometry's robust loss, in its sigmas, on each motion's residual as a whole (position and
+  // heading together): a motion the walls contradict by more (a slip, a bump) pulls no harder than
+  // this, so vision wins. Its sigmas are the drift calibration's, in
   // quadrature as fitted: (fraction x D)^2 + floor^2 in position. Summed instead (until the
   // fifteenth session) they weighed the odometry 1.3-1.4 times looser than measured; without the
   // robust loss, a 15 cm slip then kept 1.1 cm of itself in the perimeter (JointRefine tests).

@@ -83,7 +83,7 @@ class SightLines {
 
  private:
   std::vector<double> nearest_;  // per degree; infinity where the line found nothing
-  std::vector<char> seen_;       // per degree: the line found a boundary
+  std::vector<char> seen_;       // per degree: something (a boundary or a clear end) lies on it
 };
 
 // The loop's state between cycles (what --resume restores by replaying the recorded cycles).

@@ -249,15 +249,24 @@ TEST(SurveySafety, WhatAScanConfirmedAheadStandsUntilTheFloorIsSeenBeyondIt) {
   auto through_the_leaf = [](const Eigen::Vector2d& p) { return std::abs(p.y() - 76.0) < 1.0; };
   EXPECT_TRUE(KeepWhatWasConfirmedAhead(kept, to_gcs, through_the_leaf, 34.0, {}, clear).empty());
   EXPECT_FALSE(clear.distances.front);
-  // A wall this scan confirms 120 cm ahead: the kept leaf is nearer and stands; the wall's points
-  // within 5 cm of D_F are kept for the next cycle (not those 10 cm beyond, nor those off the corridor).
+  // A wall this scan confirms 120 cm ahead, nothing kept: the wall's points within 5 cm of D_F are
+  // kept for the next cycle (not those 10 cm beyond, nor those off the corridor).
+  const std::vector<Eigen::Vector2d> wall_points = {{0, 120}, {3, 122}, {10, 130}, {50, 120}};
   Surroundings wall;
   wall.distances.front = 120.0;
-  now = KeepWhatWasConfirmedAhead({}, to_gcs, never, 34.0, {{0, 120}, {3, 122}, {10, 130}, {50, 120}}, wall);
+  now = KeepWhatWasConfirmedAhead({}, to_gcs, never, 34.0, wall_points, wall);
   EXPECT_EQ(now.size(), 2u);
   now = KeepWhatWasConfirmedAhead(now, to_gcs, never, 34.0, {}, wall);
   EXPECT_NEAR(*wall.distances.front, 120.0, 1e-9);
   EXPECT_EQ(now.size(), 2u);
+  // With the leaf kept too: it is nearer and stands, D_F is the leaf's, and the wall's points
+  // (115 cm beyond D_F now) are not kept.
+  Surroundings both;
+  both.distances.front = 120.0;
+  now = KeepWhatWasConfirmedAhead(kept, to_gcs, never, 34.0, wall_points, both);
+  EXPECT_NEAR(*both.distances.front, 76.0, 1e-9);
+  ASSERT_EQ(now.size(), 1u);
+  EXPECT_NEAR((now[0] - kept[0]).norm(), 0.0, 1e-9);
 }
 
 TEST(SurveySafety, ALoopClosesOnlyWithEveryWallBetweenSeen) {
@@ -296,7 +305,7 @@ TEST(SurveySafety, SightLinesTellWhereAScanSawTheFloorBeyondAPoint) {
   lines.push_back({-100, 0.0});
   const SightLines sight(lines);
   EXPECT_TRUE(sight.SawFloorThrough({0, 100}));    // the floor seen to the wall, 200 cm beyond
-  EXPECT_TRUE(sight.SawFloorThrough({-5, 280}));   // 15 cm before the wall
+  EXPECT_TRUE(sight.SawFloorThrough({-5, 280}));   // 20 cm before the wall
   EXPECT_FALSE(sight.SawFloorThrough({0, 295}));   // at the wall's foot: not beyond it
   EXPECT_FALSE(sight.SawFloorThrough({-80, 0}));   // one line only, and it ends at the post
   EXPECT_FALSE(sight.SawFloorThrough({100, 0}));   // nothing seen there: unknown

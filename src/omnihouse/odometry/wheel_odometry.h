@@ -36,7 +36,7 @@ struct WheelModel {
 // lets the floor points decide.
 struct OdometerNoise {
   double distance_fraction = 0.01;        // of a straight move's length, [0, 0.5]
-  double distance_floor_cm = 0.3;         // added to every move's, (0, 100]
+  double distance_floor_cm = 0.3;         // every move's, in quadrature with the fraction's share, (0, 100]
   double heading_deg_per_sqrt_m = 0.5;    // heading error of a straight move per sqrt(metre), [0, 30]
   double turn_fraction = 0.01;            // of the turned angle, [0, 0.5]
   double turn_deg = 0.2;                  // of every turn (the adjustment and the turn), (0, 30]
