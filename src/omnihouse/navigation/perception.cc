@@ -145,18 +145,24 @@ std::vector<FloorPoint> Perception::LocalPoints(const std::vector<vision::EdgePo
   std::vector<FloorPoint> points;
   points.reserve(edges.size());
   for (const vision::EdgePoint& e : edges) {
-    // Alg. 4.2 Step 2: the pixel's elevation (and azimuth) from the pano-mapping table.
-    const std::optional<camera::Ray> ray = table_.Inverse(e.pixel, options_.lookup);
-    if (!ray) continue;
-    // Step 3: the floor point in CCS_local, (4.7) and (4.15).
-    const std::optional<Eigen::Vector3d> floor = rig_.FloorPoint(*ray);
-    if (!floor || floor->head<2>().norm() > options_.max_range_cm) continue;
+    const std::optional<Eigen::Vector2d> floor = FloorOf(e.pixel);
+    if (!floor || floor->norm() > options_.max_range_cm) continue;
     FloorPoint p;
     p.edge = e;
-    p.p_in_local = floor->head<2>();
+    p.p_in_local = *floor;
     points.push_back(p);
   }
   return points;
+}
+
+std::optional<Eigen::Vector2d> Perception::FloorOf(const Eigen::Vector2d& pixel) const {
+  // Alg. 4.2 Step 2: the pixel's elevation (and azimuth) from the pano-mapping table.
+  const std::optional<camera::Ray> ray = table_.Inverse(pixel, options_.lookup);
+  if (!ray) return std::nullopt;
+  // Step 3: the floor point in CCS_local, (4.7) and (4.15).
+  const std::optional<Eigen::Vector3d> floor = rig_.FloorPoint(*ray);
+  if (!floor) return std::nullopt;
+  return Eigen::Vector2d(floor->head<2>());
 }
 
 void Perception::PlaceInGcs(std::vector<FloorPoint>& points, const geometry::Pose2& gcs_from_vcs) const {
@@ -194,12 +200,10 @@ std::vector<FloorPoint> Perception::LocateLocal(const cv::Mat& lower_image, std:
   if (clear_ends) {
     clear_ends->clear();
     for (const vision::EdgePoint& e : clear) {
-      const std::optional<camera::Ray> ray = table_.Inverse(e.pixel, options_.lookup);
-      const std::optional<Eigen::Vector3d> floor = ray ? rig_.FloorPoint(*ray) : std::nullopt;
-      if (!floor) continue;
-      const Eigen::Vector2d p = floor->head<2>();
-      const double r = p.norm();
-      clear_ends->push_back(r > options_.max_range_cm ? Eigen::Vector2d(p * (options_.max_range_cm / r)) : p);
+      const std::optional<Eigen::Vector2d> p = FloorOf(e.pixel);
+      if (!p) continue;
+      const double r = p->norm();
+      clear_ends->push_back(r > options_.max_range_cm ? Eigen::Vector2d(*p * (options_.max_range_cm / r)) : *p);
     }
   }
   return points;

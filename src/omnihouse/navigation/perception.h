@@ -103,6 +103,9 @@ class Perception {
 
  private:
   std::vector<FloorPoint> LocalPoints(const std::vector<vision::EdgePoint>& edges) const;
+  // Alg. 4.2 Steps 2-3 for one pixel: its floor point in CCS_local, at any range; none when the
+  // table or the floor triangulation cannot place it.
+  std::optional<Eigen::Vector2d> FloorOf(const Eigen::Vector2d& pixel) const;
 
   camera::PanoTable table_;
   camera::Rig rig_;

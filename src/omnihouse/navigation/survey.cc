@@ -232,21 +232,22 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
   sight.insert(sight.end(), clear_ends.begin(), clear_ends.end());
   state_.last_sight.emplace(sight);
   ApplyHiddenFeet(hidden_feet, around);
+  // This scan's mirror images and specks the last one saw through (indices into local).
+  std::vector<char> moved(local.size(), 0), seen_through(local.size(), 0);
+  for (const int i : around.moved_points) moved[static_cast<size_t>(i)] = 1;
+  for (const int i : around.seen_through_points) seen_through[static_cast<size_t>(i)] = 1;
   // What a scan confirmed ahead (D_F's points) stands until a later scan sees the floor beyond it,
   // or the robot has passed it: a leaf seen 106 cm ahead need not show from 30 cm nearer.
   {
     const geometry::Pose2 to_gcs = geometry::GcsFromCcsLocalTransform(state_.pose, l_bias);
-    auto seen_through = [&](const Eigen::Vector2d& p) {
+    auto seen_through_now = [&](const Eigen::Vector2d& p) {
       return perception_.SeesFloorAt(p, kSeenFromMaskCm) && state_.last_sight->SawFloorThrough(p);
     };
-    std::vector<char> excluded(local.size(), 0);
-    for (const int i : around.moved_points) excluded[static_cast<size_t>(i)] = 1;
-    for (const int i : around.seen_through_points) excluded[static_cast<size_t>(i)] = 1;
     std::vector<Eigen::Vector2d> confirmable;
     for (size_t i = 0; i < local.size(); ++i)
-      if (!excluded[i]) confirmable.push_back(local[i]);
+      if (!moved[i] && !seen_through[i]) confirmable.push_back(local[i]);
     state_.confirmed_ahead_gcs =
-        KeepWhatWasConfirmedAhead(state_.confirmed_ahead_gcs, to_gcs, seen_through, f.corridor_half_width_cm, confirmable, around);
+        KeepWhatWasConfirmedAhead(state_.confirmed_ahead_gcs, to_gcs, seen_through_now, f.corridor_half_width_cm, confirmable, around);
   }
   // Mirror images that scan saw are no obstacle to remember either.
   if (far_scan && !around.moved_previous.empty()) {
@@ -276,10 +277,6 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
   std::vector<Eigen::Vector2d>& scan = state_.recent_scans_gcs.emplace_back();
   std::vector<Eigen::Vector2d>& mirrored = state_.recent_mirror_images_gcs.emplace_back();
   state_.recent_origins_gcs.push_back(gcs_from_local.translation);
-  std::vector<char> moved(local.size(), 0);
-  for (const int i : around.moved_points) moved[static_cast<size_t>(i)] = 1;
-  std::vector<char> seen_through(local.size(), 0);
-  for (const int i : around.seen_through_points) seen_through[static_cast<size_t>(i)] = 1;
   for (size_t i = 0; i < local.size(); ++i) {
     const FloorPoint& p = r.points[static_cast<size_t>(nav[i])];
     if (moved[i]) mirrored.push_back(p.p_in_gcs);
