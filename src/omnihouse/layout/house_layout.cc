@@ -182,11 +182,82 @@ std::vector<float> WindowPercentiles(const std::vector<float>& line, int half, d
   return out;
 }
 
-// The black samples of one wall image within the band between the edges at z_bottom (the
+// The wall's own grey level near each sample of the matrix rows [r_top, r_bottom] of a wall
+// image, whatever lies on it: the image cut into cells of kLevelCellCm (each its samples' median),
+// each cell's level the median of the cells within +-half_width_cm, three times over, each time
+// leaving out the cells darker than low or lighter than high times their level (the objects);
+// then bilinear between the cells' centres. 0 where no cell near is seen. A dark door beside a
+// window, or a window over half the wall's height, pulls a percentile of its row or column off
+// the wall; the wall is what most of the 2 m around each point is.
+constexpr double kLevelCellCm = 10.0;
+cv::Mat WallLevel(const WallImage& w, const cv::Mat* exclude, int r_top, int r_bottom, double half_width_cm, double low,
+                  double high) {
+  const int rows = r_bottom - r_top + 1, cols = w.gray.cols;
+  const int cell = std::max(1, static_cast<int>(std::lround(kLevelCellCm / w.step_cm)));
+  const int cr = (rows + cell - 1) / cell, cc = (cols + cell - 1) / cell;
+  cv::Mat value(cr, cc, CV_32F, cv::Scalar(std::nanf("")));
+  std::vector<float> buffer;
+  for (int i = 0; i < cr; ++i)
+    for (int k = 0; k < cc; ++k) {
+      buffer.clear();
+      for (int r = r_top + i * cell; r < std::min(r_top + (i + 1) * cell, r_bottom + 1); ++r)
+        for (int c = k * cell; c < std::min((k + 1) * cell, cols); ++c)
+          if (const float g = w.gray.at<float>(r, c); !std::isnan(g) && !(exclude && exclude->at<uchar>(r, c)))
+            buffer.push_back(g);
+      if (2 * buffer.size() >= static_cast<size_t>(cell * cell))
+        value.at<float>(i, k) = static_cast<float>(Percentile(buffer, 0.5));
+    }
+  const int half = std::max(1, static_cast<int>(half_width_cm / (cell * w.step_cm)));
+  cv::Mat level(cr, cc, CV_32F, cv::Scalar(0));
+  for (int pass = 0; pass < 3; ++pass) {
+    cv::Mat next(cr, cc, CV_32F, cv::Scalar(0));
+    for (int i = 0; i < cr; ++i)
+      for (int k = 0; k < cc; ++k) {
+        buffer.clear();
+        for (int a = std::max(0, i - half); a <= std::min(cr - 1, i + half); ++a)
+          for (int b = std::max(0, k - half); b <= std::min(cc - 1, k + half); ++b) {
+            const float v = value.at<float>(a, b);
+            if (std::isnan(v)) continue;
+            const float l = level.at<float>(a, b);
+            if (pass > 0 && l > 0.0f && (v < low * l || v > high * l)) continue;
+            buffer.push_back(v);
+          }
+        if (!buffer.empty()) next.at<float>(i, k) = static_cast<float>(Percentile(buffer, 0.5));
+        else if (pass > 0) next.at<float>(i, k) = level.at<float>(i, k);
+      }
+    level = next;
+  }
+  cv::Mat out(w.gray.rows, cols, CV_32F, cv::Scalar(0));
+  for (int r = r_top; r <= r_bottom; ++r)
+    for (int c = 0; c < cols; ++c) {
+      // Bilinear between the centres of the four cells around the sample (clamped at the edges).
+      const double y = (r - r_top + 0.5) / cell - 0.5, x = (c + 0.5) / cell - 0.5;
+      const int i0 = std::clamp(static_cast<int>(std::floor(y)), 0, cr - 1);
+      const int k0 = std::clamp(static_cast<int>(std::floor(x)), 0, cc - 1);
+      const int i1 = std::min(i0 + 1, cr - 1), k1 = std::min(k0 + 1, cc - 1);
+      const double ty = std::clamp(y - i0, 0.0, 1.0), tx = std::clamp(x - k0, 0.0, 1.0);
+      double sum = 0.0, weight = 0.0;
+      for (const auto& [i, k, f] : {std::tuple{i0, k0, (1 - ty) * (1 - tx)}, std::tuple{i0, k1, (1 - ty) * tx},
+                                    std::tuple{i1, k0, ty * (1 - tx)}, std::tuple{i1, k1, ty * tx}})
+        if (const float l = level.at<float>(i, k); l > 0.0f && f > 0.0) sum += f * l, weight += f;
+      out.at<float>(r, c) = weight > 0.0 ? static_cast<float>(sum / weight) : 0.0f;
+    }
+  return out;
+}
+
+// The contrast across an edge between the mean grey levels inside and outside an object of this
+// polarity: 1 - inside / outside for a darker one, 1 - outside / inside for a lighter one.
+double Contrast(double inside, double outside, Polarity polarity) {
+  return polarity == Polarity::kDarker ? 1.0 - inside / std::max(1.0, outside) : 1.0 - outside / std::max(1.0, inside);
+}
+
+// The object samples of one wall image within the band between the edges at z_bottom (the
 // mopboard's top) and z_top (the ceiling's), less the margins: the threshold from the wall's
-// brightness around each sample, then erosion and dilation (Alg. 4.1 Steps 2-4).
+// brightness around each sample, then erosion and dilation (Alg. 4.1 Steps 2-4). "Black" is the
+// thesis' word: with Polarity::kLighter the samples marked are those lighter than the wall.
 struct Binarized {
-  cv::Mat black;      // CV_8U, 1 black, in the wall image's rows and columns
+  Polarity polarity = Polarity::kDarker;
+  cv::Mat black;      // CV_8U, 1 an object's sample (darker or lighter), in the wall image's rows and columns
   cv::Mat threshold;  // CV_32F
   int j_lo = 0, j_hi = 0;  // band, bottom-up sample indices
   // Each column's band within [j_lo, j_hi]: clear of the edges by band_margin_px pixels of the
@@ -196,8 +267,19 @@ struct Binarized {
   bool top_at_ceiling = false;
 };
 // top_is_ceiling: z_top is the measured ceiling's edge (else the top of the upper wall images).
-Binarized Binarize(const WallImage& w, double z_bottom, double z_top, bool top_is_ceiling, const HouseLayoutOptions& o) {
+// The samples `exclude` marks (may be null) are left out of the wall's brightness, and so, for
+// Polarity::kDarker, are those clipped at white (kClipped): a daylight window, or a lamp's glare,
+// is not the wall a dark door is darker than.
+constexpr float kClipped = 250.0f;
+Binarized Binarize(const WallImage& w, double z_bottom, double z_top, bool top_is_ceiling, const HouseLayoutOptions& o,
+                   Polarity polarity = Polarity::kDarker, const cv::Mat* exclude = nullptr) {
   Binarized b;
+  b.polarity = polarity;
+  // A sample of the darker objects' reference (NaN: left out).
+  const auto sample = [&](int r, int c) {
+    const float g = w.gray.at<float>(r, c);
+    return (exclude && exclude->at<uchar>(r, c)) || g >= kClipped ? std::nanf("") : g;
+  };
   const int rows = w.gray.rows, cols = w.gray.cols;
   b.j_lo = std::clamp(IndexOfHeight(w, z_bottom + o.band_margin_cm), 0, rows - 1);
   b.j_hi = std::clamp(IndexOfHeight(w, z_top - o.band_margin_cm), 0, rows - 1);
@@ -220,24 +302,39 @@ Binarized Binarize(const WallImage& w, double z_bottom, double z_top, bool top_i
     while (lo < hi && col.center(lo) - blur_cm(lo) < z_bottom) ++lo;
   }
   const int r_top = rows - 1 - b.j_hi, r_bottom = rows - 1 - b.j_lo;  // matrix rows of the band
-  const int half = std::max(1, static_cast<int>(o.reference_half_width_cm / w.step_cm));
-  // The reference along each column of the band (bottom-up), then along each row.
-  cv::Mat column_ref(rows, cols, CV_32F, cv::Scalar(0));
-  std::vector<float> line;
-  for (int c = 0; c < cols; ++c) {
-    line.clear();
-    for (int r = r_top; r <= r_bottom; ++r) line.push_back(w.gray.at<float>(r, c));
-    const std::vector<float> ref = WindowPercentiles(line, half, o.reference_percentile);
-    for (int r = r_top; r <= r_bottom; ++r) column_ref.at<float>(r, c) = ref[r - r_top];
-  }
-  for (int r = r_top; r <= r_bottom; ++r) {
-    line.assign(w.gray.ptr<float>(r), w.gray.ptr<float>(r) + cols);
-    const std::vector<float> row_ref = WindowPercentiles(line, half, o.reference_percentile);
+  if (polarity == Polarity::kLighter) {
+    // Above lighter_threshold_ratio times the wall's own level.
+    const cv::Mat level =
+        WallLevel(w, exclude, r_top, r_bottom, o.reference_half_width_cm, o.threshold_fraction, o.lighter_threshold_ratio);
+    for (int r = r_top; r <= r_bottom; ++r)
+      for (int c = 0; c < cols; ++c) {
+        const float g = w.gray.at<float>(r, c), l = level.at<float>(r, c);
+        const float t = static_cast<float>(o.lighter_threshold_ratio) * l;
+        b.threshold.at<float>(r, c) = t;
+        if (!std::isnan(g) && l > 0.0f && g > t) b.black.at<uchar>(r, c) = 1;
+      }
+  } else {
+    // Below threshold_fraction of the reference along each column of the band (bottom-up) or
+    // along each row, whichever is brighter.
+    const int half = std::max(1, static_cast<int>(o.reference_half_width_cm / w.step_cm));
+    cv::Mat column_ref(rows, cols, CV_32F, cv::Scalar(0));
+    std::vector<float> line;
     for (int c = 0; c < cols; ++c) {
-      const float g = w.gray.at<float>(r, c);
-      const float t = static_cast<float>(o.threshold_fraction) * std::max(row_ref[c], column_ref.at<float>(r, c));
-      b.threshold.at<float>(r, c) = t;
-      if (!std::isnan(g) && g < t) b.black.at<uchar>(r, c) = 1;
+      line.clear();
+      for (int r = r_top; r <= r_bottom; ++r) line.push_back(sample(r, c));
+      const std::vector<float> ref = WindowPercentiles(line, half, o.reference_percentile);
+      for (int r = r_top; r <= r_bottom; ++r) column_ref.at<float>(r, c) = ref[r - r_top];
+    }
+    for (int r = r_top; r <= r_bottom; ++r) {
+      line.clear();
+      for (int c = 0; c < cols; ++c) line.push_back(sample(r, c));
+      const std::vector<float> row_ref = WindowPercentiles(line, half, o.reference_percentile);
+      for (int c = 0; c < cols; ++c) {
+        const float g = w.gray.at<float>(r, c);
+        const float t = static_cast<float>(o.threshold_fraction) * std::max(row_ref[c], column_ref.at<float>(r, c));
+        b.threshold.at<float>(r, c) = t;
+        if (!std::isnan(g) && g < t) b.black.at<uchar>(r, c) = 1;
+      }
     }
   }
   const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_RECT, {3, 3});
@@ -253,24 +350,44 @@ struct ColumnSpan {
   int stop = -1;
 };
 
-// The contrast 1 - inside / outside across the boundary between samples j and j + step of a
-// column (j inside, j + step outside), from the means of 3 samples each side beyond the two
-// nearest (which the image's blur mixes); nullopt where a sample is not seen.
-std::optional<double> StepContrast(const Column& col, int j, int step) {
+// The contrast (Contrast) across the boundary between samples j and j + step of a column (j
+// inside, j + step outside), from the means of 3 samples each side beyond the two nearest (which
+// the image's blur mixes); nullopt where a sample is not seen.
+std::optional<double> StepContrast(const Column& col, int j, int step, Polarity polarity) {
   double inside = 0.0, outside = 0.0;
   for (int i = 1; i <= 3; ++i) {
     if (!col.valid(j - step * i) || !col.valid(j + step * (i + 1))) return std::nullopt;
     inside += col.g(j - step * i);
     outside += col.g(j + step * (i + 1));
   }
-  return 1.0 - inside / std::max(1.0, outside);
+  return Contrast(inside, outside, polarity);
+}
+
+// The longest run of object samples (1) in `line`, when at least min_run long: where the two-way
+// scan's ends bound two objects (a window, and a speck of the upper table's resampling above it),
+// whose samples between fail the black ratio, the bigger one.
+std::optional<vision::ScanSpan> LongestRun(const std::vector<std::uint8_t>& line, int min_run) {
+  int best_first = -1, best_length = 0;
+  for (int i = 0; i < static_cast<int>(line.size());) {
+    if (!line[i]) {
+      ++i;
+      continue;
+    }
+    int k = i;
+    while (k < static_cast<int>(line.size()) && line[k]) ++k;
+    if (k - i > best_length) best_length = k - i, best_first = i;
+    i = k;
+  }
+  if (best_length < min_run) return std::nullopt;
+  return vision::ScanSpan{best_first, best_first + best_length - 1, 1.0};
 }
 
 // The two-way scan of one column. Beyond the thesis, each end of the span must be an edge: an end
 // the threshold put in a shading gradient (next to a lamp's bright patch the wall falls below the
 // threshold with no edge, or a door's top near the lamp stays above it) moves to the strongest
 // step within the span or edge_snap beyond the end, and a span with no such step at an end that
-// is not the region's bottom or the end of the view or wall image is dropped.
+// is not the region's bottom or the end of the view or wall image is dropped. Where the two-way
+// scan finds no object, the column's longest run of object samples is taken (LongestRun).
 std::optional<ColumnSpan> ScanColumn(const WallImage& w, const Binarized& b, int c, const HouseLayoutOptions& o) {
   const Column col{&w, c};
   int lo = -1, hi = -1;
@@ -282,7 +399,8 @@ std::optional<ColumnSpan> ScanColumn(const WallImage& w, const Binarized& b, int
   if (lo < 0) return std::nullopt;
   std::vector<std::uint8_t> line;
   for (int j = lo; j <= hi; ++j) line.push_back(b.black.at<uchar>(w.gray.rows - 1 - j, c));
-  const auto span = vision::TwoWayScan(line, o.scan);
+  std::optional<vision::ScanSpan> span = vision::TwoWayScan(line, o.scan);
+  if (!span) span = LongestRun(line, o.scan.min_run);
   if (!span) return std::nullopt;
   ColumnSpan s;
   s.first = lo + span->first;
@@ -297,14 +415,15 @@ std::optional<ColumnSpan> ScanColumn(const WallImage& w, const Binarized& b, int
         step > 0 ? s.clipped_top || (s.last >= hi - 1 && !(b.top_at_ceiling && hi == b.column_hi[c])) : s.touches_bottom;
     if (at_region_end) continue;
     int& end = step > 0 ? s.last : s.first;
-    if (StepContrast(col, end, step).value_or(0.0) >= o.min_edge_contrast) continue;
+    if (StepContrast(col, end, step, b.polarity).value_or(0.0) >= o.min_column_edge_contrast) continue;
     int best_j = -1;
-    double best = o.min_edge_contrast;
+    double best = o.min_column_edge_contrast;
     // Within the span, or up to edge_snap samples beyond this end (where the threshold stopped short).
     const int from = step > 0 ? s.first + o.scan.min_run : std::max(lo, s.first - o.edge_snap);
     const int to = step > 0 ? std::min(hi, s.last + o.edge_snap) : s.last - o.scan.min_run;
     for (int j = from; j <= to; ++j)
-      if (const auto contrast = StepContrast(col, j, step); contrast && *contrast >= best) best = *contrast, best_j = j;
+      if (const auto contrast = StepContrast(col, j, step, b.polarity); contrast && *contrast >= best)
+        best = *contrast, best_j = j;
     if (best_j < 0) return std::nullopt;
     end = best_j;
   }
@@ -320,23 +439,35 @@ struct Group {
   int last_column() const { return first_column + static_cast<int>(spans.size()) - 1; }
 };
 
+// Columns a combined object may bridge between two parts: a column or two whose scan failed where
+// two stops' images meet does not split a window.
+constexpr int kMaxColumnGap = 3;
+
+// g's columns after m's, the columns between them (at most kMaxColumnGap) given m's last span.
+void Append(Group& m, const Group& g) {
+  while (m.last_column() + 1 < g.first_column) m.spans.push_back(m.spans.back());
+  m.spans.insert(m.spans.end(), g.spans.begin(), g.spans.end());
+}
+
 // An edge to a fraction of a sample along a profile through it: at(i) is the grey level i samples
 // from the coarse boundary the threshold gave (i < 0 outside the object, i >= 0 inside; NaN where
 // not seen). The edge is snapped to the strongest step within +-snap samples (a threshold on a
 // wall lit unevenly, or clipped at white, can stop short of the edge), then placed where the level
 // crosses half-way between the mean outside (3-5 samples out) and inside (3-5 samples in).
 // Returns its position in samples from the coarse boundary, positive inwards, and its contrast
-// 1 - inside / outside, or nullopt.
+// (Contrast), or nullopt. The step is the grey level falling inwards for a darker object, rising
+// for a lighter one.
 struct Edge {
   double position = 0.0, contrast = 0.0;
 };
-std::optional<Edge> EdgeOffset(const std::function<float(int)>& at, int snap) {
+std::optional<Edge> EdgeOffset(const std::function<float(int)>& at, int snap, Polarity polarity) {
+  const float sign = polarity == Polarity::kDarker ? 1.0f : -1.0f;
   int boundary = 0;
   double best = 0.0;
   for (int i = -snap; i <= snap; ++i) {
     const float a = at(i - 1), b = at(i);
     if (std::isnan(a) || std::isnan(b)) continue;
-    if (a - b > best) best = a - b, boundary = i;
+    if (sign * (a - b) > best) best = sign * (a - b), boundary = i;
   }
   if (!(best > 0.0)) return std::nullopt;
   double outside = 0.0, inside = 0.0;
@@ -353,17 +484,18 @@ std::optional<Edge> EdgeOffset(const std::function<float(int)>& at, int snap) {
     const float a = at(i), b = at(i + 1);
     if (std::isnan(a) || std::isnan(b)) continue;
     if ((a - level) * (b - level) <= 0 && a != b)
-      return Edge{i + 0.5 + vision::ThresholdCrossing(a, b, level), 1.0 - inside / std::max(1.0, outside)};
+      return Edge{i + 0.5 + vision::ThresholdCrossing(a, b, level), Contrast(inside, outside, polarity)};
   }
   return std::nullopt;
 }
 
 // Measures an object from its columns' spans: each edge where the grey level crosses the threshold,
 // the median over the object's rows or columns.
-WallObject Measure(const WallImage& w, const Group& g, const HouseLayoutOptions& o) {
+WallObject Measure(const WallImage& w, const Group& g, const HouseLayoutOptions& o, Polarity polarity) {
   WallObject obj;
   obj.wall = w.wall;
   obj.camera = w.camera;
+  obj.polarity = polarity;
   obj.first_column = g.first_column;
   obj.last_column = g.last_column();
   std::vector<double> firsts, lasts;
@@ -399,7 +531,7 @@ WallObject Measure(const WallImage& w, const Group& g, const HouseLayoutOptions&
     std::vector<double> s, contrast;
     double resolution = 0.0;
     for (int j = j_first + margin; j <= j_last - margin; ++j) {
-      const auto edge = EdgeOffset([&](int i) { return gray_or_nan(j, c_in + inward * i); }, o.edge_snap);
+      const auto edge = EdgeOffset([&](int i) { return gray_or_nan(j, c_in + inward * i); }, o.edge_snap, polarity);
       if (!edge) continue;
       s.push_back(w.S(c_in) - inward * 0.5 * step + inward * edge->position * step);
       contrast.push_back(edge->contrast);
@@ -418,7 +550,7 @@ WallObject Measure(const WallImage& w, const Group& g, const HouseLayoutOptions&
     for (size_t i = margin; i + margin < g.spans.size(); ++i) {
       const int c = g.first_column + static_cast<int>(i);
       const int j_in = bottom ? g.spans[i].first : g.spans[i].last;
-      const auto edge = EdgeOffset([&](int k) { return gray_or_nan(j_in + inward * k, c); }, o.edge_snap);
+      const auto edge = EdgeOffset([&](int k) { return gray_or_nan(j_in + inward * k, c); }, o.edge_snap, polarity);
       if (!edge) continue;
       const Column col{&w, c};
       z.push_back(col.center(j_in) - inward * 0.5 * step + inward * edge->position * step);
@@ -436,76 +568,118 @@ WallObject Measure(const WallImage& w, const Group& g, const HouseLayoutOptions&
   return obj;
 }
 
-// Steps 3-4 on one camera's wall images: the individual objects (one image each) and the
-// combined ones.
+// Steps 3-4 on one wall image binarized for one polarity: its individual objects and combined ones.
+void FindObjectsOf(const WallImage& w, const Binarized& b, const HouseLayoutOptions& o,
+                   std::vector<WallObject>* individual, std::vector<WallObject>* combined) {
+  const int max_jump = static_cast<int>(std::ceil(o.max_span_jump_cm / w.step_cm));
+  std::vector<Group> singles;  // per image
+  std::optional<ColumnSpan> previous;
+  for (int c = 0; c < w.gray.cols; ++c) {
+    const std::optional<ColumnSpan> s = ScanColumn(w, b, c, o);
+    if (!s) {
+      previous.reset();
+      continue;
+    }
+    // A column continues the object of the one before when their spans overlap and neither end
+    // jumps (a rectangle's ends are level; a shadow beside a door is not part of it).
+    const bool continues = previous && Overlap(previous->first, previous->last, s->first, s->last) &&
+                           std::abs(previous->first - s->first) <= max_jump && std::abs(previous->last - s->last) <= max_jump;
+    if (!continues || previous->stop != s->stop) singles.push_back(Group{c, {}});
+    singles.back().spans.push_back(*s);
+    previous = s;
+  }
+  // Combining: consecutive individual objects that touch (or nearly: kMaxColumnGap) and overlap in
+  // height are one.
+  std::vector<Group> merged;
+  for (const Group& g : singles) {
+    if (!merged.empty()) {
+      Group& m = merged.back();
+      const ColumnSpan& a = m.spans.back();
+      const ColumnSpan& s = g.spans.front();
+      if (m.last_column() + 1 + kMaxColumnGap >= g.first_column && Overlap(a.first, a.last, s.first, s.last) &&
+          std::abs(a.first - s.first) <= max_jump && std::abs(a.last - s.last) <= max_jump) {
+        Append(m, g);
+        continue;
+      }
+    }
+    merged.push_back(g);
+  }
+  // Big enough, and with sharp sides: a shading gradient on an unevenly lit wall (a lamp near a
+  // short wall, a corner's shadow) can fall below the threshold, but not with this contrast.
+  const auto real = [&](const WallObject& obj) {
+    const bool sharp = obj.left_contrast >= o.min_edge_contrast && obj.right_contrast >= o.min_edge_contrast;
+    return sharp && obj.right_cm - obj.left_cm >= o.min_object_width_cm &&
+           (obj.top_cm - obj.bottom_cm >= o.min_object_height_cm || obj.clipped_top || obj.touches_bottom);
+  };
+  for (const Group& g : singles) {
+    WallObject obj = Measure(w, g, o, b.polarity);
+    if (real(obj)) individual->push_back(std::move(obj));
+  }
+  // Split parts of one object rejoined: neighbours that touch, overlap in height, and meet
+  // without an edge between them (a door whose top runs into a shading gradient over part of
+  // its width was split where its spans jump); each object is then measured on its median span.
+  std::vector<Group> joined;
+  std::vector<WallObject> measured;  // measured[i] of joined[i]
+  for (const Group& g : merged) {
+    WallObject obj = Measure(w, g, o, b.polarity);
+    if (!joined.empty()) {
+      Group& m = joined.back();
+      const ColumnSpan& a = m.spans.back();
+      const ColumnSpan& s = g.spans.front();
+      if (m.last_column() + 1 + kMaxColumnGap >= g.first_column && Overlap(a.first, a.last, s.first, s.last) &&
+          measured.back().right_contrast < o.min_edge_contrast && obj.left_contrast < o.min_edge_contrast) {
+        Append(m, g);
+        measured.back() = Measure(w, m, o, b.polarity);
+        continue;
+      }
+    }
+    joined.push_back(g);
+    measured.push_back(std::move(obj));
+  }
+  for (WallObject& obj : measured) {
+    if (real(obj)) combined->push_back(std::move(obj));
+  }
+}
+
+// Steps 3-4 on one camera's wall images, objects darker and lighter than the wall: the individual
+// objects (one image each) and the combined ones.
 void FindObjects(const std::vector<WallImage>& walls, double z_bottom, double z_top, bool top_is_ceiling,
                  const HouseLayoutOptions& o, std::vector<WallObject>* individual, std::vector<WallObject>* combined) {
   for (const WallImage& w : walls) {
-    const Binarized b = Binarize(w, z_bottom, z_top, top_is_ceiling, o);
-    const int max_jump = static_cast<int>(std::ceil(o.max_span_jump_cm / w.step_cm));
-    std::vector<Group> singles;  // per image
-    std::optional<ColumnSpan> previous;
-    for (int c = 0; c < w.gray.cols; ++c) {
-      const std::optional<ColumnSpan> s = ScanColumn(w, b, c, o);
-      if (!s) {
-        previous.reset();
-        continue;
-      }
-      // A column continues the object of the one before when their spans overlap and neither end
-      // jumps (a rectangle's ends are level; a shadow beside a door is not part of it).
-      const bool continues = previous && Overlap(previous->first, previous->last, s->first, s->last) &&
-                             std::abs(previous->first - s->first) <= max_jump && std::abs(previous->last - s->last) <= max_jump;
-      if (!continues || previous->stop != s->stop) singles.push_back(Group{c, {}});
-      singles.back().spans.push_back(*s);
-      previous = s;
+    if (!o.find_lighter) {
+      FindObjectsOf(w, Binarize(w, z_bottom, z_top, top_is_ceiling, o, Polarity::kDarker), o, individual, combined);
+      continue;
     }
-    // Combining: consecutive individual objects that touch and overlap in height are one.
-    std::vector<Group> merged;
-    for (const Group& g : singles) {
-      if (!merged.empty()) {
-        Group& m = merged.back();
-        const ColumnSpan& a = m.spans.back();
-        const ColumnSpan& s = g.spans.front();
-        if (m.last_column() + 1 >= g.first_column && Overlap(a.first, a.last, s.first, s.last) &&
-            std::abs(a.first - s.first) <= max_jump && std::abs(a.last - s.last) <= max_jump) {
-          m.spans.insert(m.spans.end(), g.spans.begin(), g.spans.end());
-          continue;
-        }
-      }
-      merged.push_back(g);
+    if (w.camera == CameraId::kLower) {
+      // The lower camera sees no window (they stand above the mopboard's 5-20 cm and its 60):
+      // the darker objects as the thesis has them, then the lighter ones on the wall's level
+      // without them (a dark door over half of a short wall would pass for the wall itself).
+      const Binarized darker = Binarize(w, z_bottom, z_top, top_is_ceiling, o, Polarity::kDarker);
+      FindObjectsOf(w, darker, o, individual, combined);
+      FindObjectsOf(w, Binarize(w, z_bottom, z_top, top_is_ceiling, o, Polarity::kLighter, &darker.black), o, individual,
+                    combined);
+      continue;
     }
-    // Big enough, and with sharp sides: a shading gradient on an unevenly lit wall (a lamp near a
-    // short wall, a corner's shadow) can fall below the threshold, but not with this contrast.
-    const auto real = [&](const WallObject& obj) {
-      const bool sharp = obj.left_contrast >= o.min_edge_contrast && obj.right_contrast >= o.min_edge_contrast;
-      return sharp && obj.right_cm - obj.left_cm >= o.min_object_width_cm &&
-             (obj.top_cm - obj.bottom_cm >= o.min_object_height_cm || obj.clipped_top || obj.touches_bottom);
-    };
-    for (const Group& g : singles)
-      if (WallObject obj = Measure(w, g, o); real(obj)) individual->push_back(std::move(obj));
-    // Split parts of one object rejoined: neighbours that touch, overlap in height, and meet
-    // without an edge between them (a door whose top runs into a shading gradient over part of
-    // its width was split where its spans jump); each object is then measured on its median span.
-    std::vector<Group> joined;
-    std::vector<WallObject> measured;  // measured[i] of joined[i]
-    for (const Group& g : merged) {
-      WallObject obj = Measure(w, g, o);
-      if (!joined.empty()) {
-        Group& m = joined.back();
-        const ColumnSpan& a = m.spans.back();
-        const ColumnSpan& s = g.spans.front();
-        if (m.last_column() + 1 >= g.first_column && Overlap(a.first, a.last, s.first, s.last) &&
-            measured.back().right_contrast < o.min_edge_contrast && obj.left_contrast < o.min_edge_contrast) {
-          m.spans.insert(m.spans.end(), g.spans.begin(), g.spans.end());
-          measured.back() = Measure(w, m, o);
-          continue;
-        }
-      }
-      joined.push_back(g);
-      measured.push_back(std::move(obj));
+    // The upper camera sees the daylight windows, whose light pulls the darker objects'
+    // reference up (the wall beside a window went dark): the lighter objects first, then the
+    // darker ones with the confirmed lighter objects left out of the wall's brightness (those
+    // with a top edge under the ceiling: a lamp lighting the wall up to it is no object).
+    std::vector<WallObject> lighter_individual, lighter_combined;
+    FindObjectsOf(w, Binarize(w, z_bottom, z_top, top_is_ceiling, o, Polarity::kLighter), o, &lighter_individual,
+                  &lighter_combined);
+    cv::Mat confirmed = cv::Mat::zeros(w.gray.rows, w.gray.cols, CV_8U);
+    for (const WallObject& obj : lighter_combined) {
+      if (obj.clipped_top) continue;
+      const int grow = 3;  // samples: the edges' blur
+      const int r0 = std::max(0, w.gray.rows - 1 - IndexOfHeight(w, obj.top_cm) - grow);
+      const int r1 = std::min(w.gray.rows - 1, w.gray.rows - 1 - IndexOfHeight(w, obj.bottom_cm) + grow);
+      const int c0 = std::max(0, obj.first_column - grow), c1 = std::min(w.gray.cols - 1, obj.last_column + grow);
+      if (r1 >= r0 && c1 >= c0) confirmed(cv::Rect(c0, r0, c1 - c0 + 1, r1 - r0 + 1)).setTo(1);
     }
-    for (WallObject& obj : measured)
-      if (real(obj)) combined->push_back(std::move(obj));
+    FindObjectsOf(w, Binarize(w, z_bottom, z_top, top_is_ceiling, o, Polarity::kDarker, &confirmed), o, individual,
+                  combined);
+    individual->insert(individual->end(), lighter_individual.begin(), lighter_individual.end());
+    combined->insert(combined->end(), lighter_combined.begin(), lighter_combined.end());
   }
 }
 
@@ -542,6 +716,7 @@ std::string HouseLayoutOptions::Check() const {
   if (!(threshold_fraction > 0 && threshold_fraction < 1)) return "threshold_fraction: expected in (0, 1)";
   if (!(reference_percentile > 0 && reference_percentile <= 1)) return "reference_percentile: expected in (0, 1]";
   if (!(reference_half_width_cm > 0)) return "reference_half_width_cm: expected > 0";
+  if (!(lighter_threshold_ratio > 1)) return "lighter_threshold_ratio: expected > 1";
   if (!(mopboard_height_cm > 0)) return "mopboard_height_cm: expected > 0";
   if (!(camera_gamma > 0 && camera_gamma <= 10)) return "camera_gamma: expected in (0, 10]";
   if (!(plaster_behind_face_cm >= 0 && std::isfinite(plaster_behind_face_cm)))
@@ -553,7 +728,10 @@ std::string HouseLayoutOptions::Check() const {
   if (!(ceiling_systematic_sigma_cm >= 0)) return "ceiling_systematic_sigma_cm: expected >= 0";
   if (!(min_object_width_cm >= 0 && min_object_height_cm >= 0)) return "min_object_width_cm, min_object_height_cm: expected >= 0";
   if (!(max_span_jump_cm >= 0)) return "max_span_jump_cm: expected >= 0";
+  if (!(min_opening_cm >= 0)) return "min_opening_cm: expected >= 0";
   if (!(min_edge_contrast >= 0 && min_edge_contrast < 1)) return "min_edge_contrast: expected in [0, 1)";
+  if (!(min_column_edge_contrast >= 0 && min_column_edge_contrast < 1))
+    return "min_column_edge_contrast: expected in [0, 1)";
   if (!(min_match_overlap > 0 && min_match_overlap <= 1)) return "min_match_overlap: expected in (0, 1]";
   if (!(edge_sigma_px >= 0 && pose_sigma_cm >= 0)) return "edge_sigma_px, pose_sigma_cm: expected >= 0";
   return "";
@@ -616,7 +794,7 @@ HouseLayoutResult DetectHouseLayout(const FloorLayout& floor, const std::vector<
     double best = o.min_match_overlap;
     for (size_t j = 0; j < out.combined_lower.size(); ++j) {
       const WallObject& o1 = out.combined_lower[j];
-      if (used[j] || o1.wall != o2.wall) continue;
+      if (used[j] || o1.wall != o2.wall || o1.polarity != o2.polarity) continue;
       if (const double overlap = AlongOverlap(o1, o2); overlap >= best) best = overlap, match = static_cast<int>(j);
     }
     if (match < 0) {
@@ -652,6 +830,11 @@ HouseLayoutResult DetectHouseLayout(const FloorLayout& floor, const std::vector<
   // camera) was two objects that do not belong together, not a window (layout.json requires top >
   // bottom and width > 0).
   std::erase_if(out.openings, [](const OpeningEstimate& e) { return !(e.top_cm > e.bottom_cm && e.width_cm > 0); });
+  // Nor one smaller than any door or window: what is left of a door's frame, a picture, a patch of
+  // light between two lamps.
+  std::erase_if(out.openings, [&](const OpeningEstimate& e) {
+    return e.width_cm < o.min_opening_cm || e.top_cm - e.bottom_cm < o.min_opening_cm;
+  });
   std::stable_sort(out.openings.begin(), out.openings.end(), [](const OpeningEstimate& a, const OpeningEstimate& b) {
     return a.wall != b.wall ? a.wall < b.wall : a.offset_cm < b.offset_cm;
   });

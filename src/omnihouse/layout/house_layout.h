@@ -42,6 +42,12 @@ struct HouseLayoutOptions {
   double threshold_fraction = 0.7;
   double reference_percentile = 0.9;
   double reference_half_width_cm = 100.0;
+  // Objects lighter than the wall (a daylight window, a white door on a darker wall) are searched
+  // too: a sample is lighter above lighter_threshold_ratio times the wall's own level near it (the
+  // median of the 2 m square around it, over what is neither darker nor lighter than the wall by
+  // these two factors); the lighter samples are left out of the darker objects' reference.
+  bool find_lighter = true;
+  double lighter_threshold_ratio = 1.15;
   // Alg. 5.2's H: the mopboard height when it is not measured (or measuring fails).
   double mopboard_height_cm = 8.0;
   bool measure_mopboard = true;
@@ -74,10 +80,20 @@ struct HouseLayoutOptions {
   // more than this (cm).
   double max_span_jump_cm = 8.0;
   // Objects smaller than this (cm) are noise, and so are those whose left or right edge has a
-  // median contrast 1 - inside / outside below min_edge_contrast; a top below it is taken for
-  // the end of the camera's view (clipped), not an edge.
+  // median contrast below min_edge_contrast (1 - inside / outside for a darker object, 1 -
+  // outside / inside for a lighter one); a top below it is taken for the end of the camera's
+  // view (clipped), not an edge.
   double min_object_width_cm = 10.0, min_object_height_cm = 10.0;
   double min_edge_contrast = 0.15;
+  // Each column's span must end at an edge of at least this contrast (the object's sides are
+  // medians over many rows; a single column's end, on a jagged edge blurred by resampling, is
+  // noisier: a daylight window's top under the wall its light brightens is 0.14-0.18 from column
+  // to column in the shared box).
+  double min_column_edge_contrast = 0.1;
+  // A door or window is at least this wide and tall (cm): a house's smallest windows, a WC's or a
+  // cellar's, are about 40 cm. Smaller openings found are dropped (a door frame's head, a patch
+  // of lamplight with a sharp side, a picture).
+  double min_opening_cm = 30.0;
   // Alg. 5.3's "similar location": the along-wall overlap over the narrower object.
   double min_match_overlap = 0.5;
   // The uncertainty model of an edge: this many image pixels of localization error (at the
@@ -88,17 +104,23 @@ struct HouseLayoutOptions {
   std::string Check() const;
 };
 
+// Whether an object on a wall is darker than the wall around it (a dark door, a night window: the
+// thesis' black objects) or lighter (a daylight window, a white door on a darker wall).
+enum class Polarity { kDarker, kLighter };
+
 // One object found through one camera on one wall: an individual object of one image, or a
 // combination of those of consecutive images.
 struct WallObject {
   int wall = 0;
   camera::CameraId camera = camera::CameraId::kLower;
+  Polarity polarity = Polarity::kDarker;
   int first_column = 0, last_column = 0;
   double left_cm = 0.0, right_cm = 0.0, bottom_cm = 0.0, top_cm = 0.0;
   double left_sigma_cm = 0.0, right_sigma_cm = 0.0, bottom_sigma_cm = 0.0, top_sigma_cm = 0.0;
   bool touches_bottom = false;  // its span starts at the region's bottom (the mopboard's top)
   bool clipped_top = false;     // its span ends where the camera's view ends
-  // Each edge's median contrast 1 - inside / outside across it (0 where none was measured).
+  // Each edge's median contrast across it, as HouseLayoutOptions::min_edge_contrast defines it
+  // for the object's polarity (0 where none was measured).
   double left_contrast = 0.0, right_contrast = 0.0, bottom_contrast = 0.0, top_contrast = 0.0;
   std::vector<int> stops;       // the images it was seen in
 };

@@ -122,6 +122,37 @@ TEST(HouseLayout, DoorUnderALampLitWallBelowABlurredCeilingEdge) {
   EXPECT_EQ(a.openings_estimated, a.openings_real);
 }
 
+// The shared box's window with daylight behind it, 2.5 times as bright as a white wall there
+// (a bright overcast day): it is lighter than its wall, which the thesis' black objects never are,
+// and its light pulls the darker objects' reference up so that the wall beside it went dark. Found
+// by the lighter pass (HouseLayoutOptions::find_lighter), typed and measured as the night window is;
+// without it, missed.
+TEST(HouseLayout, ADaylightWindowIsLighterThanItsWall) {
+  sim::Room room = testing::SharedBox();
+  for (sim::Opening& o : room.openings)
+    if (o.type == sim::Opening::Type::kWindow) o.daylight = 2.5;
+  const testing::SimulatedHouse h = testing::RunIdealUnitHouse(room, 1);
+  ASSERT_TRUE(h.joint);
+  const eval::AccuracyReport a = eval::Evaluate(room, h.layout);
+  ASSERT_TRUE(a.walls_matched);
+  for (const eval::OpeningAccuracy& o : a.openings)
+    std::printf("opening %d: found %d typed right %d, left %+.2f right %+.2f bottom %+.2f top %+.2f cm\n", o.room_opening,
+                o.layout_opening.has_value(), o.type_correct, o.left_error_cm, o.right_error_cm, o.bottom_error_cm,
+                o.top_error_cm);
+  EXPECT_TRUE(a.openings_target_met);  // every opening typed right, every edge within 3 cm, none extra
+  EXPECT_EQ(a.openings_estimated, a.openings_real);
+
+  HouseLayoutOptions darker_only;
+  darker_only.find_lighter = false;
+  const testing::SimulatedHouse thesis = testing::RunIdealUnitHouse(room, 1, darker_only);
+  const eval::AccuracyReport b = eval::Evaluate(room, thesis.layout);
+  ASSERT_TRUE(b.walls_matched);
+  int windows_found = 0;
+  for (const eval::OpeningAccuracy& o : b.openings)
+    windows_found += o.type == sim::Opening::Type::kWindow && o.layout_opening.has_value();
+  EXPECT_EQ(windows_found, 0);
+}
+
 // A wall image 200 columns wide from 50 to 400 cm (1 cm samples) of one stop, its grey level and
 // chromaticity given by height.
 template <typename Grey, typename Chroma>
