@@ -452,14 +452,20 @@ void Append(Group& m, const Group& g) {
 // An edge to a fraction of a sample along a profile through it: at(i) is the grey level i samples
 // from the coarse boundary the threshold gave (i < 0 outside the object, i >= 0 inside; NaN where
 // not seen). The edge is snapped to the strongest step within +-snap samples (a threshold on a
-// wall lit unevenly, or clipped at white, can stop short of the edge), then placed where the level
-// crosses half-way between the mean outside (3-5 samples out) and inside (3-5 samples in).
+// wall lit unevenly, or clipped at white, can stop short of the edge), or to a step nearly as
+// strong a frame's width inside it, then placed where the level crosses half-way between the mean
+// outside (3-5 samples out; the frame's, between the two steps) and inside (3-5 samples in).
 // Returns its position in samples from the coarse boundary, positive inwards, and its contrast
 // (Contrast), or nullopt. The step is the grey level falling inwards for a darker object, rising
 // for a lighter one.
 struct Edge {
   double position = 0.0, contrast = 0.0;
 };
+// A frame round an opening is 4-12 samples wide (architraves are 5-10 cm; 1 cm samples), and its
+// inner step at least this fraction of the outer one (at half of it, a daylight window's own
+// shading inside it was taken for its edge in one of the varied suite's rooms).
+constexpr int kMinFrameSamples = 4, kMaxFrameSamples = 12;
+constexpr double kInnerStepFraction = 0.8;
 std::optional<Edge> EdgeOffset(const std::function<float(int)>& at, int snap, Polarity polarity) {
   const float sign = polarity == Polarity::kDarker ? 1.0f : -1.0f;
   int boundary = 0;
@@ -470,12 +476,34 @@ std::optional<Edge> EdgeOffset(const std::function<float(int)>& at, int snap, Po
     if (sign * (a - b) > best) best = sign * (a - b), boundary = i;
   }
   if (!(best > 0.0)) return std::nullopt;
+  // A frame between the wall and the object (a white frame round a daylight window: wall, frame,
+  // glass, each lighter) makes two steps the same way; the opening's edge is the inner one.
+  int frame_from = 0;
+  for (int i = boundary + kMinFrameSamples; i <= boundary + kMaxFrameSamples; ++i) {
+    const float a = at(i - 1), b = at(i);
+    if (std::isnan(a) || std::isnan(b)) break;
+    if (sign * (a - b) >= kInnerStepFraction * best) frame_from = boundary + 1, boundary = i;
+  }
   double outside = 0.0, inside = 0.0;
-  for (int i = 0; i < 3; ++i) {
-    const float o = at(boundary - 4 - i), in = at(boundary + 3 + i);
-    if (std::isnan(o) || std::isnan(in)) return std::nullopt;
-    outside += o / 3.0;
-    inside += in / 3.0;
+  if (frame_from > 0) {
+    // Outside the inner step: the frame's own level, between the two steps.
+    int n = 0;
+    for (int i = frame_from + 1; i <= boundary - 2; ++i)
+      if (const float o = at(i); !std::isnan(o)) outside += o, ++n;
+    if (n == 0) return std::nullopt;
+    outside /= n;
+    for (int i = 0; i < 3; ++i) {
+      const float in = at(boundary + 3 + i);
+      if (std::isnan(in)) return std::nullopt;
+      inside += in / 3.0;
+    }
+  } else {
+    for (int i = 0; i < 3; ++i) {
+      const float o = at(boundary - 4 - i), in = at(boundary + 3 + i);
+      if (std::isnan(o) || std::isnan(in)) return std::nullopt;
+      outside += o / 3.0;
+      inside += in / 3.0;
+    }
   }
   const double level = 0.5 * (outside + inside);
   // The crossing nearest the snapped boundary (between samples boundary - 1 and boundary).
@@ -695,6 +723,44 @@ std::pair<double, double> Fuse(double a, double sa, double b, double sb) {
   return {(wa * a + wb * b) / (wa + wb), std::sqrt(1.0 / (wa + wb))};
 }
 
+// The upper objects with those that lie over one lower object touching the mopboard (a door's
+// foot) joined into one: an open door's leaf, nearer than the wall, shows on the upper camera's
+// wall image beside the doorway and higher, as pieces of its own. The joined object spans them
+// all; its top is the widest piece's (the doorway's).
+std::vector<WallObject> JoinedOverDoors(const std::vector<WallObject>& upper, const std::vector<WallObject>& lower) {
+  std::vector<WallObject> out;
+  std::vector<bool> taken(upper.size(), false);
+  for (const WallObject& foot : lower) {
+    if (!foot.touches_bottom) continue;
+    std::vector<size_t> over;
+    for (size_t i = 0; i < upper.size(); ++i) {
+      const WallObject& u = upper[i];
+      if (taken[i] || u.wall != foot.wall || u.polarity != foot.polarity) continue;
+      const double overlap = std::min(u.right_cm, foot.right_cm) - std::max(u.left_cm, foot.left_cm);
+      if (overlap >= 0.5 * (u.right_cm - u.left_cm)) over.push_back(i);
+    }
+    if (over.size() < 2) continue;
+    size_t widest = over[0];
+    for (const size_t i : over)
+      if (upper[i].right_cm - upper[i].left_cm > upper[widest].right_cm - upper[widest].left_cm) widest = i;
+    WallObject joined = upper[widest];
+    for (const size_t i : over) {
+      const WallObject& u = upper[i];
+      taken[i] = true;
+      if (u.left_cm < joined.left_cm) joined.left_cm = u.left_cm, joined.left_sigma_cm = u.left_sigma_cm;
+      if (u.right_cm > joined.right_cm) joined.right_cm = u.right_cm, joined.right_sigma_cm = u.right_sigma_cm;
+      joined.bottom_cm = std::min(joined.bottom_cm, u.bottom_cm);
+      joined.touches_bottom |= u.touches_bottom;
+      joined.first_column = std::min(joined.first_column, u.first_column);
+      joined.last_column = std::max(joined.last_column, u.last_column);
+    }
+    out.push_back(joined);
+  }
+  for (size_t i = 0; i < upper.size(); ++i)
+    if (!taken[i]) out.push_back(upper[i]);
+  return out;
+}
+
 OpeningEstimate FromObject(const WallObject& o, OpeningEstimate::Type type) {
   OpeningEstimate e;
   e.type = type;
@@ -788,8 +854,9 @@ HouseLayoutResult DetectHouseLayout(const FloorLayout& floor, const std::vector<
     }
 
   // Step 5, Alg. 5.3 per wall.
+  const std::vector<WallObject> upper_objects = JoinedOverDoors(out.combined_upper, out.combined_lower);
   std::vector<bool> used(out.combined_lower.size(), false);
-  for (const WallObject& o2 : out.combined_upper) {
+  for (const WallObject& o2 : upper_objects) {
     int match = -1;
     double best = o.min_match_overlap;
     for (size_t j = 0; j < out.combined_lower.size(); ++j) {
