@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "omnihouse/layout/house_layout.h"
+#include "omnihouse/layout/house_layout_internal.h"
 
 #include <algorithm>
 #include <cmath>
@@ -309,9 +310,10 @@ Binarized Binarize(const WallImage& w, double z_bottom, double z_top, bool top_i
     for (int r = r_top; r <= r_bottom; ++r)
       for (int c = 0; c < cols; ++c) {
         const float g = w.gray.at<float>(r, c), l = level.at<float>(r, c);
-        const float t = static_cast<float>(o.lighter_threshold_ratio) * l;
+        // Below white: on a wall lit to 222 or more, a window clipped at white is still lighter.
+        const float t = std::min(static_cast<float>(o.lighter_threshold_ratio) * l, kClipped);
         b.threshold.at<float>(r, c) = t;
-        if (!std::isnan(g) && l > 0.0f && g > t) b.black.at<uchar>(r, c) = 1;
+        if (!std::isnan(g) && l > 0.0f && l < kClipped && g > t) b.black.at<uchar>(r, c) = 1;
       }
   } else {
     // Below threshold_fraction of the reference along each column of the band (bottom-up) or
@@ -363,6 +365,10 @@ std::optional<double> StepContrast(const Column& col, int j, int step, Polarity 
   return Contrast(inside, outside, polarity);
 }
 
+}  // namespace
+
+namespace internal {
+
 // The longest run of object samples (1) in `line`, when at least min_run long: where the two-way
 // scan's ends bound two objects (a window, and a speck of the upper table's resampling above it),
 // whose samples between fail the black ratio, the bigger one.
@@ -382,6 +388,11 @@ std::optional<vision::ScanSpan> LongestRun(const std::vector<std::uint8_t>& line
   return vision::ScanSpan{best_first, best_first + best_length - 1, 1.0};
 }
 
+}  // namespace internal
+
+namespace {
+
+
 // The two-way scan of one column. Beyond the thesis, each end of the span must be an edge: an end
 // the threshold put in a shading gradient (next to a lamp's bright patch the wall falls below the
 // threshold with no edge, or a door's top near the lamp stays above it) moves to the strongest
@@ -400,7 +411,7 @@ std::optional<ColumnSpan> ScanColumn(const WallImage& w, const Binarized& b, int
   std::vector<std::uint8_t> line;
   for (int j = lo; j <= hi; ++j) line.push_back(b.black.at<uchar>(w.gray.rows - 1 - j, c));
   std::optional<vision::ScanSpan> span = vision::TwoWayScan(line, o.scan);
-  if (!span) span = LongestRun(line, o.scan.min_run);
+  if (!span) span = internal::LongestRun(line, o.scan.min_run);
   if (!span) return std::nullopt;
   ColumnSpan s;
   s.first = lo + span->first;
@@ -449,18 +460,19 @@ void Append(Group& m, const Group& g) {
   m.spans.insert(m.spans.end(), g.spans.begin(), g.spans.end());
 }
 
+}  // namespace
+
+namespace internal {
+
 // An edge to a fraction of a sample along a profile through it: at(i) is the grey level i samples
 // from the coarse boundary the threshold gave (i < 0 outside the object, i >= 0 inside; NaN where
 // not seen). The edge is snapped to the strongest step within +-snap samples (a threshold on a
 // wall lit unevenly, or clipped at white, can stop short of the edge), or to a step nearly as
 // strong a frame's width inside it, then placed where the level crosses half-way between the mean
-// outside (3-5 samples out; the frame's, between the two steps) and inside (3-5 samples in).
+// outside (4-6 samples out; the frame's, between the two steps) and inside (3-5 samples in).
 // Returns its position in samples from the coarse boundary, positive inwards, and its contrast
 // (Contrast), or nullopt. The step is the grey level falling inwards for a darker object, rising
 // for a lighter one.
-struct Edge {
-  double position = 0.0, contrast = 0.0;
-};
 // A frame round an opening is 4-12 samples wide (architraves are 5-10 cm; 1 cm samples), and its
 // inner step at least this fraction of the outer one (at half of it, a daylight window's own
 // shading inside it was taken for its edge in one of the varied suite's rooms).
@@ -478,12 +490,15 @@ std::optional<Edge> EdgeOffset(const std::function<float(int)>& at, int snap, Po
   if (!(best > 0.0)) return std::nullopt;
   // A frame between the wall and the object (a white frame round a daylight window: wall, frame,
   // glass, each lighter) makes two steps the same way; the opening's edge is the inner one.
-  int frame_from = 0;
+  // The strongest such step 4-12 samples inside the outer one.
+  int frame_from = 0, inner = -1;
+  double inner_best = kInnerStepFraction * best;
   for (int i = boundary + kMinFrameSamples; i <= boundary + kMaxFrameSamples; ++i) {
     const float a = at(i - 1), b = at(i);
     if (std::isnan(a) || std::isnan(b)) break;
-    if (sign * (a - b) >= kInnerStepFraction * best) frame_from = boundary + 1, boundary = i;
+    if (sign * (a - b) >= inner_best) inner_best = sign * (a - b), inner = i;
   }
+  if (inner >= 0) frame_from = boundary + 1, boundary = inner;
   double outside = 0.0, inside = 0.0;
   if (frame_from > 0) {
     // Outside the inner step: the frame's own level, between the two steps.
@@ -516,6 +531,11 @@ std::optional<Edge> EdgeOffset(const std::function<float(int)>& at, int snap, Po
   }
   return std::nullopt;
 }
+
+}  // namespace internal
+
+namespace {
+
 
 // Measures an object from its columns' spans: each edge where the grey level crosses the threshold,
 // the median over the object's rows or columns.
@@ -559,7 +579,7 @@ WallObject Measure(const WallImage& w, const Group& g, const HouseLayoutOptions&
     std::vector<double> s, contrast;
     double resolution = 0.0;
     for (int j = j_first + margin; j <= j_last - margin; ++j) {
-      const auto edge = EdgeOffset([&](int i) { return gray_or_nan(j, c_in + inward * i); }, o.edge_snap, polarity);
+      const auto edge = internal::EdgeOffset([&](int i) { return gray_or_nan(j, c_in + inward * i); }, o.edge_snap, polarity);
       if (!edge) continue;
       s.push_back(w.S(c_in) - inward * 0.5 * step + inward * edge->position * step);
       contrast.push_back(edge->contrast);
@@ -578,7 +598,7 @@ WallObject Measure(const WallImage& w, const Group& g, const HouseLayoutOptions&
     for (size_t i = margin; i + margin < g.spans.size(); ++i) {
       const int c = g.first_column + static_cast<int>(i);
       const int j_in = bottom ? g.spans[i].first : g.spans[i].last;
-      const auto edge = EdgeOffset([&](int k) { return gray_or_nan(j_in + inward * k, c); }, o.edge_snap, polarity);
+      const auto edge = internal::EdgeOffset([&](int k) { return gray_or_nan(j_in + inward * k, c); }, o.edge_snap, polarity);
       if (!edge) continue;
       const Column col{&w, c};
       z.push_back(col.center(j_in) - inward * 0.5 * step + inward * edge->position * step);
@@ -639,10 +659,8 @@ void FindObjectsOf(const WallImage& w, const Binarized& b, const HouseLayoutOpti
     return sharp && obj.right_cm - obj.left_cm >= o.min_object_width_cm &&
            (obj.top_cm - obj.bottom_cm >= o.min_object_height_cm || obj.clipped_top || obj.touches_bottom);
   };
-  for (const Group& g : singles) {
-    WallObject obj = Measure(w, g, o, b.polarity);
-    if (real(obj)) individual->push_back(std::move(obj));
-  }
+  for (const Group& g : singles)
+    if (WallObject obj = Measure(w, g, o, b.polarity); real(obj)) individual->push_back(std::move(obj));
   // Split parts of one object rejoined: neighbours that touch, overlap in height, and meet
   // without an edge between them (a door whose top runs into a shading gradient over part of
   // its width was split where its spans jump); each object is then measured on its median span.
@@ -664,9 +682,8 @@ void FindObjectsOf(const WallImage& w, const Binarized& b, const HouseLayoutOpti
     joined.push_back(g);
     measured.push_back(std::move(obj));
   }
-  for (WallObject& obj : measured) {
+  for (WallObject& obj : measured)
     if (real(obj)) combined->push_back(std::move(obj));
-  }
 }
 
 // Steps 3-4 on one camera's wall images, objects darker and lighter than the wall: the individual
@@ -723,6 +740,10 @@ std::pair<double, double> Fuse(double a, double sa, double b, double sb) {
   return {(wa * a + wb * b) / (wa + wb), std::sqrt(1.0 / (wa + wb))};
 }
 
+}  // namespace
+
+namespace internal {
+
 // The upper objects with those that lie over one lower object touching the mopboard (a door's
 // foot) joined into one: an open door's leaf, nearer than the wall, shows on the upper camera's
 // wall image beside the doorway and higher, as pieces of its own. The joined object spans them
@@ -760,6 +781,11 @@ std::vector<WallObject> JoinedOverDoors(const std::vector<WallObject>& upper, co
     if (!taken[i]) out.push_back(upper[i]);
   return out;
 }
+
+}  // namespace internal
+
+namespace {
+
 
 OpeningEstimate FromObject(const WallObject& o, OpeningEstimate::Type type) {
   OpeningEstimate e;
@@ -854,7 +880,7 @@ HouseLayoutResult DetectHouseLayout(const FloorLayout& floor, const std::vector<
     }
 
   // Step 5, Alg. 5.3 per wall.
-  const std::vector<WallObject> upper_objects = JoinedOverDoors(out.combined_upper, out.combined_lower);
+  const std::vector<WallObject> upper_objects = internal::JoinedOverDoors(out.combined_upper, out.combined_lower);
   std::vector<bool> used(out.combined_lower.size(), false);
   for (const WallObject& o2 : upper_objects) {
     int match = -1;

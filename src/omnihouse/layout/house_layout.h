@@ -16,8 +16,12 @@
 //      Steps 1-4), and the two-way scan with the black-ratio rule on every column (§5.3.3);
 //   4. neighbouring columns with overlapping spans are one individual object of one image; the
 //      individual objects of consecutive images of the same camera are combined by position;
-//   5. Alg. 5.3: an upper object with a lower object at the same place that touches the mopboard
-//      is a door, otherwise a window; lower objects left over are windows.
+//      beyond the thesis, steps 3-4 are run again for objects lighter than the wall (a daylight
+//      window), against the wall's own level;
+//   5. Alg. 5.3: an upper object with a lower object of the same kind at the same place that
+//      touches the mopboard is a door, otherwise a window; lower objects left over are windows
+//      (the upper pieces over one door's foot, an open door's leaf beside its doorway, joined
+//      first); openings under min_opening_cm are dropped.
 // Each edge is located to a fraction of a sample where the grey level crosses the threshold;
 // heights follow from the wall's known distance, (4.16), through the wall images' geometry.
 
@@ -45,7 +49,9 @@ struct HouseLayoutOptions {
   // Objects lighter than the wall (a daylight window, a white door on a darker wall) are searched
   // too: a sample is lighter above lighter_threshold_ratio times the wall's own level near it (the
   // median of the 2 m square around it, over what is neither darker nor lighter than the wall by
-  // these two factors); the lighter samples are left out of the darker objects' reference.
+  // these two factors), or clipped at white where the wall is not. The upper camera's lighter
+  // objects with a top edge, and every sample clipped at white, are left out of the darker
+  // objects' reference; the lower camera's darker objects are left out of the wall's level.
   bool find_lighter = true;
   double lighter_threshold_ratio = 1.15;
   // Alg. 5.2's H: the mopboard height when it is not measured (or measuring fails).

@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <functional>
 #include <numbers>
 #include <string>
 
@@ -12,6 +14,7 @@
 
 #include "omnihouse/eval/accuracy.h"
 #include "omnihouse/layout/house_layout.h"
+#include "omnihouse/layout/house_layout_internal.h"
 #include "omnihouse/layout/wall_images.h"
 #include "omnihouse/testing/shared_rooms.h"
 #include "omnihouse/testing/simulated_house.h"
@@ -151,6 +154,96 @@ TEST(HouseLayout, ADaylightWindowIsLighterThanItsWall) {
   for (const eval::OpeningAccuracy& o : b.openings)
     windows_found += o.type == sim::Opening::Type::kWindow && o.layout_opening.has_value();
   EXPECT_EQ(windows_found, 0);
+}
+
+// A profile across an edge, i samples from the coarse boundary (i < 0 outside): the wall, then
+// (frame_width > 0) a frame, then the object; each step blurred linearly over `blur` samples and
+// placed at `phase` of a sample, so that a step may fall on a sample or between two.
+std::function<float(int)> Profile(double wall, double frame, double object, int frame_width, double blur, double phase) {
+  return [=](int i) {
+    const auto ramp = [&](double at) { return std::clamp((i + 0.5 - at) / blur + 0.5, 0.0, 1.0); };
+    const double outer = phase, inner = phase + frame_width;
+    if (frame_width <= 0) return static_cast<float>(wall + (object - wall) * ramp(outer));
+    return static_cast<float>(wall + (frame - wall) * ramp(outer) + (object - frame) * ramp(inner));
+  };
+}
+
+// The edge's position along a profile, to a fraction of a sample, whichever way the object
+// differs from the wall; and with a frame between them (a white frame round a daylight window, a
+// grey one round a dark door) the opening's edge is the frame's inner one, however the inner step
+// is blurred and wherever it falls between samples.
+TEST(EdgeOffset, TheOpeningsEdgeEvenInsideAFrame) {
+  for (const double phase : {0.0, 0.25, 0.5, 0.75}) {
+    for (const double blur : {1.0, 2.0, 3.0}) {
+      const std::string what = "phase " + std::to_string(phase) + " blur " + std::to_string(blur);
+      // A step sharper than two samples is placed to within an eighth of a sample only (the
+      // samples' linear interpolation), a blurred one exactly.
+      const double tolerance = blur < 2.0 ? 0.13 : 0.02;
+      // Darker and lighter objects with no frame: the edge at the step's middle.
+      const auto dark = internal::EdgeOffset(Profile(200, 0, 60, 0, blur, phase), 20, Polarity::kDarker);
+      ASSERT_TRUE(dark) << what;
+      EXPECT_NEAR(dark->position, phase, tolerance) << what;
+      EXPECT_NEAR(dark->contrast, 1.0 - 60.0 / 200.0, 0.01) << what;
+      const auto light = internal::EdgeOffset(Profile(150, 0, 250, 0, blur, phase), 20, Polarity::kLighter);
+      ASSERT_TRUE(light) << what;
+      EXPECT_NEAR(light->position, phase, tolerance) << what;
+      EXPECT_NEAR(light->contrast, 1.0 - 150.0 / 250.0, 0.01) << what;
+      // A 6-sample frame between: wall 150, frame 200, glass 250 (both steps 50). The frame's
+      // level is read between the two steps, where the widest blur still reaches (0.07 sample).
+      const auto framed = internal::EdgeOffset(Profile(150, 200, 250, 6, blur, phase), 20, Polarity::kLighter);
+      ASSERT_TRUE(framed) << what;
+      EXPECT_NEAR(framed->position, phase + 6, blur < 3.0 ? tolerance : 0.07) << what;
+      // The wrong way round for the polarity: a lighter frame round a dark door is no frame step;
+      // the door's edge is its strongest step, its outside level partly the frame's and partly
+      // the wall's 4-6 samples out (a fifth of a sample off with the widest blur).
+      const auto door = internal::EdgeOffset(Profile(150, 220, 40, 6, blur, phase), 20, Polarity::kDarker);
+      ASSERT_TRUE(door) << what;
+      EXPECT_NEAR(door->position, phase + 6, 0.2) << what;
+      // A weak second step (the object's own shading) is not a frame: the edge stays outside.
+      const auto shaded = internal::EdgeOffset(Profile(150, 230, 250, 6, blur, phase), 20, Polarity::kLighter);
+      ASSERT_TRUE(shaded) << what;
+      EXPECT_NEAR(shaded->position, phase, 0.3) << what;
+    }
+  }
+  // Nothing steps the object's way: no edge.
+  EXPECT_FALSE(internal::EdgeOffset(Profile(100, 0, 200, 0, 1.0, 0.0), 20, Polarity::kDarker));
+}
+
+TEST(LongestRun, TheLongestRunOfObjectSamples) {
+  const std::vector<std::uint8_t> line = {0, 1, 1, 0, 1, 1, 1, 1, 1, 0, 0, 1, 1, 1};
+  const auto run = internal::LongestRun(line, 5);
+  ASSERT_TRUE(run);
+  EXPECT_EQ(run->first, 4);
+  EXPECT_EQ(run->last, 8);
+  EXPECT_FALSE(internal::LongestRun(line, 6));
+  EXPECT_FALSE(internal::LongestRun({}, 1));
+}
+
+// An open door's leaf shows on the upper camera's wall image beside its doorway and higher: the
+// pieces over the door's foot are one object, as wide as they all are, as high as the widest.
+TEST(JoinedOverDoors, PiecesOverADoorsFootAreOneObject) {
+  const auto object = [](camera::CameraId camera, double left, double right, double bottom, double top, bool foot) {
+    WallObject o;
+    o.wall = 3;
+    o.camera = camera;
+    o.left_cm = left, o.right_cm = right, o.bottom_cm = bottom, o.top_cm = top;
+    o.touches_bottom = foot;
+    return o;
+  };
+  const WallObject foot = object(camera::CameraId::kLower, 15, 106, 8, 47, true);
+  const std::vector<WallObject> upper = {object(camera::CameraId::kUpper, 16, 34, 65, 243, true),  // the leaf
+                                         object(camera::CameraId::kUpper, 48, 108, 63, 204, true),  // the doorway
+                                         object(camera::CameraId::kUpper, 200, 340, 90, 160, false)};  // a window
+  const std::vector<WallObject> joined = internal::JoinedOverDoors(upper, {foot});
+  ASSERT_EQ(joined.size(), 2u);
+  EXPECT_DOUBLE_EQ(joined[0].left_cm, 16);
+  EXPECT_DOUBLE_EQ(joined[0].right_cm, 108);
+  EXPECT_DOUBLE_EQ(joined[0].top_cm, 204);
+  EXPECT_DOUBLE_EQ(joined[1].left_cm, 200);
+  // Of another kind (a lighter foot), or on another wall, nothing is joined.
+  WallObject lighter = foot;
+  lighter.polarity = Polarity::kLighter;
+  EXPECT_EQ(internal::JoinedOverDoors(upper, {lighter}).size(), 3u);
 }
 
 // A wall image 200 columns wide from 50 to 400 cm (1 cm samples) of one stop, its grey level and
