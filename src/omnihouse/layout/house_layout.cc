@@ -310,7 +310,7 @@ Binarized Binarize(const WallImage& w, double z_bottom, double z_top, bool top_i
     for (int r = r_top; r <= r_bottom; ++r)
       for (int c = 0; c < cols; ++c) {
         const float g = w.gray.at<float>(r, c), l = level.at<float>(r, c);
-        // Below white: on a wall lit to 222 or more, a window clipped at white is still lighter.
+        // Below white: on a wall lit to 232 or more, a window clipped at white is still lighter.
         const float t = std::min(static_cast<float>(o.lighter_threshold_ratio) * l, kClipped);
         b.threshold.at<float>(r, c) = t;
         if (!std::isnan(g) && l > 0.0f && l < kClipped && g > t) b.black.at<uchar>(r, c) = 1;

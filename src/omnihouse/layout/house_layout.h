@@ -53,7 +53,7 @@ struct HouseLayoutOptions {
   // objects with a top edge, and every sample clipped at white, are left out of the darker
   // objects' reference; the lower camera's darker objects are left out of the wall's level.
   bool find_lighter = true;
-  double lighter_threshold_ratio = 1.15;
+  double lighter_threshold_ratio = 1.08;
   // Alg. 5.2's H: the mopboard height when it is not measured (or measuring fails).
   double mopboard_height_cm = 8.0;
   bool measure_mopboard = true;
