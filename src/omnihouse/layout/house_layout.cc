@@ -392,7 +392,6 @@ std::optional<vision::ScanSpan> LongestRun(const std::vector<std::uint8_t>& line
 
 namespace {
 
-
 // The two-way scan of one column. Beyond the thesis, each end of the span must be an edge: an end
 // the threshold put in a shading gradient (next to a lamp's bright patch the wall falls below the
 // threshold with no edge, or a door's top near the lamp stays above it) moves to the strongest
@@ -454,6 +453,14 @@ struct Group {
 // two stops' images meet does not split a window.
 constexpr int kMaxColumnGap = 3;
 
+// Whether g starts where m ends (touching, or at most kMaxColumnGap columns after it) with its
+// first span overlapping m's last in height.
+bool Adjacent(const Group& m, const Group& g) {
+  const ColumnSpan& a = m.spans.back();
+  const ColumnSpan& s = g.spans.front();
+  return m.last_column() + 1 + kMaxColumnGap >= g.first_column && Overlap(a.first, a.last, s.first, s.last);
+}
+
 // g's columns after m's, the columns between them (at most kMaxColumnGap) given m's last span.
 void Append(Group& m, const Group& g) {
   while (m.last_column() + 1 < g.first_column) m.spans.push_back(m.spans.back());
@@ -499,7 +506,13 @@ std::optional<Edge> EdgeOffset(const std::function<float(int)>& at, int snap, Po
     if (sign * (a - b) >= inner_best) inner_best = sign * (a - b), inner = i;
   }
   if (inner >= 0) frame_from = boundary + 1, boundary = inner;
-  double outside = 0.0, inside = 0.0;
+  double inside = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    const float in = at(boundary + 3 + i);
+    if (std::isnan(in)) return std::nullopt;
+    inside += in / 3.0;
+  }
+  double outside = 0.0;
   if (frame_from > 0) {
     // Outside the inner step: the frame's own level, between the two steps.
     int n = 0;
@@ -507,17 +520,11 @@ std::optional<Edge> EdgeOffset(const std::function<float(int)>& at, int snap, Po
       if (const float o = at(i); !std::isnan(o)) outside += o, ++n;
     if (n == 0) return std::nullopt;
     outside /= n;
-    for (int i = 0; i < 3; ++i) {
-      const float in = at(boundary + 3 + i);
-      if (std::isnan(in)) return std::nullopt;
-      inside += in / 3.0;
-    }
   } else {
     for (int i = 0; i < 3; ++i) {
-      const float o = at(boundary - 4 - i), in = at(boundary + 3 + i);
-      if (std::isnan(o) || std::isnan(in)) return std::nullopt;
+      const float o = at(boundary - 4 - i);
+      if (std::isnan(o)) return std::nullopt;
       outside += o / 3.0;
-      inside += in / 3.0;
     }
   }
   const double level = 0.5 * (outside + inside);
@@ -535,7 +542,6 @@ std::optional<Edge> EdgeOffset(const std::function<float(int)>& at, int snap, Po
 }  // namespace internal
 
 namespace {
-
 
 // Measures an object from its columns' spans: each edge where the grey level crosses the threshold,
 // the median over the object's rows or columns.
@@ -644,8 +650,7 @@ void FindObjectsOf(const WallImage& w, const Binarized& b, const HouseLayoutOpti
       Group& m = merged.back();
       const ColumnSpan& a = m.spans.back();
       const ColumnSpan& s = g.spans.front();
-      if (m.last_column() + 1 + kMaxColumnGap >= g.first_column && Overlap(a.first, a.last, s.first, s.last) &&
-          std::abs(a.first - s.first) <= max_jump && std::abs(a.last - s.last) <= max_jump) {
+      if (Adjacent(m, g) && std::abs(a.first - s.first) <= max_jump && std::abs(a.last - s.last) <= max_jump) {
         Append(m, g);
         continue;
       }
@@ -670,10 +675,7 @@ void FindObjectsOf(const WallImage& w, const Binarized& b, const HouseLayoutOpti
     WallObject obj = Measure(w, g, o, b.polarity);
     if (!joined.empty()) {
       Group& m = joined.back();
-      const ColumnSpan& a = m.spans.back();
-      const ColumnSpan& s = g.spans.front();
-      if (m.last_column() + 1 + kMaxColumnGap >= g.first_column && Overlap(a.first, a.last, s.first, s.last) &&
-          measured.back().right_contrast < o.min_edge_contrast && obj.left_contrast < o.min_edge_contrast) {
+      if (Adjacent(m, g) && measured.back().right_contrast < o.min_edge_contrast && obj.left_contrast < o.min_edge_contrast) {
         Append(m, g);
         measured.back() = Measure(w, m, o, b.polarity);
         continue;
@@ -785,7 +787,6 @@ std::vector<WallObject> JoinedOverDoors(const std::vector<WallObject>& upper, co
 }  // namespace internal
 
 namespace {
-
 
 OpeningEstimate FromObject(const WallObject& o, OpeningEstimate::Type type) {
   OpeningEstimate e;
