@@ -233,6 +233,9 @@ Result<CycleRecord> ParseCycleLine(std::string_view line, const std::string& fil
   root.Int("wall_index", &r.wall_index);
   ReadPoints(root, &r.points);
   ReadLeftWallPoints(root, r.points.size(), &r.left_wall_points);
+  if (root.OptionalNumber("range_scale", &r.range_scale) && !(r.range_scale > 0 && r.range_scale <= 1))
+    root.Fail("range_scale", "expected a number in (0, 1] (the floor points' range scale), got " + std::to_string(r.range_scale));
+  if (double k = 0; root.OptionalNumber("parallax_ratio", &k)) r.parallax_ratio = k;
   ObjectFields distances = root.Object("distances");
   ReadDistances(distances, &r.distances);
   ObjectFields command = root.Object("command");
@@ -356,6 +359,8 @@ Json CycleJson(const CycleRecord& r) {
   for (const navigation::FloorPoint& p : r.points) points.push_back(PointJson(p));
   j["points"] = std::move(points);
   j["left_wall_points"] = r.left_wall_points;
+  j["range_scale"] = r.range_scale;
+  if (r.parallax_ratio) j["parallax_ratio"] = *r.parallax_ratio;
   Json distances = Json::object();
   for (const auto& [key, member] : kDistanceKeys) {
     const std::optional<double>& d = r.distances.*member;

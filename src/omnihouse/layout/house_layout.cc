@@ -811,6 +811,7 @@ std::string HouseLayoutOptions::Check() const {
   if (!(reference_half_width_cm > 0)) return "reference_half_width_cm: expected > 0";
   if (!(lighter_threshold_ratio > 1)) return "lighter_threshold_ratio: expected > 1";
   if (!(mopboard_height_cm > 0)) return "mopboard_height_cm: expected > 0";
+  if (mopboard_from_parallax_cm && !(*mopboard_from_parallax_cm > 0)) return "mopboard_from_parallax_cm: expected > 0";
   if (!(camera_gamma > 0 && camera_gamma <= 10)) return "camera_gamma: expected in (0, 10]";
   if (!(plaster_behind_face_cm >= 0 && std::isfinite(plaster_behind_face_cm)))
     return "plaster_behind_face_cm: expected a finite number >= 0";
@@ -861,7 +862,9 @@ HouseLayoutResult DetectHouseLayout(const FloorLayout& floor, const std::vector<
   out.ceiling_columns = ceiling.columns;
   out.ceiling_spread_cm = ceiling.spread_cm;
   double mopboard = o.mopboard_height_cm;
-  if (o.measure_mopboard) {
+  if (o.mopboard_from_parallax_cm) {
+    out.mopboard_cm = mopboard = *o.mopboard_from_parallax_cm;
+  } else if (o.measure_mopboard) {
     const EdgeHeight m = MedianEdge(lower, 1.0, 30.0, 3, Signal::kRising, 0.3, 0.0, /*one_stop=*/false, o.camera_gamma);
     out.mopboard_cm = m.z_cm;
     out.mopboard_columns = m.columns;

@@ -57,6 +57,10 @@ struct HouseLayoutOptions {
   // Alg. 5.2's H: the mopboard height when it is not measured (or measuring fails).
   double mopboard_height_cm = 8.0;
   bool measure_mopboard = true;
+  // The mopboard's height as the survey measured it by parallax, when the floor boundary it
+  // followed was the mopboard's top (navigation/boundary_parallax.h; BuildSurveyHouse sets it):
+  // taken instead of the lower images' edge, which such a mopboard, the floor's own shade, does not show.
+  std::optional<double> mopboard_from_parallax_cm;
   // The regions are kept clear of the mopboard's top and the ceiling's edge by band_margin_cm, and
   // by band_margin_px pixels of the image each sample came from where that is more: near the
   // ceiling only views from 1.7 m or more away stay within the 55 degree limit, at about 5 cm a

@@ -44,6 +44,10 @@ constexpr double kKeptAheadRangeCm = 250.0;
 // A loop closes only when every wall between its first and last stretch got this many points:
 // in the closed loops of the varied and plain suites (fourteenth session) each had 30 or more.
 constexpr int kMinLoopWallPoints = 10;
+// ... and only once it has driven this far (cm): four right turns on the spot in a corner add up to
+// a whole turn at the start too (the robot's path round the smallest room it can survey, 75 cm
+// from every wall, is longer).
+constexpr double kMinLoopDistanceCm = 150.0;
 
 // Whether the 90-degree turns add up to a whole turn round the room (either way).
 bool Looped(double net_turn_rad) { return std::abs(net_turn_rad) >= kTwoPi - 0.1; }
@@ -118,6 +122,7 @@ std::string SurveyOptions::Check() const {
   if (std::string e = following.Check(); !e.empty()) return "following: " + e;
   if (std::string e = odometer.wheels.Check(); !e.empty()) return "odometer: " + e;
   if (std::string e = detour.Check(); !e.empty()) return "detour: " + e;
+  if (std::string e = parallax.Check(); !e.empty()) return "parallax: " + e;
   if (capture_retries < 0) return "capture_retries must be >= 0";
   if (max_cycles < 1) return "max_cycles must be >= 1";
   if (manhattan_min_points < 2 || !(manhattan_max_deg > 0))
@@ -135,6 +140,32 @@ std::string SurveyOptions::Check() const {
 SurveyLoop::SurveyLoop(const Perception& perception, const SurveyOptions& options)
     : perception_(perception), options_(options) {
   state_.wall_data.emplace_back();
+  state_.wall_data_origins.emplace_back();
+}
+
+void SurveyLoop::ApplyRangeScale(double scale, bool forget_unplaced) {
+  const double f = scale / state_.range_scale;
+  auto about = [f](Eigen::Vector2d& p, const Eigen::Vector2d& origin) { p = origin + f * (p - origin); };
+  for (size_t w = 0; w < state_.wall_data.size(); ++w)
+    for (size_t j = 0; j < state_.wall_data[w].size(); ++j) about(state_.wall_data[w][j], state_.wall_data_origins[w][j]);
+  if (state_.turned_at && !state_.recent_origins_gcs.empty())
+    for (Eigen::Vector2d& p : state_.turned_at->points_gcs) about(p, state_.recent_origins_gcs.back());
+  if (forget_unplaced) {
+    // Not rescaled: what lies on the floor itself (a glint, a door's foot) would be brought nearer
+    // than it is, and two scans' specks of one glint under the robot.
+    state_.recent_scans_gcs.clear();
+    state_.recent_mirror_images_gcs.clear();
+    state_.recent_origins_gcs.clear();
+    state_.confirmed_ahead_gcs.clear();
+    state_.phantoms.clear();
+    state_.last_sight.reset();
+  } else {
+    for (size_t k = 0; k < state_.recent_scans_gcs.size(); ++k) {
+      for (Eigen::Vector2d& p : state_.recent_scans_gcs[k]) about(p, state_.recent_origins_gcs[k]);
+      for (Eigen::Vector2d& p : state_.recent_mirror_images_gcs[k]) about(p, state_.recent_origins_gcs[k]);
+    }
+  }
+  state_.range_scale = scale;
 }
 
 void SurveyLoop::CorrectHeading(double wall_direction_local_rad) {
@@ -176,6 +207,47 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
   std::vector<Eigen::Vector2d> hidden_feet, clear_ends;
   r.points = perception_.LocateLocal(pair->lower, &hidden_feet, &clear_ends);
   const double l_bias = perception_.rig().options().l_bias_cm;
+  // The boundary's height by parallax (navigation/boundary_parallax.h): the wall ahead's apparent
+  // approach over the move since the last capture, on the raw ranges (as located on the floor).
+  std::vector<Eigen::Vector2d> raw;
+  raw.reserve(r.points.size());
+  for (const FloorPoint& p : r.points) raw.push_back(p.p_in_local);
+  const geometry::Pose2 gcs_from_raw = geometry::GcsFromCcsLocalTransform(state_.pose, l_bias);
+  if (options_.parallax.enabled) {
+    const BoundaryParallaxOptions& o = options_.parallax;
+    const std::optional<SegmentSeen> ahead = WallAhead(raw, options_.following.segments, o);
+    if (ahead && state_.wall_ahead_raw)
+      if (std::optional<double> k = ParallaxRatio(*state_.wall_ahead_raw, ahead->line,
+                                                  state_.wall_ahead_gcs_from_local.Inverse() * gcs_from_raw, o)) {
+        r.parallax_ratio = k;
+        state_.parallax_ratios.push_back(*k);
+        // That wall, where it truly is, and whether its foot or its mopboard's top was seen.
+        const bool on_floor = std::abs(*k - 1.0) <= o.floor_band;
+        if (on_floor || (*k >= o.min_ratio && *k <= o.max_ratio)) {
+          const double f = on_floor ? 1.0 : state_.range_scale != 1.0 ? state_.range_scale : 1.0 / *k;
+          state_.boundary_walls.push_back({gcs_from_raw(f * ahead->a), gcs_from_raw(f * ahead->b), on_floor});
+        }
+      }
+    state_.wall_ahead_raw = ahead ? std::optional<geometry::Line2>(ahead->line) : std::nullopt;
+    state_.wall_ahead_gcs_from_local = gcs_from_raw;
+    // Refined with every measurement once established (the session's last scale is the one Stage 2
+    // brings every cycle to); what cannot be placed again is forgotten only when it is first found.
+    if (r.parallax_ratio)
+      if (std::optional<double> k = EstablishedRatio(state_.parallax_ratios, o))
+        ApplyRangeScale(1.0 / *k, state_.range_scale == 1.0);
+  }
+  r.range_scale = state_.range_scale;
+  if (state_.range_scale != 1.0) {
+    // Scaled, but for a wall whose foot was measured on the floor, and then for what lies on the
+    // floor in a wall's plane (a door's foot).
+    const std::vector<char> on_floor = OnAWallMeasuredOnTheFloor(raw, state_.range_scale, gcs_from_raw,
+                                                                 state_.boundary_walls, options_.following.segments);
+    std::vector<Eigen::Vector2d> placed = raw;
+    for (size_t i = 0; i < placed.size(); ++i)
+      if (!on_floor[i]) placed[i] *= state_.range_scale;
+    const std::vector<char> floor_level = FloorLevelInAWallsPlane(placed, raw, options_.following.segments);
+    for (size_t i = 0; i < r.points.size(); ++i) r.points[i].p_in_local = floor_level[i] ? raw[i] : placed[i];
+  }
   // The points the navigation uses (CCS_local; nav[i] is local[i]'s index into r.points): not those
   // at a phantom found earlier.
   std::erase_if(state_.phantoms, [&](const SurveyState::Phantom& p) { return p.until_cycle < state_.cycle; });
@@ -300,6 +372,7 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
     if (!detour_move && leg == Detour::Leg::kOut) {
       r.wall_index = ++state_.wall_index;
       state_.wall_data.emplace_back();
+      state_.wall_data_origins.emplace_back();
     }
   }
 
@@ -320,6 +393,7 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
     }
     std::vector<Eigen::Vector2d>& data = state_.wall_data[state_.wall_index];
     for (const int i : r.left_wall_points) data.push_back(r.points[i].p_in_gcs);
+    state_.wall_data_origins[state_.wall_index].resize(data.size(), gcs_from_local.translation);
   }
   if (around.distances.left) state_.control.after_left_turn = false;  // the new wall is beside now
 
@@ -340,7 +414,8 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
   // And every wall between the first and this stretch (which is the first again) was seen: a loop of
   // turns at things that were no corner (a phantom, then nothing on the left, turned at again)
   // adds up to a whole turn near the start without going round the room.
-  const bool near_start = looped && (at_start || on_first_wall) && EveryWallBetweenSeen(state_.wall_data, kMinLoopWallPoints);
+  const bool near_start = looped && (at_start || on_first_wall) && state_.distance_cm >= kMinLoopDistanceCm &&
+                          EveryWallBetweenSeen(state_.wall_data, kMinLoopWallPoints);
 
   // Steps 3.5-3.6: Alg. 4.3 then Alg. 4.4, or the detour's move while one is under way.
   Decision d = detour_move ? detour_move->decision : Decide(around, state_.control, f);
@@ -365,6 +440,7 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
     for (const FloorPoint& p : r.points) gcs.push_back(p.p_in_gcs);
     auto undo_turn = [&] {
       state_.wall_data.pop_back();
+      state_.wall_data_origins.pop_back();
       r.wall_index = --state_.wall_index;
       detour_turn = true;
     };
@@ -475,6 +551,7 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
     if (!detour_turn) {  // a detour's turns go round an obstacle: the same wall after them
       ++state_.wall_index;
       state_.wall_data.emplace_back();
+      state_.wall_data_origins.emplace_back();
       state_.control.after_left_turn = c.turn_rad > 0;
     }
   }
@@ -487,6 +564,7 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
   // The corrected pose (3.35)-(3.36) from the measured motion, as Stage 2 computes it.
   const odometry::CycleMotion motion = odometry::CorrectedCycleMotion(t, options_.odometer);
   state_.pose = state_.pose * motion.relative;
+  if (c.turn_rad != 0.0 || r.bumped) state_.wall_ahead_raw.reset();  // another wall ahead after a turn
   state_.odometry = state_.odometry * motion.measured;
 
   const bool closing = ClosingOnStart(state_.pose, state_.net_turn_rad, options_);

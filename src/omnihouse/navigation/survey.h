@@ -17,6 +17,7 @@
 
 #include "omnihouse/geometry/pose2.h"
 #include "omnihouse/navigation/detour.h"
+#include "omnihouse/navigation/boundary_parallax.h"
 #include "omnihouse/navigation/perception.h"
 #include "omnihouse/navigation/survey_record.h"
 #include "omnihouse/navigation/wall_following.h"
@@ -68,6 +69,9 @@ struct SurveyOptions {
   // Beyond the thesis: round an obstacle off the room's axes (navigation/detour.h) instead of
   // turning at it as at a corner. Needs manhattan_heading (the axes).
   DetourOptions detour;
+  // Beyond the thesis: the boundary's height measured by parallax on the walls driven at, and the
+  // ranges scaled to it once established (navigation/boundary_parallax.h).
+  BoundaryParallaxOptions parallax;
 
   std::string Check() const;
 };
@@ -127,6 +131,16 @@ struct SurveyState {
   std::vector<geometry::Pose2> path;           // the corrected pose after each cycle's motion
   StopReason stop = StopReason::kNone;
   std::vector<std::vector<Eigen::Vector2d>> wall_data;  // WallData_index, GCS points
+  // Beside each WallData point, CCS_local's origin (the mast's foot, GCS) it was seen from.
+  std::vector<std::vector<Eigen::Vector2d>> wall_data_origins;
+  // The boundary's parallax (navigation/boundary_parallax.h): the scale every range is multiplied
+  // by (1 until established), the measurements so far, and the wall ahead as located on the floor
+  // at the last capture (unset after a turn) with that capture's GCS from CCS_local.
+  double range_scale = 1.0;
+  std::vector<double> parallax_ratios;
+  std::optional<geometry::Line2> wall_ahead_raw;
+  geometry::Pose2 wall_ahead_gcs_from_local;
+  std::vector<BoundaryWall> boundary_walls;  // each wall so measured, and which it showed
 };
 
 class SurveyLoop {
@@ -148,6 +162,10 @@ class SurveyLoop {
 
  private:
   void CorrectHeading(double wall_direction_local_rad);
+  // The boundary's height established or refined: every range remembered is brought to `scale`
+  // about the mast's foot it was seen from; with forget_unplaced, what cannot be so placed (the
+  // points kept ahead, the phantoms, the last sight lines) is forgotten.
+  void ApplyRangeScale(double scale, bool forget_unplaced);
 
   const Perception& perception_;
   SurveyOptions options_;

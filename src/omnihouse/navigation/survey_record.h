@@ -59,6 +59,13 @@ struct CycleRecord {
   geometry::Pose2 pose;          // the corrected pose (3.35)-(3.36), GCS from VCS, at the capture
   int wall_index = 0;            // WallData_index the left wall's points went to
   std::vector<FloorPoint> points;        // every detected edge point of the lower image, scan order
+  // The floor points' ranges (p_in_local about the mast's foot) were multiplied by this: 1 while the
+  // boundary is taken to lie on the floor, 1 / k once the survey has measured it at a height by
+  // parallax (navigation/boundary_parallax.h).
+  double range_scale = 1.0;
+  // This cycle's parallax measurement k, when the move before it was one (the wall ahead's apparent
+  // approach over the odometry's).
+  std::optional<double> parallax_ratio;
   std::vector<int> left_wall_points;     // indices into points: S_L', added to WallData_index
   WallDistances distances;
   Command command;

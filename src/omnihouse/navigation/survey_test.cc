@@ -162,5 +162,52 @@ TEST(SurveyTest, TheFloorModelFollowsMopboardsOfEitherPolarity) {
   }
 }
 
+// Issue 13 §1-2: a white mopboard 12 cm tall on a plain light grey floor, under a cream wall (as in
+// generated-1010-4 of `stress --realism varied`). The horizontal floor takes more of the lamps'
+// light than the mopboard's face, so the floor model's boundary is the mopboard's top, located on
+// the floor about H / (H - 12) times too far. Without the parallax every WallData point lies
+// 20 cm or more behind its wall; with it, the survey measures the height on the walls it drives at
+// and its WallData lies on the true walls. Measured (seed 1): scale 0.661 against 1 - 12 / H, the
+// WallData max error 1.6 cm; without, 27 cm.
+TEST(SurveyTest, AMopboardTheFloorsShadeIsMeasuredByParallax) {
+  PerceptionOptions floor_model;
+  floor_model.edge_detector = EdgeDetector::kFloor;
+  sim::Room room = testing::SharedBox();
+  room.materials.floor = sim::Material(Eigen::Vector3d(0.6, 0.6, 0.6));
+  room.materials.mopboard = sim::Material(Eigen::Vector3d(0.8, 0.8, 0.8));
+  room.materials.wall = sim::Material(Eigen::Vector3d(0.81, 0.76, 0.65));
+  room.mopboard_height_cm = 12.0;
+  const double ideal_focal_cm = sim::IdealHardware().lower.focal_height_cm;  // the truth, for the check
+  double last_scale = 1.0;
+  int measured = 0;
+  const testing::SimulatedSurvey with = testing::RunIdealUnitSurvey(
+      room, 1, SurveyOptions{},
+      [&](const CycleRecord& r, const geometry::Pose2&, const sim::SimulatedVehicle&) {
+        last_scale = r.range_scale;
+        measured += r.parallax_ratio.has_value();
+      },
+      floor_model);
+  SurveyOptions off;
+  off.parallax.enabled = false;
+  const testing::SimulatedSurvey without = testing::RunIdealUnitSurvey(room, 1, off, nullptr, floor_model);
+  double with_max = 0.0, without_max = 0.0;
+  for (const testing::WallCheck& w : with.walls) {
+    with_max = std::max(with_max, w.max_cm);
+    std::printf("  wall (room wall %d): %zu points, RMS %.2f cm, max %.2f cm\n", w.room_wall, w.errors_cm.size(), w.rms_cm, w.max_cm);
+  }
+  for (const testing::WallCheck& w : without.walls) without_max = std::max(without_max, w.max_cm);
+  std::printf("parallax: %s after %d cycles, %d walls, %d measurements, scale %.3f (1 - h / H = %.3f), WallData max %.2f "
+              "cm; without: %s after %d cycles, WallData max %.2f cm\n",
+              StopReasonName(with.summary.stop), with.summary.cycles, with.summary.walls, measured, last_scale,
+              1.0 - room.mopboard_height_cm / ideal_focal_cm, with_max, StopReasonName(without.summary.stop),
+              without.summary.cycles, without_max);
+  EXPECT_GT(without_max, 15.0);
+  EXPECT_EQ(with.summary.stop, StopReason::kBackAtStart);
+  EXPECT_EQ(with.summary.walls, room.wall_count());
+  EXPECT_EQ(with.collisions, 0);
+  EXPECT_NEAR(last_scale, 1.0 - room.mopboard_height_cm / ideal_focal_cm, 0.01);
+  EXPECT_LE(with_max, kMaxPointErrorCm);
+}
+
 }  // namespace
 }  // namespace omnihouse::navigation
