@@ -34,7 +34,7 @@ std::string BoundaryParallaxOptions::Check() const {
   if (min_points < 2 || !(max_angle_deg > 0 && max_angle_deg < 45) || !(half_span_cm >= 0))
     return "need min_points >= 2, max_angle_deg in (0, 45), half_span_cm >= 0";
   if (!(min_range_cm >= 0 && max_range_cm > min_range_cm)) return "need 0 <= min_range_cm < max_range_cm";
-  if (!(min_move_cm > 0)) return "need min_move_cm > 0";
+  if (!(min_move_cm > 0) || !(near_range_cm > 0)) return "need min_move_cm > 0 and near_range_cm > 0";
   if (!(min_ratio > 1 && max_ratio > min_ratio) || !(agreement > 0) || min_agreeing < 1 ||
       !(floor_band > 0 && 1 + floor_band < min_ratio))
     return "need 1 < min_ratio < max_ratio, agreement > 0, min_agreeing >= 1, 0 < floor_band < min_ratio - 1";

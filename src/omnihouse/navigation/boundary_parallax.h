@@ -44,6 +44,12 @@ struct BoundaryParallaxOptions {
   double agreement = 0.1;
   int min_agreeing = 2;
   double floor_band = 0.1;
+  // The measurements made from near_range_cm or nearer (the wall's distance as located before the
+  // move) are taken alone once they establish k: a mirror tilted by a fraction of a degree makes
+  // the far floor's range error grow with the range, so that a far wall's apparent approach is
+  // faster (generated-1010-4, lower mirror tilted 0.85 degrees, k = 1.454: 1.50-1.55 from 300-350
+  // cm, 1.45-1.48 from 165-215 cm).
+  double near_range_cm = 220.0;
 
   std::string Check() const;
 };

@@ -221,6 +221,7 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
                                                   state_.wall_ahead_gcs_from_local.Inverse() * gcs_from_raw, o)) {
         r.parallax_ratio = k;
         state_.parallax_ratios.push_back(*k);
+        if (std::abs(state_.wall_ahead_raw->c) <= o.near_range_cm) state_.near_parallax_ratios.push_back(*k);
         // That wall, where it truly is, and whether its foot or its mopboard's top was seen.
         const bool on_floor = std::abs(*k - 1.0) <= o.floor_band;
         if (on_floor || (*k >= o.min_ratio && *k <= o.max_ratio)) {
@@ -233,7 +234,8 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
     // Refined with every measurement once established (the session's last scale is the one Stage 2
     // brings every cycle to); what cannot be placed again is forgotten only when it is first found.
     if (r.parallax_ratio)
-      if (std::optional<double> k = EstablishedRatio(state_.parallax_ratios, o))
+      if (std::optional<double> k = EstablishedRatio(state_.near_parallax_ratios, o) ? EstablishedRatio(state_.near_parallax_ratios, o)
+                                                                                  : EstablishedRatio(state_.parallax_ratios, o))
         ApplyRangeScale(1.0 / *k, state_.range_scale == 1.0);
   }
   r.range_scale = state_.range_scale;

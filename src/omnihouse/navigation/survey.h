@@ -137,7 +137,7 @@ struct SurveyState {
   // by (1 until established), the measurements so far, and the wall ahead as located on the floor
   // at the last capture (unset after a turn) with that capture's GCS from CCS_local.
   double range_scale = 1.0;
-  std::vector<double> parallax_ratios;
+  std::vector<double> parallax_ratios, near_parallax_ratios;  // all, and those from near_range_cm or nearer
   std::optional<geometry::Line2> wall_ahead_raw;
   geometry::Pose2 wall_ahead_gcs_from_local;
   std::vector<BoundaryWall> boundary_walls;  // each wall so measured, and which it showed

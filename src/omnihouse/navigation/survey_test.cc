@@ -167,8 +167,8 @@ TEST(SurveyTest, TheFloorModelFollowsMopboardsOfEitherPolarity) {
 // light than the mopboard's face, so the floor model's boundary is the mopboard's top, located on
 // the floor about H / (H - 12) times too far. Without the parallax every WallData point lies
 // 20 cm or more behind its wall; with it, the survey measures the height on the walls it drives at
-// and its WallData lies on the true walls. Measured (seed 1): scale 0.661 against 1 - 12 / H, the
-// WallData max error 1.6 cm; without, 27 cm.
+// and its WallData lies on the true walls. Measured (seed 1): scale 0.656 against 1 - 12 / H =
+// 0.657, the WallData within 1.8 cm of the walls; without, 36 cm.
 TEST(SurveyTest, AMopboardTheFloorsShadeIsMeasuredByParallax) {
   PerceptionOptions floor_model;
   floor_model.edge_detector = EdgeDetector::kFloor;
