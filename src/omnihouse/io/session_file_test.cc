@@ -79,6 +79,8 @@ CycleRecord SampleRecord(int cycle) {
   r.command.turn_rad = cycle % 2 == 1 ? std::numbers::pi / 2 : (cycle == 4 ? -std::numbers::pi / 2 : 0.0);
   r.bumped = cycle == 5;
   r.stop = kAllStops[static_cast<size_t>(cycle) % std::size(kAllStops)];
+  if (cycle >= 4) r.range_scale = 0.6875 + cycle / 1000.0;
+  if (cycle % 3 == 1) r.parallax_ratio = 1.0 + cycle / 7.0;
   return r;
 }
 
@@ -105,6 +107,8 @@ void ExpectSameRecord(const CycleRecord& a, const CycleRecord& b) {
     EXPECT_EQ(a.points[i].p_in_gcs, b.points[i].p_in_gcs);
   }
   EXPECT_EQ(a.left_wall_points, b.left_wall_points);
+  EXPECT_EQ(a.range_scale, b.range_scale);
+  EXPECT_EQ(a.parallax_ratio, b.parallax_ratio);
   EXPECT_EQ(a.distances.left, b.distances.left);
   EXPECT_EQ(a.distances.front, b.distances.front);
   EXPECT_EQ(a.distances.right, b.distances.right);
@@ -191,6 +195,26 @@ TEST(SessionFile, RoundTripsEveryField) {
                session->cycles[0].distances.right || session->cycles[0].distances.left_back);
   EXPECT_TRUE(session->cycles[3].distances.left && session->cycles[3].distances.front &&
               session->cycles[3].distances.right && session->cycles[3].distances.left_back);
+}
+
+// Sessions written before the boundary's height was measured have neither field: located on the floor.
+TEST(SessionFile, ACycleWithoutARangeScaleWasLocatedOnTheFloor) {
+  TempDir tmp;
+  const std::string dir = tmp.File("s");
+  ASSERT_NO_FATAL_FAILURE(WriteSampleSession(dir, 6));
+  const std::string path = dir + "/cycles.jsonl";
+  std::vector<std::string> lines = Lines(Slurp(path));
+  Json j = *ParseStrictJson(lines[4], "line");
+  ASSERT_TRUE(j.contains("range_scale"));
+  j.erase("range_scale");
+  j.erase("parallax_ratio");
+  lines[4] = j.dump();
+  Spit(path, JoinLines(lines));
+  Result<Session> session = ReadSession(dir);
+  ASSERT_TRUE(session.ok()) << session.error();
+  EXPECT_EQ(session->cycles[4].range_scale, 1.0);
+  EXPECT_FALSE(session->cycles[4].parallax_ratio);
+  EXPECT_EQ(session->cycles[5].range_scale, 0.6925);
 }
 
 TEST(SessionFile, WithoutSimulationAndWithoutCycles) {
@@ -491,6 +515,10 @@ TEST(SessionFile, BrokenCycleLinesNameFileLineCycleAndField) {
       {"bumped", 1, [](Json& j) { j["bumped"] = 0; }, "", " (cycle 0): bumped: expected true or false, got the number 0"},
       {"one image", 1, [](Json& j) { j.erase("upper_image"); }, "", " (cycle 0): upper_image: expected a file name"},
       {"failures", 1, [](Json& j) { j["capture_failures"] = -2; }, "", " (cycle 0): capture_failures: expected a count >= 0"},
+      {"range scale", 1, [](Json& j) { j["range_scale"] = 1.5; },
+       "", " (cycle 0): range_scale: expected a number in (0, 1] (the floor points' range scale), got 1.5"},
+      {"parallax ratio", 1, [](Json& j) { j["parallax_ratio"] = "fast"; },
+       "", " (cycle 0): parallax_ratio: expected a finite number, got a string \"fast\""},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);
