@@ -37,7 +37,10 @@ Result<SurveyHouse> BuildSurveyHouse(const std::vector<std::vector<Eigen::Vector
   const std::vector<std::vector<Eigen::Vector2d>>& wall_data = merged.walls;
   std::vector<navigation::CycleRecord> cycles = survey_cycles;
   // The cycles before the survey measured the boundary's height were located on the floor.
-  navigation::ToFinalRangeScale(cycles, l_bias_cm);
+  navigation::ToEstablishedRangeScale(cycles, l_bias_cm);
+  std::optional<double> boundary_scale;  // the last the survey established, if it did
+  for (const navigation::CycleRecord& c : cycles)
+    if (c.range_scale != 1.0) boundary_scale = c.range_scale;
   if (!merged.index.empty())
     for (navigation::CycleRecord& c : cycles)
       c.wall_index = merged.index[static_cast<size_t>(c.wall_index) % merged.index.size()];
@@ -60,8 +63,7 @@ Result<SurveyHouse> BuildSurveyHouse(const std::vector<std::vector<Eigen::Vector
     HouseLayoutOptions house_options = options;
     house_options.plaster_behind_face_cm = std::max(mopboard_depth.cm, 0.0);
     // The floor boundary at the mopboard's top, h = H (1 - scale).
-    if (!cycles.empty() && cycles.back().range_scale < 1.0)
-      house_options.mopboard_from_parallax_cm = views->rig.lower_focal_height_cm * (1.0 - cycles.back().range_scale);
+    if (boundary_scale) house_options.mopboard_from_parallax_cm = views->rig.lower_focal_height_cm * (1.0 - *boundary_scale);
     out.house = DetectHouseLayout(out.layout, out.stops, *views, house_options);
     out.layout = WithHouseLayout(std::move(out.layout), *out.house);
   }
@@ -71,13 +73,14 @@ Result<SurveyHouse> BuildSurveyHouse(const std::vector<std::vector<Eigen::Vector
   if (out.house)
     for (std::string& p : HouseProblems(*out.house)) out.layout.problems.push_back(std::move(p));
   out.layout.notes = merged.notes;
-  if (!cycles.empty() && cycles.back().range_scale < 1.0) {
+  if (boundary_scale) {
     int measured = 0;
     for (const navigation::CycleRecord& c : cycles) measured += c.parallax_ratio.has_value();
     out.layout.notes.push_back(fmt::format(
         "the floor boundary the survey followed was the mopboard's top, not its foot (the walls driven at came nearer "
-        "{:.2f} times as fast as the robot moved, {} measurements): every range scaled by {:.3f}",
-        1.0 / cycles.back().range_scale, measured, cycles.back().range_scale));
+        "{:.2f} times as fast as the robot moved, {} measurements): its ranges scaled by {:.3f}, but for the walls "
+        "measured on the floor",
+        1.0 / *boundary_scale, measured, *boundary_scale));
   }
   if (out.joint)
     for (std::string& n : DisagreementNotes(out.joint->disagreements, cycles)) out.layout.notes.push_back(std::move(n));

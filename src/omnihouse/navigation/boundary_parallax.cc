@@ -67,13 +67,13 @@ std::optional<SegmentSeen> WallAhead(const std::vector<Eigen::Vector2d>& ordered
   return nearest;
 }
 
-std::vector<char> OnAWallMeasuredOnTheFloor(const std::vector<Eigen::Vector2d>& raw, double scale,
-                                            const geometry::Pose2& gcs_from_local, const std::vector<BoundaryWall>& walls,
-                                            const SegmentOptions& segments) {
-  std::vector<char> on_floor(raw.size(), 0);
-  if (scale == 1.0 || walls.empty()) return on_floor;
+std::vector<Shown> WhatTheWallsShow(const std::vector<Eigen::Vector2d>& raw, double scale,
+                                    const geometry::Pose2& gcs_from_local, const std::vector<BoundaryWall>& walls,
+                                    const SegmentOptions& segments) {
+  std::vector<Shown> shown(raw.size(), Shown::kUnknown);
+  if (scale == 1.0 || walls.empty()) return shown;
   const double max_sin = std::sin(kSameWallDeg * kDeg);
-  // Whether the segment's points [begin, end), placed with `f` about the mast, lie on a wall of the kind.
+  // Whether the segment's points, placed with `f` about the mast, lie on a wall of the kind.
   auto lies_on = [&](const WallSegment& w, double f, bool floor_kind) {
     const Eigen::Vector2d a = gcs_from_local(f * raw[static_cast<size_t>(w.begin)]);
     const Eigen::Vector2d b = gcs_from_local(f * raw[static_cast<size_t>(w.end - 1)]);
@@ -94,10 +94,12 @@ std::vector<char> OnAWallMeasuredOnTheFloor(const std::vector<Eigen::Vector2d>& 
     }
     return false;
   };
-  for (const WallSegment& w : SegmentWalls(raw, segments))
-    if (lies_on(w, 1.0, true) && !lies_on(w, scale, false))
-      for (int i = w.begin; i < w.end; ++i) on_floor[static_cast<size_t>(i)] = 1;
-  return on_floor;
+  for (const WallSegment& w : SegmentWalls(raw, segments)) {
+    const bool floor = lies_on(w, 1.0, true), top = lies_on(w, scale, false);
+    if (floor == top) continue;
+    for (int i = w.begin; i < w.end; ++i) shown[static_cast<size_t>(i)] = floor ? Shown::kFloor : Shown::kTop;
+  }
+  return shown;
 }
 
 std::optional<double> ParallaxRatio(const geometry::Line2& before, const geometry::Line2& after,
@@ -158,19 +160,21 @@ std::vector<char> FloorLevelInAWallsPlane(const std::vector<Eigen::Vector2d>& pl
   return floor_level;
 }
 
-void ToFinalRangeScale(std::vector<CycleRecord>& cycles, double l_bias_cm, const SegmentOptions& segments) {
-  if (cycles.empty()) return;
-  const double last = cycles.back().range_scale;
-  for (CycleRecord& r : cycles) {
-    if (r.range_scale == last || !(r.range_scale > 0)) continue;
-    const double f = last / r.range_scale;
+void ToEstablishedRangeScale(std::vector<CycleRecord>& cycles, double l_bias_cm, const SegmentOptions& segments) {
+  size_t first = 0;
+  while (first < cycles.size() && cycles[first].range_scale == 1.0) ++first;
+  if (first == cycles.size()) return;  // never established
+  double last = 1.0;
+  for (const CycleRecord& r : cycles)
+    if (r.range_scale != 1.0) last = r.range_scale;
+  for (size_t k = 0; k < first; ++k) {
+    CycleRecord& r = cycles[k];
     std::vector<Eigen::Vector2d> scaled, raw;
     scaled.reserve(r.points.size());
     raw.reserve(r.points.size());
-    for (const FloorPoint& p : r.points) scaled.push_back(p.p_in_local * f), raw.push_back(p.p_in_local);
-    // Located on the floor before the height was known: what lies on the floor stays where it was.
-    const std::vector<char> floor_level =
-        r.range_scale == 1.0 ? FloorLevelInAWallsPlane(scaled, raw, segments) : std::vector<char>(scaled.size(), 0);
+    for (const FloorPoint& p : r.points) scaled.push_back(p.p_in_local * last), raw.push_back(p.p_in_local);
+    // What lies on the floor stays where it was.
+    const std::vector<char> floor_level = FloorLevelInAWallsPlane(scaled, raw, segments);
     for (size_t i = 0; i < r.points.size(); ++i) {
       FloorPoint& p = r.points[i];
       if (!floor_level[i]) p.p_in_local = scaled[i];

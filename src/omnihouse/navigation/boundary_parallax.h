@@ -72,14 +72,15 @@ struct BoundaryWall {
   bool on_floor = false;
 };
 
-// One flag per point of a scan (CCS_local, scan order, as located on the floor): true where the
-// point's segment, left at its raw range, lies on a wall measured on the floor (within 5 cm and 5
-// degrees, overlapping it along its line to within 100 cm), and scaled does not lie on one
-// measured at the top. Such a wall (its mopboard lit so that its foot shows, in a room where the
-// others' do not) keeps its raw ranges.
-std::vector<char> OnAWallMeasuredOnTheFloor(const std::vector<Eigen::Vector2d>& raw_ordered, double scale,
-                                            const geometry::Pose2& gcs_from_local, const std::vector<BoundaryWall>& walls,
-                                            const SegmentOptions& segments);
+// What the walls driven at say of each point of a scan (CCS_local, scan order, as located on the
+// floor): kFloor where the point's segment, left at its raw range, lies on a wall measured on the
+// floor (within 5 cm and 5 degrees, overlapping it along its line to within 100 cm) and, scaled by
+// `scale`, does not lie on one measured at the top; kTop the other way round; kUnknown otherwise.
+// A room may have both: a mopboard lit so that its foot shows on some walls and not on others.
+enum class Shown : char { kUnknown, kFloor, kTop };
+std::vector<Shown> WhatTheWallsShow(const std::vector<Eigen::Vector2d>& raw_ordered, double scale,
+                                    const geometry::Pose2& gcs_from_local, const std::vector<BoundaryWall>& walls,
+                                    const SegmentOptions& segments);
 
 // k from the wall ahead seen before a move and after it: `before` in the first capture's CCS_local,
 // `after` in the second's, which lies at `after_in_before` (the second's CCS_local in the first's).
@@ -105,9 +106,10 @@ std::vector<char> FloorLevelInAWallsPlane(const std::vector<Eigen::Vector2d>& pl
                                           const SegmentOptions& segments, int min_wall_points = 10,
                                           double on_line_cm = 3.0, double off_line_cm = 8.0, double beyond_cm = 150.0);
 
-// Each record's floor points brought to the range scale of the last record (those taken before the
-// survey established it were located on the floor): p_in_local times last / own, but for what
-// FloorLevelInAWallsPlane finds in a record located on the floor; p_in_gcs from the record's pose.
-void ToFinalRangeScale(std::vector<CycleRecord>& cycles, double l_bias_cm, const SegmentOptions& segments = {});
+// The records located on the floor before the survey established the height (range_scale 1, up to
+// the first record scaled) brought to the scale of the last record scaled: p_in_local times it, but
+// for what FloorLevelInAWallsPlane finds; p_in_gcs from the record's pose. The records after them
+// are as the survey placed them.
+void ToEstablishedRangeScale(std::vector<CycleRecord>& cycles, double l_bias_cm, const SegmentOptions& segments = {});
 
 }  // namespace omnihouse::navigation

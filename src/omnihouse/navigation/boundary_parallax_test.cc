@@ -100,38 +100,44 @@ TEST(BoundaryParallax, ADoorsFootStaysWhereItIs) {
   for (const char f : FloorLevelInAWallsPlane(raw, raw, SegmentOptions{})) EXPECT_FALSE(f);
 }
 
-TEST(BoundaryParallax, AWallMeasuredOnTheFloorKeepsItsRawRanges) {
+TEST(BoundaryParallax, TheWallsDrivenAtSayWhichBoundaryTheyShow) {
   std::vector<Eigen::Vector2d> raw;
   for (double y = 150; y >= -150; y -= 3) raw.emplace_back(-75.0, y);
   geometry::Pose2 gcs_from_local;
   gcs_from_local.translation = Eigen::Vector2d(100, 50);
+  auto all = [](const std::vector<Shown>& shown, Shown s) {
+    return std::all_of(shown.begin(), shown.end(), [s](Shown x) { return x == s; });
+  };
   // The wall measured on the floor when it stood ahead: where its raw points lie.
   const std::vector<BoundaryWall> floor_wall = {{Eigen::Vector2d(25, -300), Eigen::Vector2d(25, 100), true}};
-  for (const char f : OnAWallMeasuredOnTheFloor(raw, 0.6, gcs_from_local, floor_wall, SegmentOptions{})) EXPECT_TRUE(f);
+  EXPECT_TRUE(all(WhatTheWallsShow(raw, 0.6, gcs_from_local, floor_wall, SegmentOptions{}), Shown::kFloor));
   // Measured at the top: where its scaled points lie (x = 100 - 45).
   const std::vector<BoundaryWall> top_wall = {{Eigen::Vector2d(55, -300), Eigen::Vector2d(55, 100), false}};
-  for (const char f : OnAWallMeasuredOnTheFloor(raw, 0.6, gcs_from_local, top_wall, SegmentOptions{})) EXPECT_FALSE(f);
-  // Another wall, or one 300 cm away along the line: no say.
+  EXPECT_TRUE(all(WhatTheWallsShow(raw, 0.6, gcs_from_local, top_wall, SegmentOptions{}), Shown::kTop));
+  // Both: no say. Another wall, or one 300 cm away along the line: no say either.
+  const std::vector<BoundaryWall> both = {floor_wall[0], top_wall[0]};
+  EXPECT_TRUE(all(WhatTheWallsShow(raw, 0.6, gcs_from_local, both, SegmentOptions{}), Shown::kUnknown));
   const std::vector<BoundaryWall> elsewhere = {{Eigen::Vector2d(25, 500), Eigen::Vector2d(25, 700), true},
                                                {Eigen::Vector2d(-100, 0), Eigen::Vector2d(-100, 200), true}};
-  for (const char f : OnAWallMeasuredOnTheFloor(raw, 0.6, gcs_from_local, elsewhere, SegmentOptions{})) EXPECT_FALSE(f);
+  EXPECT_TRUE(all(WhatTheWallsShow(raw, 0.6, gcs_from_local, elsewhere, SegmentOptions{}), Shown::kUnknown));
 }
 
-TEST(BoundaryParallax, EarlierCyclesAreBroughtToTheFinalScale) {
-  std::vector<CycleRecord> cycles(2);
-  cycles[0].pose = geometry::Pose2{};
+TEST(BoundaryParallax, TheCyclesBeforeTheHeightWasKnownAreBroughtToIt) {
+  std::vector<CycleRecord> cycles(4);
   FloorPoint p;
   p.p_in_local = Eigen::Vector2d(-75, 10);
-  cycles[0].points = {p};
-  cycles[1].range_scale = 0.6;
-  cycles[1].points = {p};
-  ToFinalRangeScale(cycles, 5.0);
+  for (CycleRecord& c : cycles) c.points = {p};
+  cycles[1].range_scale = 0.61;
+  cycles[2].range_scale = 0.6;  // refined
+  // cycles[3]: the floor the default again (the walls whose foot was seen outnumber the others)
+  ToEstablishedRangeScale(cycles, 5.0);
   EXPECT_NEAR(cycles[0].points[0].p_in_local.x(), -45.0, 1e-9);
   EXPECT_NEAR(cycles[0].points[0].p_in_local.y(), 6.0, 1e-9);
   EXPECT_EQ(cycles[0].range_scale, 0.6);
   const Eigen::Vector2d g = geometry::GcsFromCcsLocal(Eigen::Vector2d(-45, 6), cycles[0].pose, 5.0);
   EXPECT_NEAR((cycles[0].points[0].p_in_gcs - g).norm(), 0.0, 1e-9);
-  EXPECT_NEAR(cycles[1].points[0].p_in_local.x(), -75.0, 1e-9);  // the last is as recorded
+  for (size_t k = 1; k < 4; ++k) EXPECT_NEAR(cycles[k].points[0].p_in_local.x(), -75.0, 1e-9) << k;  // as placed
+  EXPECT_EQ(cycles[3].range_scale, 1.0);
 }
 
 }  // namespace

@@ -225,28 +225,34 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
         // That wall, where it truly is, and whether its foot or its mopboard's top was seen.
         const bool on_floor = std::abs(*k - 1.0) <= o.floor_band;
         if (on_floor || (*k >= o.min_ratio && *k <= o.max_ratio)) {
-          const double f = on_floor ? 1.0 : state_.range_scale != 1.0 ? state_.range_scale : 1.0 / *k;
+          const double f = on_floor ? 1.0 : state_.known_scale != 1.0 ? state_.known_scale : 1.0 / *k;
           state_.boundary_walls.push_back({gcs_from_raw(f * ahead->a), gcs_from_raw(f * ahead->b), on_floor});
         }
       }
     state_.wall_ahead_raw = ahead ? std::optional<geometry::Line2>(ahead->line) : std::nullopt;
     state_.wall_ahead_gcs_from_local = gcs_from_raw;
-    // Refined with every measurement once established (the session's last scale is the one Stage 2
-    // brings every cycle to); what cannot be placed again is forgotten only when it is first found.
-    if (r.parallax_ratio)
-      if (std::optional<double> k = EstablishedRatio(state_.near_parallax_ratios, o) ? EstablishedRatio(state_.near_parallax_ratios, o)
-                                                                                  : EstablishedRatio(state_.parallax_ratios, o))
-        ApplyRangeScale(1.0 / *k, state_.range_scale == 1.0);
+    // The default for what no wall driven at speaks for: the top while k is established (refined
+    // with every measurement), the floor again once the walls whose foot was seen outnumber the
+    // others. The memory is scaled when k is first found (and what cannot be placed again
+    // forgotten), and refined with it while the top is the default.
+    if (r.parallax_ratio) {
+      std::optional<double> k = EstablishedRatio(state_.near_parallax_ratios, o);
+      if (!k) k = EstablishedRatio(state_.parallax_ratios, o);
+      if (k && (state_.known_scale == 1.0 || state_.range_scale != 1.0)) ApplyRangeScale(1.0 / *k, state_.known_scale == 1.0);
+      else if (k) state_.range_scale = 1.0 / *k;
+      else state_.range_scale = 1.0;
+      if (k) state_.known_scale = 1.0 / *k;
+    }
   }
   r.range_scale = state_.range_scale;
-  if (state_.range_scale != 1.0) {
-    // Scaled, but for a wall whose foot was measured on the floor, and then for what lies on the
-    // floor in a wall's plane (a door's foot).
-    const std::vector<char> on_floor = OnAWallMeasuredOnTheFloor(raw, state_.range_scale, gcs_from_raw,
-                                                                 state_.boundary_walls, options_.following.segments);
+  if (state_.known_scale != 1.0) {
+    // The default, but for a wall measured the other way, and then for what lies on the floor in
+    // a wall's plane (a door's foot).
+    const std::vector<Shown> shown = WhatTheWallsShow(raw, state_.known_scale, gcs_from_raw, state_.boundary_walls,
+                                                      options_.following.segments);
     std::vector<Eigen::Vector2d> placed = raw;
     for (size_t i = 0; i < placed.size(); ++i)
-      if (!on_floor[i]) placed[i] *= state_.range_scale;
+      placed[i] *= shown[i] == Shown::kFloor ? 1.0 : shown[i] == Shown::kTop ? state_.known_scale : state_.range_scale;
     const std::vector<char> floor_level = FloorLevelInAWallsPlane(placed, raw, options_.following.segments);
     for (size_t i = 0; i < r.points.size(); ++i) r.points[i].p_in_local = floor_level[i] ? raw[i] : placed[i];
   }

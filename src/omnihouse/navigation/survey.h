@@ -136,7 +136,8 @@ struct SurveyState {
   // The boundary's parallax (navigation/boundary_parallax.h): the scale every range is multiplied
   // by (1 until established), the measurements so far, and the wall ahead as located on the floor
   // at the last capture (unset after a turn) with that capture's GCS from CCS_local.
-  double range_scale = 1.0;
+  double range_scale = 1.0;  // the default, for what no wall driven at speaks for
+  double known_scale = 1.0;  // 1 / k as last established (1: never)
   std::vector<double> parallax_ratios, near_parallax_ratios;  // all, and those from near_range_cm or nearer
   std::optional<geometry::Line2> wall_ahead_raw;
   geometry::Pose2 wall_ahead_gcs_from_local;
