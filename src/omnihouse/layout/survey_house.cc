@@ -36,11 +36,9 @@ Result<SurveyHouse> BuildSurveyHouse(const std::vector<std::vector<Eigen::Vector
   const MergedWalls merged = MergeWallsTurnedRoundNothing(survey_wall_data);
   const std::vector<std::vector<Eigen::Vector2d>>& wall_data = merged.walls;
   std::vector<navigation::CycleRecord> cycles = survey_cycles;
-  // The cycles before the survey measured the boundary's height were located on the floor.
-  navigation::ToEstablishedRangeScale(cycles, l_bias_cm);
-  std::optional<double> boundary_scale;  // the last the survey established, if it did
-  for (const navigation::CycleRecord& c : cycles)
-    if (c.range_scale != 1.0) boundary_scale = c.range_scale;
+  // The cycles before the survey measured the boundary's height were located on the floor; the
+  // last scale it established, if it did.
+  const std::optional<double> boundary_scale = navigation::ToEstablishedRangeScale(cycles, l_bias_cm);
   if (!merged.index.empty())
     for (navigation::CycleRecord& c : cycles)
       c.wall_index = merged.index[static_cast<size_t>(c.wall_index) % merged.index.size()];

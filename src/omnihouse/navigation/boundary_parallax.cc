@@ -49,11 +49,7 @@ std::optional<SegmentSeen> WallAhead(const std::vector<Eigen::Vector2d>& ordered
   for (const WallSegment& w : SegmentWalls(ordered, segments)) {
     if (w.size() < o.min_points) continue;
     if (std::abs(w.line.Direction().y()) > max_sin) continue;  // not across the path
-    double x_min = ordered[static_cast<size_t>(w.begin)].x(), x_max = x_min;
-    for (int i = w.begin; i < w.end; ++i) {
-      x_min = std::min(x_min, ordered[static_cast<size_t>(i)].x());
-      x_max = std::max(x_max, ordered[static_cast<size_t>(i)].x());
-    }
+    const auto [x_min, x_max] = Extent(ordered, w, Eigen::Vector2d::UnitX());
     if (x_min > -o.half_span_cm || x_max < o.half_span_cm) continue;
     const double y = -w.line.c / w.line.b;  // on X_local = 0; |b| >= cos(max_angle)
     if (y < o.min_range_cm || y > o.max_range_cm) continue;
@@ -160,10 +156,11 @@ std::vector<char> FloorLevelInAWallsPlane(const std::vector<Eigen::Vector2d>& pl
   return floor_level;
 }
 
-void ToEstablishedRangeScale(std::vector<CycleRecord>& cycles, double l_bias_cm, const SegmentOptions& segments) {
+std::optional<double> ToEstablishedRangeScale(std::vector<CycleRecord>& cycles, double l_bias_cm,
+                                              const SegmentOptions& segments) {
   size_t first = 0;
   while (first < cycles.size() && cycles[first].range_scale == 1.0) ++first;
-  if (first == cycles.size()) return;  // never established
+  if (first == cycles.size()) return std::nullopt;  // never established
   double last = 1.0;
   for (const CycleRecord& r : cycles)
     if (r.range_scale != 1.0) last = r.range_scale;
@@ -182,6 +179,7 @@ void ToEstablishedRangeScale(std::vector<CycleRecord>& cycles, double l_bias_cm,
     }
     r.range_scale = last;
   }
+  return last;
 }
 
 }  // namespace omnihouse::navigation

@@ -109,7 +109,8 @@ std::vector<char> FloorLevelInAWallsPlane(const std::vector<Eigen::Vector2d>& pl
 // The records located on the floor before the survey established the height (range_scale 1, up to
 // the first record scaled) brought to the scale of the last record scaled: p_in_local times it, but
 // for what FloorLevelInAWallsPlane finds; p_in_gcs from the record's pose. The records after them
-// are as the survey placed them.
-void ToEstablishedRangeScale(std::vector<CycleRecord>& cycles, double l_bias_cm, const SegmentOptions& segments = {});
+// are as the survey placed them. Returns that scale, or nullopt when the survey never established one.
+std::optional<double> ToEstablishedRangeScale(std::vector<CycleRecord>& cycles, double l_bias_cm,
+                                              const SegmentOptions& segments = {});
 
 }  // namespace omnihouse::navigation

@@ -130,7 +130,10 @@ TEST(BoundaryParallax, TheCyclesBeforeTheHeightWasKnownAreBroughtToIt) {
   cycles[1].range_scale = 0.61;
   cycles[2].range_scale = 0.6;  // refined
   // cycles[3]: the floor the default again (the walls whose foot was seen outnumber the others)
-  ToEstablishedRangeScale(cycles, 5.0);
+  std::vector<CycleRecord> never = cycles;
+  for (CycleRecord& c : never) c.range_scale = 1.0;
+  EXPECT_FALSE(ToEstablishedRangeScale(never, 5.0));
+  EXPECT_EQ(ToEstablishedRangeScale(cycles, 5.0), 0.6);
   EXPECT_NEAR(cycles[0].points[0].p_in_local.x(), -45.0, 1e-9);
   EXPECT_NEAR(cycles[0].points[0].p_in_local.y(), 6.0, 1e-9);
   EXPECT_EQ(cycles[0].range_scale, 0.6);

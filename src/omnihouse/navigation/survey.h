@@ -133,9 +133,10 @@ struct SurveyState {
   std::vector<std::vector<Eigen::Vector2d>> wall_data;  // WallData_index, GCS points
   // Beside each WallData point, CCS_local's origin (the mast's foot, GCS) it was seen from.
   std::vector<std::vector<Eigen::Vector2d>> wall_data_origins;
-  // The boundary's parallax (navigation/boundary_parallax.h): the scale every range is multiplied
-  // by (1 until established), the measurements so far, and the wall ahead as located on the floor
-  // at the last capture (unset after a turn) with that capture's GCS from CCS_local.
+  // The boundary's parallax (navigation/boundary_parallax.h): the default scale and the last
+  // established one (below), the measurements so far, the wall ahead as located on the floor at
+  // the last capture (unset after a turn) with that capture's GCS from CCS_local, and the walls
+  // driven at with the boundary each showed.
   double range_scale = 1.0;  // the default, for what no wall driven at speaks for
   double known_scale = 1.0;  // 1 / k as last established (1: never)
   std::vector<double> parallax_ratios, near_parallax_ratios;  // all, and those from near_range_cm or nearer
@@ -163,9 +164,10 @@ class SurveyLoop {
 
  private:
   void CorrectHeading(double wall_direction_local_rad);
-  // The boundary's height established or refined: every range remembered is brought to `scale`
-  // about the mast's foot it was seen from; with forget_unplaced, what cannot be so placed (the
-  // points kept ahead, the phantoms, the last sight lines) is forgotten.
+  // The boundary's height established or refined: WallData and the points turned at are brought to
+  // `scale` about the mast's foot each was seen from, and so are the recent scans, unless
+  // forget_unplaced: then they, the points kept ahead, the phantoms and the last sight lines are
+  // forgotten (scaled, a glint on the floor seen twice would come out under the robot).
   void ApplyRangeScale(double scale, bool forget_unplaced);
 
   const Perception& perception_;
