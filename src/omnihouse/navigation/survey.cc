@@ -21,6 +21,18 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kMaxLeftWallResidualCm = 5.0;
 // Two remembered points this near each other, from different scans, are one thing seen twice (cm).
 constexpr double kSeenTwiceCm = 10.0;
+// Or seen once as a line (NearestSeenAhead): a wall's or a leaf's foot runs on, a speck does not.
+// Its points lie about a degree of azimuth apart, 1-2 cm at the ranges the body lets the camera see.
+constexpr int kSeenAsLinePoints = 6;
+constexpr double kSeenAsLineCm = 15.0;
+constexpr double kSeenAsLineSpanCm = 8.0;
+// Landmarks (UpdateLandmarks): a boundary point this near one is seen there again (cm); this many
+// scans, each taken this far from the last one counted (cm), establish it; one not yet established
+// is dropped after this many cycles unseen.
+constexpr double kLandmarkRadiusCm = 5.0;
+constexpr int kLandmarkScans = 3;
+constexpr double kLandmarkBaselineCm = 10.0;
+constexpr int kLandmarkPendingCycles = 6;
 // A point turned at is checked for where the body's mask leaves this much floor before it (cm):
 // the floor detector needs a stretch of floor before the boundary it finds.
 constexpr double kSeenFromMaskCm = 5.0;
@@ -65,28 +77,6 @@ int PointsNear(const std::vector<std::vector<Eigen::Vector2d>>& scans, const Eig
   return n;
 }
 
-// The nearest point (CCS_local y, cm) that two of `scans` saw within kSeenTwiceCm of each other,
-// in the corridor ahead and nearer than ahead_cm; infinity if none.
-double NearestSeenTwiceAhead(std::span<const std::vector<Eigen::Vector2d>> scans, const geometry::Pose2& pose,
-                             double l_bias_cm, double corridor_half_width_cm, double ahead_cm) {
-  std::vector<std::pair<size_t, Eigen::Vector2d>> ahead;  // (scan, point in CCS_local)
-  for (size_t k = 0; k < scans.size(); ++k)
-    for (const Eigen::Vector2d& g : scans[k]) {
-      const Eigen::Vector2d p = geometry::CcsLocalFromGcs(g, pose, l_bias_cm);
-      if (p.y() > 0 && p.y() < ahead_cm && std::abs(p.x()) <= corridor_half_width_cm) ahead.emplace_back(k, p);
-    }
-  double nearest = std::numeric_limits<double>::infinity();
-  for (const auto& [k, p] : ahead) {
-    if (p.y() >= nearest) continue;
-    for (const auto& [j, q] : ahead)
-      if (j != k && (q - p).norm() <= kSeenTwiceCm) {
-        nearest = p.y();
-        break;
-      }
-  }
-  return nearest;
-}
-
 // A remembered point a later scan sees through is forgotten: its line of sight, and the lines either
 // side, each end this much or more beyond it (cm), and it lies where that scan sees the floor.
 constexpr double kSeenThroughCm = 15.0;
@@ -117,6 +107,90 @@ void ApplyHiddenFeet(const std::vector<Eigen::Vector2d>& feet, Surroundings& s) 
 }
 
 }  // namespace
+
+double NearestSeenAhead(std::span<const std::vector<Eigen::Vector2d>> scans, const geometry::Pose2& pose,
+                        double l_bias_cm, double corridor_half_width_cm, double ahead_cm) {
+  std::vector<std::pair<size_t, Eigen::Vector2d>> ahead;  // (scan, point in CCS_local)
+  for (size_t k = 0; k < scans.size(); ++k)
+    for (const Eigen::Vector2d& g : scans[k]) {
+      const Eigen::Vector2d p = geometry::CcsLocalFromGcs(g, pose, l_bias_cm);
+      if (p.y() > 0 && p.y() < ahead_cm && std::abs(p.x()) <= corridor_half_width_cm) ahead.emplace_back(k, p);
+    }
+  // Of one scan, a line through p: kSeenAsLinePoints of its points within kSeenAsLineCm of p, the
+  // farthest two of them kSeenAsLineSpanCm or more apart. Taken where p lies, not only ahead:
+  // the line may run on out of the corridor.
+  auto on_a_line = [&](size_t k, const Eigen::Vector2d& p) {
+    std::vector<Eigen::Vector2d> near;
+    for (const Eigen::Vector2d& g : scans[k]) {
+      const Eigen::Vector2d q = geometry::CcsLocalFromGcs(g, pose, l_bias_cm);
+      if ((q - p).norm() <= kSeenAsLineCm) near.push_back(q);
+    }
+    if (static_cast<int>(near.size()) < kSeenAsLinePoints) return false;
+    double span = 0.0;
+    for (const Eigen::Vector2d& a : near)
+      for (const Eigen::Vector2d& b : near) span = std::max(span, (a - b).norm());
+    return span >= kSeenAsLineSpanCm;
+  };
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const auto& [k, p] : ahead) {
+    if (p.y() >= nearest) continue;
+    bool twice = false;
+    for (const auto& [j, q] : ahead)
+      if (j != k && (q - p).norm() <= kSeenTwiceCm) {
+        twice = true;
+        break;
+      }
+    if (twice || on_a_line(k, p)) nearest = p.y();
+  }
+  return nearest;
+}
+
+bool Established(const Landmark& landmark) { return landmark.scans >= kLandmarkScans; }
+
+void UpdateLandmarks(std::vector<Landmark>& landmarks, const std::vector<Eigen::Vector2d>& points_gcs,
+                     const Eigen::Vector2d& origin_gcs, int cycle) {
+  const size_t before = landmarks.size();
+  for (const Eigen::Vector2d& p : points_gcs) {
+    Landmark* nearest = nullptr;
+    double best = kLandmarkRadiusCm;
+    for (size_t k = 0; k < before; ++k) {
+      const double d = (landmarks[k].gcs - p).norm();
+      if (d <= best) best = d, nearest = &landmarks[k];
+    }
+    if (!nearest) {
+      landmarks.push_back({p, origin_gcs, 1, cycle});
+      continue;
+    }
+    if (nearest->last_cycle == cycle) continue;  // counted for this scan already
+    if ((nearest->last_origin - origin_gcs).norm() >= kLandmarkBaselineCm) {
+      ++nearest->scans;
+      nearest->last_origin = origin_gcs;
+    }
+    nearest->last_cycle = cycle;
+  }
+  std::erase_if(landmarks, [&](const Landmark& l) { return !Established(l) && cycle - l.last_cycle > kLandmarkPendingCycles; });
+}
+
+void ForgetLandmarksSeenThrough(std::vector<Landmark>& landmarks, const std::vector<Eigen::Vector2d>& now,
+                                const geometry::Pose2& pose, double l_bias_cm, double visible_from_cm) {
+  const SightLines sight(now);
+  std::erase_if(landmarks, [&](const Landmark& l) {
+    if (!Established(l)) return false;
+    const Eigen::Vector2d q = geometry::CcsLocalFromGcs(l.gcs, pose, l_bias_cm);
+    return q.norm() >= visible_from_cm && sight.SawFloorThrough(q);
+  });
+}
+
+double NearestLandmarkAhead(const std::vector<Landmark>& landmarks, const geometry::Pose2& pose, double l_bias_cm,
+                            double corridor_half_width_cm, double ahead_cm) {
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const Landmark& l : landmarks) {
+    if (!Established(l)) continue;
+    const Eigen::Vector2d p = geometry::CcsLocalFromGcs(l.gcs, pose, l_bias_cm);
+    if (p.y() > 0 && p.y() < ahead_cm && std::abs(p.x()) <= corridor_half_width_cm) nearest = std::min(nearest, p.y());
+  }
+  return nearest;
+}
 
 std::string SurveyOptions::Check() const {
   if (std::string e = following.Check(); !e.empty()) return "following: " + e;
@@ -165,6 +239,7 @@ void SurveyLoop::ApplyRangeScale(double scale, bool forget_unplaced) {
       for (Eigen::Vector2d& p : state_.recent_mirror_images_gcs[k]) about(p, state_.recent_origins_gcs[k]);
     }
   }
+  state_.landmarks.clear();  // placed at the old scale about origins no longer known: seen anew
   state_.range_scale = scale;
 }
 
@@ -311,6 +386,8 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
   std::vector<Eigen::Vector2d> sight = local;
   sight.insert(sight.end(), clear_ends.begin(), clear_ends.end());
   state_.last_sight.emplace(sight);
+  // A landmark this scan sees the floor beyond, to a boundary or to the line's end, was not there.
+  ForgetLandmarksSeenThrough(state_.landmarks, sight, state_.pose, l_bias, options_.hidden_ahead_cm);
   ApplyHiddenFeet(hidden_feet, around);
   // This scan's mirror images and specks the last one saw through (indices into local).
   std::vector<char> moved(local.size(), 0), seen_through(local.size(), 0);
@@ -361,6 +438,16 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
     const FloorPoint& p = r.points[static_cast<size_t>(nav[i])];
     if (moved[i]) mirrored.push_back(p.p_in_gcs);
     else if (!seen_through[i] && p.p_in_local.norm() >= options_.min_remembered_range_cm) scan.push_back(p.p_in_gcs);
+  }
+  {
+    // Specks the last scan saw through count too: a door's leaf open square to the robot shows as
+    // a few points, and three scans from apart seeing them at one place is no speck.
+    std::vector<Eigen::Vector2d> seen;
+    for (size_t i = 0; i < local.size(); ++i) {
+      const FloorPoint& p = r.points[static_cast<size_t>(nav[i])];
+      if (!moved[i] && p.p_in_local.norm() >= options_.min_remembered_range_cm) seen.push_back(p.p_in_gcs);
+    }
+    UpdateLandmarks(state_.landmarks, seen, gcs_from_local.translation, state_.cycle);
   }
   if (static_cast<int>(state_.recent_scans_gcs.size()) > options_.recent_scans) {
     state_.recent_scans_gcs.erase(state_.recent_scans_gcs.begin());
@@ -507,19 +594,25 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
   state_.veered_from_hidden_wall = around.hidden_wall_left && !around.distances.left && !detour_move;
   // Where the body hides the floor, what the recent scans saw there: no turn that would sweep it.
   auto crowded = [&](const Eigen::Vector2d& axle) {
-    return PointsNear(state_.recent_scans_gcs, axle, options_.turn_clearance_cm) >= options_.turn_blocking_points;
+    return PointsNear(state_.recent_scans_gcs, axle, options_.turn_clearance_cm) >= options_.turn_blocking_points ||
+           std::any_of(state_.landmarks.begin(), state_.landmarks.end(), [&](const Landmark& l) {
+             return Established(l) && (l.gcs - axle).norm() <= options_.turn_clearance_cm;
+           });
   };
   if (c.adjust_rad != 0.0 && crowded(state_.pose.translation)) c.adjust_rad = 0.0;
-  // Nor a move into what two of the earlier scans saw just ahead, where the body now hides the
-  // floor (a door's leaf met after a turn; seen once only, it is a speck of the floor's texture):
+  // Nor a move into what two of the earlier scans saw just ahead, or one saw as a line, where the
+  // body now hides the floor (a door's leaf met after a turn; a few points seen once are a speck of
+  // the floor's texture):
   // the move stops unconfirmed_clearance_cm short of it, and with no move left and no turn the
   // survey stops.
   if (c.forward_cm > 0.0) {
     const std::span<const std::vector<Eigen::Vector2d>> earlier(state_.recent_scans_gcs.data(),
                                                                 state_.recent_scans_gcs.size() - 1);  // not this one
-    const double allowed = NearestSeenTwiceAhead(earlier, state_.pose, l_bias, f.corridor_half_width_cm,
-                                                 options_.hidden_ahead_cm) -
-                           f.unconfirmed_clearance_cm;
+    const double allowed =
+        std::min(NearestSeenAhead(earlier, state_.pose, l_bias, f.corridor_half_width_cm, options_.hidden_ahead_cm),
+                 NearestLandmarkAhead(state_.landmarks, state_.pose, l_bias, f.corridor_half_width_cm,
+                                      options_.hidden_ahead_cm)) -
+        f.unconfirmed_clearance_cm;
     if (allowed < c.forward_cm) {
       c.forward_cm = allowed >= 1.0 ? allowed : 0.0;
       if (c.forward_cm == 0.0 && c.turn_rad == 0.0) {

@@ -10,6 +10,7 @@
 
 #include <functional>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -90,6 +91,18 @@ class SightLines {
   std::vector<char> seen_;       // per degree: something (a boundary or a clear end) lies on it
 };
 
+// A place on the floor (GCS) where scans saw a boundary point, and how many scans from different
+// places saw one there (navigation::UpdateLandmarks). What three or more saw from apart stands
+// there: not a speck of the floor's texture, not a glint (both come and go with the view), but
+// possibly a thing the floor model finds only a few points of, such as the edge of a door's leaf
+// open square to the robot. It stands until a later scan sees the floor beyond it.
+struct Landmark {
+  Eigen::Vector2d gcs = Eigen::Vector2d::Zero();   // where it was first seen
+  Eigen::Vector2d last_origin = Eigen::Vector2d::Zero();  // the mast's foot it was last counted from
+  int scans = 1;
+  int last_cycle = 0;
+};
+
 // The loop's state between cycles (what --resume restores by replaying the recorded cycles).
 struct SurveyState {
   int cycle = 0;
@@ -126,6 +139,9 @@ struct SurveyState {
   // What scans confirmed ahead (D_F's points, GCS) that no later scan has seen the floor beyond:
   // it still limits D_F (a leaf seen once from afar may not show from nearer).
   std::vector<Eigen::Vector2d> confirmed_ahead_gcs;
+  // What several scans saw at one place (UpdateLandmarks): where the body now hides the floor it
+  // limits a move as what two recent scans saw there does, and it keeps a turn from sweeping it.
+  std::vector<Landmark> landmarks;
   // The last cycle had a wall too near to see beside on the left (and veered away from it).
   bool veered_from_hidden_wall = false;
   std::vector<geometry::Pose2> path;           // the corrected pose after each cycle's motion
@@ -196,6 +212,34 @@ std::vector<Eigen::Vector2d> KeepWhatWasConfirmedAhead(const std::vector<Eigen::
                                                        const std::function<bool(const Eigen::Vector2d&)>& seen_through,
                                                        double corridor_half_width_cm,
                                                        const std::vector<Eigen::Vector2d>& points_in_local, Surroundings& s);
+
+// What stands ahead where the body now hides the floor, as the earlier scans (GCS points, at least
+// SurveyOptions::min_remembered_range_cm from the mast when seen) saw it: the nearest point
+// (CCS_local y at `pose`, cm) in the corridor ahead (|x| <= corridor_half_width_cm, 0 < y < ahead_cm)
+// that two of the scans saw within 10 cm of each other, or one of them as a line (six or more of
+// its points within 15 cm, spanning 8 cm or more: a leaf seen once from the side, before a turn
+// brought it ahead); a few points seen once are a speck of the floor's texture. Infinity if none.
+double NearestSeenAhead(std::span<const std::vector<Eigen::Vector2d>> scans, const geometry::Pose2& pose,
+                        double l_bias_cm, double corridor_half_width_cm, double ahead_cm);
+
+// Landmarks (SurveyState::landmarks) after the scan taken at `cycle` with its mast's foot at
+// origin_gcs: each of its points (GCS, at least min_remembered_range_cm from the mast when seen; not
+// its mirror images) within kLandmarkRadiusCm (5 cm) of a landmark counts once more for the nearest
+// such landmark, if this scan was taken 10 cm or more from where that landmark was last counted,
+// else it is a new landmark. A landmark counted by fewer than kLandmarkScans (3) scans and not seen
+// for 6 cycles is dropped; the established ones stay until seen through (ForgetLandmarksSeenThrough).
+void UpdateLandmarks(std::vector<Landmark>& landmarks, const std::vector<Eigen::Vector2d>& points_gcs,
+                     const Eigen::Vector2d& origin_gcs, int cycle);
+// Whether a landmark is established: seen by kLandmarkScans scans or more.
+bool Established(const Landmark& landmark);
+// Drops the established landmarks `now` (that scan's points, CCS_local at `pose`) sees the floor
+// beyond, as ForgetSeenThrough does for the recent scans.
+void ForgetLandmarksSeenThrough(std::vector<Landmark>& landmarks, const std::vector<Eigen::Vector2d>& now,
+                                const geometry::Pose2& pose, double l_bias_cm, double visible_from_cm);
+// The nearest established landmark (CCS_local y at `pose`, cm) in the corridor ahead (|x| <=
+// corridor_half_width_cm, 0 < y < ahead_cm); infinity if none.
+double NearestLandmarkAhead(const std::vector<Landmark>& landmarks, const geometry::Pose2& pose, double l_bias_cm,
+                            double corridor_half_width_cm, double ahead_cm);
 
 // Whether every wall of `wall_data` (WallData_index, GCS) but the first and the last (the stretch
 // along the first wall again, at the loop's end) holds at least min_points points.

@@ -3,6 +3,7 @@
 // never drives on after a contact.
 
 #include <algorithm>
+#include <cmath>
 #include <numbers>
 #include <optional>
 #include <vector>
@@ -229,6 +230,79 @@ TEST(SurveySafety, WhatALaterScanSeesThroughIsForgotten) {
   for (const Eigen::Vector2d& p : now) wall.push_back(p * 110.0 / 300.0);
   ForgetSeenThrough(near_wall, wall, pose, 0.0, 60.0);
   EXPECT_EQ(near_wall[0].size(), 1u);
+}
+
+TEST(SurveySafety, WhatTheBodyHidesAheadStandsWhereTwoScansOrALineSawIt) {
+  // The robot at the origin facing +x (CCS_local's Y), l_bias 0. generated-1088-10 of `stress
+  // --realism varied`: one scan saw a leaf's foot 38 cm to the left, seven points along it; the robot
+  // turned left, and the next scans, nearer, saw none of it (the body hid it). It drove into it.
+  const geometry::Pose2 pose = geometry::GcsFromVehicle(0, 0, 0);
+  auto gcs = [&](double x_local, double y_local) { return geometry::GcsFromCcsLocalTransform(pose, 0.0)(Eigen::Vector2d(x_local, y_local)); };
+  std::vector<Eigen::Vector2d> leaf;
+  for (int k = 0; k < 7; ++k) leaf.push_back(gcs(-10.0 + 2.0 * k, 38.0));
+  const std::vector<Eigen::Vector2d> speck = {gcs(-2, 30), gcs(-1, 30.5), gcs(0, 30)};  // seen once
+  const std::vector<Eigen::Vector2d> nothing;
+  std::vector<std::vector<Eigen::Vector2d>> scans = {leaf, nothing, nothing};
+  EXPECT_NEAR(NearestSeenAhead(scans, pose, 0.0, 34.0, 60.0), 38.0, 1e-9);
+  scans = {speck, nothing, nothing};
+  EXPECT_TRUE(std::isinf(NearestSeenAhead(scans, pose, 0.0, 34.0, 60.0)));
+  // The speck seen again by another scan (within 10 cm) is something standing there.
+  scans = {speck, {gcs(3, 33)}, nothing};
+  EXPECT_NEAR(NearestSeenAhead(scans, pose, 0.0, 34.0, 60.0), 30.0, 1e-9);
+  // Six points of one scan bunched within 8 cm are no line (a glint), nor is a line out of the
+  // corridor or beyond ahead_cm.
+  std::vector<Eigen::Vector2d> glint;
+  for (int k = 0; k < 6; ++k) glint.push_back(gcs(1.0 * k, 30.0 + 0.5 * k));
+  scans = {glint};
+  EXPECT_TRUE(std::isinf(NearestSeenAhead(scans, pose, 0.0, 34.0, 60.0)));
+  std::vector<Eigen::Vector2d> beside, far;
+  for (int k = 0; k < 7; ++k) beside.push_back(gcs(-40.0, 20.0 + 2.0 * k)), far.push_back(gcs(-6.0 + 2.0 * k, 70.0));
+  scans = {beside, far};
+  EXPECT_TRUE(std::isinf(NearestSeenAhead(scans, pose, 0.0, 34.0, 60.0)));
+}
+
+TEST(SurveySafety, WhatThreeScansSawFromApartStandsUntilSeenThrough) {
+  // generated-1055-4 of `stress --realism varied`: a door's leaf open square to the robot showed
+  // 2-13 points per scan at one place, seen from 11 stops; each time too few for a wall, and where
+  // the last scan had seen the floor beyond them (a speck, not remembered). The robot drove into it.
+  std::vector<Landmark> landmarks;
+  const Eigen::Vector2d leaf(100.0, 20.0);
+  // Seen from three stops 30 cm apart: established.
+  for (int cycle = 0; cycle < 3; ++cycle)
+    UpdateLandmarks(landmarks, {leaf + Eigen::Vector2d(0.5 * cycle, -0.5 * cycle)}, Eigen::Vector2d(30.0 * cycle, 0.0), cycle);
+  ASSERT_EQ(landmarks.size(), 1u);
+  EXPECT_TRUE(Established(landmarks[0]));
+  // A glint seen three times from one place (a turn on the spot) is not.
+  const Eigen::Vector2d glint(0.0, 200.0);
+  for (int cycle = 3; cycle < 6; ++cycle) UpdateLandmarks(landmarks, {glint}, Eigen::Vector2d(60.0, 0.0), cycle);
+  ASSERT_EQ(landmarks.size(), 2u);
+  EXPECT_FALSE(Established(landmarks[1]));
+  // Nor does one scan's several points near one place count more than once.
+  std::vector<Landmark> once;
+  UpdateLandmarks(once, {leaf, leaf + Eigen::Vector2d(1, 0), leaf + Eigen::Vector2d(2, 0)}, Eigen::Vector2d::Zero(), 0);
+  UpdateLandmarks(once, {leaf}, Eigen::Vector2d(30, 0), 1);
+  EXPECT_FALSE(std::any_of(once.begin(), once.end(), Established));
+  // Unseen for more than six cycles, a landmark not yet established is forgotten; an established one stays.
+  UpdateLandmarks(landmarks, {}, Eigen::Vector2d::Zero(), 12);
+  ASSERT_EQ(landmarks.size(), 1u);
+  EXPECT_TRUE(Established(landmarks[0]));
+  // Ahead of a robot 40 cm short of it (facing +x, l_bias 0), where the body hides the floor.
+  const geometry::Pose2 pose = geometry::GcsFromVehicle(60.0, 20.0, 0.0);
+  EXPECT_NEAR(NearestLandmarkAhead(landmarks, pose, 0.0, 34.0, 60.0), 40.0, 1e-9);
+  EXPECT_TRUE(std::isinf(NearestLandmarkAhead(landmarks, geometry::GcsFromVehicle(60.0, 80.0, 0.0), 0.0, 34.0, 60.0)));
+  // A scan from 200 cm short of it that sees the floor 100 cm beyond it drops it.
+  std::vector<Eigen::Vector2d> beyond;
+  for (int k = -10; k <= 10; ++k) {
+    const double az = std::numbers::pi / 2 + 0.5 * k * std::numbers::pi / 180.0;
+    beyond.push_back(300.0 / std::sin(az) * Eigen::Vector2d(std::cos(az), std::sin(az)));
+  }
+  std::vector<Landmark> kept = landmarks;
+  ForgetLandmarksSeenThrough(kept, beyond, geometry::GcsFromVehicle(-100.0, 20.0, 0.0), 0.0, 60.0);
+  EXPECT_TRUE(kept.empty());
+  // From 40 cm short of it the body hides it: kept.
+  kept = landmarks;
+  ForgetLandmarksSeenThrough(kept, beyond, pose, 0.0, 60.0);
+  EXPECT_EQ(kept.size(), 1u);
 }
 
 TEST(SurveySafety, WhatAScanConfirmedAheadStandsUntilTheFloorIsSeenBeyondIt) {
