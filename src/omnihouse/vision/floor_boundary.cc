@@ -36,8 +36,6 @@ constexpr int kMaxPenumbraPx = 12;
 // A line within this of the sure floor's azimuth (degrees) looks ahead of the robot: what stands at
 // the end of a patch of light there is in its way (a door's leaf across a beam through the door).
 constexpr double kAheadHalfWidthDeg = 60.0;
-// The share of the lines whose starts agree that outvotes the sure floor's colour (step 2).
-constexpr double kMajorityShare = 0.75;
 // Consecutive samples within the floor's own spread that show the floor again past a patch of light.
 constexpr int kFloorRunPx = 3;
 // ... and at least this many px per cm of its height: near the robot (about 1 m at most).
@@ -296,41 +294,27 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
       if (pooled(l))
         for (int c = 0; c < 3; ++c) pool[c].push_back(own[static_cast<size_t>(l)][c]);
     if (pool[0].empty()) return {};
-    // Chromaticity with the departure's offset (step 3): a dark floor's noise, a few levels of a
-    // small value, would otherwise swing it past floor_chroma line to line.
-    const float eps = static_cast<float>(options.log_offset);
-    auto chroma_of = [&](const Rgb& o) -> Rgb { return (o.array() + eps).matrix() / (o.mean() + eps); };
-    // Whether colour o is unlike the reference ref (brightness beyond start_ratio either way, or
-    // chromaticity beyond floor_chroma).
-    auto unlike = [&](const Rgb& o, const Rgb& ref) {
-      const double ratio = std::max(1e-4f, o.mean()) / std::max(1e-4f, ref.mean());
-      return ratio > options.start_ratio || ratio < 1.0 / options.start_ratio ||
-             (chroma_of(o) - chroma_of(ref)).norm() > options.floor_chroma;
-    };
-    Rgb all;  // every usable line's start
-    for (int c = 0; c < 3; ++c) all[c] = Median(pool[c]);
-    global = all;
-    // Only the sure floor's lines, when it is given (ahead of the robot); unless what they start on
-    // is unlike the floor nearly every line starts on (kMajorityShare of them): then it is the
-    // floor in another light, not the floor's colour (a glossy floor mirrors a daylight window
-    // ahead of the robot; the lines beside a wall the body hides are fewer than a third).
+    // Only the sure floor's lines, when it is given (ahead of the robot).
     if (options.sure_floor_azimuth_rad) {
       std::array<std::vector<float>, 3> sure;
       for (int l = 0; l < lines; ++l) {
         if (!pooled(l) || !on_sure_floor(l)) continue;
         for (int c = 0; c < 3; ++c) sure[static_cast<size_t>(c)].push_back(own[static_cast<size_t>(l)][c]);
       }
-      if (!sure[0].empty()) {
-        const Rgb sure_floor(Median(sure[0]), Median(sure[1]), Median(sure[2]));
-        int pooled_lines = 0, like_all = 0;
-        for (int l = 0; l < lines; ++l)
-          if (pooled(l)) ++pooled_lines, like_all += !unlike(own[static_cast<size_t>(l)], all);
-        if (!(unlike(sure_floor, all) && like_all >= kMajorityShare * pooled_lines)) global = sure_floor;
-      }
+      if (!sure[0].empty())
+        for (int c = 0; c < 3; ++c) pool[c] = std::move(sure[static_cast<size_t>(c)]);
     }
-    const Rgb global_chroma = chroma_of(global);
-    auto chroma_off = [&](const Rgb& o) { return (chroma_of(o) - global_chroma).norm(); };
-    auto unlike_floor = [&](const Rgb& o) { return unlike(o, global); };
+    for (int c = 0; c < 3; ++c) global[c] = Median(pool[c]);
+    const float global_mean = std::max(1e-4f, global.mean());
+    // Chromaticity with the departure's offset (step 3): a dark floor's noise, a few levels of a
+    // small value, would otherwise swing it past floor_chroma line to line.
+    const float eps = static_cast<float>(options.log_offset);
+    const Rgb global_chroma = (global.array() + eps).matrix() / (global.mean() + eps);
+    auto chroma_off = [&](const Rgb& o) { return ((o.array() + eps).matrix() / (o.mean() + eps) - global_chroma).norm(); };
+    auto unlike_floor = [&](const Rgb& o) {
+      const double ratio = std::max(1e-4f, o.mean()) / global_mean;
+      return ratio > options.start_ratio || ratio < 1.0 / options.start_ratio || chroma_off(o) > options.floor_chroma;
+    };
     for (int l = 0; l < lines; ++l) {
       Line& line = profile[static_cast<size_t>(l)];
       if (!line.usable()) continue;

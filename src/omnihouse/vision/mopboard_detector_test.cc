@@ -560,34 +560,6 @@ TEST(DetectFloorBoundary, PassesPatchesOfLightAndShadowsBeforeTheMopboard) {
   }
 }
 
-// A glossy black floor to r = 110 mirrors a daylight window ahead of the robot: across azimuths
-// 150-210 degrees (the sure floor's, 180) it is a bright patch from the line's start to r = 100. A
-// white mopboard to 125, a wall beyond. The lines ahead start on the patch; nearly every other line
-// starts on the floor, and the floor's colour is theirs (generated-1019-12 of `stress --realism
-// varied`: the sure floor's colour learnt on the patch, no line was scanned).
-TEST(DetectFloorBoundary, AWindowMirroredAheadIsNotTheFloorsColour) {
-  const Vector2d c(160.0, 150.0);
-  const cv::Vec3d floor(0.06, 0.06, 0.07), reflection(0.80, 0.80, 0.85), mopboard(0.85, 0.85, 0.85), wall(0.7, 0.7, 0.7);
-  auto ahead = [](double az) { return std::abs(std::remainder(az - std::numbers::pi, 2 * std::numbers::pi)) <= 30 * kDeg; };
-  const cv::Mat image = PolarImage(c, [&](double r, double az) -> cv::Vec3d {
-    if (r < 110) return ahead(az) && r < 100 ? reflection : floor;
-    return r < 125 ? mopboard : wall;
-  });
-  FloorBoundaryOptions o;
-  o.inner_radius_px = 40;
-  o.outer_radius_px = 140;
-  o.angular_step_deg = 3;
-  o.sure_floor_azimuth_rad = std::numbers::pi;
-  const std::vector<EdgePoint> edges = DetectFloorBoundary(image, c, o);
-  int at_foot = 0;
-  for (const EdgePoint& e : edges)
-    if (!ahead(e.azimuth_rad) && std::abs((e.pixel - c).norm() - 110.0) < 0.5) ++at_foot;
-  EXPECT_GE(at_foot, 90);  // of the 100 lines off the patch
-  // The same floor without the reflection: found as before.
-  const cv::Mat plain = PolarImage(c, [&](double r, double) -> cv::Vec3d { return r < 110 ? floor : r < 125 ? mopboard : wall; });
-  EXPECT_GE(DetectFloorBoundary(plain, c, o).size(), 115u);
-}
-
 // Beside a wall nearer than the body lets the camera see its foot, the lines start on the mopboard.
 // A light mopboard on a dark floor, a little less red (its start within the start test's ratio and
 // chromaticity of the floor, its foot a step of colour), passes for floor there, and its top would be
