@@ -81,6 +81,19 @@ int PointsNear(const std::vector<std::vector<Eigen::Vector2d>>& scans, const Eig
 // side, each end this much or more beyond it (cm), and it lies where that scan sees the floor.
 constexpr double kSeenThroughCm = 15.0;
 
+// Whether p (CCS_local) lies in the corridor ahead the body sweeps, nearer than ahead_cm.
+bool InCorridorAhead(const Eigen::Vector2d& p, double corridor_half_width_cm, double ahead_cm) {
+  return p.y() > 0 && p.y() < ahead_cm && std::abs(p.x()) <= corridor_half_width_cm;
+}
+
+// Whether the scan of `sight`, taken at `pose`, saw the floor past g (GCS): g at least
+// visible_from_cm from the mast, where the body does not hide it, and its lines reach beyond it.
+bool SeenPast(const SightLines& sight, const Eigen::Vector2d& g, const geometry::Pose2& pose, double l_bias_cm,
+              double visible_from_cm) {
+  const Eigen::Vector2d q = geometry::CcsLocalFromGcs(g, pose, l_bias_cm);
+  return q.norm() >= visible_from_cm && sight.SawFloorThrough(q);
+}
+
 // Lines that start on the mopboard (Perception's hidden feet, CCS_local) this many or more, straight
 // ahead or beside on the left, show a wall there nearer than the body lets the camera see.
 constexpr int kMinHiddenFeet = 3;
@@ -114,7 +127,7 @@ double NearestSeenAhead(std::span<const std::vector<Eigen::Vector2d>> scans, con
   for (size_t k = 0; k < scans.size(); ++k)
     for (const Eigen::Vector2d& g : scans[k]) {
       const Eigen::Vector2d p = geometry::CcsLocalFromGcs(g, pose, l_bias_cm);
-      if (p.y() > 0 && p.y() < ahead_cm && std::abs(p.x()) <= corridor_half_width_cm) ahead.emplace_back(k, p);
+      if (InCorridorAhead(p, corridor_half_width_cm, ahead_cm)) ahead.emplace_back(k, p);
     }
   // Of one scan, a line through p: kSeenAsLinePoints of its points within kSeenAsLineCm of p, the
   // farthest two of them kSeenAsLineSpanCm or more apart. Taken where p lies, not only ahead:
@@ -171,14 +184,10 @@ void UpdateLandmarks(std::vector<Landmark>& landmarks, const std::vector<Eigen::
   std::erase_if(landmarks, [&](const Landmark& l) { return !Established(l) && cycle - l.last_cycle > kLandmarkPendingCycles; });
 }
 
-void ForgetLandmarksSeenThrough(std::vector<Landmark>& landmarks, const std::vector<Eigen::Vector2d>& now,
-                                const geometry::Pose2& pose, double l_bias_cm, double visible_from_cm) {
-  const SightLines sight(now);
-  std::erase_if(landmarks, [&](const Landmark& l) {
-    if (!Established(l)) return false;
-    const Eigen::Vector2d q = geometry::CcsLocalFromGcs(l.gcs, pose, l_bias_cm);
-    return q.norm() >= visible_from_cm && sight.SawFloorThrough(q);
-  });
+void ForgetLandmarksSeenThrough(std::vector<Landmark>& landmarks, const SightLines& now, const geometry::Pose2& pose,
+                                double l_bias_cm, double visible_from_cm) {
+  std::erase_if(landmarks,
+                [&](const Landmark& l) { return Established(l) && SeenPast(now, l.gcs, pose, l_bias_cm, visible_from_cm); });
 }
 
 double NearestLandmarkAhead(const std::vector<Landmark>& landmarks, const geometry::Pose2& pose, double l_bias_cm,
@@ -187,7 +196,7 @@ double NearestLandmarkAhead(const std::vector<Landmark>& landmarks, const geomet
   for (const Landmark& l : landmarks) {
     if (!Established(l)) continue;
     const Eigen::Vector2d p = geometry::CcsLocalFromGcs(l.gcs, pose, l_bias_cm);
-    if (p.y() > 0 && p.y() < ahead_cm && std::abs(p.x()) <= corridor_half_width_cm) nearest = std::min(nearest, p.y());
+    if (InCorridorAhead(p, corridor_half_width_cm, ahead_cm)) nearest = std::min(nearest, p.y());
   }
   return nearest;
 }
@@ -387,7 +396,7 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
   sight.insert(sight.end(), clear_ends.begin(), clear_ends.end());
   state_.last_sight.emplace(sight);
   // A landmark this scan sees the floor beyond, to a boundary or to the line's end, was not there.
-  ForgetLandmarksSeenThrough(state_.landmarks, sight, state_.pose, l_bias, options_.hidden_ahead_cm);
+  ForgetLandmarksSeenThrough(state_.landmarks, *state_.last_sight, state_.pose, l_bias, options_.hidden_ahead_cm);
   ApplyHiddenFeet(hidden_feet, around);
   // This scan's mirror images and specks the last one saw through (indices into local).
   std::vector<char> moved(local.size(), 0), seen_through(local.size(), 0);
@@ -434,21 +443,19 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
   std::vector<Eigen::Vector2d>& scan = state_.recent_scans_gcs.emplace_back();
   std::vector<Eigen::Vector2d>& mirrored = state_.recent_mirror_images_gcs.emplace_back();
   state_.recent_origins_gcs.push_back(gcs_from_local.translation);
+  // The landmarks take the specks the last scan saw through too: a door's leaf open square to the
+  // robot shows as a few points, and three scans from apart seeing them at one place is no speck.
+  std::vector<Eigen::Vector2d> for_landmarks;
   for (size_t i = 0; i < local.size(); ++i) {
     const FloorPoint& p = r.points[static_cast<size_t>(nav[i])];
-    if (moved[i]) mirrored.push_back(p.p_in_gcs);
-    else if (!seen_through[i] && p.p_in_local.norm() >= options_.min_remembered_range_cm) scan.push_back(p.p_in_gcs);
-  }
-  {
-    // Specks the last scan saw through count too: a door's leaf open square to the robot shows as
-    // a few points, and three scans from apart seeing them at one place is no speck.
-    std::vector<Eigen::Vector2d> seen;
-    for (size_t i = 0; i < local.size(); ++i) {
-      const FloorPoint& p = r.points[static_cast<size_t>(nav[i])];
-      if (!moved[i] && p.p_in_local.norm() >= options_.min_remembered_range_cm) seen.push_back(p.p_in_gcs);
+    if (moved[i]) {
+      mirrored.push_back(p.p_in_gcs);
+    } else if (p.p_in_local.norm() >= options_.min_remembered_range_cm) {
+      for_landmarks.push_back(p.p_in_gcs);
+      if (!seen_through[i]) scan.push_back(p.p_in_gcs);
     }
-    UpdateLandmarks(state_.landmarks, seen, gcs_from_local.translation, state_.cycle);
   }
+  UpdateLandmarks(state_.landmarks, for_landmarks, gcs_from_local.translation, state_.cycle);
   if (static_cast<int>(state_.recent_scans_gcs.size()) > options_.recent_scans) {
     state_.recent_scans_gcs.erase(state_.recent_scans_gcs.begin());
     state_.recent_mirror_images_gcs.erase(state_.recent_mirror_images_gcs.begin());
@@ -792,10 +799,7 @@ void ForgetSeenThrough(std::vector<std::vector<Eigen::Vector2d>>& scans, const s
                        const geometry::Pose2& pose, double l_bias_cm, double visible_from_cm) {
   const SightLines sight(now);
   for (std::vector<Eigen::Vector2d>& scan : scans)
-    std::erase_if(scan, [&](const Eigen::Vector2d& g) {
-      const Eigen::Vector2d q = geometry::CcsLocalFromGcs(g, pose, l_bias_cm);
-      return q.norm() >= visible_from_cm && sight.SawFloorThrough(q);
-    });
+    std::erase_if(scan, [&](const Eigen::Vector2d& g) { return SeenPast(sight, g, pose, l_bias_cm, visible_from_cm); });
 }
 
 std::vector<std::vector<Eigen::Vector2d>> SurveyLoop::WallData() const {

@@ -232,10 +232,11 @@ void UpdateLandmarks(std::vector<Landmark>& landmarks, const std::vector<Eigen::
                      const Eigen::Vector2d& origin_gcs, int cycle);
 // Whether a landmark is established: seen by kLandmarkScans scans or more.
 bool Established(const Landmark& landmark);
-// Drops the established landmarks `now` (that scan's points, CCS_local at `pose`) sees the floor
-// beyond, as ForgetSeenThrough does for the recent scans.
-void ForgetLandmarksSeenThrough(std::vector<Landmark>& landmarks, const std::vector<Eigen::Vector2d>& now,
-                                const geometry::Pose2& pose, double l_bias_cm, double visible_from_cm);
+// Drops the established landmarks that the scan taken at `pose` (its sight lines: its points and
+// its lines' clear ends, CCS_local) saw the floor beyond, as ForgetSeenThrough does for the recent
+// scans.
+void ForgetLandmarksSeenThrough(std::vector<Landmark>& landmarks, const SightLines& now, const geometry::Pose2& pose,
+                                double l_bias_cm, double visible_from_cm);
 // The nearest established landmark (CCS_local y at `pose`, cm) in the corridor ahead (|x| <=
 // corridor_half_width_cm, 0 < y < ahead_cm); infinity if none.
 double NearestLandmarkAhead(const std::vector<Landmark>& landmarks, const geometry::Pose2& pose, double l_bias_cm,

@@ -297,11 +297,11 @@ TEST(SurveySafety, WhatThreeScansSawFromApartStandsUntilSeenThrough) {
     beyond.push_back(300.0 / std::sin(az) * Eigen::Vector2d(std::cos(az), std::sin(az)));
   }
   std::vector<Landmark> kept = landmarks;
-  ForgetLandmarksSeenThrough(kept, beyond, geometry::GcsFromVehicle(-100.0, 20.0, 0.0), 0.0, 60.0);
+  ForgetLandmarksSeenThrough(kept, SightLines(beyond), geometry::GcsFromVehicle(-100.0, 20.0, 0.0), 0.0, 60.0);
   EXPECT_TRUE(kept.empty());
   // From 40 cm short of it the body hides it: kept.
   kept = landmarks;
-  ForgetLandmarksSeenThrough(kept, beyond, pose, 0.0, 60.0);
+  ForgetLandmarksSeenThrough(kept, SightLines(beyond), pose, 0.0, 60.0);
   EXPECT_EQ(kept.size(), 1u);
 }
 
