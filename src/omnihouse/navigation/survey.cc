@@ -47,6 +47,11 @@ constexpr double kFirstWallCm = 15.0;
 constexpr double kFirstWallDeg = 10.0;
 constexpr double kFirstWallHeadingDeg = 30.0;
 constexpr double kFirstWallPastCm = 200.0;
+// ... and wall 0's line is fitted to this many of its points or more; with fewer, the start's wall
+// stood too near to see (BackBesideHiddenStartWall).
+constexpr size_t kMinFirstWallPoints = 10;
+// The nearest floor beside the mast is looked for this far out (cm): no body hides more.
+constexpr double kMaxHiddenReachCm = 150.0;
 
 // What a scan confirmed ahead is kept (SurveyState::confirmed_ahead_gcs): the corridor's points
 // within this of D_F (cm), while within this range of the mast (cm).
@@ -398,6 +403,11 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
   // A landmark this scan sees the floor beyond, to a boundary or to the line's end, was not there.
   ForgetLandmarksSeenThrough(state_.landmarks, *state_.last_sight, state_.pose, l_bias, options_.hidden_ahead_cm);
   ApplyHiddenFeet(hidden_feet, around);
+  if (state_.cycle == 1) {
+    state_.start_gcs_from_local = geometry::GcsFromCcsLocalTransform(state_.pose, l_bias);
+    double& reach = state_.start_hidden_reach_cm;
+    while (reach < kMaxHiddenReachCm && !perception_.SeesFloorAt(Eigen::Vector2d(-reach, 0.0), 0.0)) reach += 1.0;
+  }
   // This scan's mirror images and specks the last one saw through (indices into local).
   std::vector<char> moved(local.size(), 0), seen_through(local.size(), 0);
   for (const int i : around.moved_points) moved[static_cast<size_t>(i)] = 1;
@@ -512,7 +522,10 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
       looped && state_.wall_index > 0 && around.left && !around.left->far && !state_.detour &&
       to_start.y() <= f.move_dist_fix_cm && to_start.y() >= -kFirstWallPastCm &&
       std::abs(geometry::NormalizeAngle(state_.pose.rotation_rad)) <= kFirstWallHeadingDeg * kDeg &&  // the start's: 0
-      BackOnFirstWall(state_.wall_data.front(), *around.left, gcs_from_local, kFirstWallCm, kFirstWallDeg);
+      (BackOnFirstWall(state_.wall_data.front(), *around.left, gcs_from_local, kFirstWallCm, kFirstWallDeg) ||
+       (state_.wall_data.front().size() < kMinFirstWallPoints &&
+        BackBesideHiddenStartWall(state_.start_gcs_from_local, state_.start_hidden_reach_cm, *around.left,
+                                  gcs_from_local, kFirstWallCm, kFirstWallDeg)));
   // And every wall between the first and this stretch (which is the first again) was seen: a loop of
   // turns at things that were no corner (a phantom, then nothing on the left, turned at again)
   // adds up to a whole turn near the start without going round the room.
@@ -739,13 +752,25 @@ bool NoWallBesideOnTheLeft(const Surroundings& s, const Decision& d) {
 
 bool BackOnFirstWall(const std::vector<Eigen::Vector2d>& wall0_gcs, const LeftWall& left,
                      const geometry::Pose2& gcs_from_local, double tolerance_cm, double tolerance_deg) {
-  if (wall0_gcs.size() < 10) return false;
+  if (wall0_gcs.size() < kMinFirstWallPoints) return false;
   const std::optional<geometry::LineFit> fit = geometry::FitLine(wall0_gcs);
   if (!fit) return false;
   const Eigen::Vector2d foot = gcs_from_local(left.line.Project(Eigen::Vector2d::Zero()));
   const Eigen::Vector2d direction = gcs_from_local.RotationMatrix() * left.line.Direction();
   const double sin_angle = std::abs(fit->line.Direction().x() * direction.y() - fit->line.Direction().y() * direction.x());
   return sin_angle <= std::sin(tolerance_deg * kDeg) && std::abs(fit->line.SignedDistance(foot)) <= tolerance_cm;
+}
+
+bool BackBesideHiddenStartWall(const geometry::Pose2& start_gcs_from_local, double hidden_reach_cm,
+                               const LeftWall& left, const geometry::Pose2& gcs_from_local, double tolerance_cm,
+                               double tolerance_deg) {
+  // The wall on the left, in the start's CCS_local.
+  const geometry::Pose2 start_from_now = start_gcs_from_local.Inverse() * gcs_from_local;
+  const Eigen::Vector2d foot = start_from_now(left.line.Project(Eigen::Vector2d::Zero()));
+  const Eigen::Vector2d direction = start_from_now.RotationMatrix() * left.line.Direction();
+  if (std::abs(direction.x()) > std::sin(tolerance_deg * kDeg)) return false;  // not along the start's heading
+  const double level_x = foot.x() - direction.x() / direction.y() * foot.y();   // where it passes y = 0
+  return level_x < 0.0 && -level_x <= hidden_reach_cm + tolerance_cm;
 }
 
 int PathRevisits(const std::vector<geometry::Pose2>& path, const geometry::Pose2& pose, const SurveyOptions& o) {

@@ -144,6 +144,10 @@ struct SurveyState {
   std::vector<Landmark> landmarks;
   // The last cycle had a wall too near to see beside on the left (and veered away from it).
   bool veered_from_hidden_wall = false;
+  // Where the first scan was taken, and the nearest floor it could see beside the mast on the left
+  // (cm): where the start's wall stood if no scan saw it (BackBesideHiddenStartWall).
+  geometry::Pose2 start_gcs_from_local;
+  double start_hidden_reach_cm = 0.0;
   std::vector<geometry::Pose2> path;           // the corrected pose after each cycle's motion
   StopReason stop = StopReason::kNone;
   std::vector<std::vector<Eigen::Vector2d>> wall_data;  // WallData_index, GCS points
@@ -259,6 +263,18 @@ double AwayFromHiddenWallRad(double heading_rad, std::optional<double> axes_rad,
 // start's heading, the loop has closed there even where something keeps the robot from its start.
 bool BackOnFirstWall(const std::vector<Eigen::Vector2d>& wall0_gcs, const LeftWall& left,
                      const geometry::Pose2& gcs_from_local, double tolerance_cm, double tolerance_deg);
+
+// Whether the wall on the left (as BackOnFirstWall's) is the start's own wall where the first
+// scans saw none of it (too few points to fit its line). By convention the robot starts beside a
+// wall on its left; seen from nowhere, it stood nearer than the body lets the camera see the floor
+// beside the mast (hidden_reach_cm: the first floor the start's camera could see, left of the mast,
+// CCS_local at start_gcs_from_local). So the wall on the left now is that wall if it runs along the
+// start's heading within tolerance_deg, on the start's left, no farther from the mast there than
+// hidden_reach_cm plus tolerance_cm. A robot started beside a short wall turns at the corner ahead
+// before it sees that wall's foot, and comes back along it at its following distance, off the start.
+bool BackBesideHiddenStartWall(const geometry::Pose2& start_gcs_from_local, double hidden_reach_cm,
+                               const LeftWall& left, const geometry::Pose2& gcs_from_local, double tolerance_cm,
+                               double tolerance_deg);
 
 // How many times `path` has passed `pose` before (runs of consecutive poses within options'
 // looping_radius_cm and looping_heading_deg), leaving out its last looping_recent_cycles poses (a

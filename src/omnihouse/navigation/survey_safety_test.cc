@@ -166,6 +166,33 @@ TEST(SurveySafety, WallZeroBesideAgainClosesTheLoop) {
   EXPECT_FALSE(BackOnFirstWall({wall0.begin(), wall0.begin() + 9}, left_at(-80, 0), there, 15.0, 10.0));
 }
 
+TEST(SurveySafety, TheStartsHiddenWallBesideAgainClosesTheLoop) {
+  // generated-1056-6 of `stress --realism varied`: started 45 cm from a 150 cm wall 0 whose foot the
+  // body hid (the first floor the camera saw on the left was 52 cm out), the robot turned at the
+  // corner 70 cm ahead at once and recorded no point of wall 0. After the whole turn it came back
+  // along wall 0 at its following distance, 48 cm to the right of the start, facing as it started,
+  // and saw the wall 90 cm to its left: where the start's hidden wall stood. It went on to turn at
+  // the first corner again (a loop taken for a circle).
+  const geometry::Pose2 start = geometry::GcsFromCcsLocalTransform(geometry::GcsFromVehicle(0, 0, std::numbers::pi / 2), 5.0);
+  const double reach = 52.0;
+  auto left_at = [](double x_local, double angle_deg) {
+    const double a = angle_deg * std::numbers::pi / 180.0;
+    return LeftWall{{}, false, *geometry::Line2::FromPointAndDirection({x_local, 0.0}, {std::sin(a), std::cos(a)}), -x_local};
+  };
+  const geometry::Pose2 back = geometry::GcsFromCcsLocalTransform(geometry::GcsFromVehicle(48, 1, std::numbers::pi / 2), 5.0);
+  EXPECT_TRUE(BackBesideHiddenStartWall(start, reach, left_at(-93, 0), back, 15.0, 10.0));
+  EXPECT_TRUE(BackBesideHiddenStartWall(start, reach, left_at(-93, 180), back, 15.0, 10.0));
+  EXPECT_TRUE(BackBesideHiddenStartWall(start, reach, left_at(-110, 3), back, 15.0, 10.0));  // 60 cm from the start, its drift
+  // A wall the start's camera would have seen (70 cm or more to its left), one across the start's
+  // heading, one on its right: not the start's.
+  EXPECT_FALSE(BackBesideHiddenStartWall(start, reach, left_at(-120, 0), back, 15.0, 10.0));
+  EXPECT_FALSE(BackBesideHiddenStartWall(start, reach, left_at(-93, 15), back, 15.0, 10.0));
+  EXPECT_FALSE(BackBesideHiddenStartWall(start, reach, left_at(-40, 0), back, 15.0, 10.0));
+  // Facing the other way (a corridor driven back), the same local wall lies on the start's right.
+  const geometry::Pose2 reversed = geometry::GcsFromCcsLocalTransform(geometry::GcsFromVehicle(48, 1, -std::numbers::pi / 2), 5.0);
+  EXPECT_FALSE(BackBesideHiddenStartWall(start, reach, left_at(-93, 0), reversed, 15.0, 10.0));
+}
+
 // After a right turn on the spot, a wall beside on the left says the turn was at a corner. A wall
 // that only begins ahead (a plank's speck turned at, now seen ahead-left: generated-1025-4 of the
 // varied suite, surveyed with the eleventh session's calibration, turned so and lost the wall at
