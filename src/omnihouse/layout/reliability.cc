@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <optional>
 #include <set>
@@ -38,8 +39,71 @@ std::string ReliabilityOptions::Check() const {
         std::isfinite(unexplained_range_cm) && std::isfinite(unexplained_cell_cm) && std::isfinite(unexplained_max_extent_cm)))
     return "unexplained_range_cm, unexplained_cell_cm and unexplained_max_extent_cm must be finite and > 0";
   if (unexplained_min_stops < 1) return "unexplained_min_stops must be >= 1";
+  if (!(beyond_range_cm > 0.0 && beyond_cell_cm > 0.0 && beyond_max_extent_cm > 0.0 && std::isfinite(beyond_range_cm) &&
+        std::isfinite(beyond_cell_cm) && std::isfinite(beyond_max_extent_cm)))
+    return "beyond_range_cm, beyond_cell_cm and beyond_max_extent_cm must be finite and > 0";
+  if (beyond_min_stops < 1) return "beyond_min_stops must be >= 1";
   return "";
 }
+
+namespace {
+
+using Cell = std::pair<long, long>;
+
+Cell CellOf(const Eigen::Vector2d& g, double cell_cm) {
+  return {std::lround(std::floor(g.x() / cell_cm)), std::lround(std::floor(g.y() / cell_cm))};
+}
+
+// The largest extent, along either axis (cm), of the cells seen from min_stops stops or more that
+// touch (8-neighbours); 0 without any.
+double LongestTouchingExtent(const std::map<Cell, std::set<int>>& stops_in, int min_stops, double cell_cm) {
+  std::set<Cell> cells;
+  for (const auto& [cell, stops] : stops_in)
+    if (static_cast<int>(stops.size()) >= min_stops) cells.insert(cell);
+  double longest = 0.0;
+  std::set<Cell> done;
+  for (const Cell& start : cells) {
+    if (done.count(start)) continue;
+    long x0 = start.first, x1 = start.first, y0 = start.second, y1 = start.second;
+    std::vector<Cell> todo = {start};
+    done.insert(start);
+    while (!todo.empty()) {
+      const auto [x, y] = todo.back();
+      todo.pop_back();
+      x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+      for (long dx = -1; dx <= 1; ++dx)
+        for (long dy = -1; dy <= 1; ++dy) {
+          const Cell n{x + dx, y + dy};
+          if (cells.count(n) && done.insert(n).second) todo.push_back(n);
+        }
+    }
+    longest = std::max(longest, cell_cm * static_cast<double>(std::max(x1 - x0, y1 - y0) + 1));
+  }
+  return longest;
+}
+
+// Whether the segment from a to b crosses wall k of the layout (corners[k] to corners[k + 1])
+// within one of its doors (offset to offset + width from corners[k]).
+bool ThroughADoor(const FloorLayout& layout, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const size_t n = layout.corners.size();
+  for (const OpeningEstimate& o : layout.openings) {
+    if (o.type != OpeningEstimate::Type::kDoor || o.wall < 0 || static_cast<size_t>(o.wall) >= n) continue;
+    const Eigen::Vector2d& p = layout.corners[static_cast<size_t>(o.wall)];
+    const Eigen::Vector2d q = layout.corners[(static_cast<size_t>(o.wall) + 1) % n];
+    // a + t (b - a) = p + s (q - p), t and s in [0, 1].
+    const Eigen::Vector2d r = b - a, w = q - p;
+    const double den = r.x() * w.y() - r.y() * w.x();
+    if (std::abs(den) < 1e-12) continue;
+    const Eigen::Vector2d ap = p - a;
+    const double t = (ap.x() * w.y() - ap.y() * w.x()) / den;
+    const double s = (ap.x() * r.y() - ap.y() * r.x()) / den;
+    const double along = s * w.norm();
+    if (t >= 0.0 && t <= 1.0 && along >= o.offset_cm && along <= o.offset_cm + o.width_cm) return true;
+  }
+  return false;
+}
+
+}  // namespace
 
 std::vector<std::string> ReliabilityProblems(const FloorLayout& thesis, const FloorLayout& final_layout,
                                              const std::vector<std::vector<Eigen::Vector2d>>& wall_data,
@@ -135,6 +199,30 @@ std::vector<std::string> SightProblems(const FloorLayout& thesis, const std::vec
   return problems;
 }
 
+namespace {
+
+// The cells (cell_cm on a side) the floor points of every cycle within range_cm of the mast fall
+// in, placed with `poses` (one per cycle) or, with none, at the records' own p_in_gcs, and the stops
+// that saw each; only the points for which keep(point, mast), both GCS, is true.
+std::map<Cell, std::set<int>> StopsInCells(const std::vector<navigation::CycleRecord>& cycles,
+                                           const std::vector<geometry::Pose2>& poses, double l_bias_cm, double range_cm,
+                                           double cell_cm,
+                                           const std::function<bool(const Eigen::Vector2d&, const Eigen::Vector2d&)>& keep) {
+  std::map<Cell, std::set<int>> stops_in;
+  for (size_t k = 0; k < cycles.size(); ++k) {
+    const geometry::Pose2 gcs_from_local =
+        geometry::GcsFromCcsLocalTransform(poses.empty() ? cycles[k].pose : poses[k], l_bias_cm);
+    for (const navigation::FloorPoint& p : cycles[k].points) {
+      if (p.p_in_local.norm() > range_cm) continue;
+      const Eigen::Vector2d g = poses.empty() ? p.p_in_gcs : gcs_from_local(p.p_in_local);
+      if (keep(g, gcs_from_local.translation)) stops_in[CellOf(g, cell_cm)].insert(static_cast<int>(k));
+    }
+  }
+  return stops_in;
+}
+
+}  // namespace
+
 std::vector<std::string> UnexplainedProblems(const FloorLayout& layout, const std::vector<navigation::CycleRecord>& cycles,
                                              const std::vector<geometry::Pose2>& poses, double l_bias_cm,
                                              const ReliabilityOptions& o) {
@@ -143,49 +231,42 @@ std::vector<std::string> UnexplainedProblems(const FloorLayout& layout, const st
     throw std::invalid_argument("UnexplainedProblems: poses must be empty or one per cycle");
   std::vector<std::string> problems;
   if (layout.corners.size() < 3) return problems;
-  // The cells (unexplained_cell_cm on a side) the unexplained points fall in, and the stops that saw each.
-  std::map<std::pair<long, long>, std::set<int>> stops_in;
-  for (size_t k = 0; k < cycles.size(); ++k) {
-    const std::optional<geometry::Pose2> gcs_from_local =
-        poses.empty() ? std::nullopt : std::optional(geometry::GcsFromCcsLocalTransform(poses[k], l_bias_cm));
-    for (const navigation::FloorPoint& p : cycles[k].points) {
-      if (p.p_in_local.norm() > o.unexplained_range_cm) continue;
-      const Eigen::Vector2d g = gcs_from_local ? (*gcs_from_local)(p.p_in_local) : p.p_in_gcs;
-      const double d = geometry::DistanceToBoundary(g, layout.corners);
-      if (d <= o.unexplained_near_cm || d >= o.unexplained_far_cm) continue;
-      stops_in[{std::lround(std::floor(g.x() / o.unexplained_cell_cm)), std::lround(std::floor(g.y() / o.unexplained_cell_cm))}]
-          .insert(static_cast<int>(k));
-    }
-  }
-  std::set<std::pair<long, long>> cells;
-  for (const auto& [cell, stops] : stops_in)
-    if (static_cast<int>(stops.size()) >= o.unexplained_min_stops) cells.insert(cell);
-  // The largest extent of the cells that touch (8-neighbours), along either axis.
-  double longest = 0.0;
-  std::set<std::pair<long, long>> done;
-  for (const auto& start : cells) {
-    if (done.count(start)) continue;
-    long x0 = start.first, x1 = start.first, y0 = start.second, y1 = start.second;
-    std::vector<std::pair<long, long>> todo = {start};
-    done.insert(start);
-    while (!todo.empty()) {
-      const auto [x, y] = todo.back();
-      todo.pop_back();
-      x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
-      for (long dx = -1; dx <= 1; ++dx)
-        for (long dy = -1; dy <= 1; ++dy) {
-          const std::pair<long, long> n{x + dx, y + dy};
-          if (cells.count(n) && done.insert(n).second) todo.push_back(n);
-        }
-    }
-    longest = std::max(longest, o.unexplained_cell_cm * static_cast<double>(std::max(x1 - x0, y1 - y0) + 1));
-  }
+  const std::map<Cell, std::set<int>> stops_in = StopsInCells(
+      cycles, poses, l_bias_cm, o.unexplained_range_cm, o.unexplained_cell_cm,
+      [&](const Eigen::Vector2d& g, const Eigen::Vector2d&) {
+        const double d = geometry::DistanceToBoundary(g, layout.corners);
+        return d > o.unexplained_near_cm && d < o.unexplained_far_cm;
+      });
+  const double longest = LongestTouchingExtent(stops_in, o.unexplained_min_stops, o.unexplained_cell_cm);
   if (longest > o.unexplained_max_extent_cm)
     problems.push_back(fmt::format("something {:.0f} cm long, seen from {} stops or more, lies {:.0f}-{:.0f} cm from the "
                                    "walls and the layout does not explain it (at most {:.0f} cm): a wall missed, or "
                                    "points of something else beside a wall?",
                                    longest, o.unexplained_min_stops, o.unexplained_near_cm, o.unexplained_far_cm,
                                    o.unexplained_max_extent_cm));
+  return problems;
+}
+
+std::vector<std::string> BeyondProblems(const FloorLayout& layout, const std::vector<navigation::CycleRecord>& cycles,
+                                        const std::vector<geometry::Pose2>& poses, double l_bias_cm,
+                                        const ReliabilityOptions& o) {
+  if (const std::string p = o.Check(); !p.empty()) throw std::invalid_argument("BeyondProblems: " + p);
+  if (!poses.empty() && poses.size() != cycles.size())
+    throw std::invalid_argument("BeyondProblems: poses must be empty or one per cycle");
+  std::vector<std::string> problems;
+  if (layout.corners.size() < 3) return problems;
+  const std::map<Cell, std::set<int>> stops_in = StopsInCells(
+      cycles, poses, l_bias_cm, o.beyond_range_cm, o.beyond_cell_cm,
+      [&](const Eigen::Vector2d& g, const Eigen::Vector2d& mast) {
+        return !geometry::PointInPolygon(g, layout.corners) &&
+               geometry::DistanceToBoundary(g, layout.corners) > o.outside_gate_cm && !ThroughADoor(layout, mast, g);
+      });
+  const double longest = LongestTouchingExtent(stops_in, o.beyond_min_stops, o.beyond_cell_cm);
+  if (longest > o.beyond_max_extent_cm)
+    problems.push_back(fmt::format("something {:.0f} cm long, seen from {} stops or more, lies more than {:.0f} cm outside "
+                                   "the layout (at most {:.0f} cm): a part of the room the survey passed by, an arm or an "
+                                   "alcove whose mouth the layout closes?",
+                                   longest, o.beyond_min_stops, o.outside_gate_cm, o.beyond_max_extent_cm));
   return problems;
 }
 

@@ -95,6 +95,22 @@ struct ReliabilityOptions {
   int unexplained_min_stops = 3;
   double unexplained_cell_cm = 5.0;
   double unexplained_max_extent_cm = 100.0;
+  // A part of the room the layout leaves out: floor points more than outside_gate_cm outside the
+  // layout handed over, seen within beyond_range_cm (> 0) of the robot from at least
+  // beyond_min_stops (>= 1) stops, in beyond_cell_cm (> 0) cells that touch, may reach at most
+  // beyond_max_extent_cm (> 0); not those seen through a door of the layout (the floor of the room
+  // beyond an open doorway). The walls of an arm or an alcove whose mouth the robot drove across
+  // lie there, seen from the stops before and after; their share of all the points is small, far
+  // below max_outside_share, because a passing robot sees them from afar for a few stops only.
+  // Measured (nineteenth session, 140 layouts of the plain 24 and fresh 30 with Otsu and with the
+  // floor detector, and of the 36 varied rooms that closed): 0 cm in every one whose walls were
+  // all matched; 60-220 cm in the 7 that were not (perimeter -3.7 to -76 %), among them
+  // generated-9011-12 (--detector floor; an arm 190 cm wide left out, perimeter -15.9 %), marked
+  // reliable before this check: 220 cm. Hence 40 cm.
+  double beyond_range_cm = 600.0;
+  double beyond_cell_cm = 20.0;
+  int beyond_min_stops = 3;
+  double beyond_max_extent_cm = 40.0;
 
   std::string Check() const;
 };
@@ -123,6 +139,14 @@ std::vector<std::string> UnexplainedProblems(const FloorLayout& final_layout,
                                              const std::vector<navigation::CycleRecord>& cycles,
                                              const std::vector<geometry::Pose2>& poses = {}, double l_bias_cm = 0.0,
                                              const ReliabilityOptions& options = {});
+
+// What the cameras saw beyond the layout (the beyond_* options): the floor points of every cycle
+// against `final_layout`, the layout handed over, placed as UnexplainedProblems places them, but
+// for those whose line of sight from the mast crosses a door of the layout. Empty: the check
+// passed. Preconditions as UnexplainedProblems'.
+std::vector<std::string> BeyondProblems(const FloorLayout& final_layout, const std::vector<navigation::CycleRecord>& cycles,
+                                        const std::vector<geometry::Pose2>& poses = {}, double l_bias_cm = 0.0,
+                                        const ReliabilityOptions& options = {});
 
 // The problems of Stage 3's result: a ceiling edge the columns do not agree on, or one no higher
 // than the doors and windows found.

@@ -192,6 +192,65 @@ TEST(UnexplainedProblems, SomethingLongBesideAWallThatTheLayoutLacksIsFlagged) {
   EXPECT_NE(bad.Check().find("unexplained_near_cm"), std::string::npos);
 }
 
+TEST(BeyondProblems, AnArmWhoseMouthTheLayoutClosesIsFlagged) {
+  // Stops along the rectangle's middle (facing +y: CCS_local is the GCS moved to the robot), each
+  // seeing wall 0 and, 80 cm beyond wall 1 (x = 400), a wall from y = 100 to y = 100 + length: the
+  // far wall of an arm whose mouth the layout closed (generated-9011-12 of the plain suite with the
+  // floor detector: 10 walls of 12 laid out, perimeter -15.9 %).
+  FloorLayout l = Rectangle();
+  auto stops = [&](double length, int count) {
+    std::vector<navigation::CycleRecord> cycles(static_cast<size_t>(count));
+    for (int k = 0; k < count; ++k) {
+      const Vector2d robot(120.0 + 40.0 * k, 150.0);
+      navigation::CycleRecord& c = cycles[static_cast<size_t>(k)];
+      c.pose = geometry::GcsFromVehicle(robot.x(), robot.y(), std::numbers::pi / 2);
+      auto see = [&](const Vector2d& gcs) {
+        navigation::FloorPoint p;
+        p.p_in_gcs = gcs;
+        p.p_in_local = gcs - robot;
+        c.points.push_back(p);
+      };
+      for (double x = 0; x <= 400; x += 2) see(Vector2d(x, 0.5));
+      for (double y = 100; y <= 100 + length; y += 2) see(Vector2d(480.0, y));
+    }
+    return cycles;
+  };
+  EXPECT_TRUE(BeyondProblems(l, stops(0.0, 4)).empty());
+  EXPECT_TRUE(BeyondProblems(l, stops(30.0, 4)).empty());  // 40 cm of cells: within the bound
+  EXPECT_EQ(BeyondProblems(l, stops(50.0, 4)).size(), 1u);  // 60 cm
+  const std::vector<std::string> p = BeyondProblems(l, stops(160.0, 4));
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_NE(p[0].find("something 180 cm long, seen from 3 stops or more, lies more than 50 cm outside "
+                      "the layout (at most 40 cm)"),
+            std::string::npos)
+      << p[0];
+  EXPECT_TRUE(BeyondProblems(l, stops(160.0, 2)).empty());  // seen from 2 stops only: a glint, a reflection
+  // Within the gate it is the wall's own; farther than the range from every stop, not looked at.
+  ReliabilityOptions gate;
+  gate.outside_gate_cm = 90.0;
+  EXPECT_TRUE(BeyondProblems(l, stops(160.0, 4), {}, 0.0, gate).empty());
+  ReliabilityOptions range;
+  range.beyond_range_cm = 200.0;
+  EXPECT_TRUE(BeyondProblems(l, stops(160.0, 4), {}, 0.0, range).empty());
+  // Placed with poses given (the joint refinement's), not at the records' p_in_gcs.
+  std::vector<navigation::CycleRecord> moved = stops(160.0, 4);
+  std::vector<geometry::Pose2> poses;
+  for (navigation::CycleRecord& c : moved) {
+    poses.push_back(c.pose);
+    for (navigation::FloorPoint& q : c.points) q.p_in_gcs = Vector2d(200, 150);
+  }
+  EXPECT_TRUE(BeyondProblems(l, moved).empty());
+  EXPECT_EQ(BeyondProblems(l, moved, poses, 0.0), p);
+  // Seen through a door of wall 1 (y = 80 to 280 along it): the floor of the room beyond.
+  l.openings.push_back({OpeningEstimate::Type::kDoor, 1, 80.0, 200.0, 0.0, 205.0, std::nullopt});
+  EXPECT_TRUE(BeyondProblems(l, stops(160.0, 4)).empty());
+  l.openings.back().type = OpeningEstimate::Type::kWindow;  // no floor shows through a window
+  EXPECT_EQ(BeyondProblems(l, stops(160.0, 4)).size(), 1u);
+  ReliabilityOptions bad;
+  bad.beyond_min_stops = 0;
+  EXPECT_NE(bad.Check().find("beyond_min_stops"), std::string::npos);
+}
+
 TEST(HouseProblems, ACeilingEdgeTheColumnsDisagreeOnIsFlagged) {
   HouseLayoutResult house;
   EXPECT_TRUE(HouseProblems(house).empty());  // no ceiling found: nothing claimed

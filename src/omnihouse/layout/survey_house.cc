@@ -68,6 +68,7 @@ Result<SurveyHouse> BuildSurveyHouse(const std::vector<std::vector<Eigen::Vector
   out.layout.problems = ReliabilityProblems(out.thesis, out.layout, wall_data);
   for (std::string& p : SightProblems(out.thesis, cycles)) out.layout.problems.push_back(std::move(p));
   for (std::string& p : UnexplainedProblems(out.layout, cycles, poses, l_bias_cm)) out.layout.problems.push_back(std::move(p));
+  for (std::string& p : BeyondProblems(out.layout, cycles, poses, l_bias_cm)) out.layout.problems.push_back(std::move(p));
   if (out.house)
     for (std::string& p : HouseProblems(*out.house)) out.layout.problems.push_back(std::move(p));
   out.layout.notes = merged.notes;
