@@ -91,7 +91,7 @@ cv::Mat BodyMask(const camera::PanoTable& table, const camera::Rig& rig, const B
 
 Perception::Perception(camera::PanoTable lower_table, const camera::RigOptions& rig, const BodyBox& body,
                        const PerceptionOptions& options)
-    : table_(std::move(lower_table)), rig_(rig), options_(options), detector_(options.detector), floor_(options.floor) {
+    : table_(std::move(lower_table)), rig_(rig), body_(body), options_(options), detector_(options.detector), floor_(options.floor) {
   detector_.vehicle_mask = BodyMask(table_, rig_, body, options.mask_margin_deg);
   if (options.edge_detector == EdgeDetector::kThesis) detector_.thesis_mode = true;
   const camera::Ray outer_local{0.0, options.outer_elevation_deg * kDeg};

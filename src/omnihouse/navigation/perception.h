@@ -100,6 +100,7 @@ class Perception {
   const cv::Mat& vehicle_mask() const { return detector_.vehicle_mask; }
   const Eigen::Vector2d& center_px() const { return table_.center_px(); }
   const camera::Rig& rig() const { return rig_; }
+  const BodyBox& body() const { return body_; }
 
  private:
   std::vector<FloorPoint> LocalPoints(const std::vector<vision::EdgePoint>& edges) const;
@@ -109,6 +110,7 @@ class Perception {
 
   camera::PanoTable table_;
   camera::Rig rig_;
+  BodyBox body_;
   PerceptionOptions options_;
   vision::MopboardDetectorOptions detector_;
   vision::FloorBoundaryOptions floor_;

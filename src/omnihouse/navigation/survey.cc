@@ -50,6 +50,9 @@ constexpr double kFirstWallPastCm = 200.0;
 // ... and wall 0's line is fitted to this many of its points or more; with fewer, the start's wall
 // stood too near to see (BackBesideHiddenStartWall).
 constexpr size_t kMinFirstWallPoints = 10;
+// What lies this far (cm) inside the body's outline along its path was driven through (DrivenThrough):
+// more than the corrected poses drift between neighbouring stops.
+constexpr double kDrivenThroughMarginCm = 5.0;
 // The nearest floor beside the mast is looked for this far out (cm): no body hides more.
 constexpr double kMaxHiddenReachCm = 150.0;
 
@@ -355,12 +358,23 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
   std::vector<int> nav;
   local.reserve(r.points.size());
   nav.reserve(r.points.size());
+  // Nor those where the body has driven (a lamp's shadow met again, a reflection on the path); and
+  // what the scans, the landmarks and the confirmation ahead remember there is forgotten.
+  if (state_.cycle == 1) state_.start_pose = state_.pose;
+  const BodyBox& body = perception_.body();
+  auto driven_through = [&](const Eigen::Vector2d& g) {
+    return DrivenThrough(state_.start_pose, state_.path, body, g, kDrivenThroughMarginCm);
+  };
+  const geometry::Pose2 gcs_from_now = geometry::GcsFromCcsLocalTransform(state_.pose, l_bias);
   for (size_t i = 0; i < r.points.size(); ++i) {
     const Eigen::Vector2d& p = r.points[i].p_in_local;
-    if (NearAny(phantoms_local, p, kPhantomRadiusCm)) continue;
+    if (NearAny(phantoms_local, p, kPhantomRadiusCm) || driven_through(gcs_from_now(p))) continue;
     local.push_back(p);
     nav.push_back(static_cast<int>(i));
   }
+  for (std::vector<Eigen::Vector2d>& scan_gcs : state_.recent_scans_gcs) std::erase_if(scan_gcs, driven_through);
+  std::erase_if(state_.confirmed_ahead_gcs, driven_through);
+  std::erase_if(state_.landmarks, [&](const Landmark& l) { return driven_through(l.gcs); });
   const WallFollowingOptions& f = options_.following;
   // The room's axes in CCS_local, once the first wall has set them.
   std::optional<double> axes_local;
@@ -748,6 +762,28 @@ double AwayFromHiddenWallRad(double heading_rad, std::optional<double> axes_rad,
 
 bool NoWallBesideOnTheLeft(const Surroundings& s, const Decision& d) {
   return d.blocked || (s.left && !s.distances.left && (s.left->far || s.left->y_min > 0.0));
+}
+
+bool DrivenThrough(const geometry::Pose2& start, const std::vector<geometry::Pose2>& path, const BodyBox& body,
+                   const Eigen::Vector2d& p, double margin_cm) {
+  const double half_w = 0.5 * body.width_cm - margin_cm, half_l = 0.5 * body.length_cm - margin_cm;
+  if (!(half_w > 0.0 && half_l > 0.0)) return false;
+  const geometry::Pose2* from = &start;
+  for (size_t i = 0; i <= path.size(); from = &path[i], ++i) {
+    // The box where the robot stood (VCS: Y forward).
+    const Eigen::Vector2d q = geometry::VcsFromGcs(p, *from);
+    if (std::abs(q.x()) <= half_w && std::abs(q.y()) <= half_l) return true;
+    if (i == path.size()) break;
+    // The box drawn along the move to the next pose.
+    const Eigen::Vector2d step = path[i].translation - from->translation;
+    const double length = step.norm();
+    if (length < 1.0) continue;
+    const Eigen::Vector2d u = step / length;
+    const Eigen::Vector2d d = p - from->translation;
+    const double along = d.dot(u), across = u.x() * d.y() - u.y() * d.x();
+    if (along >= -half_l && along <= length + half_l && std::abs(across) <= half_w) return true;
+  }
+  return false;
 }
 
 bool BackOnFirstWall(const std::vector<Eigen::Vector2d>& wall0_gcs, const LeftWall& left,

@@ -147,6 +147,7 @@ struct SurveyState {
   // Where the first scan was taken, and the nearest floor it could see beside the mast on the left
   // (cm): where the start's wall stood if no scan saw it (BackBesideHiddenStartWall).
   geometry::Pose2 start_gcs_from_local;
+  geometry::Pose2 start_pose;  // the corrected pose at the first stop (GCS from VCS)
   double start_hidden_reach_cm = 0.0;
   std::vector<geometry::Pose2> path;           // the corrected pose after each cycle's motion
   StopReason stop = StopReason::kNone;
@@ -256,6 +257,14 @@ bool EveryWallBetweenSeen(const std::vector<std::vector<Eigen::Vector2d>>& wall_
 // that far away (the hold steering out to its distance when the foot last showed) goes straight
 // on. Without them, hold_max_rad once: nothing if the last cycle veered (veered_before).
 double AwayFromHiddenWallRad(double heading_rad, std::optional<double> axes_rad, bool veered_before, double hold_max_rad);
+
+// Whether p (GCS) lies at least margin_cm inside what the body (a box centred on V) swept along
+// `path` (the corrected poses after each cycle, GCS from VCS; `start` the pose before the first):
+// its box at each pose, and the box drawn along each move from one pose to the next. The robot
+// drove through it without touching anything, so what a scan saw there lies on the floor (a lamp's
+// shadow, a reflection, a seam), not in the robot's way.
+bool DrivenThrough(const geometry::Pose2& start, const std::vector<geometry::Pose2>& path, const BodyBox& body,
+                   const Eigen::Vector2d& p, double margin_cm);
 
 // Whether the wall on the left (CCS_local, placed in the GCS by gcs_from_local) is wall 0 again:
 // parallel to the line fitted to wall 0's points (GCS; at least 10 of them) within

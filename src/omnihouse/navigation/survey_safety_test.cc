@@ -193,6 +193,30 @@ TEST(SurveySafety, TheStartsHiddenWallBesideAgainClosesTheLoop) {
   EXPECT_FALSE(BackBesideHiddenStartWall(start, reach, left_at(-93, 0), reversed, 15.0, 10.0));
 }
 
+TEST(SurveySafety, WhatTheBodyDroveThroughLiesOnTheFloor) {
+  // From (0, 0) facing +y: two steps of 30 cm, a right turn on the spot, a step of 30 cm along +x.
+  // The body (44 x 38 cm, centred on V) swept a band 38 cm wide along the path; 5 cm inside its
+  // outline, what a scan saw there was driven through: a lamp's shadow, a reflection, not a leaf.
+  const BodyBox body{44.0, 38.0, 22.0};
+  const double up = std::numbers::pi / 2;
+  const geometry::Pose2 start = geometry::GcsFromVehicle(0, 0, up);
+  const std::vector<geometry::Pose2> path = {geometry::GcsFromVehicle(0, 30, up), geometry::GcsFromVehicle(0, 60, up),
+                                             geometry::GcsFromVehicle(0, 60, 0.0), geometry::GcsFromVehicle(30, 60, 0.0)};
+  auto through = [&](double x, double y) { return DrivenThrough(start, path, body, {x, y}, 5.0); };
+  EXPECT_TRUE(through(0, 45));
+  EXPECT_TRUE(through(13, 45));
+  EXPECT_FALSE(through(16, 45));  // within 5 cm of the body's side
+  EXPECT_TRUE(through(0, -15));   // under the body at the start
+  EXPECT_FALSE(through(0, -20));
+  EXPECT_TRUE(through(0, 75));    // ahead of the mast at the turn, under the front of the body
+  EXPECT_FALSE(through(0, 80));
+  EXPECT_TRUE(through(45, 60));   // under the front after the last step
+  EXPECT_FALSE(through(50, 60));
+  EXPECT_FALSE(through(30, 30));  // inside the turn, never under the body
+  // A body too small for the margin sweeps nothing.
+  EXPECT_FALSE(DrivenThrough(start, path, BodyBox{8.0, 8.0, 22.0}, {0, 45}, 5.0));
+}
+
 // After a right turn on the spot, a wall beside on the left says the turn was at a corner. A wall
 // that only begins ahead (a plank's speck turned at, now seen ahead-left: generated-1025-4 of the
 // varied suite, surveyed with the eleventh session's calibration, turned so and lost the wall at
