@@ -28,6 +28,14 @@ std::pair<double, double> Extent(const std::vector<Eigen::Vector2d>& points, con
   }
   return {t_min, t_max};
 }
+
+// The median of a non-empty set (the mean of the middle two of an even one).
+double Median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
 }  // namespace
 
 std::string BoundaryParallaxOptions::Check() const {
@@ -128,9 +136,15 @@ std::optional<double> EstablishedRatio(const std::vector<double>& ratios, const 
     if (std::abs(k - median) <= o.agreement) agreeing.push_back(k);
   if (static_cast<int>(agreeing.size()) < o.min_agreeing || static_cast<int>(agreeing.size()) <= on_floor)
     return std::nullopt;
-  std::sort(agreeing.begin(), agreeing.end());
-  const size_t n = agreeing.size();
-  return n % 2 ? agreeing[n / 2] : 0.5 * (agreeing[n / 2 - 1] + agreeing[n / 2]);
+  return Median(std::move(agreeing));
+}
+
+std::optional<double> ProvisionalRatio(const std::vector<double>& ratios, const BoundaryParallaxOptions& o) {
+  std::vector<double> high;
+  for (const double k : ratios)
+    if (k >= o.min_ratio && k <= o.max_ratio) high.push_back(k);
+  if (high.empty()) return std::nullopt;
+  return Median(std::move(high));
 }
 
 std::vector<char> FloorLevelInAWallsPlane(const std::vector<Eigen::Vector2d>& placed, const std::vector<Eigen::Vector2d>& raw,

@@ -95,6 +95,14 @@ std::optional<double> ParallaxRatio(const geometry::Line2& before, const geometr
 // taken to be the floor's).
 std::optional<double> EstablishedRatio(const std::vector<double>& ratios, const BoundaryParallaxOptions& options);
 
+// Before k is established: the median of the measurements in [min_ratio, max_ratio], else nullopt
+// (whatever the measurements on the floor say: the foot of one wall seen says nothing of the
+// next's). One measurement is enough: the walls ahead may be that many times nearer than they
+// look, and the robot stops as if they were (generated-1048-10 of the varied suite: k = 1.98 after the first step, established five
+// cycles later; meanwhile it stopped 34 cm short of a wall it took to be 68 cm away, and followed
+// the next at 39 cm, taking it for 78).
+std::optional<double> ProvisionalRatio(const std::vector<double>& ratios, const BoundaryParallaxOptions& options);
+
 // With the ranges scaled to a boundary at height h, what lies on the floor itself comes out in
 // front of its wall by (1 - scale) x its range: a door's foot (no mopboard there), or a stretch of
 // mopboard whose foot the floor model did see. Such a point, at its raw range, lies on the line of

@@ -75,6 +75,23 @@ TEST(BoundaryParallax, EstablishedOnlyWhenSeveralAgreeAndOutnumberTheFloor) {
   EXPECT_FALSE(EstablishedRatio({0.99, 1.02, 1.0}, o));
 }
 
+TEST(BoundaryParallax, OneMeasurementAboveTheFloorMakesTheRangesProvisional) {
+  const BoundaryParallaxOptions o;
+  EXPECT_FALSE(ProvisionalRatio({}, o));
+  EXPECT_FALSE(ProvisionalRatio({0.99, 1.02}, o));  // the foot seen
+  // generated-1048-10: 1.98 after the first step; the walls ahead may be half as far as they look.
+  const std::optional<double> one = ProvisionalRatio({1.984}, o);
+  ASSERT_TRUE(one);
+  EXPECT_NEAR(*one, 1.984, 1e-9);
+  // generated-1001-6: a wall's foot seen after a 14 cm mopboard's top: still provisional (the foot
+  // of one wall seen says nothing of the next's).
+  const std::optional<double> mixed = ProvisionalRatio({1.676, 1.005}, o);
+  ASSERT_TRUE(mixed);
+  EXPECT_NEAR(*mixed, 1.676, 1e-9);
+  EXPECT_NEAR(*ProvisionalRatio({1.66, 1.70, 1.04}, o), 1.68, 1e-9);
+  EXPECT_FALSE(ProvisionalRatio({3.03, 0.5}, o));  // beyond any mopboard, below the floor
+}
+
 // A wall beside at 75 cm as located on the floor with a door in it (x = -45: its foot is on the
 // floor, at its true range) from y = 0 to 80; the mopboard's top elsewhere, 75 = 45 / 0.6.
 std::vector<Eigen::Vector2d> WallWithADoor() {

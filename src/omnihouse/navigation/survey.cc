@@ -523,6 +523,14 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
   }
   if (around.distances.left) state_.control.after_left_turn = false;  // the new wall is beside now
 
+  // A boundary measured above the floor but not yet established (BoundaryParallaxOptions): the walls
+  // ahead may be that many times nearer than they look, and the robot stops as if they were.
+  if (options_.parallax.enabled && state_.known_scale == 1.0)
+    if (const std::optional<double> k = ProvisionalRatio(state_.parallax_ratios, options_.parallax)) {
+      if (around.distances.front) *around.distances.front /= *k;
+      if (around.front_any) *around.front_any /= *k;
+    }
+
   // Step 3.7 (checked before moving): back at the start after the loop closed.
   const Eigen::Vector2d to_start = geometry::VcsFromGcs(Eigen::Vector2d::Zero(), state_.pose);
   const bool looped = Looped(state_.net_turn_rad);
