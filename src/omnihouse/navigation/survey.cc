@@ -360,7 +360,11 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
   nav.reserve(r.points.size());
   // Nor those where the body has driven (a lamp's shadow met again, a reflection on the path); and
   // what the scans, the landmarks and the confirmation ahead remember there is forgotten.
-  if (state_.cycle == 1) state_.start_pose = state_.pose;
+  if (state_.cycle == 1) {
+    state_.start_pose = state_.pose;
+    double& reach = state_.start_hidden_reach_cm;
+    while (reach < kMaxHiddenReachCm && !perception_.SeesFloorAt(Eigen::Vector2d(-reach, 0.0), 0.0)) reach += 1.0;
+  }
   const BodyBox& body = perception_.body();
   auto driven_through = [&](const Eigen::Vector2d& g) {
     return DrivenThrough(state_.start_pose, state_.path, body, g, kDrivenThroughMarginCm);
@@ -417,11 +421,6 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
   // A landmark this scan sees the floor beyond, to a boundary or to the line's end, was not there.
   ForgetLandmarksSeenThrough(state_.landmarks, *state_.last_sight, state_.pose, l_bias, options_.hidden_ahead_cm);
   ApplyHiddenFeet(hidden_feet, around);
-  if (state_.cycle == 1) {
-    state_.start_gcs_from_local = geometry::GcsFromCcsLocalTransform(state_.pose, l_bias);
-    double& reach = state_.start_hidden_reach_cm;
-    while (reach < kMaxHiddenReachCm && !perception_.SeesFloorAt(Eigen::Vector2d(-reach, 0.0), 0.0)) reach += 1.0;
-  }
   // This scan's mirror images and specks the last one saw through (indices into local).
   std::vector<char> moved(local.size(), 0), seen_through(local.size(), 0);
   for (const int i : around.moved_points) moved[static_cast<size_t>(i)] = 1;
@@ -546,7 +545,8 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
       std::abs(geometry::NormalizeAngle(state_.pose.rotation_rad)) <= kFirstWallHeadingDeg * kDeg &&  // the start's: 0
       (BackOnFirstWall(state_.wall_data.front(), *around.left, gcs_from_local, kFirstWallCm, kFirstWallDeg) ||
        (state_.wall_data.front().size() < kMinFirstWallPoints &&
-        BackBesideHiddenStartWall(state_.start_gcs_from_local, state_.start_hidden_reach_cm, *around.left,
+        BackBesideHiddenStartWall(geometry::GcsFromCcsLocalTransform(state_.start_pose, l_bias),
+                                  state_.start_hidden_reach_cm, *around.left,
                                   gcs_from_local, kFirstWallCm, kFirstWallDeg)));
   // And every wall between the first and this stretch (which is the first again) was seen: a loop of
   // turns at things that were no corner (a phantom, then nothing on the left, turned at again)

@@ -144,10 +144,10 @@ struct SurveyState {
   std::vector<Landmark> landmarks;
   // The last cycle had a wall too near to see beside on the left (and veered away from it).
   bool veered_from_hidden_wall = false;
-  // Where the first scan was taken, and the nearest floor it could see beside the mast on the left
-  // (cm): where the start's wall stood if no scan saw it (BackBesideHiddenStartWall).
-  geometry::Pose2 start_gcs_from_local;
-  geometry::Pose2 start_pose;  // the corrected pose at the first stop (GCS from VCS)
+  // The corrected pose at the first stop (GCS from VCS), and the nearest floor the first scan could
+  // see beside the mast on the left (cm): where the start's wall stood if no scan saw it
+  // (BackBesideHiddenStartWall).
+  geometry::Pose2 start_pose;
   double start_hidden_reach_cm = 0.0;
   std::vector<geometry::Pose2> path;           // the corrected pose after each cycle's motion
   StopReason stop = StopReason::kNone;
