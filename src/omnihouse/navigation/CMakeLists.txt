@@ -7,6 +7,7 @@ omnihouse_add_library(navigation
     detour.cc
     survey.cc
     boundary_parallax.cc
+    floor_parallax.cc
     survey_record.cc
     drift_calibration.cc
   PUBLIC_DEPS omnihouse_geometry omnihouse_camera omnihouse_odometry omnihouse_vision Eigen3::Eigen ${OpenCV_LIBS}
@@ -20,3 +21,4 @@ omnihouse_add_test(navigation survey_safety_test DEPS omnihouse_sim)
 omnihouse_add_test(navigation wall_following_test)
 omnihouse_add_test(navigation detour_test)
 omnihouse_add_test(navigation boundary_parallax_test)
+omnihouse_add_test(navigation floor_parallax_test DEPS omnihouse_sim)

@@ -188,6 +188,19 @@ bool Perception::SeesFloorAt(const Eigen::Vector2d& p_in_local, double margin_cm
   return true;
 }
 
+std::optional<Eigen::Vector2d> Perception::PixelOf(const Eigen::Vector2d& p_in_local, double height_cm) const {
+  const Eigen::Vector3d p(p_in_local.x(), p_in_local.y(), height_cm);
+  const std::optional<Eigen::Vector2d> px =
+      table_.Forward(camera::RayOfPoint(rig_.CcsFromLocal(camera::CameraId::kLower, p)));
+  if (!px) return std::nullopt;
+  const double radius = (*px - table_.center_px()).norm();
+  if (radius < detector_.inner_radius_px || radius > detector_.outer_radius_px) return std::nullopt;
+  const int u = static_cast<int>(std::lround(px->x())), v = static_cast<int>(std::lround(px->y()));
+  const cv::Mat& mask = detector_.vehicle_mask;
+  if (u < 0 || v < 0 || u >= mask.cols || v >= mask.rows || mask.at<unsigned char>(v, u) != 0) return std::nullopt;
+  return px;
+}
+
 std::vector<FloorPoint> Perception::LocateLocal(const cv::Mat& lower_image, std::vector<Eigen::Vector2d>* hidden_feet,
                                                 std::vector<Eigen::Vector2d>* clear_ends) const {
   std::vector<vision::EdgePoint> hidden, clear;

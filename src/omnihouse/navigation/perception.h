@@ -89,6 +89,10 @@ class Perception {
   // floor there lies outside the body's mask and inside the scanned annulus (a boundary right at
   // the mask's edge is not found: the detectors need floor before it).
   bool SeesFloorAt(const Eigen::Vector2d& p_in_local, double margin_cm) const;
+  // The lower image's pixel of a point height_cm above the floor at p (CCS_local), by the
+  // calibrated table; nullopt where the table does not reach, or the body's mask or the scanned
+  // annulus leaves it out.
+  std::optional<Eigen::Vector2d> PixelOf(const Eigen::Vector2d& p_in_local, double height_cm) const;
 
   // Alg. 4.1 (or the chosen detector) alone: the edge pixels of one lower image.
   std::vector<vision::EdgePoint> DetectEdges(const cv::Mat& lower_image, std::vector<vision::EdgePoint>* hidden_feet = nullptr,

@@ -27,8 +27,9 @@
 #include "omnihouse/navigation/perception.h"
 #include "omnihouse/sim/renderer.h"
 #include "omnihouse/sim/room.h"
-#include "omnihouse/testing/simulated_survey.h"
+#include "omnihouse/testing/mast_pose.h"
 #include "omnihouse/testing/shared_rooms.h"
+#include "omnihouse/testing/simulated_survey.h"
 
 namespace omnihouse::navigation {
 namespace {
@@ -43,12 +44,6 @@ constexpr double kOutlierCm = 10.0;
 
 const testing::CalibratedRig& Calibrated() {
   return testing::IdealUnitCalibratedRig();
-}
-
-geometry::Pose2 PoseWithMastAt(double l_bias_cm, const Vector2d& mast, double heading_rad) {
-  const Vector2d forward(std::cos(heading_rad), std::sin(heading_rad));
-  const Vector2d v = mast - l_bias_cm * forward;
-  return geometry::GcsFromVehicle(v.x(), v.y(), heading_rad);
 }
 
 struct SurveyPose {
@@ -127,7 +122,7 @@ TEST(Perception, ImprovedBeatsThesisAlg41And42OnFloorPointsAgainstTheTrueWalls) 
   std::uint64_t seed = 1;
   for (const SurveyPose& sp : kPoses) {
     sim::Room room = sp.room();
-    const geometry::Pose2 pose = PoseWithMastAt(true_rig.options().l_bias_cm, sp.mast, sp.heading_deg * kDeg);
+    const geometry::Pose2 pose = testing::PoseWithMastAt(true_rig.options().l_bias_cm, sp.mast, sp.heading_deg * kDeg);
     room.start = {pose.translation.x(), pose.translation.y(), sp.heading_deg * kDeg};
     ASSERT_FALSE(sim::ValidateRoom(room)) << room.name << " robot placement";
     const cv::Mat lower = renderer.Render(room, pose, seed++).lower;
@@ -206,7 +201,7 @@ TEST(BodyMask, CoversTheRenderedBody) {
   const cv::Mat& disc = with_robot.MirrorMask(camera::CameraId::kLower);
   for (const SurveyPose& sp : {kPoses[0], kPoses[5]}) {
     sim::Room room = sp.room();
-    const geometry::Pose2 pose = PoseWithMastAt(true_rig.options().l_bias_cm, sp.mast, sp.heading_deg * kDeg);
+    const geometry::Pose2 pose = testing::PoseWithMastAt(true_rig.options().l_bias_cm, sp.mast, sp.heading_deg * kDeg);
     cv::Mat with, without, diff;
     cv::cvtColor(with_robot.Render(room, pose).lower, with, cv::COLOR_BGR2GRAY);
     cv::cvtColor(without_robot.Render(room, pose).lower, without, cv::COLOR_BGR2GRAY);

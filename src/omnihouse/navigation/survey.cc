@@ -40,6 +40,8 @@ constexpr double kSeenFromMaskCm = 5.0;
 constexpr double kPhantomRadiusCm = 20.0;
 // Phantoms are forgotten after this many cycles (the robot has passed them; a reflection moves on).
 constexpr int kPhantomCycles = 20;
+// Points this near a floor mark are its own (cm): the floor's edges found again from nearby.
+constexpr double kFloorMarkRadiusCm = 4.0;
 // Back on wall 0 (BackOnFirstWall): its line within this (cm; the wall's fit and the drift over a
 // loop, well under a jog's depth) and this angle (degrees), the robot's heading within the other
 // (it may be steering back to the wall), at most this far past the start (cm).
@@ -214,6 +216,7 @@ std::string SurveyOptions::Check() const {
   if (std::string e = odometer.wheels.Check(); !e.empty()) return "odometer: " + e;
   if (std::string e = detour.Check(); !e.empty()) return "detour: " + e;
   if (std::string e = parallax.Check(); !e.empty()) return "parallax: " + e;
+  if (std::string e = floor_parallax.Check(); !e.empty()) return "floor_parallax: " + e;
   if (capture_retries < 0) return "capture_retries must be >= 0";
   if (max_cycles < 1) return "max_cycles must be >= 1";
   if (manhattan_min_points < 2 || !(manhattan_max_deg > 0))
@@ -249,6 +252,7 @@ void SurveyLoop::ApplyRangeScale(double scale, bool forget_unplaced) {
     state_.recent_origins_gcs.clear();
     state_.confirmed_ahead_gcs.clear();
     state_.phantoms.clear();
+    state_.floor_marks.clear();
     state_.last_sight.reset();
   } else {
     for (size_t k = 0; k < state_.recent_scans_gcs.size(); ++k) {
@@ -354,6 +358,36 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
   std::vector<Eigen::Vector2d> phantoms_local;
   for (const SurveyState::Phantom& p : state_.phantoms)
     phantoms_local.push_back(geometry::CcsLocalFromGcs(p.gcs, state_.pose, l_bias));
+  // What lies on the floor ahead (navigation/floor_parallax.h), tested against the last capture
+  // when the robot came straight from it; marked, and what memory holds there forgotten.
+  const geometry::Pose2 gcs_from_now = geometry::GcsFromCcsLocalTransform(state_.pose, l_bias);
+  std::erase_if(state_.floor_marks, [&](const SurveyState::Phantom& p) { return p.until_cycle < state_.cycle; });
+  std::vector<char> on_floor(r.points.size(), 0);
+  if (const FloorParallaxOptions& o = options_.floor_parallax; o.enabled && state_.last_lower_straight) {
+    const geometry::Pose2 before_from_now = state_.last_lower_gcs_from_local.Inverse() * gcs_from_raw;
+    if (before_from_now.translation.norm() >= o.min_baseline_cm) {
+      std::vector<Beyond> verdicts(raw.size(), Beyond::kUnknown);
+      for (size_t i = 0; i < raw.size(); ++i) {
+        const Eigen::Vector2d& q = raw[i];
+        if (q.y() > 0.0 && std::abs(q.x()) <= o.max_side_cm && q.norm() <= o.max_range_cm)
+          verdicts[i] = WhatLiesBeyond(perception_, pair->lower, state_.last_lower, before_from_now, q, o).verdict;
+      }
+      on_floor = FloorRuns(raw, verdicts, o);
+      std::vector<Eigen::Vector2d> marked;
+      for (size_t i = 0; i < raw.size(); ++i)
+        if (on_floor[i]) {
+          marked.push_back(gcs_from_now(r.points[i].p_in_local));
+          state_.floor_marks.push_back({marked.back(), state_.cycle + kPhantomCycles});
+        }
+      auto at_a_mark = [&](const Eigen::Vector2d& g) { return NearAny(marked, g, kFloorMarkRadiusCm); };
+      for (std::vector<Eigen::Vector2d>& scan_gcs : state_.recent_scans_gcs) std::erase_if(scan_gcs, at_a_mark);
+      std::erase_if(state_.confirmed_ahead_gcs, at_a_mark);
+      std::erase_if(state_.landmarks, [&](const Landmark& l) { return at_a_mark(l.gcs); });
+    }
+  }
+  std::vector<Eigen::Vector2d> marks_local;
+  for (const SurveyState::Phantom& p : state_.floor_marks)
+    marks_local.push_back(geometry::CcsLocalFromGcs(p.gcs, state_.pose, l_bias));
   std::vector<Eigen::Vector2d> local;
   std::vector<int> nav;
   local.reserve(r.points.size());
@@ -369,10 +403,11 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
   auto driven_through = [&](const Eigen::Vector2d& g) {
     return DrivenThrough(state_.start_pose, state_.path, body, g, kDrivenThroughMarginCm);
   };
-  const geometry::Pose2 gcs_from_now = geometry::GcsFromCcsLocalTransform(state_.pose, l_bias);
   for (size_t i = 0; i < r.points.size(); ++i) {
     const Eigen::Vector2d& p = r.points[i].p_in_local;
-    if (NearAny(phantoms_local, p, kPhantomRadiusCm) || driven_through(gcs_from_now(p))) continue;
+    if (on_floor[i] || NearAny(phantoms_local, p, kPhantomRadiusCm) || NearAny(marks_local, p, kFloorMarkRadiusCm) ||
+        driven_through(gcs_from_now(p)))
+      continue;
     local.push_back(p);
     nav.push_back(static_cast<int>(i));
   }
@@ -718,6 +753,9 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
   else if (!closing && PathRevisits(state_.path, state_.pose, options_) >= options_.looping_visits)
     state_.stop = StopReason::kLooping;
   state_.path.push_back(state_.pose);
+  state_.last_lower = pair->lower;
+  state_.last_lower_gcs_from_local = gcs_from_local;
+  state_.last_lower_straight = c.turn_rad == 0.0 && !r.bumped;
   r.stop = state_.stop;
   return r;
 }

@@ -19,6 +19,7 @@
 #include "omnihouse/geometry/pose2.h"
 #include "omnihouse/navigation/detour.h"
 #include "omnihouse/navigation/boundary_parallax.h"
+#include "omnihouse/navigation/floor_parallax.h"
 #include "omnihouse/navigation/perception.h"
 #include "omnihouse/navigation/survey_record.h"
 #include "omnihouse/navigation/wall_following.h"
@@ -73,6 +74,9 @@ struct SurveyOptions {
   // Beyond the thesis: the boundary's height measured by parallax on the walls driven at, and the
   // ranges scaled to it once established (navigation/boundary_parallax.h).
   BoundaryParallaxOptions parallax;
+  // Beyond the thesis: a point ahead beyond which the last capture, a straight move away, shows the
+  // floor going on is no obstacle (navigation/floor_parallax.h).
+  FloorParallaxOptions floor_parallax;
 
   std::string Check() const;
 };
@@ -125,6 +129,15 @@ struct SurveyState {
     int until_cycle = 0;
   };
   std::vector<Phantom> phantoms;
+  // Floor marks: points ahead that WhatLiesBeyond found to lie on the floor (a pool of light's edge,
+  // GCS). Points this near one are no obstacle either until the cycle given (a turn on the spot
+  // gives no parallax to test them again).
+  std::vector<Phantom> floor_marks;
+  // The last capture's lower image, its CCS_local (GCS from CCS_local, as its points were placed),
+  // and whether the robot went on straight from it (no turn: the next capture can test against it).
+  cv::Mat last_lower;
+  geometry::Pose2 last_lower_gcs_from_local;
+  bool last_lower_straight = false;
   // The floor points of the last few cycles, GCS, the latest last: what lies beside the robot now,
   // where its body hides the floor.
   std::vector<std::vector<Eigen::Vector2d>> recent_scans_gcs;
@@ -187,7 +200,7 @@ class SurveyLoop {
   void CorrectHeading(double wall_direction_local_rad);
   // The boundary's height established or refined: WallData and the points turned at are brought to
   // `scale` about the mast's foot each was seen from, and so are the recent scans, unless
-  // forget_unplaced: then they, the points kept ahead, the phantoms and the last sight lines are
+  // forget_unplaced: then they, the points kept ahead, the phantoms, the floor marks and the last sight lines are
   // forgotten (scaled, a glint on the floor seen twice would come out under the robot).
   void ApplyRangeScale(double scale, bool forget_unplaced);
 

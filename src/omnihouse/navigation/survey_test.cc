@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "omnihouse/navigation/survey.h"
+#include "omnihouse/sim/room.h"
 #include "omnihouse/testing/simulated_survey.h"
 #include "omnihouse/testing/shared_rooms.h"
 
@@ -207,6 +208,48 @@ TEST(SurveyTest, AMopboardTheFloorsShadeIsMeasuredByParallax) {
   EXPECT_EQ(with.collisions, 0);
   EXPECT_NEAR(last_scale, 1.0 - room.mopboard_height_cm / ideal_focal_cm, 0.01);
   EXPECT_LE(with_max, kMaxPointErrorCm);
+}
+
+// Issue 13 §1: a sun patch across the path (navigation/floor_parallax.h). A long room, a window in
+// the end wall with the sun low behind it: a bright patch on the floor 70-290 cm from that wall,
+// across the path 75 cm from wall 0. The floor model takes the patch's near edge for the floor's
+// end; the plane parallax of the captures on the way shows the floor going on beyond it.
+TEST(SurveyTest, TheEdgeOfASunPatchAcrossThePathIsNoWall) {
+  constexpr double kDeg = 3.14159265358979323846 / 180.0;
+  PerceptionOptions floor_model;
+  floor_model.edge_detector = EdgeDetector::kFloor;
+  sim::Room room;
+  room.name = "sunlit";
+  room.corners = {{0, 0}, {700, 0}, {700, 300}, {0, 300}};
+  room.materials.floor = sim::Material(Eigen::Vector3d(0.7, 0.6, 0.5));
+  room.openings = {{sim::Opening::Type::kWindow, 3, 150, 120, 40, 170, {}, 0.0, 3.0}};
+  room.sun = sim::Sun{180.0 * kDeg, 30.0 * kDeg, 10.0};
+  room.start = {600, 75, 180.0 * kDeg};
+  ASSERT_FALSE(sim::ValidateRoom(room));
+  // How far the robot has truly come from its start when it first turns right.
+  auto first_right_turn_cm = [&](const SurveyOptions& options) {
+    double reached = -1.0;
+    testing::RunIdealUnitSurvey(
+        room, 1, options,
+        [&](const CycleRecord& r, const geometry::Pose2& truth, const sim::SimulatedVehicle&) {
+          if (std::getenv("DIAG"))
+            std::printf("  cycle %d from start %.0f F %.1f turn %.0f fwd %.1f\n", r.cycle, truth.translation.norm(),
+                        r.distances.front.value_or(-1), r.command.turn_rad / kDeg, r.command.forward_cm);
+          if (reached < 0.0 && r.command.turn_rad < 0.0) reached = truth.translation.norm();
+        },
+        floor_model);
+    return reached;
+  };
+  SurveyOptions without;
+  without.floor_parallax.enabled = false;
+  const double with = first_right_turn_cm(SurveyOptions{}), with_out = first_right_turn_cm(without);
+  std::printf("first right turn %.0f cm from the start; without the floor's parallax %.0f cm\n", with, with_out);
+  // The patch's near edge lies 306 cm ahead of the start, the end wall 600 cm: the robot stops
+  // about safeRange_F (75 cm) short of what it takes for a wall. Measured: 518 cm; without, 219 cm.
+  EXPECT_GT(with_out, 150.0);
+  EXPECT_LT(with_out, 260.0);
+  EXPECT_GT(with, 480.0);
+  EXPECT_LT(with, 540.0);
 }
 
 }  // namespace

@@ -30,6 +30,7 @@
 #include "omnihouse/sim/renderer.h"
 #include "omnihouse/sim/room.h"
 #include "omnihouse/testing/calibrated_rig.h"
+#include "omnihouse/testing/mast_pose.h"
 
 namespace omnihouse::sim {
 namespace {
@@ -38,13 +39,6 @@ using camera::CameraId;
 using Eigen::Vector2d;
 using Eigen::Vector3d;
 constexpr double kDeg = std::numbers::pi / 180.0;
-
-// The vehicle pose that puts the mast (CCS_local origin) at `mast` facing heading_rad.
-geometry::Pose2 PoseWithMastAt(double l_bias_cm, const Vector2d& mast, double heading_rad) {
-  const Vector2d forward(std::cos(heading_rad), std::sin(heading_rad));
-  const Vector2d v = mast - l_bias_cm * forward;
-  return geometry::GcsFromVehicle(v.x(), v.y(), heading_rad);
-}
 
 // Bilinear sample of an 8-bit image, linearized by the camera's gamma.
 double LinearAt(const cv::Mat& image, const Vector2d& p, double gamma) {
@@ -132,7 +126,7 @@ TEST(WallDistance, FloorMopboardBoundaryGivesTheWallDistanceWithinOnePercentAtOn
 
   for (const double d_true : {100.0, 60.0, 150.0, 200.0}) {
     const Vector2d mast(200.0, d_true);
-    const geometry::Pose2 pose = PoseWithMastAt(true_rig.options().l_bias_cm, mast, heading);
+    const geometry::Pose2 pose = testing::PoseWithMastAt(true_rig.options().l_bias_cm, mast, heading);
     room.start = {pose.translation.x(), pose.translation.y(), heading};
     ASSERT_FALSE(ValidateRoom(room)) << "robot placement";
     cv::Mat lower;
