@@ -25,6 +25,7 @@ RecordedCameraPair::RecordedCameraPair(std::string session_dir, const std::vecto
     navigation::CycleRecord slim = c;
     slim.points.clear();
     slim.left_wall_points.clear();
+    slim.floor_edge_points.clear();
     cycles_.push_back(std::move(slim));
   }
 }

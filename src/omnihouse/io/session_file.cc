@@ -92,12 +92,12 @@ void ReadPoints(ObjectFields& root, std::vector<navigation::FloorPoint>* out) {
   }
 }
 
-void ReadLeftWallPoints(ObjectFields& root, size_t point_count, std::vector<int>* out) {
-  const Json* list = root.Array("left_wall_points", "an array of indices into points");
+void ReadPointIndices(ObjectFields& root, std::string_view key, size_t point_count, std::vector<int>* out) {
+  const Json* list = root.Array(key, "an array of indices into points");
   if (list == nullptr) return;
   JsonReader& reader = root.reader();
   for (size_t k = 0; k < list->size(); ++k) {
-    const std::string path = ElementPath(root.PathOf("left_wall_points"), k);
+    const std::string path = ElementPath(root.PathOf(key), k);
     int index = 0;
     if (!reader.Int((*list)[k], path, &index)) return;
     if (index < 0 || static_cast<size_t>(index) >= point_count) {
@@ -232,7 +232,8 @@ Result<CycleRecord> ParseCycleLine(std::string_view line, const std::string& fil
   ReadPose(pose, &r.pose);
   root.Int("wall_index", &r.wall_index);
   ReadPoints(root, &r.points);
-  ReadLeftWallPoints(root, r.points.size(), &r.left_wall_points);
+  ReadPointIndices(root, "left_wall_points", r.points.size(), &r.left_wall_points);
+  if (root.Has("floor_edge_points")) ReadPointIndices(root, "floor_edge_points", r.points.size(), &r.floor_edge_points);
   if (root.OptionalNumber("range_scale", &r.range_scale) && !(r.range_scale > 0 && r.range_scale <= 1))
     root.Fail("range_scale", "expected a number in (0, 1] (the floor points' range scale), got " + std::to_string(r.range_scale));
   if (double k = 0; root.OptionalNumber("parallax_ratio", &k)) r.parallax_ratio = k;
@@ -359,6 +360,7 @@ Json CycleJson(const CycleRecord& r) {
   for (const navigation::FloorPoint& p : r.points) points.push_back(PointJson(p));
   j["points"] = std::move(points);
   j["left_wall_points"] = r.left_wall_points;
+  if (!r.floor_edge_points.empty()) j["floor_edge_points"] = r.floor_edge_points;
   j["range_scale"] = r.range_scale;
   if (r.parallax_ratio) j["parallax_ratio"] = *r.parallax_ratio;
   Json distances = Json::object();

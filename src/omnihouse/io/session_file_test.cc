@@ -68,6 +68,7 @@ CycleRecord SampleRecord(int cycle) {
     p.p_in_gcs = {1e-7 * i, -250.125 + cycle};
     r.points.push_back(p);
     if (i % 2 == 0) r.left_wall_points.push_back(i);
+    if (i % 3 == 1) r.floor_edge_points.push_back(i);
   }
   const int pattern = (cycle * 5) % 16;
   if (pattern & 1) r.distances.left = 31.0 + cycle / 3.0;
@@ -107,6 +108,7 @@ void ExpectSameRecord(const CycleRecord& a, const CycleRecord& b) {
     EXPECT_EQ(a.points[i].p_in_gcs, b.points[i].p_in_gcs);
   }
   EXPECT_EQ(a.left_wall_points, b.left_wall_points);
+  EXPECT_EQ(a.floor_edge_points, b.floor_edge_points);
   EXPECT_EQ(a.range_scale, b.range_scale);
   EXPECT_EQ(a.parallax_ratio, b.parallax_ratio);
   EXPECT_EQ(a.distances.left, b.distances.left);
@@ -505,6 +507,8 @@ TEST(SessionFile, BrokenCycleLinesNameFileLineCycleAndField) {
        "", " (cycle 1): points[0][3]: expected v_int, the integer pixel of the edge, got the number 200.5"},
       {"index out of range", 2, [](Json& j) { j["left_wall_points"][0] = -1; },
        "", " (cycle 1): left_wall_points[0]: expected an index into points (0 to 2), got -1"},
+      {"floor edge index", 2, [](Json& j) { j["floor_edge_points"][0] = 3; },
+       "", " (cycle 1): floor_edge_points[0]: expected an index into points (0 to 2), got 3"},
       {"distance type", 1, [](Json& j) { j["distances"]["front"] = "far"; },
        "", " (cycle 0): distances.front: expected a distance in cm, or null when the wall was not detected"},
       {"pose field", 1, [](Json& j) { j["odometry"].erase("heading_deg"); },

@@ -376,6 +376,7 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
       std::vector<Eigen::Vector2d> marked;
       for (size_t i = 0; i < raw.size(); ++i)
         if (on_floor[i]) {
+          r.floor_edge_points.push_back(static_cast<int>(i));
           marked.push_back(gcs_from_now(r.points[i].p_in_local));
           state_.floor_marks.push_back({marked.back(), state_.cycle + kPhantomCycles});
         }

@@ -67,6 +67,9 @@ struct CycleRecord {
   // approach over the odometry's).
   std::optional<double> parallax_ratio;
   std::vector<int> left_wall_points;     // indices into points: S_L', added to WallData_index
+  // Indices into points found on the floor by the plane parallax (navigation/floor_parallax.h): no
+  // obstacle to the navigation.
+  std::vector<int> floor_edge_points;
   WallDistances distances;
   Command command;
   odometry::CycleTicks ticks;    // what the encoders counted in each part of the command

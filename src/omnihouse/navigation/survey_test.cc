@@ -227,8 +227,10 @@ TEST(SurveyTest, TheEdgeOfASunPatchAcrossThePathIsNoWall) {
   room.start = {600, 75, 180.0 * kDeg};
   ASSERT_FALSE(sim::ValidateRoom(room));
   // How far the robot has truly come from its start when it first turns right.
+  size_t on_the_floor = 0;  // points the records mark as found on the floor
   auto first_right_turn_cm = [&](const SurveyOptions& options) {
     double reached = -1.0;
+    on_the_floor = 0;
     testing::RunIdealUnitSurvey(
         room, 1, options,
         [&](const CycleRecord& r, const geometry::Pose2& truth, const sim::SimulatedVehicle&) {
@@ -236,14 +238,20 @@ TEST(SurveyTest, TheEdgeOfASunPatchAcrossThePathIsNoWall) {
             std::printf("  cycle %d from start %.0f F %.1f turn %.0f fwd %.1f\n", r.cycle, truth.translation.norm(),
                         r.distances.front.value_or(-1), r.command.turn_rad / kDeg, r.command.forward_cm);
           if (reached < 0.0 && r.command.turn_rad < 0.0) reached = truth.translation.norm();
+          on_the_floor += r.floor_edge_points.size();
         },
         floor_model);
     return reached;
   };
   SurveyOptions without;
   without.floor_parallax.enabled = false;
-  const double with = first_right_turn_cm(SurveyOptions{}), with_out = first_right_turn_cm(without);
-  std::printf("first right turn %.0f cm from the start; without the floor's parallax %.0f cm\n", with, with_out);
+  const double with = first_right_turn_cm(SurveyOptions{});
+  const size_t marked = on_the_floor;
+  const double with_out = first_right_turn_cm(without);
+  std::printf("first right turn %.0f cm from the start (%zu points recorded on the floor); without the floor's "
+              "parallax %.0f cm\n", with, marked, with_out);
+  EXPECT_GT(marked, 0u);
+  EXPECT_EQ(on_the_floor, 0u);
   // The patch's near edge lies 306 cm ahead of the start, the end wall 600 cm: the robot stops
   // about safeRange_F (75 cm) short of what it takes for a wall. Measured: 518 cm; without, 219 cm.
   EXPECT_GT(with_out, 150.0);
