@@ -86,9 +86,6 @@ BeyondTest WhatLiesBeyond(const Perception& perception, const cv::Mat& now, cons
   };
   test.floor_mismatch = mismatch(floor);
   test.standing_mismatch = mismatch(standing);
-  double structure = 0.0;
-  for (size_t i = 0; i < seen.size(); ++i) structure += (floor[i] - standing[i]).abs().mean();
-  test.structure = structure / static_cast<double>(seen.size());
   if (test.samples < options.min_samples) return test;
   auto wins = [&](double winner, double loser) {
     return loser >= options.min_ratio * winner && loser - winner >= options.min_difference;

@@ -79,10 +79,9 @@ struct BeyondTest {
   Beyond verdict = Beyond::kUnknown;
   int samples = 0;
   // Mean absolute differences (fraction of full scale) between this capture's samples and the
-  // earlier capture's as each hypothesis predicts them, and between the two predictions.
+  // earlier capture's as each hypothesis predicts them.
   double floor_mismatch = 0.0;
   double standing_mismatch = 0.0;
-  double structure = 0.0;
 };
 
 // The test for p (CCS_local, as located on the floor) in the capture `now`, against the earlier

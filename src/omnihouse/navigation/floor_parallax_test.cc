@@ -150,9 +150,7 @@ TEST(FloorParallax, TheEdgeOfASunPatchAheadLiesOnTheFloor) {
 TEST(FloorParallax, NoVerdictWithoutABaselineToTellTheHypothesesApart) {
   // Both captures from one place: each hypothesis predicts the same pixel, nothing to choose.
   const testing::CalibratedRig& cal = testing::IdealUnitCalibratedRig();
-  PerceptionOptions po;
-  po.edge_detector = EdgeDetector::kFloor;
-  const Perception perception(cal.lower_table, cal.rig, BodyBox{}, po);
+  const Perception perception = FloorModelPerception(cal);
   sim::Room room = testing::SharedBox();
   room.materials.floor.texture = sim::Texture::kTiles;
   const geometry::Pose2 pose = testing::PoseWithMastAt(cal.rig.l_bias_cm, {150, 100}, 90 * kDeg);

@@ -173,18 +173,8 @@ void Perception::PlaceInGcs(std::vector<FloorPoint>& points, const geometry::Pos
 bool Perception::SeesFloorAt(const Eigen::Vector2d& p_in_local, double margin_cm) const {
   const double r = p_in_local.norm();
   if (!(r > margin_cm) || r > options_.max_range_cm) return false;
-  const double phi = std::atan2(p_in_local.y(), p_in_local.x());
-  const double height = rig_.options().lower_focal_height_cm;
-  for (const double d : {r - margin_cm, r}) {
-    const camera::Ray local{phi, -std::atan2(height, d)};
-    const std::optional<Eigen::Vector2d> px = table_.Forward(rig_.CcsRayFromLocal(camera::CameraId::kLower, local));
-    if (!px) return false;
-    const double radius = (*px - table_.center_px()).norm();
-    if (radius < detector_.inner_radius_px || radius > detector_.outer_radius_px) return false;
-    const int u = static_cast<int>(std::lround(px->x())), v = static_cast<int>(std::lround(px->y()));
-    const cv::Mat& mask = detector_.vehicle_mask;
-    if (u < 0 || v < 0 || u >= mask.cols || v >= mask.rows || mask.at<unsigned char>(v, u) != 0) return false;
-  }
+  for (const double d : {r - margin_cm, r})
+    if (!PixelOf(p_in_local * (d / r), 0.0)) return false;
   return true;
 }
 

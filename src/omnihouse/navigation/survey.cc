@@ -308,13 +308,15 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
   std::vector<Eigen::Vector2d> raw;
   raw.reserve(r.points.size());
   for (const FloorPoint& p : r.points) raw.push_back(p.p_in_local);
-  const geometry::Pose2 gcs_from_raw = geometry::GcsFromCcsLocalTransform(state_.pose, l_bias);
+  // This capture's CCS_local in the GCS (the pose as it stands until the heading's reset below), for
+  // the raw points and the placed alike.
+  const geometry::Pose2 gcs_from_capture = geometry::GcsFromCcsLocalTransform(state_.pose, l_bias);
   if (options_.parallax.enabled) {
     const BoundaryParallaxOptions& o = options_.parallax;
     const std::optional<SegmentSeen> ahead = WallAhead(raw, options_.following.segments, o);
     if (ahead && state_.wall_ahead_raw)
       if (std::optional<double> k = ParallaxRatio(*state_.wall_ahead_raw, ahead->line,
-                                                  state_.wall_ahead_gcs_from_local.Inverse() * gcs_from_raw, o)) {
+                                                  state_.wall_ahead_gcs_from_local.Inverse() * gcs_from_capture, o)) {
         r.parallax_ratio = k;
         state_.parallax_ratios.push_back(*k);
         if (std::abs(state_.wall_ahead_raw->c) <= o.near_range_cm) state_.near_parallax_ratios.push_back(*k);
@@ -322,11 +324,11 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
         const bool on_floor = std::abs(*k - 1.0) <= o.floor_band;
         if (on_floor || (*k >= o.min_ratio && *k <= o.max_ratio)) {
           const double f = on_floor ? 1.0 : state_.known_scale != 1.0 ? state_.known_scale : 1.0 / *k;
-          state_.boundary_walls.push_back({gcs_from_raw(f * ahead->a), gcs_from_raw(f * ahead->b), on_floor});
+          state_.boundary_walls.push_back({gcs_from_capture(f * ahead->a), gcs_from_capture(f * ahead->b), on_floor});
         }
       }
     state_.wall_ahead_raw = ahead ? std::optional<geometry::Line2>(ahead->line) : std::nullopt;
-    state_.wall_ahead_gcs_from_local = gcs_from_raw;
+    state_.wall_ahead_gcs_from_local = gcs_from_capture;
     // The default for what no wall driven at speaks for: the top while k is established (refined
     // with every measurement), the floor again once the walls whose foot was seen outnumber the
     // others. The memory is scaled when k is first found (and what cannot be placed again
@@ -344,7 +346,7 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
   if (state_.known_scale != 1.0) {
     // The default, but for a wall measured the other way, and then for what lies on the floor in
     // a wall's plane (a door's foot).
-    const std::vector<Shown> shown = WhatTheWallsShow(raw, state_.known_scale, gcs_from_raw, state_.boundary_walls,
+    const std::vector<Shown> shown = WhatTheWallsShow(raw, state_.known_scale, gcs_from_capture, state_.boundary_walls,
                                                       options_.following.segments);
     std::vector<Eigen::Vector2d> placed = raw;
     for (size_t i = 0; i < placed.size(); ++i)
@@ -355,16 +357,17 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
   // The points the navigation uses (CCS_local; nav[i] is local[i]'s index into r.points): not those
   // at a phantom found earlier.
   std::erase_if(state_.phantoms, [&](const SurveyState::Phantom& p) { return p.until_cycle < state_.cycle; });
-  std::vector<Eigen::Vector2d> phantoms_local;
-  for (const SurveyState::Phantom& p : state_.phantoms)
-    phantoms_local.push_back(geometry::CcsLocalFromGcs(p.gcs, state_.pose, l_bias));
+  auto in_local = [&](const std::vector<SurveyState::Phantom>& list) {
+    std::vector<Eigen::Vector2d> local;
+    for (const SurveyState::Phantom& p : list) local.push_back(geometry::CcsLocalFromGcs(p.gcs, state_.pose, l_bias));
+    return local;
+  };
+  const std::vector<Eigen::Vector2d> phantoms_local = in_local(state_.phantoms);
   // What lies on the floor ahead (navigation/floor_parallax.h), tested against the last capture
   // when the robot came straight from it; marked, and what memory holds there forgotten.
-  const geometry::Pose2 gcs_from_now = geometry::GcsFromCcsLocalTransform(state_.pose, l_bias);
   std::erase_if(state_.floor_marks, [&](const SurveyState::Phantom& p) { return p.until_cycle < state_.cycle; });
-  std::vector<char> on_floor(r.points.size(), 0);
   if (const FloorParallaxOptions& o = options_.floor_parallax; o.enabled && state_.last_lower_straight) {
-    const geometry::Pose2 before_from_now = state_.last_lower_gcs_from_local.Inverse() * gcs_from_raw;
+    const geometry::Pose2 before_from_now = state_.last_lower_gcs_from_local.Inverse() * gcs_from_capture;
     if (before_from_now.translation.norm() >= o.min_baseline_cm) {
       std::vector<Beyond> verdicts(raw.size(), Beyond::kUnknown);
       for (size_t i = 0; i < raw.size(); ++i) {
@@ -372,23 +375,19 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
         if (q.y() > 0.0 && std::abs(q.x()) <= o.max_side_cm && q.norm() <= o.max_range_cm)
           verdicts[i] = WhatLiesBeyond(perception_, pair->lower, state_.last_lower, before_from_now, q, o).verdict;
       }
-      on_floor = FloorRuns(raw, verdicts, o);
+      const std::vector<char> on_floor = FloorRuns(raw, verdicts, o);
       std::vector<Eigen::Vector2d> marked;
       for (size_t i = 0; i < raw.size(); ++i)
         if (on_floor[i]) {
           r.floor_edge_points.push_back(static_cast<int>(i));
-          marked.push_back(gcs_from_now(r.points[i].p_in_local));
+          marked.push_back(gcs_from_capture(r.points[i].p_in_local));
           state_.floor_marks.push_back({marked.back(), state_.cycle + kPhantomCycles});
         }
-      auto at_a_mark = [&](const Eigen::Vector2d& g) { return NearAny(marked, g, kFloorMarkRadiusCm); };
-      for (std::vector<Eigen::Vector2d>& scan_gcs : state_.recent_scans_gcs) std::erase_if(scan_gcs, at_a_mark);
-      std::erase_if(state_.confirmed_ahead_gcs, at_a_mark);
-      std::erase_if(state_.landmarks, [&](const Landmark& l) { return at_a_mark(l.gcs); });
+      ForgetRemembered([&](const Eigen::Vector2d& g) { return NearAny(marked, g, kFloorMarkRadiusCm); });
     }
   }
-  std::vector<Eigen::Vector2d> marks_local;
-  for (const SurveyState::Phantom& p : state_.floor_marks)
-    marks_local.push_back(geometry::CcsLocalFromGcs(p.gcs, state_.pose, l_bias));
+  // This scan's points at a mark (its own marks among them) are no obstacle.
+  const std::vector<Eigen::Vector2d> marks_local = in_local(state_.floor_marks);
   std::vector<Eigen::Vector2d> local;
   std::vector<int> nav;
   local.reserve(r.points.size());
@@ -406,15 +405,13 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
   };
   for (size_t i = 0; i < r.points.size(); ++i) {
     const Eigen::Vector2d& p = r.points[i].p_in_local;
-    if (on_floor[i] || NearAny(phantoms_local, p, kPhantomRadiusCm) || NearAny(marks_local, p, kFloorMarkRadiusCm) ||
-        driven_through(gcs_from_now(p)))
+    if (NearAny(phantoms_local, p, kPhantomRadiusCm) || NearAny(marks_local, p, kFloorMarkRadiusCm) ||
+        driven_through(gcs_from_capture(p)))
       continue;
     local.push_back(p);
     nav.push_back(static_cast<int>(i));
   }
-  for (std::vector<Eigen::Vector2d>& scan_gcs : state_.recent_scans_gcs) std::erase_if(scan_gcs, driven_through);
-  std::erase_if(state_.confirmed_ahead_gcs, driven_through);
-  std::erase_if(state_.landmarks, [&](const Landmark& l) { return driven_through(l.gcs); });
+  ForgetRemembered(driven_through);
   const WallFollowingOptions& f = options_.following;
   // The room's axes in CCS_local, once the first wall has set them.
   std::optional<double> axes_local;
@@ -759,6 +756,12 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
   state_.last_lower_straight = c.turn_rad == 0.0 && !r.bumped;
   r.stop = state_.stop;
   return r;
+}
+
+void SurveyLoop::ForgetRemembered(const std::function<bool(const Eigen::Vector2d&)>& there) {
+  for (std::vector<Eigen::Vector2d>& scan_gcs : state_.recent_scans_gcs) std::erase_if(scan_gcs, there);
+  std::erase_if(state_.confirmed_ahead_gcs, there);
+  std::erase_if(state_.landmarks, [&](const Landmark& l) { return there(l.gcs); });
 }
 
 bool ClosingOnStart(const geometry::Pose2& pose, double net_turn_rad, const SurveyOptions& o) {

@@ -203,6 +203,9 @@ class SurveyLoop {
   // forget_unplaced: then they, the points kept ahead, the phantoms, the floor marks and the last sight lines are
   // forgotten (scaled, a glint on the floor seen twice would come out under the robot).
   void ApplyRangeScale(double scale, bool forget_unplaced);
+  // What the recent scans, the points kept ahead and the landmarks remember where `there` (GCS) is
+  // true is forgotten: it lay on the floor.
+  void ForgetRemembered(const std::function<bool(const Eigen::Vector2d&)>& there);
 
   const Perception& perception_;
   SurveyOptions options_;
