@@ -42,6 +42,8 @@ constexpr double kPhantomRadiusCm = 20.0;
 constexpr int kPhantomCycles = 20;
 // Points this near a floor mark are its own (cm): the floor's edges found again from nearby.
 constexpr double kFloorMarkRadiusCm = 4.0;
+// One scan's point, as two of the survey's memories hold it (the same GCS place, rounding apart).
+constexpr double kSamePointCm = 0.5;
 // Back on wall 0 (BackOnFirstWall): its line within this (cm; the wall's fit and the drift over a
 // loop, well under a jog's depth) and this angle (degrees), the robot's heading within the other
 // (it may be steering back to the wall), at most this far past the start (cm).
@@ -418,7 +420,11 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
   if (options_.manhattan_heading && state_.manhattan_reference_rad)
     axes_local = *state_.manhattan_reference_rad - state_.pose.rotation_rad;
   // What the recent scans saw that this one sees through was not there (a shadow's edge, a glint).
-  ForgetSeenThrough(state_.recent_scans_gcs, local, state_.pose, l_bias, options_.hidden_ahead_cm);
+  {
+    std::vector<Eigen::Vector2d> seen_now = local;
+    seen_now.insert(seen_now.end(), clear_ends.begin(), clear_ends.end());
+    ForgetSeenThrough(state_.recent_scans_gcs, seen_now, state_.pose, l_bias, options_.hidden_ahead_cm);
+  }
   // The last scan's points, placed in this one's CCS_local, confirm what lies ahead.
   std::vector<Eigen::Vector2d> previous;
   if (!state_.recent_scans_gcs.empty())
@@ -458,6 +464,17 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
   std::vector<char> moved(local.size(), 0), seen_through(local.size(), 0);
   for (const int i : around.moved_points) moved[static_cast<size_t>(i)] = 1;
   for (const int i : around.seen_through_points) seen_through[static_cast<size_t>(i)] = 1;
+  // Mirror images that scan saw are no obstacle to remember either, nor to hold D_F.
+  if (far_scan && !around.moved_previous.empty()) {
+    std::vector<Eigen::Vector2d>& points = state_.recent_scans_gcs[*far_scan];
+    std::vector<char> drop(points.size(), 0);
+    for (const int j : around.moved_previous)
+      if (static_cast<size_t>(j) < points.size()) drop[static_cast<size_t>(j)] = 1;
+    std::vector<Eigen::Vector2d> kept, dropped;
+    for (size_t j = 0; j < points.size(); ++j) (drop[j] ? dropped : kept).push_back(points[j]);
+    points = std::move(kept);
+    std::erase_if(state_.confirmed_ahead_gcs, [&](const Eigen::Vector2d& g) { return NearAny(dropped, g, kSamePointCm); });
+  }
   // What a scan confirmed ahead (D_F's points) stands until a later scan sees the floor beyond it,
   // or the robot has passed it: a leaf seen 106 cm ahead need not show from 30 cm nearer.
   {
@@ -470,17 +487,6 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
       if (!moved[i] && !seen_through[i]) confirmable.push_back(local[i]);
     state_.confirmed_ahead_gcs =
         KeepWhatWasConfirmedAhead(state_.confirmed_ahead_gcs, to_gcs, seen_through_now, f.corridor_half_width_cm, confirmable, around);
-  }
-  // Mirror images that scan saw are no obstacle to remember either.
-  if (far_scan && !around.moved_previous.empty()) {
-    std::vector<Eigen::Vector2d>& points = state_.recent_scans_gcs[*far_scan];
-    std::vector<char> drop(points.size(), 0);
-    for (const int j : around.moved_previous)
-      if (static_cast<size_t>(j) < points.size()) drop[static_cast<size_t>(j)] = 1;
-    std::vector<Eigen::Vector2d> kept;
-    for (size_t j = 0; j < points.size(); ++j)
-      if (!drop[j]) kept.push_back(points[j]);
-    points = std::move(kept);
   }
   r.distances = around.distances;
   // Not from a far wall: its direction is the least sure, and the first one sets the axes.

@@ -212,8 +212,11 @@ TEST(SurveyTest, AMopboardTheFloorsShadeIsMeasuredByParallax) {
 
 // Issue 13 §1: a sun patch across the path (navigation/floor_parallax.h). A long room, a window in
 // the end wall with the sun low behind it: a bright patch on the floor 70-290 cm from that wall,
-// across the path 75 cm from wall 0. The floor model takes the patch's near edge for the floor's
-// end; the plane parallax of the captures on the way shows the floor going on beyond it.
+// across the path 75 cm from wall 0. From near, the floor model takes the patch's near edge for
+// the floor's end; the plane parallax of the captures on the way shows the floor going on beyond
+// it. So do, without the parallax, the sight lines of the captures from farther back: their floor
+// model passed the edge (a patch on the floor) and saw the floor on to the end wall's foot, too far
+// off to locate (DetectFloorBoundary's clear_ends), and what they saw through is no obstacle.
 TEST(SurveyTest, TheEdgeOfASunPatchAcrossThePathIsNoWall) {
   constexpr double kDeg = 3.14159265358979323846 / 180.0;
   PerceptionOptions floor_model;
@@ -253,9 +256,10 @@ TEST(SurveyTest, TheEdgeOfASunPatchAcrossThePathIsNoWall) {
   EXPECT_GT(marked, 0u);
   EXPECT_EQ(on_the_floor, 0u);
   // The patch's near edge lies 306 cm ahead of the start, the end wall 600 cm: the robot stops
-  // about safeRange_F (75 cm) short of what it takes for a wall. Measured: 518 cm; without, 219 cm.
-  EXPECT_GT(with_out, 150.0);
-  EXPECT_LT(with_out, 260.0);
+  // about safeRange_F (75 cm) short of the end wall. Measured: 518 cm, and 518 cm without the
+  // parallax (219 cm when the lines that ended at the end wall's too-thin foot said nothing).
+  EXPECT_GT(with_out, 480.0);
+  EXPECT_LT(with_out, 540.0);
   EXPECT_GT(with, 480.0);
   EXPECT_LT(with, 540.0);
 }

@@ -739,6 +739,9 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
 
   std::vector<EdgePoint> edges;
   std::vector<int> line_of;  // each edge's line
+  // The lines whose boundary was found but not given (its band too thin to locate it): the floor
+  // they saw, up to it.
+  std::vector<EdgePoint> floor_to;
   for (int l = 0; l < lines; ++l) {
     const Line& line = profile[static_cast<size_t>(l)];
     const Chain& chain = chains[static_cast<size_t>(l)];
@@ -763,7 +766,10 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
       const std::optional<double> band = band_end - *hit >= kMinMopboardBandPx && band_end < line.end
                                              ? band_of(l, *hit, band_end)
                                              : std::nullopt;
-      if (!(mopboard_height(band) && band_end - *hit >= kMinBandPxPerCm * *band)) continue;
+      if (!(mopboard_height(band) && band_end - *hit >= kMinBandPxPerCm * *band)) {
+        if (line.usable()) floor_to.push_back(point_on(l, r_in + *hit));
+        continue;
+      }
     }
     const Eigen::Vector2d& dir = dirs[static_cast<size_t>(l)];
     const double r_edge = r_in + *hit;
@@ -801,6 +807,7 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
           beyond_light[static_cast<size_t>(l)] < 0 && line.usable())
         clear_ends->push_back(point_on(l, r_in + line.end - 1));
     }
+  if (clear_ends) clear_ends->insert(clear_ends->end(), floor_to.begin(), floor_to.end());
   // A wall's boundary runs on from line to line; a lone point (a speck of noise on a dark floor, a
   // glint in a glossy one) has no neighbour near its radius and is dropped.
   if (options.neighbour_lines == 0) return edges;
@@ -821,6 +828,7 @@ std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Ve
       supported = rj > 0.0 && std::abs(rj - r) <= options.neighbour_px_per_deg * options.angular_step_deg * std::abs(d);
     }
     if (supported) kept.push_back(edges[i]);
+    else if (clear_ends) clear_ends->push_back(edges[i]);  // a lone point: the floor seen up to it
   }
   return kept;
 }

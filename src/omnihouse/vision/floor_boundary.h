@@ -149,7 +149,9 @@ struct FloorBoundaryOptions {
 // order; those lines give no boundary point.
 // clear_ends, when given, receives the lines scanned from the floor to their end (the annulus' or
 // the image's) that found no boundary (no step, or only the floor's own: its texture, another
-// light): the farthest floor each saw, in scanning order.
+// light): the farthest floor each saw, in scanning order; then the lines whose boundary is not
+// given (its band too thin to locate it, as a wall's 2 m off and more; or a lone point with no
+// neighbour): the floor each saw up to it.
 std::vector<EdgePoint> DetectFloorBoundary(const cv::Mat& image, const Eigen::Vector2d& center_px,
                                            const FloorBoundaryOptions& options,
                                            std::vector<EdgePoint>* hidden_feet = nullptr,

@@ -461,7 +461,8 @@ TEST(DetectFloorBoundary, FindsStepsOfEitherPolarityAndAnyColour) {
 }
 
 // Lines that find no boundary but saw the floor to their end say so (clear_ends, the farthest
-// floor each saw); lines with a boundary, or none scanned, do not.
+// floor each saw), and so do lines whose boundary is too thin to locate (the floor up to it);
+// lines with a boundary given, or none scanned, do not.
 TEST(DetectFloorBoundary, LinesThatSeeOnlyFloorReportWhereTheirFloorEnds) {
   const Vector2d c(160.0, 120.0);
   FloorBoundaryOptions o;
@@ -473,6 +474,14 @@ TEST(DetectFloorBoundary, LinesThatSeeOnlyFloorReportWhereTheirFloorEnds) {
   const cv::Mat ring = RingImage(c, {0.5, 0.5, 0.5}, {0.02, 0.02, 0.02}, {0.5, 0.5, 0.5});
   EXPECT_EQ(DetectFloorBoundary(ring, c, o, nullptr, &clear).size(), 72u);
   EXPECT_TRUE(clear.empty());
+  // A band of 30 px (or cut short by the image's edge) where 40 are needed: a wall too far off to
+  // locate its foot. No boundary, but every line saw the floor up to that foot.
+  FloorBoundaryOptions thin = o;
+  thin.outer_radius_px = 150;
+  thin.min_band_px = 40;
+  EXPECT_TRUE(DetectFloorBoundary(ring, c, thin, nullptr, &clear).empty());
+  ASSERT_EQ(clear.size(), 72u);
+  for (const EdgePoint& e : clear) EXPECT_NEAR((e.pixel - c).norm(), 100.3, 1.0);
   // Ending at 95 px, the floor reaches every line's end.
   o.outer_radius_px = 95;
   EXPECT_TRUE(DetectFloorBoundary(ring, c, o, nullptr, &clear).empty());
