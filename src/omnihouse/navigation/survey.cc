@@ -629,9 +629,7 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
       d.turn_rad = std::numbers::pi / 2;
       undo_turn();
       for (const Eigen::Vector2d& t : turned_at) state_.phantoms.push_back({t, state_.cycle + kPhantomCycles});
-      for (std::vector<Eigen::Vector2d>& scan_gcs : state_.recent_scans_gcs)
-        std::erase_if(scan_gcs, [&](const Eigen::Vector2d& g) { return NearAny(turned_at, g, kPhantomRadiusCm); });
-      std::erase_if(state_.confirmed_ahead_gcs, [&](const Eigen::Vector2d& g) { return NearAny(turned_at, g, kPhantomRadiusCm); });
+      ForgetRemembered([&](const Eigen::Vector2d& g) { return NearAny(turned_at, g, kPhantomRadiusCm); });
     } else if (std::optional<Detour> late = DetourRoundWhatWasTurnedAt(*state_.turned_at, around, gcs, gcs_from_local, f,
                                                                        options_.detour)) {
       detour_move = StepDetour(*late, around, local, gcs_from_local, f, options_.detour);
