@@ -419,18 +419,18 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
   std::optional<double> axes_local;
   if (options_.manhattan_heading && state_.manhattan_reference_rad)
     axes_local = *state_.manhattan_reference_rad - state_.pose.rotation_rad;
-  // What the recent scans saw that this one sees through was not there (a shadow's edge, a glint).
-  {
-    std::vector<Eigen::Vector2d> seen_now = local;
-    seen_now.insert(seen_now.end(), clear_ends.begin(), clear_ends.end());
-    ForgetSeenThrough(state_.recent_scans_gcs, seen_now, state_.pose, l_bias, options_.hidden_ahead_cm);
-  }
+  // This scan's sight lines: its points and its lines' clear ends. What the recent scans saw that
+  // it sees through was not there (a shadow's edge, a glint).
+  std::vector<Eigen::Vector2d> sight_points = local;
+  sight_points.insert(sight_points.end(), clear_ends.begin(), clear_ends.end());
+  SightLines sight(sight_points);
+  ForgetSeenThrough(state_.recent_scans_gcs, sight, state_.pose, l_bias, options_.hidden_ahead_cm);
   // The last scan's points, placed in this one's CCS_local, confirm what lies ahead.
   std::vector<Eigen::Vector2d> previous;
   if (!state_.recent_scans_gcs.empty())
     for (const Eigen::Vector2d& g : state_.recent_scans_gcs.back()) previous.push_back(geometry::CcsLocalFromGcs(g, state_.pose, l_bias));
   // The latest scan taken far enough away tells what moved with the robot (a nearer one cannot).
-  const Eigen::Vector2d origin_gcs = geometry::GcsFromCcsLocalTransform(state_.pose, l_bias).translation;
+  const Eigen::Vector2d& origin_gcs = gcs_from_capture.translation;
   std::optional<size_t> far_scan;
   for (size_t k = state_.recent_origins_gcs.size(); k-- > 0 && !far_scan;)
     if ((state_.recent_origins_gcs[k] - origin_gcs).norm() >= kParallaxBaselineCm) far_scan = k;
@@ -445,8 +445,8 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
   // confirmed: a speck that one view of the floor took for an edge.
   std::function<bool(const Eigen::Vector2d&)> seen_through_before;
   if (state_.last_sight) {
-    const geometry::Pose2 last_from_now = geometry::GcsFromCcsLocalTransform(state_.last_sight_pose, l_bias).Inverse() *
-                                          geometry::GcsFromCcsLocalTransform(state_.pose, l_bias);
+    const geometry::Pose2 last_from_now =
+        geometry::GcsFromCcsLocalTransform(state_.last_sight_pose, l_bias).Inverse() * gcs_from_capture;
     seen_through_before = [&, last_from_now](const Eigen::Vector2d& p) {
       const Eigen::Vector2d q = last_from_now(p);
       return perception_.SeesFloorAt(q, kSeenFromMaskCm) && state_.last_sight->SawFloorThrough(q);
@@ -454,9 +454,7 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
   }
   Surroundings around = Survey(local, f, axes_local, state_.recent_scans_gcs.empty() ? nullptr : &previous,
                                parallax ? &*parallax : nullptr, seen_through_before);
-  std::vector<Eigen::Vector2d> sight = local;
-  sight.insert(sight.end(), clear_ends.begin(), clear_ends.end());
-  state_.last_sight.emplace(sight);
+  state_.last_sight = std::move(sight);
   // A landmark this scan sees the floor beyond, to a boundary or to the line's end, was not there.
   ForgetLandmarksSeenThrough(state_.landmarks, *state_.last_sight, state_.pose, l_bias, options_.hidden_ahead_cm);
   ApplyHiddenFeet(hidden_feet, around);
@@ -478,7 +476,7 @@ CycleRecord SurveyLoop::Step(robot::Vehicle& vehicle, robot::OmniCameraPair& cam
   // What a scan confirmed ahead (D_F's points) stands until a later scan sees the floor beyond it,
   // or the robot has passed it: a leaf seen 106 cm ahead need not show from 30 cm nearer.
   {
-    const geometry::Pose2 to_gcs = geometry::GcsFromCcsLocalTransform(state_.pose, l_bias);
+    const geometry::Pose2& to_gcs = gcs_from_capture;
     auto seen_through_now = [&](const Eigen::Vector2d& p) {
       return perception_.SeesFloorAt(p, kSeenFromMaskCm) && state_.last_sight->SawFloorThrough(p);
     };
@@ -910,11 +908,10 @@ bool SightLines::SawFloorThrough(const Eigen::Vector2d& q) const {
   return seen >= 2;
 }
 
-void ForgetSeenThrough(std::vector<std::vector<Eigen::Vector2d>>& scans, const std::vector<Eigen::Vector2d>& now,
+void ForgetSeenThrough(std::vector<std::vector<Eigen::Vector2d>>& scans, const SightLines& now,
                        const geometry::Pose2& pose, double l_bias_cm, double visible_from_cm) {
-  const SightLines sight(now);
   for (std::vector<Eigen::Vector2d>& scan : scans)
-    std::erase_if(scan, [&](const Eigen::Vector2d& g) { return SeenPast(sight, g, pose, l_bias_cm, visible_from_cm); });
+    std::erase_if(scan, [&](const Eigen::Vector2d& g) { return SeenPast(now, g, pose, l_bias_cm, visible_from_cm); });
 }
 
 std::vector<std::vector<Eigen::Vector2d>> SurveyLoop::WallData() const {

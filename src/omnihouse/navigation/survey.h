@@ -307,10 +307,11 @@ bool BackBesideHiddenStartWall(const geometry::Pose2& start_gcs_from_local, doub
 int PathRevisits(const std::vector<geometry::Pose2>& path, const geometry::Pose2& pose, const SurveyOptions& options);
 
 // Forgets what `scans` (GCS) remember that a scan now sees through: points (at least
-// visible_from_cm from the mast, where `now` sees the floor) that `now` (that scan's points,
-// CCS_local at `pose`) saw the floor through (SightLines). What a scan saw that the next one, from elsewhere, sees the floor beyond was not there:
-// a shadow's edge or a glint taken for a wall from one place only.
-void ForgetSeenThrough(std::vector<std::vector<Eigen::Vector2d>>& scans, const std::vector<Eigen::Vector2d>& now,
+// visible_from_cm from the mast, where `now` sees the floor) that `now` (that scan's sight lines:
+// its points and its lines' clear ends, CCS_local at `pose`) saw the floor through. What a scan saw
+// that the next one, from elsewhere, sees the floor beyond was not there: a shadow's edge or a
+// glint taken for a wall from one place only.
+void ForgetSeenThrough(std::vector<std::vector<Eigen::Vector2d>>& scans, const SightLines& now,
                        const geometry::Pose2& pose, double l_bias_cm, double visible_from_cm);
 
 // What one cycle's record and images go to (a session writer, a progress line); returning an

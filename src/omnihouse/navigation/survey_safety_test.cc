@@ -271,7 +271,7 @@ TEST(SurveySafety, WhatALaterScanSeesThroughIsForgotten) {
     now.push_back(300.0 / std::sin(az) * Eigen::Vector2d(std::cos(az), std::sin(az)));
   }
   now.push_back({-100, 0.5});
-  ForgetSeenThrough(scans, now, pose, 0.0, 60.0);
+  ForgetSeenThrough(scans, SightLines(now), pose, 0.0, 60.0);
   ASSERT_EQ(scans[0].size(), 1u);  // the speck is gone, the post kept
   EXPECT_NEAR((scans[0][0] - gcs(-100, 0)).norm(), 0.0, 1e-9);
   EXPECT_EQ(scans[1].size(), 2u);  // too near to be seen, and where nothing is seen now: kept
@@ -279,7 +279,7 @@ TEST(SurveySafety, WhatALaterScanSeesThroughIsForgotten) {
   std::vector<std::vector<Eigen::Vector2d>> near_wall = {{gcs(0, 100)}};
   std::vector<Eigen::Vector2d> wall;
   for (const Eigen::Vector2d& p : now) wall.push_back(p * 110.0 / 300.0);
-  ForgetSeenThrough(near_wall, wall, pose, 0.0, 60.0);
+  ForgetSeenThrough(near_wall, SightLines(wall), pose, 0.0, 60.0);
   EXPECT_EQ(near_wall[0].size(), 1u);
 }
 
